@@ -1,0 +1,47 @@
+// SimRip — what sensing and control hand the mental model each tick.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "world/types.hpp"
+
+namespace simrip {
+
+inline constexpr int kJointCount = 7;
+
+//! Proprioception. Stored as float, as a sensor reports it, so the logged input is exact.
+struct RobotReading {
+  std::array<float, kJointCount> joints{};  //!< radians
+  std::array<float, kJointCount> forces{};  //!< newton-metres, as sensed
+  float gripper = 0.0f;                     //!< 0 open .. 1 closed
+  bool operator==(const RobotReading&) const = default;
+};
+
+enum class ObservationKind : std::uint8_t {
+  kAppear = 0,  //!< a new object: properties, position, velocity; the world assigns the next id
+  kUpdate = 1,  //!< a tracked object seen again: corrects position and velocity
+  kUnseen = 2,  //!< a tracked object not seen this frame: `unseen_status` says why
+  kRemove = 3,  //!< the object is judged gone (a "magical disappearance")
+};
+
+struct Observation {
+  ObservationKind kind = ObservationKind::kUpdate;
+  ObjectId object = 0;  //!< the object concerned; unused for kAppear
+  ObjectProperties properties;  //!< kAppear only
+  Vec3 position{};              //!< kAppear, kUpdate
+  Vec3 velocity{};              //!< kAppear, kUpdate
+  ObjectStatus unseen_status = ObjectStatus::kOutOfView;  //!< kUnseen: out_of_view or occluded
+  bool operator==(const Observation&) const = default;
+};
+
+//! Everything that drives one step. Absent parts mean "no new reading": the world holds the last.
+struct TickInput {
+  std::optional<RobotReading> robot;
+  std::optional<Vec3> user_head;
+  std::vector<Observation> observations;
+  bool operator==(const TickInput&) const = default;
+};
+
+}  // namespace simrip

@@ -1,0 +1,50 @@
+// SimRip — the fixed description of the mental model's world (MuJoCo's mjModel).
+// Everything here is constant for an episode and stored with it, so a query rebuilds the
+// very world that recorded the episode.
+#pragma once
+
+#include <array>
+#include <chrono>
+
+#include "world/tick_input.hpp"
+#include "world/types.hpp"
+
+namespace simrip {
+
+struct WorldModel {
+  std::chrono::nanoseconds dt{std::chrono::milliseconds(10)};  //!< one tick
+  double gravity = -9.81;
+
+  Vec3 table_size{0.9, 1.2, 0.05};  //!< x toward the user, y to the robot's left; top at z=0
+  double floor_z = -0.75;           //!< objects that fall off the table land here
+
+  // Contact surface and solver.
+  double friction = 0.6;
+  double bounce = 0.3;
+  double bounce_min_speed = 0.05;
+  double soft_erp = 0.2;
+  double soft_cfm = 1e-5;
+  double linear_damping = 0.002;
+  double angular_damping = 0.02;  //!< stands in for rolling resistance: balls come to rest
+  int solver_iterations = 20;
+
+  // The robot's self-image: base pose, then one link per joint along its local +z.
+  Vec3 robot_base{-0.6, 0.0, 0.0};
+  std::array<double, kJointCount> link_lengths{0.12, 0.25, 0.22, 0.08, 0.10, 0.06, 0.04};
+  double link_radius = 0.03;
+  Vec3 head_size{0.10, 0.14, 0.08};
+
+  double user_head_radius = 0.1;
+
+  // Event thresholds (hysteresis between starting and stopping).
+  double moving_start_speed = 0.03;  //!< m/s
+  double moving_stop_speed = 0.01;   //!< m/s
+  double collision_min_speed = 0.05; //!< m/s, relative normal speed at first contact
+  double user_moved_distance = 0.10; //!< m since the last user_moved event
+
+  bool operator==(const WorldModel&) const = default;
+
+  double dt_seconds() const { return std::chrono::duration<double>(dt).count(); }
+};
+
+}  // namespace simrip
