@@ -1,9 +1,14 @@
 add_library(simrip_world
   types.cpp
+  world_state.cpp
   event.cpp
   codec.cpp
+  ode_runtime.cpp
+  body_state.cpp
   kinematics.cpp
+  contact_pass.cpp
   world.cpp
+  scenario_parts.cpp
   scripted_scenario.cpp
 )
 target_include_directories(simrip_world PUBLIC ${PROJECT_SOURCE_DIR})

@@ -17,15 +17,20 @@ class ByteWriter {
   template <typename T>
     requires std::is_trivially_copyable_v<T>
   void Put(const T& value) {
-    const auto* bytes = reinterpret_cast<const std::uint8_t*>(&value);
-    out_.insert(out_.end(), bytes, bytes + sizeof(T));
+    Append(&value, sizeof(T));
   }
   void PutString(const std::string& text) {
     Put(static_cast<std::uint32_t>(text.size()));
-    out_.insert(out_.end(), text.begin(), text.end());
+    Append(text.data(), text.size());
   }
 
  private:
+  void Append(const void* data, std::size_t size) {
+    const std::size_t old_size = out_.size();
+    out_.resize(old_size + size);
+    if (size > 0) std::memcpy(out_.data() + old_size, data, size);
+  }
+
   std::vector<std::uint8_t>& out_;
 };
 

@@ -24,8 +24,9 @@ struct WorldModel {
   double bounce_min_speed = 0.05;
   double soft_erp = 0.2;
   double soft_cfm = 1e-5;
-  double linear_damping = 0.002;
-  double angular_damping = 0.02;  //!< stands in for rolling resistance: balls come to rest
+  double rolling_friction = 0.0005;  //!< ODE's rho: balls roll to a stop in finite time
+  double linear_damping = 0.001;     //!< air
+  double angular_damping = 0.001;
   int solver_iterations = 20;
 
   // The robot's self-image: base pose, then one link per joint along its local +z.

@@ -37,8 +37,7 @@ struct WorldState {
   unsigned long rng_seed = 0;  //!< ODE's global generator, which dWorldQuickStep consumes
   ObjectId next_id = 1;
   std::vector<ObjectState> objects;  //!< creation order, gone ones included
-  std::optional<RobotReading> robot;       //!< the held proprioception; poses the self-image
-  std::optional<RobotReading> robot_prev;  //!< the reading before, for the self-image's velocity
+  std::optional<RobotReading> robot;  //!< the held proprioception; poses the self-image
   std::optional<Vec3> user_head;
   std::optional<Vec3> user_head_at_last_move;  //!< anchor of the user_moved hysteresis
   std::vector<std::pair<ObjectId, ObjectId>> contacts;  //!< object pairs touching, sorted

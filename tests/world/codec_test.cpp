@@ -1,0 +1,81 @@
+#include "world/codec.hpp"
+
+#include <gtest/gtest.h>
+
+#include "tests/world/run_scenario.hpp"
+
+namespace simrip {
+namespace {
+
+TEST(CodecTest, StateRoundTripsBitForBit) {
+  const auto run = testing::RunScenario("reference", 3, 120);
+  const auto state = DecodeState(run.states.back());
+  ASSERT_TRUE(state.has_value()) << state.error();
+  EXPECT_EQ(state->objects.size(), 20u);
+  EXPECT_EQ(EncodeState(*state), run.states.back());
+}
+
+TEST(CodecTest, InputRoundTripsEveryObservationKind) {
+  TickInput input;
+  input.robot = RobotReading{};
+  input.robot->joints[3] = 0.25f;
+  input.user_head = Vec3{0.7, -0.1, 0.3};
+  Observation appear;
+  appear.kind = ObservationKind::kAppear;
+  appear.properties = {Shape::kBlock, 0.0, {0.05, 0.06, 0.07}, {"blue", {1, 2, 3}}, 0.4};
+  appear.position = Vec3{0.1, 0.2, 0.03};
+  Observation update;
+  update.object = 4;
+  update.velocity = Vec3{0.0, 1.0, 0.0};
+  Observation unseen;
+  unseen.kind = ObservationKind::kUnseen;
+  unseen.object = 5;
+  unseen.unseen_status = ObjectStatus::kOccluded;
+  Observation remove;
+  remove.kind = ObservationKind::kRemove;
+  remove.object = 6;
+  input.observations = {appear, update, unseen, remove};
+  const auto decoded = DecodeInput(EncodeInput(input));
+  ASSERT_TRUE(decoded.has_value()) << decoded.error();
+  EXPECT_EQ(*decoded, input);
+}
+
+TEST(CodecTest, ModelRoundTrips) {
+  WorldModel model;
+  model.dt = std::chrono::milliseconds(5);
+  model.friction = 0.9;
+  const auto decoded = DecodeModel(EncodeModel(model));
+  ASSERT_TRUE(decoded.has_value()) << decoded.error();
+  EXPECT_EQ(*decoded, model);
+}
+
+TEST(CodecTest, TruncatedOrPaddedBytesAreRejected) {
+  const auto run = testing::RunScenario("bounce", 1, 5);
+  Bytes state = run.states.back();
+  for (std::size_t cut : {std::size_t{0}, std::size_t{1}, state.size() / 2, state.size() - 1}) {
+    Bytes truncated(state.begin(), state.begin() + static_cast<std::ptrdiff_t>(cut));
+    EXPECT_FALSE(DecodeState(truncated).has_value()) << cut;
+  }
+  state.push_back(0);
+  EXPECT_FALSE(DecodeState(state).has_value());
+  Bytes input = EncodeInput(run.inputs.front());
+  input.pop_back();
+  EXPECT_FALSE(DecodeInput(input).has_value());
+}
+
+TEST(CodecTest, HostileCountsDoNotAllocate) {
+  // Format byte, then an object count of 2^32-1 with nothing behind it.
+  Bytes hostile = {1};
+  hostile.resize(1 + 8 + 8 + 4, 0);
+  for (int i = 0; i < 4; ++i) hostile.push_back(0xff);
+  EXPECT_FALSE(DecodeState(hostile).has_value());
+}
+
+TEST(CodecTest, ModelWithZeroTickIsRejected) {
+  WorldModel model;
+  model.dt = std::chrono::nanoseconds(0);
+  EXPECT_FALSE(DecodeModel(EncodeModel(model)).has_value());
+}
+
+}  // namespace
+}  // namespace simrip

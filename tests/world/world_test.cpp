@@ -1,0 +1,133 @@
+#include "world/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "tests/world/run_scenario.hpp"
+
+namespace simrip {
+namespace {
+
+std::vector<Event> OfType(const std::vector<Event>& events, EventType type) {
+  std::vector<Event> chosen;
+  std::copy_if(events.begin(), events.end(), std::back_inserter(chosen),
+               [type](const Event& e) { return e.type == type; });
+  return chosen;
+}
+
+WorldState Decoded(const Bytes& bytes) { return DecodeState(bytes).value(); }
+
+TEST(WorldTest, SameScenarioAndSeedGiveTheSameEpisode) {
+  const auto a = testing::RunScenario("bounce", 11, 400);
+  const auto b = testing::RunScenario("bounce", 11, 400);
+  EXPECT_EQ(a.states, b.states);
+  EXPECT_EQ(a.events, b.events);
+}
+
+TEST(WorldTest, AnotherSeedGivesAnotherEpisode) {
+  const auto a = testing::RunScenario("bounce", 11, 50);
+  const auto b = testing::RunScenario("bounce", 12, 50);
+  EXPECT_NE(a.states.back(), b.states.back());
+}
+
+TEST(WorldTest, BallsRollCollideAndComeToRest) {
+  const auto run = testing::RunScenario("bounce", 5, 1000);
+  EXPECT_EQ(OfType(run.events, EventType::kAppeared).size(), 6u);
+  EXPECT_FALSE(OfType(run.events, EventType::kCollided).empty());
+  const WorldState end = Decoded(run.states.back());
+  for (const ObjectState& ball : end.objects) {
+    const auto& v = ball.body.linear_velocity;
+    EXPECT_LT(std::hypot(v[0], v[1], v[2]), 0.01) << FormatObjectId(ball.id);
+    EXPECT_FALSE(ball.moving);
+  }
+  EXPECT_EQ(OfType(run.events, EventType::kStartedMoving).size(),
+            OfType(run.events, EventType::kStoppedMoving).size());
+}
+
+TEST(WorldTest, ObjectsRestOnTheTable) {
+  const auto run = testing::RunScenario("leave_return", 1, 40);
+  const WorldState state = Decoded(run.states.back());
+  const ObjectState* ball = state.Find(2);
+  ASSERT_NE(ball, nullptr);
+  EXPECT_NEAR(ball->body.position[2], ball->properties.radius, 2e-3);
+  const ObjectState* block = state.Find(3);
+  ASSERT_NE(block, nullptr);
+  EXPECT_NEAR(block->body.position[2], block->properties.size[2] / 2.0, 2e-3);
+}
+
+TEST(WorldTest, AnObjectOutOfViewKeepsMovingAndReturns) {
+  const auto run = testing::RunScenario("leave_return", 1, 900);
+  const auto left = OfType(run.events, EventType::kLeftView);
+  const auto entered = OfType(run.events, EventType::kEnteredView);
+  ASSERT_EQ(left.size(), 1u);
+  ASSERT_EQ(entered.size(), 1u);
+  EXPECT_EQ(left[0].object, 1u);
+  EXPECT_EQ(left[0].tick, 150);
+  EXPECT_EQ(entered[0].tick, 600);
+  // While unseen, the model kept simulating it: it moved on from where it was last seen.
+  const WorldState at_leave = Decoded(run.states[150]);
+  const WorldState later = Decoded(run.states[300]);
+  EXPECT_EQ(later.Find(1)->status, ObjectStatus::kOutOfView);
+  EXPECT_GT(later.Find(1)->body.position[1], at_leave.Find(1)->body.position[1] + 0.05);
+  EXPECT_EQ(later.Find(1)->last_seen, 50);
+  EXPECT_EQ(Decoded(run.states[700]).Find(1)->status, ObjectStatus::kVisible);
+}
+
+TEST(WorldTest, BriefOcclusionKeepsTheObject) {
+  const auto run = testing::RunScenario("leave_return", 1, 400);
+  const auto occluded = OfType(run.events, EventType::kOccluded);
+  ASSERT_EQ(occluded.size(), 1u);
+  EXPECT_EQ(occluded[0].object, 3u);
+  EXPECT_EQ(Decoded(run.states[320]).Find(3)->status, ObjectStatus::kOccluded);
+  EXPECT_EQ(Decoded(run.states[370]).Find(3)->status, ObjectStatus::kVisible);
+}
+
+TEST(WorldTest, RemovedObjectsAreGoneButRemembered) {
+  World world{WorldModel{}};
+  std::vector<Event> events;
+  TickInput appear;
+  Observation ball;
+  ball.kind = ObservationKind::kAppear;
+  ball.properties = {Shape::kBall, 0.03, {}, {"red", {200, 0, 0}}, 0.1};
+  ball.position = Vec3{0.1, 0.0, 0.03};
+  Observation other = ball;
+  other.position = Vec3{-0.2, 0.1, 0.03};
+  appear.observations = {ball, other};
+  world.Step(appear, events);
+  TickInput remove;
+  Observation gone;
+  gone.kind = ObservationKind::kRemove;
+  gone.object = 1;
+  Observation stray;  // an update naming no object is ignored
+  stray.object = 77;
+  stray.position = Vec3{};
+  remove.observations = {gone, stray};
+  world.Step(remove, events);
+  world.Step(TickInput{}, events);
+  const WorldState state = world.Save();
+  ASSERT_EQ(state.objects.size(), 2u);
+  EXPECT_EQ(state.objects[0].status, ObjectStatus::kGone);
+  EXPECT_NEAR(state.objects[0].body.position[0], 0.1, 1e-3);
+  EXPECT_EQ(state.next_id, 3u);
+  EXPECT_EQ(OfType(events, EventType::kDisappeared).size(), 1u);
+}
+
+TEST(WorldTest, TheUserMovingIsNoticed) {
+  const WorldModel model;
+  const auto run = testing::RunScenario("reference", 1, 6100, model);
+  const auto moved = OfType(run.events, EventType::kUserMoved);
+  ASSERT_FALSE(moved.empty());
+  EXPECT_EQ(moved.front().tick, 6000);  // the scripted seat change after one minute
+}
+
+TEST(WorldTest, TheArmSelfImageFollowsTheJoints) {
+  const auto run = testing::RunScenario("reference", 1, 10);
+  const WorldState state = Decoded(run.states.back());
+  ASSERT_TRUE(state.robot.has_value());
+  EXPECT_EQ(*state.robot, *run.inputs.back().robot);
+}
+
+}  // namespace
+}  // namespace simrip

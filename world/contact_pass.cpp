@@ -1,0 +1,83 @@
+#include "world/contact_pass.hpp"
+
+#include <algorithm>
+#include <array>
+
+namespace simrip {
+namespace {
+
+constexpr int kMaxContactsPerPair = 4;
+
+bool IsDynamic(dGeomID geom) {
+  dBodyID body = dGeomGetBody(geom);
+  return body != nullptr && !dBodyIsKinematic(body);
+}
+
+bool IsObject(std::uint64_t key) { return key >= GeomKey::kFirstObject; }
+
+}  // namespace
+
+void TagGeom(dGeomID geom, std::uint64_t key) {
+  dGeomSetData(geom, reinterpret_cast<void*>(static_cast<std::uintptr_t>(key)));
+}
+
+std::uint64_t KeyOf(dGeomID geom) { return reinterpret_cast<std::uintptr_t>(dGeomGetData(geom)); }
+
+ContactPass::ContactPass(dWorldID world, dSpaceID space, dJointGroupID group, const WorldModel& model)
+    : world_(world), space_(space), group_(group), model_(model) {}
+
+void ContactPass::OnNear(void* self, dGeomID a, dGeomID b) {
+  if (!IsDynamic(a) && !IsDynamic(b)) return;  // static and kinematic geoms push nothing
+  std::uint64_t key_a = KeyOf(a), key_b = KeyOf(b);
+  if (key_a > key_b) {
+    std::swap(a, b);
+    std::swap(key_a, key_b);
+  }
+  static_cast<ContactPass*>(self)->candidates_.push_back({key_a, key_b, a, b});
+}
+
+void ContactPass::Run() {
+  dSpaceCollide(space_, this, &ContactPass::OnNear);
+  std::sort(candidates_.begin(), candidates_.end(), [](const Candidate& x, const Candidate& y) {
+    return std::pair(x.key_a, x.key_b) < std::pair(y.key_a, y.key_b);
+  });
+  for (const Candidate& candidate : candidates_) Collide(candidate);
+}
+
+void ContactPass::Collide(const Candidate& candidate) {
+  std::array<dContact, kMaxContactsPerPair> contacts{};
+  const int count = dCollide(candidate.a, candidate.b, kMaxContactsPerPair, &contacts[0].geom,
+                             sizeof(dContact));
+  if (count == 0) return;
+  dBodyID body_a = dGeomGetBody(candidate.a);
+  dBodyID body_b = dGeomGetBody(candidate.b);
+  for (int i = 0; i < count; ++i) {
+    dContact& c = contacts[i];
+    c.surface.mode = dContactBounce | dContactSoftERP | dContactSoftCFM | dContactApprox1 | dContactRolling;
+    c.surface.mu = model_.friction;
+    c.surface.rho = c.surface.rho2 = c.surface.rhoN = model_.rolling_friction;
+    c.surface.bounce = model_.bounce;
+    c.surface.bounce_vel = model_.bounce_min_speed;
+    c.surface.soft_erp = model_.soft_erp;
+    c.surface.soft_cfm = model_.soft_cfm;
+    dJointAttach(dJointCreateContact(world_, group_, &c), body_a, body_b);
+  }
+  if (IsObject(candidate.key_a) && IsObject(candidate.key_b)) {
+    const dReal* va = dBodyGetLinearVel(body_a);
+    const dReal* vb = dBodyGetLinearVel(body_b);
+    const dReal* n = contacts[0].geom.normal;
+    const double closing = (va[0] - vb[0]) * n[0] + (va[1] - vb[1]) * n[1] + (va[2] - vb[2]) * n[2];
+    const auto first = static_cast<ObjectId>(candidate.key_a - GeomKey::kFirstObject);
+    const auto second = static_cast<ObjectId>(candidate.key_b - GeomKey::kFirstObject);
+    touches_.push_back({{first, second}, std::abs(closing)});
+  }
+}
+
+std::vector<std::pair<ObjectId, ObjectId>> ContactPass::touching_pairs() const {
+  std::vector<std::pair<ObjectId, ObjectId>> pairs;
+  pairs.reserve(touches_.size());
+  for (const ObjectTouch& touch : touches_) pairs.push_back(touch.pair);
+  return pairs;  // already sorted: candidates were
+}
+
+}  // namespace simrip

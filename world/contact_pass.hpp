@@ -1,0 +1,62 @@
+// SimRip — one tick's collision pass, in an order that does not depend on ODE's space lists.
+// ODE's spaces reorder geoms as they move, so the pairs they report come in an order that
+// depends on history; a restored world would see another order and diverge. Each geom gets a
+// fixed key, and pairs are collided and turned into contact joints sorted by key.
+#pragma once
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include <ode/ode.h>
+
+#include "world/world_model.hpp"
+
+namespace simrip {
+
+namespace GeomKey {
+inline constexpr std::uint64_t kTable = 1;
+inline constexpr std::uint64_t kFloor = 2;
+inline constexpr std::uint64_t kFirstLink = 3;
+inline constexpr std::uint64_t kHead = kFirstLink + kJointCount;
+inline constexpr std::uint64_t kUser = kHead + 1;
+inline constexpr std::uint64_t kFirstObject = 1000;
+inline std::uint64_t ForObject(ObjectId id) { return kFirstObject + id; }
+}  // namespace GeomKey
+
+void TagGeom(dGeomID geom, std::uint64_t key);
+std::uint64_t KeyOf(dGeomID geom);
+
+struct ObjectTouch {
+  std::pair<ObjectId, ObjectId> pair;  //!< smaller id first
+  double normal_speed = 0.0;           //!< closing speed along the contact normal, m/s
+};
+
+class ContactPass {
+ public:
+  ContactPass(dWorldID world, dSpaceID space, dJointGroupID group, const WorldModel& model);
+
+  //! Finds contacts and adds their joints to the group.
+  void Run();
+
+  const std::vector<ObjectTouch>& object_touches() const { return touches_; }
+  //! The object pairs touching this tick, sorted, for next tick's "new contact" test.
+  std::vector<std::pair<ObjectId, ObjectId>> touching_pairs() const;
+
+ private:
+  struct Candidate {
+    std::uint64_t key_a, key_b;
+    dGeomID a, b;
+  };
+  static void OnNear(void* self, dGeomID a, dGeomID b);
+  void Collide(const Candidate& candidate);
+
+  dWorldID world_;
+  dSpaceID space_;
+  dJointGroupID group_;
+  const WorldModel& model_;
+  std::vector<Candidate> candidates_;
+  std::vector<ObjectTouch> touches_;
+};
+
+}  // namespace simrip

@@ -1,0 +1,309 @@
+#include "world/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <ode/ode.h>
+
+#include "world/body_state.hpp"
+#include "world/contact_pass.hpp"
+#include "world/kinematics.hpp"
+#include "world/ode_runtime.hpp"
+
+namespace simrip {
+namespace {
+
+struct TrackedObject {
+  ObjectState state;
+  dBodyID body = nullptr;  //!< null once gone
+  dGeomID geom = nullptr;
+};
+
+double Norm(const dReal* v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+
+double Distance(const Vec3& a, const Vec3& b) {
+  return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+}
+
+void SetKinematicPose(dBodyID body, const LinkPose& now, const LinkPose& before, double dt) {
+  dBodySetPosition(body, now.center.x(), now.center.y(), now.center.z());
+  const dQuaternion q = {now.orientation.w(), now.orientation.x(), now.orientation.y(),
+                         now.orientation.z()};
+  dBodySetQuaternion(body, q);
+  const Eigen::Vector3d v = (now.center - before.center) / dt;
+  const Eigen::AngleAxisd turn(now.orientation * before.orientation.conjugate());
+  const Eigen::Vector3d w = turn.axis() * (turn.angle() / dt);
+  dBodySetLinearVel(body, v.x(), v.y(), v.z());
+  dBodySetAngularVel(body, w.x(), w.y(), w.z());
+}
+
+}  // namespace
+
+struct World::Impl {
+  WorldModel model;
+  dThreadingImplementationID threading = nullptr;
+  dWorldID world = nullptr;
+  dSpaceID space = nullptr;
+  dJointGroupID contact_group = nullptr;
+  std::array<dBodyID, kJointCount> links{};
+  dBodyID head = nullptr;
+  dBodyID user = nullptr;
+  dGeomID user_geom = nullptr;
+
+  WorldState scalars;                  //!< everything but the objects, which live below
+  std::vector<TrackedObject> objects;  //!< creation order
+
+  explicit Impl(const WorldModel& m) : model(m) {
+    EnsureOdeReady();
+    world = dWorldCreate();
+    threading = dThreadingAllocateSelfThreadedImplementation();
+    dWorldSetStepThreadingImplementation(world, dThreadingImplementationGetFunctions(threading),
+                                         threading);
+    dWorldSetGravity(world, 0, 0, model.gravity);
+    dWorldSetQuickStepNumIterations(world, model.solver_iterations);
+    dWorldSetAutoDisableFlag(world, 0);  // its counters cannot be saved, so exact restore needs it off
+    dWorldSetLinearDamping(world, model.linear_damping);
+    dWorldSetAngularDamping(world, model.angular_damping);
+    space = dHashSpaceCreate(nullptr);
+    contact_group = dJointGroupCreate(0);
+
+    dGeomID table = dCreateBox(space, model.table_size[0], model.table_size[1], model.table_size[2]);
+    dGeomSetPosition(table, 0, 0, -model.table_size[2] / 2.0);
+    TagGeom(table, GeomKey::kTable);
+    TagGeom(dCreatePlane(space, 0, 0, 1, model.floor_z), GeomKey::kFloor);
+
+    for (int i = 0; i < kJointCount; ++i) {
+      links[i] = CreateKinematic(dCreateCylinder(space, model.link_radius, model.link_lengths[i]),
+                                 GeomKey::kFirstLink + i);
+    }
+    const auto& h = model.head_size;
+    head = CreateKinematic(dCreateBox(space, h[0], h[1], h[2]), GeomKey::kHead);
+    user_geom = dCreateSphere(space, model.user_head_radius);
+    user = CreateKinematic(user_geom, GeomKey::kUser);
+    dGeomDisable(user_geom);  // until a user is sensed
+    PoseSelfImage(RobotReading{}, RobotReading{});
+  }
+
+  ~Impl() {
+    dJointGroupDestroy(contact_group);
+    dSpaceDestroy(space);  // destroys the geoms it holds
+    dWorldDestroy(world);
+    dThreadingFreeImplementation(threading);
+  }
+
+  dBodyID CreateKinematic(dGeomID geom, std::uint64_t key) {
+    dBodyID body = dBodyCreate(world);
+    dBodySetKinematic(body);
+    dGeomSetBody(geom, body);
+    TagGeom(geom, key);
+    return body;
+  }
+
+  void CreateBodyFor(TrackedObject& object) {
+    const ObjectProperties& p = object.state.properties;
+    dMass mass;
+    if (p.shape == Shape::kBall) {
+      object.geom = dCreateSphere(space, p.radius);
+      dMassSetSphereTotal(&mass, p.mass, p.radius);
+    } else {
+      object.geom = dCreateBox(space, p.size[0], p.size[1], p.size[2]);
+      dMassSetBoxTotal(&mass, p.mass, p.size[0], p.size[1], p.size[2]);
+    }
+    object.body = dBodyCreate(world);
+    dBodySetMass(object.body, &mass);
+    dGeomSetBody(object.geom, object.body);
+    TagGeom(object.geom, GeomKey::ForObject(object.state.id));
+  }
+
+  void DestroyBodyOf(TrackedObject& object) {
+    object.state.body = ReadBody(object.body);
+    dGeomDestroy(object.geom);
+    dBodyDestroy(object.body);
+    object.geom = nullptr;
+    object.body = nullptr;
+  }
+
+  TrackedObject* Find(ObjectId id) {
+    auto it = std::lower_bound(objects.begin(), objects.end(), id,
+                               [](const TrackedObject& o, ObjectId key) { return o.state.id < key; });
+    return (it != objects.end() && it->state.id == id) ? &*it : nullptr;
+  }
+
+  void PoseSelfImage(const RobotReading& before, const RobotReading& now) {
+    const double dt = model.dt_seconds();
+    const ArmPose then = ForwardKinematics(model, before.joints);
+    const ArmPose pose = ForwardKinematics(model, now.joints);
+    for (int i = 0; i < kJointCount; ++i) SetKinematicPose(links[i], pose.links[i], then.links[i], dt);
+    SetKinematicPose(head, pose.head, then.head, dt);
+  }
+
+  void PoseUser(const std::optional<Vec3>& before, const Vec3& now, Tick tick, std::vector<Event>& events) {
+    dGeomEnable(user_geom);
+    const Vec3 from = before.value_or(now);
+    const double dt = model.dt_seconds();
+    dBodySetPosition(user, now[0], now[1], now[2]);
+    dBodySetLinearVel(user, (now[0] - from[0]) / dt, (now[1] - from[1]) / dt, (now[2] - from[2]) / dt);
+    auto& anchor = scalars.user_head_at_last_move;
+    if (!anchor) {
+      anchor = now;
+    } else if (Distance(*anchor, now) > model.user_moved_distance) {
+      anchor = now;
+      events.push_back({tick, EventType::kUserMoved, 0, 0});
+    }
+  }
+
+  void Apply(const Observation& o, Tick tick, std::vector<Event>& events) {
+    if (o.kind == ObservationKind::kAppear) {
+      TrackedObject object;
+      object.state.id = scalars.next_id++;
+      object.state.properties = o.properties;
+      object.state.first_seen = object.state.last_seen = tick;
+      CreateBodyFor(object);
+      const Vec3 p = o.position.value_or(Vec3{});
+      const Vec3 v = o.velocity.value_or(Vec3{});
+      dBodySetPosition(object.body, p[0], p[1], p[2]);
+      dBodySetLinearVel(object.body, v[0], v[1], v[2]);
+      events.push_back({tick, EventType::kAppeared, object.state.id, 0});
+      objects.push_back(std::move(object));
+      return;
+    }
+    TrackedObject* object = Find(o.object);
+    if (object == nullptr || object->body == nullptr) return;  // sensing spoke of no live object
+    ObjectState& s = object->state;
+    switch (o.kind) {
+      case ObservationKind::kUpdate:
+        if (const auto& p = o.position) dBodySetPosition(object->body, (*p)[0], (*p)[1], (*p)[2]);
+        if (const auto& v = o.velocity) dBodySetLinearVel(object->body, (*v)[0], (*v)[1], (*v)[2]);
+        if (s.status == ObjectStatus::kOutOfView) events.push_back({tick, EventType::kEnteredView, s.id, 0});
+        s.status = ObjectStatus::kVisible;
+        s.last_seen = tick;
+        break;
+      case ObservationKind::kUnseen:
+        if (s.status != ObjectStatus::kVisible || o.unseen_status == ObjectStatus::kVisible ||
+            o.unseen_status == ObjectStatus::kGone) {
+          break;
+        }
+        s.status = o.unseen_status;
+        events.push_back({tick, s.status == ObjectStatus::kOccluded ? EventType::kOccluded : EventType::kLeftView,
+                          s.id, 0});
+        break;
+      case ObservationKind::kRemove:
+        DestroyBodyOf(*object);
+        s.status = ObjectStatus::kGone;
+        events.push_back({tick, EventType::kDisappeared, s.id, 0});
+        break;
+      case ObservationKind::kAppear:
+        break;
+    }
+  }
+
+  void NoticeMotion(Tick tick, std::vector<Event>& events) {
+    for (TrackedObject& object : objects) {
+      if (object.body == nullptr) continue;
+      const double speed = Norm(dBodyGetLinearVel(object.body));
+      ObjectState& s = object.state;
+      if (!s.moving && speed > model.moving_start_speed) {
+        s.moving = true;
+        events.push_back({tick, EventType::kStartedMoving, s.id, 0});
+      } else if (s.moving && speed < model.moving_stop_speed) {
+        s.moving = false;
+        events.push_back({tick, EventType::kStoppedMoving, s.id, 0});
+      }
+    }
+  }
+
+  void Step(const TickInput& input, std::vector<Event>& events) {
+    const Tick tick = scalars.tick + 1;
+    const RobotReading before = scalars.robot.value_or(RobotReading{});
+    if (input.robot) scalars.robot = input.robot;
+    PoseSelfImage(before, scalars.robot.value_or(RobotReading{}));
+    const std::optional<Vec3> user_before = scalars.user_head;
+    if (input.user_head) scalars.user_head = input.user_head;
+    if (scalars.user_head) PoseUser(user_before, *scalars.user_head, tick, events);
+    for (const Observation& o : input.observations) Apply(o, tick, events);
+
+    ContactPass contacts(world, space, contact_group, model);
+    contacts.Run();
+    for (const auto& touch : contacts.object_touches()) {
+      const bool new_touch = !std::binary_search(scalars.contacts.begin(), scalars.contacts.end(), touch.pair);
+      if (new_touch && touch.normal_speed > model.collision_min_speed) {
+        events.push_back({tick, EventType::kCollided, touch.pair.first, touch.pair.second});
+      }
+    }
+    scalars.contacts = contacts.touching_pairs();
+    {
+      std::lock_guard lock(OdeRandomMutex());
+      dRandSetSeed(scalars.rng_seed);
+      dWorldQuickStep(world, model.dt_seconds());
+      scalars.rng_seed = dRandGetSeed();
+    }
+    dJointGroupEmpty(contact_group);
+    NoticeMotion(tick, events);
+    scalars.tick = tick;
+  }
+
+  WorldState Save() const {
+    WorldState state = scalars;
+    state.objects.reserve(objects.size());
+    for (const TrackedObject& object : objects) {
+      state.objects.push_back(object.state);
+      if (object.body != nullptr) state.objects.back().body = ReadBody(object.body);
+    }
+    return state;
+  }
+
+  bool SameBodies(const WorldState& state) const {
+    if (state.objects.size() != objects.size()) return false;
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+      const ObjectState& want = state.objects[i];
+      const TrackedObject& have = objects[i];
+      const bool alive = want.status != ObjectStatus::kGone;
+      if (want.id != have.state.id || want.properties != have.state.properties ||
+          alive != (have.body != nullptr)) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  void Restore(const WorldState& state) {
+    if (!SameBodies(state)) {
+      // Bodies are rebuilt in creation order so ODE's body list matches the recorded world's.
+      for (TrackedObject& object : objects) {
+        if (object.body != nullptr) DestroyBodyOf(object);
+      }
+      objects.clear();
+      for (const ObjectState& s : state.objects) {
+        TrackedObject object;
+        object.state = s;
+        if (s.status != ObjectStatus::kGone) CreateBodyFor(object);
+        objects.push_back(std::move(object));
+      }
+    }
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+      objects[i].state = state.objects[i];
+      if (objects[i].body != nullptr) WriteBody(objects[i].body, state.objects[i].body);
+    }
+    scalars = state;
+    scalars.objects.clear();
+    if (!scalars.user_head) dGeomDisable(user_geom);
+  }
+};
+
+World::World(const WorldModel& model) : impl_(std::make_unique<Impl>(model)) {}
+
+World::World(const WorldModel& model, const WorldState& state) : World(model) { Restore(state); }
+
+World::~World() = default;
+
+void World::Step(const TickInput& input, std::vector<Event>& events) { impl_->Step(input, events); }
+
+WorldState World::Save() const { return impl_->Save(); }
+
+void World::Restore(const WorldState& state) { impl_->Restore(state); }
+
+Tick World::tick() const { return impl_->scalars.tick; }
+
+const WorldModel& World::model() const { return impl_->model; }
+
+}  // namespace simrip
