@@ -1,6 +1,7 @@
 // SimRip — the plain records an episode file holds, as the store reads and writes them.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <string>

@@ -1,6 +1,7 @@
 // SimRip — the SQLite episode store: one episode per file, append-only log plus keyframes.
 #pragma once
 
+#include <cstdint>
 #include <expected>
 #include <filesystem>
 #include <memory>
@@ -28,22 +29,38 @@ struct StoreError {
   std::string message;  //!< one line, names the file and what to do
 };
 
+//! Limits an episode file may not exceed; defaults mean none.
+struct WriterOptions {
+  std::int64_t max_file_bytes = 0;  //!< > 0: further rows fail with kDiskFull beyond this size
+};
+
 //! Appends one episode. Rows go into an open transaction; Commit() makes them durable
 //! together with the committed tick, so a killed recorder leaves every committed tick intact.
+//!
+//! Add* never report failure themselves: the first SQLite failure (disk full, I/O) is kept, the
+//! rest of the transaction is dropped, and Commit/Finish return it, now and on every later
+//! call, leaving what was committed before intact. Misuse (inputs out of order, a commit going
+//! backwards, anything after Finish) throws std::logic_error.
 class EpisodeWriter {
  public:
+  //! Creates `path`, which must not exist (kExists), with the schema and `meta`, in WAL mode.
   static std::expected<std::unique_ptr<EpisodeWriter>, StoreError> Create(
-      const std::filesystem::path& path, const EpisodeMeta& meta);
-  ~EpisodeWriter();  //!< commits nothing further; switches a cleanly closed file out of WAL
+      const std::filesystem::path& path, const EpisodeMeta& meta, const WriterOptions& options = {});
+  ~EpisodeWriter();  //!< drops what was added since the last Commit and closes
 
+  //! An object that appeared. Adding an id again replaces its properties; first_tick keeps
+  //! the earliest tick given.
   void AddObject(const ObjectRow& object);
-  void AddInput(Tick tick, const Bytes& input);     //!< the input that drove the step into `tick`
-  void AddKeyframe(Tick tick, const Bytes& state);  //!< the encoded WorldState at `tick`
-  void AddTrack(const TrackRow& row);
+  //! The input that drove the step into `tick`; ticks must be consecutive (the first may be any).
+  void AddInput(Tick tick, const Bytes& input);
+  void AddKeyframe(Tick tick, const Bytes& state);  //!< the encoded WorldState at `tick`; replaces
+  void AddTrack(const TrackRow& row);               //!< replaces a row with the same id and tick
   void AddEvent(const Event& event);
-  //! Everything added so far becomes durable; `through` becomes the latest committed tick.
+  //! Everything added so far becomes durable; `through` (never decreasing) becomes the latest
+  //! committed tick.
   std::expected<void, StoreError> Commit(Tick through);
-  //! Marks the episode finished (a clean stop) and commits.
+  //! Marks the episode finished (a clean stop), commits, and leaves WAL mode so the episode is
+  //! one plain file; if a reader still has it open, it stays in WAL mode, readable either way.
   std::expected<void, StoreError> Finish(Tick through);
 
  private:
@@ -80,7 +97,8 @@ class EpisodeReader {
   std::optional<TrackRow> TrackAtOrBefore(ObjectId id, Tick tick);
   std::vector<TrackRow> Track(ObjectId id, Tick from, Tick to);
 
-  //! Events with from <= tick <= to, in order; filters are optional.
+  //! Events with from <= tick <= to, in order; filters are optional. `object` matches either
+  //! object of an event (both partners of a collision).
   std::vector<Event> Events(Tick from, Tick to, std::optional<EventType> type = std::nullopt,
                             std::optional<ObjectId> object = std::nullopt);
 

@@ -1,0 +1,47 @@
+// SimRip — one SQLite connection, owned, and the error SQLite reports inside the store.
+#include "schema/database.hpp"
+
+#include "schema/statement.hpp"
+
+namespace simrip {
+
+SqliteError::SqliteError(int code, const std::string& message)
+    : std::runtime_error(message), code(code) {}
+
+Database::Database(const std::filesystem::path& path, int flags) {
+  sqlite3* db = nullptr;
+  const int rc = sqlite3_open_v2(path.c_str(), &db, flags | SQLITE_OPEN_EXRESCODE, nullptr);
+  db_.reset(db);  // sqlite3_open_v2 hands back a handle even on failure; it must be closed
+  if (rc != SQLITE_OK) {
+    if (db == nullptr) throw SqliteError(rc, sqlite3_errstr(rc));
+    Fail(rc);
+  }
+}
+
+void Database::Exec(const char* sql) {
+  char* message = nullptr;
+  const int rc = sqlite3_exec(db_.get(), sql, nullptr, nullptr, &message);
+  if (rc == SQLITE_OK) return;
+  const std::string text = message != nullptr ? message : sqlite3_errstr(rc);
+  sqlite3_free(message);
+  throw SqliteError(sqlite3_extended_errcode(db_.get()), text);
+}
+
+std::string Database::Pragma(const std::string& name) {
+  Statement statement(*this, "PRAGMA " + name, Statement::kOnce);
+  auto cursor = statement.Query();
+  return cursor.Next() ? cursor.Text(0) : std::string();
+}
+
+void Database::SetPragma(const std::string& name, std::int64_t value) {
+  Statement statement(*this, "PRAGMA " + name + " = " + std::to_string(value), Statement::kOnce);
+  auto cursor = statement.Query();
+  while (cursor.Next()) {
+  }
+}
+
+void Database::Fail(int rc) const {
+  throw SqliteError(rc, sqlite3_errmsg(db_.get()));
+}
+
+}  // namespace simrip

@@ -1,0 +1,288 @@
+// SimRip — EpisodeReader: answers from one episode file, read-only, while it may still grow.
+#include <string>
+
+#include "schema/database.hpp"
+#include "schema/episode_store.hpp"
+#include "schema/file_probe.hpp"
+#include "schema/input_chunk.hpp"
+#include "schema/migrations.hpp"
+#include "schema/statement.hpp"
+#include "schema/store_errors.hpp"
+
+namespace simrip {
+namespace {
+
+// Long enough to ride out a writer's WAL recovery or checkpoint, short enough to report a
+// stuck file.
+constexpr int kBusyTimeoutMs = 5000;
+
+constexpr const char* kSelectMeta = R"(
+SELECT episode_id, scenario, seed, software_version, started_at, dt_ns, keyframe_period, model
+FROM episode)";
+
+constexpr const char* kSelectProgress = "SELECT latest_tick, finished FROM episode";
+
+constexpr const char* kKeyframeAtOrBefore =
+    "SELECT tick, state FROM keyframes WHERE tick <= ?1 ORDER BY tick DESC LIMIT 1";
+
+// From the chunk holding ?1 (or the first one after it) through the chunk holding ?2.
+constexpr const char* kSelectChunks = R"(
+SELECT first_tick, tick_count, records FROM input_chunks
+WHERE first_tick >= coalesce((SELECT max(first_tick) FROM input_chunks WHERE first_tick <= ?1), ?1)
+  AND first_tick <= ?2
+ORDER BY first_tick)";
+
+constexpr const char* kObjectColumns = R"(
+SELECT id, shape, radius_m, size_x_m, size_y_m, size_z_m, color_name, color_r, color_g, color_b,
+       mass_kg, first_tick
+FROM objects)";
+
+constexpr const char* kTrackColumns =
+    "SELECT object_id, tick, x_um, y_um, z_um, vx_um_s, vy_um_s, vz_um_s, status FROM track ";
+
+constexpr const char* kSelectEvents = R"(
+SELECT tick, type, object_id, other_id FROM events
+WHERE tick BETWEEN ?1 AND ?2
+  AND (?3 IS NULL OR type = ?3)
+  AND (?4 IS NULL OR object_id = ?4 OR other_id = ?4)
+ORDER BY tick, rowid)";
+
+std::string Sql(const char* head, const char* tail) { return std::string(head) + tail; }
+
+StoreError Error(StoreError::Code code, const std::filesystem::path& path, const std::string& why) {
+  return StoreError{code, path.string() + ": " + why};
+}
+
+Bytes Copy(std::span<const std::uint8_t> bytes) { return Bytes(bytes.begin(), bytes.end()); }
+
+}  // namespace
+
+struct EpisodeReader::Impl {
+  explicit Impl(const std::filesystem::path& file, Database opened)
+      : path(file), db(std::move(opened)) {}
+
+  //! Runs `work`, turning an SQLite failure into StoreFailure naming the file.
+  template <typename Work>
+  auto Read(std::string_view doing, Work&& work) {
+    try {
+      return work();
+    } catch (const SqliteError& error) {
+      throw StoreFailure(ToStoreError(error, path, doing).message);
+    }
+  }
+
+  [[noreturn]] void Damaged(const std::string& what) const {
+    throw StoreFailure(path.string() + ": damaged episode: " + what);
+  }
+
+  ObjectRow ReadObject(const Cursor& row) const {
+    ObjectRow object;
+    object.id = static_cast<ObjectId>(row.Int(0));
+    const std::string shape = row.Text(1);
+    const auto parsed = ParseShape(shape);
+    if (!parsed) Damaged("object o" + std::to_string(object.id) + " has shape '" + shape + "'");
+    ObjectProperties& p = object.properties;
+    p.shape = *parsed;
+    p.radius = row.Real(2);
+    p.size = {row.Real(3), row.Real(4), row.Real(5)};
+    p.color.name = row.Text(6);
+    p.color.rgb = {static_cast<std::uint8_t>(row.Int(7)), static_cast<std::uint8_t>(row.Int(8)),
+                   static_cast<std::uint8_t>(row.Int(9))};
+    p.mass = row.Real(10);
+    object.first_tick = row.Int(11);
+    return object;
+  }
+
+  TrackRow ReadTrack(const Cursor& row) const {
+    TrackRow track;
+    track.id = static_cast<ObjectId>(row.Int(0));
+    track.tick = row.Int(1);
+    track.position_um = {row.Int(2), row.Int(3), row.Int(4)};
+    track.velocity_um_s = {row.Int(5), row.Int(6), row.Int(7)};
+    const std::int64_t status = row.Int(8);
+    if (status < 0 || status > static_cast<std::int64_t>(ObjectStatus::kGone)) {
+      Damaged("track status " + std::to_string(status) + " at tick " + std::to_string(track.tick));
+    }
+    track.status = static_cast<ObjectStatus>(status);
+    return track;
+  }
+
+  std::filesystem::path path;
+  Database db;
+  Statement select_meta{db, kSelectMeta, Statement::kOnce};
+  Statement select_progress{db, kSelectProgress};
+  Statement keyframe_at_or_before{db, kKeyframeAtOrBefore};
+  Statement select_chunks{db, kSelectChunks};
+  Statement select_objects{db, Sql(kObjectColumns, " ORDER BY id")};
+  Statement select_object{db, Sql(kObjectColumns, " WHERE id = ?1")};
+  Statement track_at_or_before{
+      db, Sql(kTrackColumns, "WHERE object_id = ?1 AND tick <= ?2 ORDER BY tick DESC LIMIT 1")};
+  Statement track_range{
+      db, Sql(kTrackColumns, "WHERE object_id = ?1 AND tick BETWEEN ?2 AND ?3 ORDER BY tick")};
+  Statement select_events{db, kSelectEvents};
+  EpisodeMeta meta;
+};
+
+EpisodeReader::EpisodeReader(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+EpisodeReader::~EpisodeReader() = default;
+
+std::expected<std::unique_ptr<EpisodeReader>, StoreError> EpisodeReader::Open(
+    const std::filesystem::path& path) {
+  if (auto error = ProbeEpisodeFile(path)) return std::unexpected(*error);
+
+  std::string doing = "open";
+  try {
+    Database db(path, SQLITE_OPEN_READONLY);
+    sqlite3_busy_timeout(db.get(), kBusyTimeoutMs);
+    doing = "read the file header";
+    if (std::stoll(db.Pragma("application_id")) != kApplicationId) {
+      return std::unexpected(Error(StoreError::Code::kNotAnEpisode, path,
+                                   "an SQLite file without SimRip's tables, not an episode"));
+    }
+    const std::int64_t version = std::stoll(db.Pragma("user_version"));
+    if (auto newer = CheckVersion(path, version)) return std::unexpected(*newer);
+    if (version < 1) {
+      return std::unexpected(Error(StoreError::Code::kNotAnEpisode, path,
+                                   "a SimRip file with no schema yet, not an episode"));
+    }
+
+    // The file claims to be an episode: from here on, anything missing means damage.
+    doing = "read the episode's tables";
+    auto impl = std::make_unique<Impl>(path, std::move(db));
+    {
+      auto row = impl->select_meta.Query();
+      if (!row.Next()) {
+        return std::unexpected(Error(StoreError::Code::kCorrupt, path,
+                                     "the episode table is empty; restore the file from a copy"));
+      }
+      EpisodeMeta& meta = impl->meta;
+      meta.episode_id = row.Text(0);
+      meta.scenario = row.Text(1);
+      meta.seed = static_cast<std::uint64_t>(row.Int(2));
+      meta.software_version = row.Text(3);
+      meta.started_at = row.Text(4);
+      meta.dt_ns = row.Int(5);
+      meta.keyframe_period = row.Int(6);
+      meta.model = Copy(row.Blob(7));
+    }
+    return std::unique_ptr<EpisodeReader>(new EpisodeReader(std::move(impl)));
+  } catch (const SqliteError& error) {
+    StoreError store_error = ToStoreError(error, path, doing);
+    // Tables missing from a file that says it is an episode: damage, not an I/O fault.
+    if ((error.code & 0xff) == SQLITE_ERROR) store_error.code = StoreError::Code::kCorrupt;
+    return std::unexpected(store_error);
+  }
+}
+
+const EpisodeMeta& EpisodeReader::meta() const { return impl_->meta; }
+
+Tick EpisodeReader::LatestTick() {
+  return impl_->Read("read the latest tick", [&] {
+    auto row = impl_->select_progress.Query();
+    if (!row.Next()) impl_->Damaged("the episode table is empty");
+    return row.Int(0);
+  });
+}
+
+bool EpisodeReader::Finished() {
+  return impl_->Read("read the finished flag", [&] {
+    auto row = impl_->select_progress.Query();
+    if (!row.Next()) impl_->Damaged("the episode table is empty");
+    return row.Int(1) != 0;
+  });
+}
+
+std::int64_t EpisodeReader::SizeBytes() {
+  std::int64_t total = 0;
+  for (const char* suffix : {"", "-wal"}) {
+    std::filesystem::path file = impl_->path;
+    file += suffix;
+    std::error_code missing;
+    const auto size = std::filesystem::file_size(file, missing);
+    if (!missing) total += static_cast<std::int64_t>(size);
+  }
+  return total;
+}
+
+std::optional<std::pair<Tick, Bytes>> EpisodeReader::KeyframeAtOrBefore(Tick tick) {
+  return impl_->Read("read a keyframe", [&]() -> std::optional<std::pair<Tick, Bytes>> {
+    auto row = impl_->keyframe_at_or_before.Query(tick);
+    if (!row.Next()) return std::nullopt;
+    return std::pair(row.Int(0), Copy(row.Blob(1)));
+  });
+}
+
+std::vector<Bytes> EpisodeReader::Inputs(Tick first, Tick last) {
+  return impl_->Read("read the input log", [&] {
+    std::vector<Bytes> inputs;
+    if (last < first) return inputs;
+    auto row = impl_->select_chunks.Query(first, last);
+    while (row.Next()) {
+      const Tick chunk_first = row.Int(0);
+      const auto records = SplitRecords(row.Blob(2), row.Int(1));
+      if (!records) impl_->Damaged("input chunk at tick " + std::to_string(chunk_first));
+      for (std::size_t i = 0; i < records->size(); ++i) {
+        const Tick tick = chunk_first + static_cast<Tick>(i);
+        if (tick < first) continue;
+        // A gap (nothing committed there) ends the run: inputs[i] must be tick first + i.
+        if (tick > last || tick != first + static_cast<Tick>(inputs.size())) return inputs;
+        inputs.push_back(Copy((*records)[i]));
+      }
+    }
+    return inputs;
+  });
+}
+
+std::vector<ObjectRow> EpisodeReader::Objects() {
+  return impl_->Read("read the objects", [&] {
+    std::vector<ObjectRow> objects;
+    auto row = impl_->select_objects.Query();
+    while (row.Next()) objects.push_back(impl_->ReadObject(row));
+    return objects;
+  });
+}
+
+std::optional<ObjectRow> EpisodeReader::Object(ObjectId id) {
+  return impl_->Read("read an object", [&]() -> std::optional<ObjectRow> {
+    auto row = impl_->select_object.Query(id);
+    if (!row.Next()) return std::nullopt;
+    return impl_->ReadObject(row);
+  });
+}
+
+std::optional<TrackRow> EpisodeReader::TrackAtOrBefore(ObjectId id, Tick tick) {
+  return impl_->Read("read the track", [&]() -> std::optional<TrackRow> {
+    auto row = impl_->track_at_or_before.Query(id, tick);
+    if (!row.Next()) return std::nullopt;
+    return impl_->ReadTrack(row);
+  });
+}
+
+std::vector<TrackRow> EpisodeReader::Track(ObjectId id, Tick from, Tick to) {
+  return impl_->Read("read the track", [&] {
+    std::vector<TrackRow> rows;
+    auto row = impl_->track_range.Query(id, from, to);
+    while (row.Next()) rows.push_back(impl_->ReadTrack(row));
+    return rows;
+  });
+}
+
+std::vector<Event> EpisodeReader::Events(Tick from, Tick to, std::optional<EventType> type,
+                                         std::optional<ObjectId> object) {
+  return impl_->Read("read the events", [&] {
+    std::vector<Event> events;
+    std::optional<std::string_view> type_name;
+    if (type) type_name = EventTypeName(*type);
+    auto row = impl_->select_events.Query(from, to, type_name, object);
+    while (row.Next()) {
+      const std::string name = row.Text(1);
+      const auto parsed = ParseEventType(name);
+      if (!parsed) impl_->Damaged("event type '" + name + "'");
+      events.push_back(Event{row.Int(0), *parsed, static_cast<ObjectId>(row.Int(2)),
+                             static_cast<ObjectId>(row.Int(3))});
+    }
+    return events;
+  });
+}
+
+}  // namespace simrip
