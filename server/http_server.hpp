@@ -1,0 +1,46 @@
+// SimRip — the HTTP server: a listener and sessions on an io_context run by a few threads.
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <expected>
+#include <memory>
+#include <string>
+
+#include "query/query_service.hpp"
+
+namespace simrip {
+
+struct HttpServerConfig {
+  int threads = 2;  //!< io threads; handlers run on them, as queries are short
+  std::chrono::milliseconds read_timeout{15000};  //!< idle or slow peers are dropped after this
+  std::size_t header_limit = 8 * 1024;            //!< request line + headers; over it: 431
+  std::size_t body_limit = 1024 * 1024;           //!< over it: 413 payload_too_large
+  std::size_t max_connections = 256;              //!< beyond it: 503 busy, then close
+};
+
+//! Serves the API of one QueryService over HTTP/1.1 (keep-alive, pipelining). The service must
+//! outlive the server. Not copyable; Start once, Stop (or destroy) to end.
+class HttpServer {
+ public:
+  explicit HttpServer(const QueryService& service, HttpServerConfig config = {});
+  ~HttpServer();
+  HttpServer(const HttpServer&) = delete;
+  HttpServer& operator=(const HttpServer&) = delete;
+
+  //! Binds `address` (an IP such as "127.0.0.1") and `port` (0 picks a free one), then serves
+  //! in the background. Answers the bound port, or why it could not bind.
+  std::expected<std::uint16_t, std::string> Start(const std::string& address, std::uint16_t port);
+
+  //! Stops accepting, drops open connections and joins the io threads. Idempotent.
+  void Stop();
+
+ private:
+  struct Impl;
+  const QueryService& service_;
+  HttpServerConfig config_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace simrip

@@ -1,0 +1,41 @@
+// SimRip — one HTTP connection: read a request, answer it, repeat while the peer keeps it alive.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstddef>
+#include <memory>
+
+#include <boost/asio/ip/tcp.hpp>
+
+#include "query/query_service.hpp"
+
+namespace simrip {
+
+struct SessionLimits {
+  std::chrono::milliseconds read_timeout;
+  std::size_t header_limit;
+  std::size_t body_limit;
+};
+
+//! What all sessions of one server share. Each session holds a shared_ptr, so it outlives them.
+struct SessionContext {
+  SessionContext(const QueryService& service, SessionLimits limits, std::size_t max_connections)
+      : service(service), limits(limits), max_connections(max_connections) {}
+
+  const QueryService& service;
+  const SessionLimits limits;
+  const std::size_t max_connections;
+  std::atomic<std::size_t> open{0};     //!< sessions serving requests
+  std::atomic<std::size_t> refusing{0}; //!< sessions answering 503 busy
+};
+
+//! Serves `socket` until the peer closes, a limit is hit or it idles past the read timeout.
+//! Counts itself in context->open for its whole life.
+void StartSession(boost::asio::ip::tcp::socket socket, std::shared_ptr<SessionContext> context);
+
+//! Answers 503 busy on `socket` and closes it; counts itself in context->refusing meanwhile.
+void StartBusySession(boost::asio::ip::tcp::socket socket,
+                      std::shared_ptr<SessionContext> context);
+
+}  // namespace simrip

@@ -1,0 +1,33 @@
+// SimRip — the JSON shapes of API.md, built from the query service's views.
+#pragma once
+
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "query/query_service.hpp"
+
+namespace simrip {
+
+//! OBJECT: {"id","shape","color","size","mass","position","velocity","status","last_seen","weight"}.
+nlohmann::json ObjectJson(const ObjectView& object);
+
+//! GET /v1/world: {"t","tick","objects","robot"|null,"user"|null}.
+nlohmann::json WorldJson(const WorldView& world);
+
+//! GET /v1/objects: {"t","tick","objects"}.
+nlohmann::json ObjectsJson(const WorldView& world);
+
+//! GET /v1/objects/{id}: OBJECT plus "t" and "tick".
+nlohmann::json ObjectAtTimeJson(const ObjectAtTime& answer);
+
+//! GET /v1/objects/{id}/track: {"id","samples":[{"t","tick","position","status"}]}.
+nlohmann::json TrackJson(ObjectId id, const std::vector<TrackSample>& samples);
+
+//! One entry of GET /v1/episodes.
+nlohmann::json EpisodeJson(const EpisodeInfo& episode);
+
+//! GET /v1/health: {"status":"ok","episode","t_latest","recording"}.
+nlohmann::json HealthJson(const EpisodeInfo& episode);
+
+}  // namespace simrip

@@ -1,0 +1,12 @@
+# SimRip — tests of the HTTP server: the pure handler with a fake QueryService, then sockets.
+set(SIMRIP_TEST_LIBS simrip_server)
+simrip_test(simrip_server_tests
+  fake_query_service.cpp
+  errors_test.cpp
+  handler_test.cpp
+  http_server_test.cpp
+  json_views_test.cpp
+  openapi_test.cpp
+  query_string_test.cpp
+  router_test.cpp
+)

@@ -1,0 +1,178 @@
+// SimRip — tests that the OpenAPI document describes what Handle() really answers: walks every
+// documented path and operation, provokes each documented status and checks the body's fields.
+#include "server/openapi.hpp"
+
+#include <functional>
+#include <set>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/server/fake_query_service.hpp"
+#include "tests/server/server_test_util.hpp"
+
+namespace simrip::testing {
+namespace {
+
+class OpenApiTest : public ::testing::Test {
+ protected:
+  void SetUp() override { document = nlohmann::json::parse(OpenApiDocument()); }
+
+  //! Follows "$ref": "#/components/..." within the document.
+  const nlohmann::json& Resolve(const nlohmann::json& node) const {
+    if (!node.contains("$ref")) return node;
+    const std::string ref = node["$ref"];
+    EXPECT_EQ(ref.rfind("#/", 0), 0u) << ref;
+    return Resolve(document.at(nlohmann::json::json_pointer(ref.substr(1))));
+  }
+
+  //! Required and known top-level properties of a schema, through $ref and allOf.
+  void Fields(const nlohmann::json& schema_node, std::set<std::string>& required,
+              std::set<std::string>& known) const {
+    const nlohmann::json& schema = Resolve(schema_node);
+    if (schema.contains("allOf")) {
+      for (const auto& part : schema["allOf"]) Fields(part, required, known);
+    }
+    for (const auto& name : schema.value("required", nlohmann::json::array())) {
+      required.insert(name.get<std::string>());
+    }
+    // Bound to a name first: iterating items() of a temporary would outlive the temporary.
+    const nlohmann::json properties = schema.value("properties", nlohmann::json::object());
+    for (const auto& [name, property] : properties.items()) known.insert(name);
+  }
+
+  //! The target for `path` filled in from the parameters' examples.
+  std::string Target(const std::string& path, const nlohmann::json& operation) const {
+    std::string target = path;
+    std::string query;
+    for (const auto& parameter_node : operation.value("parameters", nlohmann::json::array())) {
+      const nlohmann::json& parameter = Resolve(parameter_node);
+      EXPECT_TRUE(parameter.contains("example")) << parameter.dump();
+      const nlohmann::json& example = parameter["example"];
+      const std::string value = example.is_string() ? example.get<std::string>() : example.dump();
+      const std::string name = parameter["name"];
+      if (parameter["in"] == "path") {
+        const std::string placeholder = "{" + name + "}";
+        const std::size_t at = target.find(placeholder);
+        EXPECT_NE(at, std::string::npos) << placeholder << " not in " << path;
+        if (at != std::string::npos) target.replace(at, placeholder.size(), value);
+      } else {
+        EXPECT_EQ(parameter["in"], "query");
+        query += (query.empty() ? "?" : "&") + name + "=" + value;
+      }
+    }
+    return target + query;
+  }
+
+  //! Checks a body against the documented response: required fields present, no others.
+  void ExpectDocumentedBody(const nlohmann::json& documented, const Response& response) const {
+    const nlohmann::json& described = Resolve(documented);
+    const nlohmann::json& schema = described.at("content").at("application/json").at("schema");
+    std::set<std::string> required;
+    std::set<std::string> known;
+    Fields(schema, required, known);
+    const nlohmann::json body = Body(response);
+    for (const std::string& name : required) {
+      EXPECT_TRUE(body.contains(name)) << "missing '" << name << "' in " << response.body;
+    }
+    for (const auto& [name, value] : body.items()) {
+      EXPECT_TRUE(known.contains(name)) << "undocumented '" << name << "' in " << response.body;
+    }
+  }
+
+  nlohmann::json document;
+};
+
+TEST_F(OpenApiTest, IsAnOpenApi3DocumentOfEveryEndpoint) {
+  EXPECT_EQ(document["openapi"].get<std::string>().substr(0, 4), "3.0.");
+  std::set<std::string> paths;
+  for (const auto& [path, item] : document["paths"].items()) paths.insert(path);
+  EXPECT_EQ(paths, (std::set<std::string>{"/v1/health", "/v1/episodes", "/v1/world", "/v1/objects",
+                                          "/v1/objects/{id}", "/v1/objects/{id}/track",
+                                          "/v1/openapi.json"}));
+}
+
+TEST_F(OpenApiTest, EveryRefResolves) {
+  std::function<void(const nlohmann::json&)> walk = [&](const nlohmann::json& node) {
+    if (node.is_object()) {
+      if (node.contains("$ref")) {
+        const std::string ref = node["$ref"];
+        EXPECT_TRUE(document.contains(nlohmann::json::json_pointer(ref.substr(1)))) << ref;
+      }
+      for (const auto& [key, child] : node.items()) walk(child);
+    } else if (node.is_array()) {
+      for (const auto& child : node) walk(child);
+    }
+  };
+  walk(document);
+}
+
+TEST_F(OpenApiTest, EveryOperationAnswersItsDocumentedSuccess) {
+  for (const auto& [path, item] : document["paths"].items()) {
+    for (const auto& [method, operation] : item.items()) {
+      SCOPED_TRACE(method + " " + path);
+      ASSERT_EQ(method, "get");
+      FakeQueryService service;
+      const Response response = Get(service, Target(path, operation));
+      ASSERT_EQ(response.status, 200) << response.body;
+      ASSERT_TRUE(operation["responses"].contains("200"));
+      ExpectDocumentedBody(operation["responses"]["200"], response);
+    }
+  }
+}
+
+TEST_F(OpenApiTest, EveryDocumentedErrorStatusIsReachableAndHasTheErrorShape) {
+  int provoked = 0;
+  for (const auto& [path, item] : document["paths"].items()) {
+    for (const auto& [method, operation] : item.items()) {
+      for (const auto& [status, documented] : operation["responses"].items()) {
+        if (status == "200") continue;
+        SCOPED_TRACE(method + " " + path + " -> " + status);
+        FakeQueryService service;
+        Request request{"GET", Target(path, operation), ""};
+        if (status == "400") {
+          request.target += (request.target.find('?') == std::string::npos ? "?" : "&") +
+                            std::string("bogus=1");
+        } else if (status == "404") {
+          ASSERT_NE(path.find("{id}"), std::string::npos) << "no way to provoke 404 here";
+          request.target = Target(path, operation);
+          request.target.replace(request.target.find("/o1"), 3, "/o99");
+        } else if (status == "405") {
+          request.method = "POST";
+        } else if (status == "416") {
+          service.fail = QueryError{QueryError::Code::kAfterLatest, "ends earlier"};
+        } else if (status == "500") {
+          service.fail = QueryError{QueryError::Code::kInternal, "disk gone"};
+        } else {
+          FAIL() << "the test cannot provoke status " << status;
+        }
+        const Response response = Handle(request, service);
+        EXPECT_EQ(std::to_string(response.status), status) << response.body;
+        ExpectDocumentedBody(documented, response);
+        if (status == "405") {
+          EXPECT_EQ(Header(response, "Allow"), "GET");
+        }
+        ++provoked;
+      }
+    }
+  }
+  EXPECT_GE(provoked, 25);
+}
+
+TEST_F(OpenApiTest, DocumentedErrorCodesCoverThoseTheServerSends) {
+  std::set<std::string> codes;
+  for (const auto& code :
+       document.at(nlohmann::json::json_pointer("/components/schemas/Error/properties/error/"
+                                                "properties/code/enum"))) {
+    codes.insert(code.get<std::string>());
+  }
+  for (const char* code : {"bad_request", "not_found", "method_not_allowed", "unknown_object",
+                           "not_yet_seen", "before_history", "after_latest", "payload_too_large",
+                           "header_too_large", "busy", "internal"}) {
+    EXPECT_TRUE(codes.contains(code)) << code;
+  }
+}
+
+}  // namespace
+}  // namespace simrip::testing
