@@ -16,6 +16,10 @@ namespace {
 // stuck file.
 constexpr int kBusyTimeoutMs = 5000;
 
+// Room for the upper levels of every b-tree and a working set of leaves; SQLite's default
+// (2 MB) makes random lookups in an hour-long episode go to the file for most leaves.
+constexpr std::int64_t kCacheKiB = 16 * 1024;
+
 constexpr const char* kSelectMeta = R"(
 SELECT episode_id, scenario, seed, software_version, started_at, dt_ns, keyframe_period, model
 FROM episode)";
@@ -71,6 +75,30 @@ struct EpisodeReader::Impl {
     }
   }
 
+  //! The latest committed tick and the finished flag, as committed now.
+  std::pair<Tick, bool> Progress() {
+    return Read("read the latest tick", [&] {
+      std::pair<Tick, bool> progress;
+      {
+        auto row = select_progress.Query();
+        if (!row.Next()) Damaged("the episode table is empty");
+        progress = {row.Int(0), row.Int(1) != 0};
+      }
+      if (progress.second) HoldSnapshot();
+      return progress;
+    });
+  }
+
+  //! A finished episode never changes again: one read transaction held for the reader's life
+  //! spares every query taking and dropping the file lock and rechecking the file, which is
+  //! most of a lookup's cost.
+  void HoldSnapshot() {
+    if (holding_snapshot) return;
+    begin_snapshot.Run();
+    select_progress.Query().Next();  // BEGIN is deferred: the first read takes the snapshot
+    holding_snapshot = true;
+  }
+
   [[noreturn]] void Damaged(const std::string& what) const {
     throw StoreFailure(path.string() + ": damaged episode: " + what);
   }
@@ -120,7 +148,9 @@ struct EpisodeReader::Impl {
   Statement track_range{
       db, Sql(kTrackColumns, "WHERE object_id = ?1 AND tick BETWEEN ?2 AND ?3 ORDER BY tick")};
   Statement select_events{db, kSelectEvents};
+  Statement begin_snapshot{db, "BEGIN"};
   EpisodeMeta meta;
+  bool holding_snapshot = false;
 };
 
 EpisodeReader::EpisodeReader(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -134,6 +164,7 @@ std::expected<std::unique_ptr<EpisodeReader>, StoreError> EpisodeReader::Open(
   try {
     Database db(path, SQLITE_OPEN_READONLY);
     sqlite3_busy_timeout(db.get(), kBusyTimeoutMs);
+    db.SetPragma("cache_size", -kCacheKiB);
     doing = "read the file header";
     if (std::stoll(db.Pragma("application_id")) != kApplicationId) {
       return std::unexpected(Error(StoreError::Code::kNotAnEpisode, path,
@@ -165,6 +196,7 @@ std::expected<std::unique_ptr<EpisodeReader>, StoreError> EpisodeReader::Open(
       meta.keyframe_period = row.Int(6);
       meta.model = Copy(row.Blob(7));
     }
+    impl->Progress();
     return std::unique_ptr<EpisodeReader>(new EpisodeReader(std::move(impl)));
   } catch (const SqliteError& error) {
     StoreError store_error = ToStoreError(error, path, doing);
@@ -176,21 +208,9 @@ std::expected<std::unique_ptr<EpisodeReader>, StoreError> EpisodeReader::Open(
 
 const EpisodeMeta& EpisodeReader::meta() const { return impl_->meta; }
 
-Tick EpisodeReader::LatestTick() {
-  return impl_->Read("read the latest tick", [&] {
-    auto row = impl_->select_progress.Query();
-    if (!row.Next()) impl_->Damaged("the episode table is empty");
-    return row.Int(0);
-  });
-}
+Tick EpisodeReader::LatestTick() { return impl_->Progress().first; }
 
-bool EpisodeReader::Finished() {
-  return impl_->Read("read the finished flag", [&] {
-    auto row = impl_->select_progress.Query();
-    if (!row.Next()) impl_->Damaged("the episode table is empty");
-    return row.Int(1) != 0;
-  });
-}
+bool EpisodeReader::Finished() { return impl_->Progress().second; }
 
 std::int64_t EpisodeReader::SizeBytes() {
   std::int64_t total = 0;

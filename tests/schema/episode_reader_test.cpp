@@ -226,17 +226,19 @@ TEST(EpisodeReaderTest, ReadsConcurrentlyWithAWriterThread) {
   auto writer = MustCreate(path);
   ASSERT_TRUE(writer->Commit(0).has_value());
   std::atomic<bool> done = false;
-  std::thread recorder([&] {
+  std::jthread recorder([&] {  // joins even if an assertion returns early
     for (Tick through = 100; through <= 3000; through += 100) {
       Record(*writer, through - 99, through);
       if (!writer->Commit(through)) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));  // let the reader interleave
     }
     done = true;
   });
   auto reader = MustOpen(path);
   Tick seen = 0;
   int polls = 0;
-  while (!done || seen < 3000) {
+  for (;;) {
+    const bool was_done = done;
     const Tick latest = reader->LatestTick();
     ASSERT_GE(latest, seen);
     seen = latest;
@@ -247,7 +249,7 @@ TEST(EpisodeReaderTest, ReadsConcurrentlyWithAWriterThread) {
       ASSERT_EQ(inputs.back(), SampleInput(latest));
     }
     ++polls;
-    if (done && seen < 3000) seen = reader->LatestTick();
+    if (was_done) break;
   }
   recorder.join();
   EXPECT_EQ(seen, 3000);
