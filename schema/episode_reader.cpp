@@ -42,7 +42,8 @@ SELECT id, shape, radius_m, size_x_m, size_y_m, size_z_m, color_name, color_r, c
 FROM objects)";
 
 constexpr const char* kTrackColumns =
-    "SELECT object_id, tick, x_um, y_um, z_um, vx_um_s, vy_um_s, vz_um_s, status FROM track ";
+    "SELECT object_id, tick, x_um, y_um, z_um, vx_um_s, vy_um_s, vz_um_s, status, unseen_ticks "
+    "FROM track ";
 
 constexpr const char* kSelectEvents = R"(
 SELECT tick, type, object_id, other_id FROM events
@@ -132,6 +133,7 @@ struct EpisodeReader::Impl {
       Damaged("track status " + std::to_string(status) + " at tick " + std::to_string(track.tick));
     }
     track.status = static_cast<ObjectStatus>(status);
+    track.last_seen = track.tick - row.Int(9);
     return track;
   }
 

@@ -41,6 +41,7 @@ struct TrackRow {
   std::array<std::int64_t, 3> position_um{};
   std::array<std::int64_t, 3> velocity_um_s{};
   ObjectStatus status = ObjectStatus::kVisible;
+  Tick last_seen = 0;  //!< the tick vision last saw the object (stored as tick - last_seen)
   bool operator==(const TrackRow&) const = default;
 };
 

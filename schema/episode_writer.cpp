@@ -43,8 +43,9 @@ constexpr const char* kPutChunk =
     "INSERT OR REPLACE INTO input_chunks (first_tick, tick_count, records) VALUES (?1, ?2, ?3)";
 
 constexpr const char* kPutTrack = R"(
-INSERT OR REPLACE INTO track (object_id, tick, x_um, y_um, z_um, vx_um_s, vy_um_s, vz_um_s, status)
-VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9))";
+INSERT OR REPLACE INTO track (object_id, tick, x_um, y_um, z_um, vx_um_s, vy_um_s, vz_um_s, status,
+                             unseen_ticks)
+VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10))";
 
 constexpr const char* kInsertEvent =
     "INSERT INTO events (tick, type, object_id, other_id) VALUES (?1, ?2, ?3, ?4)";
@@ -250,7 +251,8 @@ void EpisodeWriter::AddTrack(const TrackRow& row) {
   impl_->Try("write the track", [&] {
     impl_->put_track.Run(row.id, row.tick, row.position_um[0], row.position_um[1],
                          row.position_um[2], row.velocity_um_s[0], row.velocity_um_s[1],
-                         row.velocity_um_s[2], static_cast<int>(row.status));
+                         row.velocity_um_s[2], static_cast<int>(row.status),
+                         row.tick - row.last_seen);
   });
 }
 

@@ -62,17 +62,20 @@ CREATE TABLE events (
 );
 CREATE INDEX events_by_tick ON events (tick);
 
--- Sampled object positions and velocities in integer micrometres (per second).
+-- Sampled object positions and velocities in integer micrometres (per second). unseen_ticks is
+-- tick minus the tick vision last saw the object: 0 while it is in sight, which SQLite stores
+-- in no bytes at all.
 CREATE TABLE track (
-  object_id INTEGER NOT NULL,
-  tick      INTEGER NOT NULL,
-  x_um      INTEGER NOT NULL,
-  y_um      INTEGER NOT NULL,
-  z_um      INTEGER NOT NULL,
-  vx_um_s   INTEGER NOT NULL,
-  vy_um_s   INTEGER NOT NULL,
-  vz_um_s   INTEGER NOT NULL,
-  status    INTEGER NOT NULL,
+  object_id    INTEGER NOT NULL,
+  tick         INTEGER NOT NULL,
+  x_um         INTEGER NOT NULL,
+  y_um         INTEGER NOT NULL,
+  z_um         INTEGER NOT NULL,
+  vx_um_s      INTEGER NOT NULL,
+  vy_um_s      INTEGER NOT NULL,
+  vz_um_s      INTEGER NOT NULL,
+  status       INTEGER NOT NULL,
+  unseen_ticks INTEGER NOT NULL,
   PRIMARY KEY (object_id, tick)
 ) WITHOUT ROWID;
 
@@ -119,7 +122,9 @@ SELECT 'o' || tr.object_id                AS object,
        tr.vy_um_s / 1e6                   AS vy,
        tr.vz_um_s / 1e6                   AS vz,
        tr.status                          AS status_code,
-       s.name                             AS status
+       s.name                             AS status,
+       tr.tick - tr.unseen_ticks          AS last_seen_tick,
+       (tr.tick - tr.unseen_ticks) * e.dt_ns / 1e9 AS last_seen_t
 FROM track tr CROSS JOIN episode e LEFT JOIN status_names s ON s.status = tr.status;
 
 CREATE VIEW events_t AS

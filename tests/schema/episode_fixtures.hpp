@@ -72,6 +72,7 @@ inline TrackRow SampleTrack(ObjectId id, Tick tick) {
   row.position_um = {static_cast<std::int64_t>(id) * 1000 + tick, -250'000 - tick, 37'500};
   row.velocity_um_s = {tick % 7 - 3, 0, -static_cast<std::int64_t>(id) * 12'345};
   row.status = static_cast<ObjectStatus>((tick / 10 + id) % 4);
+  row.last_seen = row.status == ObjectStatus::kVisible ? tick : tick - 3 * id;
   return row;
 }
 

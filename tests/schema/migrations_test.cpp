@@ -98,12 +98,14 @@ TEST(MigrationsTest, ViewsSpeakSecondsMetresAndNames) {
                          dt_ns, keyframe_period, model, latest_tick)
     VALUES (1, 'e', 's', 7, 'v', 'now', 10000000, 50, x'0102', 1234);
     INSERT INTO objects VALUES (7, 'ball', 0.03, 0, 0, 0, 'blue', 0, 128, 255, 0.2, 150);
-    INSERT INTO track VALUES (7, 1234, 1500000, -250000, 30000, 1, -2, 0, 2);
+    INSERT INTO track VALUES (7, 1234, 1500000, -250000, 30000, 1, -2, 0, 2, 34);
     INSERT INTO events VALUES (1234, 'collided', 7, 9), (1300, 'user_moved', NULL, NULL);
     INSERT INTO keyframes VALUES (50, zeroblob(5000));
     INSERT INTO input_chunks VALUES (101, 100, zeroblob(6000));
   )");
-  Statement track(db, "SELECT object, t, x, y, z, vx, vy, status FROM track_m");
+  Statement track(db,
+                  "SELECT object, t, x, y, z, vx, vy, status, last_seen_tick, last_seen_t "
+                  "FROM track_m");
   auto row = track.Query();
   ASSERT_TRUE(row.Next());
   EXPECT_EQ(row.Text(0), "o7");
@@ -114,6 +116,8 @@ TEST(MigrationsTest, ViewsSpeakSecondsMetresAndNames) {
   EXPECT_DOUBLE_EQ(row.Real(5), 1e-6);
   EXPECT_DOUBLE_EQ(row.Real(6), -2e-6);
   EXPECT_EQ(row.Text(7), "occluded");
+  EXPECT_EQ(row.Int(8), 1200);
+  EXPECT_DOUBLE_EQ(row.Real(9), 12.0);
 
   Statement events(db, "SELECT t, type, object, other FROM events_t ORDER BY tick");
   auto event = events.Query();
