@@ -21,7 +21,8 @@ constexpr int kBusyTimeoutMs = 5000;
 constexpr std::int64_t kCacheKiB = 16 * 1024;
 
 constexpr const char* kSelectMeta = R"(
-SELECT episode_id, scenario, seed, software_version, started_at, dt_ns, keyframe_period, model
+SELECT episode_id, scenario, seed, software_version, started_at, dt_ns, keyframe_period,
+       track_period, model
 FROM episode)";
 
 constexpr const char* kSelectProgress = "SELECT latest_tick, finished FROM episode";
@@ -196,7 +197,8 @@ std::expected<std::unique_ptr<EpisodeReader>, StoreError> EpisodeReader::Open(
       meta.started_at = row.Text(4);
       meta.dt_ns = row.Int(5);
       meta.keyframe_period = row.Int(6);
-      meta.model = Copy(row.Blob(7));
+      meta.track_period = row.Int(7);
+      meta.model = Copy(row.Blob(8));
     }
     impl->Progress();
     return std::unique_ptr<EpisodeReader>(new EpisodeReader(std::move(impl)));

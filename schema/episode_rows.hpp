@@ -23,6 +23,7 @@ struct EpisodeMeta {
   std::string started_at;        //!< wall-clock UTC, ISO 8601
   std::int64_t dt_ns = 10'000'000;
   std::int64_t keyframe_period = 50;  //!< ticks between keyframes
+  std::int64_t track_period = 10;     //!< ticks between track samples (unchanged ones may be left out)
   Bytes model;                   //!< EncodeModel(WorldModel)
 };
 

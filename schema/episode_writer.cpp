@@ -22,8 +22,8 @@ constexpr std::int64_t kPageSize = 4096;
 
 constexpr const char* kInsertEpisode = R"(
 INSERT INTO episode (singleton, episode_id, scenario, seed, software_version, started_at, dt_ns,
-                     keyframe_period, model)
-VALUES (1, ?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8))";
+                     keyframe_period, track_period, model)
+VALUES (1, ?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9))";
 
 constexpr const char* kUpsertObject = R"(
 INSERT INTO objects (id, shape, radius_m, size_x_m, size_y_m, size_z_m, color_name,
@@ -169,8 +169,9 @@ EpisodeWriter::~EpisodeWriter() {
 
 std::expected<std::unique_ptr<EpisodeWriter>, StoreError> EpisodeWriter::Create(
     const std::filesystem::path& path, const EpisodeMeta& meta, const WriterOptions& options) {
-  if (meta.dt_ns <= 0 || meta.keyframe_period <= 0) {
-    throw std::invalid_argument("EpisodeWriter::Create: dt_ns and keyframe_period must be > 0");
+  if (meta.dt_ns <= 0 || meta.keyframe_period <= 0 || meta.track_period <= 0) {
+    throw std::invalid_argument(
+        "EpisodeWriter::Create: dt_ns, keyframe_period and track_period must be > 0");
   }
   if (auto error = CreateExclusive(path)) return std::unexpected(*error);
 
@@ -196,7 +197,7 @@ std::expected<std::unique_ptr<EpisodeWriter>, StoreError> EpisodeWriter::Create(
       doing = "write the episode metadata";
       Statement(db, kInsertEpisode, Statement::kOnce)
           .Run(meta.episode_id, meta.scenario, meta.seed, meta.software_version, meta.started_at,
-               meta.dt_ns, meta.keyframe_period, meta.model);
+               meta.dt_ns, meta.keyframe_period, meta.track_period, meta.model);
       doing = "prepare the episode's statements";
       auto impl = std::make_unique<Impl>(path, std::move(db));
       impl->begin.Run();

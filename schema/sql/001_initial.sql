@@ -16,6 +16,7 @@ CREATE TABLE episode (
   started_at       TEXT    NOT NULL,
   dt_ns            INTEGER NOT NULL CHECK (dt_ns > 0),
   keyframe_period  INTEGER NOT NULL CHECK (keyframe_period > 0),
+  track_period     INTEGER NOT NULL CHECK (track_period > 0),
   model            BLOB    NOT NULL,
   latest_tick      INTEGER NOT NULL DEFAULT 0,
   finished         INTEGER NOT NULL DEFAULT 0 CHECK (finished IN (0, 1))
@@ -93,6 +94,7 @@ CREATE VIEW episode_t AS
 SELECT episode_id, scenario, seed, software_version, started_at,
        dt_ns / 1e9                        AS dt_s,
        keyframe_period,
+       track_period,
        latest_tick,
        latest_tick * dt_ns / 1e9          AS latest_t,
        finished,

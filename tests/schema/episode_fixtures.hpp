@@ -45,6 +45,7 @@ inline EpisodeMeta SampleMeta() {
   meta.started_at = "2026-12-13T04:23:00Z";
   meta.dt_ns = 10'000'000;
   meta.keyframe_period = 50;
+  meta.track_period = 5;
   meta.model = {0x00, 0x01, 0xfe, 0xff, 0x00, 0x42};
   return meta;
 }

@@ -76,6 +76,9 @@ TEST(EpisodeWriterTest, MisuseThrows) {
   EpisodeMeta bad = SampleMeta();
   bad.dt_ns = 0;
   EXPECT_THROW((void)EpisodeWriter::Create(dir / "bad.sqlite", bad), std::invalid_argument);
+  bad = SampleMeta();
+  bad.track_period = 0;
+  EXPECT_THROW((void)EpisodeWriter::Create(dir / "bad.sqlite", bad), std::invalid_argument);
   EXPECT_FALSE(std::filesystem::exists(dir / "bad.sqlite"));
 
   auto writer = MustCreate(dir / "episode.sqlite");
@@ -127,6 +130,7 @@ TEST(EpisodeWriterTest, EveryRowKindRoundTrips) {
   EXPECT_EQ(meta.started_at, expected.started_at);
   EXPECT_EQ(meta.dt_ns, expected.dt_ns);
   EXPECT_EQ(meta.keyframe_period, expected.keyframe_period);
+  EXPECT_EQ(meta.track_period, expected.track_period);
   EXPECT_EQ(meta.model, expected.model);
   EXPECT_EQ(reader->LatestTick(), 100);
   EXPECT_FALSE(reader->Finished());

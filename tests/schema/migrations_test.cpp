@@ -95,8 +95,8 @@ TEST(MigrationsTest, ViewsSpeakSecondsMetresAndNames) {
   ASSERT_TRUE(Migrate(db, ":memory:").has_value());
   db.Exec(R"(
     INSERT INTO episode (singleton, episode_id, scenario, seed, software_version, started_at,
-                         dt_ns, keyframe_period, model, latest_tick)
-    VALUES (1, 'e', 's', 7, 'v', 'now', 10000000, 50, x'0102', 1234);
+                         dt_ns, keyframe_period, track_period, model, latest_tick)
+    VALUES (1, 'e', 's', 7, 'v', 'now', 10000000, 50, 10, x'0102', 1234);
     INSERT INTO objects VALUES (7, 'ball', 0.03, 0, 0, 0, 'blue', 0, 128, 255, 0.2, 150);
     INSERT INTO track VALUES (7, 1234, 1500000, -250000, 30000, 1, -2, 0, 2, 34);
     INSERT INTO events VALUES (1234, 'collided', 7, 9), (1300, 'user_moved', NULL, NULL);
