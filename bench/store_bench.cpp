@@ -40,6 +40,8 @@ void RemoveEpisode(const std::filesystem::path& path) {
     file += suffix;
     std::filesystem::remove(file);
   }
+  std::error_code not_empty;  // the directory goes with the last episode in it
+  std::filesystem::remove(path.parent_path(), not_empty);
 }
 
 Bytes Filled(std::size_t size, Tick tick) { return Bytes(size, static_cast<std::uint8_t>(tick)); }
@@ -192,7 +194,7 @@ class HourEpisode {
   }
   EpisodeReader& reader() { return **reader_; }
   ~HourEpisode() {
-    reader_ = std::unexpected(StoreError{});
+    reader_->reset();
     RemoveEpisode(path_);
   }
 

@@ -41,9 +41,11 @@ StoreError::Code CodeFor(int sqlite_code) {
 StoreError ToStoreError(const SqliteError& error, const std::filesystem::path& path,
                         std::string_view doing) {
   const StoreError::Code code = CodeFor(error.code);
-  std::string message = path.string() + ": cannot " + std::string(doing) + ": " + error.what() +
-                        " (" + sqlite3_errstr(error.code) + "); " + std::string(Advice(code));
-  return StoreError{code, std::move(message)};
+  std::string cause = error.what();
+  const std::string generic = sqlite3_errstr(error.code);
+  if (cause != generic) cause += " (" + generic + ")";
+  return StoreError{code, path.string() + ": cannot " + std::string(doing) + ": " + cause + "; " +
+                              std::string(Advice(code))};
 }
 
 }  // namespace simrip
