@@ -12,10 +12,11 @@
 
 namespace simrip {
 
+//! Per-connection limits, from HttpServerConfig.
 struct SessionLimits {
-  std::chrono::milliseconds read_timeout;
-  std::size_t header_limit;
-  std::size_t body_limit;
+  std::chrono::milliseconds read_timeout;  //!< per read and per write; idle peers are dropped
+  std::size_t header_limit;                //!< bytes of request line + headers (431 beyond)
+  std::size_t body_limit;                  //!< bytes of body (413 beyond)
 };
 
 //! What all sessions of one server share. Each session holds a shared_ptr, so it outlives them.
@@ -23,9 +24,9 @@ struct SessionContext {
   SessionContext(const QueryService& service, SessionLimits limits, std::size_t max_connections)
       : service(service), limits(limits), max_connections(max_connections) {}
 
-  const QueryService& service;
+  const QueryService& service;        //!< answers every request; must outlive the server
   const SessionLimits limits;
-  const std::size_t max_connections;
+  const std::size_t max_connections;  //!< cap on open sessions, and separately on refusals
   std::atomic<std::size_t> open{0};     //!< sessions serving requests
   std::atomic<std::size_t> refusing{0}; //!< sessions answering 503 busy
 };

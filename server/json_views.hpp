@@ -9,7 +9,8 @@
 
 namespace simrip {
 
-//! OBJECT: {"id","shape","color","size","mass","position","velocity","status","last_seen","weight"}.
+//! OBJECT: {"id","shape","color","size","mass","position","velocity","status","last_seen",
+//! "weight"}.
 nlohmann::json ObjectJson(const ObjectView& object);
 
 //! GET /v1/world: {"t","tick","objects","robot"|null,"user"|null}.

@@ -11,6 +11,7 @@
 
 namespace simrip {
 
+//! The accept loop. Lives in its own pending handler, so it ends with the io_context.
 class Listener : public std::enable_shared_from_this<Listener> {
  public:
   //! Takes a bound, listening acceptor.

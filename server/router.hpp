@@ -7,10 +7,12 @@
 
 namespace simrip {
 
+//! The endpoints of API.md that this server implements.
 enum class Endpoint { kHealth, kEpisodes, kWorld, kObjects, kObject, kTrack, kOpenApi };
 
+//! The endpoint a path names, with its captured segment.
 struct RouteMatch {
-  Endpoint endpoint;
+  Endpoint endpoint;  //!< which handler answers
   std::string object_id;  //!< the decoded {id} segment for kObject and kTrack, unvalidated
 };
 

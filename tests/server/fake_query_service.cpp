@@ -116,7 +116,9 @@ QueryResult<ObjectAtTime> FakeQueryService::ObjectAt(ObjectId id, TimeSpec t) co
 
 QueryResult<std::vector<TrackSample>> FakeQueryService::Track(ObjectId id, TimeSpec from,
                                                               TimeSpec to, double step) const {
-  if (auto error = Check({.method = "Track", .id = id, .t = from, .to = to, .step = step})) return std::unexpected(*error);
+  if (auto error = Check({.method = "Track", .id = id, .t = from, .to = to, .step = step})) {
+    return std::unexpected(*error);
+  }
   if (id != 1 && id != 2) {
     return std::unexpected(Error(QueryError::Code::kUnknownObject, "no such object"));
   }

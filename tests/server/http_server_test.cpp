@@ -265,7 +265,9 @@ TEST_F(HttpServerTest, ConnectionsBeyondTheCapGet503Busy) {
   for (int attempt = 0; attempt < 100 && status != 200; ++attempt) {
     TestClient retry(port);
     retry.Send(Get("/v1/health"));
-    status = retry.Response().result_int();
+    // Past both caps a connection is dropped unanswered; that only means "not yet" here.
+    HttpResponse response;
+    status = retry.Read(response) ? 0 : response.result_int();
     if (status != 200) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   EXPECT_EQ(status, 200);

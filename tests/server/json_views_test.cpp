@@ -24,9 +24,10 @@ ObjectView Ball() {
 }
 
 TEST(JsonViewsTest, ObjectHasEveryApiField) {
+  const nlohmann::json color = {{"name", "green"}, {"rgb", {0, 200, 10}}};
   EXPECT_EQ(ObjectJson(Ball()), (nlohmann::json{{"id", "o7"},
                                                 {"shape", "ball"},
-                                                {"color", {{"name", "green"}, {"rgb", {0, 200, 10}}}},
+                                                {"color", color},
                                                 {"size", {{"radius", 0.025}}},
                                                 {"mass", 0.08},
                                                 {"position", {0.1, -0.2, 0.025}},
