@@ -82,7 +82,9 @@ class EpisodeReader {
   ~EpisodeReader();
 
   const EpisodeMeta& meta() const;
-  Tick LatestTick();       //!< the latest committed tick (re-read: the file may be growing)
+  //! The latest committed tick (re-read: the file may be growing); -1 until the writer's first
+  //! Commit, since before that not even tick 0's keyframe is in the file.
+  Tick LatestTick();
   bool Finished();         //!< true once the recorder stopped cleanly
   std::int64_t SizeBytes();  //!< the file on disk, WAL included
 

@@ -151,7 +151,7 @@ struct EpisodeWriter::Impl {
   Statement set_latest{db, kSetLatest};
 
   std::optional<StoreError> failure;  //!< the first failure; every later Commit returns it
-  Tick committed = 0;
+  Tick committed = -1;  //!< nothing is committed before the first Commit
   bool finished = false;
 
   std::optional<Tick> next_input;  //!< the tick the next AddInput must carry

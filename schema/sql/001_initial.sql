@@ -6,7 +6,8 @@
 PRAGMA application_id = 1397901648;
 
 -- Exactly one row (singleton = 1), written at creation; latest_tick and finished change as the
--- recorder commits. seed holds the uint64 seed's bits as a signed 64-bit integer.
+-- recorder commits (latest_tick is -1 until the first commit: no tick is replayable before).
+-- seed holds the uint64 seed's bits as a signed 64-bit integer.
 CREATE TABLE episode (
   singleton        INTEGER PRIMARY KEY CHECK (singleton = 1),
   episode_id       TEXT    NOT NULL,
@@ -18,7 +19,7 @@ CREATE TABLE episode (
   keyframe_period  INTEGER NOT NULL CHECK (keyframe_period > 0),
   track_period     INTEGER NOT NULL CHECK (track_period > 0),
   model            BLOB    NOT NULL,
-  latest_tick      INTEGER NOT NULL DEFAULT 0,
+  latest_tick      INTEGER NOT NULL DEFAULT -1,
   finished         INTEGER NOT NULL DEFAULT 0 CHECK (finished IN (0, 1))
 );
 

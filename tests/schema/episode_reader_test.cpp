@@ -202,10 +202,15 @@ TEST(EpisodeReaderTest, SeesEachCommitWhileTheWriterGoesOn) {
   testing::TempDir dir;
   const auto path = dir / "episode.sqlite";
   auto writer = MustCreate(path);
-  writer->AddObject(SampleObject(1));
-  ASSERT_TRUE(writer->Commit(0).has_value());
   auto reader = MustOpen(path);
+  EXPECT_EQ(reader->meta().episode_id, SampleMeta().episode_id);
+  EXPECT_EQ(reader->LatestTick(), -1) << "nothing is committed before the first Commit";
+  writer->AddObject(SampleObject(1));
+  writer->AddKeyframe(0, SampleState(0));
+  EXPECT_FALSE(reader->KeyframeAtOrBefore(0).has_value());
+  ASSERT_TRUE(writer->Commit(0).has_value());
   EXPECT_EQ(reader->LatestTick(), 0);
+  EXPECT_EQ(reader->KeyframeAtOrBefore(0)->second, SampleState(0));
   for (Tick through = 100; through <= 500; through += 100) {
     Record(*writer, through - 99, through);
     // Added but not committed: the reader still sees the previous commit.
