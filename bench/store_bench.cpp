@@ -185,49 +185,73 @@ void BM_EpisodeWriterWrite(benchmark::State& state) {
 }
 BENCHMARK(BM_EpisodeWriterWrite)->Unit(benchmark::kMicrosecond)->MinTime(1.0)->UseRealTime();
 
-//! An hour of recording (360 000 ticks), written once and shared by the lookup benchmarks.
+//! An hour of recording (360 000 ticks), written once and shared by the lookup benchmarks,
+//! finished (the reader holds one snapshot) and as a live file (a snapshot per query).
 class HourEpisode {
  public:
   static HourEpisode& Get() {
     static HourEpisode episode;
     return episode;
   }
-  EpisodeReader& reader() { return **reader_; }
+  EpisodeReader& finished() { return *finished_; }
+  EpisodeReader& live() { return *live_; }
   ~HourEpisode() {
-    reader_->reset();
+    finished_.reset();
+    live_.reset();
     RemoveEpisode(path_);
+    RemoveEpisode(live_path_);
   }
 
  private:
-  HourEpisode() : path_(FreshPath("hour")) {
+  HourEpisode() : path_(FreshPath("hour")), live_path_(FreshPath("hour-live")) {
     {
       auto writer = EpisodeWriter::Create(path_, BenchMeta());
       if (!writer) throw std::runtime_error(writer.error().message);
       for (Tick tick = 1; tick <= kHourTicks; ++tick) WriteTick(**writer, tick);
       if (!(*writer)->Finish(kHourTicks)) throw std::runtime_error("finish failed");
     }
-    reader_ = EpisodeReader::Open(path_);
-    if (!reader_) throw std::runtime_error(reader_.error().message);
+    // The same data as a recording still in progress: WAL mode, not finished.
+    std::filesystem::copy_file(path_, live_path_);
+    sqlite3* db = nullptr;
+    Check(sqlite3_open(live_path_.c_str(), &db), db);
+    Check(sqlite3_exec(db, "PRAGMA journal_mode = WAL; UPDATE episode SET finished = 0", nullptr,
+                       nullptr, nullptr),
+          db);
+    sqlite3_close(db);
+    finished_ = Open(path_);
+    live_ = Open(live_path_);
+  }
+  static std::unique_ptr<EpisodeReader> Open(const std::filesystem::path& path) {
+    auto reader = EpisodeReader::Open(path);
+    if (!reader) throw std::runtime_error(reader.error().message);
+    return std::move(*reader);
   }
   std::filesystem::path path_;
-  std::expected<std::unique_ptr<EpisodeReader>, StoreError> reader_ =
-      std::unexpected(StoreError{});
+  std::filesystem::path live_path_;
+  std::unique_ptr<EpisodeReader> finished_;
+  std::unique_ptr<EpisodeReader> live_;
 };
 
 // (c) Latest track row at or before a random tick, for a random object.
-void BM_TrackAtOrBefore(benchmark::State& state) {
-  EpisodeReader& reader = HourEpisode::Get().reader();
+void TrackLookups(benchmark::State& state, EpisodeReader& reader) {
   std::mt19937_64 random(7);
   std::uniform_int_distribution<Tick> ticks(1, kHourTicks);
   std::uniform_int_distribution<ObjectId> objects(1, kObjects);
   for (auto _ : state) benchmark::DoNotOptimize(reader.TrackAtOrBefore(objects(random), ticks(random)));
-  state.counters["bytes"] = static_cast<double>(reader.SizeBytes());
+  state.counters["file_bytes"] = static_cast<double>(reader.SizeBytes());
+}
+void BM_TrackAtOrBefore(benchmark::State& state) {
+  TrackLookups(state, HourEpisode::Get().finished());
 }
 BENCHMARK(BM_TrackAtOrBefore)->Unit(benchmark::kMicrosecond)->MinTime(1.0)->UseRealTime();
+void BM_TrackAtOrBeforeLive(benchmark::State& state) {
+  TrackLookups(state, HourEpisode::Get().live());
+}
+BENCHMARK(BM_TrackAtOrBeforeLive)->Unit(benchmark::kMicrosecond)->MinTime(1.0)->UseRealTime();
 
 // (c) Latest keyframe at or before a random tick: the start of every reconstruction.
 void BM_KeyframeAtOrBefore(benchmark::State& state) {
-  EpisodeReader& reader = HourEpisode::Get().reader();
+  EpisodeReader& reader = HourEpisode::Get().finished();
   std::mt19937_64 random(11);
   std::uniform_int_distribution<Tick> ticks(1, kHourTicks);
   for (auto _ : state) benchmark::DoNotOptimize(reader.KeyframeAtOrBefore(ticks(random)));
@@ -236,7 +260,7 @@ BENCHMARK(BM_KeyframeAtOrBefore)->Unit(benchmark::kMicrosecond)->MinTime(1.0)->U
 
 // The rest of a reconstruction's reads: the inputs from a keyframe up to a random tick.
 void BM_InputsSinceKeyframe(benchmark::State& state) {
-  EpisodeReader& reader = HourEpisode::Get().reader();
+  EpisodeReader& reader = HourEpisode::Get().finished();
   std::mt19937_64 random(13);
   std::uniform_int_distribution<Tick> ticks(1, kHourTicks);
   for (auto _ : state) {

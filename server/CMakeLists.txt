@@ -21,3 +21,15 @@ add_library(simrip_server
 target_include_directories(simrip_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(simrip_server
   PUBLIC simrip_query nlohmann_json::nlohmann_json Boost::headers spdlog::spdlog Threads::Threads)
+
+# The `simrip` executable: the command line of API.md over the libraries above.
+add_executable(simrip
+  main.cpp
+  cli_options.cpp
+  cli_scenarios.cpp
+  cli_record.cpp
+  cli_serve.cpp
+  cli_demo.cpp
+  stop_signal.cpp
+)
+target_link_libraries(simrip PRIVATE simrip_server simrip_recorder CLI11::CLI11)

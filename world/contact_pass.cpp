@@ -15,6 +15,8 @@ bool IsDynamic(dGeomID geom) {
 
 bool IsObject(std::uint64_t key) { return key >= GeomKey::kFirstObject; }
 
+bool IsSphere(dGeomID geom) { return dGeomGetClass(geom) == dSphereClass; }
+
 }  // namespace
 
 void TagGeom(dGeomID geom, std::uint64_t key) {
@@ -51,9 +53,12 @@ void ContactPass::Collide(const Candidate& candidate) {
   if (count == 0) return;
   dBodyID body_a = dGeomGetBody(candidate.a);
   dBodyID body_b = dGeomGetBody(candidate.b);
+  // Only balls roll; rolling-friction rows elsewhere would cost solver time for nothing.
+  const bool rolls = IsSphere(candidate.a) || IsSphere(candidate.b);
   for (int i = 0; i < count; ++i) {
     dContact& c = contacts[i];
-    c.surface.mode = dContactBounce | dContactSoftERP | dContactSoftCFM | dContactApprox1 | dContactRolling;
+    c.surface.mode = dContactBounce | dContactSoftERP | dContactSoftCFM | dContactApprox1;
+    if (rolls) c.surface.mode |= dContactRolling;
     c.surface.mu = model_.friction;
     c.surface.rho = c.surface.rho2 = c.surface.rhoN = model_.rolling_friction;
     c.surface.bounce = model_.bounce;

@@ -1,0 +1,15 @@
+# Benchmarks (Google Benchmark); bench/run runs them with the scripted HTTP load and memory runs.
+function(simrip_bench name)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE benchmark::benchmark ${SIMRIP_BENCH_LIBS})
+endfunction()
+
+set(SIMRIP_BENCH_LIBS simrip_world PkgConfig::ODE)
+simrip_bench(world_bench world_bench.cpp)
+set(SIMRIP_BENCH_LIBS simrip_schema SQLite::SQLite3)
+simrip_bench(store_bench store_bench.cpp)
+set(SIMRIP_BENCH_LIBS simrip_recorder)
+simrip_bench(recording_bench recording_bench.cpp)
+set(SIMRIP_BENCH_LIBS simrip_query simrip_recorder)
+simrip_bench(query_bench query_bench.cpp)

@@ -1,0 +1,187 @@
+#include "query/episode_queries.hpp"
+
+#include <cstdio>
+
+#include "query/object_views.hpp"
+#include "world/codec.hpp"
+
+namespace simrip {
+namespace {
+
+QueryError Error(QueryError::Code code, std::string message) { return {code, std::move(message)}; }
+
+std::string Seconds(double t) {
+  char text[48];
+  std::snprintf(text, sizeof text, "%.2f", t);
+  return text;
+}
+
+//! Runs a query, turning a file that fails under us into an internal error (DESIGN 6.4).
+template <typename Fn>
+auto Guarded(Fn&& fn) -> decltype(fn()) {
+  try {
+    return fn();
+  } catch (const StoreFailure& failure) {
+    return std::unexpected(Error(QueryError::Code::kInternal, failure.what()));
+  }
+}
+
+}  // namespace
+
+class EpisodeQueries::Lease {
+ public:
+  Lease(const EpisodeQueries& owner, std::unique_ptr<StateReconstructor> item)
+      : owner_(owner), item_(std::move(item)) {}
+  Lease(Lease&&) = default;
+  ~Lease() {
+    if (!item_) return;
+    std::lock_guard lock(owner_.pool_mutex_);
+    owner_.pool_.push_back(std::move(item_));
+  }
+  StateReconstructor* operator->() const { return item_.get(); }
+
+ private:
+  const EpisodeQueries& owner_;
+  std::unique_ptr<StateReconstructor> item_;
+};
+
+std::expected<std::unique_ptr<EpisodeQueries>, StoreError> EpisodeQueries::Open(const std::filesystem::path& path) {
+  auto reader = EpisodeReader::Open(path);
+  if (!reader) return std::unexpected(reader.error());
+  const EpisodeMeta meta = (*reader)->meta();
+  auto model = DecodeModel(meta.model);
+  if (!model) {
+    return std::unexpected(StoreError{StoreError::Code::kCorrupt, path.string() + ": " + model.error()});
+  }
+  std::unique_ptr<EpisodeQueries> queries(new EpisodeQueries(path, meta, *model));
+  queries->pool_.push_back(std::make_unique<StateReconstructor>(std::move(*reader), *model));
+  return queries;
+}
+
+EpisodeQueries::EpisodeQueries(std::filesystem::path path, EpisodeMeta meta, WorldModel model)
+    : path_(std::move(path)), meta_(std::move(meta)), model_(model), clock_(model_.dt_seconds()) {}
+
+EpisodeQueries::Lease EpisodeQueries::Borrow() const {
+  {
+    std::lock_guard lock(pool_mutex_);
+    if (!pool_.empty()) {
+      auto item = std::move(pool_.back());
+      pool_.pop_back();
+      return Lease(*this, std::move(item));
+    }
+  }
+  auto reader = EpisodeReader::Open(path_);
+  if (!reader) throw StoreFailure(reader.error().message);
+  return Lease(*this, std::make_unique<StateReconstructor>(std::move(*reader), model_));
+}
+
+QueryResult<EpisodeInfo> EpisodeQueries::Episode() const {
+  return Guarded([&]() -> QueryResult<EpisodeInfo> {
+    Lease lease = Borrow();
+    EpisodeReader& reader = lease->reader();
+    EpisodeInfo info;
+    info.id = meta_.episode_id;
+    info.scenario = meta_.scenario;
+    info.seed = meta_.seed;
+    info.started_at = meta_.started_at;
+    info.dt = model_.dt_seconds();
+    info.latest_tick = reader.LatestTick();
+    info.t_latest = clock_.SecondsOf(info.latest_tick);
+    info.recording = recording_.load();
+    info.object_count = reader.Objects().size();
+    info.size_bytes = reader.SizeBytes();
+    return info;
+  });
+}
+
+QueryResult<WorldView> EpisodeQueries::WorldAt(TimeSpec t) const {
+  return Guarded([&]() -> QueryResult<WorldView> {
+    Lease lease = Borrow();
+    const auto tick = clock_.Resolve(t, lease->reader().LatestTick());
+    if (!tick) return std::unexpected(tick.error());
+    WorldView view = ViewOf(lease->StateAt(*tick), model_);
+    return view;
+  });
+}
+
+QueryResult<ObjectAtTime> EpisodeQueries::ObjectAt(ObjectId id, TimeSpec t) const {
+  return Guarded([&]() -> QueryResult<ObjectAtTime> {
+    Lease lease = Borrow();
+    EpisodeReader& reader = lease->reader();
+    const auto tick = clock_.Resolve(t, reader.LatestTick());
+    if (!tick) return std::unexpected(tick.error());
+    const auto object = reader.Object(id);
+    if (!object) {
+      return std::unexpected(Error(QueryError::Code::kUnknownObject, "no object " + FormatObjectId(id) +
+                                                                         " in this episode; GET /v1/objects lists them"));
+    }
+    if (object->first_tick > *tick) {
+      return std::unexpected(Error(QueryError::Code::kNotYetSeen,
+                                   FormatObjectId(id) + " first appeared at t=" +
+                                       Seconds(clock_.SecondsOf(object->first_tick)) + "; ask at or after that"));
+    }
+    ObjectAtTime answer{*tick, clock_.SecondsOf(*tick), {}};
+    if (*tick % meta_.track_period == 0) {
+      if (const auto row = reader.TrackAtOrBefore(id, *tick)) {
+        answer.object = ViewOf(*object, *row, model_.dt_seconds());
+        return answer;
+      }
+    }
+    const WorldState state = lease->StateAt(*tick);
+    const ObjectState* found = state.Find(id);
+    if (found == nullptr) throw StoreFailure("the episode lists " + FormatObjectId(id) + " but its state lacks it");
+    answer.object = ViewOf(*found, model_.dt_seconds());
+    return answer;
+  });
+}
+
+QueryResult<std::vector<TrackSample>> EpisodeQueries::Track(ObjectId id, TimeSpec from, TimeSpec to,
+                                                            double step) const {
+  return Guarded([&]() -> QueryResult<std::vector<TrackSample>> {
+    if (!(step > 0.0) || !std::isfinite(step)) {
+      return std::unexpected(Error(QueryError::Code::kBadRequest, "step must be a positive number of seconds"));
+    }
+    Lease lease = Borrow();
+    EpisodeReader& reader = lease->reader();
+    const Tick latest = reader.LatestTick();
+    const auto first = clock_.Resolve(from, latest);
+    if (!first) return std::unexpected(first.error());
+    const auto last = clock_.Resolve(to, latest);
+    if (!last) return std::unexpected(last.error());
+    if (*first > *last) return std::unexpected(Error(QueryError::Code::kBadRequest, "from must not be after to"));
+    const auto object = reader.Object(id);
+    if (!object) {
+      return std::unexpected(Error(QueryError::Code::kUnknownObject, "no object " + FormatObjectId(id) +
+                                                                         " in this episode; GET /v1/objects lists them"));
+    }
+    const Tick stride = clock_.StepTicks(step);
+    if (static_cast<std::size_t>((*last - *first) / stride) + 1 > kMaxTrackSamples) {
+      return std::unexpected(Error(QueryError::Code::kBadRequest,
+                                   "at most " + std::to_string(kMaxTrackSamples) + " samples per track; raise step or narrow from..to"));
+    }
+    const bool on_grid = *first % meta_.track_period == 0 && stride % meta_.track_period == 0;
+    if (!on_grid && *last - *first > kMaxResimulatedTicks) {
+      return std::unexpected(Error(QueryError::Code::kBadRequest,
+                                   "off the 0.1 s track grid a track may span at most " +
+                                       Seconds(clock_.SecondsOf(kMaxResimulatedTicks)) +
+                                       " s; narrow from..to or use a step that is a multiple of the grid"));
+    }
+    std::vector<TrackSample> samples;
+    const double dt = model_.dt_seconds();
+    for (Tick tick = *first; tick <= *last; tick += stride) {
+      if (tick < object->first_tick) continue;
+      ObjectView view;
+      const auto row = on_grid ? reader.TrackAtOrBefore(id, tick) : std::nullopt;
+      if (row) {
+        view = ViewOf(*object, *row, dt);
+      } else {
+        const WorldState state = lease->StateAt(tick);
+        view = ViewOf(*state.Find(id), dt);
+      }
+      samples.push_back({tick, clock_.SecondsOf(tick), view.position, view.status});
+    }
+    return samples;
+  });
+}
+
+}  // namespace simrip

@@ -1,0 +1,50 @@
+// SimRip — the QueryService over one stored episode file.
+#pragma once
+
+#include <atomic>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include "query/episode_clock.hpp"
+#include "query/query_service.hpp"
+#include "query/state_reconstructor.hpp"
+
+namespace simrip {
+
+class EpisodeQueries final : public QueryService {
+ public:
+  //! Opens `path` read-only; fails as EpisodeReader::Open does.
+  static std::expected<std::unique_ptr<EpisodeQueries>, StoreError> Open(const std::filesystem::path& path);
+
+  //! Told by whoever records into the file, so /v1/health can say so.
+  void SetRecording(bool recording) { recording_ = recording; }
+
+  QueryResult<EpisodeInfo> Episode() const override;
+  QueryResult<WorldView> WorldAt(TimeSpec t) const override;
+  QueryResult<ObjectAtTime> ObjectAt(ObjectId id, TimeSpec t) const override;
+  QueryResult<std::vector<TrackSample>> Track(ObjectId id, TimeSpec from, TimeSpec to,
+                                              double step) const override;
+
+  //! Upper bounds on one request's work, past which it gets a clear bad_request.
+  static constexpr std::size_t kMaxTrackSamples = 100'000;
+  static constexpr Tick kMaxResimulatedTicks = 60'000;
+
+ private:
+  EpisodeQueries(std::filesystem::path path, EpisodeMeta meta, WorldModel model);
+
+  //! A reconstructor borrowed from the pool for one request, returned when it goes.
+  class Lease;
+  Lease Borrow() const;
+
+  std::filesystem::path path_;
+  EpisodeMeta meta_;
+  WorldModel model_;
+  EpisodeClock clock_;
+  std::atomic<bool> recording_{false};
+  mutable std::mutex pool_mutex_;
+  mutable std::vector<std::unique_ptr<StateReconstructor>> pool_;
+};
+
+}  // namespace simrip

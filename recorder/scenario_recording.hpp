@@ -1,0 +1,35 @@
+// SimRip — recording a built-in scenario into a new episode file, headless or at real time.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <expected>
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "recorder/recorder.hpp"
+#include "world/scripted_scenario.hpp"
+
+namespace simrip {
+
+struct RecordingPlan {
+  std::string scenario = "reference";
+  std::uint64_t seed = 1;
+  Tick ticks = 0;          //!< how many ticks to record; 0 means until `stop` is set
+  bool real_time = false;  //!< pace ticks to the wall clock (the demo) or run flat out
+  WorldModel model;
+  RecorderOptions options;
+};
+
+//! The metadata a new episode of `plan` starts with: id, scenario, seed, version, wall clock.
+EpisodeMeta MetaFor(const RecordingPlan& plan);
+
+//! Records `plan` into the new file `out` until its ticks are done or `stop` is set, then
+//! finishes the episode. `on_commit` hears each committed tick (progress, readiness).
+//! The scenario must exist (see MakeScenario).
+std::expected<Tick, StoreError> RecordScenario(const RecordingPlan& plan, const std::filesystem::path& out,
+                                               const std::atomic<bool>& stop,
+                                               const std::function<void(Tick)>& on_commit = {});
+
+}  // namespace simrip

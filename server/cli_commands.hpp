@@ -1,0 +1,23 @@
+// SimRip — the `simrip` subcommands (API.md, command line). Each Add* registers one
+// subcommand on `app` and, when it is chosen, sets `run` to the work it does.
+#pragma once
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace simrip {
+
+//! Exit statuses of the contract: 0 success, 1 failure, 2 bad usage.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;
+inline constexpr int kExitUsage = 2;
+
+using CommandRun = std::function<int()>;
+
+void AddScenariosCommand(CLI::App& app, CommandRun& run);
+void AddRecordCommand(CLI::App& app, CommandRun& run);
+void AddServeCommand(CLI::App& app, CommandRun& run);
+void AddDemoCommand(CLI::App& app, CommandRun& run);
+
+}  // namespace simrip

@@ -1,0 +1,111 @@
+// SimRip — `simrip demo`: the main job. A scripted scenario recorded live at real time into
+// an episode file while the server answers queries over it; Ctrl-C stops both cleanly.
+#include <filesystem>
+#include <future>
+#include <iostream>
+#include <thread>
+
+#include <unistd.h>
+
+#include "query/episode_queries.hpp"
+#include "server/cli_commands.hpp"
+#include "server/cli_options.hpp"
+#include "server/http_server.hpp"
+#include "server/stop_signal.hpp"
+
+namespace simrip {
+namespace {
+
+struct DemoArgs {
+  std::uint16_t port = 8080;
+  std::string db;
+  std::string scenario = "reference";
+  std::uint64_t seed = 1;
+  double seconds = -1.0;
+};
+
+void PrintTour(const std::string& url, const std::string& db) {
+  std::cout << "listening on " << url << "\n"
+            << "recording into " << db << " (Ctrl-C stops; the episode stays intact)\n"
+            << "try:\n"
+            << "  curl " << url << "/v1/health\n"
+            << "  curl " << url << "/v1/objects?t=latest\n"
+            << "  curl '" << url << "/v1/objects/o1?t=2.5'\n"
+            << "  curl '" << url << "/v1/objects/o1/track?from=0&to=5&step=0.5'\n"
+            << "  curl " << url << "/v1/world?t=latest\n"
+            << std::flush;
+}
+
+int Demo(const DemoArgs& args) {
+  InstallStopSignal();
+  auto plan = PlanFor(args.scenario, args.seed, args.seconds);
+  if (!plan) {
+    std::cerr << "simrip demo: " << plan.error() << "\n";
+    return kExitUsage;
+  }
+  plan->real_time = true;
+  plan->options.commit_period = 10;  // answers lag the live world by at most 0.1 s
+  const std::filesystem::path db =
+      args.db.empty() ? std::filesystem::temp_directory_path() / ("simrip-demo-" + std::to_string(::getpid()) + ".db")
+                      : std::filesystem::path(args.db);
+
+  std::promise<void> first_commit;
+  auto ready = first_commit.get_future();
+  std::optional<StoreError> failure;
+  std::thread recording([&] {
+    bool announced = false;
+    const auto done = RecordScenario(*plan, db, StopRequested(), [&](Tick) {
+      if (!std::exchange(announced, true)) first_commit.set_value();
+    });
+    if (!done) failure = done.error();
+    if (!announced) first_commit.set_value();
+  });
+  ready.wait();
+  if (failure) {
+    recording.join();
+    std::cerr << "simrip demo: " << failure->message << "\n";
+    return kExitFailure;
+  }
+  auto queries = EpisodeQueries::Open(db);
+  if (!queries) {
+    RequestStop();
+    recording.join();
+    std::cerr << "simrip demo: " << queries.error().message << "\n";
+    return kExitFailure;
+  }
+  (*queries)->SetRecording(true);
+  HttpServer server(**queries);
+  const auto port = server.Start("127.0.0.1", args.port);
+  if (!port) {
+    RequestStop();
+    recording.join();
+    std::cerr << "simrip demo: " << port.error() << "\n";
+    return kExitFailure;
+  }
+  PrintTour("http://127.0.0.1:" + std::to_string(*port), db.string());
+  WaitForStop();
+  recording.join();
+  (*queries)->SetRecording(false);
+  server.Stop();
+  if (failure) {
+    std::cerr << "simrip demo: recording stopped: " << failure->message << "\n";
+    return kExitFailure;
+  }
+  std::cout << "stopped; the episode is in " << db.string() << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddDemoCommand(CLI::App& app, CommandRun& run) {
+  CLI::App* command = app.add_subcommand("demo", "Record a scripted tabletop live while serving queries over it");
+  auto args = std::make_shared<DemoArgs>();
+  command->add_option("--port", args->port, "TCP port; 0 picks a free one")->capture_default_str();
+  command->add_option("--db", args->db, "the new episode file; default: a fresh file in the temporary directory");
+  command->add_option("--scenario", args->scenario, "built-in scenario (see `simrip scenarios`)")->capture_default_str();
+  command->add_option("--seed", args->seed, "scenario seed")->capture_default_str();
+  command->add_option("--seconds", args->seconds, "stop recording after this long (keeps serving); default: never");
+  command->callback([&run, args] { run = [args] { return Demo(*args); }; });
+}
+
+}  // namespace simrip

@@ -1,0 +1,69 @@
+// SimRip tests — recording an episode in-process while keeping every live state to compare.
+#pragma once
+
+#include <atomic>
+#include <filesystem>
+#include <functional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "recorder/recorder.hpp"
+#include "recorder/scenario_recording.hpp"
+#include "world/codec.hpp"
+
+namespace simrip::testing {
+
+//! A fresh path in the temporary directory, removed (with WAL files) when it goes.
+class TempEpisodePath {
+ public:
+  explicit TempEpisodePath(const std::string& stem) {
+    static std::atomic<int> counter{0};
+    path_ = std::filesystem::temp_directory_path() /
+            (stem + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ".db");
+    Remove();
+  }
+  ~TempEpisodePath() { Remove(); }
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  void Remove() {
+    for (const char* suffix : {"", "-wal", "-shm", "-journal"}) {
+      std::filesystem::remove(path_.string() + suffix);
+    }
+  }
+  std::filesystem::path path_;
+};
+
+struct LiveEpisode {
+  std::vector<Bytes> states;  //!< states[t]: the live world's encoded state at tick t
+};
+
+//! Records `ticks` ticks of inputs from `input_for` into `path`, finishing the episode.
+inline LiveEpisode RecordWithLiveStates(const std::filesystem::path& path, Tick ticks,
+                                        const std::function<TickInput(Tick)>& input_for,
+                                        const RecorderOptions& options = {},
+                                        const std::string& scenario = "test") {
+  RecordingPlan plan;
+  plan.scenario = scenario;
+  plan.options = options;
+  auto writer = EpisodeWriter::Create(path, MetaFor(plan));
+  if (!writer) throw std::runtime_error(writer.error().message);
+  Recorder recorder(plan.model, **writer, options);
+  LiveEpisode live;
+  live.states.push_back(EncodeState(recorder.world().Save()));
+  for (Tick tick = 1; tick <= ticks; ++tick) {
+    if (!recorder.Step(input_for(tick))) throw std::runtime_error("recording failed");
+    live.states.push_back(EncodeState(recorder.world().Save()));
+  }
+  if (!recorder.Finish()) throw std::runtime_error("finishing failed");
+  return live;
+}
+
+inline LiveEpisode RecordScenarioWithLiveStates(const std::filesystem::path& path, const std::string& name,
+                                                std::uint64_t seed, Tick ticks) {
+  auto script = MakeScenario(name, seed, WorldModel{});
+  return RecordWithLiveStates(path, ticks, [&](Tick tick) { return script->InputFor(tick); }, {}, name);
+}
+
+}  // namespace simrip::testing
