@@ -47,6 +47,7 @@ struct TrackRow {
 };
 
 inline std::int64_t ToMicro(double metres) { return std::llround(metres * 1e6); }
-inline double FromMicro(std::int64_t micrometres) { return static_cast<double>(micrometres) * 1e-6; }
+//! Division, not multiplication by 1e-6: it gives the double nearest the decimal value.
+inline double FromMicro(std::int64_t micrometres) { return static_cast<double>(micrometres) / 1e6; }
 
 }  // namespace simrip

@@ -1,6 +1,7 @@
 # SimRip — tests for schema/: one test file per source file, plus shared fixtures.
 set(SIMRIP_TEST_LIBS simrip_schema SQLite::SQLite3)
 simrip_test(simrip_schema_tests
+  episode_rows_test.cpp
   statement_test.cpp
   store_errors_test.cpp
   input_chunk_test.cpp
