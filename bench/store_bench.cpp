@@ -144,6 +144,8 @@ void BM_RawSqliteWrite(benchmark::State& state) {
     }
   }
   run(commit);
+  // Sizes compare the data, not how much of it still sits in the WAL.
+  Check(sqlite3_exec(db, "PRAGMA wal_checkpoint(TRUNCATE)", nullptr, nullptr, nullptr), db);
   ReportSize(state, path, tick);
   for (sqlite3_stmt* statement : {begin, commit, keyframe, input, track}) {
     sqlite3_finalize(statement);
@@ -178,7 +180,7 @@ void BM_EpisodeWriterWrite(benchmark::State& state) {
   if (!writer) throw std::runtime_error(writer.error().message);
   Tick tick = 0;
   for (auto _ : state) WriteTick(**writer, ++tick);
-  if (!(*writer)->Commit(tick)) throw std::runtime_error("commit failed");
+  if (!(*writer)->Finish(tick)) throw std::runtime_error("finish failed");
   ReportSize(state, path, tick);
   writer->reset();
   RemoveEpisode(path);
