@@ -6,9 +6,9 @@ namespace simrip {
 namespace {
 
 // Bumped whenever a layout below changes; decoders refuse other versions.
-constexpr std::uint8_t kStateFormat = 1;
+constexpr std::uint8_t kStateFormat = 2;
 constexpr std::uint8_t kInputFormat = 1;
-constexpr std::uint8_t kModelFormat = 1;
+constexpr std::uint8_t kModelFormat = 2;
 
 template <typename T>
 void PutOptional(ByteWriter& out, const std::optional<T>& value) {
@@ -66,6 +66,8 @@ Bytes EncodeState(const WorldState& state) {
     out.Put(object.first_seen);
     out.Put(object.last_seen);
     out.Put<std::uint8_t>(object.moving);
+    out.Put<std::uint8_t>(object.asleep);
+    out.Put(object.rest_ticks);
     out.Put(object.body);
   }
   PutOptional(out, state.robot);
@@ -95,6 +97,8 @@ std::expected<WorldState, std::string> DecodeState(std::span<const std::uint8_t>
     object.first_seen = in.Get<Tick>();
     object.last_seen = in.Get<Tick>();
     object.moving = in.Get<std::uint8_t>() != 0;
+    object.asleep = in.Get<std::uint8_t>() != 0;
+    object.rest_ticks = in.Get<std::int32_t>();
     object.body = in.Get<BodyState>();
   }
   state.robot = GetOptional<RobotReading>(in);
@@ -194,6 +198,9 @@ Bytes EncodeModel(const WorldModel& model) {
   out.Put(model.linear_damping);
   out.Put(model.angular_damping);
   out.Put(model.solver_iterations);
+  out.Put(model.sleep_speed);
+  out.Put(model.sleep_spin);
+  out.Put(model.sleep_ticks);
   out.Put(model.robot_base);
   out.Put(model.link_lengths);
   out.Put(model.link_radius);
@@ -223,6 +230,9 @@ std::expected<WorldModel, std::string> DecodeModel(std::span<const std::uint8_t>
   model.linear_damping = in.Get<double>();
   model.angular_damping = in.Get<double>();
   model.solver_iterations = in.Get<int>();
+  model.sleep_speed = in.Get<double>();
+  model.sleep_spin = in.Get<double>();
+  model.sleep_ticks = in.Get<int>();
   model.robot_base = in.Get<Vec3>();
   model.link_lengths = in.Get<std::array<double, kJointCount>>();
   model.link_radius = in.Get<double>();

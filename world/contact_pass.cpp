@@ -13,6 +13,12 @@ bool IsDynamic(dGeomID geom) {
   return body != nullptr && !dBodyIsKinematic(body);
 }
 
+//! Kinematic bodies count as awake: their contacts wake what they touch.
+bool IsAwake(dGeomID geom) {
+  dBodyID body = dGeomGetBody(geom);
+  return body != nullptr && dBodyIsEnabled(body);
+}
+
 bool IsObject(std::uint64_t key) { return key >= GeomKey::kFirstObject; }
 
 bool IsSphere(dGeomID geom) { return dGeomGetClass(geom) == dSphereClass; }
@@ -30,6 +36,7 @@ ContactPass::ContactPass(dWorldID world, dSpaceID space, dJointGroupID group, co
 
 void ContactPass::OnNear(void* self, dGeomID a, dGeomID b) {
   if (!IsDynamic(a) && !IsDynamic(b)) return;  // static and kinematic geoms push nothing
+  if (!IsAwake(a) && !IsAwake(b)) return;      // sleepers lie still; a contact would wake them
   std::uint64_t key_a = KeyOf(a), key_b = KeyOf(b);
   if (key_a > key_b) {
     std::swap(a, b);
@@ -60,7 +67,7 @@ void ContactPass::Collide(const Candidate& candidate) {
     c.surface.mode = dContactBounce | dContactSoftERP | dContactSoftCFM | dContactApprox1;
     if (rolls) c.surface.mode |= dContactRolling;
     c.surface.mu = model_.friction;
-    c.surface.rho = c.surface.rho2 = c.surface.rhoN = model_.rolling_friction;
+    c.surface.rho = model_.rolling_friction;  // rolling only: spinning in place needs no row
     c.surface.bounce = model_.bounce;
     c.surface.bounce_vel = model_.bounce_min_speed;
     c.surface.soft_erp = model_.soft_erp;

@@ -174,6 +174,8 @@ struct World::Impl {
       case ObservationKind::kUpdate:
         if (const auto& p = o.position) dBodySetPosition(object->body, (*p)[0], (*p)[1], (*p)[2]);
         if (const auto& v = o.velocity) dBodySetLinearVel(object->body, (*v)[0], (*v)[1], (*v)[2]);
+        dBodyEnable(object->body);
+        s.rest_ticks = 0;
         if (s.status == ObjectStatus::kOutOfView) events.push_back({tick, EventType::kEnteredView, s.id, 0});
         s.status = ObjectStatus::kVisible;
         s.last_seen = tick;
@@ -202,6 +204,7 @@ struct World::Impl {
       if (object.body == nullptr) continue;
       const double speed = Norm(dBodyGetLinearVel(object.body));
       ObjectState& s = object.state;
+      SleepIfResting(object.body, speed, s);
       if (!s.moving && speed > model.moving_start_speed) {
         s.moving = true;
         events.push_back({tick, EventType::kStartedMoving, s.id, 0});
@@ -209,6 +212,18 @@ struct World::Impl {
         s.moving = false;
         events.push_back({tick, EventType::kStoppedMoving, s.id, 0});
       }
+    }
+  }
+
+  void SleepIfResting(dBodyID body, double speed, ObjectState& s) {
+    if (!dBodyIsEnabled(body)) return;
+    if (speed >= model.sleep_speed || Norm(dBodyGetAngularVel(body)) >= model.sleep_spin) {
+      s.rest_ticks = 0;
+    } else if (++s.rest_ticks >= model.sleep_ticks) {
+      dBodySetLinearVel(body, 0, 0, 0);
+      dBodySetAngularVel(body, 0, 0, 0);
+      dBodyDisable(body);
+      s.rest_ticks = 0;
     }
   }
 
@@ -247,7 +262,9 @@ struct World::Impl {
     state.objects.reserve(objects.size());
     for (const TrackedObject& object : objects) {
       state.objects.push_back(object.state);
-      if (object.body != nullptr) state.objects.back().body = ReadBody(object.body);
+      if (object.body == nullptr) continue;
+      state.objects.back().body = ReadBody(object.body);
+      state.objects.back().asleep = !dBodyIsEnabled(object.body);
     }
     return state;
   }
@@ -282,7 +299,10 @@ struct World::Impl {
     }
     for (std::size_t i = 0; i < objects.size(); ++i) {
       objects[i].state = state.objects[i];
-      if (objects[i].body != nullptr) WriteBody(objects[i].body, state.objects[i].body);
+      dBodyID body = objects[i].body;
+      if (body == nullptr) continue;
+      WriteBody(body, state.objects[i].body);
+      state.objects[i].asleep ? dBodyDisable(body) : dBodyEnable(body);
     }
     scalars = state;
     scalars.objects.clear();

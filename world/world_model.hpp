@@ -29,6 +29,12 @@ struct WorldModel {
   double angular_damping = 0.001;
   int solver_iterations = 20;
 
+  // Objects at rest sleep (are left out of the solver) until touched or observed moving;
+  // ODE's own auto-disable keeps counters a snapshot cannot hold, so SimRip decides itself.
+  double sleep_speed = 0.005;  //!< m/s
+  double sleep_spin = 0.2;     //!< rad/s
+  int sleep_ticks = 20;        //!< this many ticks below both, then asleep
+
   // The robot's self-image: base pose, then one link per joint along its local +z.
   Vec3 robot_base{-0.6, 0.0, 0.0};
   std::array<double, kJointCount> link_lengths{0.12, 0.25, 0.22, 0.08, 0.10, 0.06, 0.04};

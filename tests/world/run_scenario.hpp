@@ -31,3 +31,16 @@ inline Run RunScenario(const std::string& name, std::uint64_t seed, Tick ticks,
 }
 
 }  // namespace simrip::testing
+
+namespace simrip::testing {
+
+//! A 3 cm, 100 g red object appearing at rest at `position`.
+inline Observation Appear(Shape shape, const Vec3& position) {
+  Observation o;
+  o.kind = ObservationKind::kAppear;
+  o.properties = {shape, 0.03, {0.06, 0.06, 0.06}, {"red", {200, 30, 30}}, 0.1};
+  o.position = position;
+  return o;
+}
+
+}  // namespace simrip::testing

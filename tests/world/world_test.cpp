@@ -131,3 +131,42 @@ TEST(WorldTest, TheArmSelfImageFollowsTheJoints) {
 
 }  // namespace
 }  // namespace simrip
+
+namespace simrip {
+namespace {
+
+// o1 rests at the table's centre; o2 is rolled into it after o1 has had time to fall asleep.
+TickInput SleeperHit(Tick tick) {
+  TickInput input;
+  if (tick == 1) {
+    input.observations.push_back(testing::Appear(Shape::kBall, {0.0, 0.0, 0.03}));
+    input.observations.push_back(testing::Appear(Shape::kBall, {-0.3, 0.0, 0.03}));
+  }
+  if (tick == 100) {
+    Observation push;
+    push.object = 2;
+    push.velocity = Vec3{0.5, 0.0, 0.0};
+    input.observations.push_back(push);
+  }
+  return input;
+}
+
+TEST(WorldSleepTest, ObjectsAtRestSleepAndAreWokenByWhatHitsThem) {
+  World world{WorldModel{}};
+  std::vector<Event> events;
+  for (Tick tick = 1; tick <= 90; ++tick) world.Step(SleeperHit(tick), events);
+  WorldState state = world.Save();
+  EXPECT_TRUE(state.Find(1)->asleep);
+  EXPECT_EQ(state.Find(1)->body.linear_velocity, (Vec3{0.0, 0.0, 0.0}));
+  for (Tick tick = 91; tick <= 101; ++tick) world.Step(SleeperHit(tick), events);
+  EXPECT_FALSE(world.Save().Find(2)->asleep);  // seen moving: woken
+  for (Tick tick = 102; tick <= 250; ++tick) world.Step(SleeperHit(tick), events);
+  state = world.Save();
+  EXPECT_GT(state.Find(1)->body.position[0], 0.05);  // the sleeper was knocked on
+  EXPECT_TRUE(std::any_of(events.begin(), events.end(), [](const Event& e) {
+    return e.type == EventType::kCollided && e.object == 1 && e.other == 2;
+  }));
+}
+
+}  // namespace
+}  // namespace simrip
