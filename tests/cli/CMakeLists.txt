@@ -1,0 +1,16 @@
+# SimRip tests — end to end: the real recorder, store, queries and handler in one process
+# (simrip_end_to_end_tests), and the real `simrip` binary driven from outside (simrip_cli_tests).
+set(SIMRIP_TEST_LIBS simrip_server simrip_recorder)
+simrip_test(simrip_end_to_end_tests
+  end_to_end_test.cpp
+)
+
+set(SIMRIP_TEST_LIBS simrip_server simrip_recorder SQLite::SQLite3)
+simrip_test(simrip_cli_tests
+  child_process.cpp
+  http_client.cpp
+  cli_test.cpp
+)
+# The tests spawn the binary they are about: build it first and tell them where it is.
+add_dependencies(simrip_cli_tests simrip)
+target_compile_definitions(simrip_cli_tests PRIVATE SIMRIP_EXECUTABLE="$<TARGET_FILE:simrip>")
