@@ -14,19 +14,26 @@ namespace {
 
 constexpr int kWarmupTicks = 200;
 
-static void BM_MentalModelStep(benchmark::State& state) {
-  const WorldModel model;
-  World world(model);
-  auto script = MakeScenario("reference", 1, model);
+//! The reference scenario's world after its objects have settled in, and the script driving it.
+struct WarmWorld {
+  WorldModel model;
+  World world{model};
+  std::unique_ptr<ScriptedScenario> script = MakeScenario("reference", 1, model);
   std::vector<Event> events;
   Tick tick = 1;
-  for (; tick <= kWarmupTicks; ++tick) world.Step(script->InputFor(tick), events);
+  WarmWorld() {
+    for (; tick <= kWarmupTicks; ++tick) world.Step(script->InputFor(tick), events);
+  }
+};
+
+static void BM_MentalModelStep(benchmark::State& state) {
+  WarmWorld warm;
   for (auto _ : state) {
-    events.clear();
-    world.Step(script->InputFor(tick++), events);
+    warm.events.clear();
+    warm.world.Step(warm.script->InputFor(warm.tick++), warm.events);
   }
   state.counters["real_time_x"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * model.dt_seconds(), benchmark::Counter::kIsRate);
+      static_cast<double>(state.iterations()) * warm.model.dt_seconds(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_MentalModelStep)->Unit(benchmark::kMicrosecond);
 
@@ -88,14 +95,10 @@ static void BM_BareOdeStep(benchmark::State& state) {
 BENCHMARK(BM_BareOdeStep)->Unit(benchmark::kMicrosecond);
 
 static void BM_SaveAndEncodeState(benchmark::State& state) {
-  const WorldModel model;
-  World world(model);
-  auto script = MakeScenario("reference", 1, model);
-  std::vector<Event> events;
-  for (Tick tick = 1; tick <= kWarmupTicks; ++tick) world.Step(script->InputFor(tick), events);
+  WarmWorld warm;
   std::size_t bytes = 0;
   for (auto _ : state) {
-    Bytes encoded = EncodeState(world.Save());
+    Bytes encoded = EncodeState(warm.world.Save());
     bytes = encoded.size();
     benchmark::DoNotOptimize(encoded.data());
   }
@@ -104,13 +107,9 @@ static void BM_SaveAndEncodeState(benchmark::State& state) {
 BENCHMARK(BM_SaveAndEncodeState)->Unit(benchmark::kMicrosecond);
 
 static void BM_RestoreIntoPooledWorld(benchmark::State& state) {
-  const WorldModel model;
-  World world(model);
-  auto script = MakeScenario("reference", 1, model);
-  std::vector<Event> events;
-  for (Tick tick = 1; tick <= kWarmupTicks; ++tick) world.Step(script->InputFor(tick), events);
-  const Bytes snapshot = EncodeState(world.Save());
-  World pooled(model);
+  WarmWorld warm;
+  const Bytes snapshot = EncodeState(warm.world.Save());
+  World pooled(warm.model);
   for (auto _ : state) pooled.Restore(DecodeState(snapshot).value());
 }
 BENCHMARK(BM_RestoreIntoPooledWorld)->Unit(benchmark::kMicrosecond);

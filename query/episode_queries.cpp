@@ -1,7 +1,5 @@
 #include "query/episode_queries.hpp"
 
-#include <cstdio>
-
 #include "query/object_views.hpp"
 #include "world/codec.hpp"
 
@@ -10,10 +8,9 @@ namespace {
 
 QueryError Error(QueryError::Code code, std::string message) { return {code, std::move(message)}; }
 
-std::string Seconds(double t) {
-  char text[48];
-  std::snprintf(text, sizeof text, "%.2f", t);
-  return text;
+QueryError UnknownObject(ObjectId id) {
+  return Error(QueryError::Code::kUnknownObject,
+               "no object " + FormatObjectId(id) + " in this episode; GET /v1/objects lists them");
 }
 
 //! Runs a query, turning a file that fails under us into an internal error (DESIGN 6.4).
@@ -59,7 +56,7 @@ std::expected<std::unique_ptr<EpisodeQueries>, StoreError> EpisodeQueries::Open(
 }
 
 EpisodeQueries::EpisodeQueries(std::filesystem::path path, EpisodeMeta meta, WorldModel model)
-    : path_(std::move(path)), meta_(std::move(meta)), model_(model), clock_(model_.dt_seconds()) {}
+    : path_(std::move(path)), meta_(std::move(meta)), model_(model), clock_(model_.dt) {}
 
 EpisodeQueries::Lease EpisodeQueries::Borrow() const {
   {
@@ -73,6 +70,14 @@ EpisodeQueries::Lease EpisodeQueries::Borrow() const {
   auto reader = EpisodeReader::Open(path_);
   if (!reader) throw StoreFailure(reader.error().message);
   return Lease(*this, std::make_unique<StateReconstructor>(std::move(*reader), model_));
+}
+
+QueryResult<EpisodeStatus> EpisodeQueries::Status() const {
+  return Guarded([&]() -> QueryResult<EpisodeStatus> {
+    Lease lease = Borrow();
+    const Tick latest = lease->reader().LatestTick();
+    return EpisodeStatus{meta_.episode_id, latest, clock_.SecondsOf(latest), recording_.load()};
+  });
 }
 
 QueryResult<EpisodeInfo> EpisodeQueries::Episode() const {
@@ -112,25 +117,24 @@ QueryResult<ObjectAtTime> EpisodeQueries::ObjectAt(ObjectId id, TimeSpec t) cons
     if (!tick) return std::unexpected(tick.error());
     const auto object = reader.Object(id);
     if (!object) {
-      return std::unexpected(Error(QueryError::Code::kUnknownObject, "no object " + FormatObjectId(id) +
-                                                                         " in this episode; GET /v1/objects lists them"));
+      return std::unexpected(UnknownObject(id));
     }
     if (object->first_tick > *tick) {
       return std::unexpected(Error(QueryError::Code::kNotYetSeen,
                                    FormatObjectId(id) + " first appeared at t=" +
-                                       Seconds(clock_.SecondsOf(object->first_tick)) + "; ask at or after that"));
+                                       FormatSeconds(clock_.SecondsOf(object->first_tick)) + "; ask at or after that"));
     }
     ObjectAtTime answer{*tick, clock_.SecondsOf(*tick), {}};
     if (*tick % meta_.track_period == 0) {
       if (const auto row = reader.TrackAtOrBefore(id, *tick)) {
-        answer.object = ViewOf(*object, *row, model_.dt_seconds());
+        answer.object = ViewOf(*object, *row, clock_);
         return answer;
       }
     }
     const WorldState state = lease->StateAt(*tick);
     const ObjectState* found = state.Find(id);
     if (found == nullptr) throw StoreFailure("the episode lists " + FormatObjectId(id) + " but its state lacks it");
-    answer.object = ViewOf(*found, model_.dt_seconds());
+    answer.object = ViewOf(*found, clock_);
     return answer;
   });
 }
@@ -151,8 +155,7 @@ QueryResult<std::vector<TrackSample>> EpisodeQueries::Track(ObjectId id, TimeSpe
     if (*first > *last) return std::unexpected(Error(QueryError::Code::kBadRequest, "from must not be after to"));
     const auto object = reader.Object(id);
     if (!object) {
-      return std::unexpected(Error(QueryError::Code::kUnknownObject, "no object " + FormatObjectId(id) +
-                                                                         " in this episode; GET /v1/objects lists them"));
+      return std::unexpected(UnknownObject(id));
     }
     const Tick stride = clock_.StepTicks(step);
     if (static_cast<std::size_t>((*last - *first) / stride) + 1 > kMaxTrackSamples) {
@@ -163,20 +166,19 @@ QueryResult<std::vector<TrackSample>> EpisodeQueries::Track(ObjectId id, TimeSpe
     if (!on_grid && *last - *first > kMaxResimulatedTicks) {
       return std::unexpected(Error(QueryError::Code::kBadRequest,
                                    "off the 0.1 s track grid a track may span at most " +
-                                       Seconds(clock_.SecondsOf(kMaxResimulatedTicks)) +
+                                       FormatSeconds(clock_.SecondsOf(kMaxResimulatedTicks)) +
                                        " s; narrow from..to or use a step that is a multiple of the grid"));
     }
     std::vector<TrackSample> samples;
-    const double dt = model_.dt_seconds();
     for (Tick tick = *first; tick <= *last; tick += stride) {
       if (tick < object->first_tick) continue;
       ObjectView view;
       const auto row = on_grid ? reader.TrackAtOrBefore(id, tick) : std::nullopt;
       if (row) {
-        view = ViewOf(*object, *row, dt);
+        view = ViewOf(*object, *row, clock_);
       } else {
         const WorldState state = lease->StateAt(tick);
-        view = ViewOf(*state.Find(id), dt);
+        view = ViewOf(*state.Find(id), clock_);
       }
       samples.push_back({tick, clock_.SecondsOf(tick), view.position, view.status});
     }

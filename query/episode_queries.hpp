@@ -21,14 +21,15 @@ class EpisodeQueries final : public QueryService {
   //! Told by whoever records into the file, so /v1/health can say so.
   void SetRecording(bool recording) { recording_ = recording; }
 
+  QueryResult<EpisodeStatus> Status() const override;
   QueryResult<EpisodeInfo> Episode() const override;
   QueryResult<WorldView> WorldAt(TimeSpec t) const override;
   QueryResult<ObjectAtTime> ObjectAt(ObjectId id, TimeSpec t) const override;
   QueryResult<std::vector<TrackSample>> Track(ObjectId id, TimeSpec from, TimeSpec to,
                                               double step) const override;
 
-  //! Upper bounds on one request's work, past which it gets a clear bad_request.
-  static constexpr std::size_t kMaxTrackSamples = 100'000;
+  //! How many ticks one track request may re-simulate off the track grid, past which it gets a
+  //! clear bad_request.
   static constexpr Tick kMaxResimulatedTicks = 60'000;
 
  private:

@@ -4,7 +4,7 @@
 
 namespace simrip {
 
-ObjectView ViewOf(const ObjectState& object, double dt) {
+ObjectView ViewOf(const ObjectState& object, const EpisodeClock& clock) {
   ObjectView view;
   view.id = object.id;
   view.properties = object.properties;
@@ -13,11 +13,11 @@ ObjectView ViewOf(const ObjectState& object, double dt) {
     view.velocity[i] = FromMicro(ToMicro(object.body.linear_velocity[i]));
   }
   view.status = object.status;
-  view.last_seen = static_cast<double>(object.last_seen) * dt;
+  view.last_seen = clock.SecondsOf(object.last_seen);
   return view;
 }
 
-ObjectView ViewOf(const ObjectRow& object, const TrackRow& row, double dt) {
+ObjectView ViewOf(const ObjectRow& object, const TrackRow& row, const EpisodeClock& clock) {
   ObjectView view;
   view.id = object.id;
   view.properties = object.properties;
@@ -26,17 +26,17 @@ ObjectView ViewOf(const ObjectRow& object, const TrackRow& row, double dt) {
     view.velocity[i] = FromMicro(row.velocity_um_s[i]);
   }
   view.status = row.status;
-  view.last_seen = static_cast<double>(row.last_seen) * dt;
+  view.last_seen = clock.SecondsOf(row.last_seen);
   return view;
 }
 
 WorldView ViewOf(const WorldState& state, const WorldModel& model) {
-  const double dt = model.dt_seconds();
+  const EpisodeClock clock(model.dt);
   WorldView view;
   view.tick = state.tick;
-  view.t = static_cast<double>(state.tick) * dt;
+  view.t = clock.SecondsOf(state.tick);
   view.objects.reserve(state.objects.size());
-  for (const ObjectState& object : state.objects) view.objects.push_back(ViewOf(object, dt));
+  for (const ObjectState& object : state.objects) view.objects.push_back(ViewOf(object, clock));
   if (state.robot) {
     const LinkPose head = ForwardKinematics(model, state.robot->joints).head;
     const Eigen::Quaterniond& q = head.orientation;

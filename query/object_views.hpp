@@ -2,6 +2,7 @@
 // Both paths round the same way (micrometres), so a track row and a re-simulation agree.
 #pragma once
 
+#include "query/episode_clock.hpp"
 #include "query/query_service.hpp"
 #include "schema/episode_rows.hpp"
 #include "world/world_model.hpp"
@@ -9,8 +10,8 @@
 
 namespace simrip {
 
-ObjectView ViewOf(const ObjectState& object, double dt);
-ObjectView ViewOf(const ObjectRow& object, const TrackRow& row, double dt);
+ObjectView ViewOf(const ObjectState& object, const EpisodeClock& clock);
+ObjectView ViewOf(const ObjectRow& object, const TrackRow& row, const EpisodeClock& clock);
 WorldView ViewOf(const WorldState& state, const WorldModel& model);
 
 }  // namespace simrip

@@ -1,6 +1,7 @@
 // SimRip — the questions the store can answer, as the server asks them.
 #pragma once
 
+#include <cstddef>
 #include <expected>
 #include <optional>
 #include <string>
@@ -72,6 +73,14 @@ struct TrackSample {
   ObjectStatus status = ObjectStatus::kVisible;
 };
 
+//! What /v1/health and bookkeeping need: cheap enough to ask on every request.
+struct EpisodeStatus {
+  std::string id;
+  Tick latest_tick = 0;
+  double t_latest = 0.0;
+  bool recording = false;
+};
+
 struct EpisodeInfo {
   std::string id;
   std::string scenario;
@@ -85,11 +94,15 @@ struct EpisodeInfo {
   std::int64_t size_bytes = 0;
 };
 
+//! A track longer than this is refused with bad_request, so one request cannot build a huge answer.
+inline constexpr std::size_t kMaxTrackSamples = 100'000;
+
 //! Answers from a stored episode. Implementations are thread-safe and never touch a live world.
 class QueryService {
  public:
   virtual ~QueryService() = default;
 
+  virtual QueryResult<EpisodeStatus> Status() const = 0;
   virtual QueryResult<EpisodeInfo> Episode() const = 0;
   virtual QueryResult<WorldView> WorldAt(TimeSpec t) const = 0;
   virtual QueryResult<ObjectAtTime> ObjectAt(ObjectId id, TimeSpec t) const = 0;

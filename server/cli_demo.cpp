@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <future>
 #include <iostream>
+#include <mutex>
+#include <optional>
 #include <thread>
 
 #include <unistd.h>
@@ -21,7 +23,7 @@ struct DemoArgs {
   std::string db;
   std::string scenario = "reference";
   std::uint64_t seed = 1;
-  double seconds = -1.0;
+  std::optional<double> seconds;
 };
 
 void PrintTour(const std::string& url, const std::string& db) {
@@ -36,9 +38,30 @@ void PrintTour(const std::string& url, const std::string& db) {
             << std::flush;
 }
 
+//! Tells the query service whether the recording still runs, whichever of the two threads
+//! gets there first: the recording may end (--seconds) before the service exists.
+class RecordingFlag {
+ public:
+  void Report(EpisodeQueries& queries) {
+    std::lock_guard lock(mutex_);
+    queries_ = &queries;
+    queries.SetRecording(!ended_);
+  }
+  void Ended() {
+    std::lock_guard lock(mutex_);
+    ended_ = true;
+    if (queries_ != nullptr) queries_->SetRecording(false);
+  }
+
+ private:
+  std::mutex mutex_;
+  EpisodeQueries* queries_ = nullptr;
+  bool ended_ = false;
+};
+
 int Demo(const DemoArgs& args) {
   InstallStopSignal();
-  auto plan = PlanFor(args.scenario, args.seed, args.seconds);
+  auto plan = PlanFor(args.scenario, args.seed, args.seconds, true);
   if (!plan) {
     std::cerr << "simrip demo: " << plan.error() << "\n";
     return kExitUsage;
@@ -52,12 +75,14 @@ int Demo(const DemoArgs& args) {
   std::promise<void> first_commit;
   auto ready = first_commit.get_future();
   std::optional<StoreError> failure;
+  RecordingFlag flag;
   std::thread recording([&] {
     bool announced = false;
     const auto done = RecordScenario(*plan, db, StopRequested(), [&](Tick) {
       if (!std::exchange(announced, true)) first_commit.set_value();
     });
     if (!done) failure = done.error();
+    flag.Ended();
     if (!announced) first_commit.set_value();
   });
   ready.wait();
@@ -73,7 +98,7 @@ int Demo(const DemoArgs& args) {
     std::cerr << "simrip demo: " << queries.error().message << "\n";
     return kExitFailure;
   }
-  (*queries)->SetRecording(true);
+  flag.Report(**queries);
   HttpServer server(**queries);
   const auto port = server.Start("127.0.0.1", args.port);
   if (!port) {
@@ -82,10 +107,9 @@ int Demo(const DemoArgs& args) {
     std::cerr << "simrip demo: " << port.error() << "\n";
     return kExitFailure;
   }
-  PrintTour("http://127.0.0.1:" + std::to_string(*port), db.string());
+  PrintTour(ServerUrl("127.0.0.1", *port), db.string());
   WaitForStop();
   recording.join();
-  (*queries)->SetRecording(false);
   server.Stop();
   if (failure) {
     std::cerr << "simrip demo: recording stopped: " << failure->message << "\n";
@@ -103,7 +127,7 @@ void AddDemoCommand(CLI::App& app, CommandRun& run) {
   command->add_option("--port", args->port, "TCP port; 0 picks a free one")->capture_default_str();
   command->add_option("--db", args->db, "the new episode file; default: a fresh file in the temporary directory");
   command->add_option("--scenario", args->scenario, "built-in scenario (see `simrip scenarios`)")->capture_default_str();
-  command->add_option("--seed", args->seed, "scenario seed")->capture_default_str();
+  command->add_option("--seed", args->seed, "scenario seed")->check(CLI::NonNegativeNumber)->capture_default_str();
   command->add_option("--seconds", args->seconds, "stop recording after this long (keeps serving); default: never");
   command->callback([&run, args] { run = [args] { return Demo(*args); }; });
 }

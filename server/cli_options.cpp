@@ -4,7 +4,8 @@
 
 namespace simrip {
 
-std::expected<RecordingPlan, std::string> PlanFor(const std::string& scenario, std::uint64_t seed, double seconds) {
+std::expected<RecordingPlan, std::string> PlanFor(const std::string& scenario, std::uint64_t seed,
+                                                  std::optional<double> seconds, bool forever_by_default) {
   const ScenarioInfo* info = nullptr;
   std::string names;
   for (const ScenarioInfo& candidate : Scenarios()) {
@@ -15,9 +16,20 @@ std::expected<RecordingPlan, std::string> PlanFor(const std::string& scenario, s
   RecordingPlan plan;
   plan.scenario = scenario;
   plan.seed = seed;
-  const double length = seconds == 0.0 ? info->default_seconds : seconds;
-  plan.ticks = length < 0.0 ? 0 : static_cast<Tick>(std::llround(length / plan.model.dt_seconds()));
+  if (!seconds && forever_by_default) return plan;  // ticks = 0: until stopped
+  const double length = seconds.value_or(info->default_seconds);
+  const double dt = plan.model.dt_seconds();
+  if (!std::isfinite(length) || length < dt || length > kMaxEpisodeSeconds) {
+    return std::unexpected("--seconds must be between " + std::to_string(dt) + " (one tick) and " +
+                           std::to_string(static_cast<long>(kMaxEpisodeSeconds)));
+  }
+  plan.ticks = static_cast<Tick>(std::llround(length / dt));
   return plan;
+}
+
+std::string ServerUrl(const std::string& address, std::uint16_t port) {
+  const bool ipv6 = address.find(':') != std::string::npos;
+  return "http://" + (ipv6 ? "[" + address + "]" : address) + ":" + std::to_string(port);
 }
 
 }  // namespace simrip

@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "recorder/scenario_recording.hpp"
 #include "server/cli_commands.hpp"
@@ -14,13 +15,13 @@ namespace {
 struct RecordArgs {
   std::string scenario;
   std::string out;
-  double seconds = 0.0;
+  std::optional<double> seconds;
   std::uint64_t seed = 1;
 };
 
 int Record(const RecordArgs& args) {
   InstallStopSignal();
-  const auto plan = PlanFor(args.scenario, args.seed, args.seconds);
+  const auto plan = PlanFor(args.scenario, args.seed, args.seconds, false);
   if (!plan) {
     std::cerr << "simrip record: " << plan.error() << "\n";
     return kExitUsage;
@@ -45,9 +46,9 @@ void AddRecordCommand(CLI::App& app, CommandRun& run) {
   auto args = std::make_shared<RecordArgs>();
   command->add_option("--scenario", args->scenario, "built-in scenario (see `simrip scenarios`)")->required();
   command->add_option("--out", args->out, "the new episode file (must not exist)")->required();
-  command->add_option("--seconds", args->seconds, "episode length; default: the scenario's own")
-      ->check(CLI::PositiveNumber);
-  command->add_option("--seed", args->seed, "scenario seed: the same seed gives the same episode");
+  command->add_option("--seconds", args->seconds, "episode length; default: the scenario's own");
+  command->add_option("--seed", args->seed, "scenario seed: the same seed gives the same episode")
+      ->check(CLI::NonNegativeNumber);
   command->callback([&run, args] { run = [args] { return Record(*args); }; });
 }
 

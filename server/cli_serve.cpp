@@ -3,6 +3,7 @@
 
 #include "query/episode_queries.hpp"
 #include "server/cli_commands.hpp"
+#include "server/cli_options.hpp"
 #include "server/http_server.hpp"
 #include "server/stop_signal.hpp"
 
@@ -29,7 +30,7 @@ int Serve(const ServeArgs& args) {
     std::cerr << "simrip serve: " << port.error() << "\n";
     return kExitFailure;
   }
-  std::cout << "listening on http://" << args.bind << ":" << *port << std::endl;
+  std::cout << "listening on " << ServerUrl(args.bind, *port) << std::endl;
   WaitForStop();
   server.Stop();
   return kExitOk;

@@ -67,7 +67,7 @@ Response Answer(const QueryResult<T>& result, Encode encode) {
 }
 
 Response Health(const QueryService& service) {
-  return Answer(service.Episode(), HealthJson);
+  return Answer(service.Status(), HealthJson);
 }
 
 Response Episodes(const QueryService& service) {
@@ -118,8 +118,11 @@ Response Track(const QueryService& service, const QueryParams& params, const std
     }
     step = *parsed;
   }
-  const QueryResult<EpisodeInfo> episode = service.Episode();
+  const QueryResult<EpisodeStatus> episode = service.Status();
   if (!episode) return ErrorResponse(episode.error());
+  if (episode->latest_tick < 0) {
+    return ErrorResponse({QueryError::Code::kAfterLatest, "the episode has no committed tick yet; ask again in a moment"});
+  }
   const double from_s = from->latest ? episode->t_latest : from->seconds;
   const double to_s = to->latest ? episode->t_latest : to->seconds;
   if (from_s > to_s) {

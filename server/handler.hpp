@@ -8,9 +8,6 @@
 
 namespace simrip {
 
-//! A track longer than this is refused with 400, so one request cannot build a huge answer.
-inline constexpr std::size_t kMaxTrackSamples = 100000;
-
 //! The track step when the request gives none: ten samples a second.
 inline constexpr double kDefaultTrackStep = 0.1;
 

@@ -45,6 +45,11 @@ nlohmann::json ObjectList(const std::vector<ObjectView>& objects) {
   return out;
 }
 
+//! null while nothing is committed: a recorder has created the file but not yet written tick 0.
+nlohmann::json LatestTime(Tick latest_tick, double t_latest) {
+  return latest_tick < 0 ? nlohmann::json(nullptr) : nlohmann::json(t_latest);
+}
+
 }  // namespace
 
 nlohmann::json ObjectJson(const ObjectView& object) {
@@ -100,17 +105,17 @@ nlohmann::json EpisodeJson(const EpisodeInfo& episode) {
           {"started_at", episode.started_at},
           {"dt", episode.dt},
           {"t_first", 0.0},  // an episode's time starts at its first tick (API.md)
-          {"t_latest", episode.t_latest},
+          {"t_latest", LatestTime(episode.latest_tick, episode.t_latest)},
           {"tick_latest", episode.latest_tick},
           {"recording", episode.recording},
           {"object_count", episode.object_count},
           {"size_bytes", episode.size_bytes}};
 }
 
-nlohmann::json HealthJson(const EpisodeInfo& episode) {
+nlohmann::json HealthJson(const EpisodeStatus& episode) {
   return {{"status", "ok"},
           {"episode", episode.id},
-          {"t_latest", episode.t_latest},
+          {"t_latest", LatestTime(episode.latest_tick, episode.t_latest)},
           {"recording", episode.recording}};
 }
 

@@ -29,6 +29,6 @@ nlohmann::json TrackJson(ObjectId id, const std::vector<TrackSample>& samples);
 nlohmann::json EpisodeJson(const EpisodeInfo& episode);
 
 //! GET /v1/health: {"status":"ok","episode","t_latest","recording"}.
-nlohmann::json HealthJson(const EpisodeInfo& episode);
+nlohmann::json HealthJson(const EpisodeStatus& episode);
 
 }  // namespace simrip

@@ -42,6 +42,12 @@ ObjectProperties GetProperties(ByteReader& in) {
   return p;
 }
 
+//! Why a record of another format cannot be read, and what to do.
+std::string OtherFormat(const char* what, std::uint8_t found, std::uint8_t known) {
+  return std::string(what) + " format " + std::to_string(found) + " is not this SimRip's (" + std::to_string(known) +
+         "): the episode was recorded by another version; replay it with that version or record it again";
+}
+
 template <typename T>
 std::expected<T, std::string> Finish(const ByteReader& in, T value, const char* what) {
   if (in.failed() || !in.at_end()) return std::unexpected(std::string("malformed ") + what);
@@ -83,7 +89,9 @@ Bytes EncodeState(const WorldState& state) {
 
 std::expected<WorldState, std::string> DecodeState(std::span<const std::uint8_t> bytes) {
   ByteReader in(bytes);
-  if (in.Get<std::uint8_t>() != kStateFormat) return std::unexpected("unknown state format");
+  if (const auto format = in.Get<std::uint8_t>(); format != kStateFormat) {
+    return std::unexpected(OtherFormat("world state", format, kStateFormat));
+  }
   WorldState state;
   state.tick = in.Get<Tick>();
   state.rng_seed = static_cast<unsigned long>(in.Get<std::uint64_t>());
@@ -147,7 +155,9 @@ Bytes EncodeInput(const TickInput& input) {
 
 std::expected<TickInput, std::string> DecodeInput(std::span<const std::uint8_t> bytes) {
   ByteReader in(bytes);
-  if (in.Get<std::uint8_t>() != kInputFormat) return std::unexpected("unknown input format");
+  if (const auto format = in.Get<std::uint8_t>(); format != kInputFormat) {
+    return std::unexpected(OtherFormat("tick input", format, kInputFormat));
+  }
   TickInput input;
   input.robot = GetOptional<RobotReading>(in);
   input.user_head = GetOptional<Vec3>(in);
@@ -215,7 +225,9 @@ Bytes EncodeModel(const WorldModel& model) {
 
 std::expected<WorldModel, std::string> DecodeModel(std::span<const std::uint8_t> bytes) {
   ByteReader in(bytes);
-  if (in.Get<std::uint8_t>() != kModelFormat) return std::unexpected("unknown world model format");
+  if (const auto format = in.Get<std::uint8_t>(); format != kModelFormat) {
+    return std::unexpected(OtherFormat("world model", format, kModelFormat));
+  }
   WorldModel model;
   model.dt = std::chrono::nanoseconds(in.Get<std::int64_t>());
   model.gravity = in.Get<double>();

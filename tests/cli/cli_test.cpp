@@ -254,12 +254,7 @@ TEST(CliRecordTest, SigintEndsALongRecordingWithAFinishedEpisode) {
   EXPECT_EQ(reader->Inputs(1, latest).size(), static_cast<std::size_t>(latest));
 }
 
-// Fails: PlanFor rounds --seconds to ticks and 0 ticks means "until stopped", so
-// `record --seconds 0.004` records forever (444k ticks, 55 MB in 5 s here); `--seconds nan`
-// passes CLI::PositiveNumber and `--seconds 1e300` overflows llround, and both "succeed" with
-// an empty 0-tick episode. Disabled to keep the suite green; run with
-// --gtest_also_run_disabled_tests.
-TEST(CliRecordTest, DISABLED_SecondsThatGiveNoWholeTickAreRefused) {
+TEST(CliRecordTest, SecondsThatGiveNoWholeTickAreRefused) {
   for (const char* seconds : {"0.004", "nan", "1e300"}) {
     SCOPED_TRACE(seconds);
     TempEpisodePath out("cli-seconds");
@@ -570,10 +565,7 @@ TEST_F(CliDemoTest, SigintDuringTheRecordingLeavesAFinishedEpisodeOfWhatWasRecor
   EXPECT_LT(reader->LatestTick(), 3000) << "stopped long before its 30 s";
 }
 
-// Fails: cli_demo.cpp calls SetRecording(false) only after Ctrl-C, so /v1/health keeps saying
-// "recording": true for as long as the demo serves after its --seconds ran out. Disabled to
-// keep the suite green; run with --gtest_also_run_disabled_tests.
-TEST_F(CliDemoTest, DISABLED_HealthSaysNotRecordingOnceTheRecordingHasEnded) {
+TEST_F(CliDemoTest, HealthSaysNotRecordingOnceTheRecordingHasEnded) {
   ASSERT_NO_FATAL_FAILURE(Start());
   ASSERT_TRUE(PollUntil(milliseconds(10000), [&] { return OpenReader(db_.path())->Finished(); }))
       << "the recording never finished";

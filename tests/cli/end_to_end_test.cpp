@@ -26,6 +26,7 @@ using testing::ExpectError;
 using testing::Get;
 
 constexpr double kDt = 0.01;
+const EpisodeClock kClock{std::chrono::milliseconds(10)};
 constexpr Tick kTicks = 700;       // 7 s: the ball leaves at 1.5 s and is seen again at 6 s
 constexpr Tick kLateTick = 250;    // when o4, the late arrival, first appears
 constexpr Tick kBallLeaves = 150;  // leave_return: o1 reported out of view
@@ -93,7 +94,7 @@ testing::LiveEpisode* EndToEndTest::live_ = nullptr;
 
 //! The answer's position and velocity are the live state's, rounded to micrometres.
 void ExpectLivePosition(const json& answer, const ObjectState& live) {
-  const ObjectView view = ViewOf(live, kDt);
+  const ObjectView view = ViewOf(live, kClock);
   EXPECT_EQ(JsonVec3(answer["position"]), view.position) << answer.dump();
   EXPECT_EQ(JsonVec3(answer["velocity"]), view.velocity) << answer.dump();
   // And independently of ViewOf: within half a micrometre of the unrounded live body.
@@ -212,7 +213,7 @@ TEST_F(EndToEndTest, TheTrackFollowsTheBallOutOfViewAndBack) {
     SCOPED_TRACE("tick " + std::to_string(tick));
     EXPECT_EQ(samples[i]["tick"], tick);
     const ObjectState live = LiveObject(1, tick);
-    EXPECT_EQ(JsonVec3(samples[i]["position"]), ViewOf(live, kDt).position);
+    EXPECT_EQ(JsonVec3(samples[i]["position"]), ViewOf(live, kClock).position);
     const bool away = tick >= kBallLeaves && tick < kBallBack;
     EXPECT_EQ(samples[i]["status"], away ? "out_of_view" : "visible");
   }
@@ -232,7 +233,7 @@ TEST_F(EndToEndTest, TheStatusChangesOnTheExactTicksOffTheGrid) {
   EXPECT_EQ(returning[2]["tick"], kBallBack);
   EXPECT_EQ(returning[2]["status"], "visible");
   for (const json& sample : returning) {
-    EXPECT_EQ(JsonVec3(sample["position"]), ViewOf(LiveObject(1, sample["tick"]), kDt).position);
+    EXPECT_EQ(JsonVec3(sample["position"]), ViewOf(LiveObject(1, sample["tick"]), kClock).position);
   }
 }
 
@@ -267,11 +268,7 @@ TEST_F(EndToEndTest, EpisodesAndHealthDescribeTheFinishedRecording) {
   EXPECT_EQ(Ok("/v1/health")["recording"], true);
 }
 
-// Fails: EpisodeClock::SecondsOf multiplies (tick * 0.01), so tick 70 is sent as
-// "t":0.7000000000000001 (and /v1/health's t_latest likewise while a demo records): a client
-// comparing with 0.7 misses it. FromMicro was changed to divide for the same reason. Disabled
-// to keep the suite green; run with --gtest_also_run_disabled_tests.
-TEST_F(EndToEndTest, DISABLED_EveryTimeIsTheDoubleNearestItsTicksDecimal) {
+TEST_F(EndToEndTest, EveryTimeIsTheDoubleNearestItsTicksDecimal) {
   const json samples = Ok("/v1/objects/o1/track?from=0.01&to=7&step=0.01")["samples"];
   ASSERT_EQ(samples.size(), 700u);
   int wrong = 0;
@@ -344,7 +341,7 @@ TEST_F(GrowingEpisodeTest, TheSameServiceSeesNewCommitsWithoutReopening) {
   ASSERT_EQ(answer.status, 200) << answer.body;
   const json body = json::parse(answer.body);
   EXPECT_EQ(body["tick"], 150);
-  EXPECT_EQ(JsonVec3(body["position"]), ViewOf(*live_[150].Find(1), kDt).position);
+  EXPECT_EQ(JsonVec3(body["position"]), ViewOf(*live_[150].Find(1), kClock).position);
   ExpectError(Get(*queries_, "/v1/objects/o2?t=1.49"), 404, "not_yet_seen", "t=1.50");
   EXPECT_EQ(json::parse(Get(*queries_, "/v1/objects/o2?t=latest").body)["tick"], 200);
   EXPECT_EQ(json::parse(Get(*queries_, "/v1/episodes").body)["episodes"][0]["object_count"], 2);
@@ -360,19 +357,14 @@ TEST_F(GrowingEpisodeTest, AReplayedTickStaysRightAsTheFileGrowsUnderIt) {
   for (Tick tick : {155, 255, 333, 400}) {
     const json body = json::parse(Get(*queries_, "/v1/objects/o1?t=" + SecondsText(tick)).body);
     EXPECT_EQ(body["tick"], tick) << body.dump();
-    EXPECT_EQ(JsonVec3(body["position"]), ViewOf(*live_[tick].Find(1), kDt).position) << tick;
+    EXPECT_EQ(JsonVec3(body["position"]), ViewOf(*live_[tick].Find(1), kClock).position) << tick;
   }
   ASSERT_TRUE(recorder_->Finish().has_value());
   EXPECT_EQ(Health()["t_latest"], 4.0);
   EXPECT_EQ(json::parse(Get(*queries_, "/v1/objects/o2?t=latest").body)["tick"], 400);
 }
 
-// Fails: a file whose writer has not committed yet (latest_tick -1: between EpisodeWriter::Create
-// and the recorder's first Commit(0), which `serve` can race) answers /v1/health with
-// t_latest -0.01, /v1/world?t=latest with 500 "no keyframe at or before tick -1", and t=0 with
-// "the episode ends at t=-0.01; use t<=-0.01". Disabled to keep the suite green; run with
-// --gtest_also_run_disabled_tests.
-TEST(EmptyEpisodeTest, DISABLED_AnEpisodeWithNothingCommittedAnswersWithoutNegativeTimesOr500s) {
+TEST(EmptyEpisodeTest, AnEpisodeWithNothingCommittedAnswersWithoutNegativeTimesOr500s) {
   testing::TempEpisodePath path("nothing-committed");
   auto writer = EpisodeWriter::Create(path.path(), MetaFor(RecordingPlan{}));
   ASSERT_TRUE(writer.has_value()) << writer.error().message;

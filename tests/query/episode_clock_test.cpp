@@ -9,7 +9,7 @@ namespace simrip {
 namespace {
 
 TEST(EpisodeClockTest, DecimalTimesLandOnTheirTicks) {
-  const EpisodeClock clock(0.01);
+  const EpisodeClock clock(std::chrono::milliseconds(10));
   EXPECT_EQ(clock.Resolve(TimeSpec::At(0.07), 1000).value(), 7);
   EXPECT_EQ(clock.Resolve(TimeSpec::At(0.29), 1000).value(), 29);
   EXPECT_EQ(clock.Resolve(TimeSpec::At(0.0), 1000).value(), 0);
@@ -19,7 +19,7 @@ TEST(EpisodeClockTest, DecimalTimesLandOnTheirTicks) {
 }
 
 TEST(EpisodeClockTest, TimesOutsideTheEpisodeSayWhy) {
-  const EpisodeClock clock(0.01);
+  const EpisodeClock clock(std::chrono::milliseconds(10));
   EXPECT_EQ(clock.Resolve(TimeSpec::At(-0.01), 1000).error().code, QueryError::Code::kBeforeHistory);
   const auto after = clock.Resolve(TimeSpec::At(10.01), 1000);
   EXPECT_EQ(after.error().code, QueryError::Code::kAfterLatest);
@@ -31,8 +31,21 @@ TEST(EpisodeClockTest, TimesOutsideTheEpisodeSayWhy) {
   EXPECT_EQ(clock.Resolve(TimeSpec::At(INFINITY), 1000).error().code, QueryError::Code::kBadRequest);
 }
 
+TEST(EpisodeClockTest, TickTimesAreTheDoublesNearestTheirDecimals) {
+  const EpisodeClock clock(std::chrono::milliseconds(10));
+  EXPECT_EQ(clock.SecondsOf(70), 0.7);
+  EXPECT_EQ(clock.SecondsOf(29), 0.29);
+  EXPECT_EQ(clock.SecondsOf(360000), 3600.0);
+}
+
+TEST(EpisodeClockTest, AnEpisodeWithNoCommittedTickAnswersNoTime) {
+  const EpisodeClock clock(std::chrono::milliseconds(10));
+  EXPECT_EQ(clock.Resolve(TimeSpec::Latest(), -1).error().code, QueryError::Code::kAfterLatest);
+  EXPECT_EQ(clock.Resolve(TimeSpec::At(0.0), -1).error().code, QueryError::Code::kAfterLatest);
+}
+
 TEST(EpisodeClockTest, StepsRoundToWholeTicksOfAtLeastOne) {
-  const EpisodeClock clock(0.01);
+  const EpisodeClock clock(std::chrono::milliseconds(10));
   EXPECT_EQ(clock.StepTicks(0.1), 10);
   EXPECT_EQ(clock.StepTicks(0.0001), 1);
   EXPECT_EQ(clock.StepTicks(0.026), 3);

@@ -29,7 +29,7 @@ class EpisodeQueriesTest : public ::testing::Test {
     queries_ = std::move(EpisodeQueries::Open(path_.path()).value());
   }
   ObjectView LiveView(ObjectId id, Tick tick) const {
-    return ViewOf(*DecodeState(live_.states[tick]).value().Find(id), 0.01);
+    return ViewOf(*DecodeState(live_.states[tick]).value().Find(id), EpisodeClock(WorldModel{}.dt));
   }
 
   testing::TempEpisodePath path_{"queries"};
@@ -53,8 +53,13 @@ TEST_F(EpisodeQueriesTest, TheEpisodeDescribesItself) {
   EXPECT_EQ(info.object_count, 2u);
   EXPECT_FALSE(info.recording);
   EXPECT_GT(info.size_bytes, 0);
+  const EpisodeStatus status = queries_->Status().value();
+  EXPECT_EQ(status.id, info.id);
+  EXPECT_EQ(status.latest_tick, 400);
+  EXPECT_FALSE(status.recording);
   queries_->SetRecording(true);
   EXPECT_TRUE(queries_->Episode().value().recording);
+  EXPECT_TRUE(queries_->Status().value().recording);
 }
 
 TEST_F(EpisodeQueriesTest, WhereWasXAtTMatchesTheLiveWorldOnAndOffTheGrid) {

@@ -63,6 +63,11 @@ std::optional<ObjectView> FakeQueryService::ObjectAtTick(ObjectId id, Tick tick)
   return std::nullopt;
 }
 
+QueryResult<EpisodeStatus> FakeQueryService::Status() const {
+  if (auto error = Check({.method = "Status"})) return std::unexpected(*error);
+  return EpisodeStatus{"ep-test", static_cast<Tick>(std::llround(t_latest / kDt)), t_latest, true};
+}
+
 QueryResult<EpisodeInfo> FakeQueryService::Episode() const {
   if (auto error = Check({.method = "Episode"})) return std::unexpected(*error);
   EpisodeInfo info;
@@ -146,7 +151,7 @@ std::vector<FakeQueryService::Call> FakeQueryService::Calls() const {
 
 std::vector<FakeQueryService::Call> FakeQueryService::QueryCalls() const {
   std::vector<Call> calls = Calls();
-  std::erase_if(calls, [](const Call& call) { return call.method == "Episode"; });
+  std::erase_if(calls, [](const Call& call) { return call.method == "Episode" || call.method == "Status"; });
   return calls;
 }
 

@@ -17,7 +17,7 @@ class FakeQueryService : public QueryService {
  public:
   //! One call the handler made, with the arguments it passed.
   struct Call {
-    std::string method;  //!< "Episode", "WorldAt", "ObjectAt", "Track"
+    std::string method;  //!< "Status", "Episode", "WorldAt", "ObjectAt", "Track"
     ObjectId id = 0;
     TimeSpec t{};   //!< WorldAt/ObjectAt time; Track's from
     TimeSpec to{};  //!< Track only
@@ -29,6 +29,7 @@ class FakeQueryService : public QueryService {
   bool with_robot = true;          //!< whether WorldAt reports a robot and a user
   double t_latest = 10.0;
 
+  QueryResult<EpisodeStatus> Status() const override;
   QueryResult<EpisodeInfo> Episode() const override;
   QueryResult<WorldView> WorldAt(TimeSpec t) const override;
   QueryResult<ObjectAtTime> ObjectAt(ObjectId id, TimeSpec t) const override;
@@ -36,7 +37,7 @@ class FakeQueryService : public QueryService {
                                               double step) const override;
 
   std::vector<Call> Calls() const;
-  //! The calls other than Episode(), which the handler uses for bookkeeping.
+  //! The calls other than Status() and Episode(), which the handler uses for bookkeeping.
   std::vector<Call> QueryCalls() const;
 
  private:

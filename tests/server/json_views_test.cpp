@@ -113,7 +113,7 @@ TEST(JsonViewsTest, EpisodeKeepsLargeSeedsExact) {
 }
 
 TEST(JsonViewsTest, HealthIsOkWithEpisodeAndRange) {
-  EpisodeInfo info;
+  EpisodeStatus info;
   info.id = "e1";
   info.t_latest = 3.5;
   info.recording = false;

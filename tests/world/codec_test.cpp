@@ -71,6 +71,15 @@ TEST(CodecTest, HostileCountsDoNotAllocate) {
   EXPECT_FALSE(DecodeState(hostile).has_value());
 }
 
+TEST(CodecTest, AnotherFormatSaysWhatToDo) {
+  Bytes model = EncodeModel(WorldModel{});
+  model[0] = 99;
+  const auto decoded = DecodeModel(model);
+  ASSERT_FALSE(decoded.has_value());
+  EXPECT_NE(decoded.error().find("format 99"), std::string::npos) << decoded.error();
+  EXPECT_NE(decoded.error().find("another version"), std::string::npos) << decoded.error();
+}
+
 TEST(CodecTest, ModelWithZeroTickIsRejected) {
   WorldModel model;
   model.dt = std::chrono::nanoseconds(0);
