@@ -9,7 +9,9 @@ set(SIMRIP_TEST_LIBS simrip_server simrip_recorder SQLite::SQLite3)
 simrip_test(simrip_cli_tests
   child_process.cpp
   http_client.cpp
-  cli_test.cpp
+  cli_record_test.cpp
+  cli_serve_test.cpp
+  cli_demo_test.cpp
 )
 # The tests spawn the binary they are about: build it first and tell them where it is.
 add_dependencies(simrip_cli_tests simrip)

@@ -1,0 +1,138 @@
+// SimRip tests — `simrip demo` from outside: recording live while serving, stopping cleanly.
+#include "tests/cli/cli_support.hpp"
+
+namespace simrip {
+namespace {
+
+using namespace cli_testing;  // NOLINT: the shared helpers of these tests
+
+// --- demo ---------------------------------------------------------------------------------
+
+class CliDemoTest : public ::testing::Test {
+ protected:
+  //! Starts `demo` recording one second of bounce into `db_` and reads its tour.
+  void Start() {
+    demo_ = std::make_unique<ChildProcess>(Simrip(
+        {"demo", "--port", "0", "--db", db_.path(), "--scenario", "bounce", "--seconds", "1"}));
+    const std::optional<std::string> first = demo_->ReadLine(kStartTimeout);
+    ASSERT_TRUE(first.has_value()) << "no listening line; " << demo_->Wait(kExitTimeout).err;
+    const auto port = ListeningPort(*first);
+    ASSERT_TRUE(port.has_value()) << "the first line should be the listening line: '" << *first << "'";
+    port_ = *port;
+    // The rest of the tour: where it records, then example queries against this very port.
+    for (std::optional<std::string> line; (line = demo_->ReadLine(milliseconds(2000)));) {
+      tour_ += *line + "\n";
+      if (line->find("/v1/world") != std::string::npos) break;
+    }
+  }
+
+  std::optional<json> Health() {
+    const auto reply = testing::HttpGet(port_, "/v1/health");
+    if (!reply || reply->status != 200) return std::nullopt;
+    return JsonOf(*reply);
+  }
+
+  TempEpisodePath db_{"cli-demo"};
+  std::unique_ptr<ChildProcess> demo_;
+  std::uint16_t port_ = 0;
+  std::string tour_;
+};
+
+TEST_F(CliDemoTest, RecordsLiveWhileServingAndStopsCleanlyOnSigint) {
+  ASSERT_NO_FATAL_FAILURE(Start());
+  EXPECT_NE(tour_.find("recording into " + db_.path().string()), std::string::npos) << tour_;
+  const std::string url = "http://127.0.0.1:" + std::to_string(port_);
+  EXPECT_NE(tour_.find(url + "/v1/health"), std::string::npos) << tour_;
+  EXPECT_NE(tour_.find(url + "/v1/objects"), std::string::npos) << tour_;
+
+  const std::optional<json> early = Health();
+  ASSERT_TRUE(early.has_value());
+  EXPECT_EQ((*early)["recording"], true);
+  // Recording runs at real time, so a second of episode is still far from done.
+  EXPECT_LT((*early)["t_latest"].get<double>(), 1.0) << early->dump();
+
+  double last = 0.0;
+  const bool reached_end = PollUntil(milliseconds(10000), [&] {
+    const std::optional<json> health = Health();
+    if (!health) return false;
+    const double t = (*health)["t_latest"];
+    EXPECT_GE(t, last) << "t_latest went backwards";
+    EXPECT_LE(t, 1.0) << "recorded past --seconds";
+    last = t;
+    return t == 1.0;
+  });
+  ASSERT_TRUE(reached_end) << "t_latest never reached 1.0; last " << last;
+  // The recording is over but the demo keeps serving it.
+  EXPECT_TRUE(PollUntil(milliseconds(5000), [&] { return OpenReader(db_.path())->Finished(); }));
+  EXPECT_EQ(testing::HttpGet(port_, "/v1/objects/o1?t=1").value().status, 200);
+  EXPECT_EQ(testing::HttpGet(port_, "/v1/objects/o1?t=1.01").value().status, 416);
+
+  demo_->Signal(SIGINT);
+  const ChildExit done = demo_->Wait(kExitTimeout);
+  EXPECT_FALSE(done.timed_out);
+  EXPECT_EQ(done.code, 0) << done.err;
+  EXPECT_NE(done.out.find("stopped"), std::string::npos) << done.out;
+  const auto reader = OpenReader(db_.path());
+  EXPECT_TRUE(reader->Finished());
+  EXPECT_EQ(reader->LatestTick(), 100);
+  EXPECT_EQ(reader->meta().scenario, "bounce");
+  EXPECT_EQ(reader->Inputs(1, 100).size(), 100u);
+}
+
+TEST_F(CliDemoTest, SigintDuringTheRecordingLeavesAFinishedEpisodeOfWhatWasRecorded) {
+  demo_ = std::make_unique<ChildProcess>(
+      Simrip({"demo", "--port", "0", "--db", db_.path(), "--scenario", "leave_return", "--seconds", "30"}));
+  const std::optional<std::string> first = demo_->ReadLine(kStartTimeout);
+  ASSERT_TRUE(first.has_value());
+  port_ = ListeningPort(*first).value_or(0);
+  ASSERT_NE(port_, 0) << *first;
+  double seen = -1.0;
+  ASSERT_TRUE(PollUntil(milliseconds(5000), [&] {
+    const std::optional<json> health = Health();
+    if (health) seen = (*health)["t_latest"];
+    return seen >= 0.2;
+  }));
+  demo_->Signal(SIGINT);
+  const ChildExit done = demo_->Wait(kExitTimeout);
+  EXPECT_FALSE(done.timed_out);
+  EXPECT_EQ(done.code, 0) << done.err;
+  const auto reader = OpenReader(db_.path());
+  EXPECT_TRUE(reader->Finished());
+  EXPECT_GE(reader->LatestTick(), std::llround(seen * 100)) << "a tick the server had answered for was lost";
+  EXPECT_LT(reader->LatestTick(), 3000) << "stopped long before its 30 s";
+}
+
+TEST_F(CliDemoTest, HealthSaysNotRecordingOnceTheRecordingHasEnded) {
+  ASSERT_NO_FATAL_FAILURE(Start());
+  ASSERT_TRUE(PollUntil(milliseconds(10000), [&] { return OpenReader(db_.path())->Finished(); }))
+      << "the recording never finished";
+  const bool reported = PollUntil(milliseconds(2000), [&] {
+    const std::optional<json> health = Health();
+    return health && (*health)["recording"] == false;
+  });
+  EXPECT_TRUE(reported) << "the episode file is finished but /v1/health still says recording: true";
+  EXPECT_EQ(Health().value_or(json{})["t_latest"], 1.0);
+}
+
+TEST(CliDemoRefusesTest, AnExistingDbFileIsLeftAlone) {
+  TempEpisodePath existing("cli-demo-existing");
+  ASSERT_NO_FATAL_FAILURE(RecordInProcess(existing.path(), "bounce", 100));
+  const std::string bytes = FileBytes(existing.path());
+  const ChildExit done = testing::Run(Simrip(
+      {"demo", "--port", "0", "--db", existing.path(), "--scenario", "bounce", "--seconds", "1"}));
+  EXPECT_EQ(done.code, 1);
+  EXPECT_EQ(done.out.find("listening"), std::string::npos) << done.out;
+  ExpectOneLineNaming(done.err, existing.path().string());
+  ExpectUntouched(existing.path(), bytes);
+}
+
+TEST(CliDemoRefusesTest, AnUnknownScenarioIsBadUsage) {
+  TempEpisodePath db("cli-demo-unknown");
+  const ChildExit done = testing::Run(Simrip({"demo", "--port", "0", "--db", db.path(), "--scenario", "juggle"}));
+  EXPECT_EQ(done.code, 2);
+  ExpectOneLineNaming(done.err, "juggle");
+  EXPECT_FALSE(std::filesystem::exists(db.path()));
+}
+
+}  // namespace
+}  // namespace simrip

@@ -1,0 +1,191 @@
+// SimRip tests — `simrip` usage, `scenarios` and `record`, from outside: exit statuses, messages, the files written.
+#include "tests/cli/cli_support.hpp"
+
+namespace simrip {
+namespace {
+
+using namespace cli_testing;  // NOLINT: the shared helpers of these tests
+
+// --- usage and listing --------------------------------------------------------------------
+
+TEST(CliUsageTest, ScenariosListsEachBuiltInScenarioWithItsDescription) {
+  const ChildExit done = testing::Run(Simrip({"scenarios"}));
+  EXPECT_EQ(done.code, 0) << done.err;
+  EXPECT_EQ(done.err, "");
+  std::istringstream lines(done.out);
+  std::vector<std::string> listed;
+  for (std::string line; std::getline(lines, line);) listed.push_back(line);
+  ASSERT_EQ(listed.size(), 3u) << done.out;
+  const std::vector<std::string> names = {"reference", "bounce", "leave_return"};
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    EXPECT_TRUE(listed[i].starts_with(names[i] + " ")) << listed[i];
+    const auto& info = Scenarios()[i];
+    EXPECT_EQ(info.name, names[i]);
+    EXPECT_TRUE(listed[i].ends_with(" " + info.description)) << listed[i];
+  }
+  EXPECT_NE(listed[2].find("rolls out of view"), std::string::npos) << listed[2];
+}
+
+TEST(CliUsageTest, NoSubcommandIsBadUsage) {
+  const ChildExit done = testing::Run(Simrip({}));
+  EXPECT_EQ(done.code, 2);
+  EXPECT_NE(done.err.find("subcommand"), std::string::npos) << done.err;
+  EXPECT_EQ(done.out, "");
+}
+
+TEST(CliUsageTest, AnUnknownSubcommandIsBadUsage) {
+  const ChildExit done = testing::Run(Simrip({"frobnicate"}));
+  EXPECT_EQ(done.code, 2);
+  EXPECT_FALSE(done.err.empty());
+  EXPECT_EQ(done.out, "");
+}
+
+TEST(CliUsageTest, HelpOnASubcommandSucceedsAndListsItsOptions) {
+  const ChildExit done = testing::Run(Simrip({"record", "--help"}));
+  EXPECT_EQ(done.code, 0) << done.err;
+  for (const char* option : {"--scenario", "--out", "--seconds", "--seed"}) {
+    EXPECT_NE(done.out.find(option), std::string::npos) << option << " missing from:\n" << done.out;
+  }
+}
+
+// --- record -------------------------------------------------------------------------------
+
+TEST(CliRecordTest, AnUnknownScenarioIsBadUsageNamingTheValidOnes) {
+  TempEpisodePath out("cli-unknown");
+  const ChildExit done = testing::Run(Simrip({"record", "--scenario", "juggle", "--out", out.path()}));
+  EXPECT_EQ(done.code, 2);
+  ExpectOneLineNaming(done.err, "juggle");
+  for (const char* name : {"reference", "bounce", "leave_return"}) {
+    EXPECT_NE(done.err.find(name), std::string::npos) << done.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(out.path())) << "a refused recording must not create its file";
+}
+
+TEST(CliRecordTest, RecordWithoutOutIsBadUsage) {
+  const ChildExit done = testing::Run(Simrip({"record", "--scenario", "bounce"}));
+  EXPECT_EQ(done.code, 2);
+  EXPECT_NE(done.err.find("--out"), std::string::npos) << done.err;
+}
+
+TEST(CliRecordTest, NegativeSecondsAreBadUsage) {
+  TempEpisodePath out("cli-negative");
+  const ChildExit done =
+      testing::Run(Simrip({"record", "--scenario", "bounce", "--seconds", "-3", "--out", out.path()}));
+  EXPECT_EQ(done.code, 2);
+  EXPECT_NE(done.err.find("--seconds"), std::string::npos) << done.err;
+  EXPECT_FALSE(std::filesystem::exists(out.path()));
+}
+
+TEST(CliRecordTest, AnExistingFileIsNeverOverwritten) {
+  TempEpisodePath out("cli-existing");
+  const std::string precious = "someone's notes, not an episode\n";
+  WriteFile(out.path(), precious);
+  const ChildExit done =
+      testing::Run(Simrip({"record", "--scenario", "bounce", "--seconds", "1", "--out", out.path()}));
+  EXPECT_EQ(done.code, 1);
+  ExpectOneLineNaming(done.err, out.path().string());
+  EXPECT_NE(done.err.find("exists"), std::string::npos) << done.err;
+  ExpectUntouched(out.path(), precious);
+}
+
+TEST(CliRecordTest, RecordWritesAFinishedEpisodeOfTheAskedLength) {
+  TempEpisodePath out("cli-record");
+  const ChildExit done =
+      testing::Run(Simrip({"record", "--scenario", "bounce", "--seconds", "2", "--out", out.path()}));
+  ASSERT_EQ(done.code, 0) << done.err;
+  EXPECT_EQ(done.err, "");
+  EXPECT_NE(done.out.find("200 ticks"), std::string::npos) << done.out;
+  const auto reader = OpenReader(out.path());
+  EXPECT_EQ(reader->LatestTick(), 200);
+  EXPECT_TRUE(reader->Finished());
+  EXPECT_EQ(reader->meta().scenario, "bounce");
+  EXPECT_EQ(reader->meta().seed, 1u);  // the documented default
+  EXPECT_EQ(reader->Objects().size(), 6u);
+  EXPECT_EQ(reader->Inputs(1, 200).size(), 200u);
+}
+
+TEST(CliRecordTest, AnOutPathInAMissingDirectoryFailsWithOneLine) {
+  const std::filesystem::path out = std::filesystem::temp_directory_path() / "simrip-no-such-dir-x9" / "e.db";
+  const ChildExit done = testing::Run(Simrip({"record", "--scenario", "bounce", "--out", out}));
+  EXPECT_EQ(done.code, 1);
+  ExpectOneLineNaming(done.err, out.string());
+  EXPECT_EQ(done.out, "");
+}
+
+TEST(CliRecordTest, SigintEndsALongRecordingWithAFinishedEpisode) {
+  TempEpisodePath out("cli-record-sigint");
+  ChildProcess record(Simrip({"record", "--scenario", "reference", "--seconds", "3600", "--out", out.path()}));
+  // Interrupt once something is committed, well before the hour is recorded.
+  ASSERT_TRUE(PollUntil(milliseconds(10000), [&] {
+    if (!std::filesystem::exists(out.path())) return false;
+    auto reader = EpisodeReader::Open(out.path());
+    return reader && (*reader)->LatestTick() >= 100;
+  }));
+  record.Signal(SIGINT);
+  const ChildExit done = record.Wait(kExitTimeout);
+  EXPECT_FALSE(done.timed_out);
+  EXPECT_EQ(done.code, 0) << done.err;
+  const auto reader = OpenReader(out.path());
+  EXPECT_TRUE(reader->Finished());
+  const Tick latest = reader->LatestTick();
+  EXPECT_GE(latest, 100);
+  EXPECT_LT(latest, 360000);
+  // What it prints is what the file holds.
+  EXPECT_NE(done.out.find(": " + std::to_string(latest) + " ticks"), std::string::npos) << done.out;
+  EXPECT_EQ(reader->Inputs(1, latest).size(), static_cast<std::size_t>(latest));
+}
+
+TEST(CliRecordTest, SecondsThatGiveNoWholeTickAreRefused) {
+  for (const char* seconds : {"0.004", "nan", "1e300"}) {
+    SCOPED_TRACE(seconds);
+    TempEpisodePath out("cli-seconds");
+    const ChildExit done = testing::Run(
+        Simrip({"record", "--scenario", "bounce", "--seconds", seconds, "--out", out.path()}), milliseconds(3000));
+    EXPECT_FALSE(done.timed_out) << "still recording after 3 s";
+    EXPECT_EQ(done.code, 2) << done.out << done.err;
+  }
+}
+
+//! Everything that determines an episode's content: every keyframe and the whole input log.
+struct EpisodeContent {
+  std::vector<std::pair<Tick, Bytes>> keyframes;
+  std::vector<Bytes> inputs;
+  bool operator==(const EpisodeContent&) const = default;
+};
+
+EpisodeContent ContentOf(const std::filesystem::path& path, Tick ticks) {
+  const auto reader = OpenReader(path);
+  EpisodeContent content;
+  for (Tick tick = 0; tick <= ticks; tick += reader->meta().keyframe_period) {
+    content.keyframes.push_back(reader->KeyframeAtOrBefore(tick).value());
+  }
+  content.inputs = reader->Inputs(1, ticks);
+  return content;
+}
+
+void RecordWithBinary(const std::filesystem::path& out, const std::string& seed) {
+  const ChildExit done = testing::Run(
+      Simrip({"record", "--scenario", "bounce", "--seconds", "2", "--seed", seed, "--out", out}));
+  ASSERT_EQ(done.code, 0) << done.err;
+}
+
+TEST(CliRecordTest, TheSameSeedGivesTheSameEpisodeAndAnotherSeedAnother) {
+  TempEpisodePath first("cli-seed-a");
+  TempEpisodePath second("cli-seed-b");
+  TempEpisodePath other("cli-seed-c");
+  ASSERT_NO_FATAL_FAILURE(RecordWithBinary(first.path(), "7"));
+  ASSERT_NO_FATAL_FAILURE(RecordWithBinary(second.path(), "7"));
+  ASSERT_NO_FATAL_FAILURE(RecordWithBinary(other.path(), "8"));
+  const EpisodeContent a = ContentOf(first.path(), 200);
+  ASSERT_EQ(a.keyframes.size(), 5u);  // ticks 0, 50, 100, 150, 200
+  ASSERT_EQ(a.inputs.size(), 200u);
+  const EpisodeContent b = ContentOf(second.path(), 200);
+  EXPECT_TRUE(a.keyframes == b.keyframes) << "same seed, different keyframes";
+  EXPECT_TRUE(a.inputs == b.inputs) << "same seed, different inputs";
+  const EpisodeContent c = ContentOf(other.path(), 200);
+  EXPECT_NE(a.inputs.front(), c.inputs.front()) << "the seed should place the balls differently";
+  EXPECT_NE(a.keyframes.back(), c.keyframes.back());
+}
+
+}  // namespace
+}  // namespace simrip
