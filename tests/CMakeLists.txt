@@ -6,6 +6,8 @@ function(simrip_test name)
 endfunction()
 
 add_subdirectory(world)
+add_subdirectory(render)
+add_subdirectory(robot)
 add_subdirectory(schema)
 add_subdirectory(query)
 add_subdirectory(recorder)

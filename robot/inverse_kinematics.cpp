@@ -1,0 +1,214 @@
+// SimRip — damped least squares on a 6-row task: position, then the rotation that would
+// align the chosen axes (its component about an unconstrained axis is projected away).
+#include "robot/inverse_kinematics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <random>
+#include <vector>
+
+#include <Eigen/Cholesky>
+
+#include "robot/kinematics.hpp"
+
+namespace simrip {
+namespace {
+
+using Matrix67 = Eigen::Matrix<double, 6, kArmJoints>;
+using Vector6 = Eigen::Matrix<double, 6, 1>;
+
+struct Task {
+  Vector6 error = Vector6::Zero();  //!< rows 0..2 metres, 3..5 radians (unweighted)
+  Matrix67 J = Matrix67::Zero();
+  double position_error = 0.0;
+  double angle_error = 0.0;
+};
+
+using TaskFn = std::function<Task(const JointVector&)>;
+
+//! Rotation that takes `from` onto `to` (both unit), as an axis times angle.
+Eigen::Vector3d AlignmentRotation(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+  const Eigen::Vector3d c = from.cross(to);
+  const double s = c.norm();
+  const double angle = std::atan2(s, from.dot(to));
+  if (s < 1e-12) {
+    if (angle < 1e-6) return Eigen::Vector3d::Zero();
+    return from.unitOrthogonal() * angle;  // opposite: any perpendicular axis turns it round
+  }
+  return c / s * angle;
+}
+
+Task ReachTask(const ArmModel& model, const ReachTarget& target, const JointVector& q) {
+  const ArmFrames f = ForwardKinematics(model, q);
+  Task t;
+  t.J = PointJacobian(f, f.grasp_W);
+  t.error.head<3>() = target.position - f.grasp_W;
+  t.position_error = t.error.head<3>().norm();
+  Eigen::Vector3d w = Eigen::Vector3d::Zero();
+  if (target.approach) w += AlignmentRotation(f.approach(), *target.approach);
+  if (target.closing_axis) {
+    // The fingers are symmetric: close along whichever sign of the axis is nearer.
+    const Eigen::Vector3d want = f.closing_axis().dot(*target.closing_axis) >= 0 ? *target.closing_axis
+                                                                                  : Eigen::Vector3d(-*target.closing_axis);
+    w += AlignmentRotation(f.closing_axis(), want);
+  }
+  if (target.approach && !target.closing_axis) {
+    // Turning about the approach axis changes nothing asked for: leave that freedom free.
+    const Eigen::Vector3d a = f.approach();
+    const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - a * a.transpose();
+    t.J.bottomRows<3>() = P * t.J.bottomRows<3>();
+    w = P * w;
+  } else if (!target.approach && !target.closing_axis) {
+    t.J.bottomRows<3>().setZero();
+  }
+  t.error.tail<3>() = w;
+  t.angle_error = w.norm();
+  return t;
+}
+
+Task GazeTask(const ArmModel& model, const Eigen::Vector3d& point, const JointVector& q) {
+  const ArmFrames f = ForwardKinematics(model, q);
+  Task t;
+  const Eigen::Vector3d to = (point - f.X_WH.translation()).normalized();
+  const Eigen::Vector3d gaze = f.gaze();
+  const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - gaze * gaze.transpose();
+  t.J.bottomRows<3>() = P * PointJacobian(f, f.X_WH.translation()).bottomRows<3>();
+  t.error.tail<3>() = P * AlignmentRotation(gaze, to);
+  t.angle_error = std::acos(std::clamp(gaze.dot(to), -1.0, 1.0));
+  return t;
+}
+
+bool Converged(const Task& t, const IkOptions& o) {
+  return t.position_error <= o.position_tolerance && t.angle_error <= o.angle_tolerance;
+}
+
+bool AboveTable(const ArmModel& model, const JointVector& q, double min_height) {
+  const ArmFrames f = ForwardKinematics(model, q);
+  for (int i = 1; i < kArmJoints; ++i) {
+    if (f.X_WL[i].translation().z() < min_height) return false;
+  }
+  return f.X_WH.translation().z() >= min_height && f.grasp_W.z() >= min_height;
+}
+
+double Cost(const Task& t, const IkOptions& o) { return t.position_error + o.angle_weight * t.angle_error; }
+
+//! Damped least squares from `q`; returns the configuration reached and its task.
+std::pair<JointVector, Task> Descend(const ArmModel& model, const TaskFn& task, JointVector q, int iterations,
+                                     const IkOptions& o) {
+  Task t = task(q);
+  for (int it = 0; it < iterations && !Converged(t, o); ++it) {
+    Matrix67 J = t.J;
+    Vector6 e = t.error;
+    J.bottomRows<3>() *= o.angle_weight;
+    e.tail<3>() *= o.angle_weight;
+    const Eigen::Matrix<double, 6, 6> A =
+        J * J.transpose() + o.damping * o.damping * Eigen::Matrix<double, 6, 6>::Identity();
+    JointVector dq = J.transpose() * A.ldlt().solve(e);
+    const double biggest = dq.cwiseAbs().maxCoeff();
+    if (biggest > 0.3) dq *= 0.3 / biggest;  // long steps overshoot where the arm is curved
+    q = model.Clamp(q + dq);
+    t = task(q);
+  }
+  return {q, t};
+}
+
+//! A guess from the arm seen as three segments in the vertical plane through the target,
+//! rolls at zero: shoulder to joint 3, joint 3 to joint 5, joint 5 to the grasp point.
+JointVector PlanarGuess(const ArmModel& model, const ReachTarget& target, bool elbow_up) {
+  const Eigen::Vector3d from_base = target.position - model.base;
+  const double yaw = std::atan2(from_base.y(), from_base.x());
+  const Eigen::Vector3d out(std::cos(yaw), std::sin(yaw), 0.0);
+  const auto& l = model.links;
+  const double a = l[1].length + l[2].length;
+  const double b = l[3].length + l[4].length;
+  const double c = l[5].length + l[6].length + model.head_size.z() / 2.0 + model.GraspOffset();
+  const Eigen::Vector3d approach = target.approach.value_or(Eigen::Vector3d(0, 0, -1));
+  const double tool = std::atan2(approach.dot(out), approach.z());  // pitch sum that points the tool
+  const Eigen::Vector2d grasp(from_base.dot(out), from_base.z() - l[0].length);
+  const Eigen::Vector2d wrist = grasp - c * Eigen::Vector2d(std::sin(tool), std::cos(tool));
+  const double d = std::clamp(wrist.norm(), std::abs(a - b) + 1e-6, a + b - 1e-6);
+  const double inner = std::acos(std::clamp((a * a + b * b - d * d) / (2 * a * b), -1.0, 1.0));
+  const double offset = std::acos(std::clamp((a * a + d * d - b * b) / (2 * a * d), -1.0, 1.0));
+  const double toward = std::atan2(wrist.x(), wrist.y());
+  JointVector q = JointVector::Zero();
+  q[0] = yaw;
+  q[1] = elbow_up ? toward - offset : toward + offset;
+  q[3] = elbow_up ? M_PI - inner : inner - M_PI;
+  q[5] = tool - q[1] - q[3];
+  q[5] = std::remainder(q[5], 2 * M_PI);
+  return model.Clamp(q);
+}
+
+IkResult Finish(const JointVector& q, const Task& t, IkStatus status) {
+  return {status, q, t.position_error, t.angle_error};
+}
+
+IkResult Solve(const ArmModel& model, const TaskFn& task, const std::vector<JointVector>& seeds, const IkOptions& o) {
+  // Fixed restarts (a fixed generator seed), so the same question gets the same answer.
+  std::mt19937_64 rng(0x5eed);
+  JointVector best_q = model.Clamp(seeds.front());
+  Task best = task(best_q);
+  double best_cost = Cost(best, o);
+  const int starts = static_cast<int>(seeds.size()) + o.restarts;
+  for (int start = 0; start < starts; ++start) {
+    JointVector q0 = model.Clamp(seeds[std::min<std::size_t>(start, seeds.size() - 1)]);
+    if (start >= static_cast<int>(seeds.size())) {
+      for (int i = 0; i < kArmJoints; ++i) {
+        // Restarts near the middle of each range, where arms rarely fold under the table.
+        std::uniform_real_distribution<double> u(0.6 * model.joints[i].min_angle, 0.6 * model.joints[i].max_angle);
+        q0[i] = u(rng);
+      }
+    }
+    auto [q, t] = Descend(model, task, q0, o.max_iterations, o);
+    const bool valid = AboveTable(model, q, o.min_height);
+    if (Converged(t, o) && valid) return Finish(q, t, IkStatus::kSolved);
+    if (valid && Cost(t, o) < best_cost) {
+      best_q = q;
+      best = t;
+      best_cost = Cost(t, o);
+    }
+  }
+  return Finish(best_q, best, IkStatus::kNoSolutionWithinLimits);
+}
+
+}  // namespace
+
+std::string_view IkStatusName(IkStatus status) {
+  switch (status) {
+    case IkStatus::kSolved: return "solved";
+    case IkStatus::kOutOfReach: return "out_of_reach";
+    case IkStatus::kNoSolutionWithinLimits: return "no_solution_within_limits";
+  }
+  return "unknown";
+}
+
+IkResult SolveReach(const ArmModel& model, const ReachTarget& target, const JointVector& seed,
+                    const IkOptions& options) {
+  const Eigen::Vector3d shoulder = model.base + Eigen::Vector3d(0.0, 0.0, model.links[0].length);
+  const double reach = model.StraightLength() - model.links[0].length - model.gripper.finger_size.z() / 2.0;
+  const double distance = (target.position - shoulder).norm();
+  if (distance > reach) {
+    IkResult result;
+    result.status = IkStatus::kOutOfReach;
+    result.q = model.Clamp(seed);
+    result.position_error = distance - reach;
+    return result;
+  }
+  const std::vector<JointVector> seeds{seed, PlanarGuess(model, target, true), PlanarGuess(model, target, false)};
+  return Solve(model, [&](const JointVector& q) { return ReachTask(model, target, q); }, seeds, options);
+}
+
+IkResult SolveLookAt(const ArmModel& model, const Eigen::Vector3d& point_W, const JointVector& seed,
+                     const IkOptions& options) {
+  return Solve(model, [&](const JointVector& q) { return GazeTask(model, point_W, q); }, {seed}, options);
+}
+
+IkResult TrackReach(const ArmModel& model, const ReachTarget& target, const JointVector& seed, int iterations,
+                    const IkOptions& options) {
+  auto [q, t] = Descend(model, [&](const JointVector& x) { return ReachTask(model, target, x); }, seed,
+                        iterations, options);
+  return Finish(q, t, Converged(t, options) ? IkStatus::kSolved : IkStatus::kNoSolutionWithinLimits);
+}
+
+}  // namespace simrip

@@ -1,0 +1,58 @@
+// SimRip — numerical inverse kinematics: damped least squares from the current
+// configuration, then from a few fixed restarts, clamped to the joint limits.
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+#include <Eigen/Core>
+
+#include "robot/arm_model.hpp"
+
+namespace simrip {
+
+//! Where the grasp point should be, and optionally how the gripper is turned.
+struct ReachTarget {
+  Eigen::Vector3d position;                     //!< the grasp point, in W
+  std::optional<Eigen::Vector3d> approach;      //!< unit; the gripper points along it (e.g. -z: from above)
+  std::optional<Eigen::Vector3d> closing_axis;  //!< unit, ⟂ approach; the fingers close along ±it
+};
+
+enum class IkStatus {
+  kSolved,
+  kOutOfReach,              //!< farther from the shoulder than the straight arm reaches
+  kNoSolutionWithinLimits,  //!< within reach, but no configuration inside the limits fits
+};
+std::string_view IkStatusName(IkStatus status);
+
+struct IkResult {
+  IkStatus status = IkStatus::kNoSolutionWithinLimits;
+  JointVector q = JointVector::Zero();  //!< the solution, or the best configuration found
+  double position_error = 0.0;          //!< metres, at q
+  double angle_error = 0.0;             //!< radians between wanted and reached axes, at q
+  bool ok() const { return status == IkStatus::kSolved; }
+};
+
+struct IkOptions {
+  int max_iterations = 200;    //!< per start
+  int restarts = 8;            //!< extra starts after the seed
+  double damping = 0.02;       //!< λ of damped least squares, in metres
+  double position_tolerance = 2e-4;
+  double angle_tolerance = 2e-3;
+  double angle_weight = 0.2;   //!< metres per radian: trades orientation against position error
+  double min_height = 0.005;   //!< every joint and the grasp point stay this far above the table top
+};
+
+IkResult SolveReach(const ArmModel& model, const ReachTarget& target, const JointVector& seed,
+                    const IkOptions& options = {});
+
+//! Turns the head so its gaze (+x, the camera's optical axis) passes through `point_W`.
+IkResult SolveLookAt(const ArmModel& model, const Eigen::Vector3d& point_W, const JointVector& seed,
+                     const IkOptions& options = {});
+
+//! A few damped least-squares iterations from `seed`, no restarts: cheap enough for every
+//! control tick, where the previous target is an excellent start.
+IkResult TrackReach(const ArmModel& model, const ReachTarget& target, const JointVector& seed, int iterations,
+                    const IkOptions& options = {});
+
+}  // namespace simrip

@@ -1,0 +1,106 @@
+// SimRip — inverse kinematics: round trips through forward kinematics, and refusals.
+#include "robot/inverse_kinematics.hpp"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "robot/kinematics.hpp"
+
+namespace simrip {
+namespace {
+
+//! A configuration whose every joint is well above the table, so it is a fair target.
+JointVector RandomReachable(const ArmModel& arm, std::mt19937_64& rng) {
+  for (;;) {
+    JointVector q;
+    for (int i = 0; i < kArmJoints; ++i) {
+      q[i] = std::uniform_real_distribution<double>(0.8 * arm.joints[i].min_angle, 0.8 * arm.joints[i].max_angle)(rng);
+    }
+    const ArmFrames f = ForwardKinematics(arm, q);
+    bool above = f.grasp_W.z() > 0.05 && f.X_WH.translation().z() > 0.05;
+    for (int i = 1; i < kArmJoints; ++i) above = above && f.X_WL[i].translation().z() > 0.05;
+    if (above) return q;
+  }
+}
+
+TEST(InverseKinematicsTest, RoundTripsRandomReachablePosesWithApproach) {
+  const ArmModel arm = ArmModel::Ripley();
+  std::mt19937_64 rng(11);
+  int solved = 0;
+  const int trials = 50;
+  for (int trial = 0; trial < trials; ++trial) {
+    const JointVector q_true = RandomReachable(arm, rng);
+    const ArmFrames truth = ForwardKinematics(arm, q_true);
+    const ReachTarget target{truth.grasp_W, truth.approach(), std::nullopt};
+    const IkResult r = SolveReach(arm, target, JointVector::Zero());
+    if (!r.ok()) continue;
+    ++solved;
+    const ArmFrames f = ForwardKinematics(arm, r.q);
+    EXPECT_LT((f.grasp_W - truth.grasp_W).norm(), 2e-4);
+    EXPECT_LT(std::acos(std::clamp(f.approach().dot(truth.approach()), -1.0, 1.0)), 2e-3);
+    EXPECT_TRUE(arm.WithinLimits(r.q));
+  }
+  // A few true poses may be found only near a limit the restarts do not visit.
+  EXPECT_GE(solved, trials * 9 / 10);
+}
+
+TEST(InverseKinematicsTest, ReachesTableTopPointsFromAboveWithinTheAnnulusTheLinksAllow) {
+  // From above, links 5, 6, the head and fingers hang straight down, so joint 5 sits 0.21 m
+  // over the grasp point, and links 1..4 (0.47 m collinear, then 0.18 m) must span shoulder to
+  // joint 5: a horizontal distance from the base of about 0.27 m to 0.64 m at z = 0.035.
+  const ArmModel arm = ArmModel::Ripley();
+  int solved = 0, refused = 0;
+  for (double x = -0.45; x <= 0.2; x += 0.05) {
+    for (double y = -0.6; y <= 0.6; y += 0.1) {
+      const Eigen::Vector3d point(x, y, 0.035);
+      const double horizontal = (point - arm.base).head<2>().norm();
+      const IkResult r = SolveReach(arm, {point, Eigen::Vector3d(0, 0, -1), std::nullopt}, JointVector::Zero());
+      if (horizontal > 0.36 && horizontal < 0.6) {
+        EXPECT_TRUE(r.ok()) << x << "," << y << " " << IkStatusName(r.status) << " " << r.position_error;
+        EXPECT_LT(r.position_error, 2e-4);
+        solved += r.ok();
+      } else if (horizontal > 0.66) {
+        EXPECT_FALSE(r.ok()) << x << "," << y;
+        EXPECT_GT(r.position_error + r.angle_error, 1e-3);
+        refused += !r.ok();
+      }
+    }
+  }
+  EXPECT_GT(solved, 20);
+  EXPECT_GT(refused, 20);
+}
+
+TEST(InverseKinematicsTest, FullOrientationWithClosingAxis) {
+  const ArmModel arm = ArmModel::Ripley();
+  const ReachTarget target{{-0.1, 0.1, 0.05}, Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(1, 0, 0)};
+  const IkResult r = SolveReach(arm, target, JointVector::Zero());
+  ASSERT_TRUE(r.ok());
+  const ArmFrames f = ForwardKinematics(arm, r.q);
+  EXPECT_GT(std::abs(f.closing_axis().x()), 0.999);
+}
+
+TEST(InverseKinematicsTest, RejectsTargetsOutOfReach) {
+  const ArmModel arm = ArmModel::Ripley();
+  const IkResult far = SolveReach(arm, {{0.45, 0.6, 0.0}, std::nullopt, std::nullopt}, JointVector::Zero());
+  EXPECT_EQ(far.status, IkStatus::kOutOfReach);
+  EXPECT_GT(far.position_error, 0.1);
+  // Within the reach sphere but under the table top: no configuration keeps the arm above it.
+  const IkResult under = SolveReach(arm, {{-0.2, 0.0, -0.2}, std::nullopt, std::nullopt}, JointVector::Zero());
+  EXPECT_EQ(under.status, IkStatus::kNoSolutionWithinLimits);
+  EXPECT_GT(under.position_error, 0.1);
+}
+
+TEST(InverseKinematicsTest, LookAtPointsTheGazeThroughThePoint) {
+  const ArmModel arm = ArmModel::Ripley();
+  for (const Eigen::Vector3d& point : {Eigen::Vector3d(0.2, 0.3, 0.0), Eigen::Vector3d(0.0, -0.4, 0.0)}) {
+    const IkResult r = SolveLookAt(arm, point, JointVector::Zero());
+    ASSERT_TRUE(r.ok());
+    const ArmFrames f = ForwardKinematics(arm, r.q);
+    const Eigen::Vector3d to = (point - f.X_WH.translation()).normalized();
+    EXPECT_GT(f.gaze().dot(to), std::cos(3e-3));
+  }
+}
+
+}  // namespace
+}  // namespace simrip
