@@ -1,0 +1,74 @@
+// SimRip — the ground-truth tabletop: an ODE world, separate from the mental model, holding
+// the table, passive objects and Ripley as a dynamic arm driven only by joint torques.
+// The robot's side talks to it through Step (actuator command in) and sensors (out); the
+// true state is read through PlantTruth, which only tests and the scene's author use.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "plant/plant_config.hpp"
+#include "robot/body_io.hpp"
+
+namespace simrip {
+
+using PlantObjectIndex = int;  //!< order of AddObject, from 0
+
+//! The arm's parts a person's hand can push.
+enum class ArmPart : std::uint8_t { kLink0, kLink1, kLink2, kLink3, kLink4, kLink5, kLink6, kHead };
+
+class Plant {
+ public:
+  explicit Plant(const PlantConfig& config);
+  ~Plant();
+  Plant(const Plant&) = delete;
+  Plant& operator=(const Plant&) = delete;
+
+  PlantObjectIndex AddObject(const PlantObjectSpec& spec);
+
+  //! Applies `command` (clipped to the actuators' limits) for one fixed 5 ms step.
+  void Step(const ActuatorCommand& command);
+
+  //! The sensors after the latest step (before any: the initial pose, zero torques).
+  const Proprioception& sensors() const;
+
+  //! A person's hand: a force in W at a point of the part, applied during the next step only.
+  void Push(ArmPart part, const Eigen::Vector3d& force_W, const Eigen::Vector3d& point_W);
+
+  const PlantConfig& config() const;
+
+ private:
+  friend class PlantTruth;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+struct ObjectTruth {
+  Eigen::Vector3d position;
+  Eigen::Quaterniond orientation;
+  Eigen::Vector3d velocity;
+};
+
+//! The true state, which the robot cannot know. The mental model's side never uses this.
+class PlantTruth {
+ public:
+  explicit PlantTruth(const Plant& plant) : plant_(plant) {}
+
+  int object_count() const;
+  const PlantObjectSpec& object_spec(PlantObjectIndex index) const;
+  ObjectTruth object(PlantObjectIndex index) const;
+  JointVector joint_angles() const;  //!< noiseless
+  JointVector joint_rates() const;
+  Eigen::Isometry3d head_pose() const;  //!< X_WH of the head body
+  Eigen::Vector3d grasp_point() const;  //!< midway between the fingers, in W
+  double gripper_opening() const;      //!< noiseless
+  //! Each finger's total contact force on objects in the latest step.
+  std::array<double, 2> finger_forces() const;
+
+ private:
+  const Plant& plant_;
+};
+
+}  // namespace simrip

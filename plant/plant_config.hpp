@@ -1,0 +1,51 @@
+// SimRip — the description of a ground-truth tabletop: table, surface, sensor noise, objects.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "robot/arm_model.hpp"
+
+namespace simrip {
+
+enum class PlantShape : std::uint8_t { kBall, kBlock };
+
+struct TrueColour {
+  std::string name;                //!< e.g. "blue"
+  std::array<std::uint8_t, 3> rgb{};
+};
+
+//! A passive object as it really is.
+struct PlantObjectSpec {
+  std::string name;                //!< for people reading tests; not an id the robot knows
+  PlantShape shape = PlantShape::kBlock;
+  Eigen::Vector3d size{0.05, 0.05, 0.05};  //!< blocks: full edge lengths; balls: size.x() is the diameter
+  double mass = 0.1;               //!< kg
+  TrueColour colour;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();          //!< centre, in W
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+};
+
+struct PlantConfig {
+  ArmModel arm = ArmModel::Ripley();
+  JointVector initial_angles = JointVector::Zero();
+  Eigen::Vector3d table_size{0.9, 1.2, 0.05};  //!< as world/world_model.hpp; top at z = 0
+  double floor_z = -0.75;
+
+  double friction = 0.6;          //!< objects, table, links
+  double finger_friction = 1.0;   //!< rubber finger pads
+  double rolling_friction = 0.001;  //!< balls roll to a stop
+  double soft_erp = 0.2;
+  double soft_cfm = 1e-5;
+
+  // Sensor noise: Gaussian, from a seeded generator, so a seed fixes the whole run.
+  std::uint64_t seed = 1;
+  double joint_angle_noise = 2e-4;   //!< rad, one standard deviation (a 15-bit encoder's scale)
+  double joint_torque_noise = 0.02;  //!< N·m
+  double gripper_noise = 2e-4;       //!< m
+};
+
+}  // namespace simrip

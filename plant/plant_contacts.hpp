@@ -1,0 +1,63 @@
+// SimRip — the plant's collision pass: pairs collided in a fixed key order (ODE's spaces list
+// geoms in an order that depends on history), contact joints with feedback on the fingers so
+// their pressure on objects can be sensed.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <deque>
+#include <vector>
+
+#include <Eigen/Core>
+#include <ode/ode.h>
+
+#include "plant/plant_config.hpp"
+
+namespace simrip {
+
+namespace PlantKey {
+inline constexpr std::uint64_t kTable = 1;
+inline constexpr std::uint64_t kFloor = 2;
+inline constexpr std::uint64_t kFirstArm = 10;  //!< links 10..16, head 17
+inline constexpr std::uint64_t kFirstFinger = 18;  //!< 18, 19
+inline constexpr std::uint64_t kFirstObject = 100;
+inline bool IsArm(std::uint64_t key) { return key >= kFirstArm && key < kFirstObject; }
+inline bool IsFinger(std::uint64_t key) { return key == kFirstFinger || key == kFirstFinger + 1; }
+inline bool IsObject(std::uint64_t key) { return key >= kFirstObject; }
+}  // namespace PlantKey
+
+void TagPlantGeom(dGeomID geom, std::uint64_t key);
+
+class PlantContacts {
+ public:
+  PlantContacts(dWorldID world, dSpaceID space, const PlantConfig& config);
+  ~PlantContacts();
+
+  //! Finds this step's contacts and adds their joints.
+  void Collide();
+  //! After the step: each finger's summed normal force on objects. Then drops the contacts.
+  std::array<double, 2> FingerForcesAndClear();
+
+ private:
+  struct Candidate {
+    std::uint64_t key_a, key_b;
+    dGeomID a, b;
+  };
+  struct FingerContact {
+    int finger;
+    dJointFeedback* feedback;
+    Eigen::Vector3d normal;
+  };
+  static void OnNear(void* self, dGeomID a, dGeomID b);
+  void Collide(const Candidate& candidate);
+
+  dWorldID world_;
+  dSpaceID space_;
+  const PlantConfig& config_;
+  dJointGroupID group_;
+  std::vector<Candidate> candidates_;
+  std::deque<dJointFeedback> feedback_;  //!< stable addresses while ODE writes into them
+  std::vector<FingerContact> finger_contacts_;
+};
+
+}  // namespace simrip
