@@ -42,8 +42,9 @@ Eigen::Vector3d AlignmentRotation(const Eigen::Vector3d& from, const Eigen::Vect
 Task ReachTask(const ArmModel& model, const ReachTarget& target, const JointVector& q) {
   const ArmFrames f = ForwardKinematics(model, q);
   Task t;
-  t.J = PointJacobian(f, f.grasp_W);
-  t.error.head<3>() = target.position - f.grasp_W;
+  const Eigen::Vector3d tool = f.grasp_W + target.tool_offset * f.approach();
+  t.J = PointJacobian(f, tool);
+  t.error.head<3>() = target.position - tool;
   t.position_error = t.error.head<3>().norm();
   Eigen::Vector3d w = Eigen::Vector3d::Zero();
   if (target.approach) w += AlignmentRotation(f.approach(), *target.approach);

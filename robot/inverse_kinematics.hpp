@@ -16,6 +16,7 @@ struct ReachTarget {
   Eigen::Vector3d position;                     //!< the grasp point, in W
   std::optional<Eigen::Vector3d> approach;      //!< unit; the gripper points along it (e.g. -z: from above)
   std::optional<Eigen::Vector3d> closing_axis;  //!< unit, ⟂ approach; the fingers close along ±it
+  double tool_offset = 0.0;  //!< metres along the approach past the grasp point (0.03: fingertips)
 };
 
 enum class IkStatus {

@@ -1,0 +1,9 @@
+add_library(simrip_control
+  min_jerk.cpp
+  arm_controller.cpp
+  gesture.cpp
+  procedure.cpp
+  procedures.cpp
+)
+target_include_directories(simrip_control PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(simrip_control PUBLIC simrip_robot)

@@ -1,0 +1,93 @@
+// SimRip — the 5 ms loop: estimate, advance the target, IK, PD + gravity, clip.
+#include "control/arm_controller.hpp"
+
+#include <algorithm>
+
+#include "control/min_jerk.hpp"
+#include "robot/dynamics.hpp"
+#include "robot/kinematics.hpp"
+
+namespace simrip {
+
+ArmController::ArmController(const ArmModel& model, const Proprioception& first, const ControllerGains& gains)
+    : model_(model), gains_(gains), q_(first.joint_angles), q_target_(first.joint_angles) {}
+
+ActuatorCommand ArmController::Tick(const Proprioception& sensed) {
+  const double dt = kControlPeriodSeconds;
+  const JointVector rate = (sensed.joint_angles - q_) / dt;
+  v_ = gains_.velocity_filter * rate + (1.0 - gains_.velocity_filter) * v_;
+  q_ = sensed.joint_angles;
+
+  ActuatorCommand command;
+  command.gripper_force = gripper_force_;
+  const auto M = MassMatrix(model_, q_);
+  const JointVector gravity = GravityTorques(model_, q_, payload_);
+  if (mode_ == ControlMode::kTraining) {
+    command.torque = gravity - gains_.training_damping * (M * v_);
+    q_target_ = q_;
+  } else {
+    AdvanceTarget();
+    const double w = gains_.bandwidth;
+    command.torque = gravity + M * (w * w * (q_target_ - q_) + 2.0 * gains_.damping_ratio * w * (v_target_ - v_));
+  }
+  for (int i = 0; i < kArmJoints; ++i) {
+    const double limit = model_.joints[i].max_torque;
+    command.torque[i] = std::clamp(command.torque[i], -limit, limit);
+  }
+  return command;
+}
+
+void ArmController::AdvanceTarget() {
+  const double dt = kControlPeriodSeconds;
+  const JointVector before = q_target_;
+  elapsed_ = std::min(elapsed_ + dt, duration_);
+  if (mode_ == ControlMode::kCartesian) {
+    reach_ = path_(elapsed_);
+    q_target_ = TrackReach(model_, *reach_, q_target_, gains_.ik_iterations).q;
+  } else if (mode_ == ControlMode::kJoint) {
+    q_target_ = joint_path_(elapsed_);
+  }
+  v_target_ = (q_target_ - before) / dt;
+}
+
+IkResult ArmController::MoveTo(const ReachTarget& goal, double duration) {
+  const IkResult check = SolveReach(model_, goal, q_target_);
+  if (!check.ok()) return check;
+  const ArmFrames f = ForwardKinematics(model_, q_target_);
+  ReachTarget start = goal;
+  start.position = f.grasp_W + goal.tool_offset * f.approach();
+  if (goal.approach) start.approach = f.approach();
+  const CartesianPath path(start, goal, duration);
+  Follow([path](double t) { return path.At(t); }, duration);
+  return check;
+}
+
+void ArmController::Follow(std::function<ReachTarget(double)> path, double duration) {
+  mode_ = ControlMode::kCartesian;
+  path_ = std::move(path);
+  elapsed_ = 0.0;
+  duration_ = duration;
+}
+
+void ArmController::MoveJoints(const JointVector& goal, double duration) {
+  mode_ = ControlMode::kJoint;
+  reach_.reset();
+  const JointVector from = q_target_;
+  joint_path_ = [from, goal, duration](double t) -> JointVector { return from + MinJerk(t, duration) * (goal - from); };
+  elapsed_ = 0.0;
+  duration_ = duration;
+}
+
+void ArmController::Hold() {
+  mode_ = ControlMode::kHold;
+  reach_.reset();
+  elapsed_ = duration_ = 0.0;
+}
+
+void ArmController::StartTraining() {
+  mode_ = ControlMode::kTraining;
+  reach_.reset();
+  elapsed_ = duration_ = 0.0;
+}
+
+}  // namespace simrip

@@ -1,0 +1,82 @@
+// SimRip — Ripley's 5 ms motion loop: the target point moves along a smooth path, IK turns it
+// into joint targets, and an inertia-scaled PD law plus the model's gravity torques drives
+// the joints. In training mode only gravity is compensated, so a person can pose the arm.
+#pragma once
+
+#include <functional>
+#include <optional>
+
+#include "robot/arm_model.hpp"
+#include "robot/body_io.hpp"
+#include "robot/inverse_kinematics.hpp"
+
+namespace simrip {
+
+struct ControllerGains {
+  //! rad/s: closed-loop bandwidth of every joint (the PD gains are M(q)·ω², M(q)·2ζω). 20 rad/s
+  //! keeps ω·dt = 0.1, well inside what a 5 ms explicit loop holds stably.
+  double bandwidth = 20.0;
+  double damping_ratio = 1.0;
+  //! Weight of the newest finite difference in the velocity estimate (exponential filter):
+  //! angle noise differentiated at 200 Hz would otherwise dominate the damping term.
+  double velocity_filter = 0.3;
+  double training_damping = 4.0;  //!< rad/s: M(q)·this·q̇ in training mode, so a pushed arm comes to rest
+  int ik_iterations = 4;          //!< per tick, warm-started from the previous joint target
+};
+
+enum class ControlMode { kHold, kCartesian, kJoint, kTraining };
+
+class ArmController {
+ public:
+  //! Starts holding the pose `first` reports: a controller always knows where the arm is.
+  ArmController(const ArmModel& model, const Proprioception& first, const ControllerGains& gains = {});
+
+  //! One 5 ms tick: the torques (clipped to the limits) and gripper force for this period.
+  ActuatorCommand Tick(const Proprioception& sensed);
+
+  //! Moves the grasp point (or tool point) along a minimum-jerk path from the current target.
+  //! Fails, leaving the motion unchanged, when the end cannot be reached.
+  IkResult MoveTo(const ReachTarget& goal, double duration);
+  //! Follows any path of targets over [0, duration], e.g. a replayed gesture.
+  void Follow(std::function<ReachTarget(double)> path, double duration);
+  //! Moves the joints with minimum jerk to `goal` (used where the task is not a point: gaze).
+  void MoveJoints(const JointVector& goal, double duration);
+  //! Holds the current joint target.
+  void Hold();
+  //! Gravity compensation only: the arm holds any pose and yields when pushed.
+  void StartTraining();
+
+  //! N per finger: + squeezes, − holds the fingers open.
+  void SetGripperForce(double force) { gripper_force_ = force; }
+  //! A held load (kg) at the grasp point, added to gravity compensation.
+  void SetPayload(double kg) { payload_ = kg; }
+
+  bool motion_done() const { return elapsed_ >= duration_; }
+  ControlMode mode() const { return mode_; }
+  const JointVector& joint_target() const { return q_target_; }
+  const JointVector& estimated_angles() const { return q_; }
+  const JointVector& estimated_rates() const { return v_; }
+  //! The current reach target (the path's sample this tick), if moving in Cartesian space.
+  const std::optional<ReachTarget>& reach_target() const { return reach_; }
+  const ArmModel& model() const { return model_; }
+
+ private:
+  void AdvanceTarget();
+
+  ArmModel model_;
+  ControllerGains gains_;
+  JointVector q_ = JointVector::Zero();
+  JointVector v_ = JointVector::Zero();
+  JointVector q_target_ = JointVector::Zero();
+  JointVector v_target_ = JointVector::Zero();
+  ControlMode mode_ = ControlMode::kHold;
+  std::function<ReachTarget(double)> path_;
+  std::function<JointVector(double)> joint_path_;
+  std::optional<ReachTarget> reach_;
+  double elapsed_ = 0.0;
+  double duration_ = 0.0;
+  double gripper_force_ = -3.0;
+  double payload_ = 0.0;
+};
+
+}  // namespace simrip

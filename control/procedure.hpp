@@ -1,0 +1,72 @@
+// SimRip — procedures as step-wise state machines. Each tick takes the sensed state and gives
+// the actuator command; when done, an outcome says what happened or why it failed. A
+// procedure is a list of phases run in order; a phase may fail the whole procedure.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "control/arm_controller.hpp"
+
+namespace simrip {
+
+enum class ProcedureStatus { kSucceeded, kFailed };
+
+struct ProcedureOutcome {
+  ProcedureStatus status = ProcedureStatus::kSucceeded;
+  std::string reason;        //!< empty on success; else why, e.g. "out of reach: 0.12 m too far"
+  double value = 0.0;        //!< the procedure's reading, if any (weigh: payload kg)
+  double spread = 0.0;       //!< its standard deviation over the samples taken
+  bool ok() const { return status == ProcedureStatus::kSucceeded; }
+};
+
+//! What a phase tells the procedure after a tick.
+struct PhaseResult {
+  enum Kind { kContinue, kNext, kFail } kind = kContinue;
+  std::string reason;
+  std::optional<std::pair<double, double>> reading;  //!< (value, spread) for the outcome
+  static PhaseResult Continue() { return {}; }
+  static PhaseResult Next() { return {kNext, {}, std::nullopt}; }
+  static PhaseResult Fail(std::string why) { return {kFail, std::move(why), std::nullopt}; }
+};
+
+struct Phase {
+  std::string name;
+  //! Called once when the phase begins; a non-empty string fails the procedure.
+  std::function<std::string()> start;
+  //! Called each tick, with the seconds since the phase began.
+  std::function<PhaseResult(const Proprioception&, double)> tick;
+};
+
+class Procedure {
+ public:
+  Procedure(ArmController& controller, std::string name, std::vector<Phase> phases);
+
+  //! One 5 ms tick. After the outcome is set, the controller simply holds.
+  ActuatorCommand Tick(const Proprioception& sensed);
+
+  const std::optional<ProcedureOutcome>& outcome() const { return outcome_; }
+  bool done() const { return outcome_.has_value(); }
+  const std::string& name() const { return name_; }
+  //! The phase running now, for logs.
+  std::string phase() const;
+
+ private:
+  void Begin();
+  void Fail(const std::string& why);
+
+  ArmController& controller_;
+  std::string name_;
+  std::vector<Phase> phases_;
+  std::size_t current_ = 0;
+  bool begun_ = false;
+  double phase_time_ = 0.0;
+  std::pair<double, double> reading_{0.0, 0.0};
+  std::optional<ProcedureOutcome> outcome_;
+};
+
+}  // namespace simrip

@@ -1,0 +1,277 @@
+// SimRip — the procedures, each built from a few phases: moves, squeezes, opens, samples.
+#include "control/procedures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <numeric>
+
+#include "robot/dynamics.hpp"
+#include "robot/kinematics.hpp"
+
+namespace simrip {
+namespace {
+
+const Eigen::Vector3d kDown(0.0, 0.0, -1.0);
+
+//! printf-style, for failure reasons (GCC 12 has no <format>).
+std::string Format(const char* format, ...) {
+  char buffer[256];
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(buffer, sizeof buffer, format, args);
+  va_end(args);
+  return buffer;
+}
+
+std::string Describe(const IkResult& r) {
+  if (r.status == IkStatus::kOutOfReach) return Format("out of reach (%.3f m too far)", r.position_error);
+  return Format("no solution within the joint limits (best misses by %.3f m, %.3f rad)", r.position_error,
+                     r.angle_error);
+}
+
+struct WeighSamples {
+  std::vector<double> kg;
+};
+
+}  // namespace
+
+Skills::Skills(ArmController& controller, const SkillOptions& options) : controller_(controller), options_(options) {}
+
+double Skills::MoveTime(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {
+  return std::max(options_.min_move_time, (to - from).norm() / options_.speed);
+}
+
+Eigen::Vector3d Skills::TargetPoint() const {
+  return ForwardKinematics(controller_.model(), controller_.joint_target()).grasp_W;
+}
+
+Phase Skills::Move(std::string name, std::function<ReachTarget()> goal_fn) {
+  auto goal = std::make_shared<ReachTarget>();
+  auto duration = std::make_shared<double>(0.0);
+  Phase phase;
+  phase.name = std::move(name);
+  phase.start = [this, goal, duration, goal_fn]() -> std::string {
+    *goal = goal_fn();
+    const ArmFrames f = ForwardKinematics(controller_.model(), controller_.joint_target());
+    *duration = MoveTime(f.grasp_W + goal->tool_offset * f.approach(), goal->position);
+    const IkResult r = controller_.MoveTo(*goal, *duration);
+    return r.ok() ? std::string() : Describe(r);
+  };
+  phase.tick = [this, goal, duration](const Proprioception& sensed, double t) {
+    const ArmFrames f = ForwardKinematics(controller_.model(), sensed.joint_angles);
+    const double error = (f.grasp_W + goal->tool_offset * f.approach() - goal->position).norm();
+    // An unknown load sags the arm a few millimetres under PD (0.2 kg: about 6 mm).
+    const double tolerance = holding_ ? options_.loaded_settle_tolerance : options_.settle_tolerance;
+    if (controller_.motion_done() && error < tolerance &&
+        controller_.estimated_rates().norm() < 0.05) {
+      return PhaseResult::Next();
+    }
+    if (t > *duration + options_.settle_timeout) {
+      return PhaseResult::Fail(Format("did not settle: %.3f m from the target", error));
+    }
+    return PhaseResult::Continue();
+  };
+  return phase;
+}
+
+Phase Skills::Squeeze() {
+  return {"squeeze",
+          [this] {
+            controller_.SetGripperForce(options_.squeeze_force);
+            return std::string();
+          },
+          [this](const Proprioception& sensed, double t) {
+            if (t < 0.4) return PhaseResult::Continue();  // the fingers travel and the contact settles
+            if (sensed.gripper_pressure >= options_.min_pressure) return PhaseResult::Next();
+            return PhaseResult::Fail(
+                Format("closed on nothing (opening %.3f m, pressure %.2f N)", sensed.gripper_opening,
+                            sensed.gripper_pressure));
+          }};
+}
+
+Phase Skills::Open() {
+  return {"open",
+          [this] {
+            controller_.SetGripperForce(-options_.open_force);
+            return std::string();
+          },
+          [this](const Proprioception& sensed, double t) {
+            if (sensed.gripper_opening > controller_.model().gripper.max_opening - 0.003) {
+              holding_.reset();
+              return PhaseResult::Next();
+            }
+            if (t > 1.0) return PhaseResult::Fail(Format("fingers stuck at %.3f m", sensed.gripper_opening));
+            return PhaseResult::Continue();
+          }};
+}
+
+std::unique_ptr<Procedure> Skills::LookAt(const Eigen::Vector3d& point) {
+  Phase turn;
+  turn.name = "turn";
+  turn.start = [this, point]() -> std::string {
+    const IkResult r = SolveLookAt(controller_.model(), point, controller_.joint_target());
+    if (!r.ok()) return Format("cannot face the point (best gaze %.3f rad off)", r.angle_error);
+    controller_.MoveJoints(r.q, 1.0);
+    return {};
+  };
+  turn.tick = [this, point](const Proprioception& sensed, double t) {
+    const ArmFrames f = ForwardKinematics(controller_.model(), sensed.joint_angles);
+    const double off = std::acos(std::clamp(f.gaze().dot((point - f.X_WH.translation()).normalized()), -1.0, 1.0));
+    if (controller_.motion_done() && off < 0.03) return PhaseResult::Next();
+    if (t > 1.0 + options_.settle_timeout) return PhaseResult::Fail(Format("gaze %.3f rad off", off));
+    return PhaseResult::Continue();
+  };
+  return std::make_unique<Procedure>(controller_, "look_at", std::vector<Phase>{turn});
+}
+
+std::unique_ptr<Procedure> Skills::Touch(const Eigen::Vector3d& point) {
+  const double tip = controller_.model().gripper.finger_size.z() / 2.0;
+  Phase close{"close",
+              [this] {
+                controller_.SetGripperForce(options_.open_force);  // closed fingers make one probe
+                return std::string();
+              },
+              [](const Proprioception&, double) { return PhaseResult::Next(); }};
+  std::vector<Phase> phases{
+      close,
+      Move("hover", [=, this] { return ReachTarget{point + Eigen::Vector3d(0, 0, options_.hover), kDown, {}, tip}; }),
+      Move("touch", [=] { return ReachTarget{point, kDown, {}, tip}; })};
+  return std::make_unique<Procedure>(controller_, "touch", std::move(phases));
+}
+
+std::unique_ptr<Procedure> Skills::PointAt(const Eigen::Vector3d& point) {
+  Phase aim;
+  aim.name = "aim";
+  auto goal = std::make_shared<ReachTarget>();
+  aim.start = [this, point, goal]() -> std::string {
+    const ArmModel& m = controller_.model();
+    const Eigen::Vector3d shoulder = m.base + Eigen::Vector3d(0, 0, m.links[0].length + 0.15);
+    const Eigen::Vector3d along = (point - shoulder).normalized();
+    IkResult last;
+    for (double standoff : {0.25, 0.35, 0.45, 0.6}) {
+      *goal = ReachTarget{point - standoff * along, along, {}, 0.0};
+      last = controller_.MoveTo(*goal, MoveTime(TargetPoint(), goal->position));
+      if (last.ok()) return {};
+    }
+    return Describe(last);
+  };
+  aim.tick = [this, point, goal](const Proprioception& sensed, double t) {
+    const ArmFrames f = ForwardKinematics(controller_.model(), sensed.joint_angles);
+    const double off = std::acos(std::clamp(f.approach().dot((point - f.grasp_W).normalized()), -1.0, 1.0));
+    if (controller_.motion_done() && off < 0.03) return PhaseResult::Next();
+    if (t > 4.0 + options_.settle_timeout) return PhaseResult::Fail(Format("pointing %.3f rad off", off));
+    return PhaseResult::Continue();
+  };
+  return std::make_unique<Procedure>(controller_, "point_at", std::vector<Phase>{aim});
+}
+
+std::vector<Phase> Skills::GraspPhases(const Eigen::Vector3d& centre, const Eigen::Vector3d& size) {
+  const ArmModel& m = controller_.model();
+  // Low objects are held above their centre so the fingertips clear the table.
+  const double grasp_z = std::max(centre.z(), m.gripper.finger_size.z() / 2.0 + options_.fingertip_clearance);
+  const Eigen::Vector3d at(centre.x(), centre.y(), grasp_z);
+  const Eigen::Vector3d across = Eigen::Vector3d::UnitY();  // fingers close on the faces ⟂ W's y
+  Phase check{"check size",
+              [this, size, &m]() -> std::string {
+                if (size.y() > m.gripper.max_opening - 0.01) {
+                  return Format("%.3f m is too wide for the fingers", size.y());
+                }
+                return {};
+              },
+              [](const Proprioception&, double) { return PhaseResult::Next(); }};
+  Phase remember{"hold",
+                 [this, size, grasp_z, centre] {
+                   holding_ = Holding{size, grasp_z - centre.z()};
+                   return std::string();
+                 },
+                 [](const Proprioception&, double) { return PhaseResult::Next(); }};
+  return {check, Open(),
+          Move("hover", [=, this] { return ReachTarget{at + Eigen::Vector3d(0, 0, options_.hover), kDown, across}; }),
+          Move("descend", [=] { return ReachTarget{at, kDown, across}; }), Squeeze(), remember};
+}
+
+std::unique_ptr<Procedure> Skills::Grasp(const Eigen::Vector3d& centre, const Eigen::Vector3d& size) {
+  return std::make_unique<Procedure>(controller_, "grasp", GraspPhases(centre, size));
+}
+
+std::unique_ptr<Procedure> Skills::Lift(double height) {
+  Phase up = Move("lift", [this, height] {
+    ReachTarget goal{TargetPoint() + Eigen::Vector3d(0, 0, height), kDown, Eigen::Vector3d::UnitY()};
+    return goal;
+  });
+  Phase check{"check grip", nullptr, [this](const Proprioception& sensed, double) {
+                if (holding_ && sensed.gripper_pressure < options_.min_pressure) {
+                  holding_.reset();
+                  return PhaseResult::Fail("dropped the object");
+                }
+                return PhaseResult::Next();
+              }};
+  return std::make_unique<Procedure>(controller_, "lift", std::vector<Phase>{up, check});
+}
+
+std::vector<Phase> Skills::PutPhases(const Eigen::Vector3d& place) {
+  auto grasp_at = [this, place] {
+    return Eigen::Vector3d(place.x(), place.y(), place.z() + (holding_ ? holding_->grasp_height : 0.0) + 0.003);
+  };
+  Phase check{"check holding",
+              [this]() -> std::string { return holding_ ? std::string() : std::string("holding nothing"); },
+              [](const Proprioception&, double) { return PhaseResult::Next(); }};
+  return {check,
+          Move("carry",
+               [=, this] {
+                 return ReachTarget{grasp_at() + Eigen::Vector3d(0, 0, options_.hover), kDown, Eigen::Vector3d::UnitY()};
+               }),
+          Move("lower", [=] { return ReachTarget{grasp_at(), kDown, Eigen::Vector3d::UnitY()}; }), Open(),
+          Move("retreat", [=, this] {
+            return ReachTarget{grasp_at() + Eigen::Vector3d(0, 0, options_.hover), kDown, Eigen::Vector3d::UnitY()};
+          })};
+}
+
+std::unique_ptr<Procedure> Skills::Put(const Eigen::Vector3d& place) {
+  return std::make_unique<Procedure>(controller_, "put", PutPhases(place));
+}
+
+std::unique_ptr<Procedure> Skills::Release() {
+  std::vector<Phase> phases{
+      Open(), Move("back off", [this] { return ReachTarget{TargetPoint() + Eigen::Vector3d(0, 0, 0.05), kDown, {}}; })};
+  return std::make_unique<Procedure>(controller_, "release", std::move(phases));
+}
+
+std::unique_ptr<Procedure> Skills::Weigh(const Eigen::Vector3d& centre, const Eigen::Vector3d& size) {
+  std::vector<Phase> phases = GraspPhases(centre, size);
+  phases.push_back(Move("lift", [this] { return ReachTarget{TargetPoint() + Eigen::Vector3d(0, 0, 0.1), kDown, Eigen::Vector3d::UnitY()}; }));
+  auto samples = std::make_shared<WeighSamples>();
+  for (int stroke = 0; stroke < options_.weigh_strokes; ++stroke) {
+    const double dz = (stroke % 2 == 0 ? -1.0 : 1.0) * options_.weigh_stroke;
+    phases.push_back(Move("stroke", [this, dz] {
+      return ReachTarget{TargetPoint() + Eigen::Vector3d(0, 0, dz), kDown, Eigen::Vector3d::UnitY()};
+    }));
+    // Held still, the sensed torques carry gravity on the arm and the load: what the model's
+    // gravity torques leave over, projected on a unit load's torques, is the load's mass.
+    phases.push_back({"sample", nullptr, [this, samples](const Proprioception& sensed, double t) {
+                        if (t < options_.weigh_settle) return PhaseResult::Continue();
+                        const ArmModel& m = controller_.model();
+                        const JointVector unit = UnitLoadTorques(m, sensed.joint_angles);
+                        const JointVector left = sensed.joint_torques - GravityTorques(m, sensed.joint_angles);
+                        samples->kg.push_back(unit.dot(left) / unit.squaredNorm());
+                        if (t < options_.weigh_settle + options_.weigh_window) return PhaseResult::Continue();
+                        if (sensed.gripper_pressure < options_.min_pressure) return PhaseResult::Fail("dropped the object");
+                        return PhaseResult::Next();
+                      }});
+  }
+  phases.push_back({"estimate", nullptr, [samples](const Proprioception&, double) {
+                      const auto& kg = samples->kg;
+                      const double mean = std::accumulate(kg.begin(), kg.end(), 0.0) / kg.size();
+                      double square = 0.0;
+                      for (double x : kg) square += (x - mean) * (x - mean);
+                      PhaseResult r = PhaseResult::Next();
+                      r.reading = std::pair(mean, std::sqrt(square / std::max<std::size_t>(1, kg.size() - 1)));
+                      return r;
+                    }});
+  for (Phase& phase : PutPhases(centre)) phases.push_back(std::move(phase));
+  return std::make_unique<Procedure>(controller_, "weigh", std::move(phases));
+}
+
+}  // namespace simrip

@@ -1,0 +1,77 @@
+// SimRip — Ripley's procedures: look_at, touch, point_at, grasp, lift, put, release, weigh.
+// Targets are believed positions (numbers from a caller or the mental model); nothing here
+// can see the plant's truth. Objects are assumed to rest on the table (top at z = 0) with
+// their faces along W's axes.
+#pragma once
+
+#include <memory>
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "control/procedure.hpp"
+
+namespace simrip {
+
+struct SkillOptions {
+  double speed = 0.25;            //!< m/s of the target point on long moves
+  double min_move_time = 0.6;     //!< s
+  double settle_tolerance = 0.005;  //!< m: a move ends when the sensed tool point is this close
+  double loaded_settle_tolerance = 0.015;  //!< m, the same while holding an object
+  double settle_timeout = 3.0;    //!< s past a move's end before it fails
+  double squeeze_force = 10.0;    //!< N per finger while holding
+  double open_force = 3.0;        //!< N per finger holding the fingers open
+  double min_pressure = 2.0;      //!< N: less, and the fingers hold nothing
+  double hover = 0.08;            //!< m above a grasp, touch or place before descending
+  double fingertip_clearance = 0.005;  //!< m between fingertips and table when grasping low objects
+  double weigh_stroke = 0.05;     //!< m up and down while weighing
+  int weigh_strokes = 4;
+  double weigh_settle = 0.25;     //!< s after each stroke before sampling
+  double weigh_window = 0.4;      //!< s of torque samples per stroke
+};
+
+//! What the gripper is holding, as far as the robot knows.
+struct Holding {
+  Eigen::Vector3d size;       //!< believed object size
+  double grasp_height = 0.0;  //!< the grasp point's height above the object's centre
+};
+
+class Skills {
+ public:
+  explicit Skills(ArmController& controller, const SkillOptions& options = {});
+
+  //! Turns the head so the camera's optical axis passes through `point`.
+  std::unique_ptr<Procedure> LookAt(const Eigen::Vector3d& point);
+  //! Brings the closed fingertips down onto `point` (e.g. an object's top) from above.
+  std::unique_ptr<Procedure> Touch(const Eigen::Vector3d& point);
+  //! Points the closed gripper at `point` from a distance.
+  std::unique_ptr<Procedure> PointAt(const Eigen::Vector3d& point);
+  //! Opens, comes down over the object from above, squeezes; fails if it closes on nothing.
+  std::unique_ptr<Procedure> Grasp(const Eigen::Vector3d& centre, const Eigen::Vector3d& size);
+  //! Raises the grasp point by `height`; fails if the held object slips out.
+  std::unique_ptr<Procedure> Lift(double height);
+  //! Carries the held object so its centre comes to `place`, sets it down and lets go.
+  std::unique_ptr<Procedure> Put(const Eigen::Vector3d& place);
+  //! Opens the fingers and backs away upward.
+  std::unique_ptr<Procedure> Release();
+  //! Grasps, lifts, moves up and down reading joint torques, puts the object back. The
+  //! outcome's value is the load the self-model does not explain, in kg, with its spread.
+  std::unique_ptr<Procedure> Weigh(const Eigen::Vector3d& centre, const Eigen::Vector3d& size);
+
+  const std::optional<Holding>& holding() const { return holding_; }
+
+ private:
+  Phase Move(std::string name, std::function<ReachTarget()> goal);
+  Phase Squeeze();
+  Phase Open();
+  std::vector<Phase> GraspPhases(const Eigen::Vector3d& centre, const Eigen::Vector3d& size);
+  std::vector<Phase> PutPhases(const Eigen::Vector3d& place);
+  double MoveTime(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const;
+  Eigen::Vector3d TargetPoint() const;  //!< where the controller's target point is now
+
+  ArmController& controller_;
+  SkillOptions options_;
+  std::optional<Holding> holding_;
+};
+
+}  // namespace simrip

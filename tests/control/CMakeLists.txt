@@ -1,0 +1,6 @@
+set(SIMRIP_TEST_LIBS simrip_control simrip_plant)
+simrip_test(simrip_control_tests
+  min_jerk_test.cpp
+  arm_controller_test.cpp
+  procedures_test.cpp
+)

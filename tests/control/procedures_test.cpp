@@ -1,0 +1,150 @@
+// SimRip — procedures against the plant. Targets are given as believed positions; success is
+// judged on the plant's truth.
+#include "control/procedures.hpp"
+
+#include <gtest/gtest.h>
+
+#include "tests/control/plant_loop.hpp"
+
+namespace simrip {
+namespace {
+
+using testing::ReadyConfig;
+using testing::RunProcedure;
+
+const Eigen::Vector3d kBlockSize(0.05, 0.05, 0.05);
+
+PlantObjectSpec Block(const Eigen::Vector3d& centre, double mass) {
+  return {"blue block", PlantShape::kBlock, kBlockSize, mass, {"blue", {40, 60, 220}}, centre};
+}
+
+TEST(ProceduresTest, TouchBringsTheFingertipsOntoTheObjectsTop) {
+  Plant plant(ReadyConfig());
+  const Eigen::Vector3d centre(-0.15, 0.2, 0.025);
+  plant.AddObject(Block(centre, 0.1));
+  ArmController controller(plant.config().arm, plant.sensors());
+  Skills skills(controller);
+  const Eigen::Vector3d top = centre + Eigen::Vector3d(0, 0, 0.025);
+  auto touch = skills.Touch(top);
+  const ProcedureOutcome outcome = RunProcedure(plant, *touch);
+  ASSERT_TRUE(outcome.ok()) << outcome.reason;
+  const PlantTruth truth(plant);
+  const Eigen::Vector3d tips = truth.grasp_point() + truth.head_pose().linear().col(2) * 0.03;
+  std::printf("touch error %.4f m\n", (tips - top).norm());
+  EXPECT_LT((tips - top).norm(), 0.01);
+}
+
+TEST(ProceduresTest, LookAtAndPointAtAimTheCameraAndTheGripper) {
+  Plant plant(ReadyConfig());
+  ArmController controller(plant.config().arm, plant.sensors());
+  Skills skills(controller);
+  const Eigen::Vector3d point(0.2, -0.3, 0.0);
+  auto look = skills.LookAt(point);
+  ASSERT_TRUE(RunProcedure(plant, *look).ok());
+  const PlantTruth truth(plant);
+  const Eigen::Isometry3d X_WC = truth.head_pose() * plant.config().arm.camera.X_HC;
+  EXPECT_GT(X_WC.linear().col(2).dot((point - X_WC.translation()).normalized()), std::cos(0.03));
+  auto aim = skills.PointAt(point);
+  const ProcedureOutcome pointed = RunProcedure(plant, *aim);
+  ASSERT_TRUE(pointed.ok()) << pointed.reason;
+  const Eigen::Vector3d along = truth.head_pose().linear().col(2);
+  EXPECT_GT(along.dot((point - truth.grasp_point()).normalized()), std::cos(0.03));
+}
+
+TEST(ProceduresTest, OutOfReachTargetsFailWithAReason) {
+  Plant plant(ReadyConfig());
+  ArmController controller(plant.config().arm, plant.sensors());
+  Skills skills(controller);
+  auto touch = skills.Touch({0.4, 0.5, 0.02});
+  const ProcedureOutcome outcome = RunProcedure(plant, *touch);
+  EXPECT_FALSE(outcome.ok());
+  EXPECT_NE(outcome.reason.find("out of reach"), std::string::npos) << outcome.reason;
+}
+
+TEST(ProceduresTest, GraspLiftPutAndReleaseMoveTheObject) {
+  Plant plant(ReadyConfig());
+  const Eigen::Vector3d centre(-0.2, -0.15, 0.025);
+  const PlantObjectIndex block = plant.AddObject(Block(centre, 0.15));
+  ArmController controller(plant.config().arm, plant.sensors());
+  Skills skills(controller);
+  const PlantTruth truth(plant);
+
+  auto grasp = skills.Grasp(centre, kBlockSize);
+  ProcedureOutcome outcome = RunProcedure(plant, *grasp);
+  ASSERT_TRUE(outcome.ok()) << outcome.reason;
+  const double grip_to_object = truth.grasp_point().z() - truth.object(block).position.z();
+
+  auto lift = skills.Lift(0.1);
+  outcome = RunProcedure(plant, *lift);
+  ASSERT_TRUE(outcome.ok()) << outcome.reason;
+  EXPECT_GT(truth.object(block).position.z(), centre.z() + 0.09);  // it rose with the gripper
+  EXPECT_NEAR(truth.grasp_point().z() - truth.object(block).position.z(), grip_to_object, 0.005);
+
+  const Eigen::Vector3d place(-0.1, 0.15, 0.025);
+  auto put = skills.Put(place);
+  outcome = RunProcedure(plant, *put);
+  ASSERT_TRUE(outcome.ok()) << outcome.reason;
+  for (int i = 0; i < 100; ++i) plant.Step(controller.Tick(plant.sensors()));
+  const double error = (truth.object(block).position - place).norm();
+  std::printf("put error %.4f m\n", error);
+  EXPECT_LT(error, 0.02);
+  EXPECT_FALSE(skills.holding().has_value());
+}
+
+TEST(ProceduresTest, GraspingNothingFails) {
+  Plant plant(ReadyConfig());
+  ArmController controller(plant.config().arm, plant.sensors());
+  Skills skills(controller);
+  auto grasp = skills.Grasp({-0.2, 0.0, 0.025}, kBlockSize);
+  const ProcedureOutcome outcome = RunProcedure(plant, *grasp);
+  EXPECT_FALSE(outcome.ok());
+  EXPECT_NE(outcome.reason.find("closed on nothing"), std::string::npos) << outcome.reason;
+}
+
+ProcedureOutcome WeighOnce(std::uint64_t seed, double mass) {
+  Plant plant(ReadyConfig(seed));
+  const Eigen::Vector3d centre(-0.15, 0.1, 0.025);
+  plant.AddObject(Block(centre, mass));
+  ArmController controller(plant.config().arm, plant.sensors());
+  Skills skills(controller);
+  auto weigh = skills.Weigh(centre, kBlockSize);
+  return RunProcedure(plant, *weigh, 30.0);
+}
+
+TEST(ProceduresTest, WeighTellsADoubleMassBlockFromItsLookAlike) {
+  // 20 seeds; each seed also changes the sensor noise. The spread is per torque sample.
+  int told = 0;
+  const int seeds = 20;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const ProcedureOutcome light = WeighOnce(seed, 0.1);
+    const ProcedureOutcome heavy = WeighOnce(seed + 1000, 0.2);
+    ASSERT_TRUE(light.ok()) << light.reason;
+    ASSERT_TRUE(heavy.ok()) << heavy.reason;
+    std::printf("seed %d: light %.4f ± %.4f kg, heavy %.4f ± %.4f kg\n", seed, light.value, light.spread, heavy.value,
+                heavy.spread);
+    told += heavy.value > light.value;
+  }
+  EXPECT_GE(told, seeds * 95 / 100);
+}
+
+TEST(ProceduresTest, SameSeedGivesIdenticalSensorStreams) {
+  auto stream = [](std::uint64_t seed) {
+    Plant plant(ReadyConfig(seed));
+    const Eigen::Vector3d centre(-0.2, -0.15, 0.025);
+    plant.AddObject(Block(centre, 0.1));
+    ArmController controller(plant.config().arm, plant.sensors());
+    Skills skills(controller);
+    auto grasp = skills.Grasp(centre, kBlockSize);
+    std::vector<Proprioception> sensed;
+    for (int i = 0; i < 800; ++i) {
+      plant.Step(grasp->Tick(plant.sensors()));
+      sensed.push_back(plant.sensors());
+    }
+    return sensed;
+  };
+  EXPECT_EQ(stream(3), stream(3));
+  EXPECT_NE(stream(3), stream(4));
+}
+
+}  // namespace
+}  // namespace simrip
