@@ -1,0 +1,60 @@
+// SimRip — cost of Ripley's 5 ms loop: the controller's tick, the plant's step, and both
+// together, so "plant + control headless as a multiple of real time" is 5 ms / (step + tick).
+#include <benchmark/benchmark.h>
+
+#include "control/arm_controller.hpp"
+#include "control/procedures.hpp"
+#include "plant/plant.hpp"
+#include "robot/inverse_kinematics.hpp"
+
+namespace simrip {
+namespace {
+
+PlantConfig Ready() {
+  PlantConfig config;
+  config.initial_angles = SolveReach(config.arm, {{-0.15, 0.0, 0.2}, Eigen::Vector3d(0, 0, -1), Eigen::Vector3d::UnitY()},
+                                     JointVector::Zero()).q;
+  return config;
+}
+
+//! The controller alone, tracking a Cartesian path (IK every tick), on a fixed sensed state.
+void BM_ControllerTick(benchmark::State& state) {
+  Plant plant(Ready());
+  ArmController controller(plant.config().arm, plant.sensors());
+  controller.MoveTo({{-0.1, 0.2, 0.1}, Eigen::Vector3d(0, 0, -1), std::nullopt}, 1e9);
+  for (auto _ : state) benchmark::DoNotOptimize(controller.Tick(plant.sensors()));
+}
+BENCHMARK(BM_ControllerTick);
+
+//! The plant alone: arm, table and a block under the fingers, stepped with fixed torques.
+void BM_PlantStep(benchmark::State& state) {
+  Plant plant(Ready());
+  plant.AddObject({"block", PlantShape::kBlock, {0.05, 0.05, 0.05}, 0.1, {}, {-0.15, 0.0, 0.025}});
+  ArmController controller(plant.config().arm, plant.sensors());
+  const ActuatorCommand hold = controller.Tick(plant.sensors());
+  for (auto _ : state) plant.Step(hold);
+}
+BENCHMARK(BM_PlantStep);
+
+//! A whole weighing (grasp, lift, strokes, put back) in the plant: per 5 ms period.
+void BM_WeighLoop(benchmark::State& state) {
+  std::int64_t ticks = 0;
+  for (auto _ : state) {
+    Plant plant(Ready());
+    plant.AddObject({"block", PlantShape::kBlock, {0.05, 0.05, 0.05}, 0.1, {}, {-0.15, 0.1, 0.025}});
+    ArmController controller(plant.config().arm, plant.sensors());
+    Skills skills(controller);
+    auto weigh = skills.Weigh({-0.15, 0.1, 0.025}, {0.05, 0.05, 0.05});
+    while (!weigh->done() && plant.sensors().tick < 6000) plant.Step(weigh->Tick(plant.sensors()));
+    ticks += plant.sensors().tick;
+  }
+  state.SetItemsProcessed(ticks);
+  state.counters["real_time_multiple"] = benchmark::Counter(
+      static_cast<double>(ticks) * 0.005, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_WeighLoop)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace simrip
+
+BENCHMARK_MAIN();
