@@ -7,6 +7,8 @@ endfunction()
 
 set(SIMRIP_BENCH_LIBS simrip_world PkgConfig::ODE)
 simrip_bench(world_bench world_bench.cpp)
+set(SIMRIP_BENCH_LIBS simrip_render)
+simrip_bench(render_bench render_bench.cpp)
 set(SIMRIP_BENCH_LIBS simrip_schema SQLite::SQLite3)
 simrip_bench(store_bench store_bench.cpp)
 set(SIMRIP_BENCH_LIBS simrip_recorder)

@@ -6,6 +6,7 @@ function(simrip_test name)
 endfunction()
 
 add_subdirectory(world)
+add_subdirectory(render)
 add_subdirectory(robot)
 add_subdirectory(plant)
 add_subdirectory(control)

@@ -1,0 +1,10 @@
+# SimRip — software renderer: plain-value scenes through a pinhole camera into cv::Mat images.
+add_library(simrip_render
+  scene.cpp
+  camera.cpp
+  check.cpp
+  screen_rect.cpp
+  render.cpp
+)
+target_include_directories(simrip_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(simrip_render PUBLIC Eigen3::Eigen opencv_core)

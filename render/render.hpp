@@ -1,0 +1,42 @@
+// SimRip — the software renderer: a scene seen through a pinhole camera, with exact per-pixel
+// occlusion, Lambert shading plus ambient, and which primitive every pixel shows.
+#pragma once
+
+#include <cstdint>
+#include <expected>
+#include <string>
+
+#include <opencv2/core/mat.hpp>
+
+#include "render/camera.hpp"
+#include "render/scene.hpp"
+
+namespace simrip::render {
+
+inline constexpr std::int32_t kNoPrimitive = -1;  //!< id of a pixel showing the background
+inline constexpr std::int32_t kFloorId = -2;      //!< id of a pixel showing the floor
+
+//! One frame, each image the intrinsics' size with row 0 at the top.
+struct Rendering {
+  cv::Mat image;  //!< CV_8UC3 in OpenCV's BGR order
+  cv::Mat ids;    //!< CV_32SC1: index into Scene::primitives, or kFloorId, or kNoPrimitive
+  cv::Mat depth;  //!< CV_64FC1: z_C in metres of what each pixel shows, +infinity where nothing
+};
+
+//! Each pixel shows the nearest surface its centre's ray enters beyond kNearDepth. Inputs
+//! CheckCamera or CheckScene refuse (0x0 or oversized images, NaNs, negative sizes, ...) give
+//! their error message, and `out` is left as it was.
+//!
+//! Reuses out's buffers when they already have this size, as cv::VideoCapture::read does: a
+//! camera rendering every frame allocates nothing after the first (fresh buffers cost page
+//! faults comparable to the drawing itself), but shallow copies of an earlier frame's images
+//! see them overwritten; clone() what must outlive the next frame.
+std::expected<void, std::string> RenderInto(const Scene& scene, const Camera& camera, Rendering& out);
+
+//! RenderInto fresh buffers.
+std::expected<Rendering, std::string> RenderWithIds(const Scene& scene, const Camera& camera);
+
+//! RenderWithIds' image alone.
+std::expected<cv::Mat, std::string> Render(const Scene& scene, const Camera& camera);
+
+}  // namespace simrip::render
