@@ -1,6 +1,7 @@
 #include "query/object_views.hpp"
 
-#include "world/kinematics.hpp"
+#include "robot/kinematics.hpp"
+#include "world/self_image.hpp"
 
 namespace simrip {
 
@@ -38,10 +39,10 @@ WorldView ViewOf(const WorldState& state, const WorldModel& model) {
   view.objects.reserve(state.objects.size());
   for (const ObjectState& object : state.objects) view.objects.push_back(ViewOf(object, clock));
   if (state.robot) {
-    const LinkPose head = ForwardKinematics(model, state.robot->joints).head;
-    const Eigen::Quaterniond& q = head.orientation;
-    view.robot = RobotView{*state.robot, {head.center.x(), head.center.y(), head.center.z()},
-                           {q.w(), q.x(), q.y(), q.z()}};
+    const Eigen::Isometry3d X_WH = ForwardKinematics(SelfImageArm(model), SensedAngles(*state.robot)).X_WH;
+    const Eigen::Vector3d& p = X_WH.translation();
+    const Eigen::Quaterniond q(X_WH.linear());
+    view.robot = RobotView{*state.robot, {p.x(), p.y(), p.z()}, {q.w(), q.x(), q.y(), q.z()}};
   }
   view.user_head = state.user_head;
   return view;

@@ -5,11 +5,11 @@ add_library(simrip_world
   codec.cpp
   ode_runtime.cpp
   body_state.cpp
-  kinematics.cpp
+  self_image.cpp
   contact_pass.cpp
   world.cpp
   scenario_parts.cpp
   scripted_scenario.cpp
 )
 target_include_directories(simrip_world PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(simrip_world PUBLIC PkgConfig::ODE Eigen3::Eigen Threads::Threads)
+target_link_libraries(simrip_world PUBLIC simrip_robot PkgConfig::ODE Eigen3::Eigen Threads::Threads)

@@ -7,8 +7,9 @@
 
 #include "world/body_state.hpp"
 #include "world/contact_pass.hpp"
-#include "world/kinematics.hpp"
+#include "robot/kinematics.hpp"
 #include "world/ode_runtime.hpp"
+#include "world/self_image.hpp"
 
 namespace simrip {
 namespace {
@@ -25,13 +26,16 @@ double Distance(const Vec3& a, const Vec3& b) {
   return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 }
 
-void SetKinematicPose(dBodyID body, const LinkPose& now, const LinkPose& before, double dt) {
-  dBodySetPosition(body, now.center.x(), now.center.y(), now.center.z());
-  const dQuaternion q = {now.orientation.w(), now.orientation.x(), now.orientation.y(),
-                         now.orientation.z()};
+//! Poses a kinematic body at `centre`/`rotation`, moving at the velocity that brought it there
+//! from `centre_before`/`rotation_before` in one tick.
+void SetKinematicPose(dBodyID body, const Eigen::Vector3d& centre, const Eigen::Matrix3d& rotation,
+                      const Eigen::Vector3d& centre_before, const Eigen::Matrix3d& rotation_before, double dt) {
+  dBodySetPosition(body, centre.x(), centre.y(), centre.z());
+  const Eigen::Quaterniond now(rotation);
+  const dQuaternion q = {now.w(), now.x(), now.y(), now.z()};
   dBodySetQuaternion(body, q);
-  const Eigen::Vector3d v = (now.center - before.center) / dt;
-  const Eigen::AngleAxisd turn(now.orientation * before.orientation.conjugate());
+  const Eigen::Vector3d v = (centre - centre_before) / dt;
+  const Eigen::AngleAxisd turn(now * Eigen::Quaterniond(rotation_before).conjugate());
   const Eigen::Vector3d w = turn.axis() * (turn.angle() / dt);
   dBodySetLinearVel(body, v.x(), v.y(), v.z());
   dBodySetAngularVel(body, w.x(), w.y(), w.z());
@@ -41,6 +45,7 @@ void SetKinematicPose(dBodyID body, const LinkPose& now, const LinkPose& before,
 
 struct World::Impl {
   WorldModel model;
+  ArmModel arm;  //!< the self-image's kinematics
   dThreadingImplementationID threading = nullptr;
   dWorldID world = nullptr;
   dSpaceID space = nullptr;
@@ -53,7 +58,7 @@ struct World::Impl {
   WorldState scalars;                  //!< everything but the objects, which live below
   std::vector<TrackedObject> objects;  //!< creation order
 
-  explicit Impl(const WorldModel& m) : model(m) {
+  explicit Impl(const WorldModel& m) : model(m), arm(SelfImageArm(m)) {
     EnsureOdeReady();
     world = dWorldCreate();
     threading = dThreadingAllocateSelfThreadedImplementation();
@@ -131,10 +136,14 @@ struct World::Impl {
 
   void PoseSelfImage(const RobotReading& before, const RobotReading& now) {
     const double dt = model.dt_seconds();
-    const ArmPose then = ForwardKinematics(model, before.joints);
-    const ArmPose pose = ForwardKinematics(model, now.joints);
-    for (int i = 0; i < kJointCount; ++i) SetKinematicPose(links[i], pose.links[i], then.links[i], dt);
-    SetKinematicPose(head, pose.head, then.head, dt);
+    const ArmFrames then = ForwardKinematics(arm, SensedAngles(before));
+    const ArmFrames pose = ForwardKinematics(arm, SensedAngles(now));
+    for (int i = 0; i < kJointCount; ++i) {
+      SetKinematicPose(links[i], pose.link_centre_W[i], pose.X_WL[i].linear(), then.link_centre_W[i],
+                       then.X_WL[i].linear(), dt);
+    }
+    SetKinematicPose(head, pose.X_WH.translation(), pose.X_WH.linear(), then.X_WH.translation(),
+                     then.X_WH.linear(), dt);
   }
 
   void PoseUser(const std::optional<Vec3>& before, const Vec3& now, Tick tick, std::vector<Event>& events) {

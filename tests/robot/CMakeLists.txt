@@ -1,4 +1,4 @@
-set(SIMRIP_TEST_LIBS simrip_robot simrip_world)
+set(SIMRIP_TEST_LIBS simrip_robot)
 simrip_test(simrip_robot_tests
   arm_model_test.cpp
   kinematics_test.cpp

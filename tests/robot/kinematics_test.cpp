@@ -5,8 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include "world/kinematics.hpp"
-
 namespace simrip {
 namespace {
 
@@ -16,30 +14,6 @@ JointVector RandomConfiguration(const ArmModel& arm, std::mt19937_64& rng) {
     q[i] = std::uniform_real_distribution<double>(arm.joints[i].min_angle, arm.joints[i].max_angle)(rng);
   }
   return q;
-}
-
-TEST(RobotKinematicsTest, LinkAndHeadPosesMatchTheSelfImage) {
-  const ArmModel arm = ArmModel::Ripley();
-  std::mt19937_64 rng(3);
-  for (int trial = 0; trial < 20; ++trial) {
-    const JointVector q = RandomConfiguration(arm, rng);
-    // The self-image takes the angles as float, as a sensor reports them.
-    std::array<float, kJointCount> joints{};
-    JointVector sensed;
-    for (int i = 0; i < kArmJoints; ++i) {
-      joints[i] = static_cast<float>(q[i]);
-      sensed[i] = joints[i];
-    }
-    // world/ takes orientations from Isometry::rotation() (a polar decomposition), which
-    // differs from the exact rotation by ~1e-8: agreement is to well under a micrometre.
-    const ArmPose image = ForwardKinematics(WorldModel{}, joints);
-    const ArmFrames f = ForwardKinematics(arm, sensed);
-    for (int i = 0; i < kArmJoints; ++i) {
-      EXPECT_LT((image.links[i].center - f.link_centre_W[i]).norm(), 1e-7);
-      EXPECT_LT(image.links[i].orientation.angularDistance(Eigen::Quaterniond(f.X_WL[i].linear())), 1e-6);
-    }
-    EXPECT_LT((image.head.center - f.X_WH.translation()).norm(), 1e-7);
-  }
 }
 
 TEST(RobotKinematicsTest, StraightArmPutsTheGraspPointOnTop) {
