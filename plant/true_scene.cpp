@@ -1,0 +1,61 @@
+#include "plant/true_scene.hpp"
+
+#include "robot/kinematics.hpp"
+
+namespace simrip {
+namespace {
+
+constexpr render::Rgb kTableColour{170, 140, 105};
+constexpr render::Rgb kFloorColour{90, 85, 80};
+constexpr render::Rgb kArmColour{150, 150, 158};
+constexpr render::Rgb kHeadColour{110, 110, 120};
+constexpr render::Rgb kBackground{60, 64, 72};
+
+render::Primitive ObjectPrimitive(const PlantObjectSpec& spec, const ObjectTruth& truth) {
+  const render::Rgb colour = spec.colour.rgb;
+  if (spec.shape == PlantShape::kBall) return {render::Sphere{truth.position, spec.size.x() / 2.0}, colour};
+  render::Box box;
+  box.X_WP = Eigen::Translation3d(truth.position) * truth.orientation;
+  box.size = spec.size;
+  return {box, colour};
+}
+
+void AddArm(const Plant& plant, const PlantTruth& truth, render::Scene& scene) {
+  const ArmModel& arm = plant.config().arm;
+  const ArmFrames frames = ForwardKinematics(arm, truth.joint_angles());
+  for (int i = 0; i < kArmJoints; ++i) {
+    render::Cylinder link;
+    link.X_WP = frames.X_WL[i];
+    link.X_WP.translation() = frames.link_centre_W[i];
+    link.radius = arm.links[i].radius;
+    link.length = arm.links[i].length;
+    scene.primitives.push_back({link, kArmColour});
+  }
+  const Eigen::Isometry3d X_WH = truth.head_pose();
+  scene.primitives.push_back({render::Box{X_WH, arm.head_size}, kHeadColour});
+  const double spacing = arm.FingerCentreSpacing(truth.gripper_opening());
+  for (const double side : {1.0, -1.0}) {
+    render::Box finger;
+    finger.X_WP = X_WH * Eigen::Translation3d(0.0, side * spacing / 2.0, arm.GraspOffset());
+    finger.size = arm.gripper.finger_size;
+    scene.primitives.push_back({finger, kArmColour});
+  }
+}
+
+}  // namespace
+
+render::Scene TrueScene(const Plant& plant) {
+  const PlantTruth truth(plant);
+  render::Scene scene;
+  scene.primitives.push_back(render::MakeTable(plant.config().table_size, kTableColour));
+  scene.floor = render::Floor{plant.config().floor_z, kFloorColour};
+  scene.background = kBackground;
+  scene.light = render::Light{Eigen::Vector3d(0.3, 0.4, 1.0), 0.35};
+  for (PlantObjectIndex i = 0; i < truth.object_count(); ++i) {
+    scene.primitives.push_back(ObjectPrimitive(truth.object_spec(i), truth.object(i)));
+  }
+  AddArm(plant, truth, scene);
+  return scene;
+}
+
+}  // namespace simrip

@@ -1,0 +1,13 @@
+// SimRip — the ground-truth tabletop as the renderer's scene: what a camera really sees.
+#pragma once
+
+#include "plant/plant.hpp"
+#include "render/scene.hpp"
+
+namespace simrip {
+
+//! The table, the floor, every object in its true colour, and Ripley's links, head and
+//! fingers where they really are.
+render::Scene TrueScene(const Plant& plant);
+
+}  // namespace simrip

@@ -1,0 +1,99 @@
+// SimRip — tests of the head camera: what it sees of the true scene, its rate, its noise.
+#include "plant/head_camera.hpp"
+
+#include <gtest/gtest.h>
+
+#include "robot/kinematics.hpp"
+
+namespace simrip {
+namespace {
+
+JointVector LookingDown() {
+  JointVector q;
+  q << 0.0, 0.9, 0.0, 0.8, 0.0, 0.9, 0.0;
+  return q;
+}
+
+//! A plant with the arm at LookingDown and a red ball 0.4 m along the camera's optical axis.
+struct BallInView {
+  PlantConfig config;
+  std::unique_ptr<Plant> plant;
+  Eigen::Vector3d ball_W;
+  BallInView() {
+    config.initial_angles = LookingDown();
+    plant = std::make_unique<Plant>(config);
+    const ArmFrames frames = ForwardKinematics(config.arm, LookingDown());
+    ball_W = frames.X_WC * Eigen::Vector3d(0.0, 0.0, 0.4);
+    PlantObjectSpec ball;
+    ball.shape = PlantShape::kBall;
+    ball.size = Eigen::Vector3d::Constant(0.06);
+    ball.colour = {"red", {230, 20, 20}};
+    ball.position = ball_W;
+    plant->AddObject(ball);
+  }
+};
+
+HeadCameraConfig Small(double noise) {
+  HeadCameraConfig config;
+  config.width = 160;
+  config.height = 120;
+  config.noise_sigma = noise;
+  return config;
+}
+
+TEST(HeadCameraTest, SeesTheBallWhereThePinholeModelPutsIt) {
+  BallInView scene;
+  HeadCamera camera(Small(0.0), scene.config.arm, 1);
+  const CameraFrame frame = camera.Capture(*scene.plant, 0);
+  ASSERT_EQ(frame.image.type(), CV_8UC3);
+  ASSERT_EQ(frame.image.cols, 160);
+  // The ball is on the optical axis: the image centre is red (BGR), its corners are not.
+  const cv::Vec3b centre = frame.image.at<cv::Vec3b>(60, 80);
+  EXPECT_GT(centre[2], 2 * centre[1]);
+  EXPECT_GT(centre[2], 2 * centre[0]);
+  const cv::Vec3b corner = frame.image.at<cv::Vec3b>(0, 0);
+  EXPECT_LT(corner[2], 2 * corner[1] + 10);
+}
+
+TEST(HeadCameraTest, FramesComeAtTheConfiguredRate) {
+  BallInView scene;
+  HeadCamera camera(Small(0.0), scene.config.arm, 1);  // 100 ms = 20 control ticks
+  EXPECT_TRUE(camera.Due(0));
+  EXPECT_FALSE(camera.Due(19));
+  EXPECT_TRUE(camera.Due(20));
+  EXPECT_DOUBLE_EQ(camera.Capture(*scene.plant, 40).t, 0.2);
+}
+
+TEST(HeadCameraTest, NoiseIsSeededAndOfTheConfiguredSize) {
+  BallInView scene;
+  HeadCamera clean(Small(0.0), scene.config.arm, 1);
+  HeadCamera noisy(Small(5.0), scene.config.arm, 7);
+  HeadCamera again(Small(5.0), scene.config.arm, 7);
+  const cv::Mat truth = clean.Capture(*scene.plant, 0).image;
+  const cv::Mat a = noisy.Capture(*scene.plant, 0).image;
+  const cv::Mat b = again.Capture(*scene.plant, 0).image;
+  EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);  // same seed, same noise
+  cv::Mat difference;
+  cv::Mat(a).convertTo(difference, CV_64FC3);
+  cv::Mat base;
+  truth.convertTo(base, CV_64FC3);
+  difference -= base;
+  cv::Scalar mean, deviation;
+  cv::meanStdDev(difference.reshape(1), mean, deviation);
+  EXPECT_NEAR(mean[0], 0.0, 0.3);
+  EXPECT_NEAR(deviation[0], 5.0, 0.5);
+  EXPECT_NE(cv::norm(a, noisy.Capture(*scene.plant, 20).image, cv::NORM_INF), 0.0);  // fresh noise per frame
+}
+
+TEST(HeadCameraTest, ImpossibleSettingsAreRefused) {
+  const ArmModel arm = ArmModel::Ripley();
+  HeadCameraConfig fast = Small(0.0);
+  fast.frame_period = std::chrono::milliseconds(1);
+  EXPECT_THROW(HeadCamera(fast, arm, 1), std::invalid_argument);
+  HeadCameraConfig empty = Small(0.0);
+  empty.width = 0;
+  EXPECT_THROW(HeadCamera(empty, arm, 1), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace simrip
