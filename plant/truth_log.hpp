@@ -1,0 +1,35 @@
+// SimRip — ground truth written beside an episode: where every object, the arm and the user
+// really were, for tests and accuracy measurements only. Its own SQLite file, so nothing that
+// reads episodes (world/, sensing/, query/) ever opens it by accident.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+
+#include "plant/plant.hpp"
+
+namespace simrip {
+
+//! The truth file that goes with an episode file: "table.db" -> "table.truth.db".
+std::filesystem::path TruthPathFor(const std::filesystem::path& episode);
+
+class TruthLog {
+ public:
+  //! Creates `path` (which must not exist; throws std::runtime_error naming the file otherwise).
+  explicit TruthLog(const std::filesystem::path& path);
+  ~TruthLog();  //!< commits what was written
+
+  //! The true objects, once, after the scene is laid out.
+  void WriteObjects(const Plant& plant);
+  //! The true state at an episode tick (the mental model's 10 ms ticks).
+  void WriteState(const Plant& plant, std::int64_t episode_tick);
+  //! Makes everything written so far durable.
+  void Commit();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace simrip
