@@ -9,6 +9,7 @@
 #include <ode/ode.h>
 
 #include "plant/plant_contacts.hpp"
+#include "plant/user_body.hpp"
 #include "robot/kinematics.hpp"
 #include "world/ode_runtime.hpp"
 
@@ -54,8 +55,10 @@ struct Plant::Impl {
   std::mt19937_64 noise;
   Proprioception sensed;
   std::array<double, 2> finger_forces{0.0, 0.0};
+  UserScript user;
+  std::unique_ptr<UserBody> user_body;
 
-  explicit Impl(const PlantConfig& c) : config(c), noise(c.seed) {
+  explicit Impl(const PlantConfig& c) : config(c), noise(c.seed), user(c.user) {
     EnsureOdeReady();
     world = dWorldCreate();
     threading = dThreadingAllocateSelfThreadedImplementation();
@@ -73,6 +76,7 @@ struct Plant::Impl {
     TagPlantGeom(dCreatePlane(space, 0, 0, 1, config.floor_z), PlantKey::kFloor);
     BuildArm();
     PoseArm(config.initial_angles);
+    user_body = std::make_unique<UserBody>(world, space, config.user, config.arm.gravity);
     Sense(ActuatorCommand{});
   }
 
@@ -203,6 +207,7 @@ struct Plant::Impl {
     const double grip = config.arm.gripper.max_force;
     applied.gripper_force = std::clamp(command.gripper_force, -grip, grip);
     for (dJointID slider : sliders) dJointAddSliderForce(slider, applied.gripper_force);
+    user_body->Drive(user.Next(user_body->hand_pose().translation()));
     contacts->Collide();
     {
       std::lock_guard lock(OdeRandomMutex());
@@ -223,6 +228,8 @@ PlantObjectIndex Plant::AddObject(const PlantObjectSpec& spec) { return impl_->A
 void Plant::Step(const ActuatorCommand& command) { impl_->Step(command); }
 const Proprioception& Plant::sensors() const { return impl_->sensed; }
 const PlantConfig& Plant::config() const { return impl_->config; }
+UserScript& Plant::user() { return impl_->user; }
+const UserScript& Plant::user() const { return impl_->user; }
 
 void Plant::Push(ArmPart part, const Eigen::Vector3d& force_W, const Eigen::Vector3d& point_W) {
   dBodyAddForceAtPos(impl_->arm[static_cast<int>(part)], force_W.x(), force_W.y(), force_W.z(), point_W.x(),
@@ -262,5 +269,11 @@ Eigen::Vector3d PlantTruth::grasp_point() const {
 double PlantTruth::gripper_opening() const { return plant_.impl_->TrueOpening(); }
 
 std::array<double, 2> PlantTruth::finger_forces() const { return plant_.impl_->finger_forces; }
+
+Eigen::Vector3d PlantTruth::user_head() const { return plant_.impl_->user_body->head(); }
+
+Eigen::Isometry3d PlantTruth::user_hand() const { return plant_.impl_->user_body->hand_pose(); }
+
+Eigen::Vector3d PlantTruth::user_hand_velocity() const { return plant_.impl_->user_body->hand_velocity(); }
 
 }  // namespace simrip

@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 
 #include "plant/plant_config.hpp"
+#include "plant/user_script.hpp"
 #include "robot/body_io.hpp"
 
 namespace simrip {
@@ -39,6 +40,10 @@ class Plant {
 
   const PlantConfig& config() const;
 
+  //! The person across the table: queue hand motions and seat moves; each Step runs them.
+  UserScript& user();
+  const UserScript& user() const;
+
  private:
   friend class PlantTruth;
   struct Impl;
@@ -66,6 +71,10 @@ class PlantTruth {
   double gripper_opening() const;      //!< noiseless
   //! Each finger's total contact force on objects in the latest step.
   std::array<double, 2> finger_forces() const;
+  Eigen::Vector3d user_head() const;  //!< the centre of the user's head, in W
+  //! X_W(hand): origin at the palm's centre, +x the direction the hand pulls, +z up.
+  Eigen::Isometry3d user_hand() const;
+  Eigen::Vector3d user_hand_velocity() const;
 
  private:
   const Plant& plant_;

@@ -29,6 +29,22 @@ struct PlantObjectSpec {
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
 };
 
+//! The person across the table: a head on a seat that slides along the far side, and one
+//! hand (a palm with fingers hanging from its back edge, so it can hook and pull a ball).
+struct UserSpec {
+  double head_radius = 0.1;
+  double head_x = 0.75;      //!< the far side's seats lie on this line, past the table's edge
+  double head_z = 0.35;
+  double seat_y = 0.0;       //!< where the user sits at the start
+  Eigen::Vector3d palm_size{0.09, 0.08, 0.02};     //!< hand frame: +x the pulling direction
+  Eigen::Vector3d fingers_size{0.02, 0.08, 0.06};  //!< hang from the palm's −x edge, tops flush
+  double hand_mass = 0.4;    //!< kg
+  Eigen::Vector3d hand_rest{0.55, 0.2, 0.2};  //!< where the hand waits at the start, in W
+  double hand_yaw = 0.0;     //!< rad about W's z; 0: the hand's +x along W's +x (toward the user)
+  double hand_bandwidth = 30.0;  //!< rad/s of the hand's position servo
+  double hand_max_force = 30.0;  //!< N: the arm behind the hand is strong, not infinitely so
+};
+
 struct PlantConfig {
   ArmModel arm = ArmModel::Ripley();
   JointVector initial_angles = JointVector::Zero();
@@ -38,6 +54,7 @@ struct PlantConfig {
   double friction = 0.6;          //!< objects, table, links
   double finger_friction = 1.0;   //!< rubber finger pads
   double rolling_friction = 0.001;  //!< balls roll to a stop
+  UserSpec user;
   double soft_erp = 0.2;
   double soft_cfm = 1e-5;
 

@@ -27,6 +27,8 @@ void PlantContacts::OnNear(void* self, dGeomID a, dGeomID b) {
   std::uint64_t key_a = KeyOf(a), key_b = KeyOf(b);
   // The arm does not collide with itself: its joints and stops keep its parts apart.
   if (PlantKey::IsArm(key_a) && PlantKey::IsArm(key_b)) return;
+  // The user's head is only placed, past the table's edge where nothing reaches it.
+  if (key_a == PlantKey::kUserHead || key_b == PlantKey::kUserHead) return;
   if (key_a > key_b) {
     std::swap(a, b);
     std::swap(key_a, key_b);
@@ -48,7 +50,9 @@ void PlantContacts::Collide(const Candidate& candidate) {
   const int count = dCollide(candidate.a, candidate.b, kMaxContactsPerPair, &contacts[0].geom, sizeof(dContact));
   if (count == 0) return;
   const bool finger_on_object = PlantKey::IsFinger(candidate.key_a) && PlantKey::IsObject(candidate.key_b);
-  const bool any_finger = PlantKey::IsFinger(candidate.key_a) || PlantKey::IsFinger(candidate.key_b);
+  // Rubber finger pads and the user's skin grip alike.
+  const bool any_finger = PlantKey::IsFinger(candidate.key_a) || PlantKey::IsFinger(candidate.key_b) ||
+                          PlantKey::IsUserHand(candidate.key_a) || PlantKey::IsUserHand(candidate.key_b);
   const bool rolls = dGeomGetClass(candidate.a) == dSphereClass || dGeomGetClass(candidate.b) == dSphereClass;
   for (int i = 0; i < count; ++i) {
     dContact& c = contacts[i];

@@ -18,11 +18,15 @@ namespace simrip {
 namespace PlantKey {
 inline constexpr std::uint64_t kTable = 1;
 inline constexpr std::uint64_t kFloor = 2;
+inline constexpr std::uint64_t kUserHead = 3;
+inline constexpr std::uint64_t kUserPalm = 4;
+inline constexpr std::uint64_t kUserFingers = 5;
 inline constexpr std::uint64_t kFirstArm = 10;  //!< links 10..16, head 17
 inline constexpr std::uint64_t kFirstFinger = 18;  //!< 18, 19
 inline constexpr std::uint64_t kFirstObject = 100;
 inline bool IsArm(std::uint64_t key) { return key >= kFirstArm && key < kFirstObject; }
 inline bool IsFinger(std::uint64_t key) { return key == kFirstFinger || key == kFirstFinger + 1; }
+inline bool IsUserHand(std::uint64_t key) { return key == kUserPalm || key == kUserFingers; }
 inline bool IsObject(std::uint64_t key) { return key >= kFirstObject; }
 }  // namespace PlantKey
 

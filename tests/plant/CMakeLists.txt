@@ -2,5 +2,6 @@ set(SIMRIP_TEST_LIBS simrip_plant simrip_robot SQLite::SQLite3)
 simrip_test(simrip_plant_tests
   plant_test.cpp
   head_camera_test.cpp
+  user_test.cpp
   truth_log_test.cpp
 )
