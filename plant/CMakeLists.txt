@@ -1,6 +1,8 @@
 add_library(simrip_plant
   plant.cpp
   plant_contacts.cpp
+  user_body.cpp
+  user_script.cpp
   true_scene.cpp
   head_camera.cpp
   truth_log.cpp
