@@ -11,3 +11,4 @@ target_include_directories(simrip_plant PUBLIC ${PROJECT_SOURCE_DIR})
 # simrip_world for world/ode_runtime only: one ODE initialisation and one lock around ODE's
 # global random seed for the whole process, shared with the mental model's worlds.
 target_link_libraries(simrip_plant PUBLIC simrip_robot simrip_render PkgConfig::ODE PRIVATE simrip_world simrip_schema)
+add_subdirectory(scenarios)
