@@ -10,6 +10,7 @@ constexpr render::Rgb kFloorColour{90, 85, 80};
 constexpr render::Rgb kArmColour{150, 150, 158};
 constexpr render::Rgb kHeadColour{110, 110, 120};
 constexpr render::Rgb kBackground{60, 64, 72};
+constexpr render::Rgb kSkin{224, 172, 138};
 
 render::Primitive ObjectPrimitive(const PlantObjectSpec& spec, const ObjectTruth& truth) {
   const render::Rgb colour = spec.colour.rgb;
@@ -42,6 +43,16 @@ void AddArm(const Plant& plant, const PlantTruth& truth, render::Scene& scene) {
   }
 }
 
+//! The person across the table: a head, and a hand whose fingers hang from the palm's back edge.
+void AddUser(const UserSpec& user, const PlantTruth& truth, render::Scene& scene) {
+  scene.primitives.push_back({render::Sphere{truth.user_head(), user.head_radius}, kSkin});
+  const Eigen::Isometry3d X_W_hand = truth.user_hand();
+  scene.primitives.push_back({render::Box{X_W_hand, user.palm_size}, kSkin});
+  const Eigen::Vector3d fingers_offset(-(user.palm_size.x() + user.fingers_size.x()) / 2.0, 0.0,
+                                       user.palm_size.z() / 2.0 - user.fingers_size.z() / 2.0);
+  scene.primitives.push_back({render::Box{X_W_hand * Eigen::Translation3d(fingers_offset), user.fingers_size}, kSkin});
+}
+
 }  // namespace
 
 render::Scene TrueScene(const Plant& plant) {
@@ -55,6 +66,7 @@ render::Scene TrueScene(const Plant& plant) {
     scene.primitives.push_back(ObjectPrimitive(truth.object_spec(i), truth.object(i)));
   }
   AddArm(plant, truth, scene);
+  AddUser(plant.config().user, truth, scene);
   return scene;
 }
 

@@ -6,8 +6,8 @@
 
 namespace simrip {
 
-//! The table, the floor, every object in its true colour, and Ripley's links, head and
-//! fingers where they really are.
+//! The table, the floor, every object in its true colour, Ripley's links, head and fingers,
+//! and the user's head and hand, all where they really are.
 render::Scene TrueScene(const Plant& plant);
 
 }  // namespace simrip

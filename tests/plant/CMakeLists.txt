@@ -9,4 +9,5 @@ set(SIMRIP_TEST_LIBS simrip_scenarios)
 simrip_test(simrip_scenario_tests
   tabletop_scenarios_test.cpp
   scenario_behaviour_test.cpp
+  occlusion_camera_test.cpp
 )
