@@ -1,6 +1,8 @@
 add_library(simrip_recorder
   recorder.cpp
   scenario_recording.cpp
+  scenario_catalog.cpp
+  tabletop_source.cpp
 )
-target_link_libraries(simrip_recorder PUBLIC simrip_world simrip_schema)
+target_link_libraries(simrip_recorder PUBLIC simrip_world simrip_schema simrip_scenarios)
 target_compile_definitions(simrip_recorder PRIVATE SIMRIP_VERSION="${PROJECT_VERSION}")

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "plant/truth_log.hpp"
+#include "recorder/scenario_catalog.hpp"
 #include "world/codec.hpp"
 
 namespace simrip {
@@ -38,10 +40,16 @@ EpisodeMeta MetaFor(const RecordingPlan& plan) {
 std::expected<Tick, StoreError> RecordScenario(const RecordingPlan& plan, const std::filesystem::path& out,
                                                const std::atomic<bool>& stop,
                                                const std::function<void(Tick)>& on_commit) {
-  auto script = MakeScenario(plan.scenario, plan.seed, plan.model);
-  if (!script) throw std::invalid_argument("unknown scenario " + plan.scenario);
+  const CatalogEntry* entry = FindScenario(plan.scenario);
+  if (entry == nullptr) throw std::invalid_argument("unknown scenario " + plan.scenario);
+  const std::filesystem::path truth = entry->tabletop ? TruthPathFor(out) : std::filesystem::path();
+  if (!truth.empty() && std::filesystem::exists(truth)) {
+    return std::unexpected(StoreError{StoreError::Code::kExists,
+                                      truth.string() + ": already exists; refusing to overwrite ground truth, choose a new path"});
+  }
   auto writer = EpisodeWriter::Create(out, MetaFor(plan));
   if (!writer) return std::unexpected(writer.error());
+  auto script = MakeInputSource(plan.scenario, plan.seed, plan.model, truth);
   Recorder recorder(plan.model, **writer, plan.options);
   const auto start = std::chrono::steady_clock::now();
   Tick reported = 0;

@@ -27,7 +27,8 @@ EpisodeMeta MetaFor(const RecordingPlan& plan);
 
 //! Records `plan` into the new file `out` until its ticks are done or `stop` is set, then
 //! finishes the episode. `on_commit` hears each committed tick (progress, readiness).
-//! The scenario must exist (see MakeScenario).
+//! The scenario must be in the catalogue (recorder/scenario_catalog.hpp); a tabletop scenario
+//! also writes its ground truth beside `out` (plant/truth_log.hpp).
 std::expected<Tick, StoreError> RecordScenario(const RecordingPlan& plan, const std::filesystem::path& out,
                                                const std::atomic<bool>& stop,
                                                const std::function<void(Tick)>& on_commit = {});

@@ -8,9 +8,9 @@ std::expected<RecordingPlan, std::string> PlanFor(const std::string& scenario, s
                                                   std::optional<double> seconds, bool forever_by_default) {
   const ScenarioInfo* info = nullptr;
   std::string names;
-  for (const ScenarioInfo& candidate : Scenarios()) {
-    if (candidate.name == scenario) info = &candidate;
-    names += (names.empty() ? "" : ", ") + candidate.name;
+  for (const CatalogEntry& candidate : ScenarioCatalog()) {
+    if (candidate.info.name == scenario) info = &candidate.info;
+    names += (names.empty() ? "" : ", ") + candidate.info.name;
   }
   if (info == nullptr) return std::unexpected("unknown scenario '" + scenario + "'; choose one of: " + names);
   RecordingPlan plan;

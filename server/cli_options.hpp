@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "recorder/scenario_catalog.hpp"
 #include "recorder/scenario_recording.hpp"
 
 namespace simrip {

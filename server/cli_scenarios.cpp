@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "server/cli_commands.hpp"
-#include "world/scripted_scenario.hpp"
+#include "recorder/scenario_catalog.hpp"
 
 namespace simrip {
 
@@ -11,8 +11,8 @@ void AddScenariosCommand(CLI::App& app, CommandRun& run) {
   CLI::App* command = app.add_subcommand("scenarios", "List the built-in scenarios: name and description");
   command->callback([&run] {
     run = [] {
-      for (const ScenarioInfo& info : Scenarios()) {
-        std::cout << std::left << std::setw(14) << info.name << " " << info.description << "\n";
+      for (const CatalogEntry& entry : ScenarioCatalog()) {
+        std::cout << std::left << std::setw(14) << entry.info.name << " " << entry.info.description << "\n";
       }
       return kExitOk;
     };

@@ -15,11 +15,12 @@ TEST(CliUsageTest, ScenariosListsEachBuiltInScenarioWithItsDescription) {
   std::istringstream lines(done.out);
   std::vector<std::string> listed;
   for (std::string line; std::getline(lines, line);) listed.push_back(line);
-  ASSERT_EQ(listed.size(), 3u) << done.out;
-  const std::vector<std::string> names = {"reference", "bounce", "leave_return"};
+  const std::vector<std::string> names = {"reference", "bounce",      "leave_return", "drag",  "roll_out",
+                                          "look_around", "occlusion", "weigh",        "crowd", "user_moves"};
+  ASSERT_EQ(listed.size(), names.size()) << done.out;
   for (std::size_t i = 0; i < names.size(); ++i) {
     EXPECT_TRUE(listed[i].starts_with(names[i] + " ")) << listed[i];
-    const auto& info = Scenarios()[i];
+    const auto& info = ScenarioCatalog()[i].info;
     EXPECT_EQ(info.name, names[i]);
     EXPECT_TRUE(listed[i].ends_with(" " + info.description)) << listed[i];
   }

@@ -25,7 +25,7 @@
 #include "tests/cli/child_process.hpp"
 #include "tests/cli/http_client.hpp"
 #include "tests/recorded_episode.hpp"
-#include "world/scripted_scenario.hpp"
+#include "recorder/scenario_catalog.hpp"
 
 
 namespace simrip::cli_testing {

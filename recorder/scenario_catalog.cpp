@@ -1,0 +1,38 @@
+#include "recorder/scenario_catalog.hpp"
+
+#include <stdexcept>
+
+#include "plant/scenarios/tabletop_scenarios.hpp"
+#include "recorder/tabletop_source.hpp"
+
+namespace simrip {
+
+const std::vector<CatalogEntry>& ScenarioCatalog() {
+  static const std::vector<CatalogEntry> kCatalog = [] {
+    std::vector<CatalogEntry> catalog;
+    for (const ScenarioInfo& info : Scenarios()) catalog.push_back({info, false});
+    for (const auto& info : TabletopScenarios()) {
+      catalog.push_back({{info.name, info.description, info.default_seconds}, true});
+    }
+    return catalog;
+  }();
+  return kCatalog;
+}
+
+const CatalogEntry* FindScenario(const std::string& name) {
+  for (const CatalogEntry& entry : ScenarioCatalog()) {
+    if (entry.info.name == name) return &entry;
+  }
+  return nullptr;
+}
+
+std::unique_ptr<ScriptedScenario> MakeInputSource(const std::string& name, std::uint64_t seed,
+                                                  const WorldModel& model, const std::filesystem::path& truth_path) {
+  if (auto scripted = MakeScenario(name, seed, model)) return scripted;
+  if (auto tabletop = MakeTabletopScenario(name, seed)) {
+    return std::make_unique<TabletopSource>(std::move(tabletop), model, truth_path);
+  }
+  throw std::invalid_argument("unknown scenario " + name);
+}
+
+}  // namespace simrip
