@@ -1,25 +1,28 @@
-// SimRip bench — headless recording of `reference` (simulation, encoding and the store
-// together): ticks per second and the multiple of real time.
+// SimRip bench — headless recording (simulation, encoding and the store together) of the
+// scripted `reference` and of tabletop scenarios: ticks per second and the multiple of real time.
 #include <benchmark/benchmark.h>
 
 #include <atomic>
 #include <filesystem>
 
+#include "plant/truth_log.hpp"
 #include "recorder/scenario_recording.hpp"
 
 namespace simrip {
 namespace {
 
-static void BM_RecordReferenceMinute(benchmark::State& state) {
+//! Records `scenario` for a minute of episode per iteration (state.range unused).
+void RecordMinute(benchmark::State& state, const std::string& scenario) {
   const auto path = std::filesystem::temp_directory_path() / "simrip-bench-record.db";
   RecordingPlan plan;
-  plan.scenario = "reference";
+  plan.scenario = scenario;
   plan.ticks = 6000;
   const std::atomic<bool> never{false};
   std::uintmax_t bytes = 0;
   for (auto _ : state) {
     state.PauseTiming();
     std::filesystem::remove(path);
+    std::filesystem::remove(TruthPathFor(path));
     state.ResumeTiming();
     if (!RecordScenario(plan, path, never)) state.SkipWithError("recording failed");
     state.PauseTiming();
@@ -27,6 +30,7 @@ static void BM_RecordReferenceMinute(benchmark::State& state) {
     state.ResumeTiming();
   }
   std::filesystem::remove(path);
+  std::filesystem::remove(TruthPathFor(path));
   const double episode_seconds = static_cast<double>(plan.ticks) * plan.model.dt_seconds();
   state.counters["ticks_per_s"] =
       benchmark::Counter(static_cast<double>(state.iterations() * plan.ticks), benchmark::Counter::kIsRate);
@@ -34,7 +38,17 @@ static void BM_RecordReferenceMinute(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()) * episode_seconds, benchmark::Counter::kIsRate);
   state.counters["MB_per_hour"] = static_cast<double>(bytes) / 1e6 * (3600.0 / episode_seconds);
 }
+static void BM_RecordReferenceMinute(benchmark::State& state) { RecordMinute(state, "reference"); }
 BENCHMARK(BM_RecordReferenceMinute)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// Tabletop scenarios: the plant and Ripley's controller at 5 ms, the world at 10 ms, the
+// truth log at 10 Hz; a minute each, past the script's end (the plant keeps running).
+static void BM_RecordDragMinute(benchmark::State& state) { RecordMinute(state, "drag"); }
+BENCHMARK(BM_RecordDragMinute)->Unit(benchmark::kMillisecond)->Iterations(2);
+static void BM_RecordWeighMinute(benchmark::State& state) { RecordMinute(state, "weigh"); }
+BENCHMARK(BM_RecordWeighMinute)->Unit(benchmark::kMillisecond)->Iterations(2);
+static void BM_RecordCrowdMinute(benchmark::State& state) { RecordMinute(state, "crowd"); }
+BENCHMARK(BM_RecordCrowdMinute)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 }  // namespace
 }  // namespace simrip
