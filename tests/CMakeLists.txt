@@ -7,6 +7,7 @@ endfunction()
 
 add_subdirectory(world)
 add_subdirectory(render)
+add_subdirectory(sensing)
 add_subdirectory(robot)
 add_subdirectory(plant)
 add_subdirectory(control)

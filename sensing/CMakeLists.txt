@@ -1,0 +1,11 @@
+# SimRip — perception on camera images: colour models, regions, features, table-plane projection.
+# Never links plant/: sensing must work on a real robot's frames.
+add_library(simrip_sensing
+  background_model.cpp
+  regions.cpp
+  region_features.cpp
+  colour_models.cpp
+  table_projection.cpp
+)
+target_include_directories(simrip_sensing PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(simrip_sensing PUBLIC simrip_render Eigen3::Eigen opencv_core opencv_imgproc)

@@ -1,0 +1,10 @@
+# SimRip — tests of sensing: colour models, regions, features, projection; against plant truth.
+set(SIMRIP_TEST_LIBS simrip_sensing simrip_scenarios)
+simrip_test(simrip_sensing_tests
+  background_model_test.cpp
+  regions_test.cpp
+  region_features_test.cpp
+  colour_models_test.cpp
+  table_projection_test.cpp
+  crowd_perception_test.cpp
+)
