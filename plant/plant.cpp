@@ -72,8 +72,8 @@ struct Plant::Impl {
     contacts = std::make_unique<PlantContacts>(world, space, config);
     dGeomID table = dCreateBox(space, config.table_size.x(), config.table_size.y(), config.table_size.z());
     dGeomSetPosition(table, 0, 0, -config.table_size.z() / 2.0);
-    TagPlantGeom(table, PlantKey::kTable);
-    TagPlantGeom(dCreatePlane(space, 0, 0, 1, config.floor_z), PlantKey::kFloor);
+    TagGeom(table, PlantKey::kTable);
+    TagGeom(dCreatePlane(space, 0, 0, 1, config.floor_z), PlantKey::kFloor);
     BuildArm();
     PoseArm(config.initial_angles);
     user_body = std::make_unique<UserBody>(world, space, config.user, config.arm.gravity);
@@ -91,7 +91,7 @@ struct Plant::Impl {
     dBodyID body = dBodyCreate(world);
     dBodySetMass(body, &mass);
     dGeomSetBody(geom, body);
-    TagPlantGeom(geom, key);
+    TagGeom(geom, key);
     SetPose(body, pose);
     return body;
   }

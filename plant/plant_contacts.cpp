@@ -9,43 +9,25 @@ namespace {
 
 constexpr int kMaxContactsPerPair = 4;
 
-std::uint64_t KeyOf(dGeomID geom) { return reinterpret_cast<std::uintptr_t>(dGeomGetData(geom)); }
-
 }  // namespace
-
-void TagPlantGeom(dGeomID geom, std::uint64_t key) {
-  dGeomSetData(geom, reinterpret_cast<void*>(static_cast<std::uintptr_t>(key)));
-}
 
 PlantContacts::PlantContacts(dWorldID world, dSpaceID space, const PlantConfig& config)
     : world_(world), space_(space), config_(config), group_(dJointGroupCreate(0)) {}
 
 PlantContacts::~PlantContacts() { dJointGroupDestroy(group_); }
 
-void PlantContacts::OnNear(void* self, dGeomID a, dGeomID b) {
-  if (dGeomGetBody(a) == nullptr && dGeomGetBody(b) == nullptr) return;
-  std::uint64_t key_a = KeyOf(a), key_b = KeyOf(b);
-  // The arm does not collide with itself: its joints and stops keep its parts apart.
-  if (PlantKey::IsArm(key_a) && PlantKey::IsArm(key_b)) return;
-  // The user's head is only placed, past the table's edge where nothing reaches it.
-  if (key_a == PlantKey::kUserHead || key_b == PlantKey::kUserHead) return;
-  if (key_a > key_b) {
-    std::swap(a, b);
-    std::swap(key_a, key_b);
-  }
-  static_cast<PlantContacts*>(self)->candidates_.push_back({key_a, key_b, a, b});
-}
-
 void PlantContacts::Collide() {
-  dSpaceCollide(space_, this, &PlantContacts::OnNear);
-  std::sort(candidates_.begin(), candidates_.end(), [](const Candidate& x, const Candidate& y) {
-    return std::pair(x.key_a, x.key_b) < std::pair(y.key_a, y.key_b);
+  const auto pairs = NearPairsInKeyOrder(space_, [](const GeomPair& pair) {
+    if (dGeomGetBody(pair.a) == nullptr && dGeomGetBody(pair.b) == nullptr) return false;
+    // The arm does not collide with itself: its joints and stops keep its parts apart.
+    if (PlantKey::IsArm(pair.key_a) && PlantKey::IsArm(pair.key_b)) return false;
+    // The user's head is only placed, past the table's edge where nothing reaches it.
+    return pair.key_a != PlantKey::kUserHead && pair.key_b != PlantKey::kUserHead;
   });
-  for (const Candidate& candidate : candidates_) Collide(candidate);
-  candidates_.clear();
+  for (const GeomPair& pair : pairs) Collide(pair);
 }
 
-void PlantContacts::Collide(const Candidate& candidate) {
+void PlantContacts::Collide(const GeomPair& candidate) {
   std::array<dContact, kMaxContactsPerPair> contacts{};
   const int count = dCollide(candidate.a, candidate.b, kMaxContactsPerPair, &contacts[0].geom, sizeof(dContact));
   if (count == 0) return;

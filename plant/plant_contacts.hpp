@@ -1,6 +1,6 @@
-// SimRip — the plant's collision pass: pairs collided in a fixed key order (ODE's spaces list
-// geoms in an order that depends on history), contact joints with feedback on the fingers so
-// their pressure on objects can be sensed.
+// SimRip — the plant's collision pass: pairs collided in key order (world/ordered_pairs.hpp:
+// ODE's spaces list geoms in an order that depends on history), contact joints with feedback
+// on the fingers so their pressure on objects can be sensed.
 #pragma once
 
 #include <array>
@@ -12,6 +12,7 @@
 #include <ode/ode.h>
 
 #include "plant/plant_config.hpp"
+#include "world/ordered_pairs.hpp"
 
 namespace simrip {
 
@@ -30,8 +31,6 @@ inline bool IsUserHand(std::uint64_t key) { return key == kUserPalm || key == kU
 inline bool IsObject(std::uint64_t key) { return key >= kFirstObject; }
 }  // namespace PlantKey
 
-void TagPlantGeom(dGeomID geom, std::uint64_t key);
-
 class PlantContacts {
  public:
   PlantContacts(dWorldID world, dSpaceID space, const PlantConfig& config);
@@ -43,23 +42,17 @@ class PlantContacts {
   std::array<double, 2> FingerForcesAndClear();
 
  private:
-  struct Candidate {
-    std::uint64_t key_a, key_b;
-    dGeomID a, b;
-  };
   struct FingerContact {
     int finger;
     dJointFeedback* feedback;
     Eigen::Vector3d normal;
   };
-  static void OnNear(void* self, dGeomID a, dGeomID b);
-  void Collide(const Candidate& candidate);
+  void Collide(const GeomPair& candidate);
 
   dWorldID world_;
   dSpaceID space_;
   const PlantConfig& config_;
   dJointGroupID group_;
-  std::vector<Candidate> candidates_;
   std::deque<dJointFeedback> feedback_;  //!< stable addresses while ODE writes into them
   std::vector<FingerContact> finger_contacts_;
 };

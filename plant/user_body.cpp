@@ -21,7 +21,7 @@ UserBody::UserBody(dWorldID world, dSpaceID space, const UserSpec& spec, double 
     : spec_(spec), gravity_(gravity) {
   head_ = dCreateSphere(space, spec.head_radius);
   dGeomSetPosition(head_, spec.head_x, spec.seat_y, spec.head_z);
-  TagPlantGeom(head_, PlantKey::kUserHead);
+  TagGeom(head_, PlantKey::kUserHead);
 
   hand_ = dBodyCreate(world);
   const Eigen::Vector3d& p = spec.palm_size;
@@ -32,11 +32,11 @@ UserBody::UserBody(dWorldID world, dSpaceID space, const UserSpec& spec, double 
   dBodySetMass(hand_, &mass);
   dGeomID palm = dCreateBox(space, p.x(), p.y(), p.z());
   dGeomSetBody(palm, hand_);
-  TagPlantGeom(palm, PlantKey::kUserPalm);
+  TagGeom(palm, PlantKey::kUserPalm);
   dGeomID fingers = dCreateBox(space, f.x(), f.y(), f.z());
   dGeomSetBody(fingers, hand_);
   dGeomSetOffsetPosition(fingers, -(p.x() + f.x()) / 2.0, 0.0, p.z() / 2.0 - f.z() / 2.0);
-  TagPlantGeom(fingers, PlantKey::kUserFingers);
+  TagGeom(fingers, PlantKey::kUserFingers);
   dBodySetPosition(hand_, spec.hand_rest.x(), spec.hand_rest.y(), spec.hand_rest.z());
   SetYaw(hand_, spec.hand_yaw);
 }

@@ -6,6 +6,7 @@ add_library(simrip_world
   ode_runtime.cpp
   body_state.cpp
   self_image.cpp
+  ordered_pairs.cpp
   contact_pass.cpp
   world.cpp
   scenario_parts.cpp

@@ -25,35 +25,18 @@ bool IsSphere(dGeomID geom) { return dGeomGetClass(geom) == dSphereClass; }
 
 }  // namespace
 
-void TagGeom(dGeomID geom, std::uint64_t key) {
-  dGeomSetData(geom, reinterpret_cast<void*>(static_cast<std::uintptr_t>(key)));
-}
-
-std::uint64_t KeyOf(dGeomID geom) { return reinterpret_cast<std::uintptr_t>(dGeomGetData(geom)); }
-
 ContactPass::ContactPass(dWorldID world, dSpaceID space, dJointGroupID group, const WorldModel& model)
     : world_(world), space_(space), group_(group), model_(model) {}
 
-void ContactPass::OnNear(void* self, dGeomID a, dGeomID b) {
-  if (!IsDynamic(a) && !IsDynamic(b)) return;  // static and kinematic geoms push nothing
-  if (!IsAwake(a) && !IsAwake(b)) return;      // sleepers lie still; a contact would wake them
-  std::uint64_t key_a = KeyOf(a), key_b = KeyOf(b);
-  if (key_a > key_b) {
-    std::swap(a, b);
-    std::swap(key_a, key_b);
-  }
-  static_cast<ContactPass*>(self)->candidates_.push_back({key_a, key_b, a, b});
-}
-
 void ContactPass::Run() {
-  dSpaceCollide(space_, this, &ContactPass::OnNear);
-  std::sort(candidates_.begin(), candidates_.end(), [](const Candidate& x, const Candidate& y) {
-    return std::pair(x.key_a, x.key_b) < std::pair(y.key_a, y.key_b);
+  const auto pairs = NearPairsInKeyOrder(space_, [](const GeomPair& pair) {
+    if (!IsDynamic(pair.a) && !IsDynamic(pair.b)) return false;  // static and kinematic geoms push nothing
+    return IsAwake(pair.a) || IsAwake(pair.b);                   // sleepers lie still; a contact would wake them
   });
-  for (const Candidate& candidate : candidates_) Collide(candidate);
+  for (const GeomPair& pair : pairs) Collide(pair);
 }
 
-void ContactPass::Collide(const Candidate& candidate) {
+void ContactPass::Collide(const GeomPair& candidate) {
   std::array<dContact, kMaxContactsPerPair> contacts{};
   const int count = dCollide(candidate.a, candidate.b, kMaxContactsPerPair, &contacts[0].geom,
                              sizeof(dContact));

@@ -1,7 +1,5 @@
-// SimRip — one tick's collision pass, in an order that does not depend on ODE's space lists.
-// ODE's spaces reorder geoms as they move, so the pairs they report come in an order that
-// depends on history; a restored world would see another order and diverge. Each geom gets a
-// fixed key, and pairs are collided and turned into contact joints sorted by key.
+// SimRip — one tick's collision pass of the mental model: pairs collided and turned into
+// contact joints in key order (world/ordered_pairs.hpp), so a restored world repeats it.
 #pragma once
 
 #include <cstdint>
@@ -10,6 +8,7 @@
 
 #include <ode/ode.h>
 
+#include "world/ordered_pairs.hpp"
 #include "world/world_model.hpp"
 
 namespace simrip {
@@ -23,9 +22,6 @@ inline constexpr std::uint64_t kUser = kHead + 1;
 inline constexpr std::uint64_t kFirstObject = 1000;
 inline std::uint64_t ForObject(ObjectId id) { return kFirstObject + id; }
 }  // namespace GeomKey
-
-void TagGeom(dGeomID geom, std::uint64_t key);
-std::uint64_t KeyOf(dGeomID geom);
 
 struct ObjectTouch {
   std::pair<ObjectId, ObjectId> pair;  //!< smaller id first
@@ -44,18 +40,12 @@ class ContactPass {
   std::vector<std::pair<ObjectId, ObjectId>> touching_pairs() const;
 
  private:
-  struct Candidate {
-    std::uint64_t key_a, key_b;
-    dGeomID a, b;
-  };
-  static void OnNear(void* self, dGeomID a, dGeomID b);
-  void Collide(const Candidate& candidate);
+  void Collide(const GeomPair& pair);
 
   dWorldID world_;
   dSpaceID space_;
   dJointGroupID group_;
   const WorldModel& model_;
-  std::vector<Candidate> candidates_;
   std::vector<ObjectTouch> touches_;
 };
 
