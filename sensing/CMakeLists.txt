@@ -1,4 +1,5 @@
-# SimRip — perception on camera images: colour models, regions, features, table-plane projection.
+# SimRip — perception on camera images: colour models, regions, features, the 2-D Objecter,
+# table-plane projection.
 # Never links plant/: sensing must work on a real robot's frames.
 add_library(simrip_sensing
   background_model.cpp
@@ -6,6 +7,8 @@ add_library(simrip_sensing
   region_features.cpp
   colour_models.cpp
   table_projection.cpp
+  assignment.cpp
+  objecter_2d.cpp
 )
 target_include_directories(simrip_sensing PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(simrip_sensing PUBLIC simrip_render Eigen3::Eigen opencv_core opencv_imgproc)

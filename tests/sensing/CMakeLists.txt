@@ -1,4 +1,5 @@
-# SimRip — tests of sensing: colour models, regions, features, projection; against plant truth.
+# SimRip — tests of sensing: colour models, regions, features, projection, the Objecter; against
+# plant truth.
 set(SIMRIP_TEST_LIBS simrip_sensing simrip_scenarios)
 simrip_test(simrip_sensing_tests
   background_model_test.cpp
@@ -7,4 +8,7 @@ simrip_test(simrip_sensing_tests
   colour_models_test.cpp
   table_projection_test.cpp
   crowd_perception_test.cpp
+  assignment_test.cpp
+  objecter_2d_test.cpp
+  objecter_scenes_test.cpp
 )
