@@ -31,10 +31,10 @@ void PrintTour(const std::string& url, const std::string& db) {
             << "recording into " << db << " (Ctrl-C stops; the episode stays intact)\n"
             << "try:\n"
             << "  curl " << url << "/v1/health\n"
-            << "  curl " << url << "/v1/objects?t=latest\n"
+            << "  curl '" << url << "/v1/objects?t=latest'\n"
             << "  curl '" << url << "/v1/objects/o1?t=2.5'\n"
             << "  curl '" << url << "/v1/objects/o1/track?from=0&to=5&step=0.5'\n"
-            << "  curl " << url << "/v1/world?t=latest\n"
+            << "  curl '" << url << "/v1/world?t=latest'\n"
             << std::flush;
 }
 

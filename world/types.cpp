@@ -22,7 +22,11 @@ std::string_view StatusName(ObjectStatus status) {
   return "unknown";
 }
 
-std::string FormatObjectId(ObjectId id) { return "o" + std::to_string(id); }
+std::string FormatObjectId(ObjectId id) {
+  std::string text = std::to_string(id);
+  text.insert(text.begin(), 'o');
+  return text;
+}
 
 std::optional<ObjectId> ParseObjectId(std::string_view text) {
   if (text.size() < 2 || text.size() > 11 || text[0] != 'o') return std::nullopt;
