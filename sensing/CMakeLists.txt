@@ -1,5 +1,5 @@
 # SimRip — perception on camera images: colour models, regions, features, the 2-D Objecter,
-# table-plane projection.
+# table-plane projection, the user's head from skin colour.
 # Never links plant/: sensing must work on a real robot's frames.
 add_library(simrip_sensing
   background_model.cpp
@@ -9,6 +9,7 @@ add_library(simrip_sensing
   table_projection.cpp
   assignment.cpp
   objecter_2d.cpp
+  user_head.cpp
 )
 target_include_directories(simrip_sensing PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(simrip_sensing PUBLIC simrip_render Eigen3::Eigen opencv_core opencv_imgproc)

@@ -1,5 +1,5 @@
-# SimRip — tests of sensing: colour models, regions, features, projection, the Objecter; against
-# plant truth.
+# SimRip — tests of sensing: colour models, regions, features, projection, the Objecter, the
+# user's head; against plant truth.
 set(SIMRIP_TEST_LIBS simrip_sensing simrip_scenarios)
 simrip_test(simrip_sensing_tests
   background_model_test.cpp
@@ -11,4 +11,5 @@ simrip_test(simrip_sensing_tests
   assignment_test.cpp
   objecter_2d_test.cpp
   objecter_scenes_test.cpp
+  user_head_test.cpp
 )
