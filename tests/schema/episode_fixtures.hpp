@@ -8,7 +8,11 @@
 #include <string>
 #include <unistd.h>
 
+#include <memory>
+#include <stdexcept>
+
 #include "schema/episode_rows.hpp"
+#include "schema/episode_store.hpp"
 
 namespace simrip::testing {
 
@@ -96,6 +100,20 @@ inline void CopyPrefix(const std::filesystem::path& source, const std::filesyste
   std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   std::ofstream out(target, std::ios::binary);
   out.write(data.data(), static_cast<std::streamsize>(std::min(bytes, data.size())));
+}
+
+//! A writer for a fresh episode at `path`, or an exception saying why not.
+inline std::unique_ptr<EpisodeWriter> MustCreate(const std::filesystem::path& path, const WriterOptions& options = {}) {
+  auto writer = EpisodeWriter::Create(path, SampleMeta(), options);
+  if (!writer) throw std::runtime_error(writer.error().message);
+  return std::move(*writer);
+}
+
+//! A reader of the episode at `path`, or an exception saying why not.
+inline std::unique_ptr<EpisodeReader> MustOpen(const std::filesystem::path& path) {
+  auto reader = EpisodeReader::Open(path);
+  if (!reader) throw std::runtime_error(reader.error().message);
+  return std::move(*reader);
 }
 
 }  // namespace simrip::testing

@@ -17,23 +17,14 @@ namespace simrip {
 namespace {
 
 using Code = StoreError::Code;
+using testing::MustCreate;
+using testing::MustOpen;
 using testing::SampleInput;
 using testing::SampleMeta;
 using testing::SampleObject;
 using testing::SampleState;
 using testing::SampleTrack;
 
-std::unique_ptr<EpisodeWriter> MustCreate(const std::filesystem::path& path) {
-  auto writer = EpisodeWriter::Create(path, SampleMeta());
-  if (!writer) throw std::runtime_error(writer.error().message);
-  return std::move(*writer);
-}
-
-std::unique_ptr<EpisodeReader> MustOpen(const std::filesystem::path& path) {
-  auto reader = EpisodeReader::Open(path);
-  if (!reader) throw std::runtime_error(reader.error().message);
-  return std::move(*reader);
-}
 
 //! Adds ticks first..last as a recorder would: an input every tick, a keyframe every 50,
 //! track rows for objects 1..3 every 10, a few events.

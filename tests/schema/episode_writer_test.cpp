@@ -10,24 +10,14 @@ namespace simrip {
 namespace {
 
 using Code = StoreError::Code;
+using testing::MustCreate;
+using testing::MustOpen;
 using testing::SampleInput;
 using testing::SampleMeta;
 using testing::SampleObject;
 using testing::SampleState;
 using testing::SampleTrack;
 
-std::unique_ptr<EpisodeWriter> MustCreate(const std::filesystem::path& path,
-                                          const WriterOptions& options = {}) {
-  auto writer = EpisodeWriter::Create(path, SampleMeta(), options);
-  if (!writer) throw std::runtime_error(writer.error().message);
-  return std::move(*writer);
-}
-
-std::unique_ptr<EpisodeReader> MustOpen(const std::filesystem::path& path) {
-  auto reader = EpisodeReader::Open(path);
-  if (!reader) throw std::runtime_error(reader.error().message);
-  return std::move(*reader);
-}
 
 std::string Query(const std::filesystem::path& path, const std::string& sql) {
   Database db(path, SQLITE_OPEN_READONLY);
