@@ -19,7 +19,7 @@ HeadCamera::HeadCamera(const HeadCameraConfig& config, const ArmModel& arm, std:
 bool HeadCamera::Due(std::int64_t tick) const { return tick % ticks_per_frame_ == 0; }
 
 CameraFrame HeadCamera::Capture(const Plant& plant, std::int64_t tick) {
-  const render::Camera camera{intrinsics_, PlantTruth(plant).head_pose() * plant.config().arm.camera.X_HC};
+  const render::Camera camera{intrinsics_, PlantTruth(plant).camera_pose()};
   if (auto failed = render::RenderInto(TrueScene(plant), camera, rendering_); !failed) {
     throw std::runtime_error("the head camera could not render: " + failed.error());
   }

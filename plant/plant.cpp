@@ -261,6 +261,8 @@ JointVector PlantTruth::joint_rates() const {
 
 Eigen::Isometry3d PlantTruth::head_pose() const { return PoseOf(plant_.impl_->arm[kArmJoints]); }
 
+Eigen::Isometry3d PlantTruth::camera_pose() const { return head_pose() * plant_.config().arm.camera.X_HC; }
+
 Eigen::Vector3d PlantTruth::grasp_point() const {
   const auto& fingers = plant_.impl_->fingers;
   return (PoseOf(fingers[0]).translation() + PoseOf(fingers[1]).translation()) / 2.0;

@@ -67,6 +67,7 @@ class PlantTruth {
   JointVector joint_angles() const;  //!< noiseless
   JointVector joint_rates() const;
   Eigen::Isometry3d head_pose() const;  //!< X_WH of the head body
+  Eigen::Isometry3d camera_pose() const;  //!< X_WC: the head camera where it really is
   Eigen::Vector3d grasp_point() const;  //!< midway between the fingers, in W
   double gripper_opening() const;      //!< noiseless
   //! Each finger's total contact force on objects in the latest step.

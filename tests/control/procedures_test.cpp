@@ -42,7 +42,7 @@ TEST(ProceduresTest, LookAtAndPointAtAimTheCameraAndTheGripper) {
   auto look = skills.LookAt(point);
   ASSERT_TRUE(RunProcedure(plant, *look).ok());
   const PlantTruth truth(plant);
-  const Eigen::Isometry3d X_WC = truth.head_pose() * plant.config().arm.camera.X_HC;
+  const Eigen::Isometry3d X_WC = truth.camera_pose();
   EXPECT_GT(X_WC.linear().col(2).dot((point - X_WC.translation()).normalized()), std::cos(0.03));
   auto aim = skills.PointAt(point);
   const ProcedureOutcome pointed = RunProcedure(plant, *aim);

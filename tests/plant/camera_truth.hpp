@@ -10,7 +10,7 @@
 namespace simrip::testing {
 
 inline Eigen::Isometry3d TrueCamera(const Plant& plant) {
-  return PlantTruth(plant).head_pose() * plant.config().arm.camera.X_HC;
+  return PlantTruth(plant).camera_pose();
 }
 
 inline bool InView(const Plant& plant, const Eigen::Vector3d& p_W) {
