@@ -81,20 +81,21 @@ QueryResult<EpisodeStatus> EpisodeQueries::Status() const {
 }
 
 QueryResult<EpisodeInfo> EpisodeQueries::Episode() const {
+  const auto status = Status();
+  if (!status) return std::unexpected(status.error());
   return Guarded([&]() -> QueryResult<EpisodeInfo> {
     Lease lease = Borrow();
-    EpisodeReader& reader = lease->reader();
     EpisodeInfo info;
-    info.id = meta_.episode_id;
+    info.id = status->id;
     info.scenario = meta_.scenario;
     info.seed = meta_.seed;
     info.started_at = meta_.started_at;
     info.dt = model_.dt_seconds();
-    info.latest_tick = reader.LatestTick();
-    info.t_latest = clock_.SecondsOf(info.latest_tick);
-    info.recording = recording_.load();
-    info.object_count = reader.Objects().size();
-    info.size_bytes = reader.SizeBytes();
+    info.latest_tick = status->latest_tick;
+    info.t_latest = status->t_latest;
+    info.recording = status->recording;
+    info.object_count = lease->reader().Objects().size();
+    info.size_bytes = lease->reader().SizeBytes();
     return info;
   });
 }
