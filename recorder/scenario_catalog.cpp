@@ -11,9 +11,7 @@ const std::vector<CatalogEntry>& ScenarioCatalog() {
   static const std::vector<CatalogEntry> kCatalog = [] {
     std::vector<CatalogEntry> catalog;
     for (const ScenarioInfo& info : Scenarios()) catalog.push_back({info, false});
-    for (const auto& info : TabletopScenarios()) {
-      catalog.push_back({{info.name, info.description, info.default_seconds}, true});
-    }
+    for (const ScenarioInfo& info : TabletopScenarios()) catalog.push_back({info, true});
     return catalog;
   }();
   return kCatalog;

@@ -8,16 +8,11 @@
 #include <string_view>
 #include <vector>
 
+#include "world/scenario_info.hpp"
 #include "world/tick_input.hpp"
 #include "world/world_model.hpp"
 
 namespace simrip {
-
-struct ScenarioInfo {
-  std::string name;
-  std::string description;  //!< one line
-  double default_seconds = 10.0;
-};
 
 class ScriptedScenario {
  public:

@@ -7,7 +7,7 @@ namespace simrip {
 namespace {
 
 struct Entry {
-  TabletopScenarioInfo info;
+  ScenarioInfo info;
   std::unique_ptr<TabletopScenario> (*make)(std::uint64_t);
 };
 
@@ -35,9 +35,9 @@ const std::vector<Entry>& Entries() {
 
 }  // namespace
 
-const std::vector<TabletopScenarioInfo>& TabletopScenarios() {
-  static const std::vector<TabletopScenarioInfo> kInfos = [] {
-    std::vector<TabletopScenarioInfo> infos;
+const std::vector<ScenarioInfo>& TabletopScenarios() {
+  static const std::vector<ScenarioInfo> kInfos = [] {
+    std::vector<ScenarioInfo> infos;
     for (const Entry& entry : Entries()) infos.push_back(entry.info);
     return infos;
   }();

@@ -19,7 +19,7 @@ std::unique_ptr<TabletopScenario> Make(std::string_view name, std::uint64_t seed
 }
 
 double DefaultSeconds(std::string_view name) {
-  for (const TabletopScenarioInfo& info : TabletopScenarios()) {
+  for (const ScenarioInfo& info : TabletopScenarios()) {
     if (info.name == name) return info.default_seconds;
   }
   return 0.0;

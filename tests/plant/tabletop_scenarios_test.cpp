@@ -32,7 +32,7 @@ std::vector<unsigned char> SensorBytes(std::string_view name, std::uint64_t seed
 
 TEST(TabletopScenariosTest, RegistryNamesEveryScenarioAndNothingElse) {
   std::set<std::string> names;
-  for (const TabletopScenarioInfo& info : TabletopScenarios()) {
+  for (const ScenarioInfo& info : TabletopScenarios()) {
     names.insert(info.name);
     EXPECT_FALSE(info.description.empty());
     EXPECT_GT(info.default_seconds, 0.0);
@@ -51,7 +51,7 @@ TEST(TabletopScenariosTest, RegistryNamesEveryScenarioAndNothingElse) {
 
 TEST(TabletopScenariosTest, SameSeedSameSensorStreamOtherSeedAnother) {
   // 400 steps (2 s) reach the hand's first contacts and the robot's first moves.
-  for (const TabletopScenarioInfo& info : TabletopScenarios()) {
+  for (const ScenarioInfo& info : TabletopScenarios()) {
     const auto a = SensorBytes(info.name, 11, 400);
     const auto b = SensorBytes(info.name, 11, 400);
     const auto c = SensorBytes(info.name, 12, 400);
