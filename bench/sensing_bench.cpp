@@ -1,15 +1,15 @@
 // SimRip bench — sensing on one 640x480 head-camera frame of the settled `crowd` tabletop, one
-// core: the bare OpenCV ceiling (Lab conversion, difference from the background mean,
-// threshold, BBDT labelling) against SimRip's chain (Lab, per-pixel Mahalanobis segmentation,
-// regions, features with colour moments and shape), alone and with the 2-D Objecter; and the
-// Objecter's own per-frame cost on the crowd's regions.
+// core: the bare OpenCV ceiling (Lab conversion, difference from the table's mean colour,
+// threshold, BBDT labelling) against SimRip's chain (Lab, background colour Gaussians by lookup
+// table, regions, features with colour moments and shape), alone and with the 2-D Objecter; the
+// background's segmentation and learning alone; and the Objecter's own cost on the crowd's regions.
 #include <benchmark/benchmark.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "plant/head_camera.hpp"
 #include "plant/scenarios/tabletop_scenarios.hpp"
-#include "sensing/background_model.hpp"
+#include "sensing/background_colours.hpp"
 #include "sensing/objecter_2d.hpp"
 #include "sensing/region_features.hpp"
 
@@ -18,21 +18,19 @@ namespace {
 
 struct CrowdFrame {
   cv::Mat bgr;
-  sensing::BackgroundModel background;
+  sensing::BackgroundColours background;
 };
 
-//! The background learned from the bare table at the crowd's watch pose, and a crowd frame.
+//! The background colours learned from the crowd's first frame, tokens and all, and the crowd
+//! frame once settled.
 const CrowdFrame& Frame() {
   static const CrowdFrame frame = [] {
     cv::setNumThreads(1);
     auto crowd = MakeTabletopScenario("crowd", 1);
-    crowd->RunUntil(3.0);
-    PlantConfig config;
-    config.initial_angles = crowd->plant().config().initial_angles;
-    const Plant empty(config);
-    HeadCamera camera({}, config.arm, 1);
+    HeadCamera camera({}, crowd->plant().config().arm, 1);
     CrowdFrame f;
-    for (int i = 0; i < 20; ++i) f.background.Learn(sensing::ToLab(camera.Capture(empty, 0).image));
+    f.background.Learn(sensing::ToLab(camera.Capture(crowd->plant(), 0).image));
+    crowd->RunUntil(3.0);
     f.bgr = camera.Capture(crowd->plant(), 0).image;
     return f;
   }();
@@ -41,8 +39,10 @@ const CrowdFrame& Frame() {
 
 static void BM_BareThresholdCcl(benchmark::State& state) {
   const CrowdFrame& f = Frame();
-  cv::Mat mean8;
-  f.background.mean().convertTo(mean8, CV_8UC3);
+  // A frame-sized image of the largest background colour (the table's), so the ceiling does the
+  // same per-pixel work as a difference from a per-pixel mean.
+  const cv::Vec3d table = f.background.gaussians().front().mean;
+  const cv::Mat mean8(f.bgr.size(), CV_8UC3, cv::Scalar(table[0], table[1], table[2]));
   cv::Mat lab, diff, grey, mask, labels, stats, centroids;
   int n = 0;
   for (auto _ : state) {
@@ -73,6 +73,32 @@ static void BM_SensingRegionsAndFeatures(benchmark::State& state) {
   state.counters["frames/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_SensingRegionsAndFeatures)->Unit(benchmark::kMicrosecond);
+
+//! The background segmentation alone: one lookup per pixel.
+static void BM_BackgroundColoursSegment(benchmark::State& state) {
+  const CrowdFrame& f = Frame();
+  const cv::Mat lab = sensing::ToLab(f.bgr);
+  cv::Mat mask;
+  for (auto _ : state) {
+    f.background.Segment(lab, mask);
+    benchmark::DoNotOptimize(mask.data);
+  }
+  state.counters["foreground"] = cv::countNonZero(mask);
+}
+BENCHMARK(BM_BackgroundColoursSegment)->Unit(benchmark::kMicrosecond);
+
+//! Learning from one frame: sampling, the mode search, the fits and the lookup table.
+static void BM_BackgroundColoursLearn(benchmark::State& state) {
+  const CrowdFrame& f = Frame();
+  const cv::Mat lab = sensing::ToLab(f.bgr);
+  for (auto _ : state) {
+    sensing::BackgroundColours model;
+    model.Learn(lab);
+    benchmark::DoNotOptimize(model.lookup().data());
+  }
+  state.counters["gaussians"] = static_cast<double>(f.background.gaussians().size());
+}
+BENCHMARK(BM_BackgroundColoursLearn)->Unit(benchmark::kMillisecond);
 
 //! The crowd frame's region features, computed once.
 const std::vector<sensing::RegionFeatures>& CrowdRegions() {

@@ -2,7 +2,8 @@
 # table-plane projection, the user's head from skin colour.
 # Never links plant/: sensing must work on a real robot's frames.
 add_library(simrip_sensing
-  background_model.cpp
+  lab.cpp
+  background_colours.cpp
   regions.cpp
   region_features.cpp
   colour_models.cpp

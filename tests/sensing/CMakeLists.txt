@@ -2,7 +2,7 @@
 # user's head; against plant truth.
 set(SIMRIP_TEST_LIBS simrip_sensing simrip_scenarios)
 simrip_test(simrip_sensing_tests
-  background_model_test.cpp
+  background_colours_test.cpp
   regions_test.cpp
   region_features_test.cpp
   colour_models_test.cpp

@@ -46,7 +46,8 @@ TEST_P(CrowdPerceptionTest, FindsProjectsAndTellsApartEveryTokenInView) {
   ASSERT_NE(scenario, nullptr);
   const Plant& plant = scenario->plant();
   const PlantTruth truth(plant);
-  const sensing::BackgroundModel background = testing::EmptyTableBackground(plant.config().initial_angles);
+  // Learned from the crowd's first frame, the tokens in it (still settling onto the table).
+  const sensing::BackgroundColours background = testing::FirstFrameBackground(plant);
   scenario->RunUntil(3.0);  // settled: the tokens were dropped in place at the start
   HeadCamera camera({}, plant.config().arm, GetParam());
   const cv::Mat lab = sensing::ToLab(camera.Capture(plant, scenario->step_count()).image);

@@ -1,7 +1,8 @@
-// SimRip — the 2-D Objecter on the plant's head-camera frames, 10 Hz, the background learned
-// from the bare table. In `drag` the user's palm lies on the ball and hides it wholly for most
-// of the drag while pulling it some 300 px across the image; in `occlusion` the hand hovers
-// between the camera and the block. Which ids survive is asserted, and why, below.
+// SimRip — the 2-D Objecter on the plant's head-camera frames, 10 Hz, the background colours
+// learned from the scene's own first frame, its object in it. In `drag` the user's palm lies on
+// the ball and hides it wholly for most of the drag while pulling it some 300 px across the
+// image; in `occlusion` the hand hovers between the camera and the block. Which ids survive is
+// asserted, and why, below.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -33,7 +34,7 @@ void PlayFrames(const std::string& name, std::uint64_t seed, double seconds,
   ASSERT_NE(scenario, nullptr);
   const Plant& plant = scenario->plant();
   const PlantTruth truth(plant);
-  const sensing::BackgroundModel background = testing::EmptyTableBackground(plant.config().initial_angles);
+  const sensing::BackgroundColours background = testing::FirstFrameBackground(plant);
   HeadCamera camera({}, plant.config().arm, seed);
   cv::Mat foreground, labels;
   SceneFrame frame;

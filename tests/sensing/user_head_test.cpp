@@ -13,7 +13,7 @@
 #include "plant/head_camera.hpp"
 #include "robot/inverse_kinematics.hpp"
 #include "robot/kinematics.hpp"
-#include "sensing/background_model.hpp"
+#include "sensing/lab.hpp"
 #include "tests/plant/camera_truth.hpp"
 
 namespace simrip::sensing {
