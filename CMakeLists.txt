@@ -24,6 +24,9 @@ foreach(module core imgproc imgcodecs objdetect)
     IMPORTED_LOCATION ${OPENCV_${module}_LIBRARY}
     INTERFACE_INCLUDE_DIRECTORIES ${OPENCV_INCLUDE_DIR})
 endforeach()
+# The stock frontal face cascade (opencv-data), the default of sensing's FaceDetector.
+find_file(SIMRIP_FACE_CASCADE haarcascade_frontalface_default.xml
+  PATHS /usr/share/opencv4/haarcascades /usr/share/opencv/haarcascades REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)

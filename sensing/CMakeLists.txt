@@ -1,5 +1,5 @@
 # SimRip — perception on camera images: colour models, regions, features, the 2-D Objecter,
-# table-plane projection, the user's head from skin colour.
+# table-plane projection, the user's head from skin colour and from the Haar face cascade.
 # Never links plant/: sensing must work on a real robot's frames.
 add_library(simrip_sensing
   lab.cpp
@@ -11,6 +11,8 @@ add_library(simrip_sensing
   assignment.cpp
   objecter_2d.cpp
   user_head.cpp
+  face_detector.cpp
 )
 target_include_directories(simrip_sensing PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(simrip_sensing PUBLIC simrip_render Eigen3::Eigen opencv_core opencv_imgproc)
+target_link_libraries(simrip_sensing PUBLIC simrip_render Eigen3::Eigen opencv_core opencv_imgproc opencv_objdetect)
+target_compile_definitions(simrip_sensing PRIVATE SIMRIP_FACE_CASCADE="${SIMRIP_FACE_CASCADE}")

@@ -1,5 +1,5 @@
 # SimRip — tests of sensing: colour models, regions, features, projection, the Objecter, the
-# user's head; against plant truth.
+# user's head from skin colour and from the face cascade; against plant truth.
 set(SIMRIP_TEST_LIBS simrip_sensing simrip_scenarios)
 simrip_test(simrip_sensing_tests
   background_colours_test.cpp
@@ -12,4 +12,5 @@ simrip_test(simrip_sensing_tests
   objecter_2d_test.cpp
   objecter_scenes_test.cpp
   user_head_test.cpp
+  face_detector_test.cpp
 )
