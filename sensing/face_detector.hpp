@@ -7,7 +7,10 @@
 //     equalised faces, and equalising undoes the camera's exposure), then detectMultiScale
 //     over a pyramid between the smallest and the largest face the camera can see a seated
 //     user's make. The cascade answers square boxes: on a frontal face, from the brows to the
-//     chin and a little wider than the cheeks.
+//     chin and a little wider than the cheeks. Equalising has a cost: it also stretches the
+//     sensor noise of a large flat area (a bare table top) into full-range texture that passes
+//     the cascade's early stages, ≈ 10× the time of the same frame unequalised (measured on one
+//     core: 160 against 16–23 ms); without it, an under-exposed face is not found at all.
 //  2. Projection. A frontal face looks at the camera, so the head's centre lies behind the
 //     face along the ray through the box's centre: that ray from the camera pose X_WC meets
 //     the same surface the skin detector uses (HeadSurface, RayOnSurface), which gives the
@@ -58,7 +61,8 @@ struct FaceDetectorConfig {
 };
 
 //! The stock face detector, projected onto the head surface. Not copyable (the cascade keeps
-//! scratch buffers for a frame); Find is safe from several threads but runs one at a time.
+//! scratch buffers for a frame); Find is safe from several threads but runs one at a time. A
+//! moved-from detector may only be assigned to or destroyed.
 class FaceDetector {
  public:
   //! Loads the cascade. Throws std::invalid_argument naming the file if it cannot be loaded,
