@@ -3,6 +3,7 @@ add_library(simrip_recorder
   scenario_recording.cpp
   scenario_catalog.cpp
   tabletop_source.cpp
+  ingest_source.cpp
 )
-target_link_libraries(simrip_recorder PUBLIC simrip_world simrip_schema simrip_scenarios)
+target_link_libraries(simrip_recorder PUBLIC simrip_world simrip_perception simrip_schema simrip_scenarios)
 target_compile_definitions(simrip_recorder PRIVATE SIMRIP_VERSION="${PROJECT_VERSION}")

@@ -24,11 +24,11 @@ const CatalogEntry* FindScenario(const std::string& name) {
   return nullptr;
 }
 
-std::unique_ptr<ScriptedScenario> MakeInputSource(const std::string& name, std::uint64_t seed,
-                                                  const WorldModel& model, const std::filesystem::path& truth_path) {
-  if (auto scripted = MakeScenario(name, seed, model)) return scripted;
+std::unique_ptr<InputSource> MakeInputSource(const std::string& name, std::uint64_t seed,
+                                             const WorldModel& model, const std::filesystem::path& truth_path) {
+  if (auto scripted = MakeScenario(name, seed, model)) return std::make_unique<ScriptSource>(std::move(scripted));
   if (auto tabletop = MakeTabletopScenario(name, seed)) {
-    return std::make_unique<TabletopSource>(std::move(tabletop), model, truth_path);
+    return std::make_unique<TabletopSource>(std::move(tabletop), seed, model, truth_path);
   }
   throw std::invalid_argument("unknown scenario " + name);
 }

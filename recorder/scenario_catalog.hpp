@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "world/scripted_scenario.hpp"
+#include "recorder/input_source.hpp"
 
 namespace simrip {
 
@@ -22,7 +22,7 @@ const CatalogEntry* FindScenario(const std::string& name);
 
 //! The input source for `name` (which must be in the catalogue). A tabletop scenario writes
 //! its ground truth to `truth_path` unless that is empty.
-std::unique_ptr<ScriptedScenario> MakeInputSource(const std::string& name, std::uint64_t seed,
-                                                  const WorldModel& model, const std::filesystem::path& truth_path);
+std::unique_ptr<InputSource> MakeInputSource(const std::string& name, std::uint64_t seed,
+                                             const WorldModel& model, const std::filesystem::path& truth_path);
 
 }  // namespace simrip

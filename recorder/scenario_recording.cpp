@@ -55,7 +55,7 @@ std::expected<Tick, StoreError> RecordScenario(const RecordingPlan& plan, const 
   Tick reported = 0;
   for (Tick tick = 1; (plan.ticks == 0 || tick <= plan.ticks) && !stop.load(); ++tick) {
     if (plan.real_time) std::this_thread::sleep_until(start + tick * plan.model.dt);
-    if (auto stepped = recorder.Step(script->InputFor(tick)); !stepped) return std::unexpected(stepped.error());
+    if (auto stepped = recorder.Step(script->InputFor(tick, recorder.world())); !stepped) return std::unexpected(stepped.error());
     if (on_commit && recorder.committed_tick() != reported) on_commit(reported = recorder.committed_tick());
   }
   if (auto finished = recorder.Finish(); !finished) return std::unexpected(finished.error());

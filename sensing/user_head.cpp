@@ -122,8 +122,13 @@ std::vector<UserHead> SkinCandidates(const cv::Mat& lab, const render::Intrinsic
   if (lab.cols != intrinsics.width || lab.rows != intrinsics.height) {
     throw std::invalid_argument("SkinCandidates: the frame's size differs from the camera's");
   }
-  const cv::Mat mask = SkinMask(lab, config);
   cv::Mat labels;
+  return SkinCandidatesInMask(SkinMask(lab, config), intrinsics, X_WC, config, labels);
+}
+
+std::vector<UserHead> SkinCandidatesInMask(const cv::Mat& mask, const render::Intrinsics& intrinsics,
+                                           const Eigen::Isometry3d& X_WC, const UserHeadConfig& config,
+                                           cv::Mat& labels) {
   const std::vector<Region> regions = FindRegions(mask, config.min_area, labels);
   std::vector<UserHead> candidates;
   for (const Region& region : regions) {

@@ -126,6 +126,11 @@ cv::Mat SkinMask(const cv::Mat& lab, const UserHeadConfig& config = {});
 std::vector<UserHead> SkinCandidates(const cv::Mat& lab, const render::Intrinsics& intrinsics,
                                      const Eigen::Isometry3d& X_WC, const UserHeadConfig& config = {});
 
+//! The same from a skin mask already made; `labels` receives its label image (CV_32SC1).
+std::vector<UserHead> SkinCandidatesInMask(const cv::Mat& mask, const render::Intrinsics& intrinsics,
+                                           const Eigen::Isometry3d& X_WC, const UserHeadConfig& config,
+                                           cv::Mat& labels);
+
 //! True if a candidate passes the roundness, size and height rules.
 bool LooksLikeHead(const UserHead& candidate, const UserHeadConfig& config = {});
 

@@ -6,6 +6,7 @@ function(simrip_test name)
 endfunction()
 
 add_subdirectory(world)
+add_subdirectory(perception)
 add_subdirectory(render)
 add_subdirectory(sensing)
 add_subdirectory(robot)

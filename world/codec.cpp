@@ -7,7 +7,7 @@ namespace {
 
 // Bumped whenever a layout below changes; decoders refuse other versions.
 constexpr std::uint8_t kStateFormat = 2;
-constexpr std::uint8_t kInputFormat = 1;
+constexpr std::uint8_t kInputFormat = 2;  //!< 2: kUnseen carries an inferred position and velocity
 constexpr std::uint8_t kModelFormat = 2;
 
 template <typename T>
@@ -144,6 +144,8 @@ Bytes EncodeInput(const TickInput& input) {
       case ObservationKind::kUnseen:
         out.Put(o.object);
         out.Put(o.unseen_status);
+        PutOptional(out, o.position);
+        PutOptional(out, o.velocity);
         break;
       case ObservationKind::kRemove:
         out.Put(o.object);
@@ -179,6 +181,8 @@ std::expected<TickInput, std::string> DecodeInput(std::span<const std::uint8_t> 
       case ObservationKind::kUnseen:
         o.object = in.Get<ObjectId>();
         o.unseen_status = in.Get<ObjectStatus>();
+        o.position = GetOptional<Vec3>(in);
+        o.velocity = GetOptional<Vec3>(in);
         break;
       case ObservationKind::kRemove:
         o.object = in.Get<ObjectId>();

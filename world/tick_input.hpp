@@ -22,7 +22,8 @@ struct RobotReading {
 enum class ObservationKind : std::uint8_t {
   kAppear = 0,  //!< a new object: properties, position, velocity; the world assigns the next id
   kUpdate = 1,  //!< a tracked object seen: corrects its position and/or velocity
-  kUnseen = 2,  //!< a tracked object not seen this frame: `unseen_status` says why
+  kUnseen = 2,  //!< a tracked object not seen this frame: `unseen_status` says why; a position
+                //!< or velocity given is inferred (the user's hand carries it while hiding it)
   kRemove = 3,  //!< the object is judged gone (a "magical disappearance")
 };
 
@@ -30,8 +31,8 @@ struct Observation {
   ObservationKind kind = ObservationKind::kUpdate;
   ObjectId object = 0;  //!< the object concerned; unused for kAppear
   ObjectProperties properties;  //!< kAppear only
-  std::optional<Vec3> position;  //!< kAppear (required), kUpdate (if measured)
-  std::optional<Vec3> velocity;  //!< kAppear (absent: at rest), kUpdate (if measured)
+  std::optional<Vec3> position;  //!< kAppear (required), kUpdate (if measured), kUnseen (if inferred)
+  std::optional<Vec3> velocity;  //!< kAppear (absent: at rest), kUpdate, kUnseen (likewise)
   ObjectStatus unseen_status = ObjectStatus::kOutOfView;  //!< kUnseen: out_of_view or occluded
   bool operator==(const Observation&) const = default;
 };

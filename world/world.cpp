@@ -41,6 +41,15 @@ void SetKinematicPose(dBodyID body, const Eigen::Vector3d& centre, const Eigen::
   dBodySetAngularVel(body, w.x(), w.y(), w.z());
 }
 
+//! Sets a sensed velocity. A ball seen moving on the table rolls: its spin is set to match
+//! (ω = ẑ × v / r), or the solver's friction would spend a third of its speed making it roll.
+void SetSensedVelocity(dBodyID body, const ObjectProperties& properties, const Vec3& v) {
+  dBodySetLinearVel(body, v[0], v[1], v[2]);
+  if (properties.shape == Shape::kBall && properties.radius > 0.0) {
+    dBodySetAngularVel(body, -v[1] / properties.radius, v[0] / properties.radius, 0.0);
+  }
+}
+
 }  // namespace
 
 struct World::Impl {
@@ -171,7 +180,7 @@ struct World::Impl {
       const Vec3 p = o.position.value_or(Vec3{});
       const Vec3 v = o.velocity.value_or(Vec3{});
       dBodySetPosition(object.body, p[0], p[1], p[2]);
-      dBodySetLinearVel(object.body, v[0], v[1], v[2]);
+      SetSensedVelocity(object.body, object.state.properties, v);
       events.push_back({tick, EventType::kAppeared, object.state.id, 0});
       objects.push_back(std::move(object));
       return;
@@ -181,16 +190,15 @@ struct World::Impl {
     ObjectState& s = object->state;
     switch (o.kind) {
       case ObservationKind::kUpdate:
-        if (const auto& p = o.position) dBodySetPosition(object->body, (*p)[0], (*p)[1], (*p)[2]);
-        if (const auto& v = o.velocity) dBodySetLinearVel(object->body, (*v)[0], (*v)[1], (*v)[2]);
-        dBodyEnable(object->body);
-        s.rest_ticks = 0;
+        Correct(*object, o);
         if (s.status == ObjectStatus::kOutOfView) events.push_back({tick, EventType::kEnteredView, s.id, 0});
         s.status = ObjectStatus::kVisible;
         s.last_seen = tick;
         break;
       case ObservationKind::kUnseen:
-        if (s.status != ObjectStatus::kVisible || o.unseen_status == ObjectStatus::kVisible ||
+        Correct(*object, o);
+        // Out of view and occluded turn into each other as the head moves; gone is kRemove's.
+        if (s.status == o.unseen_status || o.unseen_status == ObjectStatus::kVisible ||
             o.unseen_status == ObjectStatus::kGone) {
           break;
         }
@@ -205,6 +213,17 @@ struct World::Impl {
         break;
       case ObservationKind::kAppear:
         break;
+    }
+  }
+
+  //! Sets the position and velocity an observation gives; one that gives neither leaves a
+  //! resting object asleep.
+  void Correct(TrackedObject& object, const Observation& o) {
+    if (const auto& p = o.position) dBodySetPosition(object.body, (*p)[0], (*p)[1], (*p)[2]);
+    if (const auto& v = o.velocity) SetSensedVelocity(object.body, object.state.properties, *v);
+    if (o.position || o.velocity) {
+      dBodyEnable(object.body);
+      object.state.rest_ticks = 0;
     }
   }
 

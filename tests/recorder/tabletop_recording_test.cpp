@@ -45,8 +45,17 @@ TEST_F(TabletopRecordingTest, TheSelfImageFollowsTheRealArmThroughProprioception
                                world.robot->head_position[2]);
     EXPECT_LT((head - PlantTruth(twin->plant()).head_pose().translation()).norm(), 0.005) << "tick " << tick;
   }
-  // Objects reach the model only through vision, which this source does not run yet.
-  EXPECT_TRUE(queries->WorldAt(TimeSpec::Latest()).value().objects.empty());
+  // Objects reach the model only through the head camera: every stored one stands where a
+  // true object stands (the twin has run to the same instant).
+  const auto objects = queries->WorldAt(TimeSpec::Latest()).value().objects;
+  EXPECT_FALSE(objects.empty());
+  const PlantTruth truth(twin->plant());
+  for (const auto& object : objects) {
+    const Eigen::Vector3d p(object.position[0], object.position[1], object.position[2]);
+    double nearest = 1e9;
+    for (int i = 0; i < truth.object_count(); ++i) nearest = std::min(nearest, (truth.object(i).position - p).norm());
+    EXPECT_LT(nearest, 0.01) << FormatObjectId(object.id);
+  }
 }
 
 TEST_F(TabletopRecordingTest, GroundTruthGoesToItsOwnFileBesideTheEpisode) {

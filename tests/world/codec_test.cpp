@@ -31,6 +31,7 @@ TEST(CodecTest, InputRoundTripsEveryObservationKind) {
   unseen.kind = ObservationKind::kUnseen;
   unseen.object = 5;
   unseen.unseen_status = ObjectStatus::kOccluded;
+  unseen.position = Vec3{0.1, -0.2, 0.03};  // inferred: carried by the user's hand
   Observation remove;
   remove.kind = ObservationKind::kRemove;
   remove.object = 6;

@@ -1,0 +1,243 @@
+#include "perception/objecter_3d.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "perception/colour_names.hpp"
+#include "sensing/assignment.hpp"
+
+namespace simrip {
+namespace {
+
+//! Two measurements this close in time give a velocity; a longer gap (the object was out of
+//! sight, or cut by the border) says nothing of how it moves now.
+constexpr Tick kMaxVelocityGap = 15;
+
+//! A velocity is corrected only when it differs from the model's by more than this, m/s, so
+//! a resting object is not woken by every frame.
+constexpr double kVelocityTolerance = 0.02;
+
+Eigen::Vector3d ToEigen(const Vec3& v) { return {v[0], v[1], v[2]}; }
+Vec3 ToVec3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+double SizeOf(const ObjectProperties& properties) {
+  return properties.shape == Shape::kBall ? 2.0 * properties.radius : properties.size[0];
+}
+
+//! The radius of a sphere holding the whole object.
+double BoundingRadius(const ObjectProperties& properties) {
+  return properties.shape == Shape::kBall ? properties.radius : 0.5 * ToEigen(properties.size).norm();
+}
+
+}  // namespace
+
+ObjectProperties PropertiesOf(const ObjectPercept& percept) {
+  ObjectProperties properties;
+  properties.shape = percept.shape;
+  properties.color = percept.color;
+  if (percept.shape == Shape::kBall) {
+    properties.radius = percept.size / 2.0;
+  } else {
+    properties.size = {percept.size, percept.size, percept.size};
+  }
+  return properties;
+}
+
+double RestingHeight(const ObjectProperties& properties) {
+  return properties.shape == Shape::kBall ? properties.radius : properties.size[2] / 2.0;
+}
+
+Objecter3D::Objecter3D(const WorldModel& model, const Objecter3DConfig& config) : model_(model), config_(config) {}
+
+double Objecter3D::Cost(const ObjectState& object, const ObjectPercept& percept) const {
+  const Eigen::Vector3d predicted = ToEigen(object.body.position);
+  double position_sd = object.status == ObjectStatus::kVisible ? config_.track_sd : config_.reidentify_sd;
+  // The visible part's centroid lies up to a radius from the object's centre.
+  if (percept.partly_hidden) position_sd += BoundingRadius(object.properties);
+  const Eigen::Vector3d lab = LabOfRgb(object.properties.color.rgb);
+  const double colour = std::hypot(percept.lab[1] - lab[1], percept.lab[2] - lab[2]) / config_.colour_sd;
+  const double position = (percept.p_W - predicted).head<2>().norm() / position_sd;
+  double cost = position * position + colour * colour;
+  if (!percept.partly_hidden) {
+    const double size = std::log(percept.size / SizeOf(object.properties)) / config_.log_size_sd;
+    cost += size * size + (percept.shape == object.properties.shape ? 0.0 : config_.shape_penalty);
+  }
+  return cost;
+}
+
+bool Objecter3D::PredictedInSight(const render::Camera& camera, const ObjectState& object) const {
+  const Eigen::Vector3d p_C = camera.X_WC.inverse() * ToEigen(object.body.position);
+  if (p_C.z() <= render::kNearDepth) return false;
+  const auto& k = camera.intrinsics;
+  const double u = k.fx * p_C.x() / p_C.z() + k.cx;
+  const double v = k.fy * p_C.y() / p_C.z() + k.cy;
+  const double r = k.fx * BoundingRadius(object.properties) / p_C.z() + config_.view_margin_px;
+  return u - r >= 0.0 && v - r >= 0.0 && u + r <= k.width - 1.0 && v + r <= k.height - 1.0;
+}
+
+void Objecter3D::Seen(const ObjectState& object, const ObjectPercept& percept, const render::Camera& camera,
+                      Tick tick, std::vector<Observation>& out) {
+  Track& track = tracks_[object.id];
+  track.missed_in_sight = 0;
+  Observation seen{.kind = ObservationKind::kUpdate, .object = object.id};
+  // A region much smaller than its object is part of it, hidden by something the vision
+  // does not know as skin (the hand's fingertips, the robot's fingers).
+  const double size_change = std::fabs(std::log(percept.size / SizeOf(object.properties)));
+  if (percept.partly_hidden || size_change > config_.whole_size_change) {
+    // Seen, but its centroid is not its centre: the model carries it on with its last
+    // velocity, or with the hand that hides part of it.
+    track.last_measured = -1;
+    if (UnderHand(camera, object)) {
+      CarryWithHand(object, seen);
+    } else {
+      track.held = false;
+    }
+    out.push_back(seen);
+    return;
+  }
+  track.held = false;
+  Eigen::Vector3d p_W = percept.p_W;
+  p_W.z() = RestingHeight(object.properties);
+  const Eigen::Vector3d predicted = ToEigen(object.body.position);
+  if ((p_W - predicted).norm() > config_.still_distance) seen.position = ToVec3(p_W);
+  if (track.last_measured >= 0 && tick - track.last_measured <= kMaxVelocityGap) {
+    const double elapsed = static_cast<double>(tick - track.last_measured) * model_.dt_seconds();
+    Eigen::Vector3d velocity = (p_W - track.last_p_W) / elapsed;
+    velocity.z() = 0.0;
+    if ((p_W - track.last_p_W).norm() <= config_.still_distance) velocity.setZero();
+    if (seen.position || (velocity - ToEigen(object.body.linear_velocity)).norm() > kVelocityTolerance) {
+      seen.velocity = ToVec3(velocity);
+    }
+  }
+  track.last_p_W = p_W;
+  track.last_measured = tick;
+  out.push_back(seen);
+}
+
+void Objecter3D::Missed(const ObjectState& object, const render::Camera& camera, std::vector<Observation>& out) {
+  Track& track = tracks_[object.id];
+  track.last_measured = -1;
+  if (!UnderHand(camera, object)) track.held = false;
+  if (!PredictedInSight(camera, object)) {
+    track.missed_in_sight = 0;
+    if (object.status != ObjectStatus::kOutOfView) {
+      out.push_back({.kind = ObservationKind::kUnseen, .object = object.id, .unseen_status = ObjectStatus::kOutOfView});
+    }
+    return;
+  }
+  Observation unseen{.kind = ObservationKind::kUnseen, .object = object.id, .unseen_status = ObjectStatus::kOccluded};
+  if (UnderHand(camera, object)) {
+    // Not missing: the hand hides it, and where the hand goes the object goes.
+    if (CarryWithHand(object, unseen) || object.status != ObjectStatus::kOccluded) out.push_back(unseen);
+    return;
+  }
+  if (++track.missed_in_sight >= config_.disappear_after) {
+    out.push_back({.kind = ObservationKind::kRemove, .object = object.id});
+    tracks_.erase(object.id);
+  } else if (object.status != ObjectStatus::kOccluded) {
+    out.push_back(unseen);
+  }
+}
+
+std::optional<Eigen::Vector2d> Objecter3D::PixelOf(const render::Camera& camera, const ObjectState& object) const {
+  const auto uv = render::Project(camera, ToEigen(object.body.position));
+  return uv ? std::optional<Eigen::Vector2d>(*uv) : std::nullopt;
+}
+
+bool Objecter3D::UnderHand(const render::Camera& camera, const ObjectState& object) const {
+  if (!hand_box_) return false;
+  const auto uv = PixelOf(camera, object);
+  if (!uv) return false;
+  const cv::Rect& box = *hand_box_;
+  return uv->x() >= box.x && uv->y() >= box.y && uv->x() < box.x + box.width && uv->y() < box.y + box.height;
+}
+
+bool Objecter3D::CarryWithHand(const ObjectState& object, Observation& observation) {
+  if (!hand_shift_) return false;
+  Track& track = tracks_[object.id];
+  const double shift = hand_shift_->norm();
+  // A hand sweeping over an object is not holding it: only one that came to rest on it is.
+  if (!track.held) {
+    track.held = shift <= config_.hand_still_distance;
+    return false;
+  }
+  if (shift <= config_.still_distance) {
+    if (ToEigen(object.body.linear_velocity).norm() <= kVelocityTolerance) return false;
+    observation.velocity = Vec3{};  // the hand stopped, and the object with it
+    return true;
+  }
+  Eigen::Vector3d p_W = ToEigen(object.body.position) + *hand_shift_;
+  p_W.z() = RestingHeight(object.properties);
+  observation.position = ToVec3(p_W);
+  observation.velocity = ToVec3(*hand_shift_ / hand_elapsed_);
+  return true;
+}
+
+void Objecter3D::FollowHand(const FramePercepts& frame, Tick tick) {
+  hand_shift_.reset();
+  hand_box_.reset();
+  if (!frame.hand) {
+    last_hand_.reset();
+    return;
+  }
+  hand_box_ = frame.hand->box;
+  if (last_hand_ && tick - last_hand_tick_ <= kMaxVelocityGap) {
+    Eigen::Vector3d shift = frame.hand->p_W - *last_hand_;
+    shift.z() = 0.0;
+    hand_shift_ = shift;
+    hand_elapsed_ = static_cast<double>(tick - last_hand_tick_) * model_.dt_seconds();
+  }
+  last_hand_ = frame.hand->p_W;
+  last_hand_tick_ = tick;
+}
+
+bool Objecter3D::Instantiable(const ObjectPercept& percept) const {
+  return percept.confirmed && !percept.partly_hidden && percept.size >= config_.min_size &&
+         percept.size <= config_.max_size && std::fabs(percept.p_W.x()) <= model_.table_size[0] / 2.0 &&
+         std::fabs(percept.p_W.y()) <= model_.table_size[1] / 2.0;
+}
+
+std::vector<Observation> Objecter3D::Update(const FramePercepts& frame, const WorldState& belief, Tick tick) {
+  FollowHand(frame, tick);
+  std::vector<const ObjectState*> alive;
+  for (const ObjectState& object : belief.objects) {
+    if (object.status != ObjectStatus::kGone) alive.push_back(&object);
+  }
+  const auto& percepts = frame.objects;
+  Eigen::MatrixXd cost(percepts.size(), alive.size());
+  for (std::size_t i = 0; i < percepts.size(); ++i) {
+    for (std::size_t j = 0; j < alive.size(); ++j) {
+      const double c = Cost(*alive[j], percepts[i]);
+      cost(i, j) = c <= config_.gate ? c : std::numeric_limits<double>::infinity();
+    }
+  }
+  std::vector<int> object_of(percepts.size(), -1);
+  std::vector<bool> matched(alive.size(), false);
+  if (!percepts.empty() && !alive.empty()) {
+    for (const auto& [i, j] : sensing::GatedAssignment(cost, config_.gate)) {
+      object_of[i] = j;
+      matched[j] = true;
+    }
+  }
+
+  std::vector<Observation> out;
+  for (std::size_t j = 0; j < alive.size(); ++j) {
+    if (!matched[j]) Missed(*alive[j], frame.camera, out);
+  }
+  for (std::size_t i = 0; i < percepts.size(); ++i) {
+    if (object_of[i] >= 0) Seen(*alive[object_of[i]], percepts[i], frame.camera, tick, out);
+  }
+  ObjectId next_id = belief.next_id;
+  for (std::size_t i = 0; i < percepts.size(); ++i) {
+    if (object_of[i] >= 0 || !Instantiable(percepts[i])) continue;
+    Observation appear{.kind = ObservationKind::kAppear, .properties = PropertiesOf(percepts[i])};
+    Eigen::Vector3d p_W = percepts[i].p_W;
+    p_W.z() = RestingHeight(appear.properties);
+    appear.position = ToVec3(p_W);
+    tracks_[next_id++] = Track{.last_p_W = p_W, .last_measured = tick};
+    out.push_back(appear);
+  }
+  return out;
+}
+
+}  // namespace simrip

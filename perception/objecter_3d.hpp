@@ -1,0 +1,113 @@
+// SimRip — the 3-D Objecter: decides, frame by frame, what the percepts mean for the mental
+// model's objects. A percept near an object's predicted position, of its colour, size and
+// shape, is that object seen again; one matching nothing, confirmed by the 2-D Objecter and
+// lying on the table, is a new object; an object not seen is out of view when the camera's
+// pose puts it outside the image, occluded when it should be in sight, and gone after being
+// missed in sight for `disappear_after` frames. Its decisions are observations, logged with
+// the tick they drive, so a replayed episode makes the very same decisions.
+#pragma once
+
+#include <map>
+#include <vector>
+
+#include "perception/percepts.hpp"
+#include "world/tick_input.hpp"
+#include "world/world_model.hpp"
+#include "world/world_state.hpp"
+
+namespace simrip {
+
+//! Matching costs are sums of squared differences each over its spread, as the 2-D Objecter's.
+struct Objecter3DConfig {
+  //! Distance from a visible object's predicted position at one spread, metres. ODE predicts
+  //! the motion between frames; what is left is the projection's error (≈ 2–5 mm) and pushes
+  //! the model does not see, such as the user's fingers on a ball: 2 cm.
+  double track_sd = 0.02;
+  //! The same for an object that was not in sight, whose prediction may have drifted for
+  //! seconds (a ball rolling out of view and stopping against another): 8 cm.
+  double reidentify_sd = 0.08;
+  //! Difference of the mean colour's a and b (8-bit Lab) at one spread. Lightness is left out:
+  //! shading and partial views move it by tens of units. Token colours lie ≥ 25 units apart.
+  double colour_sd = 5.0;
+  //! Log ratio of sizes at one spread: 0.15 is a 16% difference, which partial occlusion
+  //! may cause; the tokens' sizes (4–8 cm) differ by more.
+  double log_size_sd = 0.15;
+  //! A region whose size differs from its object's by more than this log ratio (12%) shows
+  //! only part of it: it keeps the object seen but does not move it.
+  double whole_size_change = 0.12;
+  //! Added when the shapes differ: a block seen along its diagonal can look rounded, so the
+  //! shape counts as evidence, not a veto.
+  double shape_penalty = 4.0;
+  //! No pair is made above this total: 16 is four spreads along any one term.
+  double gate = 16.0;
+  //! Frames in a row an object must be missed while predicted in sight before it is judged
+  //! gone: 60 frames, 6 s at 10 Hz, the 2-D Objecter's own limit, which outlasts the longest
+  //! cover in the built-in scenarios (the palm over the ball in `drag`, ≈ 5 s).
+  int disappear_after = 60;
+  //! An object is predicted in sight only when its whole silhouette lies this far inside the
+  //! image, pixels: one cut by the border is partly seen, and its region is set aside.
+  double view_margin_px = 2.0;
+  //! A seen object is moved only if the percept lies farther than this from where the model
+  //! has it, metres: the projection's noise (≈ 1 mm) would otherwise keep every resting
+  //! object awake and jittering.
+  double still_distance = 0.003;
+  //! The user's hand holds what it covers once it has moved less than this in a frame,
+  //! metres (0.1 m/s at 10 Hz): a hand sweeping over an object on its way is not holding it,
+  //! one pressing on it before a pull is.
+  double hand_still_distance = 0.01;
+  //! Sizes of a plausible token, metres; regions outside (the robot's fingers, a merge of two
+  //! objects, a shadow) are not instantiated.
+  double min_size = 0.02;
+  double max_size = 0.15;
+};
+
+class Objecter3D {
+ public:
+  Objecter3D(const WorldModel& model, const Objecter3DConfig& config = {});
+
+  //! The observations for the step into `tick`, from a frame taken at the instant the belief
+  //! describes (belief.tick == tick − 1). Objects the world will create from them get the
+  //! ids it will assign: belief.next_id onward, in order.
+  std::vector<Observation> Update(const FramePercepts& frame, const WorldState& belief, Tick tick);
+
+  const Objecter3DConfig& config() const { return config_; }
+
+ private:
+  struct Track {
+    Eigen::Vector3d last_p_W;  //!< last measured centre
+    Tick last_measured = -1;   //!< tick of that measurement
+    int missed_in_sight = 0;   //!< frames in a row predicted in sight and not seen
+    bool held = false;         //!< under the user's hand, which came to rest on it
+  };
+
+  double Cost(const ObjectState& object, const ObjectPercept& percept) const;
+  bool PredictedInSight(const render::Camera& camera, const ObjectState& object) const;
+  void Seen(const ObjectState& object, const ObjectPercept& percept, const render::Camera& camera, Tick tick,
+            std::vector<Observation>& out);
+  void Missed(const ObjectState& object, const render::Camera& camera, std::vector<Observation>& out);
+  bool Instantiable(const ObjectPercept& percept) const;
+  std::optional<Eigen::Vector2d> PixelOf(const render::Camera& camera, const ObjectState& object) const;
+  //! Whether the object's centre lies, in the image, within the user's hand.
+  bool UnderHand(const render::Camera& camera, const ObjectState& object) const;
+  //! Moves the observation's object with the hand that holds it (by the hand's shift since the
+  //! last frame); false if that changes nothing.
+  bool CarryWithHand(const ObjectState& object, Observation& observation);
+  void FollowHand(const FramePercepts& frame, Tick tick);
+
+  WorldModel model_;
+  Objecter3DConfig config_;
+  std::map<ObjectId, Track> tracks_;
+  std::optional<Eigen::Vector3d> last_hand_;  //!< the hand in the last frame, if seen
+  Tick last_hand_tick_ = 0;
+  std::optional<cv::Rect> hand_box_;          //!< this frame's
+  std::optional<Eigen::Vector3d> hand_shift_; //!< since the last frame, in the table plane
+  double hand_elapsed_ = 0.0;                 //!< seconds between those frames
+};
+
+//! What a percept says an object is: its shape, size and colour (mass unknown: 0.1 kg).
+ObjectProperties PropertiesOf(const ObjectPercept& percept);
+
+//! The height of an object's centre when it rests on the table.
+double RestingHeight(const ObjectProperties& properties);
+
+}  // namespace simrip

@@ -1,0 +1,44 @@
+// SimRip — what one camera frame told perception, in the table frame W: the objects seen and
+// the user's head. The 3-D Objecter turns this into the mental model's observations.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+
+#include "render/camera.hpp"
+#include "world/types.hpp"
+
+namespace simrip {
+
+//! One region of the frame, projected onto the table.
+struct ObjectPercept {
+  Eigen::Vector3d p_W;      //!< the object's centre on the table plane
+  double size = 0.0;        //!< diameter of a ball, edge of a block, metres
+  Shape shape = Shape::kBall;
+  Color color;              //!< as seen: mean colour and its name
+  Eigen::Vector3d lab;      //!< mean colour, 8-bit Lab, for matching
+  //! The region touches the image border or the user's skin: the object is seen, but its
+  //! centroid, size and shape are those of the part in sight, not of the object.
+  bool partly_hidden = false;
+  int visual_id = 0;        //!< the 2-D Objecter's id for the region
+  bool confirmed = false;   //!< the 2-D Objecter has seen it consistently enough
+};
+
+//! The user's hand: the largest patch of skin that is not the head.
+struct HandPercept {
+  Eigen::Vector3d p_W;  //!< its centroid's ray cut with the plane of a hand on a token's top
+  cv::Rect box;         //!< in the image
+};
+
+//! Everything perception made of one frame.
+struct FramePercepts {
+  render::Camera camera;  //!< the intrinsics and X_WC the frame was taken with (sensed angles)
+  std::vector<ObjectPercept> objects;
+  std::optional<Eigen::Vector3d> user_head_W;
+  std::optional<HandPercept> hand;
+};
+
+}  // namespace simrip

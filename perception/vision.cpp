@@ -1,0 +1,126 @@
+#include "perception/vision.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include <opencv2/imgproc.hpp>
+
+#include "perception/colour_names.hpp"
+#include "sensing/lab.hpp"
+#include "sensing/regions.hpp"
+#include "sensing/table_projection.hpp"
+
+namespace simrip {
+namespace {
+
+//! A hand pressing or pulling a token is about a token's height above the table, metres; the
+//! hand's motion, not its place, is what perception uses, and that hardly depends on it.
+constexpr double kHandHeight = 0.05;
+
+//! Skin within this many pixels of a region hides part of it (the box filter rounds the skin
+//! mask's outline by about half its 5-pixel side).
+constexpr int kSkinReach = 4;
+
+bool TouchesBorder(const cv::Rect& box, const render::Intrinsics& k) {
+  return box.x <= 0 || box.y <= 0 || box.x + box.width >= k.width || box.y + box.height >= k.height;
+}
+
+//! Sets the region's pixels in `mask`.
+void Paint(const cv::Mat& labels, const sensing::Region& region, cv::Mat& mask) {
+  for (int row = region.box.y; row < region.box.y + region.box.height; ++row) {
+    const int* label = labels.ptr<int>(row);
+    std::uint8_t* out = mask.ptr<std::uint8_t>(row);
+    for (int col = region.box.x; col < region.box.x + region.box.width; ++col) {
+      if (label[col] == region.label) out[col] = 255;
+    }
+  }
+}
+
+//! True if any pixel of the region lies in `near_skin`.
+bool TouchesMask(const cv::Mat& labels, const sensing::Region& region, const cv::Mat& near_skin) {
+  for (int row = region.box.y; row < region.box.y + region.box.height; ++row) {
+    const int* label = labels.ptr<int>(row);
+    const std::uint8_t* skin = near_skin.ptr<std::uint8_t>(row);
+    for (int col = region.box.x; col < region.box.x + region.box.width; ++col) {
+      if (label[col] == region.label && skin[col] != 0) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+Vision::Vision(const render::Intrinsics& intrinsics, const VisionConfig& config)
+    : intrinsics_(intrinsics), config_(config), background_(config.background), objecter_(config.objecter) {}
+
+void Vision::FindUser(const Eigen::Isometry3d& X_WC, FramePercepts& percepts) {
+  const sensing::UserHead* head = nullptr;
+  const sensing::UserHead* hand = nullptr;
+  const auto candidates = sensing::SkinCandidatesInMask(skin_, intrinsics_, X_WC, config_.user_head, skin_labels_);
+  near_skin_.create(skin_.size(), CV_8UC1);
+  near_skin_.setTo(0);
+  for (const sensing::UserHead& candidate : candidates) Paint(skin_labels_, candidate.region, near_skin_);
+  for (const sensing::UserHead& candidate : candidates) {
+    if (sensing::LooksLikeHead(candidate, config_.user_head)) {
+      if (!head || candidate.region.area > head->region.area) head = &candidate;
+    }
+  }
+  for (const sensing::UserHead& candidate : candidates) {
+    if (&candidate != head && (!hand || candidate.region.area > hand->region.area)) hand = &candidate;
+  }
+  if (head) {
+    percepts.user_head_W = head->p_W;
+    ++counts_.heads;
+  }
+  if (hand) {
+    const auto& c = hand->region.centroid;
+    if (const auto p_W = sensing::PixelOnPlane(intrinsics_, X_WC, c.x, c.y, kHandHeight)) {
+      percepts.hand = HandPercept{*p_W, hand->region.box};
+    }
+  }
+}
+
+FramePercepts Vision::See(const cv::Mat& bgr, const Eigen::Isometry3d& X_WC) {
+  if (bgr.type() != CV_8UC3 || bgr.cols != intrinsics_.width || bgr.rows != intrinsics_.height) {
+    throw std::invalid_argument("a frame must be " + std::to_string(intrinsics_.width) + "x" +
+                                std::to_string(intrinsics_.height) + " 8-bit BGR; got " + std::to_string(bgr.cols) +
+                                "x" + std::to_string(bgr.rows) + " of type " + std::to_string(bgr.type()));
+  }
+  lab_ = sensing::ToLab(bgr);
+  if (counts_.frames++ % config_.background_period == 0) background_.Learn(lab_);
+
+  FramePercepts percepts;
+  percepts.camera = {intrinsics_, X_WC};
+  skin_ = sensing::SkinMask(lab_, config_.user_head);
+  FindUser(X_WC, percepts);
+  background_.Segment(lab_, foreground_);
+  // The user's hand and face are foreground too, but not objects on the table. Only skin
+  // regions big enough for a hand count: the blend of a red token's rim with the table looks
+  // like skin along a pixel or two.
+  foreground_.setTo(0, near_skin_);
+  cv::dilate(near_skin_, near_skin_, cv::getStructuringElement(cv::MORPH_RECT, {2 * kSkinReach + 1, 2 * kSkinReach + 1}));
+  const auto regions = sensing::DescribeRegions(
+      lab_, labels_, sensing::FindRegions(foreground_, config_.min_region_area, labels_), config_.shape);
+  counts_.regions += static_cast<std::int64_t>(regions.size());
+  const sensing::ObjecterUpdate update = objecter_.Update(regions);
+
+  for (std::size_t i = 0; i < regions.size(); ++i) {
+    const sensing::RegionFeatures& region = regions[i];
+    const auto on_table = sensing::ProjectToTable(region, intrinsics_, X_WC);
+    if (!on_table) continue;
+    const Eigen::Vector3d lab(region.mean_lab[0], region.mean_lab[1], region.mean_lab[2]);
+    percepts.objects.push_back({
+        .p_W = on_table->p_WO,
+        .size = on_table->size,
+        .shape = region.shape == sensing::Shape::kRound ? Shape::kBall : Shape::kBlock,
+        .color = NameColour(lab),
+        .lab = lab,
+        .partly_hidden = TouchesBorder(region.region.box, intrinsics_) || TouchesMask(labels_, region.region, near_skin_),
+        .visual_id = update.ids[i],
+        .confirmed = objecter_.Find(update.ids[i])->confirmed,
+    });
+  }
+  return percepts;
+}
+
+}  // namespace simrip

@@ -1,0 +1,63 @@
+// SimRip — the vision pipeline on one camera frame, the same for the simulated head camera and
+// a real robot's ingested images: the frame in Lab, foreground against the learned background
+// colours with the user's skin taken out, connected regions and their features, the 2-D
+// Objecter, each region projected onto the table from the camera pose; and the user's head.
+#pragma once
+
+#include <cstdint>
+
+#include <opencv2/core.hpp>
+
+#include "perception/percepts.hpp"
+#include "sensing/background_colours.hpp"
+#include "sensing/objecter_2d.hpp"
+#include "sensing/region_features.hpp"
+#include "sensing/user_head.hpp"
+
+namespace simrip {
+
+struct VisionConfig {
+  //! The background colours are learned from the first frame, objects and all (the robot
+  //! needs no view of an empty table), and again every this many frames: a head turning
+  //! toward the table's edge brings the floor into view, which the first frame may not show.
+  int background_period = 10;
+  //! Regions smaller than this are noise, pixels: a 4 cm token at 1 m still covers ≈ 300.
+  int min_region_area = 50;
+  sensing::BackgroundColoursConfig background;
+  sensing::ShapeConfig shape;
+  sensing::ObjecterConfig objecter;
+  sensing::UserHeadConfig user_head;
+};
+
+//! Counts of what the pipeline saw, for /v1/health and the benchmarks.
+struct VisionCounts {
+  std::int64_t frames = 0;
+  std::int64_t regions = 0;
+  std::int64_t heads = 0;  //!< frames in which the user's head was found
+};
+
+class Vision {
+ public:
+  //! Frames must match `intrinsics`' size.
+  explicit Vision(const render::Intrinsics& intrinsics, const VisionConfig& config = {});
+
+  //! Percepts of one BGR frame (CV_8UC3) taken from camera pose X_WC. Throws
+  //! std::invalid_argument on a frame of the wrong size or type, before changing anything.
+  FramePercepts See(const cv::Mat& bgr, const Eigen::Isometry3d& X_WC);
+
+  const VisionCounts& counts() const { return counts_; }
+  const render::Intrinsics& intrinsics() const { return intrinsics_; }
+
+ private:
+  //! The user's head and hand among the frame's skin regions.
+  void FindUser(const Eigen::Isometry3d& X_WC, FramePercepts& percepts);
+
+  render::Intrinsics intrinsics_;
+  VisionConfig config_;
+  sensing::BackgroundColours background_;
+  sensing::Objecter objecter_;
+  VisionCounts counts_;
+  cv::Mat lab_, foreground_, skin_, skin_labels_, near_skin_, labels_;  //!< reused between frames
+};
+
+}  // namespace simrip

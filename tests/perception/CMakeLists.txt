@@ -1,0 +1,7 @@
+# SimRip — tests of perception: the 3-D Objecter on hand-made percepts, the pipeline and the
+# coupled loop against plant truth.
+set(SIMRIP_TEST_LIBS simrip_perception simrip_recorder)
+simrip_test(simrip_perception_tests
+  colour_names_test.cpp
+  objecter_3d_test.cpp
+)

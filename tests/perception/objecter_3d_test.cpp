@@ -1,0 +1,199 @@
+// SimRip — the 3-D Objecter's decisions on hand-made percepts, closed around a real mental
+// model: new objects, sightings, velocities, out of view against occluded, disappearance after
+// the documented number of frames, and re-identification of an object coming back into view.
+#include "perception/objecter_3d.hpp"
+
+#include <gtest/gtest.h>
+
+#include "perception/colour_names.hpp"
+#include "world/world.hpp"
+
+namespace simrip {
+namespace {
+
+constexpr std::array<std::uint8_t, 3> kRed{200, 30, 30};
+constexpr std::array<std::uint8_t, 3> kBlue{40, 60, 220};
+
+ObjectPercept Percept(const Eigen::Vector3d& p_W, const std::array<std::uint8_t, 3>& rgb, double size = 0.05,
+                      Shape shape = Shape::kBall) {
+  ObjectPercept percept;
+  percept.p_W = p_W;
+  percept.size = size;
+  percept.shape = shape;
+  percept.lab = LabOfRgb(rgb);
+  percept.color = NameColour(percept.lab);
+  percept.confirmed = true;
+  return percept;
+}
+
+//! A camera 0.6 m above the robot's side of the table looking at its middle: it sees the
+//! table from x ≈ −0.3 to 0.35 and y ≈ ±0.3, not the far corners.
+render::Camera TableCamera() {
+  return {render::IntrinsicsFromHorizontalFov(640, 480, 1.0), *render::LookAt({-0.45, 0.0, 0.6}, {0.05, 0.0, 0.0})};
+}
+
+//! The Objecter and a mental model it feeds, one frame per 10 ticks as at 10 Hz.
+struct Loop {
+  WorldModel model;
+  World world{model};
+  Objecter3D objecter{model};
+  render::Camera camera = TableCamera();
+  std::vector<Event> events;
+
+  std::vector<Observation> Frame(std::vector<ObjectPercept> percepts) {
+    FramePercepts frame{.camera = camera, .objects = std::move(percepts)};
+    const Tick tick = world.tick() + 1;
+    TickInput input;
+    input.observations = objecter.Update(frame, world.Save(), tick);
+    world.Step(input, events);
+    for (int i = 0; i < 9; ++i) world.Step({}, events);
+    return input.observations;
+  }
+  const ObjectState& Object(ObjectId id) const {
+    static WorldState state;
+    state = world.Save();
+    return *state.Find(id);
+  }
+};
+
+TEST(Objecter3DTest, AConfirmedPerceptOnTheTableBecomesAnObject) {
+  Loop loop;
+  ObjectPercept unconfirmed = Percept({0.0, 0.1, 0.025}, kRed);
+  unconfirmed.confirmed = false;
+  ObjectPercept cut = Percept({0.1, -0.1, 0.025}, kRed);
+  cut.partly_hidden = true;
+  const ObjectPercept off_table = Percept({0.0, 0.7, 0.025}, kRed);
+  EXPECT_TRUE(loop.Frame({unconfirmed, cut, off_table}).empty());
+
+  const auto observations = loop.Frame({Percept({0.05, 0.1, 0.0}, kBlue, 0.06, Shape::kBlock)});
+  ASSERT_EQ(observations.size(), 1u);
+  EXPECT_EQ(observations[0].kind, ObservationKind::kAppear);
+  EXPECT_EQ(observations[0].properties.shape, Shape::kBlock);
+  EXPECT_EQ(observations[0].properties.color.name, "blue");
+  EXPECT_DOUBLE_EQ(observations[0].properties.size[0], 0.06);
+  // Resting on the table: the centre is half an edge up, whatever height the percept said.
+  EXPECT_EQ(observations[0].position, (Vec3{0.05, 0.1, 0.03}));
+  EXPECT_EQ(loop.Object(1).status, ObjectStatus::kVisible);
+}
+
+TEST(Objecter3DTest, ASightingMovesTheObjectOnlyBeyondTheNoise) {
+  Loop loop;
+  loop.Frame({Percept({0.0, 0.0, 0.025}, kRed)});
+  auto still = loop.Frame({Percept({0.001, 0.0, 0.025}, kRed)});
+  ASSERT_EQ(still.size(), 1u);
+  EXPECT_EQ(still[0].kind, ObservationKind::kUpdate);
+  EXPECT_EQ(still[0].object, 1u);
+  EXPECT_FALSE(still[0].position) << "1 mm is noise: the resting object stays where it is";
+  EXPECT_FALSE(still[0].velocity);
+
+  auto moved = loop.Frame({Percept({0.021, 0.0, 0.025}, kRed)});
+  ASSERT_EQ(moved.size(), 1u);
+  ASSERT_TRUE(moved[0].position);
+  EXPECT_NEAR((*moved[0].position)[0], 0.021, 1e-12);
+  ASSERT_TRUE(moved[0].velocity) << "two frames 0.1 s apart give a velocity";
+  EXPECT_NEAR((*moved[0].velocity)[0], 0.2, 1e-9);
+  EXPECT_EQ(loop.Object(1).properties.color.name, "red");
+}
+
+TEST(Objecter3DTest, AnObjectUnseenIsOutOfViewOrOccludedByWhereTheCameraPutsIt) {
+  Loop loop;
+  loop.Frame({Percept({0.0, 0.0, 0.025}, kRed), Percept({0.0, 0.2, 0.025}, kBlue)});
+  // The camera turns away from the blue ball; the red one stays in sight, hidden.
+  loop.camera = {loop.camera.intrinsics, *render::LookAt({-0.45, 0.0, 0.6}, {0.05, -0.25, 0.0})};
+  const auto observations = loop.Frame({});
+  ASSERT_EQ(observations.size(), 2u);
+  EXPECT_EQ(loop.Object(1).status, ObjectStatus::kOccluded);
+  EXPECT_EQ(loop.Object(2).status, ObjectStatus::kOutOfView);
+  // Repeats change nothing, so the log does not fill with them.
+  EXPECT_TRUE(loop.Frame({}).empty());
+}
+
+TEST(Objecter3DTest, AnObjectMissedInSightForTheDocumentedFramesDisappears) {
+  Loop loop;
+  loop.Frame({Percept({0.0, 0.0, 0.025}, kRed)});
+  const int frames = loop.objecter.config().disappear_after;
+  for (int i = 1; i < frames; ++i) {
+    for (const Observation& o : loop.Frame({})) EXPECT_NE(o.kind, ObservationKind::kRemove) << "frame " << i;
+  }
+  EXPECT_EQ(loop.Object(1).status, ObjectStatus::kOccluded);
+  const auto last = loop.Frame({});
+  ASSERT_EQ(last.size(), 1u);
+  EXPECT_EQ(last[0].kind, ObservationKind::kRemove);
+  EXPECT_EQ(loop.Object(1).status, ObjectStatus::kGone);
+  ASSERT_FALSE(loop.events.empty());
+  EXPECT_EQ(loop.events.back().type, EventType::kDisappeared);
+}
+
+TEST(Objecter3DTest, OutOfViewFramesDoNotCountTowardDisappearance) {
+  Loop loop;
+  loop.Frame({Percept({0.0, 0.2, 0.025}, kBlue)});
+  const render::Camera ahead = loop.camera;
+  loop.camera = {ahead.intrinsics, *render::LookAt({-0.45, 0.0, 0.6}, {0.05, -0.25, 0.0})};
+  for (int i = 0; i < 2 * loop.objecter.config().disappear_after; ++i) loop.Frame({});
+  EXPECT_EQ(loop.Object(1).status, ObjectStatus::kOutOfView);
+  loop.camera = ahead;
+  loop.Frame({Percept({0.0, 0.2, 0.025}, kBlue)});
+  EXPECT_EQ(loop.Object(1).status, ObjectStatus::kVisible);
+}
+
+TEST(Objecter3DTest, AnObjectComingBackIsReidentifiedByAppearanceAndPlace) {
+  Loop loop;
+  loop.Frame({Percept({0.0, 0.2, 0.025}, kBlue), Percept({0.0, -0.1, 0.025}, kRed)});
+  const render::Camera ahead = loop.camera;
+  loop.camera = {ahead.intrinsics, *render::LookAt({-0.45, 0.0, 0.6}, {0.05, -0.3, 0.0})};
+  loop.Frame({Percept({0.0, -0.1, 0.025}, kRed)});
+  ASSERT_EQ(loop.Object(1).status, ObjectStatus::kOutOfView);
+  // It moved 10 cm while unseen (the user pushed it): still the same blue ball, not a new one.
+  loop.camera = ahead;
+  const auto back = loop.Frame({Percept({0.1, 0.2, 0.025}, kBlue), Percept({0.0, -0.1, 0.025}, kRed)});
+  for (const Observation& o : back) EXPECT_NE(o.kind, ObservationKind::kAppear);
+  EXPECT_EQ(loop.Object(1).status, ObjectStatus::kVisible);
+  EXPECT_NEAR(loop.Object(1).body.position[0], 0.1, 1e-9);
+  // A red ball where the blue one was is another object.
+  const auto other = loop.Frame({Percept({0.1, 0.2, 0.025}, kBlue), Percept({0.0, -0.1, 0.025}, kRed),
+                                 Percept({-0.1, 0.25, 0.025}, kRed, 0.05)});
+  ASSERT_EQ(other.back().kind, ObservationKind::kAppear);
+  EXPECT_EQ(loop.world.Save().next_id, 4u);
+}
+
+TEST(Objecter3DTest, NearbyObjectsKeepTheirIdsByColour) {
+  Loop loop;
+  loop.Frame({Percept({0.0, 0.0, 0.015}, kRed, 0.03), Percept({0.07, 0.05, 0.015}, kBlue, 0.03)});
+  // Each moves 6 cm, ending 3.5 cm from where the other was: position alone would swap them.
+  const auto observations =
+      loop.Frame({Percept({0.035, 0.0, 0.015}, kBlue, 0.03), Percept({0.035, 0.05, 0.015}, kRed, 0.03)});
+  ASSERT_EQ(observations.size(), 2u);
+  for (const Observation& o : observations) {
+    ASSERT_TRUE(o.position);
+    EXPECT_EQ((*o.position)[1], o.object == 1 ? 0.05 : 0.0) << "object " << o.object;
+  }
+}
+
+TEST(Objecter3DTest, ARegionCutByTheBorderKeepsTheObjectSeenWithoutMovingIt) {
+  Loop loop;
+  loop.Frame({Percept({0.0, 0.0, 0.025}, kRed)});
+  ObjectPercept cut = Percept({0.03, 0.0, 0.025}, kRed, 0.03);
+  cut.partly_hidden = true;
+  const auto observations = loop.Frame({cut});
+  ASSERT_EQ(observations.size(), 1u);
+  EXPECT_EQ(observations[0].kind, ObservationKind::kUpdate);
+  EXPECT_FALSE(observations[0].position);
+  EXPECT_EQ(loop.Object(1).status, ObjectStatus::kVisible);
+}
+
+TEST(Objecter3DTest, SameFramesSameDecisions) {
+  const auto run = [] {
+    Loop loop;
+    std::vector<Observation> all;
+    for (int i = 0; i < 20; ++i) {
+      const double x = 0.01 * i;
+      auto o = loop.Frame({Percept({x, 0.0, 0.025}, kRed), Percept({0.0, 0.2 - x, 0.025}, kBlue)});
+      all.insert(all.end(), o.begin(), o.end());
+    }
+    return all;
+  };
+  EXPECT_EQ(run(), run());
+}
+
+}  // namespace
+}  // namespace simrip
