@@ -12,7 +12,8 @@ add_library(simrip_sensing
   objecter_2d.cpp
   user_head.cpp
   face_detector.cpp
+  frame_decode.cpp
 )
 target_include_directories(simrip_sensing PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(simrip_sensing PUBLIC simrip_render Eigen3::Eigen opencv_core opencv_imgproc opencv_objdetect)
+target_link_libraries(simrip_sensing PUBLIC simrip_render Eigen3::Eigen opencv_core opencv_imgproc opencv_objdetect opencv_imgcodecs)
 target_compile_definitions(simrip_sensing PRIVATE SIMRIP_FACE_CASCADE="${SIMRIP_FACE_CASCADE}")

@@ -3,6 +3,7 @@ simrip_test(simrip_recorder_tests
   recorder_test.cpp
   crash_safety_test.cpp
   tabletop_recording_test.cpp
+  ingest_source_test.cpp
 )
 add_dependencies(simrip_recorder_tests simrip)
 target_compile_definitions(simrip_recorder_tests PRIVATE SIMRIP_EXECUTABLE="$<TARGET_FILE:simrip>")

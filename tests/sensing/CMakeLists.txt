@@ -13,4 +13,5 @@ simrip_test(simrip_sensing_tests
   objecter_scenes_test.cpp
   user_head_test.cpp
   face_detector_test.cpp
+  frame_decode_test.cpp
 )
