@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "recorder/recorder.hpp"
+#include "recorder/scenario_catalog.hpp"
 #include "recorder/scenario_recording.hpp"
 #include "world/codec.hpp"
 
@@ -39,9 +40,10 @@ struct LiveEpisode {
   std::vector<Bytes> states;  //!< states[t]: the live world's encoded state at tick t
 };
 
-//! Records `ticks` ticks of inputs from `input_for` into `path`, finishing the episode.
+//! Records `ticks` ticks of inputs from `input_for`, which may read the live belief, into
+//! `path`, finishing the episode.
 inline LiveEpisode RecordWithLiveStates(const std::filesystem::path& path, Tick ticks,
-                                        const std::function<TickInput(Tick)>& input_for,
+                                        const std::function<TickInput(Tick, const World&)>& input_for,
                                         const RecorderOptions& options = {},
                                         const std::string& scenario = "test") {
   RecordingPlan plan;
@@ -53,17 +55,19 @@ inline LiveEpisode RecordWithLiveStates(const std::filesystem::path& path, Tick 
   LiveEpisode live;
   live.states.push_back(EncodeState(recorder.world().Save()));
   for (Tick tick = 1; tick <= ticks; ++tick) {
-    if (!recorder.Step(input_for(tick))) throw std::runtime_error("recording failed");
+    if (!recorder.Step(input_for(tick, recorder.world()))) throw std::runtime_error("recording failed");
     live.states.push_back(EncodeState(recorder.world().Save()));
   }
   if (!recorder.Finish()) throw std::runtime_error("finishing failed");
   return live;
 }
 
+//! Any catalogued scenario, scripted or tabletop (whose truth is not written).
 inline LiveEpisode RecordScenarioWithLiveStates(const std::filesystem::path& path, const std::string& name,
                                                 std::uint64_t seed, Tick ticks) {
-  auto script = MakeScenario(name, seed, WorldModel{});
-  return RecordWithLiveStates(path, ticks, [&](Tick tick) { return script->InputFor(tick); }, {}, name);
+  auto source = MakeInputSource(name, seed, WorldModel{}, {});
+  return RecordWithLiveStates(
+      path, ticks, [&](Tick tick, const World& belief) { return source->InputFor(tick, belief); }, {}, name);
 }
 
 }  // namespace simrip::testing

@@ -41,9 +41,9 @@ std::string SecondsText(Tick tick) {
 
 //! leave_return as scripted, plus one ball that only appears at kLateTick, so "not yet seen"
 //! and "appeared later" are exercised over the same recording.
-std::function<TickInput(Tick)> LeaveReturnWithLateArrival() {
+std::function<TickInput(Tick, const World&)> LeaveReturnWithLateArrival() {
   std::shared_ptr<ScriptedScenario> script = MakeScenario("leave_return", 1, WorldModel{});
-  return [script](Tick tick) {
+  return [script](Tick tick, const World&) {
     TickInput input = script->InputFor(tick);
     if (tick == kLateTick) {
       input.observations.push_back(AppearBall(PaletteColor(3), 0.025, 0.05, 0.25, -0.25));

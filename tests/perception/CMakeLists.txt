@@ -1,7 +1,8 @@
 # SimRip — tests of perception: the 3-D Objecter on hand-made percepts, the pipeline and the
 # coupled loop against plant truth.
-set(SIMRIP_TEST_LIBS simrip_perception simrip_recorder)
+set(SIMRIP_TEST_LIBS simrip_perception simrip_recorder simrip_query)
 simrip_test(simrip_perception_tests
   colour_names_test.cpp
   objecter_3d_test.cpp
+  tabletop_accuracy_test.cpp
 )

@@ -14,7 +14,7 @@ namespace {
 using Code = QueryError::Code;
 
 // o1 is on the table from tick 1 and pushed at tick 30; o2 appears only at tick 120.
-TickInput LateArrival(Tick tick) {
+TickInput LateArrival(Tick tick, const World&) {
   TickInput input;
   if (tick == 1) input.observations.push_back(AppearBall(PaletteColor(0), 0.03, 0.1, 0.0, 0.0));
   if (tick == 30) input.observations.push_back(SeenMoving(1, {0.3, 0.1, 0.0}));
