@@ -30,6 +30,7 @@ add_executable(simrip
   cli_record.cpp
   cli_serve.cpp
   cli_demo.cpp
+  cli_ingest.cpp
   stop_signal.cpp
 )
 target_link_libraries(simrip PRIVATE simrip_server simrip_recorder CLI11::CLI11)

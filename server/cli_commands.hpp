@@ -19,5 +19,6 @@ void AddScenariosCommand(CLI::App& app, CommandRun& run);
 void AddRecordCommand(CLI::App& app, CommandRun& run);
 void AddServeCommand(CLI::App& app, CommandRun& run);
 void AddDemoCommand(CLI::App& app, CommandRun& run);
+void AddIngestCommand(CLI::App& app, CommandRun& run);
 
 }  // namespace simrip

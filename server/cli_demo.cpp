@@ -91,26 +91,24 @@ int Demo(const DemoArgs& args) {
     std::cerr << "simrip demo: " << failure->message << "\n";
     return kExitFailure;
   }
-  auto queries = EpisodeQueries::Open(db);
-  if (!queries) {
+  auto live = LiveServer::Open(db);
+  if (!live) {
     RequestStop();
     recording.join();
-    std::cerr << "simrip demo: " << queries.error().message << "\n";
+    std::cerr << "simrip demo: " << live.error() << "\n";
     return kExitFailure;
   }
-  flag.Report(**queries);
-  HttpServer server(**queries);
-  const auto port = server.Start("127.0.0.1", args.port);
-  if (!port) {
+  flag.Report(*live->queries);
+  if (auto served = live->Serve("127.0.0.1", args.port); !served) {
     RequestStop();
-    recording.join();
-    std::cerr << "simrip demo: " << port.error() << "\n";
+    recording.join();  // before `live` goes: the recording thread tells its queries it ended
+    std::cerr << "simrip demo: " << served.error() << "\n";
     return kExitFailure;
   }
-  PrintTour(ServerUrl("127.0.0.1", *port), db.string());
+  PrintTour(live->url, db.string());
   WaitForStop();
   recording.join();
-  server.Stop();
+  live->server->Stop();
   if (failure) {
     std::cerr << "simrip demo: recording stopped: " << failure->message << "\n";
     return kExitFailure;

@@ -27,6 +27,23 @@ std::expected<RecordingPlan, std::string> PlanFor(const std::string& scenario, s
   return plan;
 }
 
+std::expected<LiveServer, std::string> LiveServer::Open(const std::filesystem::path& db) {
+  auto queries = EpisodeQueries::Open(db);
+  if (!queries) return std::unexpected(queries.error().message);
+  LiveServer live;
+  live.queries = std::move(*queries);
+  return live;
+}
+
+std::expected<void, std::string> LiveServer::Serve(const std::string& bind, std::uint16_t port,
+                                                   const HttpServerConfig& config) {
+  server = std::make_unique<HttpServer>(*queries, config);
+  const auto bound = server->Start(bind, port);
+  if (!bound) return std::unexpected(bound.error());
+  url = ServerUrl(bind, *bound);
+  return {};
+}
+
 std::string ServerUrl(const std::string& address, std::uint16_t port) {
   const bool ipv6 = address.find(':') != std::string::npos;
   return "http://" + (ipv6 ? "[" + address + "]" : address) + ":" + std::to_string(port);

@@ -3,8 +3,14 @@
 
 #include <cstdint>
 #include <expected>
+#include <filesystem>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
+
+#include "query/episode_queries.hpp"
+#include "server/http_server.hpp"
 
 #include "recorder/scenario_catalog.hpp"
 #include "recorder/scenario_recording.hpp"
@@ -22,5 +28,19 @@ std::expected<RecordingPlan, std::string> PlanFor(const std::string& scenario, s
 
 //! "http://ADDR:PORT", with an IPv6 address in brackets.
 std::string ServerUrl(const std::string& address, std::uint16_t port);
+
+//! An episode file that is being recorded, answered over HTTP while it grows: what `demo` and
+//! `ingest --serve` share. Open it, tell the queries it records, then Serve; the server goes
+//! before the queries it answers from (member order).
+struct LiveServer {
+  //! Opens `db`, which must hold a committed tick, for queries. Fails with a one-line reason.
+  static std::expected<LiveServer, std::string> Open(const std::filesystem::path& db);
+  //! Serves the queries on `bind`:`port` (0: a free one) and sets `url`.
+  std::expected<void, std::string> Serve(const std::string& bind, std::uint16_t port, const HttpServerConfig& config = {});
+
+  std::unique_ptr<EpisodeQueries> queries;
+  std::unique_ptr<HttpServer> server;
+  std::string url;  //!< "http://ADDR:PORT" with the bound port
+};
 
 }  // namespace simrip

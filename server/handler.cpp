@@ -2,6 +2,7 @@
 #include "server/handler.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <exception>
 #include <string>
@@ -42,6 +43,7 @@ std::vector<std::string_view> AllowedParams(Endpoint endpoint) {
     case Endpoint::kObjects:
     case Endpoint::kObject: return {"t"};
     case Endpoint::kTrack: return {"from", "to", "step"};
+    case Endpoint::kFrames: return {"t", "joints", "forces", "gripper"};
     case Endpoint::kHealth:
     case Endpoint::kEpisodes:
     case Endpoint::kOpenApi: return {};
@@ -55,7 +57,7 @@ std::optional<Response> CheckParams(const QueryParams& params, std::string_view 
   if (!unknown) return std::nullopt;
   std::string takes;
   for (std::string_view name : allowed) takes += (takes.empty() ? "" : ", ") + std::string(name);
-  return BadRequest("unknown parameter '" + unknown->substr(0, 40) + "' for GET " +
+  return BadRequest("unknown parameter '" + unknown->substr(0, 40) + "' for " +
                     std::string(path) + "; it takes " +
                     (takes.empty() ? std::string("no parameters") : takes));
 }
@@ -66,8 +68,110 @@ Response Answer(const QueryResult<T>& result, Encode encode) {
   return JsonResponse(200, encode(*result));
 }
 
-Response Health(const QueryService& service) {
-  return Answer(service.Status(), HealthJson);
+Response Health(const QueryService& service, const HandlerOptions& options) {
+  return Answer(service.Status(), [&](const EpisodeStatus& status) {
+    nlohmann::json health = HealthJson(status);
+    if (options.frames != nullptr) health["ingest"] = IngestJson(options.frames->Tally());
+    return health;
+  });
+}
+
+// --- POST /v1/frames ----------------------------------------------------------------------
+
+//! Compares in time independent of where the strings first differ, so the token cannot be
+//! guessed a character at a time from response times.
+bool SameSecret(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;  // the length is no secret worth hiding
+  unsigned char differ = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) differ |= static_cast<unsigned char>(a[i] ^ b[i]);
+  return differ == 0;
+}
+
+bool Authorized(const Request& request, const std::string& token) {
+  if (token.empty()) return true;
+  constexpr std::string_view kScheme = "Bearer ";
+  const std::string_view header = request.authorization;
+  if (header.size() < kScheme.size()) return false;
+  for (std::size_t i = 0; i < kScheme.size(); ++i) {
+    if (std::tolower(static_cast<unsigned char>(header[i])) != std::tolower(static_cast<unsigned char>(kScheme[i]))) return false;
+  }
+  return SameSecret(header.substr(kScheme.size()), token);
+}
+
+//! "image/png" or "image/jpeg" from a Content-Type such as "Image/PNG; q=1"; "" for others.
+std::string MediaTypeOf(std::string_view content_type) {
+  std::string type(content_type.substr(0, content_type.find(';')));
+  while (!type.empty() && std::isspace(static_cast<unsigned char>(type.back()))) type.pop_back();
+  std::transform(type.begin(), type.end(), type.begin(), [](unsigned char c) { return std::tolower(c); });
+  return type == "image/png" || type == "image/jpeg" ? type : "";
+}
+
+//! A comma-separated list of decimals: "0.1,-0.2,3e-1".
+QueryResult<std::vector<double>> ParseList(std::string_view name, std::string_view text) {
+  std::vector<double> values;
+  while (true) {
+    const std::size_t comma = text.find(',');
+    const QueryResult<double> value = ParseDecimal(name, text.substr(0, comma));
+    if (!value) return std::unexpected(value.error());
+    values.push_back(*value);
+    if (values.size() > 64) {
+      return std::unexpected(QueryError{QueryError::Code::kBadRequest, std::string(name) + " has too many values"});
+    }
+    if (comma == std::string_view::npos) return values;
+    text.remove_prefix(comma + 1);
+  }
+}
+
+Response Frames(const Request& request, const QueryParams& params, const HandlerOptions& options) {
+  FrameSink& sink = *options.frames;
+  const auto refuse = [&](std::string_view reason, Response response) {
+    sink.CountRejected(reason);
+    return response;
+  };
+  if (!Authorized(request, options.token)) {
+    Response response = ErrorResponse(401, "unauthorized",
+                                      "POST /v1/frames needs the server's token: send 'Authorization: Bearer TOKEN'");
+    response.headers.emplace_back("WWW-Authenticate", "Bearer");
+    return refuse("unauthorized", response);
+  }
+  const std::string media_type = MediaTypeOf(request.content_type);
+  if (media_type.empty()) {
+    return refuse("media_type", ErrorResponse(415, "unsupported_media_type",
+                                              "Content-Type '" + request.content_type.substr(0, 40) +
+                                                  "' is not an image this server decodes; send image/png or image/jpeg"));
+  }
+  if (auto refused = CheckParams(params, "POST /v1/frames", AllowedParams(Endpoint::kFrames))) {
+    return refuse("bad_parameter", *refused);
+  }
+  FrameUpload upload;
+  const std::string* t = params.Find("t");
+  const std::string* joints = params.Find("joints");
+  if (t == nullptr || joints == nullptr) {
+    return refuse("bad_parameter", BadRequest(std::string(t == nullptr ? "t" : "joints") +
+                                              " is required: POST /v1/frames?t=SECONDS&joints=a,b,c,d,e,f,g"));
+  }
+  const auto fail = [&](const QueryError& error) { return refuse("bad_parameter", ErrorResponse(error)); };
+  const QueryResult<double> time = ParseDecimal("t", *t);
+  if (!time) return fail(time.error());
+  upload.t = *time;
+  auto angles = ParseList("joints", *joints);
+  if (!angles) return fail(angles.error());
+  upload.joints = std::move(*angles);
+  if (const std::string* forces = params.Find("forces")) {
+    auto values = ParseList("forces", *forces);
+    if (!values) return fail(values.error());
+    upload.forces = std::move(*values);
+  }
+  if (const std::string* gripper = params.Find("gripper")) {
+    const QueryResult<double> value = ParseDecimal("gripper", *gripper);
+    if (!value) return fail(value.error());
+    upload.gripper = *value;
+  }
+  upload.media_type = media_type;
+  upload.body = request.body;
+  const auto accepted = sink.Accept(upload);
+  if (!accepted) return ErrorResponse(accepted.error().status, accepted.error().code, accepted.error().message);
+  return JsonResponse(200, FrameAcceptedJson(*accepted));
 }
 
 Response Episodes(const QueryService& service) {
@@ -152,7 +256,7 @@ Response OpenApi() {
   return response;
 }
 
-Response Dispatch(const Request& request, const QueryService& service) {
+Response Dispatch(const Request& request, const QueryService& service, const HandlerOptions& options) {
   const std::string_view target = request.target;
   const std::size_t question = target.find('?');
   const std::string_view path = target.substr(0, question);
@@ -165,37 +269,49 @@ Response Dispatch(const Request& request, const QueryService& service) {
                          "no endpoint at '" + std::string(path.substr(0, 80)) +
                              "'; the API is described at /v1/openapi.json");
   }
-  if (request.method != "GET") {
+  const bool frames = route->endpoint == Endpoint::kFrames;
+  if (frames && options.frames == nullptr) {
+    return ErrorResponse(404, "not_found",
+                         "this server takes no frames; POST /v1/frames is served by 'simrip ingest --serve'");
+  }
+  const std::string allowed = frames ? "POST" : "GET";
+  if (request.method != allowed) {
     Response response = ErrorResponse(
         405, "method_not_allowed",
-        "method " + request.method.substr(0, 20) + " is not allowed here; use GET");
-    response.headers.emplace_back("Allow", "GET");
+        "method " + request.method.substr(0, 20) + " is not allowed here; use " + allowed);
+    response.headers.emplace_back("Allow", allowed);
+    if (frames) options.frames->CountRejected("method");
     return response;
   }
   const QueryResult<QueryParams> params = QueryParams::Parse(query);
-  if (!params) return ErrorResponse(params.error());
+  if (!params) {
+    if (frames) options.frames->CountRejected("bad_parameter");
+    return ErrorResponse(params.error());
+  }
+  if (frames) return Frames(request, *params, options);
 
-  if (auto refused = CheckParams(*params, path, AllowedParams(route->endpoint))) {
+  if (auto refused = CheckParams(*params, "GET " + std::string(path), AllowedParams(route->endpoint))) {
     return *refused;
   }
   switch (route->endpoint) {
-    case Endpoint::kHealth: return Health(service);
+    case Endpoint::kHealth: return Health(service, options);
     case Endpoint::kEpisodes: return Episodes(service);
     case Endpoint::kWorld: return World(service, *params, false);
     case Endpoint::kObjects: return World(service, *params, true);
     case Endpoint::kObject: return Object(service, *params, route->object_id);
     case Endpoint::kTrack: return Track(service, *params, route->object_id);
     case Endpoint::kOpenApi: return OpenApi();
+    case Endpoint::kFrames: break;  // answered above
   }
   return ErrorResponse(500, "internal", "unrouted endpoint; report this as a server bug");
 }
 
 }  // namespace
 
-Response Handle(const Request& request, const QueryService& service) {
+Response Handle(const Request& request, const QueryService& service, const HandlerOptions& options) {
   Response response;
   try {
-    response = Dispatch(request, service);
+    response = Dispatch(request, service, options);
   } catch (const std::exception& error) {
     response = ErrorResponse(500, "internal",
                              std::string("the server failed answering this request: ") +

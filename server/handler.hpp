@@ -3,7 +3,10 @@
 
 #include <cstddef>
 
+#include <string>
+
 #include "query/query_service.hpp"
+#include "server/frame_sink.hpp"
 #include "server/http_message.hpp"
 
 namespace simrip {
@@ -11,8 +14,17 @@ namespace simrip {
 //! The track step when the request gives none: ten samples a second.
 inline constexpr double kDefaultTrackStep = 0.1;
 
+//! What a server that takes writes adds to the read-only API.
+struct HandlerOptions {
+  //! Takes POST /v1/frames (simrip ingest --serve) and adds "ingest" to /v1/health; without a
+  //! sink, /v1/frames is not found.
+  FrameSink* frames = nullptr;
+  //! Non-empty: write endpoints need "Authorization: Bearer TOKEN" (401 otherwise).
+  std::string token;
+};
+
 //! Answers `request` from `service` per API.md. Never throws: a failure inside becomes a 500
-//! with the JSON error body. Safe to call from many threads if `service` is.
-Response Handle(const Request& request, const QueryService& service);
+//! with the JSON error body. Safe to call from many threads if `service` and the sink are.
+Response Handle(const Request& request, const QueryService& service, const HandlerOptions& options = {});
 
 }  // namespace simrip

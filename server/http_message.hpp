@@ -12,6 +12,8 @@ struct Request {
   std::string method;  //!< "GET", "POST", ... as sent
   std::string target;  //!< origin-form: "/v1/objects/o3?t=12.5", still percent-encoded
   std::string body;
+  std::string content_type = {};   //!< the Content-Type header, as sent ("" when absent)
+  std::string authorization = {};  //!< the Authorization header, as sent ("" when absent)
 };
 
 //! What the handler answers; the session turns it into a Beast message.

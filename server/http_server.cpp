@@ -54,7 +54,7 @@ std::expected<std::uint16_t, std::string> HttpServer::Start(const std::string& a
   auto context = std::make_shared<SessionContext>(
       service_,
       SessionLimits{config_.read_timeout, config_.header_limit, config_.body_limit},
-      config_.max_connections);
+      config_.max_connections, config_.handler);
   std::make_shared<Listener>(impl->io, std::move(acceptor), std::move(context))->Run();
   for (int i = 0; i < config_.threads; ++i) {
     impl->threads.emplace_back([io = &impl->io] {

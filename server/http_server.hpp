@@ -9,6 +9,7 @@
 #include <string>
 
 #include "query/query_service.hpp"
+#include "server/handler.hpp"
 
 namespace simrip {
 
@@ -18,6 +19,7 @@ struct HttpServerConfig {
   std::size_t header_limit = 8 * 1024;            //!< request line + headers; over it: 431
   std::size_t body_limit = 1024 * 1024;           //!< over it: 413 payload_too_large
   std::size_t max_connections = 256;              //!< beyond it: 503 busy, then close
+  HandlerOptions handler = {};  //!< the frame sink and token of a server that ingests; must outlive the server
 };
 
 //! Serves the API of one QueryService over HTTP/1.1 (keep-alive, pipelining). The service must

@@ -93,8 +93,9 @@ class Session : public Connection, public std::enable_shared_from_this<Session> 
     if (error) return OnReadError(error);
     const http::request<http::string_body>& message = parser_->get();
     Request request{std::string(message.method_string()), std::string(message.target()),
-                    message.body()};
-    const Response response = Handle(request, context_->service);
+                    message.body(), std::string(message[http::field::content_type]),
+                    std::string(message[http::field::authorization])};
+    const Response response = Handle(request, context_->service, context_->handler);
     if (response.status >= 500) {
       spdlog::warn("{} {} -> {}: {}", request.method, request.target, response.status,
                    response.body);
@@ -120,6 +121,11 @@ class Session : public Connection, public std::enable_shared_from_this<Session> 
                    11, false);
     }
     if (error == http::error::body_limit) {
+      // A frame too big to read is still a frame refused: /v1/health counts it.
+      const std::string target(parser_->get().target());
+      if (context_->handler.frames != nullptr && target.substr(0, target.find('?')) == "/v1/frames") {
+        context_->handler.frames->CountRejected("payload_too_large");
+      }
       return Write(ErrorResponse(413, "payload_too_large",
                                  "the request body exceeds " +
                                      std::to_string(context_->limits.body_limit) +

@@ -5,10 +5,12 @@
 #include <chrono>
 #include <cstddef>
 #include <memory>
+#include <utility>
 
 #include <boost/asio/ip/tcp.hpp>
 
 #include "query/query_service.hpp"
+#include "server/handler.hpp"
 
 namespace simrip {
 
@@ -21,12 +23,14 @@ struct SessionLimits {
 
 //! What all sessions of one server share. Each session holds a shared_ptr, so it outlives them.
 struct SessionContext {
-  SessionContext(const QueryService& service, SessionLimits limits, std::size_t max_connections)
-      : service(service), limits(limits), max_connections(max_connections) {}
+  SessionContext(const QueryService& service, SessionLimits limits, std::size_t max_connections,
+                 HandlerOptions handler = {})
+      : service(service), limits(limits), max_connections(max_connections), handler(std::move(handler)) {}
 
   const QueryService& service;        //!< answers every request; must outlive the server
   const SessionLimits limits;
   const std::size_t max_connections;  //!< cap on open sessions, and separately on refusals
+  const HandlerOptions handler;       //!< the write side, when the server takes frames
   std::atomic<std::size_t> open{0};     //!< sessions serving requests
   std::atomic<std::size_t> refusing{0}; //!< sessions answering 503 busy
 };

@@ -119,4 +119,14 @@ nlohmann::json HealthJson(const EpisodeStatus& episode) {
           {"recording", episode.recording}};
 }
 
+nlohmann::json IngestJson(const IngestTally& tally) {
+  nlohmann::json by = nlohmann::json::object();
+  for (const auto& [reason, count] : tally.rejected_by) by[reason] = count;
+  return {{"accepted", tally.accepted}, {"rejected", tally.rejected}, {"rejected_by", by}};
+}
+
+nlohmann::json FrameAcceptedJson(const FrameAccepted& frame) {
+  return {{"t", frame.t}, {"tick", frame.tick}, {"frame_t", frame.frame_t}, {"accepted", true}, {"objects", frame.objects}};
+}
+
 }  // namespace simrip

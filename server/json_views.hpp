@@ -6,6 +6,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "query/query_service.hpp"
+#include "server/frame_sink.hpp"
 
 namespace simrip {
 
@@ -30,5 +31,11 @@ nlohmann::json EpisodeJson(const EpisodeInfo& episode);
 
 //! GET /v1/health: {"status":"ok","episode","t_latest","recording"}.
 nlohmann::json HealthJson(const EpisodeStatus& episode);
+
+//! "ingest" in /v1/health while ingesting: {"accepted","rejected","rejected_by":{reason:N}}.
+nlohmann::json IngestJson(const IngestTally& tally);
+
+//! POST /v1/frames: {"t","tick","frame_t","accepted":true,"objects"}.
+nlohmann::json FrameAcceptedJson(const FrameAccepted& frame);
 
 }  // namespace simrip

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   simrip::AddRecordCommand(app, run);
   simrip::AddServeCommand(app, run);
   simrip::AddDemoCommand(app, run);
+  simrip::AddIngestCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {

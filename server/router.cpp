@@ -14,8 +14,8 @@ struct Route {
   std::vector<std::string_view> segments;  //!< "{id}" captures one segment
 };
 
-const std::array<Route, 7>& Routes() {
-  static const std::array<Route, 7> routes = {{
+const std::array<Route, 8>& Routes() {
+  static const std::array<Route, 8> routes = {{
       {Endpoint::kHealth, {"v1", "health"}},
       {Endpoint::kEpisodes, {"v1", "episodes"}},
       {Endpoint::kWorld, {"v1", "world"}},
@@ -23,6 +23,7 @@ const std::array<Route, 7>& Routes() {
       {Endpoint::kObject, {"v1", "objects", "{id}"}},
       {Endpoint::kTrack, {"v1", "objects", "{id}", "track"}},
       {Endpoint::kOpenApi, {"v1", "openapi.json"}},
+      {Endpoint::kFrames, {"v1", "frames"}},
   }};
   return routes;
 }

@@ -12,6 +12,7 @@ simrip_test(simrip_cli_tests
   cli_record_test.cpp
   cli_serve_test.cpp
   cli_demo_test.cpp
+  cli_ingest_test.cpp
 )
 # The tests spawn the binary they are about: build it first and tell them where it is.
 add_dependencies(simrip_cli_tests simrip)

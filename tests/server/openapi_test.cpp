@@ -15,6 +15,28 @@
 namespace simrip::testing {
 namespace {
 
+//! Takes every frame, or refuses each with `fail`.
+class FakeFrameSink final : public FrameSink {
+ public:
+  std::expected<FrameAccepted, FrameRefusal> Accept(const FrameUpload& frame) override {
+    if (fail) return std::unexpected(*fail);
+    return FrameAccepted{frame.t + 0.01, 11, frame.t, 3};
+  }
+  void CountRejected(std::string_view) override {}
+  IngestTally Tally() const override { return {}; }
+  std::optional<FrameRefusal> fail;
+};
+
+//! The request an operation's walk sends: POSTs carry a PNG-typed body.
+Request RequestFor(const std::string& method, const std::string& target) {
+  Request request{method == "post" ? "POST" : "GET", target, ""};
+  if (method == "post") {
+    request.body = "\x89PNG\r\n\x1a\n";
+    request.content_type = "image/png";
+  }
+  return request;
+}
+
 class OpenApiTest : public ::testing::Test {
  protected:
   void SetUp() override { document = nlohmann::json::parse(OpenApiDocument()); }
@@ -90,7 +112,7 @@ TEST_F(OpenApiTest, IsAnOpenApi3DocumentOfEveryEndpoint) {
   for (const auto& [path, item] : document["paths"].items()) paths.insert(path);
   EXPECT_EQ(paths, (std::set<std::string>{"/v1/health", "/v1/episodes", "/v1/world", "/v1/objects",
                                           "/v1/objects/{id}", "/v1/objects/{id}/track",
-                                          "/v1/openapi.json"}));
+                                          "/v1/openapi.json", "/v1/frames"}));
 }
 
 TEST_F(OpenApiTest, EveryRefResolves) {
@@ -112,9 +134,10 @@ TEST_F(OpenApiTest, EveryOperationAnswersItsDocumentedSuccess) {
   for (const auto& [path, item] : document["paths"].items()) {
     for (const auto& [method, operation] : item.items()) {
       SCOPED_TRACE(method + " " + path);
-      ASSERT_EQ(method, "get");
+      ASSERT_TRUE(method == "get" || (method == "post" && path == "/v1/frames")) << method;
       FakeQueryService service;
-      const Response response = Get(service, Target(path, operation));
+      FakeFrameSink frames;
+      const Response response = Handle(RequestFor(method, Target(path, operation)), service, HandlerOptions{&frames, ""});
       ASSERT_EQ(response.status, 200) << response.body;
       ASSERT_TRUE(operation["responses"].contains("200"));
       ExpectDocumentedBody(operation["responses"]["200"], response);
@@ -130,7 +153,9 @@ TEST_F(OpenApiTest, EveryDocumentedErrorStatusIsReachableAndHasTheErrorShape) {
         if (status == "200") continue;
         SCOPED_TRACE(method + " " + path + " -> " + status);
         FakeQueryService service;
-        Request request{"GET", Target(path, operation), ""};
+        FakeFrameSink frames;
+        HandlerOptions options{&frames, ""};
+        Request request = RequestFor(method, Target(path, operation));
         if (status == "400") {
           request.target += (request.target.find('?') == std::string::npos ? "?" : "&") +
                             std::string("bogus=1");
@@ -139,25 +164,30 @@ TEST_F(OpenApiTest, EveryDocumentedErrorStatusIsReachableAndHasTheErrorShape) {
           request.target = Target(path, operation);
           request.target.replace(request.target.find("/o1"), 3, "/o99");
         } else if (status == "405") {
-          request.method = "POST";
+          request.method = method == "post" ? "GET" : "POST";
+        } else if (status == "401") {
+          options.token = "secret";
+        } else if (status == "415") {
+          request.content_type = "text/plain";
         } else if (status == "416") {
           service.fail = QueryError{QueryError::Code::kAfterLatest, "ends earlier"};
         } else if (status == "500") {
           service.fail = QueryError{QueryError::Code::kInternal, "disk gone"};
+          frames.fail = FrameRefusal{500, "internal", "disk gone"};
         } else {
           FAIL() << "the test cannot provoke status " << status;
         }
-        const Response response = Handle(request, service);
+        const Response response = Handle(request, service, options);
         EXPECT_EQ(std::to_string(response.status), status) << response.body;
         ExpectDocumentedBody(documented, response);
         if (status == "405") {
-          EXPECT_EQ(Header(response, "Allow"), "GET");
+          EXPECT_EQ(Header(response, "Allow"), method == "post" ? "POST" : "GET");
         }
         ++provoked;
       }
     }
   }
-  EXPECT_GE(provoked, 25);
+  EXPECT_GE(provoked, 30);
 }
 
 TEST_F(OpenApiTest, DocumentedErrorCodesCoverThoseTheServerSends) {
@@ -169,9 +199,18 @@ TEST_F(OpenApiTest, DocumentedErrorCodesCoverThoseTheServerSends) {
   }
   for (const char* code : {"bad_request", "not_found", "method_not_allowed", "unknown_object",
                            "not_yet_seen", "before_history", "after_latest", "payload_too_large",
-                           "header_too_large", "busy", "internal"}) {
+                           "header_too_large", "busy", "internal", "unauthorized",
+                           "unsupported_media_type"}) {
     EXPECT_TRUE(codes.contains(code)) << code;
   }
+}
+
+TEST_F(OpenApiTest, FramesAreNotFoundOnAServerThatTakesNone) {
+  FakeQueryService service;
+  const Response response = Handle(RequestFor("post", "/v1/frames?t=0.1&joints=0,0,0,0,0,0,0"), service);
+  EXPECT_EQ(response.status, 404) << response.body;
+  EXPECT_NE(response.body.find("simrip ingest --serve"), std::string::npos) << response.body;
+  EXPECT_FALSE(Body(Get(service, "/v1/health")).contains("ingest"));
 }
 
 }  // namespace
