@@ -4,6 +4,7 @@
 add_library(simrip_perception
   colour_names.cpp
   vision.cpp
+  hand_motion.cpp
   objecter_3d.cpp
   perception.cpp
 )

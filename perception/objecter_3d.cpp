@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "perception/colour_names.hpp"
+#include "perception/hand_motion.hpp"
 #include "sensing/assignment.hpp"
 
 namespace simrip {
@@ -49,9 +50,14 @@ double RestingHeight(const ObjectProperties& properties) {
 
 Objecter3D::Objecter3D(const WorldModel& model, const Objecter3DConfig& config) : model_(model), config_(config) {}
 
-double Objecter3D::Cost(const ObjectState& object, const ObjectPercept& percept) const {
+double Objecter3D::Cost(const ObjectState& object, const ObjectPercept& percept, Tick tick) const {
   const Eigen::Vector3d predicted = ToEigen(object.body.position);
-  double position_sd = object.status == ObjectStatus::kVisible ? config_.track_sd : config_.reidentify_sd;
+  // The tight spread holds only while the object is being measured; one seen only in part,
+  // or not at all, may be far from where the model has it.
+  const auto track = tracks_.find(object.id);
+  const bool measured = track != tracks_.end() && track->second.last_measured >= 0 &&
+                        tick - track->second.last_measured <= kMaxVelocityGap;
+  double position_sd = measured ? config_.track_sd : config_.reidentify_sd;
   // The visible part's centroid lies up to a radius from the object's centre.
   if (percept.partly_hidden) position_sd += BoundingRadius(object.properties);
   const Eigen::Vector3d lab = LabOfRgb(object.properties.color.rgb);
@@ -91,11 +97,13 @@ void Objecter3D::Seen(const ObjectState& object, const ObjectPercept& percept, c
       CarryWithHand(object, seen);
     } else {
       track.held = false;
+      track.carried.reset();
     }
     out.push_back(seen);
     return;
   }
   track.held = false;
+  track.carried.reset();
   Eigen::Vector3d p_W = percept.p_W;
   p_W.z() = RestingHeight(object.properties);
   const Eigen::Vector3d predicted = ToEigen(object.body.position);
@@ -117,18 +125,19 @@ void Objecter3D::Seen(const ObjectState& object, const ObjectPercept& percept, c
 void Objecter3D::Missed(const ObjectState& object, const render::Camera& camera, std::vector<Observation>& out) {
   Track& track = tracks_[object.id];
   track.last_measured = -1;
-  if (!UnderHand(camera, object)) track.held = false;
+  Observation unseen{.kind = ObservationKind::kUnseen, .object = object.id, .unseen_status = ObjectStatus::kOccluded};
+  if (UnderHand(camera, object)) {
+    // Not missing: the hand hides it, and where the hand goes the object goes.
+    if (CarryWithHand(object, unseen) || object.status != ObjectStatus::kOccluded) out.push_back(unseen);
+    return;
+  }
+  track.held = false;
+  track.carried.reset();
   if (!PredictedInSight(camera, object)) {
     track.missed_in_sight = 0;
     if (object.status != ObjectStatus::kOutOfView) {
       out.push_back({.kind = ObservationKind::kUnseen, .object = object.id, .unseen_status = ObjectStatus::kOutOfView});
     }
-    return;
-  }
-  Observation unseen{.kind = ObservationKind::kUnseen, .object = object.id, .unseen_status = ObjectStatus::kOccluded};
-  if (UnderHand(camera, object)) {
-    // Not missing: the hand hides it, and where the hand goes the object goes.
-    if (CarryWithHand(object, unseen) || object.status != ObjectStatus::kOccluded) out.push_back(unseen);
     return;
   }
   if (++track.missed_in_sight >= config_.disappear_after) {
@@ -162,12 +171,16 @@ bool Objecter3D::CarryWithHand(const ObjectState& object, Observation& observati
     return false;
   }
   if (shift <= config_.still_distance) {
+    track.carried.reset();
     if (ToEigen(object.body.linear_velocity).norm() <= kVelocityTolerance) return false;
     observation.velocity = Vec3{};  // the hand stopped, and the object with it
     return true;
   }
-  Eigen::Vector3d p_W = ToEigen(object.body.position) + *hand_shift_;
+  // From where the last carry put it: the model has since moved it on by that carry's
+  // velocity, which would count the hand's motion twice.
+  Eigen::Vector3d p_W = (track.carried ? *track.carried : ToEigen(object.body.position)) + *hand_shift_;
   p_W.z() = RestingHeight(object.properties);
+  track.carried = p_W;
   observation.position = ToVec3(p_W);
   observation.velocity = ToVec3(*hand_shift_ / hand_elapsed_);
   return true;
@@ -181,13 +194,12 @@ void Objecter3D::FollowHand(const FramePercepts& frame, Tick tick) {
     return;
   }
   hand_box_ = frame.hand->box;
+  const HandSighting now{*frame.hand, frame.camera};
   if (last_hand_ && tick - last_hand_tick_ <= kMaxVelocityGap) {
-    Eigen::Vector3d shift = frame.hand->p_W - *last_hand_;
-    shift.z() = 0.0;
-    hand_shift_ = shift;
+    hand_shift_ = HandShift(*last_hand_, now);
     hand_elapsed_ = static_cast<double>(tick - last_hand_tick_) * model_.dt_seconds();
   }
-  last_hand_ = frame.hand->p_W;
+  last_hand_ = now;
   last_hand_tick_ = tick;
 }
 
@@ -207,7 +219,7 @@ std::vector<Observation> Objecter3D::Update(const FramePercepts& frame, const Wo
   Eigen::MatrixXd cost(percepts.size(), alive.size());
   for (std::size_t i = 0; i < percepts.size(); ++i) {
     for (std::size_t j = 0; j < alive.size(); ++j) {
-      const double c = Cost(*alive[j], percepts[i]);
+      const double c = Cost(*alive[j], percepts[i], tick);
       cost(i, j) = c <= config_.gate ? c : std::numeric_limits<double>::infinity();
     }
   }

@@ -10,6 +10,7 @@
 #include <map>
 #include <vector>
 
+#include "perception/hand_motion.hpp"
 #include "perception/percepts.hpp"
 #include "world/tick_input.hpp"
 #include "world/world_model.hpp"
@@ -23,8 +24,9 @@ struct Objecter3DConfig {
   //! the motion between frames; what is left is the projection's error (≈ 2–5 mm) and pushes
   //! the model does not see, such as the user's fingers on a ball: 2 cm.
   double track_sd = 0.02;
-  //! The same for an object that was not in sight, whose prediction may have drifted for
-  //! seconds (a ball rolling out of view and stopping against another): 8 cm.
+  //! The same for an object not measured in the last frames (out of sight, or seen only in
+  //! part), whose prediction may have drifted for seconds (a ball rolling out of view and
+  //! stopping against another, one pulled under the user's hand): 8 cm.
   double reidentify_sd = 0.08;
   //! Difference of the mean colour's a and b (8-bit Lab) at one spread. Lightness is left out:
   //! shading and partial views move it by tens of units. Token colours lie ≥ 25 units apart.
@@ -78,9 +80,10 @@ class Objecter3D {
     Tick last_measured = -1;   //!< tick of that measurement
     int missed_in_sight = 0;   //!< frames in a row predicted in sight and not seen
     bool held = false;         //!< under the user's hand, which came to rest on it
+    std::optional<Eigen::Vector3d> carried;  //!< where the hand's last shift put it
   };
 
-  double Cost(const ObjectState& object, const ObjectPercept& percept) const;
+  double Cost(const ObjectState& object, const ObjectPercept& percept, Tick tick) const;
   bool PredictedInSight(const render::Camera& camera, const ObjectState& object) const;
   void Seen(const ObjectState& object, const ObjectPercept& percept, const render::Camera& camera, Tick tick,
             std::vector<Observation>& out);
@@ -97,7 +100,7 @@ class Objecter3D {
   WorldModel model_;
   Objecter3DConfig config_;
   std::map<ObjectId, Track> tracks_;
-  std::optional<Eigen::Vector3d> last_hand_;  //!< the hand in the last frame, if seen
+  std::optional<HandSighting> last_hand_;     //!< the hand in the last frame, if seen
   Tick last_hand_tick_ = 0;
   std::optional<cv::Rect> hand_box_;          //!< this frame's
   std::optional<Eigen::Vector3d> hand_shift_; //!< since the last frame, in the table plane

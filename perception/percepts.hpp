@@ -27,6 +27,10 @@ struct ObjectPercept {
   bool confirmed = false;   //!< the 2-D Objecter has seen it consistently enough
 };
 
+//! A hand pressing or pulling a token is about a token's height above the table, metres; the
+//! hand's motion, not its place, is what perception uses, and that hardly depends on it.
+inline constexpr double kHandHeight = 0.05;
+
 //! The user's hand: the largest patch of skin that is not the head.
 struct HandPercept {
   Eigen::Vector3d p_W;  //!< its centroid's ray cut with the plane of a hand on a token's top

@@ -13,10 +13,6 @@
 namespace simrip {
 namespace {
 
-//! A hand pressing or pulling a token is about a token's height above the table, metres; the
-//! hand's motion, not its place, is what perception uses, and that hardly depends on it.
-constexpr double kHandHeight = 0.05;
-
 //! Skin within this many pixels of a region hides part of it (the box filter rounds the skin
 //! mask's outline by about half its 5-pixel side).
 constexpr int kSkinReach = 4;

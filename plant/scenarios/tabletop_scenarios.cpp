@@ -15,8 +15,8 @@ const std::vector<Entry>& Entries() {
   static const std::vector<Entry> kEntries{
       {{"drag", "the user's hand hooks a ball and pulls it across the table toward the user's edge", 8.0},
        &MakeDragScenario},
-      {{"roll_out", "the user's hand flicks a ball out of the camera's view into a block that is also out of view",
-        6.0},
+      {{"roll_out", "the robot sees a block, turns away; the user's hand flicks a ball out of view into the block",
+        9.0},
        &MakeRollOutScenario},
       {{"look_around", "the robot turns its head left, right and back, so objects leave and re-enter its view",
         11.0},

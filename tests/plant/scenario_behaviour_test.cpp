@@ -69,6 +69,10 @@ TEST(ScenarioBehaviourTest, RollOutSendsTheBallOutOfViewIntoTheBlock) {
   auto s = Make("roll_out");
   const PlantTruth truth(s->plant());
   const PlantObjectIndex ball = Find(s->plant(), "red ball"), block = Find(s->plant(), "blue block");
+  // The robot sees the block first, then turns to the ball before the user's hand comes.
+  EXPECT_TRUE(InView(s->plant(), truth.object(block).position));
+  EXPECT_FALSE(InView(s->plant(), truth.object(ball).position));
+  s->RunUntil(3.0);
   EXPECT_TRUE(InView(s->plant(), truth.object(ball).position));
   EXPECT_FALSE(InView(s->plant(), truth.object(block).position));
   const Eigen::Vector3d block_start = truth.object(block).position;
