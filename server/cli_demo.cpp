@@ -1,4 +1,5 @@
-// SimRip — `simrip demo`: the main job. A scripted scenario recorded live at real time into
+// SimRip — `simrip demo`: the main job. A scenario (by default the simulated tabletop's
+// look_around, perceived through the head camera) recorded live at real time into
 // an episode file while the server answers queries over it; Ctrl-C stops both cleanly.
 #include <filesystem>
 #include <future>
@@ -21,7 +22,7 @@ namespace {
 struct DemoArgs {
   std::uint16_t port = 8080;
   std::string db;
-  std::string scenario = "reference";
+  std::string scenario = "look_around";
   std::uint64_t seed = 1;
   std::optional<double> seconds;
 };

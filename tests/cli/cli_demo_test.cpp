@@ -79,6 +79,31 @@ TEST_F(CliDemoTest, RecordsLiveWhileServingAndStopsCleanlyOnSigint) {
   EXPECT_EQ(reader->Inputs(1, 100).size(), 100u);
 }
 
+TEST_F(CliDemoTest, TheDefaultRunsTheTabletopAndTheModelLearnsItsObjectsThroughTheCamera) {
+  demo_ = std::make_unique<ChildProcess>(Simrip({"demo", "--port", "0", "--db", db_.path(), "--seconds", "3"}));
+  const std::optional<std::string> first = demo_->ReadLine(kStartTimeout);
+  ASSERT_TRUE(first.has_value());
+  port_ = ListeningPort(*first).value_or(0);
+  ASSERT_NE(port_, 0) << *first;
+  // look_around's yellow block is in the camera's view from the start; perception confirms
+  // it after five frames, so by 1 s of episode time the model holds it (the other two tokens
+  // come into view when the head turns).
+  std::optional<json> objects;
+  ASSERT_TRUE(PollUntil(milliseconds(10000), [&] {
+    const auto reply = testing::HttpGet(port_, "/v1/objects?t=latest");
+    if (!reply || reply->status != 200) return false;
+    objects = JsonOf(*reply);
+    return (*objects)["t"].get<double>() >= 1.0;
+  }));
+  ASSERT_EQ((*objects)["objects"].size(), 1u) << objects->dump();
+  EXPECT_EQ((*objects)["objects"][0]["shape"], "block");
+  EXPECT_EQ((*objects)["objects"][0]["color"]["name"], "yellow");
+  EXPECT_EQ((*objects)["objects"][0]["status"], "visible");
+  demo_->Signal(SIGINT);
+  EXPECT_EQ(demo_->Wait(kExitTimeout).code, 0);
+  EXPECT_EQ(OpenReader(db_.path())->meta().scenario, "look_around");
+}
+
 TEST_F(CliDemoTest, SigintDuringTheRecordingLeavesAFinishedEpisodeOfWhatWasRecorded) {
   demo_ = std::make_unique<ChildProcess>(
       Simrip({"demo", "--port", "0", "--db", db_.path(), "--scenario", "leave_return", "--seconds", "30"}));
