@@ -3,6 +3,8 @@
 #include "render/render.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -22,34 +24,100 @@ cv::Vec3b Shade(const Rgb& rgb, double intensity) {
 //! column's and row's ray slope.
 class Canvas {
  public:
-  Canvas(const Intrinsics& k, double ambient, Rgb background, Rendering& out)
-      : k_(k), ambient_(ambient), out_(out), x_(k.width), y_(k.height) {
+  //! Without `with_ids` the id image is released and never written: a camera needs only the
+  //! colours (and the depth buffer, which decides them).
+  Canvas(const Intrinsics& k, double ambient, Rgb background, bool with_ids, Rendering& out)
+      : k_(k), ambient_(ambient), background_(background[2], background[1], background[0]), out_(out),
+        with_ids_(with_ids), x_(k.width), y_(k.height) {
     out.image.create(k.height, k.width, CV_8UC3);
-    out.image.setTo(cv::Scalar(background[2], background[1], background[0]));
-    out.ids.create(k.height, k.width, CV_32SC1);
-    out.ids.setTo(cv::Scalar(kNoPrimitive));
+    if (with_ids) {
+      out.ids.create(k.height, k.width, CV_32SC1);
+    } else {
+      out.ids.release();
+    }
     out.depth.create(k.height, k.width, CV_64FC1);
-    out.depth.setTo(cv::Scalar(std::numeric_limits<double>::infinity()));
     for (int col = 0; col < k.width; ++col) x_[col] = (col - k.cx) / k.fx;
     for (int row = 0; row < k.height; ++row) y_[row] = (row - k.cy) / k.fy;
   }
 
+  //! Every pixel the background: for frames without a floor in view.
+  void Clear() {
+    out_.image.setTo(cv::Scalar(background_[0], background_[1], background_[2]));
+    if (with_ids_) out_.ids.setTo(cv::Scalar(kNoPrimitive));
+    out_.depth.setTo(cv::Scalar(std::numeric_limits<double>::infinity()));
+  }
+
   double Intensity(double n_dot_light) const { return ambient_ + (1.0 - ambient_) * std::max(0.0, n_dot_light); }
 
-  //! The floor plane, for an eye above it: one plane test per pixel.
-  void DrawFloor(const Eigen::Isometry3d& X_WC, const Floor& floor, const Eigen::Vector3d& toward_light_W) {
+  //! Clears the frame to the floor plane where an eye above it sees the plane, and to the
+  //! background elsewhere: one plane test per pixel, and every pixel written once. False (and
+  //! nothing written) for an eye not above the floor.
+  bool ClearToFloor(const Eigen::Isometry3d& X_WC, const Floor& floor, const Eigen::Vector3d& toward_light_W) {
     const double height = floor.z - X_WC.translation().z();  // negative: the eye is above
-    if (!(height < 0.0)) return;
+    if (!(height < 0.0)) return false;
     const Eigen::Vector3d down_rate = X_WC.linear().row(2);  // z_W of a camera ray per unit of x_C, y_C, z_C
     const cv::Vec3b color = Shade(floor.color, Intensity(toward_light_W.z()));
+    constexpr double kInf = std::numeric_limits<double>::infinity();
     for (int row = 0; row < k_.height; ++row) {
       const double row_rate = down_rate.y() * y_[row] + down_rate.z();
+      double* depth = out_.depth.ptr<double>(row);
+      cv::Vec3b* image = out_.image.ptr<cv::Vec3b>(row);
+      std::int32_t* ids = with_ids_ ? out_.ids.ptr<std::int32_t>(row) : nullptr;
       for (int col = 0; col < k_.width; ++col) {
         const double rate = down_rate.x() * x_[col] + row_rate;
-        if (!(rate < 0.0)) continue;
         const double t = height / rate;
-        if (t <= kNearDepth) continue;
-        Put(row, col, t, kFloorId, color);
+        const bool seen = rate < 0.0 && t > kNearDepth;
+        depth[col] = seen ? t : kInf;
+        image[col] = seen ? color : background_;
+        if (ids) ids[col] = seen ? kFloorId : kNoPrimitive;
+      }
+    }
+    return true;
+  }
+
+  //! Ray-casts a box of half edge lengths `half` centred on its frame P over `rect`. Only the
+  //! faces turned toward the eye can be where a ray enters, and a ray enters through the one
+  //! its plane hit lies on: one division per face tried instead of the slab test's six, with
+  //! IntersectBox's entering time (s * half - o) / d and its outward normal.
+  void DrawBox(const PixelRect& rect, const Eigen::Matrix3d& R_PC, const Eigen::Vector3d& eye_P,
+               const Eigen::Vector3d& toward_light_P, Rgb rgb, std::int32_t id, const Eigen::Vector3d& half) {
+    if (!(half.minCoeff() > 0.0)) return;
+    struct Face {
+      int k, j0, j1;   // the face's axis and the other two
+      double side;     // +1 or -1: which end of axis k
+      double num;      // side * half[k] - eye_P[k]
+      cv::Vec3b color;
+      double facing;   // how squarely the eye sees it, to try the likeliest face first
+    };
+    std::array<Face, 3> faces;
+    int count = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double o = eye_P[k];
+      if (!(std::abs(o) > half[k])) continue;  // inside this slab: no face of axis k faces the eye
+      const double side = o > 0.0 ? 1.0 : -1.0;
+      faces[count++] = {k, (k + 1) % 3, (k + 2) % 3, side, side * half[k] - o,
+                        Shade(rgb, Intensity(side * toward_light_P[k])), std::abs(o) / half[k]};
+    }
+    if (count == 0) return;  // the eye is inside (or on) the box: it sees out through it
+    std::sort(faces.begin(), faces.begin() + count, [](const Face& a, const Face& b) { return a.facing > b.facing; });
+    for (int row = rect.row0; row <= rect.row1; ++row) {
+      const Eigen::Vector3d row_dir = R_PC.col(1) * y_[row] + R_PC.col(2);
+      double* depth = out_.depth.ptr<double>(row);
+      for (int col = rect.col0; col <= rect.col1; ++col) {
+        const Eigen::Vector3d d = R_PC.col(0) * x_[col] + row_dir;
+        for (int f = 0; f < count; ++f) {
+          const Face& face = faces[f];
+          const double dk = d[face.k];
+          if (!(dk * face.side < 0.0)) continue;  // not moving toward this face's plane
+          const double t = face.num / dk;
+          if (!(std::abs(eye_P[face.j0] + t * d[face.j0]) <= half[face.j0] &&
+                std::abs(eye_P[face.j1] + t * d[face.j1]) <= half[face.j1])) {
+            continue;
+          }
+          // This face is where the ray enters.
+          if (t > kNearDepth && t < depth[col]) Put(row, col, t, id, face.color);
+          break;
+        }
       }
     }
   }
@@ -72,13 +140,15 @@ class Canvas {
  private:
   void Put(int row, int col, double t, std::int32_t id, const cv::Vec3b& color) {
     out_.depth.ptr<double>(row)[col] = t;
-    out_.ids.ptr<std::int32_t>(row)[col] = id;
+    if (with_ids_) out_.ids.ptr<std::int32_t>(row)[col] = id;
     out_.image.ptr<cv::Vec3b>(row)[col] = color;
   }
 
   Intrinsics k_;
   double ambient_;
+  cv::Vec3b background_;
   Rendering& out_;
+  bool with_ids_;
   std::vector<double> x_;  //!< x_C / z_C of each column's ray
   std::vector<double> y_;  //!< y_C / z_C of each row's ray
 };
@@ -104,9 +174,16 @@ void Draw(Canvas& canvas, const Intrinsics& k, const Eigen::Isometry3d& X_CP, co
   canvas.DrawPrimitive(*rect, R_PC, eye_P, R_PC * toward_light_C, rgb, id, intersect);
 }
 
-}  // namespace
+void DrawBox(Canvas& canvas, const Intrinsics& k, const Eigen::Isometry3d& X_CP, const Eigen::Vector3d& half,
+             const Eigen::Vector3d& toward_light_C, Rgb rgb, std::int32_t id) {
+  const std::optional<PixelRect> rect = ScreenRect(CornersIn(X_CP, half), k);
+  if (!rect) return;
+  const Eigen::Matrix3d R_PC = X_CP.linear().transpose();
+  const Eigen::Vector3d eye_P = -(R_PC * X_CP.translation());
+  canvas.DrawBox(*rect, R_PC, eye_P, R_PC * toward_light_C, rgb, id, half);
+}
 
-std::expected<void, std::string> RenderInto(const Scene& scene, const Camera& camera, Rendering& out) {
+std::expected<void, std::string> RenderAll(const Scene& scene, const Camera& camera, bool with_ids, Rendering& out) {
   if (auto ok = CheckCamera(camera); !ok) return std::unexpected(ok.error());
   if (auto ok = CheckScene(scene); !ok) return std::unexpected(ok.error());
   const Intrinsics& k = camera.intrinsics;
@@ -114,8 +191,8 @@ std::expected<void, std::string> RenderInto(const Scene& scene, const Camera& ca
   const Eigen::Vector3d toward_light_W = scene.light.toward_light_W.normalized();
   const Eigen::Vector3d toward_light_C = X_CW.linear() * toward_light_W;
 
-  Canvas canvas(k, scene.light.ambient, scene.background, out);
-  if (scene.floor) canvas.DrawFloor(camera.X_WC, *scene.floor, toward_light_W);
+  Canvas canvas(k, scene.light.ambient, scene.background, with_ids, out);
+  if (!(scene.floor && canvas.ClearToFloor(camera.X_WC, *scene.floor, toward_light_W))) canvas.Clear();
   for (std::size_t i = 0; i < scene.primitives.size(); ++i) {
     const Primitive& primitive = scene.primitives[i];
     const auto id = static_cast<std::int32_t>(i);
@@ -126,9 +203,7 @@ std::expected<void, std::string> RenderInto(const Scene& scene, const Camera& ca
       Draw(canvas, k, X_CP, Eigen::Vector3d::Constant(s->radius), toward_light_C, primitive.color, id,
            [r = s->radius](const Ray& ray) { return IntersectSphere(ray, Eigen::Vector3d::Zero(), r, kNearDepth); });
     } else if (const auto* b = std::get_if<Box>(&primitive.shape)) {
-      const Eigen::Vector3d half = b->size / 2.0;
-      Draw(canvas, k, X_CW * b->X_WP, half, toward_light_C, primitive.color, id,
-           [half](const Ray& ray) { return IntersectBox(ray, half, kNearDepth); });
+      DrawBox(canvas, k, X_CW * b->X_WP, b->size / 2.0, toward_light_C, primitive.color, id);
     } else if (const auto* c = std::get_if<Cylinder>(&primitive.shape)) {
       const double half_length = c->length / 2.0;
       Draw(canvas, k, X_CW * c->X_WP, Eigen::Vector3d(c->radius, c->radius, half_length), toward_light_C,
@@ -137,6 +212,16 @@ std::expected<void, std::string> RenderInto(const Scene& scene, const Camera& ca
     }
   }
   return {};
+}
+
+}  // namespace
+
+std::expected<void, std::string> RenderInto(const Scene& scene, const Camera& camera, Rendering& out) {
+  return RenderAll(scene, camera, true, out);
+}
+
+std::expected<void, std::string> RenderImageInto(const Scene& scene, const Camera& camera, Rendering& out) {
+  return RenderAll(scene, camera, false, out);
 }
 
 std::expected<Rendering, std::string> RenderWithIds(const Scene& scene, const Camera& camera) {

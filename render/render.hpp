@@ -33,6 +33,10 @@ struct Rendering {
 //! see them overwritten; clone() what must outlive the next frame.
 std::expected<void, std::string> RenderInto(const Scene& scene, const Camera& camera, Rendering& out);
 
+//! RenderInto without the id image: out.ids is released and never written, the image and
+//! depth are RenderInto's to the bit. For cameras, which deliver only the colours.
+std::expected<void, std::string> RenderImageInto(const Scene& scene, const Camera& camera, Rendering& out);
+
 //! RenderInto fresh buffers.
 std::expected<Rendering, std::string> RenderWithIds(const Scene& scene, const Camera& camera);
 

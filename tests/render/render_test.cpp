@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <vector>
@@ -458,6 +459,64 @@ TEST(RenderTest, MatchesRayCastingEveryPrimitiveOnEveryPixel) {
   EXPECT_GT(covered, compared / 5);
   EXPECT_GT(behind, 30);
   EXPECT_GT(cut, 3);
+}
+
+TEST(RenderTest, RenderImageIntoIsRenderIntoWithoutIds) {
+  // The camera's path draws the same image and depth to the bit, and no id image.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), size(0.05, 0.6);
+  for (int trial = 0; trial < 20; ++trial) {
+    Scene scene;
+    scene.floor = Floor{-1.2, {90, 90, 90}};
+    scene.primitives.push_back(MakeTable({0.9, 1.2, 0.05}, {170, 140, 105}));
+    for (int i = 0; i < 12; ++i) {
+      Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
+      X_WP.linear() = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
+      X_WP.translation() = V(u(rng), u(rng), u(rng));
+      const Rgb color{static_cast<std::uint8_t>(40 + 17 * i), 100, 120};
+      if (i % 3 == 0) scene.primitives.push_back({Sphere{X_WP.translation(), size(rng) / 2}, color});
+      if (i % 3 == 1) scene.primitives.push_back({Box{X_WP, V(size(rng), size(rng), size(rng))}, color});
+      if (i % 3 == 2) scene.primitives.push_back({Cylinder{X_WP, size(rng) / 2, size(rng)}, color});
+    }
+    const Camera camera{IntrinsicsFromHorizontalFov(160, 120, 1.2),
+                        LookAt(V(1.5 * u(rng), 1.5 * u(rng), 1.0 + u(rng)), V(0.2 * u(rng), 0.2 * u(rng), 0.0)).value()};
+    const Rendering full = Draw(scene, camera);
+    Rendering image_only;
+    image_only.ids = cv::Mat(3, 3, CV_32SC1, cv::Scalar(7));
+    ASSERT_TRUE(RenderImageInto(scene, camera, image_only).has_value());
+    EXPECT_TRUE(image_only.ids.empty());
+    EXPECT_EQ(cv::norm(full.image, image_only.image, cv::NORM_INF), 0.0) << "trial " << trial;
+    ASSERT_EQ(full.depth.size(), image_only.depth.size());
+    EXPECT_EQ(std::memcmp(full.depth.data, image_only.depth.data, full.depth.total() * sizeof(double)), 0);
+  }
+}
+
+TEST(RenderTest, BoxDepthIsIntersectBoxsEnteringTime) {
+  // The box path tries only the faces turned to the eye, yet finds IntersectBox's very t.
+  Scene scene;
+  Box box;
+  box.X_WP.linear() = Eigen::AngleAxisd(0.4, V(0.3, 0.2, 1.0).normalized()).toRotationMatrix();
+  box.size = V(0.9, 1.2, 0.05);
+  scene.primitives.push_back({box, {170, 140, 105}});
+  const Camera camera = Looking(V(0.9, 0.5, 0.7), V(0.0, 0.0, 0.0));
+  const Rendering r = Draw(scene, camera);
+  // The renderer's rays, built as it builds them, so the two agree to the bit.
+  const Eigen::Isometry3d X_CP = camera.X_WC.inverse(Eigen::Isometry) * box.X_WP;
+  const Eigen::Matrix3d R_PC = X_CP.linear().transpose();
+  const V eye_P = -(R_PC * X_CP.translation());
+  const Intrinsics& k = camera.intrinsics;
+  int hits = 0;
+  for (int row = 0; row < kHeight; ++row) {
+    const V row_dir = R_PC.col(1) * ((row - k.cy) / k.fy) + R_PC.col(2);
+    for (int col = 0; col < kWidth; ++col) {
+      const Ray ray{eye_P, R_PC.col(0) * ((col - k.cx) / k.fx) + row_dir};
+      const auto hit = IntersectBox(ray, box.size / 2.0, kNearDepth);
+      if (!hit || IdAt(r, row, col) != 0) continue;
+      ++hits;
+      ASSERT_EQ(r.depth.at<double>(row, col), hit->t) << col << "," << row;
+    }
+  }
+  EXPECT_GT(hits, kWidth * kHeight / 4);
 }
 
 }  // namespace
