@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -18,7 +19,9 @@ struct HeadCameraConfig {
   int width = 640;
   int height = 480;
   std::chrono::milliseconds frame_period{100};  //!< 10 Hz, the paper's vision rate
-  double noise_sigma = 3.0;  //!< Gaussian pixel noise, 8-bit levels, one standard deviation
+  //! Gaussian pixel noise, 8-bit levels, one standard deviation: each channel of each pixel
+  //! gets an independent sample rounded to a whole level, and saturates at 0 and 255.
+  double noise_sigma = 3.0;
 };
 
 //! One image as the camera delivers it: the control tick it was taken at and the pixels.
@@ -43,8 +46,17 @@ class HeadCamera {
  private:
   HeadCameraConfig config_;
   render::Intrinsics intrinsics_;
+  //! Adds the noise to one row of `channels` bytes.
+  void AddNoise(const std::uint8_t* clean, std::uint8_t* noisy, int channels);
+
   std::int64_t ticks_per_frame_;
-  cv::RNG noise_;
+  //! kNoiseTable rounded Gaussian samples drawn once from the seed (plus a copy of the first
+  //! kNoiseRun after them, so a run never wraps). Each frame reads runs of kNoiseRun of them
+  //! from offsets the seeded generator below picks: as Gaussian as drawing every sample, at the
+  //! cost of a copy, where cv::RNG's Box–Muller per sample cost more than the rendering.
+  std::vector<std::int16_t> noise_table_;
+  std::uint64_t noise_state_;  //!< splitmix64
+  std::vector<std::int16_t> noise_row_;
   render::Rendering rendering_;
 };
 

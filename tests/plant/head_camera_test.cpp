@@ -1,6 +1,9 @@
 // SimRip — tests of the head camera: what it sees of the true scene, its rate, its noise.
 #include "plant/head_camera.hpp"
 
+#include <cmath>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "robot/kinematics.hpp"
@@ -93,6 +96,60 @@ TEST(HeadCameraTest, ImpossibleSettingsAreRefused) {
   HeadCameraConfig empty = Small(0.0);
   empty.width = 0;
   EXPECT_THROW(HeadCamera(empty, arm, 1), std::invalid_argument);
+}
+
+TEST(HeadCameraTest, NoiseIsGaussianIndependentAndDeterministicAtFullSize) {
+  BallInView scene;
+  HeadCameraConfig config;  // 640x480, sigma 3, as the tabletop runs it
+  HeadCamera clean([&] { auto c = config; c.noise_sigma = 0.0; return c; }(), scene.config.arm, 1);
+  HeadCamera noisy(config, scene.config.arm, 3), again(config, scene.config.arm, 3), other(config, scene.config.arm, 4);
+  const cv::Mat truth = clean.Capture(*scene.plant, 0).image;
+  std::vector<cv::Mat> frames;
+  for (int i = 0; i < 3; ++i) {
+    frames.push_back(noisy.Capture(*scene.plant, 20 * i).image);
+    EXPECT_EQ(cv::norm(frames.back(), again.Capture(*scene.plant, 20 * i).image, cv::NORM_INF), 0.0);
+  }
+  EXPECT_NE(cv::norm(frames[0], other.Capture(*scene.plant, 0).image, cv::NORM_INF), 0.0);
+  // Noise where no channel can saturate (3 sigma of 8 off either end).
+  std::vector<cv::Mat> noise;
+  for (const cv::Mat& f : frames) {
+    cv::Mat n;
+    cv::subtract(f, truth, n, cv::noArray(), CV_32FC3);
+    noise.push_back(n.reshape(1));
+  }
+  const cv::Mat flat = truth.reshape(1);
+  const cv::Mat usable = (flat > 24) & (flat < 231);
+  ASSERT_GT(cv::countNonZero(usable), static_cast<int>(flat.total() * 9 / 10));
+  for (const cv::Mat& n : noise) {
+    cv::Scalar mean, sd;
+    cv::meanStdDev(n, mean, sd, usable);
+    EXPECT_NEAR(mean[0], 0.0, 0.05);
+    EXPECT_NEAR(sd[0], std::sqrt(9.0 + 1.0 / 12.0), 0.05);  // sigma, and rounding to whole levels
+    // Gaussian tails: |rounded sample| >= 7 and >= 10 as often as |N(0, 3²)| > 6.5 and > 9.5.
+    const cv::Mat a = cv::abs(n);
+    const double n_usable = cv::countNonZero(usable);
+    EXPECT_NEAR(cv::countNonZero((a > 6.5) & usable) / n_usable, 0.03026, 0.002);
+    EXPECT_NEAR(cv::countNonZero((a > 9.5) & usable) / n_usable, 0.00154, 0.0004);
+  }
+  // No correlation between neighbouring channels and pixels, nor between frames.
+  const auto correlation = [&](const cv::Mat& x, const cv::Mat& y, const cv::Mat& mask) {
+    cv::Mat product = x.mul(y);
+    return cv::mean(product, mask)[0] / 9.0;
+  };
+  const cv::Rect left(0, 0, noise[0].cols - 3, noise[0].rows), right(3, 0, noise[0].cols - 3, noise[0].rows);
+  EXPECT_NEAR(correlation(noise[0](left), noise[0](right), usable(left) & usable(right)), 0.0, 0.01);
+  const cv::Rect one(0, 0, noise[0].cols - 1, noise[0].rows), next(1, 0, noise[0].cols - 1, noise[0].rows);
+  EXPECT_NEAR(correlation(noise[0](one), noise[0](next), usable(one) & usable(next)), 0.0, 0.01);
+  EXPECT_NEAR(correlation(noise[0], noise[1], usable), 0.0, 0.01);
+  EXPECT_NEAR(correlation(noise[1], noise[2], usable), 0.0, 0.01);
+}
+
+TEST(HeadCameraTest, WithoutNoiseTheFrameIsTheRendering) {
+  BallInView scene;
+  HeadCamera clean(Small(0.0), scene.config.arm, 9);
+  const cv::Mat a = clean.Capture(*scene.plant, 0).image;
+  const cv::Mat b = clean.Capture(*scene.plant, 20).image;
+  EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
 }
 
 }  // namespace
