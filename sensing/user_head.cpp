@@ -3,7 +3,10 @@
 #include "sensing/user_head.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <memory>
 #include <numbers>
 #include <stdexcept>
 
@@ -96,6 +99,82 @@ std::optional<Eigen::Vector3d> RayOnSurface(const HeadSurface& surface, const Ei
   return eye_W + t * direction_W;
 }
 
+namespace {
+
+//! The skin test as a table over (a, b): for 8-bit Lab the squared distance is a convex
+//! quadratic in L for each chroma, so the skin pixels of one chroma are a run lo <= L <= hi.
+//! The runs are found by evaluating SkinModel::DistanceSquared itself at every L of every
+//! chroma whose analytic minimum over L comes near the threshold, so the table gives the very
+//! answers of the per-pixel test; a chroma whose answers (through rounding at the threshold)
+//! were not one run is marked, and tested per pixel.
+class SkinTable {
+ public:
+  bool Matches(const SkinModel& skin, double max_distance_squared) const {
+    return built_ && skin.mean == skin_.mean && skin.inverse_covariance == skin_.inverse_covariance &&
+           max_distance_squared == max_distance_squared_;
+  }
+
+  void Build(const SkinModel& skin, double max_distance_squared) {
+    skin_ = skin;
+    max_distance_squared_ = max_distance_squared;
+    built_ = true;
+    const cv::Matx33d& A = skin.inverse_covariance;
+    const double a00 = A(0, 0), a01 = (A(0, 1) + A(1, 0)) / 2.0, a02 = (A(0, 2) + A(2, 0)) / 2.0;
+    const double a11 = A(1, 1), a12 = (A(1, 2) + A(2, 1)) / 2.0, a22 = A(2, 2);
+    for (int a = 0; a < 256; ++a) {
+      for (int b = 0; b < 256; ++b) {
+        Run& run = runs_[a << 8 | b];
+        run = {256, 0};  // no L is skin
+        const double da = a - skin.mean[1], db = b - skin.mean[2];
+        const double linear = a01 * da + a02 * db;
+        const double constant = a11 * da * da + 2.0 * a12 * da * db + a22 * db * db;
+        if (a00 > 0.0) {
+          // The least distance over all real L, with a margin far beyond its rounding.
+          const double least = constant - linear * linear / a00;
+          const double margin = 1e-6 * (1.0 + std::abs(constant) + linear * linear / a00);
+          if (least > max_distance_squared + margin) continue;
+        }
+        int lo = 256, hi = -1, count = 0;
+        for (int l = 0; l < 256; ++l) {
+          if (skin.DistanceSquared(cv::Vec3d(l, a, b)) < max_distance_squared) {
+            lo = std::min(lo, l);
+            hi = l;
+            ++count;
+          }
+        }
+        if (count == 0) continue;
+        run = count == hi - lo + 1 ? Run{static_cast<std::int16_t>(lo), static_cast<std::int16_t>(hi)} : Run{-1, -1};
+      }
+    }
+  }
+
+  void Apply(const cv::Mat& smooth, cv::Mat& mask) const {
+    for (int r = 0; r < smooth.rows; ++r) {
+      const std::uint8_t* x = smooth.ptr<std::uint8_t>(r);
+      std::uint8_t* m = mask.ptr<std::uint8_t>(r);
+      for (int c = 0; c < smooth.cols; ++c, x += 3) {
+        const Run run = runs_[x[1] << 8 | x[2]];
+        if (run.lo < 0) [[unlikely]] {
+          m[c] = skin_.DistanceSquared(cv::Vec3d(x[0], x[1], x[2])) < max_distance_squared_ ? 255 : 0;
+        } else {
+          m[c] = x[0] >= run.lo && x[0] <= run.hi ? 255 : 0;
+        }
+      }
+    }
+  }
+
+ private:
+  struct Run {
+    std::int16_t lo, hi;  //!< skin for lo <= L <= hi; lo < 0: test each pixel
+  };
+  bool built_ = false;
+  SkinModel skin_;
+  double max_distance_squared_ = 0.0;
+  std::array<Run, 1 << 16> runs_;
+};
+
+}  // namespace
+
 cv::Mat SkinMask(const cv::Mat& lab, const UserHeadConfig& config) {
   if (lab.type() != CV_8UC3) throw std::invalid_argument("SkinMask: the frame must be 8-bit Lab (CV_8UC3)");
   cv::Mat smooth;
@@ -105,15 +184,11 @@ cv::Mat SkinMask(const cv::Mat& lab, const UserHeadConfig& config) {
     smooth = lab;
   }
   cv::Mat mask(lab.size(), CV_8UC1);
-  const SkinModel& skin = config.skin;
-  for (int r = 0; r < smooth.rows; ++r) {
-    const auto* x = smooth.ptr<cv::Vec3b>(r);
-    auto* m = mask.ptr<std::uint8_t>(r);
-    for (int c = 0; c < smooth.cols; ++c) {
-      const cv::Vec3d v(x[c][0], x[c][1], x[c][2]);
-      m[c] = skin.DistanceSquared(v) < config.max_distance_squared ? 255 : 0;
-    }
-  }
+  // One table per thread, rebuilt (≈ 1 ms) only when the model or the threshold changes.
+  thread_local std::unique_ptr<SkinTable> table;
+  if (!table) table = std::make_unique<SkinTable>();
+  if (!table->Matches(config.skin, config.max_distance_squared)) table->Build(config.skin, config.max_distance_squared);
+  table->Apply(smooth, mask);
   return mask;
 }
 
