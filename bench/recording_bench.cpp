@@ -41,8 +41,9 @@ void RecordMinute(benchmark::State& state, const std::string& scenario) {
 static void BM_RecordReferenceMinute(benchmark::State& state) { RecordMinute(state, "reference"); }
 BENCHMARK(BM_RecordReferenceMinute)->Unit(benchmark::kMillisecond)->Iterations(3);
 
-// Tabletop scenarios: the plant and Ripley's controller at 5 ms, the world at 10 ms, the
-// truth log at 10 Hz; a minute each, past the script's end (the plant keeps running).
+// Tabletop scenarios, the whole loop: the plant and Ripley's controller at 5 ms, the head
+// camera rendered and perceived at 10 Hz, the world at 10 ms, the store, the truth log at
+// 10 Hz; a minute each, past the script's end (the plant keeps running).
 static void BM_RecordDragMinute(benchmark::State& state) { RecordMinute(state, "drag"); }
 BENCHMARK(BM_RecordDragMinute)->Unit(benchmark::kMillisecond)->Iterations(2);
 static void BM_RecordWeighMinute(benchmark::State& state) { RecordMinute(state, "weigh"); }

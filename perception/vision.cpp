@@ -47,22 +47,30 @@ bool TouchesMask(const cv::Mat& labels, const sensing::Region& region, const cv:
 }  // namespace
 
 Vision::Vision(const render::Intrinsics& intrinsics, const VisionConfig& config)
-    : intrinsics_(intrinsics), config_(config), background_(config.background), objecter_(config.objecter) {}
+    : intrinsics_(intrinsics), config_(config), background_(config.background), objecter_(config.objecter) {
+  if (config.head_detector == HeadDetector::kFace) face_.emplace(config.face);
+}
 
-void Vision::FindUser(const Eigen::Isometry3d& X_WC, FramePercepts& percepts) {
-  const sensing::UserHead* head = nullptr;
-  const sensing::UserHead* hand = nullptr;
+void Vision::FindUser(const cv::Mat& bgr, const Eigen::Isometry3d& X_WC, FramePercepts& percepts) {
   const auto candidates = sensing::SkinCandidatesInMask(skin_, intrinsics_, X_WC, config_.user_head, skin_labels_);
   near_skin_.create(skin_.size(), CV_8UC1);
   near_skin_.setTo(0);
   for (const sensing::UserHead& candidate : candidates) Paint(skin_labels_, candidate.region, near_skin_);
-  for (const sensing::UserHead& candidate : candidates) {
-    if (sensing::LooksLikeHead(candidate, config_.user_head)) {
-      if (!head || candidate.region.area > head->region.area) head = &candidate;
+  std::optional<sensing::UserHead> head;
+  if (face_) {
+    head = face_->Find(bgr, intrinsics_, X_WC);
+  } else {
+    for (const sensing::UserHead& candidate : candidates) {
+      if (sensing::LooksLikeHead(candidate, config_.user_head) && (!head || candidate.region.area > head->region.area)) {
+        head = candidate;
+      }
     }
   }
+  // The hand: the largest skin region that is not the face's.
+  const sensing::UserHead* hand = nullptr;
   for (const sensing::UserHead& candidate : candidates) {
-    if (&candidate != head && (!hand || candidate.region.area > hand->region.area)) hand = &candidate;
+    if (head && candidate.region.box.contains(cv::Point(head->region.centroid))) continue;
+    if (!hand || candidate.region.area > hand->region.area) hand = &candidate;
   }
   if (head) {
     percepts.user_head_W = head->p_W;
@@ -88,7 +96,7 @@ FramePercepts Vision::See(const cv::Mat& bgr, const Eigen::Isometry3d& X_WC) {
   FramePercepts percepts;
   percepts.camera = {intrinsics_, X_WC};
   skin_ = sensing::SkinMask(lab_, config_.user_head);
-  FindUser(X_WC, percepts);
+  FindUser(bgr, X_WC, percepts);
   background_.Segment(lab_, foreground_);
   // The user's hand and face are foreground too, but not objects on the table. Only skin
   // regions big enough for a hand count: the blend of a red token's rim with the table looks

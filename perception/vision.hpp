@@ -5,16 +5,23 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 
 #include <opencv2/core.hpp>
 
 #include "perception/percepts.hpp"
 #include "sensing/background_colours.hpp"
+#include "sensing/face_detector.hpp"
 #include "sensing/objecter_2d.hpp"
 #include "sensing/region_features.hpp"
 #include "sensing/user_head.hpp"
 
 namespace simrip {
+
+//! How the user's head is found. Real frames show a face, which OpenCV's stock Haar cascade
+//! finds (14 ms a frame or more); the simulator renders the head as a skin-coloured sphere with
+//! no face, which the skin detector finds (the documented fallback), so that is the default.
+enum class HeadDetector : std::uint8_t { kSkin, kFace };
 
 struct VisionConfig {
   //! The background colours are learned from the first frame, objects and all (the robot
@@ -27,6 +34,8 @@ struct VisionConfig {
   sensing::ShapeConfig shape;
   sensing::ObjecterConfig objecter;
   sensing::UserHeadConfig user_head;
+  HeadDetector head_detector = HeadDetector::kSkin;
+  sensing::FaceDetectorConfig face;  //!< for HeadDetector::kFace
 };
 
 //! Counts of what the pipeline saw, for /v1/health and the benchmarks.
@@ -38,7 +47,8 @@ struct VisionCounts {
 
 class Vision {
  public:
-  //! Frames must match `intrinsics`' size.
+  //! Frames must match `intrinsics`' size. Throws std::invalid_argument if the face detector
+  //! asked for cannot load its cascade.
   explicit Vision(const render::Intrinsics& intrinsics, const VisionConfig& config = {});
 
   //! Percepts of one BGR frame (CV_8UC3) taken from camera pose X_WC. Throws
@@ -50,12 +60,13 @@ class Vision {
 
  private:
   //! The user's head and hand among the frame's skin regions.
-  void FindUser(const Eigen::Isometry3d& X_WC, FramePercepts& percepts);
+  void FindUser(const cv::Mat& bgr, const Eigen::Isometry3d& X_WC, FramePercepts& percepts);
 
   render::Intrinsics intrinsics_;
   VisionConfig config_;
   sensing::BackgroundColours background_;
   sensing::Objecter objecter_;
+  std::optional<sensing::FaceDetector> face_;  //!< HeadDetector::kFace only
   VisionCounts counts_;
   cv::Mat lab_, foreground_, skin_, skin_labels_, near_skin_, labels_;  //!< reused between frames
 };

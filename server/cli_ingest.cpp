@@ -30,7 +30,15 @@ struct IngestArgs {
   std::string bind = "127.0.0.1";
   std::string token;
   int threads = 2;
+  std::string head_detector = "skin";
 };
+
+//! What every ingest starts from: the user's head found as asked.
+IngestConfig ConfigFor(const IngestArgs& args) {
+  IngestConfig config;
+  config.perception.vision.head_detector = args.head_detector == "face" ? HeadDetector::kFace : HeadDetector::kSkin;
+  return config;
+}
 
 //! Loopback addresses only: anything else (0.0.0.0 included) reaches other machines.
 bool IsLoopback(const std::string& address) { return address.starts_with("127.") || address == "::1"; }
@@ -130,7 +138,7 @@ int IngestManifest(const IngestArgs& args) {
     std::cerr << "simrip ingest: cannot read the manifest " << manifest.string() << "\n";
     return kExitFailure;
   }
-  auto source = IngestSource::Create(args.out);
+  auto source = IngestSource::Create(args.out, ConfigFor(args));
   if (!source) {
     std::cerr << "simrip ingest: " << source.error().message << "\n";
     return kExitFailure;
@@ -242,7 +250,7 @@ int IngestServe(const IngestArgs& args) {
     return kExitUsage;
   }
   InstallStopSignal();
-  IngestConfig config;
+  IngestConfig config = ConfigFor(args);
   config.options.commit_period = 1;  // a frame is answerable as soon as its POST is answered
   auto source = IngestSource::Create(args.out, config);
   if (!source) {
@@ -301,6 +309,11 @@ void AddIngestCommand(CLI::App& app, CommandRun& run) {
   command->add_option("--port", args->port, "TCP port with --serve; 0 picks a free one")->capture_default_str();
   command->add_option("--bind", args->bind, "address to listen on with --serve")->capture_default_str();
   command->add_option("--token", args->token, "bearer token POST /v1/frames requires; needed off loopback");
+  command->add_option("--head-detector", args->head_detector,
+                      "how the user's head is found: face (OpenCV's Haar cascade, for real images) or skin "
+                      "(the skin-colour detector the simulated camera needs)")
+      ->check(CLI::IsMember({"skin", "face"}))
+      ->capture_default_str();
   command->add_option("--threads", args->threads, "server threads")->check(CLI::Range(1, 64))->capture_default_str();
   command->callback([&run, args] { run = [args] { return Ingest(*args); }; });
 }

@@ -3,6 +3,7 @@
 set(SIMRIP_TEST_LIBS simrip_perception simrip_recorder simrip_query)
 simrip_test(simrip_perception_tests
   colour_names_test.cpp
+  vision_test.cpp
   objecter_3d_test.cpp
   tabletop_accuracy_test.cpp
 )
