@@ -9,6 +9,7 @@
 #include <memory>
 #include <numbers>
 #include <stdexcept>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
@@ -148,17 +149,14 @@ class SkinTable {
     }
   }
 
-  void Apply(const cv::Mat& smooth, cv::Mat& mask) const {
-    for (int r = 0; r < smooth.rows; ++r) {
-      const std::uint8_t* x = smooth.ptr<std::uint8_t>(r);
-      std::uint8_t* m = mask.ptr<std::uint8_t>(r);
-      for (int c = 0; c < smooth.cols; ++c, x += 3) {
-        const Run run = runs_[x[1] << 8 | x[2]];
-        if (run.lo < 0) [[unlikely]] {
-          m[c] = skin_.DistanceSquared(cv::Vec3d(x[0], x[1], x[2])) < max_distance_squared_ ? 255 : 0;
-        } else {
-          m[c] = x[0] >= run.lo && x[0] <= run.hi ? 255 : 0;
-        }
+  //! The mask of one row of 8-bit Lab pixels.
+  void ApplyRow(const std::uint8_t* x, int cols, std::uint8_t* m) const {
+    for (int c = 0; c < cols; ++c, x += 3) {
+      const Run run = runs_[x[1] << 8 | x[2]];
+      if (run.lo < 0) [[unlikely]] {
+        m[c] = skin_.DistanceSquared(cv::Vec3d(x[0], x[1], x[2])) < max_distance_squared_ ? 255 : 0;
+      } else {
+        m[c] = x[0] >= run.lo && x[0] <= run.hi ? 255 : 0;
       }
     }
   }
@@ -173,22 +171,66 @@ class SkinTable {
   std::array<Run, 1 << 16> runs_;
 };
 
+//! cv::blur's k x k mean (BORDER_REFLECT_101, rounded to the nearest level) of 8-bit
+//! 3-channel `lab`, one row at a time into `row`, each handed to `use` before the next. For odd
+//! k up to 9 only: k² is odd, so no mean is ever half-way between levels, and cv::blur's float
+//! scaling is nearer to the exact quotient than any mean is to a rounding boundary; so the
+//! two agree to the bit.
+template <class Use>
+void BoxMeanRows(const cv::Mat& lab, int k, Use use) {
+  const int cols = lab.cols, rows = lab.rows, half = k / 2, width = 3 * cols;
+  std::vector<int> source_col(static_cast<std::size_t>(cols + 2 * half));
+  for (int c = -half; c < cols + half; ++c) source_col[c + half] = cv::borderInterpolate(c, cols, cv::BORDER_REFLECT_101);
+  std::vector<std::uint16_t> column(static_cast<std::size_t>(3 * (cols + 2 * half)));  // k rows summed
+  std::vector<std::uint8_t> row(static_cast<std::size_t>(width));
+  std::vector<const std::uint8_t*> lines(static_cast<std::size_t>(k));
+  for (int r = 0; r < rows; ++r) {
+    for (int i = 0; i < k; ++i) {
+      lines[i] = lab.ptr<std::uint8_t>(cv::borderInterpolate(r - half + i, rows, cv::BORDER_REFLECT_101));
+    }
+    std::uint16_t* sum = column.data() + 3 * half;
+    for (int i = 0; i < width; ++i) sum[i] = lines[0][i];
+    for (int j = 1; j < k; ++j) {
+      const std::uint8_t* line = lines[j];
+      for (int i = 0; i < width; ++i) sum[i] = static_cast<std::uint16_t>(sum[i] + line[i]);
+    }
+    for (int c = 0; c < half; ++c) {  // the reflected columns either side
+      for (int ch = 0; ch < 3; ++ch) {
+        column[3 * c + ch] = sum[3 * source_col[c] + ch];
+        column[3 * (cols + half + c) + ch] = sum[3 * source_col[cols + half + c] + ch];
+      }
+    }
+    const int area = k * k;
+    for (int i = 0; i < width; ++i) {
+      unsigned total = 0;
+      for (int j = 0; j < k; ++j) total += column[i + 3 * j];
+      row[i] = static_cast<std::uint8_t>((total + area / 2) / area);  // no ties: area is odd
+    }
+    use(r, row.data());
+  }
+}
+
 }  // namespace
 
 cv::Mat SkinMask(const cv::Mat& lab, const UserHeadConfig& config) {
   if (lab.type() != CV_8UC3) throw std::invalid_argument("SkinMask: the frame must be 8-bit Lab (CV_8UC3)");
-  cv::Mat smooth;
-  if (config.smoothing > 1) {
-    cv::blur(lab, smooth, cv::Size(config.smoothing, config.smoothing));
-  } else {
-    smooth = lab;
-  }
   cv::Mat mask(lab.size(), CV_8UC1);
   // One table per thread, rebuilt (≈ 1 ms) only when the model or the threshold changes.
   thread_local std::unique_ptr<SkinTable> table;
   if (!table) table = std::make_unique<SkinTable>();
   if (!table->Matches(config.skin, config.max_distance_squared)) table->Build(config.skin, config.max_distance_squared);
-  table->Apply(smooth, mask);
+  const int k = config.smoothing;
+  if (k > 1 && k % 2 == 1 && k <= 9 && lab.rows >= k && lab.cols >= k) {
+    BoxMeanRows(lab, k, [&](int r, const std::uint8_t* row) { table->ApplyRow(row, lab.cols, mask.ptr<std::uint8_t>(r)); });
+    return mask;
+  }
+  cv::Mat smooth;
+  if (k > 1) {
+    cv::blur(lab, smooth, cv::Size(k, k));
+  } else {
+    smooth = lab;
+  }
+  for (int r = 0; r < smooth.rows; ++r) table->ApplyRow(smooth.ptr<std::uint8_t>(r), smooth.cols, mask.ptr<std::uint8_t>(r));
   return mask;
 }
 
