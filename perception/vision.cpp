@@ -47,7 +47,11 @@ bool TouchesMask(const cv::Mat& labels, const sensing::Region& region, const cv:
 }  // namespace
 
 Vision::Vision(const render::Intrinsics& intrinsics, const VisionConfig& config)
-    : intrinsics_(intrinsics), config_(config), background_(config.background), objecter_(config.objecter) {
+    : intrinsics_(intrinsics),
+      config_(config),
+      background_(config.background),
+      objecter_(config.objecter),
+      colours_(config.colours) {
   if (config.head_detector == HeadDetector::kFace) face_.emplace(config.face);
 }
 
@@ -113,13 +117,19 @@ FramePercepts Vision::See(const cv::Mat& bgr, const Eigen::Isometry3d& X_WC) {
     const auto on_table = sensing::ProjectToTable(region, intrinsics_, X_WC);
     if (!on_table) continue;
     const Eigen::Vector3d lab(region.mean_lab[0], region.mean_lab[1], region.mean_lab[2]);
+    const bool partly_hidden =
+        TouchesBorder(region.region.box, intrinsics_) || TouchesMask(labels_, region.region, near_skin_);
+    // Whole regions teach the colour models; the name comes from the model's mean over every
+    // region of that colour, so it does not flicker with one frame's shading.
+    const int colour = partly_hidden ? colours_.Classify(region.mean_lab) : colours_.Learn(region.mean_lab);
+    const cv::Vec3d named = colour >= 0 ? colours_.models()[colour].mean : region.mean_lab;
     percepts.objects.push_back({
         .p_W = on_table->p_WO,
         .size = on_table->size,
         .shape = region.shape == sensing::Shape::kRound ? Shape::kBall : Shape::kBlock,
-        .color = NameColour(lab),
+        .color = NameColour({named[0], named[1], named[2]}),
         .lab = lab,
-        .partly_hidden = TouchesBorder(region.region.box, intrinsics_) || TouchesMask(labels_, region.region, near_skin_),
+        .partly_hidden = partly_hidden,
         .visual_id = update.ids[i],
         .confirmed = objecter_.Find(update.ids[i])->confirmed,
     });

@@ -1,7 +1,8 @@
 // SimRip — the vision pipeline on one camera frame, the same for the simulated head camera and
 // a real robot's ingested images: the frame in Lab, foreground against the learned background
-// colours with the user's skin taken out, connected regions and their features, the 2-D
-// Objecter, each region projected onto the table from the camera pose; and the user's head.
+// colours with the user's skin taken out, connected regions and their features, the object
+// colours learned online, the 2-D Objecter, each region projected onto the table from the
+// camera pose; and the user's head and hand.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +12,7 @@
 
 #include "perception/percepts.hpp"
 #include "sensing/background_colours.hpp"
+#include "sensing/colour_models.hpp"
 #include "sensing/face_detector.hpp"
 #include "sensing/objecter_2d.hpp"
 #include "sensing/region_features.hpp"
@@ -32,6 +34,7 @@ struct VisionConfig {
   int min_region_area = 50;
   sensing::BackgroundColoursConfig background;
   sensing::ShapeConfig shape;
+  sensing::ColourModelsConfig colours;
   sensing::ObjecterConfig objecter;
   sensing::UserHeadConfig user_head;
   HeadDetector head_detector = HeadDetector::kSkin;
@@ -66,6 +69,7 @@ class Vision {
   VisionConfig config_;
   sensing::BackgroundColours background_;
   sensing::Objecter objecter_;
+  sensing::ColourModels colours_;  //!< the foreground's colours, learned online
   std::optional<sensing::FaceDetector> face_;  //!< HeadDetector::kFace only
   VisionCounts counts_;
   cv::Mat lab_, foreground_, skin_, skin_labels_, near_skin_, labels_;  //!< reused between frames
