@@ -1,0 +1,250 @@
+// SimRip — perception coupled to the mental model, checked against the plant's truth on the
+// built-in tabletop scenarios: position error of objects in view, identity (one id per true
+// object, no switches, no duplicates), ids kept through occlusion and leaving the view, the
+// user's head, and exact replay of a stored tabletop episode. Truth is read here only.
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "query/state_reconstructor.hpp"
+#include "schema/episode_store.hpp"
+#include "tests/perception/coupled_run.hpp"
+#include "tests/recorded_episode.hpp"
+#include "world/codec.hpp"
+
+namespace simrip {
+namespace {
+
+Eigen::Vector3d ToEigen(const Vec3& v) { return {v[0], v[1], v[2]}; }
+
+//! The true object nearest to where the model has `object`, and how far it is.
+std::pair<int, double> NearestTruth(const testing::CoupledSample& sample, const ObjectState& object) {
+  int best = -1;
+  double distance = 1e9;
+  for (std::size_t i = 0; i < sample.truth.size(); ++i) {
+    const double d = (sample.truth[i].position - ToEigen(object.body.position)).norm();
+    if (d < distance) {
+      distance = d;
+      best = static_cast<int>(i);
+    }
+  }
+  return {best, distance};
+}
+
+//! Each model id's true object: the nearest one when the id was first seen in a sample.
+std::map<ObjectId, int> TruthOfIds(const testing::CoupledRun& run) {
+  std::map<ObjectId, int> truth_of;
+  for (const auto& sample : run.samples) {
+    for (const ObjectState& object : sample.belief.objects) {
+      if (!truth_of.contains(object.id)) truth_of[object.id] = NearestTruth(sample, object).first;
+    }
+  }
+  return truth_of;
+}
+
+double Quantile(std::vector<double> values, double q) {
+  std::sort(values.begin(), values.end());
+  return values[static_cast<std::size_t>(q * static_cast<double>(values.size() - 1))];
+}
+
+// user_moves watches the user, not the table, and sees no object.
+const std::vector<std::string> kScenarios{"crowd", "occlusion", "look_around", "weigh", "drag", "roll_out"};
+
+//! The plant object with this name.
+int TrueIndex(const testing::CoupledRun& run, const std::string& name) {
+  for (std::size_t i = 0; i < run.specs.size(); ++i) {
+    if (run.specs[i].name == name) return static_cast<int>(i);
+  }
+  throw std::invalid_argument("no true object " + name);
+}
+
+//! The model's id for a true object (there is one, by TabletopIdentityTest).
+ObjectId IdOf(const testing::CoupledRun& run, int truth) {
+  for (const auto& [id, t] : TruthOfIds(run)) {
+    if (t == truth) return id;
+  }
+  throw std::invalid_argument("no id for " + run.specs[truth].name);
+}
+
+class TabletopIdentityTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(TabletopIdentityTest, EveryTrueObjectSeenGetsOneIdThatNeverSwitches) {
+  const auto run = testing::RunCoupled(GetParam(), 1, 12.0);
+  const auto truth_of = TruthOfIds(run);
+  ASSERT_FALSE(truth_of.empty());
+  std::set<int> claimed;
+  for (const auto& [id, truth] : truth_of) {
+    EXPECT_TRUE(claimed.insert(truth).second) << run.specs[truth].name << " has two ids; o" << id << " is the second";
+  }
+  for (const auto& sample : run.samples) {
+    for (const ObjectState& object : sample.belief.objects) {
+      if (object.status != ObjectStatus::kVisible) continue;
+      EXPECT_EQ(NearestTruth(sample, object).first, truth_of.at(object.id))
+          << "o" << object.id << " switched at tick " << sample.tick;
+    }
+  }
+  // Nothing judged gone: every object in these scenarios stays on the table.
+  for (const Event& event : run.events) EXPECT_NE(event.type, EventType::kDisappeared) << "o" << event.object;
+}
+
+INSTANTIATE_TEST_SUITE_P(BuiltIn, TabletopIdentityTest, ::testing::ValuesIn(kScenarios));
+
+TEST(TabletopAccuracyTest, ObjectsInViewStandWithinACentimetreOfTheTruth) {
+  std::vector<double> errors;
+  for (const std::string& scenario : kScenarios) {
+    const auto run = testing::RunCoupled(scenario, 2, 10.0);
+    const auto truth_of = TruthOfIds(run);
+    for (const auto& sample : run.samples) {
+      for (const ObjectState& object : sample.belief.objects) {
+        if (object.status != ObjectStatus::kVisible) continue;
+        errors.push_back((sample.truth[truth_of.at(object.id)].position - ToEigen(object.body.position)).norm());
+      }
+    }
+  }
+  ASSERT_GT(errors.size(), 1000u);
+  std::printf("in view: %zu samples, median %.1f mm, p95 %.1f mm, max %.1f mm\n", errors.size(),
+              1e3 * Quantile(errors, 0.5), 1e3 * Quantile(errors, 0.95), 1e3 * Quantile(errors, 1.0));
+  EXPECT_LE(Quantile(errors, 0.5), 0.01);
+  EXPECT_LE(Quantile(errors, 0.95), 0.02);
+}
+
+TEST(TabletopAccuracyTest, TheDraggedBallIsTrackedUnderTheHand) {
+  const auto run = testing::RunCoupled("drag", 1, 8.0);
+  const int ball = TrueIndex(run, "red ball");
+  const ObjectId id = IdOf(run, ball);
+  std::vector<double> errors;
+  for (const auto& sample : run.samples) {
+    const ObjectState* object = sample.belief.Find(id);
+    if (object == nullptr) continue;
+    errors.push_back((sample.truth[ball].position - ToEigen(object->body.position)).norm());
+  }
+  ASSERT_GT(errors.size(), 70u);
+  std::printf("drag: median %.1f mm, p90 %.1f mm, max %.1f mm\n", 1e3 * Quantile(errors, 0.5),
+              1e3 * Quantile(errors, 0.9), 1e3 * Quantile(errors, 1.0));
+  // The palm hides the ball from 1.2 s to 6.2 s; the hand carries it 0.36 m in that time.
+  EXPECT_LE(Quantile(errors, 0.9), 0.02);
+  EXPECT_LE(Quantile(errors, 1.0), 0.25) << "it lags the truth only while the hand lifts off it";
+}
+
+TEST(TabletopAccuracyTest, TheBallRolledOutOfViewIsPredictedIntoTheHiddenBlock) {
+  const auto run = testing::RunCoupled("roll_out", 1, 9.0, 1);
+  const int ball = TrueIndex(run, "red ball"), block = TrueIndex(run, "blue block");
+  const ObjectId ball_id = IdOf(run, ball), block_id = IdOf(run, block);
+  Tick left = -1, true_contact = -1, model_contact = -1;
+  for (const Event& event : run.events) {
+    if (left < 0 && event.type == EventType::kLeftView && event.object == ball_id) left = event.tick;
+    const bool pair = (event.object == ball_id && event.other == block_id) ||
+                      (event.object == block_id && event.other == ball_id);
+    if (model_contact < 0 && event.type == EventType::kCollided && pair) model_contact = event.tick;
+  }
+  const double reach = run.specs[ball].size.x() / 2.0 + run.specs[block].size.x() / 2.0 + 0.002;
+  for (const auto& sample : run.samples) {
+    const Eigen::Vector3d gap = sample.truth[ball].position - sample.truth[block].position;
+    if (true_contact < 0 && gap.head<2>().cwiseAbs().maxCoeff() <= reach) true_contact = sample.tick;
+  }
+  ASSERT_GT(left, 0) << "the ball should leave the view";
+  ASSERT_GT(true_contact, left);
+  ASSERT_GT(model_contact, 0) << "the model should predict the collision it did not see";
+  std::printf("roll_out: left view at %.2f s; collision true %.2f s, predicted %.2f s\n", left * 0.01,
+              true_contact * 0.01, model_contact * 0.01);
+  EXPECT_LE(std::abs(model_contact - true_contact), 20) << "within 0.2 s";
+  const auto& one_second_later = run.samples[left + 100 - 1];
+  ASSERT_EQ(one_second_later.tick, left + 100);
+  const ObjectState* predicted = one_second_later.belief.Find(ball_id);
+  EXPECT_EQ(predicted->status, ObjectStatus::kOutOfView);
+  const double error = (one_second_later.truth[ball].position - ToEigen(predicted->body.position)).norm();
+  std::printf("roll_out: 1 s after leaving the view the prediction is %.1f mm off\n", 1e3 * error);
+  EXPECT_LT(error, 0.03);
+}
+
+TEST(TabletopAccuracyTest, TheCoveredObjectKeepsItsId) {
+  const auto run = testing::RunCoupled("occlusion", 3, 8.0);
+  ASSERT_EQ(run.samples.back().belief.objects.size(), 1u);
+  bool occluded = false;
+  for (const auto& sample : run.samples) {
+    for (const ObjectState& object : sample.belief.objects) occluded |= object.status == ObjectStatus::kOccluded;
+  }
+  EXPECT_TRUE(occluded) << "the hand should have hidden the block for a while";
+  EXPECT_EQ(run.samples.back().belief.objects.front().status, ObjectStatus::kVisible);
+}
+
+TEST(TabletopAccuracyTest, ObjectsLeavingTheViewAndComingBackKeepTheirIds) {
+  const auto run = testing::RunCoupled("look_around", 1, 10.0);
+  std::map<ObjectId, std::set<ObjectStatus>> statuses;
+  for (const auto& sample : run.samples) {
+    for (const ObjectState& object : sample.belief.objects) statuses[object.id].insert(object.status);
+  }
+  EXPECT_EQ(statuses.size(), 3u);
+  int returned = 0;
+  for (const Event& event : run.events) returned += event.type == EventType::kEnteredView;
+  EXPECT_GE(returned, 2) << "objects should come back into view under their old ids";
+  for (const auto& [id, seen] : statuses) EXPECT_TRUE(seen.contains(ObjectStatus::kOutOfView)) << "o" << id;
+}
+
+TEST(TabletopAccuracyTest, TheUsersHeadIsWithinFiveCentimetresOnceSettled) {
+  const auto run = testing::RunCoupled("user_moves", 1, 7.0);
+  int checked = 0;
+  for (const auto& sample : run.samples) {
+    const double t = static_cast<double>(sample.tick) * 0.01;
+    if (!(t >= 0.5 && t <= 1.0) && t < 4.5) continue;  // the user moves between 1 s and 4 s
+    ASSERT_TRUE(sample.belief.user_head) << "tick " << sample.tick;
+    EXPECT_LT((ToEigen(*sample.belief.user_head) - sample.user_head_truth).norm(), 0.05) << "tick " << sample.tick;
+    ++checked;
+  }
+  EXPECT_GT(checked, 20);
+}
+
+//! Errors of the objects the model has visible, in samples where the head was turning (the
+//! sensed angles changed since the last sample) and where it was still.
+std::pair<std::vector<double>, std::vector<double>> ErrorsMovingAndStill(const testing::CoupledRun& run) {
+  const auto truth_of = TruthOfIds(run);
+  std::vector<double> moving, still;
+  for (std::size_t k = 1; k < run.samples.size(); ++k) {
+    const auto& before = run.samples[k - 1].belief.robot->joints;
+    const auto& now = run.samples[k].belief.robot->joints;
+    double turned = 0.0;
+    for (int j = 0; j < kJointCount; ++j) turned = std::max(turned, static_cast<double>(std::fabs(now[j] - before[j])));
+    for (const ObjectState& object : run.samples[k].belief.objects) {
+      if (object.status != ObjectStatus::kVisible) continue;
+      const double error = (run.samples[k].truth[truth_of.at(object.id)].position - ToEigen(object.body.position)).norm();
+      (turned > 0.002 ? moving : still).push_back(error);
+    }
+  }
+  return {moving, still};
+}
+
+TEST(TabletopAccuracyTest, HeadMotionIsCompensatedOrIgnoredAsConfigured) {
+  PerceptionConfig ignore;
+  ignore.head_motion = HeadMotion::kIgnore;
+  const auto ignored = testing::RunCoupled("look_around", 1, 10.0, 10, ignore);
+  const auto compensated = testing::RunCoupled("look_around", 1, 10.0);
+  EXPECT_GT(compensated.counts.frames_head_moving, 10);
+  EXPECT_EQ(compensated.counts.frames_ignored, 0);
+  EXPECT_EQ(ignored.counts.frames_ignored, ignored.counts.frames_head_moving);
+  EXPECT_GT(ignored.counts.frames_ignored, 10);
+  // Compensated: frames taken while the head turns are projected from the pose it had then,
+  // and place objects as well as frames from a still head.
+  const auto [moving, still] = ErrorsMovingAndStill(compensated);
+  ASSERT_GT(moving.size(), 10u);
+  std::printf("head turning: %zu sightings, median %.1f mm, max %.1f mm; still: median %.1f mm\n", moving.size(),
+              1e3 * Quantile(moving, 0.5), 1e3 * Quantile(moving, 1.0), 1e3 * Quantile(still, 0.5));
+  EXPECT_LE(Quantile(moving, 0.5), 0.01);
+  EXPECT_LE(Quantile(moving, 1.0), 0.02);
+}
+
+TEST(TabletopReplayTest, AStoredTabletopEpisodeReplaysTheModelsDecisionsExactly) {
+  testing::TempEpisodePath path("tabletop-replay");
+  const auto live = testing::RecordScenarioWithLiveStates(path.path(), "look_around", 2, 700);
+  StateReconstructor replay(EpisodeReader::Open(path.path()).value(), WorldModel{});
+  for (Tick tick = 0; tick <= 700; tick += 7) {
+    ASSERT_EQ(EncodeState(replay.StateAt(tick)), live.states[tick]) << "tick " << tick;
+  }
+  const WorldState last = DecodeState(live.states.back()).value();
+  EXPECT_EQ(last.objects.size(), 3u) << "the replay should have had perception's decisions to reproduce";
+}
+
+}  // namespace
+}  // namespace simrip
