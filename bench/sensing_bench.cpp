@@ -2,7 +2,9 @@
 // core: the bare OpenCV ceiling (Lab conversion, difference from the table's mean colour,
 // threshold, BBDT labelling) against SimRip's chain (Lab, background colour Gaussians by lookup
 // table, regions, features with colour moments and shape), alone and with the 2-D Objecter; the
-// background's segmentation and learning alone; and the Objecter's own cost on the crowd's regions.
+// background's segmentation and learning alone; the Objecter's own cost on the crowd's regions;
+// and the skin mask (5x5 mean, then the skin Gaussian) against cv::blur plus the per-pixel
+// Mahalanobis test it replaced, and cv::blur alone.
 #include <benchmark/benchmark.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -12,6 +14,7 @@
 #include "sensing/background_colours.hpp"
 #include "sensing/objecter_2d.hpp"
 #include "sensing/region_features.hpp"
+#include "sensing/user_head.hpp"
 
 namespace simrip {
 namespace {
@@ -140,6 +143,55 @@ static void BM_SensingWithObjecter(benchmark::State& state) {
   state.counters["frames/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_SensingWithObjecter)->Unit(benchmark::kMicrosecond);
+
+//! The skin mask as SkinMask computed it before its lookup table: cv::blur, then the squared
+//! Mahalanobis distance of every pixel in double precision.
+cv::Mat PerPixelSkinMask(const cv::Mat& lab, const sensing::UserHeadConfig& config) {
+  cv::Mat smooth;
+  cv::blur(lab, smooth, cv::Size(config.smoothing, config.smoothing));
+  cv::Mat mask(lab.size(), CV_8UC1);
+  for (int r = 0; r < smooth.rows; ++r) {
+    const auto* x = smooth.ptr<cv::Vec3b>(r);
+    auto* m = mask.ptr<std::uint8_t>(r);
+    for (int c = 0; c < smooth.cols; ++c) {
+      m[c] = config.skin.DistanceSquared(cv::Vec3d(x[c][0], x[c][1], x[c][2])) < config.max_distance_squared ? 255 : 0;
+    }
+  }
+  return mask;
+}
+
+static void BM_SkinMask(benchmark::State& state) {
+  const cv::Mat lab = sensing::ToLab(Frame().bgr);
+  const sensing::UserHeadConfig config;
+  const cv::Mat reference = PerPixelSkinMask(lab, config);
+  for (auto _ : state) {
+    const cv::Mat mask = sensing::SkinMask(lab, config);
+    benchmark::DoNotOptimize(mask.data);
+  }
+  state.counters["differing_px"] = cv::countNonZero(sensing::SkinMask(lab, config) != reference);
+  state.counters["skin_px"] = cv::countNonZero(reference);
+}
+BENCHMARK(BM_SkinMask)->Unit(benchmark::kMicrosecond);
+
+static void BM_SkinMaskPerPixelMahalanobis(benchmark::State& state) {
+  const cv::Mat lab = sensing::ToLab(Frame().bgr);
+  const sensing::UserHeadConfig config;
+  for (auto _ : state) {
+    const cv::Mat mask = PerPixelSkinMask(lab, config);
+    benchmark::DoNotOptimize(mask.data);
+  }
+}
+BENCHMARK(BM_SkinMaskPerPixelMahalanobis)->Unit(benchmark::kMicrosecond);
+
+static void BM_BareBlur5x5(benchmark::State& state) {
+  const cv::Mat lab = sensing::ToLab(Frame().bgr);
+  cv::Mat smooth;
+  for (auto _ : state) {
+    cv::blur(lab, smooth, cv::Size(5, 5));
+    benchmark::DoNotOptimize(smooth.data);
+  }
+}
+BENCHMARK(BM_BareBlur5x5)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace simrip

@@ -107,7 +107,7 @@ namespace {
 //! The runs are found by evaluating SkinModel::DistanceSquared itself at every L of every
 //! chroma whose analytic minimum over L comes near the threshold, so the table gives the very
 //! answers of the per-pixel test; a chroma whose answers (through rounding at the threshold)
-//! were not one run is marked, and tested per pixel.
+//! were not one run is listed, and its pixels tested one by one.
 class SkinTable {
  public:
   bool Matches(const SkinModel& skin, double max_distance_squared) const {
@@ -119,13 +119,15 @@ class SkinTable {
     skin_ = skin;
     max_distance_squared_ = max_distance_squared;
     built_ = true;
+    irregular_.clear();
     const cv::Matx33d& A = skin.inverse_covariance;
     const double a00 = A(0, 0), a01 = (A(0, 1) + A(1, 0)) / 2.0, a02 = (A(0, 2) + A(2, 0)) / 2.0;
     const double a11 = A(1, 1), a12 = (A(1, 2) + A(2, 1)) / 2.0, a22 = A(2, 2);
     for (int a = 0; a < 256; ++a) {
       for (int b = 0; b < 256; ++b) {
-        Run& run = runs_[a << 8 | b];
-        run = {256, 0};  // no L is skin
+        const int chroma = a << 8 | b;
+        lo_[chroma] = 255;  // no L is skin: L >= 255 and L <= 0 never both hold
+        hi_[chroma] = 0;
         const double da = a - skin.mean[1], db = b - skin.mean[2];
         const double linear = a01 * da + a02 * db;
         const double constant = a11 * da * da + 2.0 * a12 * da * db + a22 * db * db;
@@ -144,31 +146,41 @@ class SkinTable {
           }
         }
         if (count == 0) continue;
-        run = count == hi - lo + 1 ? Run{static_cast<std::int16_t>(lo), static_cast<std::int16_t>(hi)} : Run{-1, -1};
+        if (count != hi - lo + 1) {
+          irregular_.push_back(chroma);
+          continue;
+        }
+        lo_[chroma] = static_cast<std::uint8_t>(lo);
+        hi_[chroma] = static_cast<std::uint8_t>(hi);
       }
     }
   }
 
   //! The mask of one row of 8-bit Lab pixels.
   void ApplyRow(const std::uint8_t* x, int cols, std::uint8_t* m) const {
-    for (int c = 0; c < cols; ++c, x += 3) {
-      const Run run = runs_[x[1] << 8 | x[2]];
-      if (run.lo < 0) [[unlikely]] {
-        m[c] = skin_.DistanceSquared(cv::Vec3d(x[0], x[1], x[2])) < max_distance_squared_ ? 255 : 0;
-      } else {
-        m[c] = x[0] >= run.lo && x[0] <= run.hi ? 255 : 0;
-      }
+    const std::uint8_t* lo = lo_.data();
+    const std::uint8_t* hi = hi_.data();
+    for (int c = 0; c < cols; ++c) {
+      const std::uint8_t l = x[3 * c];
+      const int chroma = x[3 * c + 1] << 8 | x[3 * c + 2];
+      m[c] = static_cast<std::uint8_t>(-static_cast<int>((l >= lo[chroma]) & (l <= hi[chroma])));
+    }
+    if (irregular_.empty()) [[likely]] return;
+    for (int c = 0; c < cols; ++c) {
+      const int chroma = x[3 * c + 1] << 8 | x[3 * c + 2];
+      if (std::find(irregular_.begin(), irregular_.end(), chroma) == irregular_.end()) continue;
+      m[c] = skin_.DistanceSquared(cv::Vec3d(x[3 * c], x[3 * c + 1], x[3 * c + 2])) < max_distance_squared_ ? 255 : 0;
     }
   }
 
  private:
-  struct Run {
-    std::int16_t lo, hi;  //!< skin for lo <= L <= hi; lo < 0: test each pixel
-  };
   bool built_ = false;
   SkinModel skin_;
   double max_distance_squared_ = 0.0;
-  std::array<Run, 1 << 16> runs_;
+  //! Skin for lo <= L <= hi, by chroma a << 8 | b; none where lo > hi.
+  std::array<std::uint8_t, 1 << 16> lo_, hi_;
+  //! Chromas whose skin L (through rounding at the threshold) are not one run: tested per pixel.
+  std::vector<int> irregular_;
 };
 
 //! cv::blur's k x k mean (BORDER_REFLECT_101, rounded to the nearest level) of 8-bit
@@ -176,14 +188,14 @@ class SkinTable {
 //! k up to 9 only: k² is odd, so no mean is ever half-way between levels, and cv::blur's float
 //! scaling is nearer to the exact quotient than any mean is to a rounding boundary; so the
 //! two agree to the bit.
-template <class Use>
-void BoxMeanRows(const cv::Mat& lab, int k, Use use) {
+template <int k, class Use>
+void BoxMeanRows(const cv::Mat& lab, Use use) {
   const int cols = lab.cols, rows = lab.rows, half = k / 2, width = 3 * cols;
   std::vector<int> source_col(static_cast<std::size_t>(cols + 2 * half));
   for (int c = -half; c < cols + half; ++c) source_col[c + half] = cv::borderInterpolate(c, cols, cv::BORDER_REFLECT_101);
   std::vector<std::uint16_t> column(static_cast<std::size_t>(3 * (cols + 2 * half)));  // k rows summed
   std::vector<std::uint8_t> row(static_cast<std::size_t>(width));
-  std::vector<const std::uint8_t*> lines(static_cast<std::size_t>(k));
+  std::array<const std::uint8_t*, k> lines;
   for (int r = 0; r < rows; ++r) {
     for (int i = 0; i < k; ++i) {
       lines[i] = lab.ptr<std::uint8_t>(cv::borderInterpolate(r - half + i, rows, cv::BORDER_REFLECT_101));
@@ -200,11 +212,12 @@ void BoxMeanRows(const cv::Mat& lab, int k, Use use) {
         column[3 * (cols + half + c) + ch] = sum[3 * source_col[cols + half + c] + ch];
       }
     }
-    const int area = k * k;
+    // Vectorised in 16 bits (k² · 255 + k² / 2 < 2^16): k is a constant, and so is the divisor.
+    constexpr std::uint16_t kArea = k * k;
     for (int i = 0; i < width; ++i) {
-      unsigned total = 0;
-      for (int j = 0; j < k; ++j) total += column[i + 3 * j];
-      row[i] = static_cast<std::uint8_t>((total + area / 2) / area);  // no ties: area is odd
+      std::uint16_t total = kArea / 2;
+      for (int j = 0; j < k; ++j) total = static_cast<std::uint16_t>(total + column[i + 3 * j]);
+      row[i] = static_cast<std::uint8_t>(total / kArea);  // rounded to nearest; no ties: kArea is odd
     }
     use(r, row.data());
   }
@@ -220,9 +233,15 @@ cv::Mat SkinMask(const cv::Mat& lab, const UserHeadConfig& config) {
   if (!table) table = std::make_unique<SkinTable>();
   if (!table->Matches(config.skin, config.max_distance_squared)) table->Build(config.skin, config.max_distance_squared);
   const int k = config.smoothing;
-  if (k > 1 && k % 2 == 1 && k <= 9 && lab.rows >= k && lab.cols >= k) {
-    BoxMeanRows(lab, k, [&](int r, const std::uint8_t* row) { table->ApplyRow(row, lab.cols, mask.ptr<std::uint8_t>(r)); });
-    return mask;
+  const auto apply = [&](int r, const std::uint8_t* row) { table->ApplyRow(row, lab.cols, mask.ptr<std::uint8_t>(r)); };
+  if (lab.rows >= k && lab.cols >= k) {
+    switch (k) {
+      case 3: BoxMeanRows<3>(lab, apply); return mask;
+      case 5: BoxMeanRows<5>(lab, apply); return mask;
+      case 7: BoxMeanRows<7>(lab, apply); return mask;
+      case 9: BoxMeanRows<9>(lab, apply); return mask;
+      default: break;
+    }
   }
   cv::Mat smooth;
   if (k > 1) {
