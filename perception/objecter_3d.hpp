@@ -57,6 +57,9 @@ struct Objecter3DConfig {
   //! metres (0.1 m/s at 10 Hz): a hand sweeping over an object on its way is not holding it,
   //! one pressing on it before a pull is.
   double hand_still_distance = 0.01;
+  //! A hand that stops after carrying an object at least this far has let go of it, metres:
+  //! 5 cm is a pull, more than the hand's settling onto an object as it comes down on it.
+  double min_pull = 0.05;
   //! Sizes of a plausible token, metres; regions outside (the robot's fingers, a merge of two
   //! objects, a shadow) are not instantiated.
   double min_size = 0.02;
@@ -81,6 +84,8 @@ class Objecter3D {
     int missed_in_sight = 0;   //!< frames in a row predicted in sight and not seen
     bool held = false;         //!< under the user's hand, which came to rest on it
     std::optional<Eigen::Vector3d> carried;  //!< where the hand's last shift put it
+    double pulled = 0.0;       //!< how far the hand has carried it since it last rested, metres
+    bool let_go = false;       //!< the hand stopped after a pull; until it leaves the object
   };
 
   double Cost(const ObjectState& object, const ObjectPercept& percept, Tick tick) const;

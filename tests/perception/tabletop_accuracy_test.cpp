@@ -124,9 +124,8 @@ TEST(TabletopAccuracyTest, TheDraggedBallIsTrackedUnderTheHand) {
   ASSERT_GT(errors.size(), 70u);
   std::printf("drag: median %.1f mm, p90 %.1f mm, max %.1f mm\n", 1e3 * Quantile(errors, 0.5),
               1e3 * Quantile(errors, 0.9), 1e3 * Quantile(errors, 1.0));
-  // The palm hides the ball from 1.2 s to 6.2 s; the hand carries it 0.36 m in that time.
-  EXPECT_LE(Quantile(errors, 0.9), 0.02);
-  EXPECT_LE(Quantile(errors, 1.0), 0.25) << "it lags the truth only while the hand lifts off it";
+  // The palm hides the ball from 1.2 s to 6.2 s, pulls it 0.36 m and lifts off it.
+  EXPECT_LE(Quantile(errors, 1.0), 0.02) << "within 2 cm throughout";
 }
 
 TEST(TabletopAccuracyTest, TheBallRolledOutOfViewIsPredictedIntoTheHiddenBlock) {
