@@ -1,5 +1,6 @@
 // SimRip bench — the plant's sensors: one head-camera frame of the `crowd` tabletop (20 tokens,
-// the arm, the user) rendered from the true scene with pixel noise, at two image sizes.
+// the arm, the user) rendered from the true scene with pixel noise, at two image sizes, on one
+// thread and (the third argument) on two.
 #include <benchmark/benchmark.h>
 
 #include "plant/head_camera.hpp"
@@ -14,13 +15,20 @@ static void BM_HeadCameraFrameCrowd(benchmark::State& state) {
   HeadCameraConfig config;
   config.width = static_cast<int>(state.range(0));
   config.height = static_cast<int>(state.range(1));
+  config.threads = static_cast<int>(state.range(2));
   HeadCamera camera(config, crowd->plant().config().arm, 1);
   for (auto _ : state) {
     CameraFrame frame = camera.Capture(crowd->plant(), 0);
     benchmark::DoNotOptimize(frame.image.data);
   }
 }
-BENCHMARK(BM_HeadCameraFrameCrowd)->Args({320, 240})->Args({640, 480})->Unit(benchmark::kMillisecond);
+// Real time: with two threads the helper's CPU time is not the calling thread's.
+BENCHMARK(BM_HeadCameraFrameCrowd)
+    ->Args({320, 240, 1})
+    ->Args({640, 480, 1})
+    ->Args({640, 480, 2})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace simrip

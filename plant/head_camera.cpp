@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstring>
 #include <stdexcept>
+#include <thread>
+#include <vector>
 
 #include "plant/true_scene.hpp"
 #include "robot/body_io.hpp"
@@ -13,9 +15,13 @@ namespace {
 constexpr int kNoiseTableBits = 17;
 constexpr std::size_t kNoiseTable = std::size_t{1} << kNoiseTableBits;  // 256 KiB of int16: stays in L2
 constexpr int kNoiseRun = 16;                                            // samples per offset drawn
+constexpr std::uint64_t kGamma = 0x9e3779b97f4a7c15ULL;                  // splitmix64's increment
+//! Row r's stream starts this many draws after row r - 1's: more than a row of 8192 pixels
+//! needs, so the rows of a frame never share draws.
+constexpr std::uint64_t kRowStride = 1024;
 
 std::uint64_t SplitMix64(std::uint64_t& state) {
-  std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+  std::uint64_t z = (state += kGamma);
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
   return z ^ (z >> 31);
@@ -38,21 +44,26 @@ HeadCamera::HeadCamera(const HeadCameraConfig& config, const ArmModel& arm, std:
       noise_table_[i] = static_cast<std::int16_t>(std::clamp(cvRound(rng.gaussian(config.noise_sigma)), -255, 255));
     }
     std::copy_n(noise_table_.begin(), kNoiseRun, noise_table_.begin() + kNoiseTable);
-    noise_row_.resize(static_cast<std::size_t>(config.width) * 3 + kNoiseRun);
   }
 }
 
-void HeadCamera::AddNoise(const std::uint8_t* clean, std::uint8_t* noisy, int channels) {
-  // Runs of the table at seeded offsets, three 21-bit offsets per draw.
-  std::int16_t* row = noise_row_.data();
-  for (int i = 0; i < channels;) {
-    std::uint64_t bits = SplitMix64(noise_state_);
-    for (int k = 0; k < 3 && i < channels; ++k, i += kNoiseRun, bits >>= 21) {
-      std::memcpy(row + i, noise_table_.data() + (bits & (kNoiseTable - 1)), kNoiseRun * sizeof(std::int16_t));
+void HeadCamera::AddNoise(const cv::Mat& clean, cv::Mat& noisy, std::uint64_t key, int offset, int step) const {
+  const int channels = clean.cols * 3;
+  std::vector<std::int16_t> noise(static_cast<std::size_t>(channels) + kNoiseRun);
+  for (int r = offset; r < clean.rows; r += step) {
+    // Runs of the table at seeded offsets, three 21-bit offsets per draw.
+    std::uint64_t state = key + static_cast<std::uint64_t>(r) * kRowStride * kGamma;
+    for (int i = 0; i < channels;) {
+      std::uint64_t bits = SplitMix64(state);
+      for (int k = 0; k < 3 && i < channels; ++k, i += kNoiseRun, bits >>= 21) {
+        std::memcpy(noise.data() + i, noise_table_.data() + (bits & (kNoiseTable - 1)), kNoiseRun * sizeof(std::int16_t));
+      }
     }
-  }
-  for (int i = 0; i < channels; ++i) {  // vectorised: widen, add, clamp, narrow
-    noisy[i] = static_cast<std::uint8_t>(std::clamp(clean[i] + row[i], 0, 255));
+    const std::uint8_t* in = clean.ptr<std::uint8_t>(r);
+    std::uint8_t* out = noisy.ptr<std::uint8_t>(r);
+    for (int i = 0; i < channels; ++i) {  // vectorised: widen, add, clamp, narrow
+      out[i] = static_cast<std::uint8_t>(std::clamp(in[i] + noise[i], 0, 255));
+    }
   }
 }
 
@@ -60,7 +71,8 @@ bool HeadCamera::Due(std::int64_t tick) const { return tick % ticks_per_frame_ =
 
 CameraFrame HeadCamera::Capture(const Plant& plant, std::int64_t tick) {
   const render::Camera camera{intrinsics_, PlantTruth(plant).camera_pose()};
-  if (auto failed = render::RenderImageInto(TrueScene(plant), camera, rendering_); !failed) {
+  const int threads = std::clamp(config_.threads, 1, config_.height);
+  if (auto failed = render::RenderImageInto(TrueScene(plant), camera, rendering_, threads); !failed) {
     throw std::runtime_error("the head camera could not render: " + failed.error());
   }
   CameraFrame frame;
@@ -71,9 +83,13 @@ CameraFrame HeadCamera::Capture(const Plant& plant, std::int64_t tick) {
     return frame;
   }
   frame.image.create(rendering_.image.size(), CV_8UC3);
-  const int channels = rendering_.image.cols * 3;
-  for (int r = 0; r < rendering_.image.rows; ++r) {
-    AddNoise(rendering_.image.ptr<std::uint8_t>(r), frame.image.ptr<std::uint8_t>(r), channels);
+  const std::uint64_t key = SplitMix64(noise_state_);
+  {
+    std::vector<std::jthread> helpers;
+    for (int band = 1; band < threads; ++band) {
+      helpers.emplace_back([&, band] { AddNoise(rendering_.image, frame.image, key, band, threads); });
+    }
+    AddNoise(rendering_.image, frame.image, key, 0, threads);
   }
   return frame;
 }

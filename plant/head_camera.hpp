@@ -22,6 +22,9 @@ struct HeadCameraConfig {
   //! Gaussian pixel noise, 8-bit levels, one standard deviation: each channel of each pixel
   //! gets an independent sample rounded to a whole level, and saturates at 0 and 255.
   double noise_sigma = 3.0;
+  //! Threads that draw and add noise to each frame (this one and threads - 1 started per
+  //! frame); a frame is the same bits for any number.
+  int threads = 1;
 };
 
 //! One image as the camera delivers it: the control tick it was taken at and the pixels.
@@ -46,17 +49,17 @@ class HeadCamera {
  private:
   HeadCameraConfig config_;
   render::Intrinsics intrinsics_;
-  //! Adds the noise to one row of `channels` bytes.
-  void AddNoise(const std::uint8_t* clean, std::uint8_t* noisy, int channels);
+  //! Adds the noise to rows offset, offset + step, ... of `clean` into `noisy`, row r's
+  //! samples from the generator started at key + r * kRowStride.
+  void AddNoise(const cv::Mat& clean, cv::Mat& noisy, std::uint64_t key, int offset, int step) const;
 
   std::int64_t ticks_per_frame_;
   //! kNoiseTable rounded Gaussian samples drawn once from the seed (plus a copy of the first
-  //! kNoiseRun after them, so a run never wraps). Each frame reads runs of kNoiseRun of them
-  //! from offsets the seeded generator below picks: as Gaussian as drawing every sample, at the
+  //! kNoiseRun after them, so a run never wraps). Each row of a frame reads runs of kNoiseRun
+  //! of them from offsets a seeded generator picks: as Gaussian as drawing every sample, at the
   //! cost of a copy, where cv::RNG's Box–Muller per sample cost more than the rendering.
   std::vector<std::int16_t> noise_table_;
-  std::uint64_t noise_state_;  //!< splitmix64
-  std::vector<std::int16_t> noise_row_;
+  std::uint64_t noise_state_;  //!< splitmix64: one key per frame, from which each row's stream starts
   render::Rendering rendering_;
 };
 

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <thread>
 #include <vector>
 
 #include "render/check.hpp"
@@ -40,11 +41,28 @@ class Canvas {
     for (int row = 0; row < k.height; ++row) y_[row] = (row - k.cy) / k.fy;
   }
 
+  //! This canvas drawing only rows offset, offset + step, ... of the frame: canvases of the
+  //! same frame with different offsets write disjoint pixels, so threads can share a frame.
+  Canvas Rows(int offset, int step) const {
+    Canvas band = *this;
+    band.offset_ = offset;
+    band.step_ = step;
+    return band;
+  }
+
   //! Every pixel the background: for frames without a floor in view.
   void Clear() {
-    out_.image.setTo(cv::Scalar(background_[0], background_[1], background_[2]));
-    if (with_ids_) out_.ids.setTo(cv::Scalar(kNoPrimitive));
-    out_.depth.setTo(cv::Scalar(std::numeric_limits<double>::infinity()));
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    for (int row = offset_; row < k_.height; row += step_) {
+      cv::Vec3b* image = out_.image.ptr<cv::Vec3b>(row);
+      std::fill(image, image + k_.width, background_);
+      double* depth = out_.depth.ptr<double>(row);
+      std::fill(depth, depth + k_.width, kInf);
+      if (with_ids_) {
+        std::int32_t* ids = out_.ids.ptr<std::int32_t>(row);
+        std::fill(ids, ids + k_.width, kNoPrimitive);
+      }
+    }
   }
 
   double Intensity(double n_dot_light) const { return ambient_ + (1.0 - ambient_) * std::max(0.0, n_dot_light); }
@@ -58,7 +76,7 @@ class Canvas {
     const Eigen::Vector3d down_rate = X_WC.linear().row(2);  // z_W of a camera ray per unit of x_C, y_C, z_C
     const cv::Vec3b color = Shade(floor.color, Intensity(toward_light_W.z()));
     constexpr double kInf = std::numeric_limits<double>::infinity();
-    for (int row = 0; row < k_.height; ++row) {
+    for (int row = offset_; row < k_.height; row += step_) {
       const double row_rate = down_rate.y() * y_[row] + down_rate.z();
       double* depth = out_.depth.ptr<double>(row);
       cv::Vec3b* image = out_.image.ptr<cv::Vec3b>(row);
@@ -100,7 +118,7 @@ class Canvas {
     }
     if (count == 0) return;  // the eye is inside (or on) the box: it sees out through it
     std::sort(faces.begin(), faces.begin() + count, [](const Face& a, const Face& b) { return a.facing > b.facing; });
-    for (int row = rect.row0; row <= rect.row1; ++row) {
+    for (int row = FirstRow(rect.row0); row <= rect.row1; row += step_) {
       const Eigen::Vector3d row_dir = R_PC.col(1) * y_[row] + R_PC.col(2);
       double* depth = out_.depth.ptr<double>(row);
       for (int col = rect.col0; col <= rect.col1; ++col) {
@@ -127,7 +145,7 @@ class Canvas {
   template <class Intersect>
   void DrawPrimitive(const PixelRect& rect, const Eigen::Matrix3d& R_PC, const Eigen::Vector3d& eye_P,
                      const Eigen::Vector3d& toward_light_P, Rgb rgb, std::int32_t id, Intersect intersect) {
-    for (int row = rect.row0; row <= rect.row1; ++row) {
+    for (int row = FirstRow(rect.row0); row <= rect.row1; row += step_) {
       const Eigen::Vector3d row_dir = R_PC.col(1) * y_[row] + R_PC.col(2);
       for (int col = rect.col0; col <= rect.col1; ++col) {
         const std::optional<Hit> hit = intersect(Ray{eye_P, R_PC.col(0) * x_[col] + row_dir});
@@ -138,6 +156,9 @@ class Canvas {
   }
 
  private:
+  //! This canvas's first row at or after `row`.
+  int FirstRow(int row) const { return row + ((offset_ - row) % step_ + step_) % step_; }
+
   void Put(int row, int col, double t, std::int32_t id, const cv::Vec3b& color) {
     out_.depth.ptr<double>(row)[col] = t;
     if (with_ids_) out_.ids.ptr<std::int32_t>(row)[col] = id;
@@ -151,6 +172,8 @@ class Canvas {
   bool with_ids_;
   std::vector<double> x_;  //!< x_C / z_C of each column's ray
   std::vector<double> y_;  //!< y_C / z_C of each row's ray
+  int offset_ = 0;         //!< the rows drawn: offset_, offset_ + step_, ...
+  int step_ = 1;
 };
 
 //! The corners of the box [-half, half]^3 of frame P, in C.
@@ -183,7 +206,8 @@ void DrawBox(Canvas& canvas, const Intrinsics& k, const Eigen::Isometry3d& X_CP,
   canvas.DrawBox(*rect, R_PC, eye_P, R_PC * toward_light_C, rgb, id, half);
 }
 
-std::expected<void, std::string> RenderAll(const Scene& scene, const Camera& camera, bool with_ids, Rendering& out) {
+std::expected<void, std::string> RenderAll(const Scene& scene, const Camera& camera, bool with_ids, int threads,
+                                           Rendering& out) {
   if (auto ok = CheckCamera(camera); !ok) return std::unexpected(ok.error());
   if (auto ok = CheckScene(scene); !ok) return std::unexpected(ok.error());
   const Intrinsics& k = camera.intrinsics;
@@ -191,37 +215,48 @@ std::expected<void, std::string> RenderAll(const Scene& scene, const Camera& cam
   const Eigen::Vector3d toward_light_W = scene.light.toward_light_W.normalized();
   const Eigen::Vector3d toward_light_C = X_CW.linear() * toward_light_W;
 
-  Canvas canvas(k, scene.light.ambient, scene.background, with_ids, out);
-  if (!(scene.floor && canvas.ClearToFloor(camera.X_WC, *scene.floor, toward_light_W))) canvas.Clear();
-  for (std::size_t i = 0; i < scene.primitives.size(); ++i) {
-    const Primitive& primitive = scene.primitives[i];
-    const auto id = static_cast<std::int32_t>(i);
-    if (const auto* s = std::get_if<Sphere>(&primitive.shape)) {
-      // A sphere's frame is C moved to its centre: no rotation per pixel.
-      Eigen::Isometry3d X_CP = Eigen::Isometry3d::Identity();
-      X_CP.translation() = X_CW * s->p_WP;
-      Draw(canvas, k, X_CP, Eigen::Vector3d::Constant(s->radius), toward_light_C, primitive.color, id,
-           [r = s->radius](const Ray& ray) { return IntersectSphere(ray, Eigen::Vector3d::Zero(), r, kNearDepth); });
-    } else if (const auto* b = std::get_if<Box>(&primitive.shape)) {
-      DrawBox(canvas, k, X_CW * b->X_WP, b->size / 2.0, toward_light_C, primitive.color, id);
-    } else if (const auto* c = std::get_if<Cylinder>(&primitive.shape)) {
-      const double half_length = c->length / 2.0;
-      Draw(canvas, k, X_CW * c->X_WP, Eigen::Vector3d(c->radius, c->radius, half_length), toward_light_C,
-           primitive.color, id,
-           [r = c->radius, half_length](const Ray& ray) { return IntersectCylinder(ray, r, half_length, kNearDepth); });
+  const Canvas frame(k, scene.light.ambient, scene.background, with_ids, out);
+  const auto draw = [&](Canvas canvas) {
+    if (!(scene.floor && canvas.ClearToFloor(camera.X_WC, *scene.floor, toward_light_W))) canvas.Clear();
+    for (std::size_t i = 0; i < scene.primitives.size(); ++i) {
+      const Primitive& primitive = scene.primitives[i];
+      const auto id = static_cast<std::int32_t>(i);
+      if (const auto* s = std::get_if<Sphere>(&primitive.shape)) {
+        // A sphere's frame is C moved to its centre: no rotation per pixel.
+        Eigen::Isometry3d X_CP = Eigen::Isometry3d::Identity();
+        X_CP.translation() = X_CW * s->p_WP;
+        Draw(canvas, k, X_CP, Eigen::Vector3d::Constant(s->radius), toward_light_C, primitive.color, id,
+             [r = s->radius](const Ray& ray) { return IntersectSphere(ray, Eigen::Vector3d::Zero(), r, kNearDepth); });
+      } else if (const auto* b = std::get_if<Box>(&primitive.shape)) {
+        DrawBox(canvas, k, X_CW * b->X_WP, b->size / 2.0, toward_light_C, primitive.color, id);
+      } else if (const auto* c = std::get_if<Cylinder>(&primitive.shape)) {
+        const double half_length = c->length / 2.0;
+        Draw(canvas, k, X_CW * c->X_WP, Eigen::Vector3d(c->radius, c->radius, half_length), toward_light_C,
+             primitive.color, id,
+             [r = c->radius, half_length](const Ray& ray) { return IntersectCylinder(ray, r, half_length, kNearDepth); });
+      }
     }
-  }
+  };
+  // Every pixel is computed alone, by the same code whichever thread draws it: the frame is
+  // the same bits for any number of threads. Rows interleave so the threads share the work
+  // whatever part of the image the scene fills.
+  const int bands = std::clamp(threads, 1, std::max(1, k.height));
+  std::vector<std::jthread> helpers;
+  helpers.reserve(static_cast<std::size_t>(bands - 1));
+  for (int band = 1; band < bands; ++band) helpers.emplace_back(draw, frame.Rows(band, bands));
+  draw(frame.Rows(0, bands));
   return {};
 }
 
 }  // namespace
 
 std::expected<void, std::string> RenderInto(const Scene& scene, const Camera& camera, Rendering& out) {
-  return RenderAll(scene, camera, true, out);
+  return RenderAll(scene, camera, true, 1, out);
 }
 
-std::expected<void, std::string> RenderImageInto(const Scene& scene, const Camera& camera, Rendering& out) {
-  return RenderAll(scene, camera, false, out);
+std::expected<void, std::string> RenderImageInto(const Scene& scene, const Camera& camera, Rendering& out,
+                                                 int threads) {
+  return RenderAll(scene, camera, false, threads, out);
 }
 
 std::expected<Rendering, std::string> RenderWithIds(const Scene& scene, const Camera& camera) {

@@ -34,8 +34,11 @@ struct Rendering {
 std::expected<void, std::string> RenderInto(const Scene& scene, const Camera& camera, Rendering& out);
 
 //! RenderInto without the id image: out.ids is released and never written, the image and
-//! depth are RenderInto's to the bit. For cameras, which deliver only the colours.
-std::expected<void, std::string> RenderImageInto(const Scene& scene, const Camera& camera, Rendering& out);
+//! depth are RenderInto's to the bit. For cameras, which deliver only the colours. With
+//! `threads` > 1 that many threads (this one and threads - 1 started for the frame) draw
+//! interleaved rows; the result is the same bits for any number.
+std::expected<void, std::string> RenderImageInto(const Scene& scene, const Camera& camera, Rendering& out,
+                                                 int threads = 1);
 
 //! RenderInto fresh buffers.
 std::expected<Rendering, std::string> RenderWithIds(const Scene& scene, const Camera& camera);

@@ -144,6 +144,21 @@ TEST(HeadCameraTest, NoiseIsGaussianIndependentAndDeterministicAtFullSize) {
   EXPECT_NEAR(correlation(noise[1], noise[2], usable), 0.0, 0.01);
 }
 
+TEST(HeadCameraTest, FramesAreTheSameBitsOnAnyNumberOfThreads) {
+  BallInView scene;
+  HeadCameraConfig config;
+  HeadCamera one(config, scene.config.arm, 5);
+  config.threads = 2;
+  HeadCamera two(config, scene.config.arm, 5);
+  config.threads = 3;
+  HeadCamera three(config, scene.config.arm, 5);
+  for (int i = 0; i < 3; ++i) {
+    const cv::Mat a = one.Capture(*scene.plant, 20 * i).image;
+    EXPECT_EQ(cv::norm(a, two.Capture(*scene.plant, 20 * i).image, cv::NORM_INF), 0.0);
+    EXPECT_EQ(cv::norm(a, three.Capture(*scene.plant, 20 * i).image, cv::NORM_INF), 0.0);
+  }
+}
+
 TEST(HeadCameraTest, WithoutNoiseTheFrameIsTheRendering) {
   BallInView scene;
   HeadCamera clean(Small(0.0), scene.config.arm, 9);

@@ -462,7 +462,8 @@ TEST(RenderTest, MatchesRayCastingEveryPrimitiveOnEveryPixel) {
 }
 
 TEST(RenderTest, RenderImageIntoIsRenderIntoWithoutIds) {
-  // The camera's path draws the same image and depth to the bit, and no id image.
+  // The camera's path draws the same image and depth to the bit, and no id image, on any
+  // number of threads.
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0), size(0.05, 0.6);
   for (int trial = 0; trial < 20; ++trial) {
@@ -488,6 +489,12 @@ TEST(RenderTest, RenderImageIntoIsRenderIntoWithoutIds) {
     EXPECT_EQ(cv::norm(full.image, image_only.image, cv::NORM_INF), 0.0) << "trial " << trial;
     ASSERT_EQ(full.depth.size(), image_only.depth.size());
     EXPECT_EQ(std::memcmp(full.depth.data, image_only.depth.data, full.depth.total() * sizeof(double)), 0);
+    for (const int threads : {2, 3}) {  // interleaved rows drawn by more threads: the same bits
+      Rendering shared;
+      ASSERT_TRUE(RenderImageInto(scene, camera, shared, threads).has_value());
+      EXPECT_EQ(cv::norm(full.image, shared.image, cv::NORM_INF), 0.0) << "trial " << trial << ", " << threads;
+      EXPECT_EQ(std::memcmp(full.depth.data, shared.depth.data, full.depth.total() * sizeof(double)), 0);
+    }
   }
 }
 
