@@ -118,20 +118,28 @@ class Canvas {
     }
     if (count == 0) return;  // the eye is inside (or on) the box: it sees out through it
     std::sort(faces.begin(), faces.begin() + count, [](const Face& a, const Face& b) { return a.facing > b.facing; });
+    const double e[3] = {eye_P.x(), eye_P.y(), eye_P.z()};
+    const double h[3] = {half.x(), half.y(), half.z()};
+    // The plane hit of face `f` of axis K, if the ray moves toward the plane and meets it on the face.
+    const auto on_face = [&]<int K>(const Face& f, const double* d, double& t) {
+      constexpr int J0 = (K + 1) % 3, J1 = (K + 2) % 3;
+      if (!(d[K] * f.side < 0.0)) return false;
+      t = f.num / d[K];
+      return std::abs(e[J0] + t * d[J0]) <= h[J0] && std::abs(e[J1] + t * d[J1]) <= h[J1];
+    };
     for (int row = FirstRow(rect.row0); row <= rect.row1; row += step_) {
       const Eigen::Vector3d row_dir = R_PC.col(1) * y_[row] + R_PC.col(2);
       double* depth = out_.depth.ptr<double>(row);
       for (int col = rect.col0; col <= rect.col1; ++col) {
-        const Eigen::Vector3d d = R_PC.col(0) * x_[col] + row_dir;
+        const Eigen::Vector3d dv = R_PC.col(0) * x_[col] + row_dir;
+        const double d[3] = {dv.x(), dv.y(), dv.z()};
         for (int f = 0; f < count; ++f) {
           const Face& face = faces[f];
-          const double dk = d[face.k];
-          if (!(dk * face.side < 0.0)) continue;  // not moving toward this face's plane
-          const double t = face.num / dk;
-          if (!(std::abs(eye_P[face.j0] + t * d[face.j0]) <= half[face.j0] &&
-                std::abs(eye_P[face.j1] + t * d[face.j1]) <= half[face.j1])) {
-            continue;
-          }
+          double t;
+          const bool hit = face.k == 0   ? on_face.template operator()<0>(face, d, t)
+                           : face.k == 1 ? on_face.template operator()<1>(face, d, t)
+                                         : on_face.template operator()<2>(face, d, t);
+          if (!hit) continue;
           // This face is where the ray enters.
           if (t > kNearDepth && t < depth[col]) Put(row, col, t, id, face.color);
           break;
