@@ -11,7 +11,9 @@
 namespace simrip {
 namespace {
 
-//! Records `scenario` for a minute of episode per iteration (state.range unused).
+//! Records `scenario` for a minute of episode per iteration (state.range unused). Timed by
+//! the wall clock: OpenCV's colour conversion runs on its own worker threads, which the main
+//! thread's CPU time would leave out.
 void RecordMinute(benchmark::State& state, const std::string& scenario) {
   const auto path = std::filesystem::temp_directory_path() / "simrip-bench-record.db";
   RecordingPlan plan;
@@ -39,17 +41,17 @@ void RecordMinute(benchmark::State& state, const std::string& scenario) {
   state.counters["MB_per_hour"] = static_cast<double>(bytes) / 1e6 * (3600.0 / episode_seconds);
 }
 static void BM_RecordReferenceMinute(benchmark::State& state) { RecordMinute(state, "reference"); }
-BENCHMARK(BM_RecordReferenceMinute)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_RecordReferenceMinute)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 
 // Tabletop scenarios, the whole loop: the plant and Ripley's controller at 5 ms, the head
 // camera rendered and perceived at 10 Hz, the world at 10 ms, the store, the truth log at
 // 10 Hz; a minute each, past the script's end (the plant keeps running).
 static void BM_RecordDragMinute(benchmark::State& state) { RecordMinute(state, "drag"); }
-BENCHMARK(BM_RecordDragMinute)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_RecordDragMinute)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 static void BM_RecordWeighMinute(benchmark::State& state) { RecordMinute(state, "weigh"); }
-BENCHMARK(BM_RecordWeighMinute)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_RecordWeighMinute)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 static void BM_RecordCrowdMinute(benchmark::State& state) { RecordMinute(state, "crowd"); }
-BENCHMARK(BM_RecordCrowdMinute)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_RecordCrowdMinute)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 
 }  // namespace
 }  // namespace simrip

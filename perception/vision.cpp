@@ -1,5 +1,7 @@
 #include "perception/vision.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -88,6 +90,13 @@ void Vision::FindUser(const cv::Mat& bgr, const Eigen::Isometry3d& X_WC, FramePe
   }
 }
 
+bool Vision::NewView(const Eigen::Isometry3d& X_WC) const {
+  if (!learned_from_) return true;
+  const Eigen::Vector3d axis_then = learned_from_->linear().col(2), axis_now = X_WC.linear().col(2);
+  return std::acos(std::clamp(axis_then.dot(axis_now), -1.0, 1.0)) > config_.relearn_turn ||
+         (X_WC.translation() - learned_from_->translation()).norm() > config_.relearn_shift;
+}
+
 FramePercepts Vision::See(const cv::Mat& bgr, const Eigen::Isometry3d& X_WC) {
   if (bgr.type() != CV_8UC3 || bgr.cols != intrinsics_.width || bgr.rows != intrinsics_.height) {
     throw std::invalid_argument("a frame must be " + std::to_string(intrinsics_.width) + "x" +
@@ -95,7 +104,11 @@ FramePercepts Vision::See(const cv::Mat& bgr, const Eigen::Isometry3d& X_WC) {
                                 "x" + std::to_string(bgr.rows) + " of type " + std::to_string(bgr.type()));
   }
   lab_ = sensing::ToLab(bgr);
-  if (counts_.frames++ % config_.background_period == 0) background_.Learn(lab_);
+  ++counts_.frames;
+  if (NewView(X_WC)) {
+    background_.Learn(lab_);
+    learned_from_ = X_WC;
+  }
 
   FramePercepts percepts;
   percepts.camera = {intrinsics_, X_WC};

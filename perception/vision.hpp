@@ -27,9 +27,12 @@ enum class HeadDetector : std::uint8_t { kSkin, kFace };
 
 struct VisionConfig {
   //! The background colours are learned from the first frame, objects and all (the robot
-  //! needs no view of an empty table), and again every this many frames: a head turning
-  //! toward the table's edge brings the floor into view, which the first frame may not show.
-  int background_period = 10;
+  //! needs no view of an empty table), and again whenever the camera's axis has turned by
+  //! more than this (radians; 10°) or the camera moved by more than `relearn_shift` (metres)
+  //! since: a head turning toward the table's edge brings the floor into view, which the first
+  //! frame may not show. A still head never pays for learning again.
+  double relearn_turn = 0.17;
+  double relearn_shift = 0.05;
   //! Regions smaller than this are noise, pixels: a 4 cm token at 1 m still covers ≈ 300.
   int min_region_area = 50;
   sensing::BackgroundColoursConfig background;
@@ -62,6 +65,8 @@ class Vision {
   const render::Intrinsics& intrinsics() const { return intrinsics_; }
 
  private:
+  //! Whether the camera looks at another part of the scene than when the background was learned.
+  bool NewView(const Eigen::Isometry3d& X_WC) const;
   //! The user's head and hand among the frame's skin regions.
   void FindUser(const cv::Mat& bgr, const Eigen::Isometry3d& X_WC, FramePercepts& percepts);
 
@@ -72,6 +77,7 @@ class Vision {
   sensing::ColourModels colours_;  //!< the foreground's colours, learned online
   std::optional<sensing::FaceDetector> face_;  //!< HeadDetector::kFace only
   VisionCounts counts_;
+  std::optional<Eigen::Isometry3d> learned_from_;  //!< the camera pose of the last learning
   cv::Mat lab_, foreground_, skin_, skin_labels_, near_skin_, labels_;  //!< reused between frames
 };
 
