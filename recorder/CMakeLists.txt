@@ -2,6 +2,7 @@ add_library(simrip_recorder
   recorder.cpp
   scenario_recording.cpp
   scenario_catalog.cpp
+  plant_feed.cpp
   tabletop_source.cpp
   ingest_source.cpp
 )

@@ -5,12 +5,6 @@
 #include "robot/body_io.hpp"
 
 namespace simrip {
-namespace {
-
-constexpr Tick kTruthPeriod = 10;   //!< ticks between truth samples: 10 Hz, as the track
-constexpr Tick kTruthCommit = 100;  //!< ticks between truth commits: as the episode's
-
-}  // namespace
 
 RobotReading ReadingOf(const Proprioception& sensed, double max_gripper_opening) {
   RobotReading reading;
@@ -25,12 +19,13 @@ RobotReading ReadingOf(const Proprioception& sensed, double max_gripper_opening)
 
 TabletopSource::TabletopSource(std::unique_ptr<TabletopScenario> scenario, std::uint64_t seed,
                                const WorldModel& model, const std::filesystem::path& truth_path,
-                               const PerceptionConfig& perception)
+                               const TabletopOptions& options)
     : scenario_(std::move(scenario)),
-      steps_per_tick_(model.dt / kControlPeriod),
       camera_({}, scenario_->plant().config().arm, seed),
-      perception_(model, scenario_->plant().config().arm, camera_.intrinsics(), perception) {
-  if (steps_per_tick_ <= 0 || model.dt % kControlPeriod != std::chrono::nanoseconds(0)) {
+      perception_(model, scenario_->plant().config().arm, camera_.intrinsics(), options.perception),
+      max_gripper_opening_(scenario_->plant().config().arm.gripper.max_opening) {
+  const std::int64_t steps_per_tick = model.dt / kControlPeriod;
+  if (steps_per_tick <= 0 || model.dt % kControlPeriod != std::chrono::nanoseconds(0)) {
     throw std::invalid_argument("the world's tick must be a whole number of 5 ms control periods");
   }
   if (!truth_path.empty()) {
@@ -38,19 +33,17 @@ TabletopSource::TabletopSource(std::unique_ptr<TabletopScenario> scenario, std::
     truth_->WriteObjects(scenario_->plant());
     truth_->WriteState(scenario_->plant(), 0);
   }
+  feed_ = std::make_unique<PlantFeed>(*scenario_, camera_, truth_.get(), steps_per_tick, options.plant_runs_ahead);
 }
 
+TabletopSource::~TabletopSource() = default;
+
 TickInput TabletopSource::InputFor(Tick tick, const World& belief) {
+  const PlantTick plant = feed_->Next();
   TickInput input;
-  // The frame is taken before the plant steps, at the instant the belief describes.
-  if (camera_.Due(scenario_->step_count())) {
-    const CameraFrame frame = camera_.Capture(scenario_->plant(), scenario_->step_count());
-    perception_.OnFrame(frame.image, scenario_->sensors().joint_angles, belief.Save(), tick, input);
-  }
-  for (std::int64_t i = 0; i < steps_per_tick_; ++i) scenario_->Step();
-  input.robot = ReadingOf(scenario_->sensors(), scenario_->plant().config().arm.gripper.max_opening);
-  if (truth_ && tick % kTruthPeriod == 0) truth_->WriteState(scenario_->plant(), tick);
-  if (truth_ && tick % kTruthCommit == 0) truth_->Commit();
+  // The frame was taken before the plant stepped into `tick`: at the instant the belief describes.
+  if (plant.frame) perception_.OnFrame(plant.frame->image, plant.at_frame.joint_angles, belief.Save(), tick, input);
+  input.robot = ReadingOf(plant.sensed, max_gripper_opening_);
   return input;
 }
 

@@ -12,27 +12,38 @@
 #include "plant/head_camera.hpp"
 #include "plant/scenarios/tabletop_scenario.hpp"
 #include "plant/truth_log.hpp"
+#include "recorder/plant_feed.hpp"
 #include "recorder/input_source.hpp"
 
 namespace simrip {
+
+//! How a tabletop source runs. The plant's side may run ahead on the second core (recording
+//! and the demo); tests that read the plant's truth beside each tick keep it in step.
+struct TabletopOptions {
+  PerceptionConfig perception;
+  bool plant_runs_ahead = true;
+};
 
 class TabletopSource final : public InputSource {
  public:
   //! `truth_path` empty: no truth file. The model's tick must be a whole number of 5 ms steps.
   TabletopSource(std::unique_ptr<TabletopScenario> scenario, std::uint64_t seed, const WorldModel& model,
-                 const std::filesystem::path& truth_path, const PerceptionConfig& perception = {});
+                 const std::filesystem::path& truth_path, const TabletopOptions& options = {});
+  ~TabletopSource() override;
 
   TickInput InputFor(Tick tick, const World& belief) override;
 
+  //! The plant, in step with the last tick handed out unless it runs ahead.
   const TabletopScenario& scenario() const { return *scenario_; }
   const Perception& perception() const { return perception_; }
 
  private:
   std::unique_ptr<TabletopScenario> scenario_;
-  std::int64_t steps_per_tick_;
   HeadCamera camera_;
   Perception perception_;
+  double max_gripper_opening_;
   std::unique_ptr<TruthLog> truth_;
+  std::unique_ptr<PlantFeed> feed_;  //!< last: it may run the members above on its own thread
 };
 
 //! What the world is told of a proprioception sample: float, as the sensor reports.

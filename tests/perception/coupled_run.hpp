@@ -32,7 +32,9 @@ struct CoupledRun {
 inline CoupledRun RunCoupled(const std::string& scenario, std::uint64_t seed, double seconds,
                              Tick sample_period = 10, const PerceptionConfig& config = {}) {
   const WorldModel model;
-  TabletopSource source(MakeTabletopScenario(scenario, seed), seed, model, {}, config);
+  // The plant in step with the model, so its truth can be read beside each tick.
+  TabletopSource source(MakeTabletopScenario(scenario, seed), seed, model, {},
+                        TabletopOptions{.perception = config, .plant_runs_ahead = false});
   World world(model);
   CoupledRun run;
   const PlantTruth truth(source.scenario().plant());

@@ -234,6 +234,27 @@ TEST(TabletopAccuracyTest, HeadMotionIsCompensatedOrIgnoredAsConfigured) {
   EXPECT_LE(Quantile(moving, 1.0), 0.02);
 }
 
+TEST(TabletopReplayTest, ThePlantRunningAheadOnItsOwnThreadGivesTheSameInputs) {
+  const WorldModel model;
+  const auto inputs = [&](bool ahead) {
+    TabletopSource source(MakeTabletopScenario("look_around", 4), 4, model, {},
+                          TabletopOptions{.plant_runs_ahead = ahead});
+    World world(model);
+    std::vector<Event> events;
+    std::vector<TickInput> all;
+    for (Tick tick = 1; tick <= 400; ++tick) {
+      all.push_back(source.InputFor(tick, world));
+      world.Step(all.back(), events);
+    }
+    return all;
+  };
+  const auto in_step = inputs(false);
+  EXPECT_EQ(inputs(true), in_step);
+  std::size_t observations = 0;
+  for (const TickInput& input : in_step) observations += input.observations.size();
+  EXPECT_GT(observations, 20u) << "the comparison should cover perception's output";
+}
+
 TEST(TabletopReplayTest, AStoredTabletopEpisodeReplaysTheModelsDecisionsExactly) {
   testing::TempEpisodePath path("tabletop-replay");
   const auto live = testing::RecordScenarioWithLiveStates(path.path(), "look_around", 2, 700);
