@@ -58,9 +58,13 @@ Vision::Vision(const render::Intrinsics& intrinsics, const VisionConfig& config)
 }
 
 void Vision::FindUser(const cv::Mat& bgr, const Eigen::Isometry3d& X_WC, FramePercepts& percepts) {
-  const auto candidates = sensing::SkinCandidatesInMask(skin_, intrinsics_, X_WC, config_.user_head, skin_labels_);
+  // Fewer skin pixels than the smallest region kept: no candidate, and no labelling to pay.
+  const auto candidates = cv::countNonZero(skin_) < config_.user_head.min_area
+                              ? std::vector<sensing::UserHead>{}
+                              : sensing::SkinCandidatesInMask(skin_, intrinsics_, X_WC, config_.user_head, skin_labels_);
   near_skin_.create(skin_.size(), CV_8UC1);
   near_skin_.setTo(0);
+  any_skin_ = !candidates.empty();
   for (const sensing::UserHead& candidate : candidates) Paint(skin_labels_, candidate.region, near_skin_);
   std::optional<sensing::UserHead> head;
   if (face_) {
@@ -118,8 +122,10 @@ FramePercepts Vision::See(const cv::Mat& bgr, const Eigen::Isometry3d& X_WC) {
   // The user's hand and face are foreground too, but not objects on the table. Only skin
   // regions big enough for a hand count: the blend of a red token's rim with the table looks
   // like skin along a pixel or two.
-  foreground_.setTo(0, near_skin_);
-  cv::dilate(near_skin_, near_skin_, cv::getStructuringElement(cv::MORPH_RECT, {2 * kSkinReach + 1, 2 * kSkinReach + 1}));
+  if (any_skin_) {
+    foreground_.setTo(0, near_skin_);
+    cv::dilate(near_skin_, near_skin_, cv::getStructuringElement(cv::MORPH_RECT, {2 * kSkinReach + 1, 2 * kSkinReach + 1}));
+  }
   const auto regions = sensing::DescribeRegions(
       lab_, labels_, sensing::FindRegions(foreground_, config_.min_region_area, labels_), config_.shape);
   counts_.regions += static_cast<std::int64_t>(regions.size());
@@ -130,8 +136,8 @@ FramePercepts Vision::See(const cv::Mat& bgr, const Eigen::Isometry3d& X_WC) {
     const auto on_table = sensing::ProjectToTable(region, intrinsics_, X_WC);
     if (!on_table) continue;
     const Eigen::Vector3d lab(region.mean_lab[0], region.mean_lab[1], region.mean_lab[2]);
-    const bool partly_hidden =
-        TouchesBorder(region.region.box, intrinsics_) || TouchesMask(labels_, region.region, near_skin_);
+    const bool partly_hidden = TouchesBorder(region.region.box, intrinsics_) ||
+                               (any_skin_ && TouchesMask(labels_, region.region, near_skin_));
     // Whole regions teach the colour models; the name comes from the model's mean over every
     // region of that colour, so it does not flicker with one frame's shading.
     const int colour = partly_hidden ? colours_.Classify(region.mean_lab) : colours_.Learn(region.mean_lab);

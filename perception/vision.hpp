@@ -79,6 +79,7 @@ class Vision {
   VisionCounts counts_;
   std::optional<Eigen::Isometry3d> learned_from_;  //!< the camera pose of the last learning
   cv::Mat lab_, foreground_, skin_, skin_labels_, near_skin_, labels_;  //!< reused between frames
+  bool any_skin_ = false;  //!< this frame has a skin region big enough for a hand or head
 };
 
 }  // namespace simrip
