@@ -48,7 +48,7 @@ Eigen::Vector3d LabOfRgb(const std::array<std::uint8_t, 3>& rgb) {
   cv::Mat pixel(1, 1, CV_8UC3, cv::Scalar(rgb[2], rgb[1], rgb[0]));
   cv::cvtColor(pixel, pixel, cv::COLOR_BGR2Lab);
   const cv::Vec3b lab = pixel.at<cv::Vec3b>(0, 0);
-  return {lab[0], lab[1], lab[2]};
+  return Eigen::Vector3d(lab[0], lab[1], lab[2]);
 }
 
 Color NameColour(const Eigen::Vector3d& lab) {

@@ -30,6 +30,19 @@ double BoundingRadius(const ObjectProperties& properties) {
   return properties.shape == Shape::kBall ? properties.radius : 0.5 * ToEigen(properties.size).norm();
 }
 
+Observation About(ObservationKind kind, ObjectId id) {
+  Observation observation;
+  observation.kind = kind;
+  observation.object = id;
+  return observation;
+}
+
+Observation UnseenAs(ObjectId id, ObjectStatus status) {
+  Observation observation = About(ObservationKind::kUnseen, id);
+  observation.unseen_status = status;
+  return observation;
+}
+
 }  // namespace
 
 ObjectProperties PropertiesOf(const ObjectPercept& percept) {
@@ -85,7 +98,7 @@ void Objecter3D::Seen(const ObjectState& object, const ObjectPercept& percept, c
                       Tick tick, std::vector<Observation>& out) {
   Track& track = tracks_[object.id];
   track.missed_in_sight = 0;
-  Observation seen{.kind = ObservationKind::kUpdate, .object = object.id};
+  Observation seen = About(ObservationKind::kUpdate, object.id);
   // A region much smaller than its object is part of it, hidden by something the vision
   // does not know as skin (the hand's fingertips, the robot's fingers).
   const double size_change = std::fabs(std::log(percept.size / SizeOf(object.properties)));
@@ -127,7 +140,7 @@ void Objecter3D::Seen(const ObjectState& object, const ObjectPercept& percept, c
 void Objecter3D::Missed(const ObjectState& object, const render::Camera& camera, std::vector<Observation>& out) {
   Track& track = tracks_[object.id];
   track.last_measured = -1;
-  Observation unseen{.kind = ObservationKind::kUnseen, .object = object.id, .unseen_status = ObjectStatus::kOccluded};
+  Observation unseen = UnseenAs(object.id, ObjectStatus::kOccluded);
   if (UnderHand(camera, object)) {
     // Not missing: the hand hides it, and where the hand goes the object goes.
     if (CarryWithHand(object, unseen) || object.status != ObjectStatus::kOccluded) out.push_back(unseen);
@@ -139,12 +152,12 @@ void Objecter3D::Missed(const ObjectState& object, const render::Camera& camera,
   if (!PredictedInSight(camera, object)) {
     track.missed_in_sight = 0;
     if (object.status != ObjectStatus::kOutOfView) {
-      out.push_back({.kind = ObservationKind::kUnseen, .object = object.id, .unseen_status = ObjectStatus::kOutOfView});
+      out.push_back(UnseenAs(object.id, ObjectStatus::kOutOfView));
     }
     return;
   }
   if (++track.missed_in_sight >= config_.disappear_after) {
-    out.push_back({.kind = ObservationKind::kRemove, .object = object.id});
+    out.push_back(About(ObservationKind::kRemove, object.id));
     tracks_.erase(object.id);
   } else if (object.status != ObjectStatus::kOccluded) {
     out.push_back(unseen);
@@ -252,11 +265,14 @@ std::vector<Observation> Objecter3D::Update(const FramePercepts& frame, const Wo
   ObjectId next_id = belief.next_id;
   for (std::size_t i = 0; i < percepts.size(); ++i) {
     if (object_of[i] >= 0 || !Instantiable(percepts[i])) continue;
-    Observation appear{.kind = ObservationKind::kAppear, .properties = PropertiesOf(percepts[i])};
+    Observation appear = About(ObservationKind::kAppear, 0);
+    appear.properties = PropertiesOf(percepts[i]);
     Eigen::Vector3d p_W = percepts[i].p_W;
     p_W.z() = RestingHeight(appear.properties);
     appear.position = ToVec3(p_W);
-    tracks_[next_id++] = Track{.last_p_W = p_W, .last_measured = tick};
+    Track& track = tracks_[next_id++];
+    track.last_p_W = p_W;
+    track.last_measured = tick;
     out.push_back(appear);
   }
   return out;

@@ -142,16 +142,15 @@ FramePercepts Vision::See(const cv::Mat& bgr, const Eigen::Isometry3d& X_WC) {
     // region of that colour, so it does not flicker with one frame's shading.
     const int colour = partly_hidden ? colours_.Classify(region.mean_lab) : colours_.Learn(region.mean_lab);
     const cv::Vec3d named = colour >= 0 ? colours_.models()[colour].mean : region.mean_lab;
-    percepts.objects.push_back({
-        .p_W = on_table->p_WO,
-        .size = on_table->size,
-        .shape = region.shape == sensing::Shape::kRound ? Shape::kBall : Shape::kBlock,
-        .color = NameColour({named[0], named[1], named[2]}),
-        .lab = lab,
-        .partly_hidden = partly_hidden,
-        .visual_id = update.ids[i],
-        .confirmed = objecter_.Find(update.ids[i])->confirmed,
-    });
+    ObjectPercept& percept = percepts.objects.emplace_back();
+    percept.p_W = on_table->p_WO;
+    percept.size = on_table->size;
+    percept.shape = region.shape == sensing::Shape::kRound ? Shape::kBall : Shape::kBlock;
+    percept.color = NameColour({named[0], named[1], named[2]});
+    percept.lab = lab;
+    percept.partly_hidden = partly_hidden;
+    percept.visual_id = update.ids[i];
+    percept.confirmed = objecter_.Find(update.ids[i])->confirmed;
   }
   return percepts;
 }

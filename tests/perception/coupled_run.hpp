@@ -44,7 +44,10 @@ inline CoupledRun RunCoupled(const std::string& scenario, std::uint64_t seed, do
     run.inputs.push_back(source.InputFor(tick, world));
     world.Step(run.inputs.back(), run.events);
     if (tick % sample_period != 0) continue;
-    CoupledSample sample{.tick = tick, .belief = world.Save(), .user_head_truth = truth.user_head()};
+    CoupledSample sample;
+    sample.tick = tick;
+    sample.belief = world.Save();
+    sample.user_head_truth = truth.user_head();
     for (int i = 0; i < truth.object_count(); ++i) sample.truth.push_back(truth.object(i));
     run.samples.push_back(std::move(sample));
   }

@@ -41,7 +41,9 @@ struct Loop {
   std::vector<Event> events;
 
   std::vector<Observation> Frame(std::vector<ObjectPercept> percepts) {
-    FramePercepts frame{.camera = camera, .objects = std::move(percepts)};
+    FramePercepts frame;
+    frame.camera = camera;
+    frame.objects = std::move(percepts);
     const Tick tick = world.tick() + 1;
     TickInput input;
     input.observations = objecter.Update(frame, world.Save(), tick);

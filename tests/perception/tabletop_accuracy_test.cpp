@@ -237,8 +237,9 @@ TEST(TabletopAccuracyTest, HeadMotionIsCompensatedOrIgnoredAsConfigured) {
 TEST(TabletopReplayTest, ThePlantRunningAheadOnItsOwnThreadGivesTheSameInputs) {
   const WorldModel model;
   const auto inputs = [&](bool ahead) {
-    TabletopSource source(MakeTabletopScenario("look_around", 4), 4, model, {},
-                          TabletopOptions{.plant_runs_ahead = ahead});
+    TabletopOptions options;
+    options.plant_runs_ahead = ahead;
+    TabletopSource source(MakeTabletopScenario("look_around", 4), 4, model, {}, options);
     World world(model);
     std::vector<Event> events;
     std::vector<TickInput> all;
