@@ -63,7 +63,8 @@ double RestingHeight(const ObjectProperties& properties) {
 
 Objecter3D::Objecter3D(const WorldModel& model, const Objecter3DConfig& config) : model_(model), config_(config) {}
 
-double Objecter3D::Cost(const ObjectState& object, const ObjectPercept& percept, Tick tick) const {
+double Objecter3D::Cost(const ObjectState& object, const Eigen::Vector3d& lab, const ObjectPercept& percept,
+                        Tick tick) const {
   const Eigen::Vector3d predicted = ToEigen(object.body.position);
   // The tight spread holds only while the object is being measured; one seen only in part,
   // or not at all, may be far from where the model has it.
@@ -73,7 +74,6 @@ double Objecter3D::Cost(const ObjectState& object, const ObjectPercept& percept,
   double position_sd = measured ? config_.track_sd : config_.reidentify_sd;
   // The visible part's centroid lies up to a radius from the object's centre.
   if (percept.partly_hidden) position_sd += BoundingRadius(object.properties);
-  const Eigen::Vector3d lab = LabOfRgb(object.properties.color.rgb);
   const double colour = std::hypot(percept.lab[1] - lab[1], percept.lab[2] - lab[2]) / config_.colour_sd;
   const double position = (percept.p_W - predicted).head<2>().norm() / position_sd;
   double cost = position * position + colour * colour;
@@ -239,10 +239,12 @@ std::vector<Observation> Objecter3D::Update(const FramePercepts& frame, const Wo
     if (object.status != ObjectStatus::kGone) alive.push_back(&object);
   }
   const auto& percepts = frame.objects;
+  std::vector<Eigen::Vector3d> lab_of;  // each object's colour in Lab, once per frame, not per pair
+  for (const ObjectState* object : alive) lab_of.push_back(LabOfRgb(object->properties.color.rgb));
   Eigen::MatrixXd cost(percepts.size(), alive.size());
   for (std::size_t i = 0; i < percepts.size(); ++i) {
     for (std::size_t j = 0; j < alive.size(); ++j) {
-      const double c = Cost(*alive[j], percepts[i], tick);
+      const double c = Cost(*alive[j], lab_of[j], percepts[i], tick);
       cost(i, j) = c <= config_.gate ? c : std::numeric_limits<double>::infinity();
     }
   }

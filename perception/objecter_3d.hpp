@@ -88,7 +88,8 @@ class Objecter3D {
     bool let_go = false;       //!< the hand stopped after a pull; until it leaves the object
   };
 
-  double Cost(const ObjectState& object, const ObjectPercept& percept, Tick tick) const;
+  //! The cost of `percept` being `object`, whose colour is `lab` (8-bit Lab).
+  double Cost(const ObjectState& object, const Eigen::Vector3d& lab, const ObjectPercept& percept, Tick tick) const;
   bool PredictedInSight(const render::Camera& camera, const ObjectState& object) const;
   void Seen(const ObjectState& object, const ObjectPercept& percept, const render::Camera& camera, Tick tick,
             std::vector<Observation>& out);
