@@ -109,16 +109,12 @@ void Objecter3D::Seen(const ObjectState& object, const ObjectPercept& percept, c
     if (UnderHand(camera, object)) {
       CarryWithHand(object, seen);
     } else {
-      track.held = track.let_go = false;
-      track.carried.reset();
-      track.pulled = 0.0;
+      track.grip = {};
     }
     out.push_back(seen);
     return;
   }
-  track.held = track.let_go = false;
-  track.carried.reset();
-  track.pulled = 0.0;
+  track.grip = {};
   Eigen::Vector3d p_W = percept.p_W;
   p_W.z() = RestingHeight(object.properties);
   const Eigen::Vector3d predicted = ToEigen(object.body.position);
@@ -146,9 +142,7 @@ void Objecter3D::Missed(const ObjectState& object, const render::Camera& camera,
     if (CarryWithHand(object, unseen) || object.status != ObjectStatus::kOccluded) out.push_back(unseen);
     return;
   }
-  track.held = track.let_go = false;
-  track.carried.reset();
-  track.pulled = 0.0;
+  track.grip = {};
   if (!PredictedInSight(camera, object)) {
     track.missed_in_sight = 0;
     if (object.status != ObjectStatus::kOutOfView) {
@@ -179,31 +173,29 @@ bool Objecter3D::UnderHand(const render::Camera& camera, const ObjectState& obje
 
 bool Objecter3D::CarryWithHand(const ObjectState& object, Observation& observation) {
   if (!hand_shift_) return false;
-  Track& track = tracks_[object.id];
-  if (track.let_go) return false;
+  Grip& grip = tracks_[object.id].grip;
+  if (grip.let_go) return false;
   const double shift = hand_shift_->norm();
   // A hand sweeping over an object is not holding it: only one that came to rest on it is.
-  if (!track.held) {
-    track.held = shift <= config_.hand_still_distance;
+  if (!grip.held) {
+    grip.held = shift <= config_.hand_still_distance;
     return false;
   }
   if (shift <= config_.still_distance) {
     // A hand that stops after a pull lets go: what it does next (lifting off, which the
     // image cannot tell from a push away) leaves the object where it stopped.
-    track.let_go = track.pulled >= config_.min_pull;
-    track.held = !track.let_go;
-    track.carried.reset();
-    track.pulled = 0.0;
+    const bool let_go = grip.pulled >= config_.min_pull;
+    grip = {.held = !let_go, .carried = std::nullopt, .pulled = 0.0, .let_go = let_go};
     if (ToEigen(object.body.linear_velocity).norm() <= kVelocityTolerance) return false;
     observation.velocity = Vec3{};  // the hand stopped, and the object with it
     return true;
   }
   // From where the last carry put it: the model has since moved it on by that carry's
   // velocity, which would count the hand's motion twice.
-  Eigen::Vector3d p_W = (track.carried ? *track.carried : ToEigen(object.body.position)) + *hand_shift_;
+  Eigen::Vector3d p_W = (grip.carried ? *grip.carried : ToEigen(object.body.position)) + *hand_shift_;
   p_W.z() = RestingHeight(object.properties);
-  track.carried = p_W;
-  track.pulled += shift;
+  grip.carried = p_W;
+  grip.pulled += shift;
   observation.position = ToVec3(p_W);
   observation.velocity = ToVec3(*hand_shift_ / hand_elapsed_);
   return true;

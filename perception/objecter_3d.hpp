@@ -78,15 +78,20 @@ class Objecter3D {
   const Objecter3DConfig& config() const { return config_; }
 
  private:
+  //! The user's hand on an object, as far as the images tell.
+  struct Grip {
+    bool held = false;                       //!< under the hand, which came to rest on it
+    std::optional<Eigen::Vector3d> carried;  //!< where the hand's last shift put it
+    double pulled = 0.0;                     //!< how far the hand has carried it since it rested, metres
+    bool let_go = false;                     //!< the hand stopped after a pull; until it leaves the object
+  };
   struct Track {
     Eigen::Vector3d last_p_W;  //!< last measured centre
     Tick last_measured = -1;   //!< tick of that measurement
     int missed_in_sight = 0;   //!< frames in a row predicted in sight and not seen
-    bool held = false;         //!< under the user's hand, which came to rest on it
-    std::optional<Eigen::Vector3d> carried;  //!< where the hand's last shift put it
-    double pulled = 0.0;       //!< how far the hand has carried it since it last rested, metres
-    bool let_go = false;       //!< the hand stopped after a pull; until it leaves the object
+    Grip grip;
   };
+
 
   //! The cost of `percept` being `object`, whose colour is `lab` (8-bit Lab).
   double Cost(const ObjectState& object, const Eigen::Vector3d& lab, const ObjectPercept& percept, Tick tick) const;
