@@ -170,7 +170,10 @@ class CliIngestServeTest : public ::testing::Test {
 
   static std::string Csv(const std::array<double, kArmJoints>& values) {
     std::string text;
-    for (double v : values) text += (text.empty() ? "" : ",") + json(v).dump();
+    for (double v : values) {
+      if (!text.empty()) text += ',';
+      text += json(v).dump();
+    }
     return text;
   }
 
