@@ -88,17 +88,18 @@ TEST_F(CliDemoTest, TheDefaultRunsTheTabletopAndTheModelLearnsItsObjectsThroughT
   // look_around's yellow block is in the camera's view from the start; perception confirms
   // it after five frames, so by 1 s of episode time the model holds it (the other two tokens
   // come into view when the head turns).
-  std::optional<json> objects;
+  // Asked at t=1.0 once recorded, whenever the poll gets there: the episode is deterministic.
   ASSERT_TRUE(PollUntil(milliseconds(10000), [&] {
-    const auto reply = testing::HttpGet(port_, "/v1/objects?t=latest");
-    if (!reply || reply->status != 200) return false;
-    objects = JsonOf(*reply);
-    return (*objects)["t"].get<double>() >= 1.0;
+    const std::optional<json> health = Health();
+    return health && (*health)["t_latest"].get<double>() >= 1.0;
   }));
-  ASSERT_EQ((*objects)["objects"].size(), 1u) << objects->dump();
-  EXPECT_EQ((*objects)["objects"][0]["shape"], "block");
-  EXPECT_EQ((*objects)["objects"][0]["color"]["name"], "yellow");
-  EXPECT_EQ((*objects)["objects"][0]["status"], "visible");
+  const auto reply = testing::HttpGet(port_, "/v1/objects?t=1.0");
+  ASSERT_TRUE(reply && reply->status == 200);
+  const json objects = JsonOf(*reply);
+  ASSERT_EQ(objects["objects"].size(), 1u) << objects.dump();
+  EXPECT_EQ(objects["objects"][0]["shape"], "block");
+  EXPECT_EQ(objects["objects"][0]["color"]["name"], "yellow");
+  EXPECT_EQ(objects["objects"][0]["status"], "visible");
   demo_->Signal(SIGINT);
   EXPECT_EQ(demo_->Wait(kExitTimeout).code, 0);
   EXPECT_EQ(OpenReader(db_.path())->meta().scenario, "look_around");
