@@ -19,10 +19,6 @@ bool Cut(const cv::Rect& box, const render::Intrinsics& k, Side side) {
   return true;
 }
 
-bool AnyCut(const cv::Rect& box, const render::Intrinsics& k) {
-  return Cut(box, k, kTop) || Cut(box, k, kBottom) || Cut(box, k, kLeft) || Cut(box, k, kRight);
-}
-
 std::optional<Eigen::Vector3d> SideOnPlane(const HandSighting& s, Side side) {
   const cv::Rect& b = s.hand.box;
   const double mid_u = b.x + (b.width - 1) / 2.0, mid_v = b.y + (b.height - 1) / 2.0;
@@ -40,7 +36,7 @@ Eigen::Vector3d Flat(Eigen::Vector3d v) {
 
 std::optional<Eigen::Vector3d> HandShift(const HandSighting& before, const HandSighting& now) {
   const auto& k = now.camera.intrinsics;
-  if (!AnyCut(before.hand.box, k) && !AnyCut(now.hand.box, k)) return Flat(now.hand.p_W - before.hand.p_W);
+  if (!TouchesImageBorder(before.hand.box, k) && !TouchesImageBorder(now.hand.box, k)) return Flat(now.hand.p_W - before.hand.p_W);
   // The side opposite a cut one is the informative one, so sides are tried in opposite pairs.
   for (const Side side : std::array{kBottom, kTop, kRight, kLeft}) {
     if (Cut(before.hand.box, k, side) || Cut(now.hand.box, k, side)) continue;

@@ -158,14 +158,9 @@ void Objecter3D::Missed(const ObjectState& object, const render::Camera& camera,
   }
 }
 
-std::optional<Eigen::Vector2d> Objecter3D::PixelOf(const render::Camera& camera, const ObjectState& object) const {
-  const auto uv = render::Project(camera, ToEigen(object.body.position));
-  return uv ? std::optional<Eigen::Vector2d>(*uv) : std::nullopt;
-}
-
 bool Objecter3D::UnderHand(const render::Camera& camera, const ObjectState& object) const {
   if (!hand_box_) return false;
-  const auto uv = PixelOf(camera, object);
+  const auto uv = render::Project(camera, ToEigen(object.body.position));
   if (!uv) return false;
   const cv::Rect& box = *hand_box_;
   return uv->x() >= box.x && uv->y() >= box.y && uv->x() < box.x + box.width && uv->y() < box.y + box.height;

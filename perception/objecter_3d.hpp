@@ -100,7 +100,6 @@ class Objecter3D {
             std::vector<Observation>& out);
   void Missed(const ObjectState& object, const render::Camera& camera, std::vector<Observation>& out);
   bool Instantiable(const ObjectPercept& percept) const;
-  std::optional<Eigen::Vector2d> PixelOf(const render::Camera& camera, const ObjectState& object) const;
   //! Whether the object's centre lies, in the image, within the user's hand.
   bool UnderHand(const render::Camera& camera, const ObjectState& object) const;
   //! Moves the observation's object with the hand that holds it (by the hand's shift since the

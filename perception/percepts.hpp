@@ -13,6 +13,12 @@
 
 namespace simrip {
 
+//! Whether an image box reaches the border of a frame of these intrinsics, so the border may
+//! have cut what it bounds.
+inline bool TouchesImageBorder(const cv::Rect& box, const render::Intrinsics& k) {
+  return box.x <= 0 || box.y <= 0 || box.x + box.width >= k.width || box.y + box.height >= k.height;
+}
+
 //! One region of the frame, projected onto the table.
 struct ObjectPercept {
   Eigen::Vector3d p_W;      //!< the object's centre on the table plane

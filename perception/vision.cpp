@@ -19,10 +19,6 @@ namespace {
 //! mask's outline by about half its 5-pixel side).
 constexpr int kSkinReach = 4;
 
-bool TouchesBorder(const cv::Rect& box, const render::Intrinsics& k) {
-  return box.x <= 0 || box.y <= 0 || box.x + box.width >= k.width || box.y + box.height >= k.height;
-}
-
 //! Sets the region's pixels in `mask`.
 void Paint(const cv::Mat& labels, const sensing::Region& region, cv::Mat& mask) {
   for (int row = region.box.y; row < region.box.y + region.box.height; ++row) {
@@ -136,7 +132,7 @@ FramePercepts Vision::See(const cv::Mat& bgr, const Eigen::Isometry3d& X_WC) {
     const auto on_table = sensing::ProjectToTable(region, intrinsics_, X_WC);
     if (!on_table) continue;
     const Eigen::Vector3d lab(region.mean_lab[0], region.mean_lab[1], region.mean_lab[2]);
-    const bool partly_hidden = TouchesBorder(region.region.box, intrinsics_) ||
+    const bool partly_hidden = TouchesImageBorder(region.region.box, intrinsics_) ||
                                (any_skin_ && TouchesMask(labels_, region.region, near_skin_));
     // Whole regions teach the colour models; the name comes from the model's mean over every
     // region of that colour, so it does not flicker with one frame's shading.
