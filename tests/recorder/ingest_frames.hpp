@@ -1,6 +1,6 @@
 // SimRip tests — a real robot's input made from the simulated tabletop: the head camera's
-// frames with the joint angles, forces and gripper sensed when each was taken, captured the
-// way recorder/tabletop_source.cpp captures them (a frame before the plant steps into its tick),
+// frames with the joint angles, forces and gripper sensed when each was taken, captured by the
+// plant feed recorder/tabletop_source.cpp runs (a frame before the plant steps into its tick),
 // so ingesting them must reproduce the TabletopSource path. Only tests read the plant's truth.
 #pragma once
 
@@ -12,6 +12,7 @@
 
 #include "plant/head_camera.hpp"
 #include "plant/scenarios/tabletop_scenarios.hpp"
+#include "recorder/plant_feed.hpp"
 #include "recorder/tabletop_source.hpp"
 
 namespace simrip::testing {
@@ -38,16 +39,18 @@ inline PlantFrames CapturePlantFrames(const std::string& scenario, std::uint64_t
   auto tabletop = MakeTabletopScenario(scenario, seed);
   const ArmModel& arm = tabletop->plant().config().arm;
   HeadCamera camera({}, arm, seed);
-  const std::int64_t steps_per_tick = model.dt / kControlPeriod;
   PlantFrames out;
-  for (Tick tick = 1; tick <= ticks; ++tick) {
-    if (camera.Due(tabletop->step_count())) {
-      CameraFrame frame = camera.Capture(tabletop->plant(), tabletop->step_count());
+  {
+    // The very plant side a TabletopSource runs, kept in step.
+    PlantFeed feed(*tabletop, camera, nullptr, model.dt / kControlPeriod, false);
+    for (Tick tick = 1; tick <= ticks; ++tick) {
+      PlantTick plant = feed.Next();
+      if (!plant.frame) continue;
       PlantFrame captured;
-      captured.t = frame.t;
+      captured.t = plant.frame->t;
       captured.tick = tick;
-      captured.bgr = std::move(frame.image);
-      const Proprioception& sensed = tabletop->sensors();
+      captured.bgr = std::move(plant.frame->image);
+      const Proprioception& sensed = plant.at_frame;
       for (int i = 0; i < kArmJoints; ++i) {
         captured.joints[i] = sensed.joint_angles[i];
         captured.forces[i] = sensed.joint_torques[i];
@@ -55,7 +58,6 @@ inline PlantFrames CapturePlantFrames(const std::string& scenario, std::uint64_t
       captured.gripper = 1.0 - sensed.gripper_opening / arm.gripper.max_opening;
       out.frames.push_back(std::move(captured));
     }
-    for (std::int64_t i = 0; i < steps_per_tick; ++i) tabletop->Step();
   }
   const PlantTruth truth(tabletop->plant());
   const render::Camera lens{camera.intrinsics(), truth.camera_pose()};
