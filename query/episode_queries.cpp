@@ -187,4 +187,39 @@ QueryResult<std::vector<TrackSample>> EpisodeQueries::Track(ObjectId id, TimeSpe
   });
 }
 
+QueryResult<std::vector<EventAtTime>> EpisodeQueries::Events(TimeSpec from, TimeSpec to,
+                                                             std::optional<EventType> type,
+                                                             std::optional<ObjectId> object) const {
+  return Guarded([&]() -> QueryResult<std::vector<EventAtTime>> {
+    Lease lease = Borrow();
+    EpisodeReader& reader = lease->reader();
+    const Tick latest = reader.LatestTick();
+    const auto first = clock_.Resolve(from, latest);
+    if (!first) return std::unexpected(first.error());
+    const auto last = clock_.Resolve(to, latest);
+    if (!last) return std::unexpected(last.error());
+    if (*first > *last) return std::unexpected(Error(QueryError::Code::kBadRequest, "from must not be after to"));
+    if (object && !reader.Object(*object)) return std::unexpected(UnknownObject(*object));
+    const std::vector<Event> events = reader.Events(*first, *last, type, object);
+    if (events.size() > kMaxEvents) {
+      return std::unexpected(Error(QueryError::Code::kBadRequest,
+                                   std::to_string(events.size()) + " events match, more than the limit of " +
+                                       std::to_string(kMaxEvents) + "; narrow from..to or filter by type or object"));
+    }
+    std::vector<EventAtTime> answer;
+    answer.reserve(events.size());
+    for (const Event& event : events) answer.push_back({clock_.SecondsOf(event.tick), event});
+    return answer;
+  });
+}
+
+QueryResult<StateAtTime> EpisodeQueries::StateAt(TimeSpec t) const {
+  return Guarded([&]() -> QueryResult<StateAtTime> {
+    Lease lease = Borrow();
+    const auto tick = clock_.Resolve(t, lease->reader().LatestTick());
+    if (!tick) return std::unexpected(tick.error());
+    return StateAtTime{*tick, clock_.SecondsOf(*tick), lease->StateAt(*tick)};
+  });
+}
+
 }  // namespace simrip

@@ -27,6 +27,10 @@ class EpisodeQueries final : public QueryService {
   QueryResult<ObjectAtTime> ObjectAt(ObjectId id, TimeSpec t) const override;
   QueryResult<std::vector<TrackSample>> Track(ObjectId id, TimeSpec from, TimeSpec to,
                                               double step) const override;
+  QueryResult<std::vector<EventAtTime>> Events(TimeSpec from, TimeSpec to, std::optional<EventType> type,
+                                               std::optional<ObjectId> object) const override;
+  QueryResult<StateAtTime> StateAt(TimeSpec t) const override;
+  const WorldModel& Model() const override { return model_; }
 
   //! How many ticks one track request may re-simulate off the track grid, past which it gets a
   //! clear bad_request.

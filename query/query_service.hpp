@@ -7,8 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "world/event.hpp"
 #include "world/tick_input.hpp"
 #include "world/types.hpp"
+#include "world/world_model.hpp"
+#include "world/world_state.hpp"
 
 namespace simrip {
 
@@ -73,6 +76,19 @@ struct TrackSample {
   ObjectStatus status = ObjectStatus::kVisible;
 };
 
+//! One event with its time.
+struct EventAtTime {
+  double t = 0.0;
+  Event event;  //!< event.tick is the tick
+};
+
+//! The full state of the mental model at a tick: what renders and what-if simulations start from.
+struct StateAtTime {
+  Tick tick = 0;
+  double t = 0.0;
+  WorldState state;
+};
+
 //! What /v1/health and bookkeeping need: cheap enough to ask on every request.
 struct EpisodeStatus {
   std::string id;
@@ -96,6 +112,8 @@ struct EpisodeInfo {
 
 //! A track longer than this is refused with bad_request, so one request cannot build a huge answer.
 inline constexpr std::size_t kMaxTrackSamples = 100'000;
+//! An events answer longer than this is refused with bad_request: narrow from..to or filter.
+inline constexpr std::size_t kMaxEvents = 100'000;
 
 //! Answers from a stored episode. Implementations are thread-safe and never touch a live world.
 class QueryService {
@@ -110,6 +128,15 @@ class QueryService {
   //! had not yet appeared (those ticks are skipped) or was gone.
   virtual QueryResult<std::vector<TrackSample>> Track(ObjectId id, TimeSpec from, TimeSpec to,
                                                       double step) const = 0;
+  //! Events with from <= tick <= to, oldest first; `object` matches either partner of a
+  //! collision. More than kMaxEvents is a bad_request.
+  virtual QueryResult<std::vector<EventAtTime>> Events(TimeSpec from, TimeSpec to,
+                                                       std::optional<EventType> type,
+                                                       std::optional<ObjectId> object) const = 0;
+  //! The exact state at t, as a restored world would hold it.
+  virtual QueryResult<StateAtTime> StateAt(TimeSpec t) const = 0;
+  //! The world description the episode was recorded with (constant for its life).
+  virtual const WorldModel& Model() const = 0;
 };
 
 }  // namespace simrip

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "server/endpoint_support.hpp"
 #include "server/errors.hpp"
 #include "server/json_body.hpp"
 #include "server/json_views.hpp"
@@ -19,21 +20,6 @@
 
 namespace simrip {
 namespace {
-
-Response BadRequest(std::string message) {
-  return ErrorResponse(400, "bad_request", message);
-}
-
-//! Object ids are canonical "o7": "o07" would name the same object twice, so it is refused.
-QueryResult<ObjectId> ParseId(const std::string& text) {
-  const std::optional<ObjectId> id = ParseObjectId(text);
-  if (!id || FormatObjectId(*id) != text) {
-    return std::unexpected(QueryError{
-        QueryError::Code::kUnknownObject,
-        "'" + text.substr(0, 40) + "' is not an object id; ids look like o7 (see /v1/objects)"});
-  }
-  return *id;
-}
 
 //! The parameters each endpoint takes; anything else is refused, so a typo ("tt=5") does
 //! not silently mean "latest".
@@ -49,23 +35,6 @@ std::vector<std::string_view> AllowedParams(Endpoint endpoint) {
     case Endpoint::kOpenApi: return {};
   }
   return {};
-}
-
-std::optional<Response> CheckParams(const QueryParams& params, std::string_view path,
-                                    const std::vector<std::string_view>& allowed) {
-  const std::optional<std::string> unknown = params.FirstUnknown(allowed);
-  if (!unknown) return std::nullopt;
-  std::string takes;
-  for (std::string_view name : allowed) takes += (takes.empty() ? "" : ", ") + std::string(name);
-  return BadRequest("unknown parameter '" + unknown->substr(0, 40) + "' for " +
-                    std::string(path) + "; it takes " +
-                    (takes.empty() ? std::string("no parameters") : takes));
-}
-
-template <typename T, typename Encode>
-Response Answer(const QueryResult<T>& result, Encode encode) {
-  if (!result) return ErrorResponse(result.error());
-  return JsonResponse(200, encode(*result));
 }
 
 Response Health(const QueryService& service, const HandlerOptions& options) {

@@ -4,9 +4,10 @@
 
 namespace simrip {
 namespace {
-constexpr std::array<std::string_view, 9> kNames = {
+constexpr std::array<std::string_view, 13> kNames = {
     "appeared",       "entered_view",   "left_view", "occluded",  "disappeared",
-    "started_moving", "stopped_moving", "collided",  "user_moved"};
+    "started_moving", "stopped_moving", "collided",  "user_moved", "grasped",
+    "released",       "touched",        "weighed"};
 }  // namespace
 
 std::string_view EventTypeName(EventType type) { return kNames.at(static_cast<std::size_t>(type)); }

@@ -18,6 +18,11 @@ enum class EventType : std::uint8_t {
   kStoppedMoving = 6,
   kCollided = 7,
   kUserMoved = 8,
+  // What the robot did to an object, from its own procedures (proprioception, not vision).
+  kGrasped = 9,
+  kReleased = 10,
+  kTouched = 11,
+  kWeighed = 12,
 };
 
 struct Event {

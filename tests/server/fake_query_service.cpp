@@ -11,6 +11,23 @@ namespace {
 constexpr double kDt = 0.01;
 constexpr Tick kO2FirstTick = 200;
 
+const std::vector<Event>& FakeEvents() {
+  static const std::vector<Event> events = {{0, EventType::kAppeared, 1, 0},
+                                            {200, EventType::kAppeared, 2, 0},
+                                            {250, EventType::kLeftView, 2, 0},
+                                            {500, EventType::kCollided, 1, 2},
+                                            {700, EventType::kUserMoved, 0, 0}};
+  return events;
+}
+
+RobotReading FakeReading() {
+  RobotReading reading;
+  reading.joints = {0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 0.6f, 0.7f};
+  reading.forces = {1.5f, 0.0f, -2.25f, 0.0f, 0.0f, 0.0f, 0.1f};
+  reading.gripper = 0.3f;
+  return reading;
+}
+
 QueryError Error(QueryError::Code code, std::string message) { return {code, std::move(message)}; }
 
 }  // namespace
@@ -96,9 +113,7 @@ QueryResult<WorldView> FakeQueryService::WorldAt(TimeSpec t) const {
   }
   if (with_robot) {
     RobotView robot;
-    robot.reading.joints = {0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 0.6f, 0.7f};
-    robot.reading.forces = {1.5f, 0.0f, -2.25f, 0.0f, 0.0f, 0.0f, 0.1f};
-    robot.reading.gripper = 0.3f;
+    robot.reading = FakeReading();
     robot.head_position = {-0.4, 0.0, 0.5};
     robot.head_quaternion = {0.5, 0.5, -0.5, 0.5};
     world.robot = robot;
@@ -142,6 +157,58 @@ QueryResult<std::vector<TrackSample>> FakeQueryService::Track(ObjectId id, TimeS
     }
   }
   return samples;
+}
+
+QueryResult<std::vector<EventAtTime>> FakeQueryService::Events(TimeSpec from, TimeSpec to,
+                                                               std::optional<EventType> type,
+                                                               std::optional<ObjectId> object) const {
+  if (auto error = Check({.method = "Events", .id = object.value_or(0), .t = from, .to = to})) {
+    return std::unexpected(*error);
+  }
+  if (object && *object != 1 && *object != 2) {
+    return std::unexpected(Error(QueryError::Code::kUnknownObject, "no such object"));
+  }
+  const QueryResult<Tick> first = Resolve(from);
+  if (!first) return std::unexpected(first.error());
+  const QueryResult<Tick> last = Resolve(to);
+  if (!last) return std::unexpected(last.error());
+  std::vector<EventAtTime> events;
+  for (const Event& event : FakeEvents()) {
+    if (event.tick < *first || event.tick > *last) continue;
+    if (type && event.type != *type) continue;
+    if (object && event.object != *object && event.other != *object) continue;
+    events.push_back({static_cast<double>(event.tick) * kDt, event});
+  }
+  return events;
+}
+
+QueryResult<StateAtTime> FakeQueryService::StateAt(TimeSpec t) const {
+  if (auto error = Check({.method = "StateAt", .t = t})) return std::unexpected(*error);
+  const QueryResult<Tick> tick = Resolve(t);
+  if (!tick) return std::unexpected(tick.error());
+  StateAtTime answer{*tick, static_cast<double>(*tick) * kDt, {}};
+  WorldState& state = answer.state;
+  state.tick = *tick;
+  state.next_id = 3;
+  for (ObjectId id : {1u, 2u}) {
+    const std::optional<ObjectView> view = ObjectAtTick(id, *tick);
+    if (!view) continue;
+    ObjectState object;
+    object.id = id;
+    object.properties = view->properties;
+    object.status = view->status;
+    object.first_seen = id == 1 ? 0 : kO2FirstTick;
+    object.last_seen = static_cast<Tick>(std::llround(view->last_seen / kDt));
+    object.body.position = view->position;
+    object.body.linear_velocity = view->velocity;
+    object.body.rotation = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0};
+    state.objects.push_back(object);
+  }
+  if (with_robot) {
+    state.robot = FakeReading();
+    state.user_head = Vec3{0.6, 0.0, 0.4};
+  }
+  return answer;
 }
 
 std::vector<FakeQueryService::Call> FakeQueryService::Calls() const {

@@ -1,0 +1,39 @@
+// SimRip — what every endpoint's answering code shares: refusing unknown parameters, parsing
+// object ids and times, and turning a query result into a response.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+#include "query/query_service.hpp"
+#include "server/errors.hpp"
+#include "server/http_message.hpp"
+#include "server/json_body.hpp"
+#include "server/query_string.hpp"
+
+namespace simrip {
+
+//! A 400 bad_request with `message`.
+Response BadRequest(std::string_view message);
+
+//! Refuses a parameter not in `allowed`, naming what `what` ("GET /v1/events") takes, so a
+//! typo ("tt=5") does not silently mean "latest".
+std::optional<Response> CheckParams(const QueryParams& params, std::string_view what,
+                                    std::span<const std::string_view> allowed);
+
+//! Object ids are canonical "o7": "o07" would name the same object twice, so it is refused
+//! (unknown_object, with a hint).
+QueryResult<ObjectId> ParseId(const std::string& text);
+
+//! A successful result encoded as a 200 JSON body, or its error.
+template <typename T, typename Encode>
+Response Answer(const QueryResult<T>& result, Encode encode) {
+  if (!result) return ErrorResponse(result.error());
+  return JsonResponse(200, encode(*result));
+}
+
+}  // namespace simrip
