@@ -3,5 +3,9 @@ add_library(simrip_query
   object_views.cpp
   state_reconstructor.cpp
   episode_queries.cpp
+  viewer.cpp
+  relations.cpp
+  mental_scene.cpp
+  what_if.cpp
 )
-target_link_libraries(simrip_query PUBLIC simrip_world simrip_schema)
+target_link_libraries(simrip_query PUBLIC simrip_world simrip_schema simrip_render simrip_robot opencv_imgcodecs)

@@ -8,12 +8,18 @@ configure_file(openapi.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/openapi.cpp @ONLY)
 
 add_library(simrip_server
   endpoint_support.cpp
+  endpoint_events.cpp
+  endpoint_relations.cpp
+  endpoint_render.cpp
+  endpoint_simulate.cpp
+  endpoint_commands.cpp
   errors.cpp
   handler.cpp
   http_server.cpp
   http_session.cpp
   json_body.cpp
   json_views.cpp
+  live_session.cpp
   listener.cpp
   query_string.cpp
   router.cpp

@@ -3,4 +3,9 @@ simrip_test(simrip_query_tests
   episode_clock_test.cpp
   state_reconstructor_test.cpp
   episode_queries_test.cpp
+  viewer_test.cpp
+  relations_test.cpp
+  relations_truth_test.cpp
+  mental_scene_test.cpp
+  what_if_test.cpp
 )

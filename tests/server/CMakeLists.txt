@@ -3,6 +3,12 @@ set(SIMRIP_TEST_LIBS simrip_server)
 simrip_test(simrip_server_tests
   fake_query_service.cpp
   errors_test.cpp
+  endpoint_events_test.cpp
+  endpoint_relations_test.cpp
+  endpoint_render_test.cpp
+  endpoint_simulate_test.cpp
+  endpoint_commands_test.cpp
+  live_session_test.cpp
   handler_test.cpp
   http_server_test.cpp
   json_views_test.cpp

@@ -1,0 +1,1 @@
+// SimRip — placeholder; filled in by the work on issue 5.
