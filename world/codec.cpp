@@ -6,8 +6,9 @@ namespace simrip {
 namespace {
 
 // Bumped whenever a layout below changes; decoders refuse other versions.
-constexpr std::uint8_t kStateFormat = 2;
-constexpr std::uint8_t kInputFormat = 2;  //!< 2: kUnseen carries an inferred position and velocity
+constexpr std::uint8_t kStateFormat = 3;  //!< 3: objects carry the weight the robot measured
+//! 2: kUnseen carries an inferred position and velocity; 3: the robot's acts
+constexpr std::uint8_t kInputFormat = 3;
 constexpr std::uint8_t kModelFormat = 2;
 
 template <typename T>
@@ -75,6 +76,7 @@ Bytes EncodeState(const WorldState& state) {
     out.Put<std::uint8_t>(object.asleep);
     out.Put(object.rest_ticks);
     out.Put(object.body);
+    PutOptional(out, object.weight);
   }
   PutOptional(out, state.robot);
   PutOptional(out, state.user_head);
@@ -108,6 +110,7 @@ std::expected<WorldState, std::string> DecodeState(std::span<const std::uint8_t>
     object.asleep = in.Get<std::uint8_t>() != 0;
     object.rest_ticks = in.Get<std::int32_t>();
     object.body = in.Get<BodyState>();
+    object.weight = GetOptional<double>(in);
   }
   state.robot = GetOptional<RobotReading>(in);
   state.user_head = GetOptional<Vec3>(in);
@@ -152,6 +155,13 @@ Bytes EncodeInput(const TickInput& input) {
         break;
     }
   }
+  // Field by field, as the observations are: a struct's padding bytes are not data.
+  out.Put(static_cast<std::uint32_t>(input.acts.size()));
+  for (const RobotAct& act : input.acts) {
+    out.Put(act.kind);
+    out.Put(act.object);
+    out.Put(act.value);
+  }
   return bytes;
 }
 
@@ -190,6 +200,14 @@ std::expected<TickInput, std::string> DecodeInput(std::span<const std::uint8_t> 
       default:
         return std::unexpected("unknown observation kind");
     }
+  }
+  const std::uint32_t acts = in.GetCount(sizeof(RobotActKind) + sizeof(ObjectId) + sizeof(double));
+  input.acts.resize(acts);
+  for (RobotAct& act : input.acts) {
+    act.kind = in.Get<RobotActKind>();
+    if (act.kind > RobotActKind::kWeighed) return std::unexpected("unknown robot act kind");
+    act.object = in.Get<ObjectId>();
+    act.value = in.Get<double>();
   }
   return Finish(in, std::move(input), "tick input");
 }

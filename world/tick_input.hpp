@@ -37,11 +37,23 @@ struct Observation {
   bool operator==(const Observation&) const = default;
 };
 
+//! What the robot did to an object, as its own procedures report it when they finish: the
+//! robot knows it touched or weighed something from proprioception, not from vision.
+enum class RobotActKind : std::uint8_t { kTouched = 0, kGrasped = 1, kReleased = 2, kWeighed = 3 };
+
+struct RobotAct {
+  RobotActKind kind = RobotActKind::kTouched;
+  ObjectId object = 0;
+  double value = 0.0;  //!< kWeighed: the load the procedure measured, kg; else 0
+  bool operator==(const RobotAct&) const = default;
+};
+
 //! Everything that drives one step. Absent parts mean "no new reading": the world holds the last.
 struct TickInput {
   std::optional<RobotReading> robot;
   std::optional<Vec3> user_head;
   std::vector<Observation> observations;
+  std::vector<RobotAct> acts;  //!< procedures that finished during this tick
   bool operator==(const TickInput&) const = default;
 };
 

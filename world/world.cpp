@@ -216,6 +216,24 @@ struct World::Impl {
     }
   }
 
+  //! Notes what a robot procedure did to an object. An act on an object the model has lost
+  //! or never had is ignored, as an observation of one is.
+  void Apply(const RobotAct& act, Tick tick, std::vector<Event>& events) {
+    TrackedObject* object = Find(act.object);
+    if (object == nullptr || object->body == nullptr) return;
+    EventType type = EventType::kTouched;
+    switch (act.kind) {
+      case RobotActKind::kTouched: type = EventType::kTouched; break;
+      case RobotActKind::kGrasped: type = EventType::kGrasped; break;
+      case RobotActKind::kReleased: type = EventType::kReleased; break;
+      case RobotActKind::kWeighed:
+        type = EventType::kWeighed;
+        object->state.weight = act.value;
+        break;
+    }
+    events.push_back({tick, type, act.object, 0});
+  }
+
   //! Sets the position and velocity an observation gives; one that gives neither leaves a
   //! resting object asleep.
   void Correct(TrackedObject& object, const Observation& o) {
@@ -264,6 +282,7 @@ struct World::Impl {
     if (input.user_head) scalars.user_head = input.user_head;
     if (scalars.user_head) PoseUser(user_before, *scalars.user_head, tick, events);
     for (const Observation& o : input.observations) Apply(o, tick, events);
+    for (const RobotAct& act : input.acts) Apply(act, tick, events);
 
     ContactPass contacts(world, space, contact_group, model);
     contacts.Run();

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -31,6 +32,7 @@ struct ObjectState {
   bool asleep = false;  //!< left out of the solver until touched or observed
   std::int32_t rest_ticks = 0;  //!< consecutive ticks below the sleep thresholds
   BodyState body;       //!< frozen at removal for gone objects
+  std::optional<double> weight;  //!< kg, as the robot last weighed it; unknown until then
   bool operator==(const ObjectState&) const = default;
 };
 

@@ -36,9 +36,29 @@ TEST(CodecTest, InputRoundTripsEveryObservationKind) {
   remove.kind = ObservationKind::kRemove;
   remove.object = 6;
   input.observations = {appear, update, unseen, remove};
+  input.acts = {{RobotActKind::kWeighed, 4, 0.1875}, {RobotActKind::kReleased, 4, 0.0}};
   const auto decoded = DecodeInput(EncodeInput(input));
   ASSERT_TRUE(decoded.has_value()) << decoded.error();
   EXPECT_EQ(*decoded, input);
+}
+
+TEST(CodecTest, AWeighedObjectsWeightRoundTrips) {
+  const auto run = testing::RunScenario("reference", 3, 20);
+  WorldState state = DecodeState(run.states.back()).value();
+  ASSERT_GE(state.objects.size(), 2u);
+  state.objects[1].weight = 0.2125;
+  const auto decoded = DecodeState(EncodeState(state));
+  ASSERT_TRUE(decoded.has_value()) << decoded.error();
+  EXPECT_EQ(*decoded, state);
+  EXPECT_FALSE(decoded->objects[0].weight.has_value());
+}
+
+TEST(CodecTest, AnUnknownRobotActIsRejected) {
+  TickInput input;
+  input.acts = {{RobotActKind::kTouched, 1, 0.0}};
+  Bytes bytes = EncodeInput(input);
+  bytes[bytes.size() - 1 - sizeof(double) - sizeof(ObjectId)] = 7;  // the act's kind
+  EXPECT_FALSE(DecodeInput(bytes).has_value());
 }
 
 TEST(CodecTest, ModelRoundTrips) {

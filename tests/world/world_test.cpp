@@ -114,6 +114,48 @@ TEST(WorldTest, RemovedObjectsAreGoneButRemembered) {
   EXPECT_EQ(OfType(events, EventType::kDisappeared).size(), 1u);
 }
 
+TEST(WorldTest, TheRobotsActsBecomeEventsAndAWeighingStaysWithTheObject) {
+  World world{WorldModel{}};
+  std::vector<Event> events;
+  TickInput appear;
+  Observation block;
+  block.kind = ObservationKind::kAppear;
+  block.properties = {Shape::kBlock, 0.0, {0.05, 0.05, 0.05}, {"blue", {40, 60, 220}}, 0.1};
+  block.position = Vec3{-0.15, 0.12, 0.025};
+  Observation other = block;
+  other.position = Vec3{-0.15, -0.12, 0.025};
+  appear.observations = {block, other};
+  world.Step(appear, events);
+  EXPECT_FALSE(world.Save().objects[0].weight.has_value());
+
+  TickInput acted;
+  acted.acts = {{RobotActKind::kTouched, 2, 0.0},
+                {RobotActKind::kGrasped, 1, 0.0},
+                {RobotActKind::kReleased, 1, 0.0},
+                {RobotActKind::kWeighed, 1, 0.193},
+                {RobotActKind::kTouched, 9, 0.0}};  // an object the model never had: ignored
+  world.Step(acted, events);
+  world.Step(TickInput{}, events);
+
+  const std::vector<Event> expected{{2, EventType::kTouched, 2, 0},
+                                    {2, EventType::kGrasped, 1, 0},
+                                    {2, EventType::kReleased, 1, 0},
+                                    {2, EventType::kWeighed, 1, 0}};
+  std::vector<Event> robot_events;
+  std::copy_if(events.begin(), events.end(), std::back_inserter(robot_events), [](const Event& e) {
+    return e.type >= EventType::kGrasped && e.type <= EventType::kWeighed;
+  });
+  EXPECT_EQ(robot_events, expected);
+  const WorldState state = world.Save();
+  ASSERT_TRUE(state.objects[0].weight.has_value());
+  EXPECT_EQ(*state.objects[0].weight, 0.193);
+  EXPECT_FALSE(state.objects[1].weight.has_value());
+  // The weight is state: a world restored from the snapshot carries it on.
+  World restored(WorldModel{}, state);
+  restored.Step(TickInput{}, events);
+  EXPECT_EQ(restored.Save().objects[0].weight, 0.193);
+}
+
 TEST(WorldTest, TheUserMovingIsNoticed) {
   const WorldModel model;
   const auto run = testing::RunScenario("reference", 1, 6100, model);
