@@ -1,1 +1,47 @@
-// SimRip — placeholder; filled in by the work on issue 5.
+// SimRip — GET /v1/events.
+#include "server/endpoint_events.hpp"
+
+#include <array>
+
+#include "server/endpoint_support.hpp"
+#include "server/json_views.hpp"
+
+namespace simrip {
+namespace {
+
+//! "appeared, entered_view, ...": what type= may be.
+std::string TypeNames() {
+  std::string names;
+  for (std::string_view name : EventTypeNames()) names += (names.empty() ? "" : ", ") + std::string(name);
+  return names;
+}
+
+}  // namespace
+
+Response EventsEndpoint(const QueryService& service, const QueryParams& params) {
+  static constexpr std::array<std::string_view, 4> kAllowed = {"from", "to", "type", "object"};
+  if (auto refused = CheckParams(params, "GET /v1/events", kAllowed)) return *refused;
+  QueryResult<TimeSpec> from = TimeSpec::At(0.0);
+  if (params.Find("from") != nullptr) from = ParseTime(params, "from");
+  if (!from) return ErrorResponse(from.error());
+  const QueryResult<TimeSpec> to = ParseTime(params, "to");
+  if (!to) return ErrorResponse(to.error());
+  std::optional<EventType> type;
+  if (const std::string* name = params.Find("type")) {
+    type = ParseEventType(*name);
+    if (!type) return BadRequest("type=" + name->substr(0, 40) + " is no event type; use one of " + TypeNames());
+  }
+  std::optional<ObjectId> object;
+  if (const std::string* id = params.Find("object")) {
+    const QueryResult<ObjectId> parsed = ParseId(*id);
+    if (!parsed) return ErrorResponse(parsed.error());
+    object = *parsed;
+  }
+  return Answer(service.Events(*from, *to, type, object), [](const std::vector<EventAtTime>& events) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const EventAtTime& event : events) list.push_back(EventJson(event.t, event.event));
+    return nlohmann::json{{"events", std::move(list)}};
+  });
+}
+
+}  // namespace simrip

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "server/endpoint_events.hpp"
 #include "server/endpoint_support.hpp"
 #include "server/errors.hpp"
 #include "server/json_body.hpp"
@@ -33,6 +34,7 @@ std::vector<std::string_view> AllowedParams(Endpoint endpoint) {
     case Endpoint::kHealth:
     case Endpoint::kEpisodes:
     case Endpoint::kOpenApi: return {};
+    case Endpoint::kEvents: break;  // checks its own
   }
   return {};
 }
@@ -243,7 +245,7 @@ Response Dispatch(const Request& request, const QueryService& service, const Han
     return ErrorResponse(404, "not_found",
                          "this server takes no frames; POST /v1/frames is served by 'simrip ingest --serve'");
   }
-  const std::string allowed = frames ? "POST" : "GET";
+  const std::string allowed(MethodOf(route->endpoint));
   if (request.method != allowed) {
     Response response = ErrorResponse(
         405, "method_not_allowed",
@@ -258,6 +260,8 @@ Response Dispatch(const Request& request, const QueryService& service, const Han
     return ErrorResponse(params.error());
   }
   if (frames) return Frames(request, *params, options);
+  // Endpoints in files of their own check their own parameters.
+  if (route->endpoint == Endpoint::kEvents) return EventsEndpoint(service, *params);
 
   if (auto refused = CheckParams(*params, "GET " + std::string(path), AllowedParams(route->endpoint))) {
     return *refused;
@@ -270,6 +274,7 @@ Response Dispatch(const Request& request, const QueryService& service, const Han
     case Endpoint::kObject: return Object(service, *params, route->object_id);
     case Endpoint::kTrack: return Track(service, *params, route->object_id);
     case Endpoint::kOpenApi: return OpenApi();
+    case Endpoint::kEvents:
     case Endpoint::kFrames: break;  // answered above
   }
   return ErrorResponse(500, "internal", "unrouted endpoint; report this as a server bug");

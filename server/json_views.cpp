@@ -98,6 +98,13 @@ nlohmann::json TrackJson(ObjectId id, const std::vector<TrackSample>& samples) {
   return {{"id", FormatObjectId(id)}, {"samples", std::move(list)}};
 }
 
+nlohmann::json EventJson(double t, const Event& event) {
+  nlohmann::json json = {{"t", t}, {"tick", event.tick}, {"type", EventTypeName(event.type)}};
+  if (event.object != 0) json["object"] = FormatObjectId(event.object);
+  if (event.other != 0) json["other"] = FormatObjectId(event.other);
+  return json;
+}
+
 nlohmann::json EpisodeJson(const EpisodeInfo& episode) {
   return {{"id", episode.id},
           {"scenario", episode.scenario},

@@ -25,6 +25,9 @@ nlohmann::json ObjectAtTimeJson(const ObjectAtTime& answer);
 
 //! GET /v1/objects/{id}/track: {"id","samples":[{"t","tick","position","status"}]}.
 nlohmann::json TrackJson(ObjectId id, const std::vector<TrackSample>& samples);
+//! {"t","tick","type","object"?,"other"?}: "object" is absent for events about no object
+//! (user_moved), "other" only for the second partner of a collision.
+nlohmann::json EventJson(double t, const Event& event);
 
 //! One entry of GET /v1/episodes.
 nlohmann::json EpisodeJson(const EpisodeInfo& episode);

@@ -14,14 +14,15 @@ struct Route {
   std::vector<std::string_view> segments;  //!< "{id}" captures one segment
 };
 
-const std::array<Route, 8>& Routes() {
-  static const std::array<Route, 8> routes = {{
+const std::array<Route, 9>& Routes() {
+  static const std::array<Route, 9> routes = {{
       {Endpoint::kHealth, {"v1", "health"}},
       {Endpoint::kEpisodes, {"v1", "episodes"}},
       {Endpoint::kWorld, {"v1", "world"}},
       {Endpoint::kObjects, {"v1", "objects"}},
       {Endpoint::kObject, {"v1", "objects", "{id}"}},
       {Endpoint::kTrack, {"v1", "objects", "{id}", "track"}},
+      {Endpoint::kEvents, {"v1", "events"}},
       {Endpoint::kOpenApi, {"v1", "openapi.json"}},
       {Endpoint::kFrames, {"v1", "frames"}},
   }};
@@ -62,6 +63,10 @@ std::optional<RouteMatch> MatchRoute(std::string_view path) {
     if (matched) return match;
   }
   return std::nullopt;
+}
+
+std::string_view MethodOf(Endpoint endpoint) {
+  return endpoint == Endpoint::kFrames ? "POST" : "GET";
 }
 
 }  // namespace simrip

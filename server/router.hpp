@@ -8,7 +8,7 @@
 namespace simrip {
 
 //! The endpoints of API.md that this server implements.
-enum class Endpoint { kHealth, kEpisodes, kWorld, kObjects, kObject, kTrack, kOpenApi, kFrames };
+enum class Endpoint { kHealth, kEpisodes, kWorld, kObjects, kObject, kTrack, kEvents, kOpenApi, kFrames };
 
 //! The endpoint a path names, with its captured segment.
 struct RouteMatch {
@@ -19,5 +19,8 @@ struct RouteMatch {
 //! Matches a path (no query string) segment by segment after percent-decoding each, so
 //! "/v1/h%65alth" is /v1/health; nullopt when no endpoint has this path.
 std::optional<RouteMatch> MatchRoute(std::string_view path);
+
+//! The one method an endpoint answers: "POST" for the write endpoints, "GET" for the rest.
+std::string_view MethodOf(Endpoint endpoint);
 
 }  // namespace simrip

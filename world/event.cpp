@@ -12,6 +12,8 @@ constexpr std::array<std::string_view, 13> kNames = {
 
 std::string_view EventTypeName(EventType type) { return kNames.at(static_cast<std::size_t>(type)); }
 
+std::span<const std::string_view> EventTypeNames() { return kNames; }
+
 std::optional<EventType> ParseEventType(std::string_view name) {
   for (std::size_t i = 0; i < kNames.size(); ++i) {
     if (kNames[i] == name) return static_cast<EventType>(i);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string_view>
 
 #include "world/types.hpp"
@@ -35,5 +36,7 @@ struct Event {
 
 std::string_view EventTypeName(EventType type);
 std::optional<EventType> ParseEventType(std::string_view name);
+//! Every type's name, in the enumeration's order.
+std::span<const std::string_view> EventTypeNames();
 
 }  // namespace simrip

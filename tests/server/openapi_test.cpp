@@ -112,7 +112,7 @@ TEST_F(OpenApiTest, IsAnOpenApi3DocumentOfEveryEndpoint) {
   for (const auto& [path, item] : document["paths"].items()) paths.insert(path);
   EXPECT_EQ(paths, (std::set<std::string>{"/v1/health", "/v1/episodes", "/v1/world", "/v1/objects",
                                           "/v1/objects/{id}", "/v1/objects/{id}/track",
-                                          "/v1/openapi.json", "/v1/frames"}));
+                                          "/v1/events", "/v1/openapi.json", "/v1/frames"}));
 }
 
 TEST_F(OpenApiTest, EveryRefResolves) {
@@ -160,9 +160,12 @@ TEST_F(OpenApiTest, EveryDocumentedErrorStatusIsReachableAndHasTheErrorShape) {
           request.target += (request.target.find('?') == std::string::npos ? "?" : "&") +
                             std::string("bogus=1");
         } else if (status == "404") {
-          ASSERT_NE(path.find("{id}"), std::string::npos) << "no way to provoke 404 here";
+          // An unknown object, named in the path or in the "object" parameter.
           request.target = Target(path, operation);
-          request.target.replace(request.target.find("/o1"), 3, "/o99");
+          const std::size_t named = path.find("{id}") != std::string::npos ? request.target.find("/o1")
+                                                                             : request.target.find("=o1");
+          ASSERT_NE(named, std::string::npos) << "no way to provoke 404 here";
+          request.target.replace(named, 3, request.target.substr(named, 1) + "o99");
         } else if (status == "405") {
           request.method = method == "post" ? "GET" : "POST";
         } else if (status == "401") {
