@@ -13,6 +13,7 @@ add_library(simrip_server
   endpoint_render.cpp
   endpoint_simulate.cpp
   endpoint_commands.cpp
+  endpoint_world_track.cpp
   errors.cpp
   handler.cpp
   http_server.cpp

@@ -12,6 +12,7 @@
 
 #include "server/endpoint_events.hpp"
 #include "server/endpoint_support.hpp"
+#include "server/endpoint_world_track.hpp"
 #include "server/errors.hpp"
 #include "server/json_body.hpp"
 #include "server/json_views.hpp"
@@ -34,7 +35,8 @@ std::vector<std::string_view> AllowedParams(Endpoint endpoint) {
     case Endpoint::kHealth:
     case Endpoint::kEpisodes:
     case Endpoint::kOpenApi: return {};
-    case Endpoint::kEvents: break;  // checks its own
+    case Endpoint::kWorldTrack:
+    case Endpoint::kEvents: break;  // these check their own
   }
   return {};
 }
@@ -261,7 +263,11 @@ Response Dispatch(const Request& request, const QueryService& service, const Han
   }
   if (frames) return Frames(request, *params, options);
   // Endpoints in files of their own check their own parameters.
-  if (route->endpoint == Endpoint::kEvents) return EventsEndpoint(service, *params);
+  switch (route->endpoint) {
+    case Endpoint::kWorldTrack: return WorldTrackEndpoint(service, *params);
+    case Endpoint::kEvents: return EventsEndpoint(service, *params);
+    default: break;
+  }
 
   if (auto refused = CheckParams(*params, "GET " + std::string(path), AllowedParams(route->endpoint))) {
     return *refused;
@@ -274,6 +280,7 @@ Response Dispatch(const Request& request, const QueryService& service, const Han
     case Endpoint::kObject: return Object(service, *params, route->object_id);
     case Endpoint::kTrack: return Track(service, *params, route->object_id);
     case Endpoint::kOpenApi: return OpenApi();
+    case Endpoint::kWorldTrack:
     case Endpoint::kEvents:
     case Endpoint::kFrames: break;  // answered above
   }

@@ -14,11 +14,12 @@ struct Route {
   std::vector<std::string_view> segments;  //!< "{id}" captures one segment
 };
 
-const std::array<Route, 9>& Routes() {
-  static const std::array<Route, 9> routes = {{
+const std::array<Route, 10>& Routes() {
+  static const std::array<Route, 10> routes = {{
       {Endpoint::kHealth, {"v1", "health"}},
       {Endpoint::kEpisodes, {"v1", "episodes"}},
       {Endpoint::kWorld, {"v1", "world"}},
+      {Endpoint::kWorldTrack, {"v1", "world", "track"}},
       {Endpoint::kObjects, {"v1", "objects"}},
       {Endpoint::kObject, {"v1", "objects", "{id}"}},
       {Endpoint::kTrack, {"v1", "objects", "{id}", "track"}},

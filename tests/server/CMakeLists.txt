@@ -8,6 +8,7 @@ simrip_test(simrip_server_tests
   endpoint_render_test.cpp
   endpoint_simulate_test.cpp
   endpoint_commands_test.cpp
+  endpoint_world_track_test.cpp
   live_session_test.cpp
   handler_test.cpp
   http_server_test.cpp

@@ -110,7 +110,7 @@ TEST_F(OpenApiTest, IsAnOpenApi3DocumentOfEveryEndpoint) {
   EXPECT_EQ(document["openapi"].get<std::string>().substr(0, 4), "3.0.");
   std::set<std::string> paths;
   for (const auto& [path, item] : document["paths"].items()) paths.insert(path);
-  EXPECT_EQ(paths, (std::set<std::string>{"/v1/health", "/v1/episodes", "/v1/world", "/v1/objects",
+  EXPECT_EQ(paths, (std::set<std::string>{"/v1/health", "/v1/episodes", "/v1/world", "/v1/world/track", "/v1/objects",
                                           "/v1/objects/{id}", "/v1/objects/{id}/track",
                                           "/v1/events", "/v1/openapi.json", "/v1/frames"}));
 }
