@@ -243,6 +243,47 @@ TEST_F(EndToEndTest, ATrackSkipsTheTimeBeforeTheObjectAppeared) {
   EXPECT_EQ(samples[0]["tick"], kLateTick);
 }
 
+TEST_F(EndToEndTest, EventsSayWhenTheBallLeftTheViewAndCameBack) {
+  const json left = Ok("/v1/events?type=left_view&object=o1")["events"];
+  ASSERT_EQ(left.size(), 1u) << left.dump();
+  EXPECT_EQ(left[0]["tick"], kBallLeaves);
+  EXPECT_EQ(left[0]["t"], 1.5);
+  const json back = Ok("/v1/events?type=entered_view&object=o1")["events"];
+  ASSERT_EQ(back.size(), 1u) << back.dump();
+  EXPECT_EQ(back[0]["tick"], kBallBack);
+  // The late arrival appears once, on its tick; a range before it has no such event.
+  const json appeared = Ok("/v1/events?type=appeared&object=o4")["events"];
+  ASSERT_EQ(appeared.size(), 1u);
+  EXPECT_EQ(appeared[0]["tick"], kLateTick);
+  EXPECT_TRUE(Ok("/v1/events?type=appeared&object=o4&to=" + SecondsText(kLateTick - 1))["events"].empty());
+}
+
+TEST_F(EndToEndTest, EventsInARangeAreOrderedAndInsideIt) {
+  const json events = Ok("/v1/events?from=1&to=3")["events"];
+  ASSERT_FALSE(events.empty());
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    EXPECT_GE(events[i]["tick"], 100);
+    EXPECT_LE(events[i]["tick"], 300);
+    if (i > 0) EXPECT_GE(events[i]["tick"], events[i - 1]["tick"]);
+  }
+  ExpectError(Get(*queries_, "/v1/events?to=8"), 416, "after_latest");
+}
+
+TEST_F(EndToEndTest, AReplayOfTheWorldMatchesTheLiveWorldAtEachSample) {
+  const json replay = Ok("/v1/world/track?from=1.4&to=1.6&step=0.05");
+  const json& states = replay["states"];
+  ASSERT_EQ(states.size(), 5u);
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    const Tick tick = 140 + 5 * static_cast<Tick>(i);
+    SCOPED_TRACE("tick " + std::to_string(tick));
+    EXPECT_EQ(states[i]["tick"], tick);
+    EXPECT_EQ(states[i], Ok("/v1/world?t=" + SecondsText(tick)));
+    const ObjectState live = LiveObject(1, tick);
+    EXPECT_EQ(JsonVec3(states[i]["objects"][0]["position"]), ViewOf(live, kClock).position);
+    EXPECT_EQ(states[i]["objects"][0]["status"], StatusName(live.status));
+  }
+}
+
 TEST_F(EndToEndTest, EpisodesAndHealthDescribeTheFinishedRecording) {
   const json health = Ok("/v1/health");
   const json episodes = Ok("/v1/episodes");
