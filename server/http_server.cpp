@@ -6,6 +6,7 @@
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/thread_pool.hpp>
 #include <spdlog/spdlog.h>
 
 #include "server/http_session.hpp"
@@ -13,8 +14,14 @@
 
 namespace simrip {
 
+// Declared before the pool, the io_context is destroyed after it: jobs the pool drops hold
+// sessions, whose sockets belong to the io_context.
 struct HttpServer::Impl {
+  explicit Impl(int workers) : pool(static_cast<std::size_t>(workers)) {}
+
   boost::asio::io_context io;
+  boost::asio::thread_pool pool;  //!< runs the handler
+  std::shared_ptr<SessionContext> context;
   std::vector<std::thread> threads;
 };
 
@@ -27,8 +34,10 @@ std::expected<std::uint16_t, std::string> HttpServer::Start(const std::string& a
                                                             std::uint16_t port) {
   using boost::asio::ip::tcp;
   if (impl_) return std::unexpected("the server is already started");
-  if (config_.threads < 1 || config_.max_connections < 1) {
-    return std::unexpected("the server needs at least 1 thread and 1 connection");
+  if (config_.threads < 1 || config_.max_connections < 1 || config_.workers < 1 ||
+      config_.max_queued < 1) {
+    return std::unexpected(
+        "the server needs at least 1 thread, 1 connection, 1 worker and 1 queued request");
   }
   boost::system::error_code error;
   const boost::asio::ip::address ip = boost::asio::ip::make_address(address, error);
@@ -36,7 +45,7 @@ std::expected<std::uint16_t, std::string> HttpServer::Start(const std::string& a
     return std::unexpected("bind address '" + address +
                            "' is not an IP address; use one such as 127.0.0.1");
   }
-  auto impl = std::make_unique<Impl>();
+  auto impl = std::make_unique<Impl>(config_.workers);
   tcp::acceptor acceptor(impl->io);
   const tcp::endpoint endpoint(ip, port);
   const auto fail = [&](const char* what) {
@@ -51,11 +60,12 @@ std::expected<std::uint16_t, std::string> HttpServer::Start(const std::string& a
   const std::uint16_t bound = acceptor.local_endpoint(error).port();
   if (error) return fail("read the bound port of");
 
-  auto context = std::make_shared<SessionContext>(
+  impl->context = std::make_shared<SessionContext>(
       service_,
       SessionLimits{config_.read_timeout, config_.header_limit, config_.body_limit},
-      config_.max_connections, config_.handler);
-  std::make_shared<Listener>(impl->io, std::move(acceptor), std::move(context))->Run();
+      config_.max_connections, WorkerPool{impl->pool.get_executor(), config_.max_queued},
+      config_.handler);
+  std::make_shared<Listener>(impl->io, std::move(acceptor), impl->context)->Run();
   for (int i = 0; i < config_.threads; ++i) {
     impl->threads.emplace_back([io = &impl->io] {
       // A handler that throws must not take the whole server down with its thread.
@@ -77,9 +87,18 @@ void HttpServer::Stop() {
   if (!impl_) return;
   impl_->io.stop();
   for (std::thread& thread : impl_->threads) thread.join();
-  // Destroying the io_context destroys the pending handlers, and with them the listener and
-  // every session, closing their sockets; all threads are joined, so nothing races it.
+  // A running handler finishes (its answer is posted to the stopped io_context, never sent);
+  // queued ones are dropped unrun.
+  impl_->pool.stop();
+  impl_->pool.join();
+  // Destroying the pool, then the io_context, destroys the pending handlers, and with them the
+  // listener and every session, closing their sockets; all threads are joined, so nothing
+  // races it.
   impl_.reset();
+}
+
+std::size_t HttpServer::LiveDropped() const {
+  return impl_ ? impl_->context->live_dropped.load() : 0;
 }
 
 }  // namespace simrip

@@ -14,11 +14,18 @@
 namespace simrip {
 
 struct HttpServerConfig {
-  int threads = 2;  //!< io threads; handlers run on them, as queries are short
+  int threads = 2;  //!< io threads: they read, write and stream; the handler runs on the workers
   std::chrono::milliseconds read_timeout{15000};  //!< idle or slow peers are dropped after this
   std::size_t header_limit = 8 * 1024;            //!< request line + headers; over it: 431
   std::size_t body_limit = 1024 * 1024;           //!< over it: 413 payload_too_large
   std::size_t max_connections = 256;              //!< beyond it: 503 busy, then close
+  //! Threads that run the handler, so a render or a robot command waiting seconds blocks no
+  //! io thread.
+  int workers = 4;
+  //! Requests queued or running on the workers at once; beyond it a request gets 503 busy at
+  //! once (the connection stays open) rather than a place in an unbounded queue. Each
+  //! connection has at most one request in flight, so this caps concurrent slow requests.
+  std::size_t max_queued = 128;
   HandlerOptions handler = {};  //!< the frame sink and token of a server that ingests; must outlive the server
 };
 
@@ -35,8 +42,12 @@ class HttpServer {
   //! in the background. Answers the bound port, or why it could not bind.
   std::expected<std::uint16_t, std::string> Start(const std::string& address, std::uint16_t port);
 
-  //! Stops accepting, drops open connections and joins the io threads. Idempotent.
+  //! Stops accepting, drops open connections, waits for the handlers running on the workers
+  //! (queued ones are dropped) and joins all threads. Idempotent.
   void Stop();
+
+  //! Live streams (GET /v1/live) closed because their client did not keep up, since Start.
+  std::size_t LiveDropped() const;
 
  private:
   struct Impl;

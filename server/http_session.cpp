@@ -1,17 +1,21 @@
 // SimRip — one HTTP connection: read a request, answer it, repeat while the peer keeps it alive.
-// The only file that includes Beast (it costs ~20 s of compile per translation unit).
+// One of the two files that include Beast (it costs ~20 s of compile per translation unit).
 #include "server/http_session.hpp"
 
 #include <array>
 #include <optional>
 #include <string>
+#include <string_view>
 
+#include <boost/asio/post.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
+#include <boost/beast/websocket/rfc6455.hpp>
 #include <spdlog/spdlog.h>
 
 #include "server/errors.hpp"
 #include "server/handler.hpp"
+#include "server/live_session.hpp"
 
 namespace simrip {
 namespace {
@@ -91,18 +95,63 @@ class Session : public Connection, public std::enable_shared_from_this<Session> 
  private:
   void OnRead(const beast::error_code& error, std::size_t) {
     if (error) return OnReadError(error);
-    const http::request<http::string_body>& message = parser_->get();
-    Request request{std::string(message.method_string()), std::string(message.target()),
-                    message.body(), std::string(message[http::field::content_type]),
-                    std::string(message[http::field::authorization])};
-    const Response response = Handle(request, context_->service, context_->handler);
-    if (response.status >= 500) {
-      spdlog::warn("{} {} -> {}: {}", request.method, request.target, response.status,
-                   response.body);
-    } else {
-      spdlog::debug("{} {} -> {}", request.method, request.target, response.status);
+    http::request<http::string_body>& message = parser_->get();
+    const unsigned version = message.version();
+    const bool keep_alive = message.keep_alive();
+    const std::string_view target(message.target().data(), message.target().size());
+    if (message.method() == http::verb::get && target.substr(0, target.find('?')) == "/v1/live") {
+      return OnLive();
     }
-    Write(response, message.version(), message.keep_alive());
+    if (context_->jobs.fetch_add(1) >= context_->workers.max_queued) {
+      --context_->jobs;
+      Response busy = ErrorResponse(503, "busy",
+                                    "the server has " + std::to_string(context_->workers.max_queued) +
+                                        " requests in progress, its limit; retry in a moment");
+      busy.headers.emplace_back("Retry-After", "1");
+      return Write(busy, version, keep_alive);
+    }
+    Request request{std::string(message.method_string()), std::string(target),
+                    std::move(message.body()), std::string(message[http::field::content_type]),
+                    std::string(message[http::field::authorization])};
+    // The handler may wait seconds (a render, a robot command): it runs on a worker, and the
+    // answer comes back to this connection's strand. Nothing else touches the session meanwhile,
+    // as the next read starts only after the write.
+    boost::asio::post(context_->workers.executor, [self = shared_from_this(),
+                                                   request = std::move(request), version,
+                                                   keep_alive] {
+      Response response = Handle(request, self->context_->service, self->context_->handler);
+      --self->context_->jobs;
+      if (response.status >= 500) {
+        spdlog::warn("{} {} -> {}: {}", request.method, request.target, response.status,
+                     response.body);
+      } else {
+        spdlog::debug("{} {} -> {}", request.method, request.target, response.status);
+      }
+      boost::asio::post(self->stream_.get_executor(),
+                        [self, response = std::move(response), version, keep_alive] {
+                          self->Write(response, version, keep_alive);
+                        });
+    });
+  }
+
+  //! GET /v1/live: a WebSocket handshake hands the socket to a live session; anything else is
+  //! answered here, as the handler only sees requests it can answer with one response.
+  void OnLive() {
+    const http::request<http::string_body>& message = parser_->get();
+    if (!beast::websocket::is_upgrade(message)) {
+      Response refusal = ErrorResponse(
+          426, "upgrade_required",
+          "GET /v1/live is a WebSocket; send 'Connection: Upgrade' and 'Upgrade: websocket' "
+          "with a Sec-WebSocket-Key, as WebSocket clients do");
+      refusal.headers.emplace_back("Upgrade", "websocket");
+      return Write(refusal, message.version(), message.keep_alive());
+    }
+    const std::string_view target(message.target().data(), message.target().size());
+    const std::size_t mark = target.find('?');
+    const QueryResult<LiveOptions> options =
+        ParseLiveOptions(mark == std::string_view::npos ? "" : target.substr(mark + 1));
+    if (!options) return Write(ErrorResponse(options.error()), message.version(), message.keep_alive());
+    StartLiveSession(stream_.release_socket(), parser_->release(), *options, context_);
   }
 
   void OnReadError(const beast::error_code& error) {

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/thread_pool.hpp>
 
 #include "query/query_service.hpp"
 #include "server/handler.hpp"
@@ -21,18 +22,28 @@ struct SessionLimits {
   std::size_t body_limit;                  //!< bytes of body (413 beyond)
 };
 
+//! Where handlers run: a thread pool owned by the server, and the cap on its jobs.
+struct WorkerPool {
+  boost::asio::thread_pool::executor_type executor;  //!< the server stops it before the io
+  std::size_t max_queued;                            //!< jobs queued or running; beyond: 503
+};
+
 //! What all sessions of one server share. Each session holds a shared_ptr, so it outlives them.
 struct SessionContext {
   SessionContext(const QueryService& service, SessionLimits limits, std::size_t max_connections,
-                 HandlerOptions handler = {})
-      : service(service), limits(limits), max_connections(max_connections), handler(std::move(handler)) {}
+                 WorkerPool workers, HandlerOptions handler = {})
+      : service(service), limits(limits), max_connections(max_connections), workers(workers),
+        handler(std::move(handler)) {}
 
   const QueryService& service;        //!< answers every request; must outlive the server
   const SessionLimits limits;
   const std::size_t max_connections;  //!< cap on open sessions, and separately on refusals
+  const WorkerPool workers;
   const HandlerOptions handler;       //!< the write side, when the server takes frames
-  std::atomic<std::size_t> open{0};     //!< sessions serving requests
+  std::atomic<std::size_t> open{0};     //!< sessions serving requests or streams
   std::atomic<std::size_t> refusing{0}; //!< sessions answering 503 busy
+  std::atomic<std::size_t> jobs{0};     //!< requests queued or running on the workers
+  std::atomic<std::size_t> live_dropped{0};  //!< live streams closed for a client too slow
 };
 
 //! Serves `socket` until the peer closes, a limit is hit or it idles past the read timeout.

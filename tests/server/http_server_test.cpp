@@ -1,8 +1,10 @@
 // SimRip — tests of the HTTP server over real loopback sockets: keep-alive, pipelining, limits,
-// garbage, the connection cap, the idle timeout and stopping.
+// garbage, the connection cap, the worker cap, the idle timeout and stopping.
 #include "server/http_server.hpp"
 
 #include <chrono>
+#include <condition_variable>
+#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -85,6 +87,38 @@ std::string Get(const std::string& target, const std::string& headers = "") {
 std::string ErrorCode(const HttpResponse& response) {
   return nlohmann::json::parse(response.body())["error"]["code"];
 }
+
+//! FakeQueryService whose WorldAt waits until Release(), so requests pile up on the workers.
+class BlockingQueryService : public FakeQueryService {
+ public:
+  QueryResult<WorldView> WorldAt(TimeSpec t) const override {
+    {
+      std::unique_lock lock(gate_);
+      ++waiting_;
+      changed_.notify_all();
+      changed_.wait(lock, [this] { return released_; });
+    }
+    return FakeQueryService::WorldAt(t);
+  }
+
+  //! True once `count` calls of WorldAt are waiting (or have waited); false after 10 s.
+  bool WaitForWaiting(int count) const {
+    std::unique_lock lock(gate_);
+    return changed_.wait_for(lock, std::chrono::seconds(10), [&] { return waiting_ >= count; });
+  }
+
+  void Release() {
+    std::lock_guard lock(gate_);
+    released_ = true;
+    changed_.notify_all();
+  }
+
+ private:
+  mutable std::mutex gate_;
+  mutable std::condition_variable changed_;
+  mutable int waiting_ = 0;
+  bool released_ = false;
+};
 
 class HttpServerTest : public ::testing::Test {
  protected:
@@ -274,6 +308,63 @@ TEST_F(HttpServerTest, ConnectionsBeyondTheCapGet503Busy) {
   // The connection that stayed open was never disturbed.
   second.Send(Get("/v1/health"));
   EXPECT_EQ(second.Response().result_int(), 200);
+}
+
+TEST(HttpServerWorkersTest, RequestsBeyondTheWorkerCapGet503BusyAndKeepTheirConnection) {
+  BlockingQueryService service;
+  HttpServerConfig config;
+  config.workers = 2;
+  config.max_queued = 2;
+  HttpServer server(service, config);
+  const auto port = server.Start("127.0.0.1", 0);
+  ASSERT_TRUE(port) << port.error();
+  // Destroyed before the server: a failed assertion must not leave Stop waiting on a handler.
+  struct ReleaseOnExit {
+    BlockingQueryService& service;
+    ~ReleaseOnExit() { service.Release(); }
+  } release_on_exit{service};
+
+  TestClient first(*port);
+  TestClient second(*port);
+  first.Send(Get("/v1/world?t=1"));
+  second.Send(Get("/v1/world?t=2"));
+  ASSERT_TRUE(service.WaitForWaiting(2)) << "both requests should be running on the workers";
+
+  // The io threads are free: the next requests are refused at once, whatever they ask.
+  TestClient third(*port);
+  third.Send(Get("/v1/world?t=3") + Get("/v1/health"));
+  for (const char* which : {"world", "health"}) {
+    const HttpResponse busy = third.Response();
+    EXPECT_EQ(busy.result_int(), 503) << which;
+    EXPECT_EQ(ErrorCode(busy), "busy") << which;
+    EXPECT_EQ(busy[http::field::retry_after], "1") << which;
+    EXPECT_TRUE(busy.keep_alive()) << "a full queue does not end the connection";
+  }
+
+  service.Release();
+  const HttpResponse one = first.Response();
+  const HttpResponse two = second.Response();
+  EXPECT_EQ(one.result_int(), 200);
+  EXPECT_EQ(nlohmann::json::parse(one.body())["tick"], 100);
+  EXPECT_EQ(two.result_int(), 200);
+  EXPECT_EQ(nlohmann::json::parse(two.body())["tick"], 200);
+  third.Send(Get("/v1/world?t=3"));
+  const HttpResponse three = third.Response();
+  EXPECT_EQ(three.result_int(), 200);
+  EXPECT_EQ(nlohmann::json::parse(three.body())["tick"], 300);
+}
+
+TEST(HttpServerWorkersTest, ZeroWorkersOrQueueIsRefusedAtStart) {
+  FakeQueryService service;
+  for (const auto& [workers, max_queued] : {std::pair{0, std::size_t{8}}, std::pair{4, std::size_t{0}}}) {
+    HttpServerConfig config;
+    config.workers = workers;
+    config.max_queued = max_queued;
+    HttpServer server(service, config);
+    const auto started = server.Start("127.0.0.1", 0);
+    ASSERT_FALSE(started);
+    EXPECT_NE(started.error().find("1 worker"), std::string::npos) << started.error();
+  }
 }
 
 TEST_F(HttpServerTest, IdleConnectionsAreClosedAfterTheReadTimeout) {
