@@ -4,6 +4,7 @@
 
 #include <array>
 #include <deque>
+#include <exception>
 #include <optional>
 #include <string>
 #include <utility>
@@ -107,14 +108,22 @@ class LiveSession : public std::enable_shared_from_this<LiveSession> {
     if (writing_ && Clock::now() - write_started_ > kLiveStallLimit) {
       return Drop("the client read nothing for 2 s");
     }
-    const QueryResult<EpisodeStatus> status = context_->service.Status();
-    // Status first: when it says recording ended, the state asked next is the last one.
-    const QueryResult<WorldView> world = context_->service.WorldAt(TimeSpec::Latest());
-    if (world && (!last_tick_ || world->tick != *last_tick_)) {
-      last_tick_ = world->tick;
-      if (!Enqueue((objects_only_ ? ObjectsJson(*world) : WorldJson(*world)).dump())) return;
+    bool recording = true;  // a Status that fails says nothing: keep polling
+    try {
+      // Status first: when it says recording ended, the state asked next is the last one.
+      const QueryResult<EpisodeStatus> status = context_->service.Status();
+      recording = !status || status->recording;
+      const QueryResult<WorldView> world = context_->service.WorldAt(TimeSpec::Latest());
+      if (world && (!last_tick_ || world->tick != *last_tick_)) {
+        last_tick_ = world->tick;
+        if (!Enqueue((objects_only_ ? ObjectsJson(*world) : WorldJson(*world)).dump())) return;
+      }
+    } catch (const std::exception& failure) {
+      // As the handler turns a throwing store into a 500, the stream ends with 1011.
+      spdlog::warn("live stream: {}", failure.what());
+      return Close(websocket::close_code::internal_error, "the episode store failed");
     }
-    if (status && !status->recording) {
+    if (!recording) {
       ending_ = true;
       if (!writing_) Close(websocket::close_code::normal, "recording ended");
       return;

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <mutex>
+#include <stdexcept>
 #include <string>
 
 #include <boost/asio/io_context.hpp>
@@ -48,6 +49,12 @@ class SteppedQueryService : public QueryService {
     recording_ = false;
   }
 
+  //! From now on WorldAt throws, as a store whose file fails might.
+  void Break() {
+    std::lock_guard lock(mutex_);
+    broken_ = true;
+  }
+
   QueryResult<EpisodeStatus> Status() const override {
     std::lock_guard lock(mutex_);
     return EpisodeStatus{"ep-live", tick_, Seconds(tick_), recording_};
@@ -58,6 +65,7 @@ class SteppedQueryService : public QueryService {
     WorldView world;
     {
       std::lock_guard lock(mutex_);
+      if (broken_) throw std::runtime_error("the episode file is gone");
       world.tick = tick_;
     }
     world.t = Seconds(world.tick);
@@ -87,6 +95,7 @@ class SteppedQueryService : public QueryService {
   mutable std::mutex mutex_;
   Tick tick_ = 0;
   bool recording_ = true;
+  bool broken_ = false;
   std::vector<ObjectView> objects_;
   WorldModel model_;
 };
@@ -214,6 +223,15 @@ TEST_F(LiveSessionTest, TheEndOfRecordingSendsTheLastTickThenClosesNormally) {
   EXPECT_EQ(reason.code, websocket::close_code::normal);
   EXPECT_EQ(reason.reason, "recording ended");
   EXPECT_EQ(server->LiveDropped(), 0u);
+}
+
+TEST_F(LiveSessionTest, AStoreThatThrowsEndsTheStreamWithAnInternalError) {
+  Start();
+  LiveClient client(port);
+  client.Open("/v1/live?rate=50");
+  EXPECT_EQ(client.NextTick(), 0);
+  service->Break();
+  EXPECT_EQ(client.ReadUntilClosed().code, websocket::close_code::internal_error);
 }
 
 TEST_F(LiveSessionTest, BadParametersAre400BeforeTheUpgrade) {
