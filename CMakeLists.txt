@@ -9,6 +9,23 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
+# The fuzz build (scripts/test, its own build directory): every library carries libFuzzer's
+# coverage hooks and ASan and UBSan, and tests/fuzz adds the fuzz targets.
+option(SIMRIP_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
+if(SIMRIP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SIMRIP_FUZZ needs clang for libFuzzer: configure with CXX=clang++-16")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  # libstdc++ 12 offers std::expected only when __cpp_concepts announces all of C++20's
+  # concepts; clang 16 implements them (P0848) but announces that only from clang 19.
+  if(CMAKE_CXX_COMPILER_VERSION VERSION_LESS 19)
+    add_compile_options(-D__cpp_concepts=202002L -Wno-macro-redefined)
+  endif()
+endif()
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 find_package(SQLite3 REQUIRED)
