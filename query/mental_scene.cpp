@@ -1,1 +1,180 @@
-// SimRip — placeholder; filled in by the work on issue 5.
+// SimRip — synthetic vision of the mental model.
+#include "query/mental_scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "query/episode_clock.hpp"
+#include "render/render.hpp"
+#include "robot/kinematics.hpp"
+#include "world/self_image.hpp"
+
+namespace simrip {
+namespace {
+
+// The true scene's palette (plant/true_scene.cpp), so a mental view and a camera frame of the
+// same moment look alike and differences are differences of belief.
+constexpr render::Rgb kTableColour{170, 140, 105};
+constexpr render::Rgb kFloorColour{90, 85, 80};
+constexpr render::Rgb kArmColour{150, 150, 158};
+constexpr render::Rgb kHeadColour{110, 110, 120};
+constexpr render::Rgb kBackground{60, 64, 72};
+constexpr render::Rgb kSkin{224, 172, 138};
+
+//! The top view frames the table with this much room around it.
+constexpr double kTopMargin = 1.15;
+
+Eigen::Vector3d ToEigen(const Vec3& v) { return {v[0], v[1], v[2]}; }
+
+QueryError BadRequest(std::string message) { return {QueryError::Code::kBadRequest, std::move(message)}; }
+
+render::Primitive ObjectPrimitive(const ObjectState& object) {
+  const ObjectProperties& p = object.properties;
+  const render::Rgb colour = p.color.rgb;
+  const Eigen::Vector3d centre = ToEigen(object.body.position);
+  if (p.shape == Shape::kBall) return {render::Sphere{centre, p.radius}, colour};
+  const auto& q = object.body.quaternion;  // w, x, y, z as ODE keeps it
+  render::Box box;
+  box.X_WP = Eigen::Translation3d(centre) * Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
+  box.size = ToEigen(p.size);
+  return {box, colour};
+}
+
+ArmFrames SelfImageFrames(const WorldState& state, const WorldModel& model) {
+  return ForwardKinematics(SelfImageArm(model), SensedAngles(state.robot.value_or(RobotReading{})));
+}
+
+void AddSelfImage(const WorldState& state, const WorldModel& model, render::Scene& scene) {
+  const ArmFrames frames = SelfImageFrames(state, model);
+  for (int i = 0; i < kJointCount; ++i) {
+    render::Cylinder link;
+    link.X_WP = frames.X_WL[i];
+    link.X_WP.translation() = frames.link_centre_W[i];
+    link.radius = model.link_radius;
+    link.length = model.link_lengths[i];
+    scene.primitives.push_back({link, kArmColour});
+  }
+  scene.primitives.push_back({render::Box{frames.X_WH, ToEigen(model.head_size)}, kHeadColour});
+}
+
+QueryResult<void> CheckSize(const ViewSpec& view) {
+  if (view.width < kMinViewWidth || view.width > kMaxViewWidth) {
+    return std::unexpected(BadRequest("width=" + std::to_string(view.width) + " is outside " +
+                                      std::to_string(kMinViewWidth) + ".." + std::to_string(kMaxViewWidth) +
+                                      "; give a width in pixels within those bounds"));
+  }
+  if (view.height < kMinViewHeight || view.height > kMaxViewHeight) {
+    return std::unexpected(BadRequest("height=" + std::to_string(view.height) + " is outside " +
+                                      std::to_string(kMinViewHeight) + ".." + std::to_string(kMaxViewHeight) +
+                                      "; give a height in pixels within those bounds"));
+  }
+  return {};
+}
+
+QueryResult<Eigen::Isometry3d> Looking(const Eigen::Vector3d& eye_W, const Eigen::Vector3d& look_W) {
+  if (!eye_W.allFinite() || !look_W.allFinite()) {
+    return std::unexpected(BadRequest("eye and look must be finite points x,y,z in metres"));
+  }
+  auto X_WC = render::LookAt(eye_W, look_W);
+  if (!X_WC) return std::unexpected(BadRequest("eye and look are the same point; look somewhere away from the eye"));
+  return *X_WC;
+}
+
+//! The height above the table centre at which the table, with kTopMargin, fills the image
+//! along its tighter side: the table's y runs across the image, its x up it.
+double TopViewHeight(const WorldModel& model, const render::Intrinsics& k) {
+  const double across = model.table_size[1] / 2.0 * kTopMargin;
+  const double up = model.table_size[0] / 2.0 * kTopMargin;
+  return std::max(across * k.fx / (k.width / 2.0), up * k.fy / (k.height / 2.0));
+}
+
+}  // namespace
+
+std::optional<Viewer> ParseViewer(std::string_view name) {
+  if (name == "robot") return Viewer::kRobot;
+  if (name == "user") return Viewer::kUser;
+  if (name == "top") return Viewer::kTop;
+  return std::nullopt;
+}
+
+render::Scene MentalScene(const WorldState& state, const WorldModel& model, bool with_user_head) {
+  render::Scene scene;
+  scene.primitives.push_back(render::MakeTable(ToEigen(model.table_size), kTableColour));
+  scene.floor = render::Floor{model.floor_z, kFloorColour};
+  scene.background = kBackground;
+  scene.light = render::Light{Eigen::Vector3d(0.3, 0.4, 1.0), 0.35};
+  for (const ObjectState& object : state.objects) {
+    if (object.status != ObjectStatus::kGone) scene.primitives.push_back(ObjectPrimitive(object));
+  }
+  AddSelfImage(state, model, scene);
+  if (with_user_head && state.user_head) {
+    scene.primitives.push_back({render::Sphere{ToEigen(*state.user_head), model.user_head_radius}, kSkin});
+  }
+  return scene;
+}
+
+QueryResult<render::Camera> ViewCamera(const WorldState& state, const WorldModel& model, const ViewSpec& view) {
+  if (auto sized = CheckSize(view); !sized) return std::unexpected(sized.error());
+  render::Camera camera;
+  switch (view.viewer) {
+    case Viewer::kRobot: {
+      const ArmModel arm = SelfImageArm(model);
+      camera.intrinsics = render::IntrinsicsFromHorizontalFov(view.width, view.height, arm.camera.horizontal_fov);
+      camera.X_WC = SelfImageFrames(state, model).X_WC;
+      return camera;
+    }
+    case Viewer::kUser: {
+      if (!state.user_head) {
+        const double t = EpisodeClock(model.dt).SecondsOf(state.tick);
+        // not_yet_seen, as query/viewer.hpp answers for relations: the user is seen later or never.
+        return std::unexpected(QueryError{QueryError::Code::kNotYetSeen,
+                                          "no user is tracked at t=" + FormatSeconds(t) +
+                                              "; use viewer=robot or top, or a time when the user was seen"});
+      }
+      auto X_WC = Looking(ToEigen(*state.user_head), Eigen::Vector3d::Zero());
+      if (!X_WC) return std::unexpected(X_WC.error());
+      camera.intrinsics = render::IntrinsicsFromHorizontalFov(view.width, view.height, kViewHorizontalFov);
+      camera.X_WC = *X_WC;
+      return camera;
+    }
+    case Viewer::kTop: {
+      camera.intrinsics = render::IntrinsicsFromHorizontalFov(view.width, view.height, kViewHorizontalFov);
+      const double height = TopViewHeight(model, camera.intrinsics);
+      camera.X_WC = render::LookAt(Eigen::Vector3d(0.0, 0.0, height), Eigen::Vector3d::Zero()).value();
+      return camera;
+    }
+    case Viewer::kFree: {
+      auto X_WC = Looking(view.eye_W, view.look_W);
+      if (!X_WC) return std::unexpected(X_WC.error());
+      camera.intrinsics = render::IntrinsicsFromHorizontalFov(view.width, view.height, kViewHorizontalFov);
+      camera.X_WC = *X_WC;
+      return camera;
+    }
+  }
+  return std::unexpected(BadRequest("unknown viewer"));
+}
+
+QueryResult<std::vector<unsigned char>> RenderViewPng(const WorldState& state, const WorldModel& model,
+                                                      const ViewSpec& view) {
+  const QueryResult<render::Camera> camera = ViewCamera(state, model, view);
+  if (!camera) return std::unexpected(camera.error());
+  render::Rendering rendering;
+  const render::Scene scene = MentalScene(state, model, view.viewer != Viewer::kUser);
+  if (auto drawn = render::RenderImageInto(scene, *camera, rendering); !drawn) {
+    // Only a state the renderer cannot draw (a body flung beyond its bounds) gets here.
+    return std::unexpected(QueryError{QueryError::Code::kInternal, "the view could not be drawn: " + drawn.error()});
+  }
+  std::vector<unsigned char> png;
+  // OpenCV's defaults on purpose: unasked, it encodes with zlib level 1, RLE and only the SUB
+  // filter, 0.7 ms at 320x240 (bench/render_view_bench.cpp); naming any level makes libpng
+  // try every filter per row, 1.5 ms or more, to save 15-40 % of a 10 KB image.
+  if (!cv::imencode(".png", rendering.image, png)) {
+    return std::unexpected(QueryError{QueryError::Code::kInternal, "the view could not be encoded as PNG"});
+  }
+  return png;
+}
+
+}  // namespace simrip
