@@ -1,1 +1,172 @@
-// SimRip — placeholder; filled in by the work on issue 5.
+// SimRip — GET /v1/relations: the request's viewer and relation parsed, the world at t asked
+// for, the relation computed in the viewer's frame (query/relations.hpp), the answer encoded.
+#include "server/endpoint_relations.hpp"
+
+#include <array>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+#include "query/relations.hpp"
+#include "query/viewer.hpp"
+#include "server/endpoint_support.hpp"
+
+namespace simrip {
+namespace {
+
+constexpr std::array<std::string_view, 7> kParams{"t", "viewer", "relation", "ref", "ref2", "eye", "look"};
+
+constexpr std::string_view kViewers =
+    "user, robot, top, an object id with look=x,y,z, or no viewer and eye=x,y,z&look=x,y,z";
+
+QueryError Bad(std::string message) { return {QueryError::Code::kBadRequest, std::move(message)}; }
+
+//! "x,y,z": three decimals, metres in W.
+QueryResult<Eigen::Vector3d> ParsePoint(std::string_view name, std::string_view text) {
+  Eigen::Vector3d point;
+  std::string_view rest = text;
+  for (int i = 0; i < 3; ++i) {
+    const std::size_t comma = rest.find(',');
+    if ((i < 2) == (comma == std::string_view::npos)) {
+      return std::unexpected(Bad(std::string(name) + "=" + std::string(text.substr(0, 40)) +
+                                 " is not a point; give three metres in the table frame, e.g. " +
+                                 std::string(name) + "=0.1,-0.2,0.3"));
+    }
+    const QueryResult<double> value = ParseDecimal(name, rest.substr(0, comma));
+    if (!value) return std::unexpected(value.error());
+    point[i] = *value;
+    if (i < 2) rest.remove_prefix(comma + 1);
+  }
+  return point;
+}
+
+QueryResult<ViewerSpec> ParseViewer(const QueryParams& params) {
+  const std::string* name = params.Find("viewer");
+  const std::string* eye = params.Find("eye");
+  const std::string* look = params.Find("look");
+  ViewerSpec viewer;
+  if (eye != nullptr) {
+    if (name != nullptr) return std::unexpected(Bad("give either viewer or eye, not both"));
+    if (look == nullptr) return std::unexpected(Bad("eye needs a look point: eye=x,y,z&look=x,y,z"));
+    viewer.kind = ViewerKind::kEye;
+    const QueryResult<Eigen::Vector3d> eye_W = ParsePoint("eye", *eye);
+    if (!eye_W) return std::unexpected(eye_W.error());
+    viewer.eye_W = *eye_W;
+  } else if (name == nullptr) {
+    return std::unexpected(Bad("viewer is required: " + std::string(kViewers)));
+  } else if (const std::optional<ViewerKind> kind = ParseViewerName(*name)) {
+    if (look != nullptr) return std::unexpected(Bad("look is only for eye=x,y,z or an object viewer, not viewer=" + *name));
+    viewer.kind = *kind;
+    return viewer;
+  } else if (ParseObjectId(*name)) {
+    const QueryResult<ObjectId> id = ParseId(*name);
+    if (!id) return std::unexpected(id.error());
+    if (look == nullptr) {
+      return std::unexpected(Bad("an object has no gaze of its own: viewer=" + *name +
+                                 " needs look=x,y,z, the point it faces"));
+    }
+    viewer.kind = ViewerKind::kObject;
+    viewer.object = *id;
+  } else {
+    return std::unexpected(Bad("unknown viewer '" + name->substr(0, 40) + "'; viewer is " + std::string(kViewers)));
+  }
+  const QueryResult<Eigen::Vector3d> look_W = ParsePoint("look", *look);
+  if (!look_W) return std::unexpected(look_W.error());
+  viewer.look_W = *look_W;
+  return viewer;
+}
+
+QueryResult<RelationRef> ParseRef(const std::string& text) {
+  if (text == "viewer") return RelationRef{};
+  const QueryResult<ObjectId> id = ParseId(text);
+  if (!id) return std::unexpected(id.error());
+  return RelationRef{*id};
+}
+
+QueryResult<RelationQuery> ParseQuery(const QueryParams& params) {
+  const std::string* relation = params.Find("relation");
+  if (relation == nullptr) return std::unexpected(Bad("relation is required: one of " + std::string(kRelationNames)));
+  RelationQuery query;
+  const std::optional<Relation> parsed = ParseRelation(*relation);
+  if (!parsed) {
+    return std::unexpected(
+        Bad("unknown relation '" + relation->substr(0, 40) + "'; relation is one of " + std::string(kRelationNames)));
+  }
+  query.relation = *parsed;
+  if (const std::string* ref = params.Find("ref")) {
+    const QueryResult<RelationRef> parsed_ref = ParseRef(*ref);
+    if (!parsed_ref) return std::unexpected(parsed_ref.error());
+    query.ref = *parsed_ref;
+  }
+  if (const std::string* ref2 = params.Find("ref2")) {
+    const QueryResult<RelationRef> parsed_ref = ParseRef(*ref2);
+    if (!parsed_ref) return std::unexpected(parsed_ref.error());
+    query.ref2 = *parsed_ref;
+  }
+  return query;
+}
+
+//! An object the request names but the world at t lacks: the service tells unknown_object
+//! (never in this episode) from not_yet_seen (it appears later).
+std::optional<QueryError> Missing(const QueryService& service, const WorldView& world, std::optional<ObjectId> id) {
+  if (!id) return std::nullopt;
+  for (const ObjectView& object : world.objects) {
+    if (object.id == *id) return std::nullopt;
+  }
+  const QueryResult<ObjectAtTime> asked = service.ObjectAt(*id, TimeSpec::At(world.t));
+  if (!asked) return asked.error();
+  return std::nullopt;
+}
+
+nlohmann::json Vector(const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+
+std::string RefName(const RelationRef& ref) { return ref.object ? FormatObjectId(*ref.object) : "viewer"; }
+
+nlohmann::json AnswerJson(const WorldView& world, const ViewerSpec& viewer, const RelationQuery& query,
+                          const RelationAnswer& answer) {
+  nlohmann::json objects = nlohmann::json::array();
+  for (const RelationHit& hit : answer.hits) {
+    objects.push_back({{"id", FormatObjectId(hit.id)},
+                       {"score", hit.score},
+                       {"position_in_view", Vector(hit.p_VO)},
+                       {"distance", hit.distance},
+                       {"status", StatusName(hit.status)}});
+  }
+  nlohmann::json body{{"t", world.t},
+                      {"tick", world.tick},
+                      {"viewer", ViewerName(viewer)},
+                      {"relation", RelationName(query.relation)},
+                      {"ref", RefName(query.ref)},
+                      {"frame",
+                       {{"origin", Vector(answer.X_WV.translation())},
+                        {"forward", Vector(answer.X_WV.linear().col(0))},
+                        {"left", Vector(answer.X_WV.linear().col(1))}}},
+                      {"dead_band", kDeadBand},
+                      {"objects", std::move(objects)}};
+  if (query.ref2) body["ref2"] = RefName(*query.ref2);
+  return body;
+}
+
+}  // namespace
+
+Response RelationsEndpoint(const QueryService& service, const QueryParams& params) {
+  if (auto refused = CheckParams(params, "GET /v1/relations", kParams)) return *refused;
+  const QueryResult<TimeSpec> t = ParseTime(params, "t");
+  if (!t) return ErrorResponse(t.error());
+  const QueryResult<ViewerSpec> viewer = ParseViewer(params);
+  if (!viewer) return ErrorResponse(viewer.error());
+  const QueryResult<RelationQuery> query = ParseQuery(params);
+  if (!query) return ErrorResponse(query.error());
+  const QueryResult<WorldView> world = service.WorldAt(*t);
+  if (!world) return ErrorResponse(world.error());
+  const std::optional<ObjectId> viewer_object =
+      viewer->kind == ViewerKind::kObject ? std::optional<ObjectId>(viewer->object) : std::nullopt;
+  for (std::optional<ObjectId> id : {viewer_object, query->ref.object, query->ref2 ? query->ref2->object : std::nullopt}) {
+    if (auto missing = Missing(service, *world, id)) return ErrorResponse(*missing);
+  }
+  const QueryResult<RelationAnswer> answer = Relate(*world, *viewer, *query);
+  return Answer(answer, [&](const RelationAnswer& relations) { return AnswerJson(*world, *viewer, *query, relations); });
+}
+
+}  // namespace simrip
