@@ -126,7 +126,8 @@ QueryResult<ObjectAtTime> EpisodeQueries::ObjectAt(ObjectId id, TimeSpec t) cons
                                        FormatSeconds(clock_.SecondsOf(object->first_tick)) + "; ask at or after that"));
     }
     ObjectAtTime answer{*tick, clock_.SecondsOf(*tick), {}};
-    if (*tick % meta_.track_period == 0) {
+    // Track rows carry no weight: once the robot has weighed the object, the state answers.
+    if (*tick % meta_.track_period == 0 && reader.Events(0, *tick, EventType::kWeighed, id).empty()) {
       if (const auto row = reader.TrackAtOrBefore(id, *tick)) {
         answer.object = ViewOf(*object, *row, clock_);
         return answer;

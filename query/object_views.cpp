@@ -15,6 +15,7 @@ ObjectView ViewOf(const ObjectState& object, const EpisodeClock& clock) {
   }
   view.status = object.status;
   view.last_seen = clock.SecondsOf(object.last_seen);
+  view.weight = object.weight;
   return view;
 }
 

@@ -47,6 +47,7 @@ struct ObjectView {
   Vec3 velocity{};  //!< m/s, rounded to micrometres per second
   ObjectStatus status = ObjectStatus::kVisible;
   double last_seen = 0.0;  //!< seconds
+  std::optional<double> weight;  //!< kg, as the robot last weighed it; absent until then
 };
 
 struct RobotView {

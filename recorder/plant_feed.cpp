@@ -9,8 +9,8 @@ constexpr Tick kTruthCommit = 100;  //!< ticks between truth commits: as the epi
 }  // namespace
 
 PlantFeed::PlantFeed(TabletopScenario& scenario, HeadCamera& camera, TruthLog* truth, std::int64_t steps_per_tick,
-                     bool run_ahead)
-    : scenario_(scenario), camera_(camera), truth_(truth), steps_per_tick_(steps_per_tick) {
+                     bool run_ahead, RobotCommands* commands)
+    : scenario_(scenario), camera_(camera), truth_(truth), commands_(commands), steps_per_tick_(steps_per_tick) {
   if (run_ahead) ahead_ = std::thread([this] { RunAhead(); });
 }
 
@@ -30,8 +30,10 @@ PlantTick PlantFeed::Produce() {
     out.frame = camera_.Capture(scenario_.plant(), scenario_.step_count());
     out.at_frame = scenario_.sensors();
   }
+  if (commands_) commands_->Drain(scenario_);
   for (std::int64_t i = 0; i < steps_per_tick_; ++i) scenario_.Step();
   out.sensed = scenario_.sensors();
+  if (commands_) out.command = commands_->TakeFinished();
   if (truth_ && tick % kTruthPeriod == 0) truth_->WriteState(scenario_.plant(), tick);
   if (truth_ && tick % kTruthCommit == 0) truth_->Commit();
   return out;

@@ -16,6 +16,7 @@
 #include "plant/head_camera.hpp"
 #include "plant/scenarios/tabletop_scenario.hpp"
 #include "plant/truth_log.hpp"
+#include "recorder/robot_commands.hpp"
 #include "world/types.hpp"
 
 namespace simrip {
@@ -25,13 +26,15 @@ struct PlantTick {
   std::optional<CameraFrame> frame;  //!< on camera ticks: the image before the plant stepped
   Proprioception at_frame;           //!< the sensors when that frame was taken
   Proprioception sensed;             //!< the sensors after stepping into the tick
+  std::optional<FinishedCommand> command;  //!< a client's command that finished during the tick
 };
 
 class PlantFeed {
  public:
-  //! `truth` may be null. With `run_ahead` a thread of its own keeps up to `kAhead` ticks ready.
+  //! `truth` and `commands` may be null. With `run_ahead` a thread of its own keeps up to
+  //! `kAhead` ticks ready; clients' commands are picked up as each tick is produced.
   PlantFeed(TabletopScenario& scenario, HeadCamera& camera, TruthLog* truth, std::int64_t steps_per_tick,
-            bool run_ahead);
+            bool run_ahead, RobotCommands* commands = nullptr);
   ~PlantFeed();
   PlantFeed(const PlantFeed&) = delete;
   PlantFeed& operator=(const PlantFeed&) = delete;
@@ -48,6 +51,7 @@ class PlantFeed {
   TabletopScenario& scenario_;
   HeadCamera& camera_;
   TruthLog* truth_;
+  RobotCommands* commands_;
   std::int64_t steps_per_tick_;
   Tick produced_ = 0;
 

@@ -25,10 +25,11 @@ const CatalogEntry* FindScenario(const std::string& name) {
 }
 
 std::unique_ptr<InputSource> MakeInputSource(const std::string& name, std::uint64_t seed,
-                                             const WorldModel& model, const std::filesystem::path& truth_path) {
+                                             const WorldModel& model, const std::filesystem::path& truth_path,
+                                             RobotCommands* commands) {
   if (auto scripted = MakeScenario(name, seed, model)) return std::make_unique<ScriptSource>(std::move(scripted));
   if (auto tabletop = MakeTabletopScenario(name, seed)) {
-    return std::make_unique<TabletopSource>(std::move(tabletop), seed, model, truth_path);
+    return std::make_unique<TabletopSource>(std::move(tabletop), seed, model, truth_path, TabletopOptions{}, commands);
   }
   throw std::invalid_argument("unknown scenario " + name);
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "recorder/input_source.hpp"
+#include "recorder/robot_commands.hpp"
 
 namespace simrip {
 
@@ -21,8 +22,10 @@ const std::vector<CatalogEntry>& ScenarioCatalog();
 const CatalogEntry* FindScenario(const std::string& name);
 
 //! The input source for `name` (which must be in the catalogue). A tabletop scenario writes
-//! its ground truth to `truth_path` unless that is empty.
+//! its ground truth to `truth_path` unless that is empty, and its robot takes `commands`
+//! (may be null; scripted scenarios have no robot to command).
 std::unique_ptr<InputSource> MakeInputSource(const std::string& name, std::uint64_t seed,
-                                             const WorldModel& model, const std::filesystem::path& truth_path);
+                                             const WorldModel& model, const std::filesystem::path& truth_path,
+                                             RobotCommands* commands = nullptr);
 
 }  // namespace simrip

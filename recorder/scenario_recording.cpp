@@ -49,7 +49,7 @@ std::expected<Tick, StoreError> RecordScenario(const RecordingPlan& plan, const 
   }
   auto writer = EpisodeWriter::Create(out, MetaFor(plan));
   if (!writer) return std::unexpected(writer.error());
-  auto script = MakeInputSource(plan.scenario, plan.seed, plan.model, truth);
+  auto script = MakeInputSource(plan.scenario, plan.seed, plan.model, truth, plan.commands);
   Recorder recorder(plan.model, **writer, plan.options);
   const auto start = std::chrono::steady_clock::now();
   Tick reported = 0;

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "recorder/recorder.hpp"
+#include "recorder/robot_commands.hpp"
 #include "world/scripted_scenario.hpp"
 
 namespace simrip {
@@ -20,6 +21,8 @@ struct RecordingPlan {
   bool real_time = false;  //!< pace ticks to the wall clock (the demo) or run flat out
   WorldModel model;
   RecorderOptions options;
+  //! A tabletop scenario's robot takes clients' commands from here (simrip demo); may be null.
+  RobotCommands* commands = nullptr;
 };
 
 //! The metadata a new episode of `plan` starts with: id, scenario, seed, version, wall clock.

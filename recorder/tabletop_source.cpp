@@ -19,11 +19,12 @@ RobotReading ReadingOf(const Proprioception& sensed, double max_gripper_opening)
 
 TabletopSource::TabletopSource(std::unique_ptr<TabletopScenario> scenario, std::uint64_t seed,
                                const WorldModel& model, const std::filesystem::path& truth_path,
-                               const TabletopOptions& options)
+                               const TabletopOptions& options, RobotCommands* commands)
     : scenario_(std::move(scenario)),
       camera_({}, scenario_->plant().config().arm, seed),
       perception_(model, scenario_->plant().config().arm, camera_.intrinsics(), options.perception),
-      max_gripper_opening_(scenario_->plant().config().arm.gripper.max_opening) {
+      max_gripper_opening_(scenario_->plant().config().arm.gripper.max_opening),
+      commands_(commands) {
   const std::int64_t steps_per_tick = model.dt / kControlPeriod;
   if (steps_per_tick <= 0 || model.dt % kControlPeriod != std::chrono::nanoseconds(0)) {
     throw std::invalid_argument("the world's tick must be a whole number of 5 ms control periods");
@@ -33,10 +34,13 @@ TabletopSource::TabletopSource(std::unique_ptr<TabletopScenario> scenario, std::
     truth_->WriteObjects(scenario_->plant());
     truth_->WriteState(scenario_->plant(), 0);
   }
-  feed_ = std::make_unique<PlantFeed>(*scenario_, camera_, truth_.get(), steps_per_tick, options.plant_runs_ahead);
+  feed_ = std::make_unique<PlantFeed>(*scenario_, camera_, truth_.get(), steps_per_tick, options.plant_runs_ahead,
+                                      commands_);
 }
 
-TabletopSource::~TabletopSource() = default;
+TabletopSource::~TabletopSource() {
+  if (commands_) commands_->Close();  // a client still waiting hears that the robot stopped
+}
 
 TickInput TabletopSource::InputFor(Tick tick, const World& belief) {
   const PlantTick plant = feed_->Next();
@@ -44,6 +48,10 @@ TickInput TabletopSource::InputFor(Tick tick, const World& belief) {
   // The frame was taken before the plant stepped into `tick`: at the instant the belief describes.
   if (plant.frame) perception_.OnFrame(plant.frame->image, plant.at_frame.joint_angles, belief.Save(), tick, input);
   input.robot = ReadingOf(plant.sensed, max_gripper_opening_);
+  if (plant.command) {
+    input.acts = plant.command->acts;
+    commands_->Deliver(*plant.command, tick);
+  }
   return input;
 }
 

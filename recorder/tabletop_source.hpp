@@ -12,8 +12,9 @@
 #include "plant/head_camera.hpp"
 #include "plant/scenarios/tabletop_scenario.hpp"
 #include "plant/truth_log.hpp"
-#include "recorder/plant_feed.hpp"
 #include "recorder/input_source.hpp"
+#include "recorder/plant_feed.hpp"
+#include "recorder/robot_commands.hpp"
 
 namespace simrip {
 
@@ -27,10 +28,15 @@ struct TabletopOptions {
 class TabletopSource final : public InputSource {
  public:
   //! `truth_path` empty: no truth file. The model's tick must be a whole number of 5 ms steps.
+  //! `commands` (may be null): clients' commands for the robot (simrip demo); it must outlive
+  //! the source, which closes it when it goes.
   TabletopSource(std::unique_ptr<TabletopScenario> scenario, std::uint64_t seed, const WorldModel& model,
-                 const std::filesystem::path& truth_path, const TabletopOptions& options = {});
+                 const std::filesystem::path& truth_path, const TabletopOptions& options = {},
+                 RobotCommands* commands = nullptr);
   ~TabletopSource() override;
 
+  //! What the robot did for a client's command reaches the model as the acts of the tick it
+  //! finished in, and the client hears the outcome once that input is handed out.
   TickInput InputFor(Tick tick, const World& belief) override;
 
   //! The plant, in step with the last tick handed out unless it runs ahead.
@@ -43,6 +49,7 @@ class TabletopSource final : public InputSource {
   Perception perception_;
   double max_gripper_opening_;
   std::unique_ptr<TruthLog> truth_;
+  RobotCommands* commands_;
   std::unique_ptr<PlantFeed> feed_;  //!< last: it may run the members above on its own thread
 };
 

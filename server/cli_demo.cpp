@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "query/episode_queries.hpp"
+#include "recorder/robot_commands.hpp"
 #include "server/cli_commands.hpp"
 #include "server/cli_options.hpp"
 #include "server/http_server.hpp"
@@ -27,7 +28,7 @@ struct DemoArgs {
   std::optional<double> seconds;
 };
 
-void PrintTour(const std::string& url, const std::string& db) {
+void PrintTour(const std::string& url, const std::string& db, bool robot) {
   std::cout << "listening on " << url << "\n"
             << "recording into " << db << " (Ctrl-C stops; the episode stays intact)\n"
             << "try:\n"
@@ -35,8 +36,11 @@ void PrintTour(const std::string& url, const std::string& db) {
             << "  curl '" << url << "/v1/objects?t=latest'\n"
             << "  curl '" << url << "/v1/objects/o1?t=2.5'\n"
             << "  curl '" << url << "/v1/objects/o1/track?from=0&to=5&step=0.5'\n"
-            << "  curl '" << url << "/v1/world?t=latest'\n"
-            << std::flush;
+            << "  curl '" << url << "/v1/world?t=latest'\n";
+  if (robot) {
+    std::cout << "  curl -X POST " << url << "/v1/commands -d '{\"action\":\"weigh\",\"object\":\"o1\"}'\n";
+  }
+  std::cout << std::flush;
 }
 
 //! Tells the query service whether the recording still runs, whichever of the two threads
@@ -73,6 +77,11 @@ int Demo(const DemoArgs& args) {
       args.db.empty() ? std::filesystem::temp_directory_path() / ("simrip-demo-" + std::to_string(::getpid()) + ".db")
                       : std::filesystem::path(args.db);
 
+  // A tabletop's robot takes clients' commands; it outlives both the recording and the server.
+  RobotCommands robot;
+  const bool tabletop = FindScenario(args.scenario)->tabletop;
+  if (tabletop) plan->commands = &robot;
+
   std::promise<void> first_commit;
   auto ready = first_commit.get_future();
   std::optional<StoreError> failure;
@@ -100,13 +109,15 @@ int Demo(const DemoArgs& args) {
     return kExitFailure;
   }
   flag.Report(*live->queries);
-  if (auto served = live->Serve("127.0.0.1", args.port); !served) {
+  HttpServerConfig config;
+  if (tabletop) config.handler.commands = &robot;
+  if (auto served = live->Serve("127.0.0.1", args.port, config); !served) {
     RequestStop();
     recording.join();  // before `live` goes: the recording thread tells its queries it ended
     std::cerr << "simrip demo: " << served.error() << "\n";
     return kExitFailure;
   }
-  PrintTour(live->url, db.string());
+  PrintTour(live->url, db.string(), tabletop);
   WaitForStop();
   recording.join();
   live->server->Stop();

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "query/query_service.hpp"
+#include "server/command_sink.hpp"
 #include "server/frame_sink.hpp"
 #include "server/http_message.hpp"
 
@@ -21,6 +22,9 @@ struct HandlerOptions {
   FrameSink* frames = nullptr;
   //! Non-empty: write endpoints need "Authorization: Bearer TOKEN" (401 otherwise).
   std::string token;
+  //! Carries out POST /v1/commands on a robot (simrip demo's plant); without a sink,
+  //! /v1/commands answers 404 not_found.
+  CommandSink* commands = nullptr;
 };
 
 //! Answers `request` from `service` per API.md. Never throws: a failure inside becomes a 500

@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "server/weight_category.hpp"
+
 namespace simrip {
 namespace {
 
@@ -64,8 +66,8 @@ nlohmann::json ObjectJson(const ObjectView& object) {
           {"velocity", object.velocity},
           {"status", StatusName(object.status)},
           {"last_seen", object.last_seen},
-          // Weighing is a robot procedure not yet recorded in the store: always unknown here.
-          {"weight", nullptr}};
+          {"weight", object.weight ? nlohmann::json{{"value", *object.weight}, {"category", WeightCategory(*object.weight)}}
+                                   : nlohmann::json(nullptr)}};
 }
 
 nlohmann::json WorldJson(const WorldView& world) {

@@ -2,6 +2,7 @@
 #include "plant/scenarios/tabletop_scenario.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace simrip {
 
@@ -38,6 +39,14 @@ void TabletopScenario::QueueRobotPause(double seconds) {
   });
 }
 
+bool TabletopScenario::TryRun(std::function<std::unique_ptr<Procedure>(Skills&)> make,
+                              std::function<void(const RobotRecord&)> done) {
+  if (robot_busy()) return false;
+  procedure_ = make(skills_);
+  on_done_ = std::move(done);
+  return true;
+}
+
 double TabletopScenario::Jitter(double amplitude) {
   return std::uniform_real_distribution<double>(-amplitude, amplitude)(layout_random_);
 }
@@ -54,6 +63,7 @@ void TabletopScenario::Step() {
     if (procedure_->done()) {
       log_.push_back({procedure_->name(), *procedure_->outcome(), steps_});
       procedure_.reset();
+      if (auto done = std::exchange(on_done_, nullptr)) done(log_.back());
     }
   } else {
     command = controller_.Tick(plant_.sensors());

@@ -43,6 +43,13 @@ class TabletopScenario {
   const std::vector<RobotRecord>& robot_log() const { return log_; }
   //! True while a procedure runs or waits in the robot's queue.
   bool robot_busy() const { return procedure_ != nullptr || !queue_.empty(); }
+  //! True while the gripper holds something, as far as the robot knows.
+  bool robot_holding() const { return skills_.holding().has_value(); }
+
+  //! Runs a procedure from outside the script (a client's command) when the robot is idle:
+  //! built now, it starts on the next step; `done` hears how it ended, during the step it
+  //! finishes in. Answers false, doing nothing, while the script's own procedures run or wait.
+  bool TryRun(std::function<std::unique_ptr<Procedure>(Skills&)> make, std::function<void(const RobotRecord&)> done);
 
  protected:
   //! The robot starts at `initial_pose`, held there with gravity compensation.
@@ -73,6 +80,7 @@ class TabletopScenario {
   std::mt19937_64 layout_random_;
   std::deque<std::function<std::unique_ptr<Procedure>(Skills&)>> queue_;
   std::unique_ptr<Procedure> procedure_;
+  std::function<void(const RobotRecord&)> on_done_;  //!< the running procedure's, if TryRun's
   std::vector<RobotRecord> log_;
   std::int64_t steps_ = 0;
 };

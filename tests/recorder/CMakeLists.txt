@@ -4,6 +4,7 @@ simrip_test(simrip_recorder_tests
   crash_safety_test.cpp
   tabletop_recording_test.cpp
   ingest_source_test.cpp
+  robot_commands_test.cpp
 )
 add_dependencies(simrip_recorder_tests simrip)
 target_compile_definitions(simrip_recorder_tests PRIVATE SIMRIP_EXECUTABLE="$<TARGET_FILE:simrip>")

@@ -37,6 +37,14 @@ TEST(JsonViewsTest, ObjectHasEveryApiField) {
                                                 {"weight", nullptr}}));
 }
 
+TEST(JsonViewsTest, AWeighedObjectSaysItsWeightAndWhetherThatIsHeavy) {
+  ObjectView weighed = Ball();
+  weighed.weight = 0.2;
+  EXPECT_EQ(ObjectJson(weighed)["weight"], (nlohmann::json{{"value", 0.2}, {"category", "heavy"}}));
+  weighed.weight = 0.149;  // just under the 0.15 kg line
+  EXPECT_EQ(ObjectJson(weighed)["weight"], (nlohmann::json{{"value", 0.149}, {"category", "light"}}));
+}
+
 TEST(JsonViewsTest, RgbIsNumbersNotCharacters) {
   const nlohmann::json rgb = ObjectJson(Ball())["color"]["rgb"];
   ASSERT_TRUE(rgb.is_array());

@@ -1,0 +1,93 @@
+// SimRip — where POST /v1/commands hands a robot command: the endpoint parses the request and
+// resolves its objects in the mental model (never the plant's truth); a sink (the demo's robot)
+// carries it out and answers when done. Kept abstract, as the frame sink is, so the server
+// library needs neither the recorder nor the plant, and the endpoint is tested with a fake.
+#pragma once
+
+#include <array>
+#include <expected>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "world/types.hpp"
+
+namespace simrip {
+
+//! The procedures a client may ask for (control/procedures.hpp's Skills).
+enum class CommandAction { kTouch, kLookAt, kGrasp, kLift, kPut, kWeigh, kPointAt, kRelease };
+
+//! "touch", "look_at", "grasp", "lift", "put", "weigh", "point_at", "release".
+inline constexpr std::array<std::string_view, 8> kCommandActionNames = {
+    "touch", "look_at", "grasp", "lift", "put", "weigh", "point_at", "release"};
+
+inline std::string_view ActionName(CommandAction action) {
+  return kCommandActionNames[static_cast<std::size_t>(action)];
+}
+
+inline std::optional<CommandAction> ParseAction(std::string_view name) {
+  for (std::size_t i = 0; i < kCommandActionNames.size(); ++i) {
+    if (kCommandActionNames[i] == name) return static_cast<CommandAction>(i);
+  }
+  return std::nullopt;
+}
+
+//! An object as the mental model believes it at the latest tick.
+struct CommandTarget {
+  ObjectId id = 0;
+  Vec3 centre{};  //!< m in W
+  Vec3 size{};    //!< full extents in W; a ball's diameter on each axis
+};
+
+//! Where put sets the held object down.
+enum class Placement {
+  kPlace,   //!< its bottom centre on `point`
+  kOn,      //!< on top of `reference`
+  kNextTo,  //!< on the table beside `reference`
+};
+
+struct RobotCommand {
+  CommandAction action = CommandAction::kTouch;
+  //! touch, grasp, weigh: the object acted on. look_at, point_at: the object, unless `point`.
+  //! lift, put, release: if given, the object the robot must be holding.
+  std::optional<CommandTarget> object;
+  std::optional<Vec3> point;  //!< look_at, point_at: a point instead; put (kPlace): where
+  Placement placement = Placement::kPlace;     //!< put only
+  std::optional<CommandTarget> reference;      //!< put kOn / kNextTo: the other object
+  double height = 0.1;                         //!< lift: m to raise the grasp point
+};
+
+//! A weighing procedure's reading.
+struct Weighing {
+  double value = 0.0;   //!< kg
+  double spread = 0.0;  //!< kg, standard deviation over the samples
+};
+
+//! How a command the robot carried out ended. A failure (out of reach, closed on nothing) is
+//! an outcome, not a refusal: the robot tried.
+struct CommandOutcome {
+  bool succeeded = true;
+  std::string reason;   //!< why it failed; empty on success
+  ObjectId object = 0;  //!< the object acted on (for lift/put/release the held one); 0 for none
+  std::optional<Weighing> weight;  //!< weigh, when it succeeded
+  double t_start = 0.0;  //!< episode seconds when the procedure began
+  double t_end = 0.0;    //!< episode seconds when it finished
+  Tick tick = 0;         //!< the model's tick whose input told it the outcome (and its events)
+};
+
+//! Why a command was not carried out: an HTTP status, the API's error code and a message.
+struct CommandRefusal {
+  int status = 409;
+  std::string code = "robot_busy";
+  std::string message;
+};
+
+//! Implementations are thread-safe: sessions on several threads call them.
+class CommandSink {
+ public:
+  virtual ~CommandSink() = default;
+  //! Blocks until the robot has carried `command` out; refuses at once when it is busy.
+  virtual std::expected<CommandOutcome, CommandRefusal> Run(const RobotCommand& command) = 0;
+};
+
+}  // namespace simrip

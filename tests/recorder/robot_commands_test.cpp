@@ -1,0 +1,219 @@
+// SimRip — clients' commands carried out by the plant's robot mid-recording: the targets come
+// from the mental model, the result is checked against the plant's truth, what the robot did
+// lands in the episode (events, the weight), and a replay of the stored episode reproduces it.
+#include "recorder/robot_commands.hpp"
+
+#include <chrono>
+#include <future>
+
+#include <gtest/gtest.h>
+
+#include "plant/scenarios/tabletop_scenarios.hpp"
+#include "query/episode_queries.hpp"
+#include "query/state_reconstructor.hpp"
+#include "recorder/tabletop_source.hpp"
+#include "tests/recorded_episode.hpp"
+
+namespace simrip {
+namespace {
+
+using Answer = std::expected<CommandOutcome, CommandRefusal>;
+
+Eigen::Vector3d ToEigen(const Vec3& v) { return {v[0], v[1], v[2]}; }
+
+//! The weigh scenario (two look-alike 5 cm blocks, 0.1 and 0.2 kg) recorded with its plant in
+//! step, so the truth beside each tick is that tick's; clients post commands from threads.
+class RobotCommandsTest : public ::testing::Test {
+ protected:
+  static constexpr std::uint64_t kSeed = 5;
+  static constexpr Tick kMaxTicks = 9000;  //!< a bound on the recording, never reached when all goes well
+
+  RobotCommandsTest()
+      : source_(MakeTabletopScenario("weigh", kSeed), kSeed, model_, {}, TabletopOptions{{}, false}, &commands_) {
+    RecordingPlan plan;
+    plan.scenario = "weigh";
+    plan.seed = kSeed;
+    writer_ = std::move(EpisodeWriter::Create(path_.path(), MetaFor(plan)).value());
+    recorder_ = std::make_unique<Recorder>(model_, *writer_, RecorderOptions{});
+    states_.push_back(EncodeState(recorder_->world().Save()));
+  }
+
+  //! One tick: the plant's steps, then the model's; `each` sees the plant in step after it.
+  void Step() {
+    const Tick tick = recorder_->world().tick() + 1;
+    ASSERT_LE(tick, kMaxTicks);
+    ASSERT_TRUE(recorder_->Step(source_.InputFor(tick, recorder_->world())).has_value());
+    states_.push_back(EncodeState(recorder_->world().Save()));
+  }
+
+  //! Steps until `until` holds.
+  template <typename Until>
+  void StepUntil(Until until) {
+    while (!until() && !HasFatalFailure()) Step();
+  }
+
+  //! Posts `command` from a client thread and records until the robot answers.
+  template <typename During>
+  Answer RunAndRecord(const RobotCommand& command, During during) {
+    std::future<Answer> answer = std::async(std::launch::async, [&] { return commands_.Run(command); });
+    StepUntil([&] {
+      during();
+      return answer.wait_for(std::chrono::milliseconds(0)) == std::future_status::ready;
+    });
+    if (HasFatalFailure()) commands_.Close();  // so a failed recording does not leave the client waiting
+    return answer.get();
+  }
+
+  //! The model's belief about the object nearest `near`, as the endpoint would resolve it.
+  CommandTarget Believed(const Eigen::Vector3d& near) const {
+    const WorldState belief = recorder_->world().Save();
+    const ObjectState* best = nullptr;
+    for (const ObjectState& object : belief.objects) {
+      if (best == nullptr || (ToEigen(object.body.position) - near).norm() < (ToEigen(best->body.position) - near).norm()) {
+        best = &object;
+      }
+    }
+    EXPECT_NE(best, nullptr);
+    if (best == nullptr) return {};
+    const ObjectProperties& p = best->properties;
+    const Vec3 size = p.shape == Shape::kBall ? Vec3{2 * p.radius, 2 * p.radius, 2 * p.radius} : p.size;
+    return {best->id, best->body.position, size};
+  }
+
+  //! The true object nearest `near`.
+  int TrueNearest(const Eigen::Vector3d& near) const {
+    const PlantTruth truth(source_.scenario().plant());
+    int best = 0;
+    for (int i = 1; i < truth.object_count(); ++i) {
+      if ((truth.object(i).position - near).norm() < (truth.object(best).position - near).norm()) best = i;
+    }
+    return best;
+  }
+
+  void Finish() {
+    ASSERT_TRUE(recorder_->Finish().has_value());
+    writer_.reset();
+  }
+
+  testing::TempEpisodePath path_{"robot-commands"};
+  const WorldModel model_{};
+  RobotCommands commands_;
+  TabletopSource source_;
+  std::unique_ptr<EpisodeWriter> writer_;
+  std::unique_ptr<Recorder> recorder_;
+  std::vector<Bytes> states_;  //!< states_[t]: the live model at tick t
+};
+
+TEST_F(RobotCommandsTest, TouchAndWeighAsTheModelBelievesLandInTheEpisodeAndReplayExactly) {
+  RobotCommand look;
+  look.action = CommandAction::kLookAt;
+  look.point = Vec3{0.0, 0.0, 0.0};
+  // The scenario's script weighs both blocks first: the robot is not the client's meanwhile.
+  StepUntil([&] { return recorder_->world().tick() >= 20; });
+  const Answer early = RunAndRecord(look, [] {});
+  ASSERT_FALSE(early.has_value());
+  EXPECT_EQ(early.error().code, "robot_busy");
+  EXPECT_EQ(early.error().status, 409);
+  StepUntil([&] { return !source_.scenario().robot_busy(); });
+  const Tick script_done = recorder_->world().tick();
+
+  // Putting down needs something in the gripper: refused before the robot moves.
+  RobotCommand put;
+  put.action = CommandAction::kPut;
+  put.point = Vec3{0.0, 0.0, 0.0};
+  const Answer nothing = RunAndRecord(put, [] {});
+  ASSERT_FALSE(nothing.has_value());
+  EXPECT_EQ(nothing.error().code, "not_holding");
+
+  // touch: the fingertips come down onto the true top of the block the model believes there.
+  RobotCommand touch;
+  touch.action = CommandAction::kTouch;
+  touch.object = Believed({-0.15, 0.12, 0.025});
+  const int touched_truth = TrueNearest(ToEigen(touch.object->centre));
+  const ArmModel& arm = source_.scenario().plant().config().arm;
+  double closest = 1e9;
+  const Answer touched = RunAndRecord(touch, [&] {
+    const PlantTruth truth(source_.scenario().plant());
+    const Eigen::Vector3d tips = truth.grasp_point() + truth.head_pose().linear().col(2) * (arm.gripper.finger_size.z() / 2.0);
+    const Eigen::Vector3d top = truth.object(touched_truth).position +
+                                Eigen::Vector3d(0, 0, truth.object_spec(touched_truth).size.z() / 2.0);
+    closest = std::min(closest, (tips - top).norm());
+  });
+  ASSERT_TRUE(touched.has_value()) << touched.error().message;
+  ASSERT_TRUE(touched->succeeded) << touched->reason;
+  std::printf("touch: fingertips came within %.4f m of the true top\n", closest);
+  EXPECT_LT(closest, 0.02);
+  EXPECT_EQ(touched->object, touch.object->id);
+  EXPECT_GT(touched->t_end, touched->t_start);
+  EXPECT_GT(touched->t_start, script_done * model_.dt_seconds() - 0.1);
+
+  // weigh the other block; a second client meanwhile finds the robot busy.
+  RobotCommand weigh;
+  weigh.action = CommandAction::kWeigh;
+  weigh.object = Believed({-0.15, -0.12, 0.025});
+  ASSERT_NE(weigh.object->id, touch.object->id);
+  const int weighed_truth = TrueNearest(ToEigen(weigh.object->centre));
+  std::optional<Answer> second;
+  const Answer weighed = RunAndRecord(weigh, [&] {
+    if (second || !source_.scenario().robot_busy()) return;
+    second = commands_.Run(touch);  // answers at once: one command at a time
+  });
+  ASSERT_TRUE(second.has_value());
+  ASSERT_FALSE(second->has_value());
+  EXPECT_EQ(second->error().code, "robot_busy");
+  ASSERT_TRUE(weighed.has_value()) << weighed.error().message;
+  ASSERT_TRUE(weighed->succeeded) << weighed->reason;
+  ASSERT_TRUE(weighed->weight.has_value());
+  const double mass = PlantTruth(source_.scenario().plant()).object_spec(weighed_truth).mass;
+  std::printf("weigh: read %.4f ± %.4f kg, true %.3f kg\n", weighed->weight->value, weighed->weight->spread, mass);
+  EXPECT_NEAR(weighed->weight->value, mass, 0.15 * mass);
+
+  // The model holds the reading from the tick the answer names.
+  const WorldState at_answer = DecodeState(states_.at(weighed->tick)).value();
+  ASSERT_NE(at_answer.Find(weigh.object->id), nullptr);
+  EXPECT_EQ(at_answer.Find(weigh.object->id)->weight, weighed->weight->value);
+  EXPECT_FALSE(DecodeState(states_.at(weighed->tick - 1)).value().Find(weigh.object->id)->weight.has_value());
+  StepUntil([&] { return recorder_->world().tick() % 100 == 0; });
+  Finish();
+
+  auto queries = EpisodeQueries::Open(path_.path()).value();
+  const ObjectAtTime object = queries->ObjectAt(weigh.object->id, TimeSpec::Latest()).value();
+  EXPECT_EQ(object.tick % 10, 0) << "the latest tick is on the track grid, where track rows answer";
+  EXPECT_EQ(object.object.weight, weighed->weight->value);
+  EXPECT_FALSE(queries->ObjectAt(touch.object->id, TimeSpec::Latest()).value().object.weight.has_value());
+  const auto events_of = [&](EventType type) {
+    return queries->Events(TimeSpec::At(0.0), TimeSpec::Latest(), type, std::nullopt).value();
+  };
+  const auto weighings = events_of(EventType::kWeighed);
+  ASSERT_EQ(weighings.size(), 1u);
+  EXPECT_EQ(weighings[0].event.object, weigh.object->id);
+  EXPECT_EQ(weighings[0].event.tick, weighed->tick);
+  const auto touches = events_of(EventType::kTouched);
+  ASSERT_EQ(touches.size(), 1u);
+  EXPECT_EQ(touches[0].event.object, touch.object->id);
+  EXPECT_EQ(touches[0].event.tick, touched->tick);
+  EXPECT_TRUE(events_of(EventType::kGrasped).empty()) << "weigh puts the block back: nothing stays held";
+
+  // A replay of the stored inputs gives the live states back, bit for bit, acts included.
+  StateReconstructor replay(std::move(EpisodeReader::Open(path_.path()).value()), model_);
+  for (Tick tick : {touched->tick - 1, touched->tick, weighed->tick - 1, weighed->tick, weighed->tick + 1,
+                    static_cast<Tick>(states_.size()) - 1}) {
+    ASSERT_EQ(EncodeState(replay.StateAt(tick)), states_.at(tick)) << "tick " << tick;
+  }
+}
+
+TEST(RobotCommandsMailboxTest, AWaitingClientHearsThatTheRobotStoppedWhenTheRecordingEnds) {
+  RobotCommands commands;
+  RobotCommand look;
+  look.action = CommandAction::kLookAt;
+  look.point = Vec3{0.0, 0.0, 0.0};
+  std::future<Answer> answer = std::async(std::launch::async, [&] { return commands.Run(look); });
+  commands.Close();
+  const Answer stopped = answer.get();
+  ASSERT_FALSE(stopped.has_value());
+  EXPECT_EQ(stopped.error().code, "robot_stopped");
+  EXPECT_EQ(commands.Run(look).error().code, "robot_stopped");
+}
+
+}  // namespace
+}  // namespace simrip
