@@ -11,6 +11,8 @@
 #include <nlohmann/json.hpp>
 
 #include "server/endpoint_events.hpp"
+#include "server/endpoint_relations.hpp"
+#include "server/endpoint_render.hpp"
 #include "server/endpoint_support.hpp"
 #include "server/endpoint_world_track.hpp"
 #include "server/errors.hpp"
@@ -36,7 +38,9 @@ std::vector<std::string_view> AllowedParams(Endpoint endpoint) {
     case Endpoint::kEpisodes:
     case Endpoint::kOpenApi: return {};
     case Endpoint::kWorldTrack:
-    case Endpoint::kEvents: break;  // these check their own
+    case Endpoint::kEvents:
+    case Endpoint::kRelations:
+    case Endpoint::kRender: break;  // these check their own
   }
   return {};
 }
@@ -266,6 +270,8 @@ Response Dispatch(const Request& request, const QueryService& service, const Han
   switch (route->endpoint) {
     case Endpoint::kWorldTrack: return WorldTrackEndpoint(service, *params);
     case Endpoint::kEvents: return EventsEndpoint(service, *params);
+    case Endpoint::kRelations: return RelationsEndpoint(service, *params);
+    case Endpoint::kRender: return RenderEndpoint(service, *params);
     default: break;
   }
 
@@ -282,6 +288,8 @@ Response Dispatch(const Request& request, const QueryService& service, const Han
     case Endpoint::kOpenApi: return OpenApi();
     case Endpoint::kWorldTrack:
     case Endpoint::kEvents:
+    case Endpoint::kRelations:
+    case Endpoint::kRender:
     case Endpoint::kFrames: break;  // answered above
   }
   return ErrorResponse(500, "internal", "unrouted endpoint; report this as a server bug");

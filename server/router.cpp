@@ -14,8 +14,8 @@ struct Route {
   std::vector<std::string_view> segments;  //!< "{id}" captures one segment
 };
 
-const std::array<Route, 10>& Routes() {
-  static const std::array<Route, 10> routes = {{
+const std::array<Route, 12>& Routes() {
+  static const std::array<Route, 12> routes = {{
       {Endpoint::kHealth, {"v1", "health"}},
       {Endpoint::kEpisodes, {"v1", "episodes"}},
       {Endpoint::kWorld, {"v1", "world"}},
@@ -24,6 +24,8 @@ const std::array<Route, 10>& Routes() {
       {Endpoint::kObject, {"v1", "objects", "{id}"}},
       {Endpoint::kTrack, {"v1", "objects", "{id}", "track"}},
       {Endpoint::kEvents, {"v1", "events"}},
+      {Endpoint::kRelations, {"v1", "relations"}},
+      {Endpoint::kRender, {"v1", "render"}},
       {Endpoint::kOpenApi, {"v1", "openapi.json"}},
       {Endpoint::kFrames, {"v1", "frames"}},
   }};

@@ -70,7 +70,11 @@ class OpenApiTest : public ::testing::Test {
     std::string query;
     for (const auto& parameter_node : operation.value("parameters", nlohmann::json::array())) {
       const nlohmann::json& parameter = Resolve(parameter_node);
-      EXPECT_TRUE(parameter.contains("example")) << parameter.dump();
+      // Optional alternatives (eye and look instead of viewer) have no example: the walk leaves them out.
+      if (!parameter.contains("example")) {
+        EXPECT_FALSE(parameter.value("required", false)) << parameter.dump();
+        continue;
+      }
       const nlohmann::json& example = parameter["example"];
       const std::string value = example.is_string() ? example.get<std::string>() : example.dump();
       const std::string name = parameter["name"];
@@ -90,6 +94,11 @@ class OpenApiTest : public ::testing::Test {
   //! Checks a body against the documented response: required fields present, no others.
   void ExpectDocumentedBody(const nlohmann::json& documented, const Response& response) const {
     const nlohmann::json& described = Resolve(documented);
+    if (described.at("content").contains("image/png")) {
+      EXPECT_EQ(response.content_type, "image/png");
+      EXPECT_EQ(response.body.substr(0, 8), "\x89PNG\r\n\x1a\n");
+      return;
+    }
     const nlohmann::json& schema = described.at("content").at("application/json").at("schema");
     std::set<std::string> required;
     std::set<std::string> known;
@@ -112,7 +121,8 @@ TEST_F(OpenApiTest, IsAnOpenApi3DocumentOfEveryEndpoint) {
   for (const auto& [path, item] : document["paths"].items()) paths.insert(path);
   EXPECT_EQ(paths, (std::set<std::string>{"/v1/health", "/v1/episodes", "/v1/world", "/v1/world/track", "/v1/objects",
                                           "/v1/objects/{id}", "/v1/objects/{id}/track",
-                                          "/v1/events", "/v1/openapi.json", "/v1/frames"}));
+                                          "/v1/events", "/v1/relations", "/v1/render",
+                                          "/v1/openapi.json", "/v1/frames"}));
 }
 
 TEST_F(OpenApiTest, EveryRefResolves) {
