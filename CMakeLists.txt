@@ -9,9 +9,10 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-# The fuzz build (scripts/test, its own build directory): every library carries libFuzzer's
-# coverage hooks and ASan and UBSan, and tests/fuzz adds the fuzz targets.
-option(SIMRIP_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
+# The sanitizer build (scripts/test, its own build directory, clang): every library and test
+# carries AddressSanitizer, UndefinedBehaviorSanitizer and libFuzzer's coverage hooks, so one
+# build runs the tests under the sanitizers and feeds the fuzz targets that tests/fuzz adds.
+option(SIMRIP_FUZZ "Build with ASan, UBSan and libFuzzer, and the fuzz targets (clang)" OFF)
 if(SIMRIP_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "SIMRIP_FUZZ needs clang for libFuzzer: configure with CXX=clang++-16")
