@@ -104,9 +104,10 @@ class Session : public Connection, public std::enable_shared_from_this<Session> 
     }
     if (context_->jobs.fetch_add(1) >= context_->workers.max_queued) {
       --context_->jobs;
-      Response busy = ErrorResponse(503, "busy",
-                                    "the server has " + std::to_string(context_->workers.max_queued) +
-                                        " requests in progress, its limit; retry in a moment");
+      Response busy = ErrorResponse(
+          503, "busy",
+          "the server has " + std::to_string(context_->workers.max_queued) +
+              " requests in progress, its limit; retry in a moment");
       busy.headers.emplace_back("Retry-After", "1");
       return Write(busy, version, keep_alive);
     }
@@ -150,7 +151,9 @@ class Session : public Connection, public std::enable_shared_from_this<Session> 
     const std::size_t mark = target.find('?');
     const QueryResult<LiveOptions> options =
         ParseLiveOptions(mark == std::string_view::npos ? "" : target.substr(mark + 1));
-    if (!options) return Write(ErrorResponse(options.error()), message.version(), message.keep_alive());
+    if (!options) {
+      return Write(ErrorResponse(options.error()), message.version(), message.keep_alive());
+    }
     StartLiveSession(stream_.release_socket(), parser_->release(), *options, context_);
   }
 

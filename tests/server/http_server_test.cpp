@@ -356,7 +356,8 @@ TEST(HttpServerWorkersTest, RequestsBeyondTheWorkerCapGet503BusyAndKeepTheirConn
 
 TEST(HttpServerWorkersTest, ZeroWorkersOrQueueIsRefusedAtStart) {
   FakeQueryService service;
-  for (const auto& [workers, max_queued] : {std::pair{0, std::size_t{8}}, std::pair{4, std::size_t{0}}}) {
+  for (const auto& [workers, max_queued] :
+       {std::pair{0, std::size_t{8}}, std::pair{4, std::size_t{0}}}) {
     HttpServerConfig config;
     config.workers = workers;
     config.max_queued = max_queued;
