@@ -134,6 +134,12 @@ QueryResult<Prediction> PredictWhatIf(const StateAtTime& start, const WorldModel
                                " objects is " + std::to_string(work) + " object-ticks, more than the limit of " +
                                std::to_string(kMaxWhatIfWork) + "; shorten the horizon"));
   }
+  const std::int64_t samples = static_cast<std::int64_t>(followed.size()) * (horizon / step + 1);
+  if (samples > static_cast<std::int64_t>(kMaxTrackSamples)) {
+    return std::unexpected(Bad("this prediction would have " + std::to_string(samples) +
+                               " samples, more than the limit of " + std::to_string(kMaxTrackSamples) +
+                               "; use a larger step"));
+  }
 
   Prediction prediction;
   prediction.tick = start.tick;

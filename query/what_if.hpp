@@ -82,8 +82,9 @@ TickInput ChangesAsInput(const std::vector<WorldChange>& changes);
 //! user's head stays where it was. Deterministic: the same arguments give the same prediction.
 //! Errors, before anything is simulated: kBadRequest for a horizon not in (0, kMaxWhatIfHorizon],
 //! a step not > 0, more than kMaxWhatIfChanges changes, a change value not finite or beyond its
-//! bound, a change to an object gone at the start or removed by an earlier change, and more
-//! work than kMaxWhatIfWork; kUnknownObject for a change to an object not in the start state.
+//! bound, a change to an object gone at the start or removed by an earlier change, more work
+//! than kMaxWhatIfWork or more samples than kMaxTrackSamples in all; kUnknownObject for a
+//! change to an object not in the start state.
 QueryResult<Prediction> PredictWhatIf(const StateAtTime& start, const WorldModel& model, const WhatIf& what_if);
 
 }  // namespace simrip

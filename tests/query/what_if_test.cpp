@@ -257,6 +257,10 @@ TEST_F(WhatIfTest, RefusesTooManyChangesAndTooMuchWork) {
   EXPECT_EQ(error.code, QueryError::Code::kBadRequest);
   EXPECT_NE(error.message.find("limit of 200000"), std::string::npos) << error.message;
   EXPECT_TRUE(PredictWhatIf(Now(), model_, WhatIf{0.5, 0.1, {}}));
+  // 72 objects sampled every tick for 14 s: within the work bound, past the samples bound.
+  const QueryError samples = Refusal({}, 14.0, 0.01);
+  EXPECT_NE(samples.message.find("100872 samples, more than the limit of 100000"), std::string::npos)
+      << samples.message;
 }
 
 TEST_F(WhatIfTest, RefusesChangesToObjectsThatAreNotThere) {
