@@ -62,6 +62,15 @@ std::optional<QueryError> CheckRefs(const RelationQuery& query) {
   return std::nullopt;
 }
 
+//! An object viewer named as a ref is the viewer's body, so "in front of o1" seen by o1 is
+//! ahead of it, not the side of it facing itself.
+RelationQuery AsBody(const ViewerSpec& viewer, RelationQuery query) {
+  if (viewer.kind != ViewerKind::kObject) return query;
+  if (query.ref.object == viewer.object) query.ref.object.reset();
+  if (query.ref2 && query.ref2->object == viewer.object) query.ref2->object.reset();
+  return query;
+}
+
 }  // namespace
 
 std::optional<Relation> ParseRelation(std::string_view name) {
@@ -127,7 +136,8 @@ double BetweenScore(const Eigen::Vector3d& p_VO, const Eigen::Vector3d& p_VA, co
   return (1.0 - across / kBetweenHalfWidth) * std::sqrt(4.0 * s * (1.0 - s));
 }
 
-QueryResult<RelationAnswer> Relate(const WorldView& world, const ViewerSpec& viewer, const RelationQuery& query) {
+QueryResult<RelationAnswer> Relate(const WorldView& world, const ViewerSpec& viewer, const RelationQuery& asked) {
+  const RelationQuery query = AsBody(viewer, asked);
   if (auto refused = CheckRefs(query)) return std::unexpected(*refused);
   const QueryResult<Eigen::Isometry3d> X_WV = ViewerFrameAt(world, viewer);
   if (!X_WV) return std::unexpected(X_WV.error());

@@ -112,7 +112,8 @@ double MarginScore(Relation relation, double margin, const DistanceBand& band);
 //! segment's midpoint.
 double BetweenScore(const Eigen::Vector3d& p_VO, const Eigen::Vector3d& p_VA, const Eigen::Vector3d& p_VB);
 
-//! The objects of `world` for which `query` holds seen by `viewer`. Errors: the viewer's
+//! The objects of `world` for which `query` holds seen by `viewer`; a ref naming an object
+//! viewer means its body, as ref = viewer does. Errors: the viewer's
 //! (ViewerFrameAt), a ref not in the model or gone (unknown_object), ref2 missing for between or
 //! given for another relation, or equal to ref (bad_request).
 QueryResult<RelationAnswer> Relate(const WorldView& world, const ViewerSpec& viewer, const RelationQuery& query);

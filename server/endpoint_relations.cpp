@@ -18,7 +18,7 @@ namespace {
 constexpr std::array<std::string_view, 7> kParams{"t", "viewer", "relation", "ref", "ref2", "eye", "look"};
 
 constexpr std::string_view kViewers =
-    "user, robot, top, an object id with look=x,y,z, or no viewer and eye=x,y,z&look=x,y,z";
+    "user, robot, top, an object id with look=x,y,z, or eye with eye=x,y,z&look=x,y,z";
 
 QueryError Bad(std::string message) { return {QueryError::Code::kBadRequest, std::move(message)}; }
 
@@ -46,8 +46,13 @@ QueryResult<ViewerSpec> ParseViewer(const QueryParams& params) {
   const std::string* eye = params.Find("eye");
   const std::string* look = params.Find("look");
   ViewerSpec viewer;
+  if (name != nullptr && *name == "eye" && eye == nullptr) {
+    return std::unexpected(Bad("viewer=eye needs eye=x,y,z&look=x,y,z"));
+  }
   if (eye != nullptr) {
-    if (name != nullptr) return std::unexpected(Bad("give either viewer or eye, not both"));
+    if (name != nullptr && *name != "eye") {
+      return std::unexpected(Bad("give either viewer=" + name->substr(0, 40) + " or eye=x,y,z&look=x,y,z, not both"));
+    }
     if (look == nullptr) return std::unexpected(Bad("eye needs a look point: eye=x,y,z&look=x,y,z"));
     viewer.kind = ViewerKind::kEye;
     const QueryResult<Eigen::Vector3d> eye_W = ParsePoint("eye", *eye);

@@ -9,7 +9,8 @@ namespace simrip {
 
 //! GET /v1/relations?t=T&relation=R&viewer=V&ref=REF[&ref2=REF2][&eye=x,y,z][&look=x,y,z]:
 //! {"t","tick","viewer","relation","ref"[,"ref2"],"frame","objects":[{"id","score",...}]}, best
-//! first. viewer is user, robot, top, an object id (with look), or absent with eye and look;
+//! first. viewer is user, robot, top, an object id (with look), or eye (which may be left out)
+//! with eye and look;
 //! ref (default viewer) and ref2 (between only) are viewer or object ids.
 Response RelationsEndpoint(const QueryService& service, const QueryParams& params);
 

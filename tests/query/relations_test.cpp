@@ -211,6 +211,7 @@ TEST(RelationsTest, AnObjectViewerIsNoCandidateAndIsTheViewersBody) {
   EXPECT_EQ(Ids(Relate(world, from_o1, Query(Relation::kNear))), (IdList{2, 3}))
       << "o1 itself is not listed, and an object's near is the objects' 0.15 m";
   EXPECT_EQ(Ids(Relate(world, from_o1, Query(Relation::kInFrontOf))), (IdList{4}));
+  EXPECT_EQ(Ids(Relate(world, from_o1, Query(Relation::kInFrontOf, 1))), (IdList{4})) << "o1 as ref is the viewer's body";
 }
 
 TEST(RelationsTest, BadRefsAreRefusedWithTheRightCode) {

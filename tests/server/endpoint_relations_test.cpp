@@ -95,6 +95,8 @@ TEST(EndpointRelationsTest, OneSceneFromEachViewer) {
   EXPECT_EQ(Ids(Relations(service, "t=3&viewer=o1&look=0.3,1,0&relation=behind")), (IdList{"o2"}));
   EXPECT_EQ(Body(Relations(service, "t=3&viewer=o1&look=0.3,1,0&relation=behind"))["viewer"], "o1");
   EXPECT_EQ(Body(Relations(service, "t=3&eye=0,1,0.5&look=0,0,0&relation=near"))["viewer"], "eye");
+  EXPECT_EQ(Ids(Relations(service, "t=3&viewer=eye&eye=0,1,0.5&look=0,0,0&relation=right_of&ref=o1")), (IdList{"o2"}))
+      << "viewer=eye, as answers name it, is allowed beside eye and look";
 }
 
 TEST(EndpointRelationsTest, ClosestToAndBetween) {
@@ -127,6 +129,7 @@ TEST(EndpointRelationsTest, MalformedEyesAndLooksAreBadRequests) {
   ExpectError(Relations(service, "viewer=top&eye=0,1,2&look=0,0,0&relation=near"), 400, "bad_request", "not both");
   ExpectError(Relations(service, "viewer=top&look=0,0,0&relation=near"), 400, "bad_request", "look is only");
   ExpectError(Relations(service, "viewer=o1&relation=near"), 400, "bad_request", "needs look");
+  ExpectError(Relations(service, "viewer=eye&look=0,0,0&relation=near"), 400, "bad_request", "viewer=eye needs eye");
   ExpectError(Relations(service, "t=3&eye=0,0,1&look=0,0,1&relation=near"), 400, "bad_request", "look point");
 }
 
