@@ -1,5 +1,7 @@
 #include "query/episode_queries.hpp"
 
+#include <algorithm>
+
 #include "query/object_views.hpp"
 #include "world/codec.hpp"
 
@@ -110,11 +112,23 @@ QueryResult<WorldView> EpisodeQueries::WorldAt(TimeSpec t) const {
   });
 }
 
+bool EpisodeQueries::WeighedBy(EpisodeReader& reader, ObjectId id, Tick tick, Tick latest) const {
+  std::lock_guard lock(weighed_mutex_);
+  if (latest > weighed_through_) {
+    // Events commit with their tick, so through `latest` none is still to come.
+    for (const Event& event : reader.Events(weighed_through_ + 1, latest, EventType::kWeighed)) weighed_.push_back(event);
+    weighed_through_ = latest;
+  }
+  return std::any_of(weighed_.begin(), weighed_.end(),
+                     [&](const Event& event) { return event.object == id && event.tick <= tick; });
+}
+
 QueryResult<ObjectAtTime> EpisodeQueries::ObjectAt(ObjectId id, TimeSpec t) const {
   return Guarded([&]() -> QueryResult<ObjectAtTime> {
     Lease lease = Borrow();
     EpisodeReader& reader = lease->reader();
-    const auto tick = clock_.Resolve(t, reader.LatestTick());
+    const Tick latest = reader.LatestTick();
+    const auto tick = clock_.Resolve(t, latest);
     if (!tick) return std::unexpected(tick.error());
     const auto object = reader.Object(id);
     if (!object) {
@@ -126,8 +140,7 @@ QueryResult<ObjectAtTime> EpisodeQueries::ObjectAt(ObjectId id, TimeSpec t) cons
                                        FormatSeconds(clock_.SecondsOf(object->first_tick)) + "; ask at or after that"));
     }
     ObjectAtTime answer{*tick, clock_.SecondsOf(*tick), {}};
-    // Track rows carry no weight: once the robot has weighed the object, the state answers.
-    if (*tick % meta_.track_period == 0 && reader.Events(0, *tick, EventType::kWeighed, id).empty()) {
+    if (*tick % meta_.track_period == 0 && !WeighedBy(reader, id, *tick, latest)) {
       if (const auto row = reader.TrackAtOrBefore(id, *tick)) {
         answer.object = ViewOf(*object, *row, clock_);
         return answer;

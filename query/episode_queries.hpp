@@ -42,6 +42,9 @@ class EpisodeQueries final : public QueryService {
   //! A reconstructor borrowed from the pool for one request, returned when it goes.
   class Lease;
   Lease Borrow() const;
+  //! Whether the robot had weighed `id` by `tick` (<= `latest`, the committed tick): track rows
+  //! carry no weight, so such an object is answered from its state.
+  bool WeighedBy(EpisodeReader& reader, ObjectId id, Tick tick, Tick latest) const;
 
   std::filesystem::path path_;
   EpisodeMeta meta_;
@@ -50,6 +53,11 @@ class EpisodeQueries final : public QueryService {
   std::atomic<bool> recording_{false};
   mutable std::mutex pool_mutex_;
   mutable std::vector<std::unique_ptr<StateReconstructor>> pool_;
+  //! Every weighing in the file through `weighed_through_`, read once and then only what is
+  //! new, so a point query does not scan the whole event history.
+  mutable std::mutex weighed_mutex_;
+  mutable Tick weighed_through_ = -1;
+  mutable std::vector<Event> weighed_;
 };
 
 }  // namespace simrip

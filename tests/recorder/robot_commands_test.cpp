@@ -3,6 +3,7 @@
 // lands in the episode (events, the weight), and a replay of the stored episode reproduces it.
 #include "recorder/robot_commands.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <future>
 
@@ -141,7 +142,8 @@ TEST_F(RobotCommandsTest, TouchAndWeighAsTheModelBelievesLandInTheEpisodeAndRepl
   });
   ASSERT_TRUE(touched.has_value()) << touched.error().message;
   ASSERT_TRUE(touched->succeeded) << touched->reason;
-  std::printf("touch: fingertips came within %.4f m of the true top\n", closest);
+  std::printf("touch: fingertips came within %.4f m of the true top, in %.2f s\n", closest,
+              touched->t_end - touched->t_start);
   EXPECT_LT(closest, 0.02);
   EXPECT_EQ(touched->object, touch.object->id);
   EXPECT_GT(touched->t_end, touched->t_start);
@@ -165,7 +167,8 @@ TEST_F(RobotCommandsTest, TouchAndWeighAsTheModelBelievesLandInTheEpisodeAndRepl
   ASSERT_TRUE(weighed->succeeded) << weighed->reason;
   ASSERT_TRUE(weighed->weight.has_value());
   const double mass = PlantTruth(source_.scenario().plant()).object_spec(weighed_truth).mass;
-  std::printf("weigh: read %.4f ± %.4f kg, true %.3f kg\n", weighed->weight->value, weighed->weight->spread, mass);
+  std::printf("weigh: read %.4f ± %.4f kg, true %.3f kg, in %.2f s\n", weighed->weight->value, weighed->weight->spread,
+              mass, weighed->t_end - weighed->t_start);
   EXPECT_NEAR(weighed->weight->value, mass, 0.15 * mass);
 
   // The model holds the reading from the tick the answer names.
@@ -181,6 +184,14 @@ TEST_F(RobotCommandsTest, TouchAndWeighAsTheModelBelievesLandInTheEpisodeAndRepl
   EXPECT_EQ(object.tick % 10, 0) << "the latest tick is on the track grid, where track rows answer";
   EXPECT_EQ(object.object.weight, weighed->weight->value);
   EXPECT_FALSE(queries->ObjectAt(touch.object->id, TimeSpec::Latest()).value().object.weight.has_value());
+  // Before the weighing the model knew no weight: the past stays as it was.
+  const Tick before = (weighed->tick - 1) / 10 * 10;
+  EXPECT_FALSE(queries->ObjectAt(weigh.object->id, TimeSpec::At(before * model_.dt_seconds())).value().object.weight);
+  const WorldView world = queries->WorldAt(TimeSpec::Latest()).value();
+  const auto in_world = std::find_if(world.objects.begin(), world.objects.end(),
+                                     [&](const ObjectView& o) { return o.id == weigh.object->id; });
+  ASSERT_NE(in_world, world.objects.end());
+  EXPECT_EQ(in_world->weight, weighed->weight->value);
   const auto events_of = [&](EventType type) {
     return queries->Events(TimeSpec::At(0.0), TimeSpec::Latest(), type, std::nullopt).value();
   };
