@@ -1,1 +1,187 @@
-// SimRip — placeholder; filled in by the work on issue 5.
+// SimRip — POST /v1/commands: parsing the command, resolving its objects in the model,
+// handing it to the robot and encoding the outcome.
+#include "server/endpoint_commands.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <span>
+
+#include <nlohmann/json.hpp>
+
+#include "query/episode_clock.hpp"
+#include "server/endpoint_support.hpp"
+#include "server/weight_category.hpp"
+
+namespace simrip {
+namespace {
+
+using nlohmann::json;
+
+//! The highest lift the endpoint passes on: beyond it the arm leaves its workspace anyway.
+constexpr double kMaxLift = 0.3;
+
+//! The fields each action takes besides "action".
+std::span<const std::string_view> FieldsOf(CommandAction action) {
+  static constexpr std::string_view kObject[] = {"object"};
+  static constexpr std::string_view kAim[] = {"object", "point"};
+  static constexpr std::string_view kLift[] = {"object", "height"};
+  static constexpr std::string_view kPut[] = {"object", "place", "on", "next_to"};
+  switch (action) {
+    case CommandAction::kTouch:
+    case CommandAction::kGrasp:
+    case CommandAction::kWeigh:
+    case CommandAction::kRelease: return kObject;
+    case CommandAction::kLookAt:
+    case CommandAction::kPointAt: return kAim;
+    case CommandAction::kLift: return kLift;
+    case CommandAction::kPut: return kPut;
+  }
+  return {};
+}
+
+std::string Joined(std::span<const std::string_view> names) {
+  std::string text;
+  for (std::string_view name : names) text += (text.empty() ? "" : ", ") + std::string(name);
+  return text;
+}
+
+//! What went wrong parsing or resolving: either a response to send or the value.
+template <typename T>
+using Parsed = std::expected<T, Response>;
+
+Parsed<Vec3> ParsePoint(const json& body, std::string_view field) {
+  const json& value = body[std::string(field)];
+  const auto refuse = [&] {
+    return std::unexpected(BadRequest(std::string(field) + " must be [x, y, z]: three finite numbers, metres in the table frame"));
+  };
+  if (!value.is_array() || value.size() != 3) return refuse();
+  Vec3 point{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!value[i].is_number()) return refuse();
+    point[i] = value[i].get<double>();
+    if (!std::isfinite(point[i])) return refuse();
+  }
+  return point;
+}
+
+//! The object named by `field`, as the model believes it now; a gone one is refused.
+Parsed<CommandTarget> ResolveObject(const json& body, std::string_view field, const QueryService& service) {
+  const json& value = body[std::string(field)];
+  if (!value.is_string()) {
+    return std::unexpected(BadRequest(std::string(field) + " must be an object id such as \"o3\" (see /v1/objects)"));
+  }
+  const QueryResult<ObjectId> id = ParseId(value.get<std::string>());
+  if (!id) return std::unexpected(ErrorResponse(id.error()));
+  const QueryResult<ObjectAtTime> found = service.ObjectAt(*id, TimeSpec::Latest());
+  if (!found) return std::unexpected(ErrorResponse(found.error()));
+  const ObjectView& object = found->object;
+  if (object.status == ObjectStatus::kGone) {
+    return std::unexpected(ErrorResponse(409, "object_gone",
+                                         FormatObjectId(*id) + " is gone from the model (last seen at t=" +
+                                             FormatSeconds(object.last_seen) +
+                                             "); the robot acts only on objects it believes present, see /v1/objects"));
+  }
+  CommandTarget target;
+  target.id = *id;
+  target.centre = object.position;
+  const ObjectProperties& p = object.properties;
+  target.size = p.shape == Shape::kBall ? Vec3{2 * p.radius, 2 * p.radius, 2 * p.radius} : p.size;
+  return target;
+}
+
+Parsed<RobotCommand> ParseCommand(const json& body, const QueryService& service) {
+  if (!body.contains("action") || !body["action"].is_string()) {
+    return std::unexpected(BadRequest("action is required: a string, one of " + Joined(kCommandActionNames)));
+  }
+  const std::string name = body["action"].get<std::string>();
+  const std::optional<CommandAction> action = ParseAction(name);
+  if (!action) {
+    return std::unexpected(BadRequest("action '" + name.substr(0, 40) + "' is unknown; use one of " + Joined(kCommandActionNames)));
+  }
+  const std::span<const std::string_view> fields = FieldsOf(*action);
+  for (const auto& [key, value] : body.items()) {
+    if (key == "action" || std::find(fields.begin(), fields.end(), key) != fields.end()) continue;
+    return std::unexpected(BadRequest("field '" + key.substr(0, 40) + "' is not taken by " + name + "; it takes action, " +
+                                      Joined(fields)));
+  }
+  RobotCommand command;
+  command.action = *action;
+  const auto has = [&](std::string_view field) { return body.contains(std::string(field)); };
+  const bool needs_object = *action == CommandAction::kTouch || *action == CommandAction::kGrasp ||
+                            *action == CommandAction::kWeigh;
+  if (needs_object && !has("object")) {
+    return std::unexpected(BadRequest("object is required for " + name + ": an id such as \"o3\""));
+  }
+  const bool aims = *action == CommandAction::kLookAt || *action == CommandAction::kPointAt;
+  if (aims && has("object") == has("point")) {
+    return std::unexpected(BadRequest(name + " takes exactly one of object (an id) and point ([x, y, z])"));
+  }
+  if (*action == CommandAction::kPut && has("place") + has("on") + has("next_to") != 1) {
+    return std::unexpected(BadRequest("put takes exactly one of place ([x, y, z]: where the object's bottom goes), "
+                                      "on (an id) and next_to (an id)"));
+  }
+  // Syntax before the model: a malformed field is a 400 whatever the model holds.
+  std::optional<Vec3> point;
+  if (has("point") || has("place")) {
+    auto parsed = ParsePoint(body, has("point") ? "point" : "place");
+    if (!parsed) return std::unexpected(parsed.error());
+    point = *parsed;
+  }
+  if (has("height")) {
+    const json& height = body["height"];
+    if (!height.is_number() || !(height.get<double>() > 0.0) || height.get<double>() > kMaxLift) {
+      return std::unexpected(BadRequest("height must be a number of metres in (0, 0.3]"));
+    }
+    command.height = height.get<double>();
+  }
+  if (has("object")) {
+    auto object = ResolveObject(body, "object", service);
+    if (!object) return std::unexpected(object.error());
+    command.object = *object;
+  }
+  command.point = point;
+  if (has("on") || has("next_to")) {
+    command.placement = has("on") ? Placement::kOn : Placement::kNextTo;
+    auto reference = ResolveObject(body, has("on") ? "on" : "next_to", service);
+    if (!reference) return std::unexpected(reference.error());
+    command.reference = *reference;
+  }
+  return command;
+}
+
+json OutcomeJson(CommandAction action, const CommandOutcome& outcome) {
+  json answer = {{"action", ActionName(action)},
+                 {"object", outcome.object != 0 ? json(FormatObjectId(outcome.object)) : json(nullptr)},
+                 {"outcome", outcome.succeeded ? "succeeded" : "failed"},
+                 {"t_start", outcome.t_start},
+                 {"t_end", outcome.t_end},
+                 {"tick", outcome.tick}};
+  if (!outcome.succeeded) answer["reason"] = outcome.reason;
+  if (outcome.weight) {
+    answer["weight"] = {{"value", outcome.weight->value},
+                        {"spread", outcome.weight->spread},
+                        {"category", WeightCategory(outcome.weight->value)}};
+  }
+  return answer;
+}
+
+}  // namespace
+
+Response CommandsEndpoint(const Request& request, const QueryService& service, const HandlerOptions& options) {
+  if (options.commands == nullptr) {
+    return ErrorResponse(404, "not_found",
+                         "this server drives no robot; POST /v1/commands is served by 'simrip demo' with a tabletop scenario");
+  }
+  if (!HasToken(request, options.token)) return Unauthorized("POST /v1/commands");
+  const json body = json::parse(request.body, nullptr, false);
+  if (body.is_discarded() || !body.is_object()) {
+    return BadRequest("the body must be a JSON object such as {\"action\":\"touch\",\"object\":\"o3\"}");
+  }
+  const Parsed<RobotCommand> command = ParseCommand(body, service);
+  if (!command) return command.error();
+  const auto outcome = options.commands->Run(*command);
+  if (!outcome) return ErrorResponse(outcome.error().status, outcome.error().code, outcome.error().message);
+  return JsonResponse(200, OutcomeJson(command->action, *outcome));
+}
+
+}  // namespace simrip

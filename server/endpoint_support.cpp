@@ -1,7 +1,39 @@
 // SimRip — what every endpoint's answering code shares.
 #include "server/endpoint_support.hpp"
 
+#include <cctype>
+
 namespace simrip {
+namespace {
+
+//! Compares in time independent of where the strings first differ, so the token cannot be
+//! guessed a character at a time from response times.
+bool SameSecret(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;  // the length is no secret worth hiding
+  unsigned char differ = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) differ |= static_cast<unsigned char>(a[i] ^ b[i]);
+  return differ == 0;
+}
+
+}  // namespace
+
+bool HasToken(const Request& request, const std::string& token) {
+  if (token.empty()) return true;
+  constexpr std::string_view kScheme = "Bearer ";
+  const std::string_view header = request.authorization;
+  if (header.size() < kScheme.size()) return false;
+  for (std::size_t i = 0; i < kScheme.size(); ++i) {
+    if (std::tolower(static_cast<unsigned char>(header[i])) != std::tolower(static_cast<unsigned char>(kScheme[i]))) return false;
+  }
+  return SameSecret(header.substr(kScheme.size()), token);
+}
+
+Response Unauthorized(std::string_view what) {
+  Response response = ErrorResponse(401, "unauthorized",
+                                    std::string(what) + " needs the server's token: send 'Authorization: Bearer TOKEN'");
+  response.headers.emplace_back("WWW-Authenticate", "Bearer");
+  return response;
+}
 
 Response BadRequest(std::string_view message) { return ErrorResponse(400, "bad_request", message); }
 

@@ -20,6 +20,13 @@ namespace simrip {
 //! A 400 bad_request with `message`.
 Response BadRequest(std::string_view message);
 
+//! True when `token` is empty or the request carries "Authorization: Bearer TOKEN" (the
+//! scheme in any case). Compares in time independent of where the strings differ.
+bool HasToken(const Request& request, const std::string& token);
+
+//! The 401 unauthorized a write endpoint (`what`: "POST /v1/frames") answers without the token.
+Response Unauthorized(std::string_view what);
+
 //! Refuses a parameter not in `allowed`, naming what `what` ("GET /v1/events") takes, so a
 //! typo ("tt=5") does not silently mean "latest".
 std::optional<Response> CheckParams(const QueryParams& params, std::string_view what,

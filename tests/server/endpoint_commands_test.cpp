@@ -1,1 +1,178 @@
-// SimRip — placeholder; filled in by the work on issue 5.
+// SimRip — POST /v1/commands against the fake episode and a fake robot: what the robot is
+// handed (objects as the model believes them), the answers, and every refusal.
+#include "server/endpoint_commands.hpp"
+
+#include <gtest/gtest.h>
+
+#include "tests/server/fake_query_service.hpp"
+#include "tests/server/server_test_util.hpp"
+
+namespace simrip {
+namespace {
+
+using testing::Body;
+using testing::ExpectError;
+using testing::FakeQueryService;
+
+//! Records what it is handed and answers as told.
+class FakeRobot final : public CommandSink {
+ public:
+  std::expected<CommandOutcome, CommandRefusal> Run(const RobotCommand& command) override {
+    commands.push_back(command);
+    return answer;
+  }
+  std::vector<RobotCommand> commands;
+  std::expected<CommandOutcome, CommandRefusal> answer = CommandOutcome{};
+};
+
+//! The fake episode plus o3, a green ball the model has lost (gone since t=4).
+class WithGoneObject final : public FakeQueryService {
+ public:
+  QueryResult<ObjectAtTime> ObjectAt(ObjectId id, TimeSpec t) const override {
+    if (id != 3) return FakeQueryService::ObjectAt(id, t);
+    ObjectAtTime answer{1000, 10.0, {}};
+    answer.object.id = 3;
+    answer.object.properties.radius = 0.02;
+    answer.object.status = ObjectStatus::kGone;
+    answer.object.last_seen = 4.0;
+    return answer;
+  }
+};
+
+class CommandsEndpointTest : public ::testing::Test {
+ protected:
+  Response Post(const std::string& body, const std::string& authorization = "") {
+    HandlerOptions options;
+    options.commands = &robot_;
+    options.token = token_;
+    Request request{"POST", "/v1/commands", body};
+    request.authorization = authorization;
+    return CommandsEndpoint(request, service_, options);
+  }
+
+  WithGoneObject service_;
+  FakeRobot robot_;
+  std::string token_;
+};
+
+TEST_F(CommandsEndpointTest, TouchHandsTheRobotTheObjectAsTheModelBelievesItNow) {
+  CommandOutcome done;
+  done.object = 1;
+  done.t_start = 10.2;
+  done.t_end = 13.5;
+  done.tick = 1350;
+  robot_.answer = done;
+  const Response response = Post(R"({"action":"touch","object":"o1"})");
+  ASSERT_EQ(response.status, 200) << response.body;
+  ASSERT_EQ(robot_.commands.size(), 1u);
+  const RobotCommand& command = robot_.commands[0];
+  EXPECT_EQ(command.action, CommandAction::kTouch);
+  ASSERT_TRUE(command.object.has_value());
+  EXPECT_EQ(command.object->id, 1u);
+  // o1 at the fake's latest tick (t=10): x = 0.1 t; a ball of radius 0.03 is 0.06 across.
+  EXPECT_DOUBLE_EQ(command.object->centre[0], 1.0);
+  EXPECT_DOUBLE_EQ(command.object->centre[1], 0.2);
+  EXPECT_EQ(command.object->size, (Vec3{0.06, 0.06, 0.06}));
+  ASSERT_EQ(service_.QueryCalls().size(), 1u);
+  EXPECT_TRUE(service_.QueryCalls()[0].t.latest);
+  const auto body = Body(response);
+  EXPECT_EQ(body, nlohmann::json::parse(
+                      R"({"action":"touch","object":"o1","outcome":"succeeded","t_start":10.2,"t_end":13.5,"tick":1350})"));
+}
+
+TEST_F(CommandsEndpointTest, AWeighingAnswersItsReadingAndWhetherThatIsHeavy) {
+  CommandOutcome done;
+  done.object = 2;
+  done.weight = Weighing{0.196, 0.004};
+  robot_.answer = done;
+  const auto body = Body(Post(R"({"action":"weigh","object":"o2"})"));
+  EXPECT_EQ(body["weight"], nlohmann::json::parse(R"({"value":0.196,"spread":0.004,"category":"heavy"})"));
+  // o2 is a block: its size is its edges.
+  EXPECT_EQ(robot_.commands.at(0).object->size, (Vec3{0.04, 0.05, 0.06}));
+  done.weight = Weighing{0.101, 0.004};
+  robot_.answer = done;
+  EXPECT_EQ(Body(Post(R"({"action":"weigh","object":"o2"})"))["weight"]["category"], "light");
+}
+
+TEST_F(CommandsEndpointTest, AFailedProcedureIsAnOutcomeWithItsReason) {
+  CommandOutcome failed;
+  failed.succeeded = false;
+  failed.reason = "out of reach (0.120 m too far)";
+  failed.object = 1;
+  robot_.answer = failed;
+  const Response response = Post(R"({"action":"grasp","object":"o1"})");
+  ASSERT_EQ(response.status, 200);
+  EXPECT_EQ(Body(response)["outcome"], "failed");
+  EXPECT_EQ(Body(response)["reason"], "out of reach (0.120 m too far)");
+  EXPECT_FALSE(Body(response).contains("weight"));
+}
+
+TEST_F(CommandsEndpointTest, PointsPlacesAndReferenceObjectsReachTheRobot) {
+  ASSERT_EQ(Post(R"({"action":"look_at","point":[0.1,-0.2,0]})").status, 200);
+  ASSERT_EQ(Post(R"({"action":"put","place":[0.0,0.1,0.0]})").status, 200);
+  ASSERT_EQ(Post(R"({"action":"put","object":"o1","next_to":"o2"})").status, 200);
+  ASSERT_EQ(Post(R"({"action":"lift","height":0.05})").status, 200);
+  ASSERT_EQ(Post(R"({"action":"release"})").status, 200);
+  ASSERT_EQ(robot_.commands.size(), 5u);
+  EXPECT_EQ(robot_.commands[0].point, (Vec3{0.1, -0.2, 0.0}));
+  EXPECT_FALSE(robot_.commands[0].object.has_value());
+  EXPECT_EQ(robot_.commands[1].placement, Placement::kPlace);
+  EXPECT_EQ(robot_.commands[1].point, (Vec3{0.0, 0.1, 0.0}));
+  EXPECT_EQ(robot_.commands[2].placement, Placement::kNextTo);
+  EXPECT_EQ(robot_.commands[2].object->id, 1u);
+  EXPECT_EQ(robot_.commands[2].reference->id, 2u);
+  EXPECT_EQ(robot_.commands[3].height, 0.05);
+  EXPECT_EQ(robot_.commands[4].action, CommandAction::kRelease);
+}
+
+TEST_F(CommandsEndpointTest, MalformedBodiesAreRefusedNamingTheField) {
+  ExpectError(Post("not json"), 400, "bad_request", "JSON object");
+  ExpectError(Post("[1,2]"), 400, "bad_request", "JSON object");
+  ExpectError(Post(R"({"object":"o1"})"), 400, "bad_request", "action is required");
+  ExpectError(Post(R"({"action":7})"), 400, "bad_request", "action is required");
+  ExpectError(Post(R"({"action":"dance","object":"o1"})"), 400, "bad_request", "touch, look_at");
+  ExpectError(Post(R"({"action":"touch"})"), 400, "bad_request", "object is required");
+  ExpectError(Post(R"({"action":"touch","object":3})"), 400, "bad_request", "object must be an object id");
+  ExpectError(Post(R"({"action":"touch","object":"o1","speed":2})"), 400, "bad_request", "'speed'");
+  ExpectError(Post(R"({"action":"look_at"})"), 400, "bad_request", "exactly one of object");
+  ExpectError(Post(R"({"action":"point_at","object":"o1","point":[0,0,0]})"), 400, "bad_request", "exactly one");
+  ExpectError(Post(R"({"action":"look_at","point":[0,0]})"), 400, "bad_request", "point must be [x, y, z]");
+  ExpectError(Post(R"({"action":"look_at","point":[0,"a",0]})"), 400, "bad_request", "point must be");
+  ExpectError(Post(R"({"action":"put"})"), 400, "bad_request", "exactly one of place");
+  ExpectError(Post(R"({"action":"put","on":"o1","next_to":"o2"})"), 400, "bad_request", "exactly one of place");
+  ExpectError(Post(R"({"action":"lift","height":-0.1})"), 400, "bad_request", "height");
+  ExpectError(Post(R"({"action":"lift","height":2})"), 400, "bad_request", "height");
+  EXPECT_TRUE(robot_.commands.empty());
+}
+
+TEST_F(CommandsEndpointTest, UnknownAndGoneObjectsAreRefusedBeforeTheRobotMoves) {
+  ExpectError(Post(R"({"action":"touch","object":"o9"})"), 404, "unknown_object");
+  ExpectError(Post(R"({"action":"touch","object":"o01"})"), 404, "unknown_object", "o7");
+  ExpectError(Post(R"({"action":"weigh","object":"o3"})"), 409, "object_gone", "t=4.00");
+  ExpectError(Post(R"({"action":"put","next_to":"o3"})"), 409, "object_gone");
+  EXPECT_TRUE(robot_.commands.empty());
+}
+
+TEST_F(CommandsEndpointTest, TheRobotsRefusalsPassThrough) {
+  robot_.answer = std::unexpected(CommandRefusal{409, "robot_busy", "the robot is weighing o2; retry when it is done"});
+  ExpectError(Post(R"({"action":"touch","object":"o1"})"), 409, "robot_busy", "weighing o2");
+}
+
+TEST_F(CommandsEndpointTest, WithoutARobotThereIsNoSuchEndpoint) {
+  const Response response =
+      CommandsEndpoint(Request{"POST", "/v1/commands", R"({"action":"touch","object":"o1"})"}, service_, {});
+  ExpectError(response, 404, "not_found", "drives no robot");
+}
+
+TEST_F(CommandsEndpointTest, WithATokenTheRobotObeysOnlyWhoSendsIt) {
+  token_ = "s3cret";
+  const Response refused = Post(R"({"action":"touch","object":"o1"})");
+  ExpectError(refused, 401, "unauthorized", "POST /v1/commands");
+  EXPECT_EQ(testing::Header(refused, "WWW-Authenticate"), "Bearer");
+  ExpectError(Post(R"({"action":"touch","object":"o1"})", "Bearer wrong!"), 401, "unauthorized");
+  EXPECT_TRUE(robot_.commands.empty());
+  EXPECT_EQ(Post(R"({"action":"touch","object":"o1"})", "bearer s3cret").status, 200);
+}
+
+}  // namespace
+}  // namespace simrip
