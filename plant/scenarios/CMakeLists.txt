@@ -10,6 +10,7 @@ add_library(simrip_scenarios
   weigh.cpp
   crowd.cpp
   user_moves.cpp
+  glance_and_drag.cpp
 )
 target_include_directories(simrip_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(simrip_scenarios PUBLIC simrip_plant simrip_control)

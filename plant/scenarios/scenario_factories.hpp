@@ -16,5 +16,6 @@ std::unique_ptr<TabletopScenario> MakeOcclusionScenario(std::uint64_t seed);
 std::unique_ptr<TabletopScenario> MakeWeighScenario(std::uint64_t seed);
 std::unique_ptr<TabletopScenario> MakeCrowdScenario(std::uint64_t seed);
 std::unique_ptr<TabletopScenario> MakeUserMovesScenario(std::uint64_t seed);
+std::unique_ptr<TabletopScenario> MakeGlanceAndDragScenario(std::uint64_t seed);
 
 }  // namespace simrip

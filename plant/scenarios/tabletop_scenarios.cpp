@@ -29,6 +29,10 @@ const std::vector<Entry>& Entries() {
        &MakeCrowdScenario},
       {{"user_moves", "the user walks to another seat along the far side while the objects stay put", 6.0},
        &MakeUserMovesScenario},
+      {{"glance_and_drag",
+        "the robot glances at the user, then watches five tokens while the user drags the red ball toward their edge",
+        10.0},
+       &MakeGlanceAndDragScenario},
   };
   return kEntries;
 }

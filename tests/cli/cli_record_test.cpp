@@ -15,8 +15,9 @@ TEST(CliUsageTest, ScenariosListsEachBuiltInScenarioWithItsDescription) {
   std::istringstream lines(done.out);
   std::vector<std::string> listed;
   for (std::string line; std::getline(lines, line);) listed.push_back(line);
-  const std::vector<std::string> names = {"reference", "bounce",      "leave_return", "drag",  "roll_out",
-                                          "look_around", "occlusion", "weigh",        "crowd", "user_moves"};
+  const std::vector<std::string> names = {"reference",   "bounce",    "leave_return", "drag",  "roll_out",
+                                          "look_around", "occlusion", "weigh",        "crowd", "user_moves",
+                                          "glance_and_drag"};
   ASSERT_EQ(listed.size(), names.size()) << done.out;
   for (std::size_t i = 0; i < names.size(); ++i) {
     EXPECT_TRUE(listed[i].starts_with(names[i] + " ")) << listed[i];

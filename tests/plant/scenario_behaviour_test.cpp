@@ -33,6 +33,23 @@ PlantObjectIndex Find(const Plant& plant, const std::string& name) {
   throw std::runtime_error("no object " + name);
 }
 
+TEST(ScenarioBehaviourTest, GlanceAndDragFacesTheUserFirstThenTheTableWhileTheRedBallIsDragged) {
+  auto s = Make("glance_and_drag");
+  const PlantTruth truth(s->plant());
+  const PlantObjectIndex ball = Find(s->plant(), "red ball");
+  const Eigen::Vector3d start = truth.object(ball).position;
+  // At the start the camera's optical axis (the head's +x) points at the far side, where the user sits.
+  const Eigen::Vector3d gaze_start = truth.head_pose().linear().col(0);
+  EXPECT_GT(gaze_start.x(), 0.8) << gaze_start.transpose();
+  s->RunUntil(DefaultSeconds("glance_and_drag"));
+  const Eigen::Vector3d gaze_end = truth.head_pose().linear().col(0);
+  EXPECT_LT(gaze_end.z(), -0.4) << "looks down at the table: " << gaze_end.transpose();
+  const Eigen::Vector3d end = truth.object(ball).position;
+  EXPECT_GT(end.x() - start.x(), 0.25) << "dragged toward the user's edge";
+  EXPECT_NEAR(end.y(), start.y(), 0.03);
+  EXPECT_FALSE(s->robot_busy());
+}
+
 TEST(ScenarioBehaviourTest, DragPullsTheBallTowardTheUsersEdgeUnderTheHand) {
   auto s = Make("drag");
   const PlantTruth truth(s->plant());

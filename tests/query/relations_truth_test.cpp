@@ -5,9 +5,8 @@
 // stored episode answers through EpisodeQueries, and the same relation functions run once on
 // the model's world and once on a world of true poses (objects, user head, robot head). Where both
 // are outside the dead band they must agree; the model may only fall back to "neither".
-// No built-in scenario both sees the user and the table (user_moves watches only the user), so
-// the scene here is the test's own: the robot glances at the user, then watches the table while
-// the user drags a ball toward their edge past the others.
+// The scene is glance_and_drag: the robot glances at the user, then watches the table while the
+// user drags a ball toward their edge past the others.
 #include <cstdio>
 #include <map>
 #include <set>
@@ -15,9 +14,7 @@
 
 #include <gtest/gtest.h>
 
-#include "plant/scenarios/layout.hpp"
-#include "plant/scenarios/tabletop_scenario.hpp"
-#include "plant/user_script.hpp"
+#include "plant/scenarios/scenario_factories.hpp"
 #include "query/episode_queries.hpp"
 #include "query/relations.hpp"
 #include "recorder/tabletop_source.hpp"
@@ -25,36 +22,6 @@
 
 namespace simrip {
 namespace {
-
-constexpr double kBall = 0.06;  //!< diameter, m
-const Eigen::Vector2d kDragged(-0.05, 0.1);
-
-//! The robot watches the user first, so the model tracks their head, then looks at the table;
-//! 2.5 s in the user drags the red ball 0.35 m toward their edge. The others lie clear of the
-//! hand's path: a block in it is pushed along unseen under the palm, a perception miss that is
-//! not what this test is about.
-class GlanceAndDrag : public TabletopScenario {
- public:
-  explicit GlanceAndDrag(std::uint64_t seed) : TabletopScenario(seed, WatchPose(ArmModel::Ripley(), {0.75, 0.0, 0.3})) {
-    AddObject(BallOnTable("red ball", TokenColour("red"), kBall, 0.05, kDragged.x(), kDragged.y()));
-    AddObject(BlockOnTable("blue block", TokenColour("blue"), 0.05, 0.1, 0.1, -0.15));
-    AddObject(BallOnTable("green ball", TokenColour("green"), kBall, 0.05, -0.15, -0.05));
-    AddObject(BlockOnTable("yellow block", TokenColour("yellow"), 0.04, 0.08, 0.2, -0.03));
-    AddObject(BallOnTable("purple ball", TokenColour("purple"), kBall, 0.05, 0.05, -0.2));
-    QueueRobotPause(0.5);
-    QueueRobot([](Skills& skills) { return skills.LookAt({0.05, 0.0, 0.0}); });
-    const UserSpec& spec = plant().config().user;
-    const Eigen::Vector3d centre(kDragged.x(), kDragged.y(), kBall / 2.0);
-    const Eigen::Vector3d hook = HandBehindBall(spec, centre, kBall / 2.0, 0.0);
-    user()
-        .Wait(2.5)
-        .MoveHand(hook + Eigen::Vector3d(0.0, 0.0, 0.05), 1.5)
-        .Press(1.0, 1.2)
-        .Drag({{0.3, kDragged.y()}}, 0.15)
-        .Lift(0.1, 0.5)
-        .MoveHand(spec.hand_rest, 1.5);
-  }
-};
 
 //! What the plant really had at one tick, by plant object index.
 struct TrueTick {
@@ -70,7 +37,7 @@ struct Recorded {
 
 Recorded Record(const std::filesystem::path& path, std::uint64_t seed, Tick ticks) {
   const WorldModel model;
-  TabletopSource source(std::make_unique<GlanceAndDrag>(seed), seed, model, {},
+  TabletopSource source(MakeGlanceAndDragScenario(seed), seed, model, {},
                         TabletopOptions{.perception = {}, .plant_runs_ahead = false});
   Recorded recorded;
   testing::RecordWithLiveStates(
