@@ -39,8 +39,9 @@ void BM_RenderViewPng(benchmark::State& bench) {
   const WorldState state = Tabletop();
   const WorldModel model;
   ViewSpec view;
-  view.viewer = static_cast<Viewer>(bench.range(0));
-  view.eye_W = {1.0, -0.8, 0.7};
+  view.viewer.kind = static_cast<ViewerKind>(bench.range(0));
+  view.viewer.eye_W = {1.0, -0.8, 0.7};
+  view.viewer.object = 1;  // kObject: from o1 looking at the table centre
   std::size_t bytes = 0;
   for (auto _ : bench) {
     auto png = RenderViewPng(state, model, view);
@@ -51,17 +52,18 @@ void BM_RenderViewPng(benchmark::State& bench) {
 }
 BENCHMARK(BM_RenderViewPng)
     ->ArgName("viewer")
-    ->Arg(static_cast<int>(Viewer::kRobot))
-    ->Arg(static_cast<int>(Viewer::kUser))
-    ->Arg(static_cast<int>(Viewer::kTop))
-    ->Arg(static_cast<int>(Viewer::kFree))
+    ->Arg(static_cast<int>(ViewerKind::kRobot))
+    ->Arg(static_cast<int>(ViewerKind::kUser))
+    ->Arg(static_cast<int>(ViewerKind::kTop))
+    ->Arg(static_cast<int>(ViewerKind::kEye))
+    ->Arg(static_cast<int>(ViewerKind::kObject))
     ->Unit(benchmark::kMillisecond);
 
 void BM_EncodePng(benchmark::State& bench) {
   const WorldState state = Tabletop();
   const WorldModel model;
   ViewSpec view;
-  view.viewer = Viewer::kUser;
+  view.viewer.kind = ViewerKind::kUser;
   const cv::Mat image = render::Render(MentalScene(state, model, false), *ViewCamera(state, model, view)).value();
   // Level -1 is OpenCV's default, which RenderViewPng uses: no parameters at all.
   std::vector<int> params;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -74,13 +75,15 @@ QueryResult<void> CheckSize(const ViewSpec& view) {
   return {};
 }
 
-QueryResult<Eigen::Isometry3d> Looking(const Eigen::Vector3d& eye_W, const Eigen::Vector3d& look_W) {
+//! A camera of `intrinsics` at eye_W whose optical axis passes through look_W.
+QueryResult<render::Camera> Looking(const render::Intrinsics& intrinsics, const Eigen::Vector3d& eye_W,
+                                    const Eigen::Vector3d& look_W) {
   if (!eye_W.allFinite() || !look_W.allFinite()) {
     return std::unexpected(BadRequest("eye and look must be finite points x,y,z in metres"));
   }
   auto X_WC = render::LookAt(eye_W, look_W);
   if (!X_WC) return std::unexpected(BadRequest("eye and look are the same point; look somewhere away from the eye"));
-  return *X_WC;
+  return render::Camera{intrinsics, *X_WC};
 }
 
 //! The height above the table centre at which the table, with kTopMargin, fills the image
@@ -92,13 +95,6 @@ double TopViewHeight(const WorldModel& model, const render::Intrinsics& k) {
 }
 
 }  // namespace
-
-std::optional<Viewer> ParseViewer(std::string_view name) {
-  if (name == "robot") return Viewer::kRobot;
-  if (name == "user") return Viewer::kUser;
-  if (name == "top") return Viewer::kTop;
-  return std::nullopt;
-}
 
 render::Scene MentalScene(const WorldState& state, const WorldModel& model, bool with_user_head) {
   render::Scene scene;
@@ -118,43 +114,39 @@ render::Scene MentalScene(const WorldState& state, const WorldModel& model, bool
 
 QueryResult<render::Camera> ViewCamera(const WorldState& state, const WorldModel& model, const ViewSpec& view) {
   if (auto sized = CheckSize(view); !sized) return std::unexpected(sized.error());
-  render::Camera camera;
-  switch (view.viewer) {
-    case Viewer::kRobot: {
+  const ViewerSpec& viewer = view.viewer;
+  const render::Intrinsics intrinsics =
+      render::IntrinsicsFromHorizontalFov(view.width, view.height, kViewHorizontalFov);
+  const double t = EpisodeClock(model.dt).SecondsOf(state.tick);
+  switch (viewer.kind) {
+    case ViewerKind::kRobot: {
       const ArmModel arm = SelfImageArm(model);
-      camera.intrinsics = render::IntrinsicsFromHorizontalFov(view.width, view.height, arm.camera.horizontal_fov);
-      camera.X_WC = SelfImageFrames(state, model).X_WC;
-      return camera;
+      return render::Camera{render::IntrinsicsFromHorizontalFov(view.width, view.height, arm.camera.horizontal_fov),
+                            SelfImageFrames(state, model).X_WC};
     }
-    case Viewer::kUser: {
+    case ViewerKind::kUser:
       if (!state.user_head) {
-        const double t = EpisodeClock(model.dt).SecondsOf(state.tick);
         // not_yet_seen, as query/viewer.hpp answers for relations: the user is seen later or never.
         return std::unexpected(QueryError{QueryError::Code::kNotYetSeen,
                                           "no user is tracked at t=" + FormatSeconds(t) +
                                               "; use viewer=robot or top, or a time when the user was seen"});
       }
-      auto X_WC = Looking(ToEigen(*state.user_head), Eigen::Vector3d::Zero());
-      if (!X_WC) return std::unexpected(X_WC.error());
-      camera.intrinsics = render::IntrinsicsFromHorizontalFov(view.width, view.height, kViewHorizontalFov);
-      camera.X_WC = *X_WC;
-      return camera;
-    }
-    case Viewer::kTop: {
-      camera.intrinsics = render::IntrinsicsFromHorizontalFov(view.width, view.height, kViewHorizontalFov);
-      const double height = TopViewHeight(model, camera.intrinsics);
-      camera.X_WC = render::LookAt(Eigen::Vector3d(0.0, 0.0, height), Eigen::Vector3d::Zero()).value();
-      return camera;
-    }
-    case Viewer::kFree: {
-      auto X_WC = Looking(view.eye_W, view.look_W);
-      if (!X_WC) return std::unexpected(X_WC.error());
-      camera.intrinsics = render::IntrinsicsFromHorizontalFov(view.width, view.height, kViewHorizontalFov);
-      camera.X_WC = *X_WC;
-      return camera;
+      return Looking(intrinsics, ToEigen(*state.user_head), Eigen::Vector3d::Zero());
+    case ViewerKind::kTop:
+      return Looking(intrinsics, Eigen::Vector3d(0.0, 0.0, TopViewHeight(model, intrinsics)), Eigen::Vector3d::Zero());
+    case ViewerKind::kEye: return Looking(intrinsics, viewer.eye_W, viewer.look_W);
+    case ViewerKind::kObject: {
+      const ObjectState* object = state.Find(viewer.object);
+      if (object == nullptr || object->status == ObjectStatus::kGone) {
+        return std::unexpected(QueryError{QueryError::Code::kUnknownObject,
+                                          FormatObjectId(viewer.object) + " is not in the model at t=" +
+                                              FormatSeconds(t) + "; see /v1/objects?t=" + FormatSeconds(t)});
+      }
+      // From inside its own body every ray leaves it, so the object does not hide the view.
+      return Looking(intrinsics, ToEigen(object->body.position), viewer.look_W);
     }
   }
-  return std::unexpected(BadRequest("unknown viewer"));
+  std::unreachable();
 }
 
 QueryResult<std::vector<unsigned char>> RenderViewPng(const WorldState& state, const WorldModel& model,
@@ -162,7 +154,7 @@ QueryResult<std::vector<unsigned char>> RenderViewPng(const WorldState& state, c
   const QueryResult<render::Camera> camera = ViewCamera(state, model, view);
   if (!camera) return std::unexpected(camera.error());
   render::Rendering rendering;
-  const render::Scene scene = MentalScene(state, model, view.viewer != Viewer::kUser);
+  const render::Scene scene = MentalScene(state, model, view.viewer.kind != ViewerKind::kUser);
   if (auto drawn = render::RenderImageInto(scene, *camera, rendering); !drawn) {
     // Only a state the renderer cannot draw (a body flung beyond its bounds) gets here.
     return std::unexpected(QueryError{QueryError::Code::kInternal, "the view could not be drawn: " + drawn.error()});

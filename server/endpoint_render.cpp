@@ -46,33 +46,50 @@ QueryResult<Eigen::Vector3d> ParsePoint(std::string_view name, std::string_view 
   return point;
 }
 
-//! Which camera the parameters ask for: a named viewer, or a free eye and look.
-QueryResult<ViewSpec> ParseView(const QueryParams& params) {
-  ViewSpec view;
-  const std::string* viewer = params.Find("viewer");
+constexpr std::string_view kViewers =
+    "robot, user, top, an object id with look=x,y,z, or no viewer and eye=x,y,z&look=x,y,z";
+
+//! Which viewer the parameters name, as GET /v1/relations takes them: a named viewer, a free
+//! eye with its look point, or an object with its look point; top when none is given.
+QueryResult<ViewerSpec> ParseViewerParams(const QueryParams& params) {
+  const std::string* name = params.Find("viewer");
   const std::string* eye = params.Find("eye");
   const std::string* look = params.Find("look");
-  if (eye != nullptr || look != nullptr) {
-    if (viewer != nullptr) return std::unexpected(Bad("give either viewer or eye and look, not both"));
-    if (eye == nullptr || look == nullptr) {
-      return std::unexpected(Bad(std::string(eye == nullptr ? "eye" : "look") +
-                                 " is missing: a free camera takes both, e.g. eye=0.8,0,0.5&look=0,0,0"));
-    }
+  ViewerSpec viewer;
+  if (eye != nullptr) {
+    if (name != nullptr) return std::unexpected(Bad("give either viewer or eye and look, not both"));
+    if (look == nullptr) return std::unexpected(Bad("look is missing: a free camera takes both, e.g. eye=0.8,0,0.5&look=0,0,0"));
     auto eye_W = ParsePoint("eye", *eye);
     if (!eye_W) return std::unexpected(eye_W.error());
-    auto look_W = ParsePoint("look", *look);
-    if (!look_W) return std::unexpected(look_W.error());
-    view.viewer = Viewer::kFree;
-    view.eye_W = *eye_W;
-    view.look_W = *look_W;
-  } else if (viewer != nullptr) {
-    const std::optional<Viewer> named = ParseViewer(*viewer);
-    if (!named) {
-      return std::unexpected(Bad("viewer '" + viewer->substr(0, 40) +
-                                 "' is not one of robot, user, top; or give eye=x,y,z&look=x,y,z"));
+    viewer.kind = ViewerKind::kEye;
+    viewer.eye_W = *eye_W;
+  } else if (name == nullptr) {
+    if (look != nullptr) return std::unexpected(Bad("eye is missing: look is for eye=x,y,z or an object viewer"));
+    return viewer;
+  } else if (const std::optional<ViewerKind> kind = ParseViewerName(*name)) {
+    if (look != nullptr) return std::unexpected(Bad("look is only for eye=x,y,z or an object viewer, not viewer=" + *name));
+    viewer.kind = *kind;
+    return viewer;
+  } else if (const std::optional<ObjectId> id = ParseObjectId(*name); id && FormatObjectId(*id) == *name) {
+    if (look == nullptr) {
+      return std::unexpected(Bad("viewer=" + *name + " needs look=x,y,z, the point the object faces"));
     }
-    view.viewer = *named;
+    viewer.kind = ViewerKind::kObject;
+    viewer.object = *id;
+  } else {
+    return std::unexpected(Bad("viewer '" + name->substr(0, 40) + "' is not one of " + std::string(kViewers)));
   }
+  auto look_W = ParsePoint("look", *look);
+  if (!look_W) return std::unexpected(look_W.error());
+  viewer.look_W = *look_W;
+  return viewer;
+}
+
+QueryResult<ViewSpec> ParseView(const QueryParams& params) {
+  ViewSpec view;
+  auto viewer = ParseViewerParams(params);
+  if (!viewer) return std::unexpected(viewer.error());
+  view.viewer = *viewer;
   auto width = ParsePixels(params, "width", view.width);
   if (!width) return std::unexpected(width.error());
   auto height = ParsePixels(params, "height", view.height);

@@ -134,7 +134,7 @@ TEST(MentalSceneTest, TheRobotViewIsTheHeadCameraOfTheHeldReading) {
   const WorldState state = Scene();
   const WorldModel model;
   ViewSpec robot;
-  robot.viewer = Viewer::kRobot;
+  robot.viewer.kind = ViewerKind::kRobot;
   const render::Camera camera = ViewCamera(state, model, robot).value();
   const ArmFrames frames = ForwardKinematics(SelfImageArm(model), SensedAngles(*state.robot));
   // The camera sits on the head and looks along its gaze.
@@ -159,7 +159,7 @@ TEST(MentalSceneTest, TheRobotViewIsTheHeadCameraOfTheHeldReading) {
 TEST(MentalSceneTest, TheUserViewLooksFromTheHeadAtTheTableCentre) {
   const WorldState state = Scene();
   ViewSpec user;
-  user.viewer = Viewer::kUser;
+  user.viewer.kind = ViewerKind::kUser;
   const render::Camera camera = ViewCamera(state, WorldModel{}, user).value();
   EXPECT_LT((camera.X_WC.translation() - Eigen::Vector3d(0.7, 0.1, 0.4)).norm(), 1e-12);
   const Eigen::Vector2d centre = *render::Project(camera, Eigen::Vector3d::Zero());
@@ -176,13 +176,13 @@ TEST(MentalSceneTest, TheUserViewLooksFromTheHeadAtTheTableCentre) {
 
 TEST(MentalSceneTest, AFreeCameraLooksWhereItIsTold) {
   ViewSpec free;
-  free.viewer = Viewer::kFree;
-  free.eye_W = {0.4, 0.6, 1.0};  // from the lit side
-  free.look_W = {0.1, 0.2, 0.03};
+  free.viewer.kind = ViewerKind::kEye;
+  free.viewer.eye_W = {0.4, 0.6, 1.0};  // from the lit side
+  free.viewer.look_W = {0.1, 0.2, 0.03};
   const WorldState state = Scene();
   const render::Camera camera = ViewCamera(state, WorldModel{}, free).value();
   const cv::Mat image = Decode(RenderViewPng(state, WorldModel{}, free).value());
-  const cv::Vec3b at = PixelAt(image, *render::Project(camera, free.look_W));
+  const cv::Vec3b at = PixelAt(image, *render::Project(camera, free.viewer.look_W));
   EXPECT_GT(at[0], at[2] + 150) << at;  // o1, the blue ball, in BGR
 }
 
@@ -213,26 +213,39 @@ TEST(MentalSceneTest, RefusesSizesOutOfBoundsNamingTheBound) {
 
 TEST(MentalSceneTest, RefusesTheUserViewWithNoUserAndFreeCamerasThatSeeNothing) {
   ViewSpec user;
-  user.viewer = Viewer::kUser;
+  user.viewer.kind = ViewerKind::kUser;
   const auto no_user = RenderViewPng(Scene(false), WorldModel{}, user);
   ASSERT_FALSE(no_user);
   EXPECT_EQ(no_user.error().code, QueryError::Code::kNotYetSeen);
   EXPECT_NE(no_user.error().message.find("no user"), std::string::npos);
 
   ViewSpec free;
-  free.viewer = Viewer::kFree;
-  free.eye_W = free.look_W = {0.1, 0.2, 0.3};
+  free.viewer.kind = ViewerKind::kEye;
+  free.viewer.eye_W = free.viewer.look_W = {0.1, 0.2, 0.3};
   EXPECT_EQ(ViewCamera(WorldState{}, WorldModel{}, free).error().code, QueryError::Code::kBadRequest);
-  free.eye_W.x() = std::numeric_limits<double>::quiet_NaN();
+  free.viewer.eye_W.x() = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(ViewCamera(WorldState{}, WorldModel{}, free).error().code, QueryError::Code::kBadRequest);
 }
 
-TEST(MentalSceneTest, ParsesTheViewerNames) {
-  EXPECT_EQ(ParseViewer("robot"), Viewer::kRobot);
-  EXPECT_EQ(ParseViewer("user"), Viewer::kUser);
-  EXPECT_EQ(ParseViewer("top"), Viewer::kTop);
-  EXPECT_EQ(ParseViewer("Top"), std::nullopt);
-  EXPECT_EQ(ParseViewer(""), std::nullopt);
+TEST(MentalSceneTest, AnObjectViewerLooksFromItsCentreAndMustBeThere) {
+  const WorldState state = Scene();
+  ViewSpec from_block;
+  from_block.viewer.kind = ViewerKind::kObject;
+  from_block.viewer.object = 2;
+  from_block.viewer.look_W = {0.1, 0.2, 0.03};  // o1, the blue ball
+  const render::Camera camera = ViewCamera(state, WorldModel{}, from_block).value();
+  const Vec3& p = state.Find(2)->body.position;
+  EXPECT_LT((camera.X_WC.translation() - Eigen::Vector3d(p[0], p[1], p[2])).norm(), 1e-12);
+  // The block it sits in does not hide the view: the ball fills the middle.
+  const cv::Mat image = Decode(RenderViewPng(state, WorldModel{}, from_block).value());
+  const cv::Vec3b centre = PixelAt(image, *render::Project(camera, from_block.viewer.look_W));
+  EXPECT_GT(centre[0], centre[2] + 30) << centre;
+  for (ObjectId id : {ObjectId{3}, ObjectId{9}}) {  // gone, never there
+    from_block.viewer.object = id;
+    const auto refused = ViewCamera(state, WorldModel{}, from_block);
+    ASSERT_FALSE(refused);
+    EXPECT_EQ(refused.error().code, QueryError::Code::kUnknownObject);
+  }
 }
 
 }  // namespace

@@ -78,6 +78,17 @@ TEST(RenderEndpoint, AFreeCameraSeesWhatItLooksAt) {
   EXPECT_GT(centre[0], centre[2] + 100) << centre;  // o1, blue
 }
 
+TEST(RenderEndpoint, AnObjectViewerLooksFromTheObjectAtItsLookPoint) {
+  FakeQueryService service;
+  const Response response = Render(service, "t=2&viewer=o2&look=0.2,0.2,0.03&width=161&height=121");
+  ASSERT_EQ(response.status, 200) << response.body;
+  const cv::Vec3b centre = Decode(response).at<cv::Vec3b>(60, 80);
+  EXPECT_GT(centre[0], centre[2] + 30) << centre;  // o1, blue, seen from o2
+  ExpectError(Render(service, "t=2&viewer=o2"), 400, "bad_request", "needs look=x,y,z");
+  ExpectError(Render(service, "t=2&viewer=o9&look=0,0,0"), 404, "unknown_object", "o9 is not in the model at t=2.00");
+  ExpectError(Render(service, "t=1&viewer=o2&look=0,0,0"), 404, "unknown_object", "o2");
+}
+
 TEST(RenderEndpoint, TheRobotAndUserViewersRender) {
   FakeQueryService service;
   for (const std::string viewer : {"robot", "user"}) {
@@ -105,6 +116,7 @@ TEST(RenderEndpoint, RefusesBadEyeAndLook) {
   ExpectError(Render(service, "eye=1,0,1"), 400, "bad_request", "look is missing");
   ExpectError(Render(service, "look=0,0,0"), 400, "bad_request", "eye is missing");
   ExpectError(Render(service, "viewer=top&eye=1,0,1&look=0,0,0"), 400, "bad_request", "not both");
+  ExpectError(Render(service, "viewer=top&look=0,0,0"), 400, "bad_request", "look is only for");
   ExpectError(Render(service, "eye=1,0,1&look=1,0,1"), 400, "bad_request", "same point");
   ExpectError(Render(service, "eye=1,0&look=0,0,0"), 400, "bad_request", "three numbers");
   ExpectError(Render(service, "eye=1,0,1,2&look=0,0,0"), 400, "bad_request", "three numbers");
