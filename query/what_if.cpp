@@ -126,7 +126,8 @@ QueryResult<Prediction> PredictWhatIf(const StateAtTime& start, const WorldModel
   if (auto valid = CheckChanges(start, what_if.changes); !valid) return std::unexpected(valid.error());
   const EpisodeClock clock(model.dt);
   const Tick horizon = clock.StepTicks(what_if.horizon);
-  const Tick step = clock.StepTicks(what_if.step);
+  // A step past the horizon samples only its end; clamped first so a huge step cannot overflow.
+  const Tick step = clock.StepTicks(std::min(what_if.step, what_if.horizon));
   const std::vector<ObjectId> followed = Followed(start, what_if.changes);
   const std::int64_t work = horizon * std::max<std::int64_t>(1, static_cast<std::int64_t>(followed.size()));
   if (work > kMaxWhatIfWork) {

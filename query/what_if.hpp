@@ -41,7 +41,7 @@ struct WorldChange {
 //! What to simulate from the start state.
 struct WhatIf {
   double horizon = 1.0;               //!< seconds past t, rounded to whole ticks (at least one)
-  double step = kDefaultWhatIfStep;   //!< seconds between samples, rounded to whole ticks (at least one)
+  double step = kDefaultWhatIfStep;   //!< seconds between samples, whole ticks, at least one, at most the horizon
   std::vector<WorldChange> changes;   //!< applied in order on the first simulated tick
 };
 

@@ -240,6 +240,10 @@ TEST_F(WhatIfTest, RefusesHorizonsAndStepsOutOfBounds) {
   }
   for (double step : {0.0, -0.1, nan, inf}) EXPECT_EQ(Refusal({}, 1.0, step).code, QueryError::Code::kBadRequest);
   EXPECT_EQ(Predict({}, 30.0, 10.0).tracks[0].samples.size(), 3u);
+  const Prediction once = Predict({}, 2.0, 1e300);
+  EXPECT_EQ(once.step, 2.0);
+  ASSERT_EQ(once.tracks[0].samples.size(), 1u);
+  EXPECT_EQ(once.tracks[0].samples[0].tick, once.tick + 200);
   EXPECT_EQ(Predict({}, 0.001, 0.1).horizon, 0.01);  // at least one tick
 }
 
