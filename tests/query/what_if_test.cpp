@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -184,6 +185,21 @@ TEST_F(WhatIfTest, TheSameRequestTwiceGivesTheSamePrediction) {
     EXPECT_EQ(a.events[i].t, b.events[i].t);
   }
   EXPECT_FALSE(OfType(a, EventType::kCollided).empty());
+}
+
+TEST_F(WhatIfTest, PredictionsInParallelThreadsEqualTheSequentialOne) {
+  // The server's workers answer requests at once; each prediction owns its world.
+  const StateAtTime start = Now();
+  const WhatIf what_if{1.5, 0.05, {{Action::kPush, 1, {0.7, 0.02, 0.0}}}};
+  const Prediction alone = PredictWhatIf(start, model_, what_if).value();
+  std::vector<Prediction> parallel(4);
+  {
+    std::vector<std::jthread> threads;
+    for (Prediction& prediction : parallel) {
+      threads.emplace_back([&] { prediction = PredictWhatIf(start, model_, what_if).value(); });
+    }
+  }
+  for (const Prediction& prediction : parallel) EXPECT_EQ(prediction.tracks, alone.tracks);
 }
 
 TEST_F(WhatIfTest, NeitherTheStartStateNorTheLiveWorldChange) {
