@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "server/endpoint_commands.hpp"
 #include "server/endpoint_events.hpp"
 #include "server/endpoint_relations.hpp"
 #include "server/endpoint_render.hpp"
@@ -40,7 +41,8 @@ std::vector<std::string_view> AllowedParams(Endpoint endpoint) {
     case Endpoint::kWorldTrack:
     case Endpoint::kEvents:
     case Endpoint::kRelations:
-    case Endpoint::kRender: break;  // these check their own
+    case Endpoint::kRender:
+    case Endpoint::kCommands: break;  // these check their own
   }
   return {};
 }
@@ -54,26 +56,6 @@ Response Health(const QueryService& service, const HandlerOptions& options) {
 }
 
 // --- POST /v1/frames ----------------------------------------------------------------------
-
-//! Compares in time independent of where the strings first differ, so the token cannot be
-//! guessed a character at a time from response times.
-bool SameSecret(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;  // the length is no secret worth hiding
-  unsigned char differ = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) differ |= static_cast<unsigned char>(a[i] ^ b[i]);
-  return differ == 0;
-}
-
-bool Authorized(const Request& request, const std::string& token) {
-  if (token.empty()) return true;
-  constexpr std::string_view kScheme = "Bearer ";
-  const std::string_view header = request.authorization;
-  if (header.size() < kScheme.size()) return false;
-  for (std::size_t i = 0; i < kScheme.size(); ++i) {
-    if (std::tolower(static_cast<unsigned char>(header[i])) != std::tolower(static_cast<unsigned char>(kScheme[i]))) return false;
-  }
-  return SameSecret(header.substr(kScheme.size()), token);
-}
 
 //! "image/png" or "image/jpeg" from a Content-Type such as "Image/PNG; q=1"; "" for others.
 std::string MediaTypeOf(std::string_view content_type) {
@@ -105,12 +87,7 @@ Response Frames(const Request& request, const QueryParams& params, const Handler
     sink.CountRejected(reason);
     return response;
   };
-  if (!Authorized(request, options.token)) {
-    Response response = ErrorResponse(401, "unauthorized",
-                                      "POST /v1/frames needs the server's token: send 'Authorization: Bearer TOKEN'");
-    response.headers.emplace_back("WWW-Authenticate", "Bearer");
-    return refuse("unauthorized", response);
-  }
+  if (!HasToken(request, options.token)) return refuse("unauthorized", Unauthorized("POST /v1/frames"));
   const std::string media_type = MediaTypeOf(request.content_type);
   if (media_type.empty()) {
     return refuse("media_type", ErrorResponse(415, "unsupported_media_type",
@@ -272,6 +249,9 @@ Response Dispatch(const Request& request, const QueryService& service, const Han
     case Endpoint::kEvents: return EventsEndpoint(service, *params);
     case Endpoint::kRelations: return RelationsEndpoint(service, *params);
     case Endpoint::kRender: return RenderEndpoint(service, *params);
+    case Endpoint::kCommands:
+      if (auto refused = CheckParams(*params, "POST /v1/commands", {})) return *refused;
+      return CommandsEndpoint(request, service, options);
     default: break;
   }
 
@@ -290,6 +270,7 @@ Response Dispatch(const Request& request, const QueryService& service, const Han
     case Endpoint::kEvents:
     case Endpoint::kRelations:
     case Endpoint::kRender:
+    case Endpoint::kCommands:
     case Endpoint::kFrames: break;  // answered above
   }
   return ErrorResponse(500, "internal", "unrouted endpoint; report this as a server bug");

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "server/command_sink.hpp"
 #include "tests/server/fake_query_service.hpp"
 #include "tests/server/server_test_util.hpp"
 
@@ -27,10 +28,31 @@ class FakeFrameSink final : public FrameSink {
   std::optional<FrameRefusal> fail;
 };
 
-//! The request an operation's walk sends: POSTs carry a PNG-typed body.
-Request RequestFor(const std::string& method, const std::string& target) {
+//! Carries out every command, or refuses each with `fail`.
+class FakeCommandSink final : public CommandSink {
+ public:
+  std::expected<CommandOutcome, CommandRefusal> Run(const RobotCommand& command) override {
+    if (fail) return std::unexpected(*fail);
+    CommandOutcome outcome;
+    outcome.object = command.object ? command.object->id : 0;
+    outcome.t_start = 1.0;
+    outcome.t_end = 2.5;
+    outcome.tick = 250;
+    return outcome;
+  }
+  std::optional<CommandRefusal> fail;
+};
+
+//! The request an operation's walk sends: a POST carries its documented JSON example, or else
+//! a PNG-typed body (frames).
+Request RequestFor(const std::string& method, const std::string& target, const nlohmann::json& operation) {
   Request request{method == "post" ? "POST" : "GET", target, ""};
-  if (method == "post") {
+  if (method != "post") return request;
+  const nlohmann::json json_body = operation.value(nlohmann::json::json_pointer("/requestBody/content/application~1json"), nlohmann::json());
+  if (json_body.contains("example")) {
+    request.body = json_body["example"].dump();
+    request.content_type = "application/json";
+  } else {
     request.body = "\x89PNG\r\n\x1a\n";
     request.content_type = "image/png";
   }
@@ -121,7 +143,7 @@ TEST_F(OpenApiTest, IsAnOpenApi3DocumentOfEveryEndpoint) {
   for (const auto& [path, item] : document["paths"].items()) paths.insert(path);
   EXPECT_EQ(paths, (std::set<std::string>{"/v1/health", "/v1/episodes", "/v1/world", "/v1/world/track", "/v1/objects",
                                           "/v1/objects/{id}", "/v1/objects/{id}/track",
-                                          "/v1/events", "/v1/relations", "/v1/render",
+                                          "/v1/events", "/v1/relations", "/v1/render", "/v1/commands",
                                           "/v1/openapi.json", "/v1/frames"}));
 }
 
@@ -144,10 +166,12 @@ TEST_F(OpenApiTest, EveryOperationAnswersItsDocumentedSuccess) {
   for (const auto& [path, item] : document["paths"].items()) {
     for (const auto& [method, operation] : item.items()) {
       SCOPED_TRACE(method + " " + path);
-      ASSERT_TRUE(method == "get" || (method == "post" && path == "/v1/frames")) << method;
+      ASSERT_TRUE(method == "get" || method == "post") << method;
       FakeQueryService service;
       FakeFrameSink frames;
-      const Response response = Handle(RequestFor(method, Target(path, operation)), service, HandlerOptions{&frames, ""});
+      FakeCommandSink commands;
+      const Response response =
+          Handle(RequestFor(method, Target(path, operation), operation), service, HandlerOptions{&frames, "", &commands});
       ASSERT_EQ(response.status, 200) << response.body;
       ASSERT_TRUE(operation["responses"].contains("200"));
       ExpectDocumentedBody(operation["responses"]["200"], response);
@@ -164,11 +188,17 @@ TEST_F(OpenApiTest, EveryDocumentedErrorStatusIsReachableAndHasTheErrorShape) {
         SCOPED_TRACE(method + " " + path + " -> " + status);
         FakeQueryService service;
         FakeFrameSink frames;
-        HandlerOptions options{&frames, ""};
-        Request request = RequestFor(method, Target(path, operation));
+        FakeCommandSink commands;
+        HandlerOptions options{&frames, "", &commands};
+        Request request = RequestFor(method, Target(path, operation), operation);
         if (status == "400") {
           request.target += (request.target.find('?') == std::string::npos ? "?" : "&") +
                             std::string("bogus=1");
+        } else if (status == "404" && request.content_type == "application/json") {
+          // An unknown object named in the JSON body.
+          const std::size_t named = request.body.find("\"o1\"");
+          ASSERT_NE(named, std::string::npos) << "no way to provoke 404 here";
+          request.body.replace(named, 4, "\"o99\"");
         } else if (status == "404") {
           // An unknown object, named in the path or in the "object" parameter.
           request.target = Target(path, operation);
@@ -176,6 +206,8 @@ TEST_F(OpenApiTest, EveryDocumentedErrorStatusIsReachableAndHasTheErrorShape) {
                                                                              : request.target.find("=o1");
           ASSERT_NE(named, std::string::npos) << "no way to provoke 404 here";
           request.target.replace(named, 3, request.target.substr(named, 1) + "o99");
+        } else if (status == "409") {
+          commands.fail = CommandRefusal{409, "robot_busy", "the robot is busy"};
         } else if (status == "405") {
           request.method = method == "post" ? "GET" : "POST";
         } else if (status == "401") {
@@ -220,7 +252,7 @@ TEST_F(OpenApiTest, DocumentedErrorCodesCoverThoseTheServerSends) {
 
 TEST_F(OpenApiTest, FramesAreNotFoundOnAServerThatTakesNone) {
   FakeQueryService service;
-  const Response response = Handle(RequestFor("post", "/v1/frames?t=0.1&joints=0,0,0,0,0,0,0"), service);
+  const Response response = Handle(RequestFor("post", "/v1/frames?t=0.1&joints=0,0,0,0,0,0,0", nlohmann::json::object()), service);
   EXPECT_EQ(response.status, 404) << response.body;
   EXPECT_NE(response.body.find("simrip ingest --serve"), std::string::npos) << response.body;
   EXPECT_FALSE(Body(Get(service, "/v1/health")).contains("ingest"));
