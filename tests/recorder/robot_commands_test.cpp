@@ -5,11 +5,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <future>
 
 #include <gtest/gtest.h>
 
 #include "plant/scenarios/tabletop_scenarios.hpp"
+#include "plant/truth_log.hpp"
 #include "query/episode_queries.hpp"
 #include "query/state_reconstructor.hpp"
 #include "recorder/tabletop_source.hpp"
@@ -211,6 +213,50 @@ TEST_F(RobotCommandsTest, TouchAndWeighAsTheModelBelievesLandInTheEpisodeAndRepl
                     static_cast<Tick>(states_.size()) - 1}) {
     ASSERT_EQ(EncodeState(replay.StateAt(tick)), states_.at(tick)) << "tick " << tick;
   }
+}
+
+TEST(RobotCommandsRecordingTest, ARecordingWithThePlantRunningAheadCarriesOutACommandPostedMidway) {
+  // As `simrip demo` does it: the catalogue's source, the plant on its own thread, the target
+  // resolved through the queries over the growing file.
+  testing::TempEpisodePath path("robot-commands-ahead");
+  RobotCommands commands;
+  RecordingPlan plan;
+  plan.scenario = "crowd";
+  plan.seed = 2;
+  plan.ticks = 4000;
+  plan.options.commit_period = 10;
+  plan.commands = &commands;
+  const std::atomic<bool> never{false};
+  std::promise<void> started;
+  std::future<std::expected<Tick, StoreError>> recording = std::async(std::launch::async, [&] {
+    bool announced = false;
+    return RecordScenario(plan, path.path(), never, [&](Tick) {
+      if (!std::exchange(announced, true)) started.set_value();
+    });
+  });
+  started.get_future().wait();
+  auto queries = EpisodeQueries::Open(path.path()).value();
+  std::optional<ObjectView> block;
+  while (!block && recording.wait_for(std::chrono::milliseconds(20)) != std::future_status::ready) {
+    const WorldView world = queries->WorldAt(TimeSpec::Latest()).value();
+    for (const ObjectView& object : world.objects) {
+      const double reach = std::hypot(object.position[0] + 0.15, object.position[1]);
+      if (object.properties.shape == Shape::kBlock && reach < 0.15) block = object;
+    }
+  }
+  ASSERT_TRUE(block.has_value()) << "no block within reach was perceived";
+  RobotCommand touch;
+  touch.action = CommandAction::kTouch;
+  touch.object = CommandTarget{block->id, block->position, block->properties.size};
+  const Answer touched = commands.Run(touch);
+  ASSERT_TRUE(touched.has_value()) << touched.error().message;
+  EXPECT_TRUE(touched->succeeded) << touched->reason;
+  ASSERT_TRUE(recording.get().has_value());
+  std::filesystem::remove(TruthPathFor(path.path()));
+  const auto events = queries->Events(TimeSpec::At(0.0), TimeSpec::Latest(), EventType::kTouched, block->id).value();
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].event.tick, touched->tick);
+  EXPECT_EQ(commands.Run(touch).error().code, "robot_stopped");
 }
 
 TEST(RobotCommandsMailboxTest, AWaitingClientHearsThatTheRobotStoppedWhenTheRecordingEnds) {
