@@ -1,7 +1,9 @@
 // SimRip — libFuzzer target over the pure request handler: arbitrary bytes become a request's
 // method, target, headers and body, so the router, the query-string and number parsing, and
-// the JSON bodies of the write endpoints all see hostile input. Answering anything is fine;
-// crashing, a sanitizer report or a response that breaks the API's shape is the finding.
+// the JSON bodies of the write endpoints all see hostile input; the target's query string also
+// goes to the live stream's parameter parser, which the session calls before the handler.
+// Answering anything is fine; crashing, a sanitizer report or a response that breaks the API's
+// shape is the finding.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -11,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "server/handler.hpp"
+#include "server/live_session.hpp"
 #include "tests/server/fake_query_service.hpp"
 
 namespace {
@@ -61,6 +64,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   request.content_type = TakeLine(rest);
   request.authorization = TakeLine(rest);
   request.body = std::string(rest);
+  const std::string_view target = request.target;
+  const std::string_view query =
+      target.find('?') == std::string_view::npos ? "" : target.substr(target.find('?') + 1);
+  const auto live = ParseLiveOptions(query);
+  if (live && !(live->rate >= kLiveMinRate && live->rate <= kLiveMaxRate)) std::abort();
   // A fresh service per input: the fake logs its calls, and one input must not see another's.
   const simrip::testing::FakeQueryService service;
   const Response response = Handle(request, service, options);
