@@ -14,6 +14,7 @@
 #include "server/endpoint_events.hpp"
 #include "server/endpoint_relations.hpp"
 #include "server/endpoint_render.hpp"
+#include "server/endpoint_simulate.hpp"
 #include "server/endpoint_support.hpp"
 #include "server/endpoint_world_track.hpp"
 #include "server/errors.hpp"
@@ -42,6 +43,7 @@ std::vector<std::string_view> AllowedParams(Endpoint endpoint) {
     case Endpoint::kEvents:
     case Endpoint::kRelations:
     case Endpoint::kRender:
+    case Endpoint::kSimulate:
     case Endpoint::kCommands: break;  // these check their own
   }
   return {};
@@ -249,6 +251,7 @@ Response Dispatch(const Request& request, const QueryService& service, const Han
     case Endpoint::kEvents: return EventsEndpoint(service, *params);
     case Endpoint::kRelations: return RelationsEndpoint(service, *params);
     case Endpoint::kRender: return RenderEndpoint(service, *params);
+    case Endpoint::kSimulate: return SimulateEndpoint(request, *params, service);
     case Endpoint::kCommands:
       if (auto refused = CheckParams(*params, "POST /v1/commands", {})) return *refused;
       return CommandsEndpoint(request, service, options);
@@ -270,6 +273,7 @@ Response Dispatch(const Request& request, const QueryService& service, const Han
     case Endpoint::kEvents:
     case Endpoint::kRelations:
     case Endpoint::kRender:
+    case Endpoint::kSimulate:
     case Endpoint::kCommands:
     case Endpoint::kFrames: break;  // answered above
   }

@@ -14,8 +14,8 @@ struct Route {
   std::vector<std::string_view> segments;  //!< "{id}" captures one segment
 };
 
-const std::array<Route, 13>& Routes() {
-  static const std::array<Route, 13> routes = {{
+const std::array<Route, 14>& Routes() {
+  static const std::array<Route, 14> routes = {{
       {Endpoint::kHealth, {"v1", "health"}},
       {Endpoint::kEpisodes, {"v1", "episodes"}},
       {Endpoint::kWorld, {"v1", "world"}},
@@ -26,6 +26,7 @@ const std::array<Route, 13>& Routes() {
       {Endpoint::kEvents, {"v1", "events"}},
       {Endpoint::kRelations, {"v1", "relations"}},
       {Endpoint::kRender, {"v1", "render"}},
+      {Endpoint::kSimulate, {"v1", "simulate"}},
       {Endpoint::kCommands, {"v1", "commands"}},
       {Endpoint::kOpenApi, {"v1", "openapi.json"}},
       {Endpoint::kFrames, {"v1", "frames"}},
@@ -70,7 +71,8 @@ std::optional<RouteMatch> MatchRoute(std::string_view path) {
 }
 
 std::string_view MethodOf(Endpoint endpoint) {
-  return endpoint == Endpoint::kFrames || endpoint == Endpoint::kCommands ? "POST" : "GET";
+  const bool writes = endpoint == Endpoint::kFrames || endpoint == Endpoint::kSimulate || endpoint == Endpoint::kCommands;
+  return writes ? "POST" : "GET";
 }
 
 }  // namespace simrip

@@ -2,6 +2,7 @@
 // documented path and operation, provokes each documented status and checks the body's fields.
 #include "server/openapi.hpp"
 
+#include <cstdio>
 #include <functional>
 #include <set>
 #include <string>
@@ -143,7 +144,7 @@ TEST_F(OpenApiTest, IsAnOpenApi3DocumentOfEveryEndpoint) {
   for (const auto& [path, item] : document["paths"].items()) paths.insert(path);
   EXPECT_EQ(paths, (std::set<std::string>{"/v1/health", "/v1/episodes", "/v1/world", "/v1/world/track", "/v1/objects",
                                           "/v1/objects/{id}", "/v1/objects/{id}/track",
-                                          "/v1/events", "/v1/relations", "/v1/render", "/v1/commands",
+                                          "/v1/events", "/v1/relations", "/v1/render", "/v1/simulate", "/v1/commands", "/v1/live",
                                           "/v1/openapi.json", "/v1/frames"}));
 }
 
@@ -167,6 +168,8 @@ TEST_F(OpenApiTest, EveryOperationAnswersItsDocumentedSuccess) {
     for (const auto& [method, operation] : item.items()) {
       SCOPED_TRACE(method + " " + path);
       ASSERT_TRUE(method == "get" || method == "post") << method;
+      // The WebSocket is answered by the session, not the handler: live_session_test walks it.
+      if (operation.value("x-websocket", false)) continue;
       FakeQueryService service;
       FakeFrameSink frames;
       FakeCommandSink commands;
@@ -183,6 +186,7 @@ TEST_F(OpenApiTest, EveryDocumentedErrorStatusIsReachableAndHasTheErrorShape) {
   int provoked = 0;
   for (const auto& [path, item] : document["paths"].items()) {
     for (const auto& [method, operation] : item.items()) {
+      if (operation.value("x-websocket", false)) continue;  // as above
       for (const auto& [status, documented] : operation["responses"].items()) {
         if (status == "200") continue;
         SCOPED_TRACE(method + " " + path + " -> " + status);
@@ -194,6 +198,12 @@ TEST_F(OpenApiTest, EveryDocumentedErrorStatusIsReachableAndHasTheErrorShape) {
         if (status == "400") {
           request.target += (request.target.find('?') == std::string::npos ? "?" : "&") +
                             std::string("bogus=1");
+        } else if (status == "404" && path == "/v1/render") {
+          // Through the user's eyes when no user is tracked.
+          service.with_robot = false;
+          const std::size_t viewer = request.target.find("viewer=top");
+          ASSERT_NE(viewer, std::string::npos);
+          request.target.replace(viewer, 10, "viewer=user");
         } else if (status == "404" && request.content_type == "application/json") {
           // An unknown object named in the JSON body.
           const std::size_t named = request.body.find("\"o1\"");
@@ -232,7 +242,21 @@ TEST_F(OpenApiTest, EveryDocumentedErrorStatusIsReachableAndHasTheErrorShape) {
       }
     }
   }
-  EXPECT_GE(provoked, 30);
+  std::printf("%d documented error statuses provoked\n", provoked);
+  EXPECT_GE(provoked, 50);
+}
+
+TEST_F(OpenApiTest, TheLiveStreamIsDocumentedAsTheWebSocketTheSessionServes) {
+  // What the session answers is walked over real sockets in live_session_test; here, that the
+  // document says it: the upgrade, a bad rate, and a plain GET.
+  const nlohmann::json& live = document["paths"]["/v1/live"]["get"];
+  EXPECT_TRUE(live.value("x-websocket", false));
+  std::set<std::string> statuses;
+  for (const auto& [status, response] : live["responses"].items()) statuses.insert(status);
+  EXPECT_EQ(statuses, (std::set<std::string>{"101", "400", "426"}));
+  std::set<std::string> parameters;
+  for (const auto& parameter : live["parameters"]) parameters.insert(parameter["name"].get<std::string>());
+  EXPECT_EQ(parameters, (std::set<std::string>{"rate", "objects_only"}));
 }
 
 TEST_F(OpenApiTest, DocumentedErrorCodesCoverThoseTheServerSends) {
@@ -245,7 +269,8 @@ TEST_F(OpenApiTest, DocumentedErrorCodesCoverThoseTheServerSends) {
   for (const char* code : {"bad_request", "not_found", "method_not_allowed", "unknown_object",
                            "not_yet_seen", "before_history", "after_latest", "payload_too_large",
                            "header_too_large", "busy", "internal", "unauthorized",
-                           "unsupported_media_type"}) {
+                           "unsupported_media_type", "robot_busy", "object_gone", "not_holding",
+                           "robot_stopped", "upgrade_required"}) {
     EXPECT_TRUE(codes.contains(code)) << code;
   }
 }
