@@ -1,16 +1,10 @@
 #include "plant/true_scene.hpp"
 
 #include "robot/kinematics.hpp"
+#include "render/palette.hpp"
 
 namespace simrip {
 namespace {
-
-constexpr render::Rgb kTableColour{170, 140, 105};
-constexpr render::Rgb kFloorColour{90, 85, 80};
-constexpr render::Rgb kArmColour{150, 150, 158};
-constexpr render::Rgb kHeadColour{110, 110, 120};
-constexpr render::Rgb kBackground{60, 64, 72};
-constexpr render::Rgb kSkin{224, 172, 138};
 
 render::Primitive ObjectPrimitive(const PlantObjectSpec& spec, const ObjectTruth& truth) {
   const render::Rgb colour = spec.colour.rgb;
@@ -30,27 +24,27 @@ void AddArm(const Plant& plant, const PlantTruth& truth, render::Scene& scene) {
     link.X_WP.translation() = frames.link_centre_W[i];
     link.radius = arm.links[i].radius;
     link.length = arm.links[i].length;
-    scene.primitives.push_back({link, kArmColour});
+    scene.primitives.push_back({link, render::kArmColour});
   }
   const Eigen::Isometry3d X_WH = truth.head_pose();
-  scene.primitives.push_back({render::Box{X_WH, arm.head_size}, kHeadColour});
+  scene.primitives.push_back({render::Box{X_WH, arm.head_size}, render::kHeadColour});
   const double spacing = arm.FingerCentreSpacing(truth.gripper_opening());
   for (const double side : {1.0, -1.0}) {
     render::Box finger;
     finger.X_WP = X_WH * Eigen::Translation3d(0.0, side * spacing / 2.0, arm.GraspOffset());
     finger.size = arm.gripper.finger_size;
-    scene.primitives.push_back({finger, kArmColour});
+    scene.primitives.push_back({finger, render::kArmColour});
   }
 }
 
 //! The person across the table: a head, and a hand whose fingers hang from the palm's back edge.
 void AddUser(const UserSpec& user, const PlantTruth& truth, render::Scene& scene) {
-  scene.primitives.push_back({render::Sphere{truth.user_head(), user.head_radius}, kSkin});
+  scene.primitives.push_back({render::Sphere{truth.user_head(), user.head_radius}, render::kSkinColour});
   const Eigen::Isometry3d X_W_hand = truth.user_hand();
-  scene.primitives.push_back({render::Box{X_W_hand, user.palm_size}, kSkin});
+  scene.primitives.push_back({render::Box{X_W_hand, user.palm_size}, render::kSkinColour});
   const Eigen::Vector3d fingers_offset(-(user.palm_size.x() + user.fingers_size.x()) / 2.0, 0.0,
                                        user.palm_size.z() / 2.0 - user.fingers_size.z() / 2.0);
-  scene.primitives.push_back({render::Box{X_W_hand * Eigen::Translation3d(fingers_offset), user.fingers_size}, kSkin});
+  scene.primitives.push_back({render::Box{X_W_hand * Eigen::Translation3d(fingers_offset), user.fingers_size}, render::kSkinColour});
 }
 
 }  // namespace
@@ -58,9 +52,9 @@ void AddUser(const UserSpec& user, const PlantTruth& truth, render::Scene& scene
 render::Scene TrueScene(const Plant& plant) {
   const PlantTruth truth(plant);
   render::Scene scene;
-  scene.primitives.push_back(render::MakeTable(plant.config().table_size, kTableColour));
-  scene.floor = render::Floor{plant.config().floor_z, kFloorColour};
-  scene.background = kBackground;
+  scene.primitives.push_back(render::MakeTable(plant.config().table_size, render::kTableColour));
+  scene.floor = render::Floor{plant.config().floor_z, render::kFloorColour};
+  scene.background = render::kBackgroundColour;
   scene.light = render::Light{Eigen::Vector3d(0.3, 0.4, 1.0), 0.35};
   for (PlantObjectIndex i = 0; i < truth.object_count(); ++i) {
     scene.primitives.push_back(ObjectPrimitive(truth.object_spec(i), truth.object(i)));

@@ -9,21 +9,13 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "query/episode_clock.hpp"
+#include "render/palette.hpp"
 #include "render/render.hpp"
 #include "robot/kinematics.hpp"
 #include "world/self_image.hpp"
 
 namespace simrip {
 namespace {
-
-// The true scene's palette (plant/true_scene.cpp), so a mental view and a camera frame of the
-// same moment look alike and differences are differences of belief.
-constexpr render::Rgb kTableColour{170, 140, 105};
-constexpr render::Rgb kFloorColour{90, 85, 80};
-constexpr render::Rgb kArmColour{150, 150, 158};
-constexpr render::Rgb kHeadColour{110, 110, 120};
-constexpr render::Rgb kBackground{60, 64, 72};
-constexpr render::Rgb kSkin{224, 172, 138};
 
 //! The top view frames the table with this much room around it.
 constexpr double kTopMargin = 1.15;
@@ -56,9 +48,9 @@ void AddSelfImage(const WorldState& state, const WorldModel& model, render::Scen
     link.X_WP.translation() = frames.link_centre_W[i];
     link.radius = model.link_radius;
     link.length = model.link_lengths[i];
-    scene.primitives.push_back({link, kArmColour});
+    scene.primitives.push_back({link, render::kArmColour});
   }
-  scene.primitives.push_back({render::Box{frames.X_WH, ToEigen(model.head_size)}, kHeadColour});
+  scene.primitives.push_back({render::Box{frames.X_WH, ToEigen(model.head_size)}, render::kHeadColour});
 }
 
 QueryResult<void> CheckSize(const ViewSpec& view) {
@@ -98,16 +90,16 @@ double TopViewHeight(const WorldModel& model, const render::Intrinsics& k) {
 
 render::Scene MentalScene(const WorldState& state, const WorldModel& model, bool with_user_head) {
   render::Scene scene;
-  scene.primitives.push_back(render::MakeTable(ToEigen(model.table_size), kTableColour));
-  scene.floor = render::Floor{model.floor_z, kFloorColour};
-  scene.background = kBackground;
+  scene.primitives.push_back(render::MakeTable(ToEigen(model.table_size), render::kTableColour));
+  scene.floor = render::Floor{model.floor_z, render::kFloorColour};
+  scene.background = render::kBackgroundColour;
   scene.light = render::Light{Eigen::Vector3d(0.3, 0.4, 1.0), 0.35};
   for (const ObjectState& object : state.objects) {
     if (object.status != ObjectStatus::kGone) scene.primitives.push_back(ObjectPrimitive(object));
   }
   AddSelfImage(state, model, scene);
   if (with_user_head && state.user_head) {
-    scene.primitives.push_back({render::Sphere{ToEigen(*state.user_head), model.user_head_radius}, kSkin});
+    scene.primitives.push_back({render::Sphere{ToEigen(*state.user_head), model.user_head_radius}, render::kSkinColour});
   }
   return scene;
 }

@@ -14,6 +14,7 @@ add_library(simrip_server
   endpoint_simulate.cpp
   endpoint_commands.cpp
   endpoint_world_track.cpp
+  viewer_params.cpp
   errors.cpp
   handler.cpp
   http_server.cpp

@@ -11,76 +11,14 @@
 #include "query/relations.hpp"
 #include "query/viewer.hpp"
 #include "server/endpoint_support.hpp"
+#include "server/viewer_params.hpp"
 
 namespace simrip {
 namespace {
 
 constexpr std::array<std::string_view, 7> kParams{"t", "viewer", "relation", "ref", "ref2", "eye", "look"};
 
-constexpr std::string_view kViewers =
-    "user, robot, top, an object id with look=x,y,z, or eye with eye=x,y,z&look=x,y,z";
-
 QueryError Bad(std::string message) { return {QueryError::Code::kBadRequest, std::move(message)}; }
-
-//! "x,y,z": three decimals, metres in W.
-QueryResult<Eigen::Vector3d> ParsePoint(std::string_view name, std::string_view text) {
-  Eigen::Vector3d point;
-  std::string_view rest = text;
-  for (int i = 0; i < 3; ++i) {
-    const std::size_t comma = rest.find(',');
-    if ((i < 2) == (comma == std::string_view::npos)) {
-      return std::unexpected(Bad(std::string(name) + "=" + std::string(text.substr(0, 40)) +
-                                 " is not a point; give three metres in the table frame, e.g. " +
-                                 std::string(name) + "=0.1,-0.2,0.3"));
-    }
-    const QueryResult<double> value = ParseDecimal(name, rest.substr(0, comma));
-    if (!value) return std::unexpected(value.error());
-    point[i] = *value;
-    if (i < 2) rest.remove_prefix(comma + 1);
-  }
-  return point;
-}
-
-QueryResult<ViewerSpec> ParseViewer(const QueryParams& params) {
-  const std::string* name = params.Find("viewer");
-  const std::string* eye = params.Find("eye");
-  const std::string* look = params.Find("look");
-  ViewerSpec viewer;
-  if (name != nullptr && *name == "eye" && eye == nullptr) {
-    return std::unexpected(Bad("viewer=eye needs eye=x,y,z&look=x,y,z"));
-  }
-  if (eye != nullptr) {
-    if (name != nullptr && *name != "eye") {
-      return std::unexpected(Bad("give either viewer=" + name->substr(0, 40) + " or eye=x,y,z&look=x,y,z, not both"));
-    }
-    if (look == nullptr) return std::unexpected(Bad("eye needs a look point: eye=x,y,z&look=x,y,z"));
-    viewer.kind = ViewerKind::kEye;
-    const QueryResult<Eigen::Vector3d> eye_W = ParsePoint("eye", *eye);
-    if (!eye_W) return std::unexpected(eye_W.error());
-    viewer.eye_W = *eye_W;
-  } else if (name == nullptr) {
-    return std::unexpected(Bad("viewer is required: " + std::string(kViewers)));
-  } else if (const std::optional<ViewerKind> kind = ParseViewerName(*name)) {
-    if (look != nullptr) return std::unexpected(Bad("look is only for eye=x,y,z or an object viewer, not viewer=" + *name));
-    viewer.kind = *kind;
-    return viewer;
-  } else if (ParseObjectId(*name)) {
-    const QueryResult<ObjectId> id = ParseId(*name);
-    if (!id) return std::unexpected(id.error());
-    if (look == nullptr) {
-      return std::unexpected(Bad("an object has no gaze of its own: viewer=" + *name +
-                                 " needs look=x,y,z, the point it faces"));
-    }
-    viewer.kind = ViewerKind::kObject;
-    viewer.object = *id;
-  } else {
-    return std::unexpected(Bad("unknown viewer '" + name->substr(0, 40) + "'; viewer is " + std::string(kViewers)));
-  }
-  const QueryResult<Eigen::Vector3d> look_W = ParsePoint("look", *look);
-  if (!look_W) return std::unexpected(look_W.error());
-  viewer.look_W = *look_W;
-  return viewer;
-}
 
 QueryResult<RelationRef> ParseRef(const std::string& text) {
   if (text == "viewer") return RelationRef{};
@@ -159,7 +97,7 @@ Response RelationsEndpoint(const QueryService& service, const QueryParams& param
   if (auto refused = CheckParams(params, "GET /v1/relations", kParams)) return *refused;
   const QueryResult<TimeSpec> t = ParseTime(params, "t");
   if (!t) return ErrorResponse(t.error());
-  const QueryResult<ViewerSpec> viewer = ParseViewer(params);
+  const QueryResult<ViewerSpec> viewer = ParseViewerParams(params, true);
   if (!viewer) return ErrorResponse(viewer.error());
   const QueryResult<RelationQuery> query = ParseQuery(params);
   if (!query) return ErrorResponse(query.error());

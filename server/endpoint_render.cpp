@@ -10,6 +10,7 @@
 
 #include "query/mental_scene.hpp"
 #include "server/endpoint_support.hpp"
+#include "server/viewer_params.hpp"
 
 namespace simrip {
 namespace {
@@ -28,66 +29,9 @@ QueryResult<int> ParsePixels(const QueryParams& params, std::string_view name, i
   return static_cast<int>(*value);
 }
 
-//! "x,y,z": exactly three finite decimals, metres in W.
-QueryResult<Eigen::Vector3d> ParsePoint(std::string_view name, std::string_view text) {
-  Eigen::Vector3d point;
-  for (int i = 0; i < 3; ++i) {
-    const std::size_t comma = text.find(',');
-    if ((i < 2) == (comma == std::string_view::npos)) {
-      return std::unexpected(Bad(std::string(name) + "=" + std::string(text.substr(0, 40)) +
-                                 " is not a point; give three numbers x,y,z in metres, e.g. " + std::string(name) +
-                                 "=0.8,0,0.5"));
-    }
-    const QueryResult<double> value = ParseDecimal(name, text.substr(0, comma));
-    if (!value) return std::unexpected(value.error());
-    point[i] = *value;
-    text.remove_prefix(i < 2 ? comma + 1 : text.size());
-  }
-  return point;
-}
-
-constexpr std::string_view kViewers =
-    "robot, user, top, an object id with look=x,y,z, or no viewer and eye=x,y,z&look=x,y,z";
-
-//! Which viewer the parameters name, as GET /v1/relations takes them: a named viewer, a free
-//! eye with its look point, or an object with its look point; top when none is given.
-QueryResult<ViewerSpec> ParseViewerParams(const QueryParams& params) {
-  const std::string* name = params.Find("viewer");
-  const std::string* eye = params.Find("eye");
-  const std::string* look = params.Find("look");
-  ViewerSpec viewer;
-  if (eye != nullptr) {
-    if (name != nullptr) return std::unexpected(Bad("give either viewer or eye and look, not both"));
-    if (look == nullptr) return std::unexpected(Bad("look is missing: a free camera takes both, e.g. eye=0.8,0,0.5&look=0,0,0"));
-    auto eye_W = ParsePoint("eye", *eye);
-    if (!eye_W) return std::unexpected(eye_W.error());
-    viewer.kind = ViewerKind::kEye;
-    viewer.eye_W = *eye_W;
-  } else if (name == nullptr) {
-    if (look != nullptr) return std::unexpected(Bad("eye is missing: look is for eye=x,y,z or an object viewer"));
-    return viewer;
-  } else if (const std::optional<ViewerKind> kind = ParseViewerName(*name)) {
-    if (look != nullptr) return std::unexpected(Bad("look is only for eye=x,y,z or an object viewer, not viewer=" + *name));
-    viewer.kind = *kind;
-    return viewer;
-  } else if (const std::optional<ObjectId> id = ParseObjectId(*name); id && FormatObjectId(*id) == *name) {
-    if (look == nullptr) {
-      return std::unexpected(Bad("viewer=" + *name + " needs look=x,y,z, the point the object faces"));
-    }
-    viewer.kind = ViewerKind::kObject;
-    viewer.object = *id;
-  } else {
-    return std::unexpected(Bad("viewer '" + name->substr(0, 40) + "' is not one of " + std::string(kViewers)));
-  }
-  auto look_W = ParsePoint("look", *look);
-  if (!look_W) return std::unexpected(look_W.error());
-  viewer.look_W = *look_W;
-  return viewer;
-}
-
 QueryResult<ViewSpec> ParseView(const QueryParams& params) {
   ViewSpec view;
-  auto viewer = ParseViewerParams(params);
+  auto viewer = ParseViewerParams(params, false);
   if (!viewer) return std::unexpected(viewer.error());
   view.viewer = *viewer;
   auto width = ParsePixels(params, "width", view.width);

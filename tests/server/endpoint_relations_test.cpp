@@ -123,7 +123,7 @@ TEST(EndpointRelationsTest, UnknownViewersAndRelationsSayWhatIsAllowed) {
 TEST(EndpointRelationsTest, MalformedEyesAndLooksAreBadRequests) {
   testing::FakeQueryService service;
   ExpectError(Relations(service, "eye=0,1,0.5&relation=near"), 400, "bad_request", "look");
-  ExpectError(Relations(service, "eye=0,1&look=0,0,0&relation=near"), 400, "bad_request", "eye=0.1,-0.2,0.3");
+  ExpectError(Relations(service, "eye=0,1&look=0,0,0&relation=near"), 400, "bad_request", "three numbers x,y,z");
   ExpectError(Relations(service, "eye=0,1,2,3&look=0,0,0&relation=near"), 400, "bad_request", "not a point");
   ExpectError(Relations(service, "eye=0,x,2&look=0,0,0&relation=near"), 400, "bad_request", "eye");
   ExpectError(Relations(service, "viewer=top&eye=0,1,2&look=0,0,0&relation=near"), 400, "bad_request", "not both");

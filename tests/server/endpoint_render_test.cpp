@@ -107,13 +107,13 @@ TEST(RenderEndpoint, TheUserViewNeedsATrackedUser) {
 
 TEST(RenderEndpoint, RefusesUnknownViewersAndParameters) {
   FakeQueryService service;
-  ExpectError(Render(service, "viewer=side"), 400, "bad_request", "robot, user, top");
+  ExpectError(Render(service, "viewer=side"), 400, "bad_request", "user, robot, top");
   ExpectError(Render(service, "viewer=top&zoom=2"), 400, "bad_request", "'zoom'");
 }
 
 TEST(RenderEndpoint, RefusesBadEyeAndLook) {
   FakeQueryService service;
-  ExpectError(Render(service, "eye=1,0,1"), 400, "bad_request", "look is missing");
+  ExpectError(Render(service, "eye=1,0,1"), 400, "bad_request", "eye needs a look point");
   ExpectError(Render(service, "look=0,0,0"), 400, "bad_request", "eye is missing");
   ExpectError(Render(service, "viewer=top&eye=1,0,1&look=0,0,0"), 400, "bad_request", "not both");
   ExpectError(Render(service, "viewer=top&look=0,0,0"), 400, "bad_request", "look is only for");
