@@ -1,4 +1,8 @@
 // SimRip tests — `simrip demo` from outside: recording live while serving, stopping cleanly.
+#include <cmath>
+#include <future>
+
+#include "plant/truth_log.hpp"
 #include "tests/cli/cli_support.hpp"
 
 namespace simrip {
@@ -138,6 +142,108 @@ TEST_F(CliDemoTest, HealthSaysNotRecordingOnceTheRecordingHasEnded) {
   });
   EXPECT_TRUE(reported) << "the episode file is finished but /v1/health still says recording: true";
   EXPECT_EQ(Health().value_or(json{})["t_latest"], 1.0);
+}
+
+// --- demo: the tabletop robot takes commands ---------------------------------------------
+
+//! POSTs `body` to /v1/commands; a procedure may take seconds of real time.
+std::expected<testing::HttpReply, std::string> PostCommand(std::uint16_t port, const std::string& body) {
+  const std::string raw = "POST /v1/commands HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\n"
+                          "Content-Length: " + std::to_string(body.size()) + "\r\nConnection: close\r\n\r\n" + body;
+  return testing::HttpExchange(port, raw, milliseconds(60000));
+}
+
+TEST(CliDemoCommandsTest, TheTabletopRobotTouchesAndWeighsWhatTheModelBelievesAndRefusesWhatItCannot) {
+  TempEpisodePath db("cli-demo-commands");
+  struct RemoveTruth {
+    std::filesystem::path path;
+    ~RemoveTruth() { std::filesystem::remove(path); }
+  } truth{TruthPathFor(db.path())};
+  ChildProcess demo(Simrip({"demo", "--port", "0", "--db", db.path(), "--scenario", "crowd", "--seconds", "60"}));
+  const std::optional<std::string> first = demo.ReadLine(kStartTimeout);
+  ASSERT_TRUE(first.has_value()) << demo.Wait(kExitTimeout).err;
+  const std::uint16_t port = ListeningPort(*first).value_or(0);
+  ASSERT_NE(port, 0) << *first;
+  std::string tour;
+  for (std::optional<std::string> line; (line = demo.ReadLine(milliseconds(2000)));) {
+    tour += *line + "\n";
+    if (line->find("/v1/commands") != std::string::npos) break;
+  }
+  EXPECT_NE(tour.find("/v1/commands"), std::string::npos) << "the tour shows a command: " << tour;
+
+  // A block of the crowd the model believes within easy reach, once perception has it.
+  json target;
+  ASSERT_TRUE(PollUntil(milliseconds(20000), [&] {
+    const auto reply = testing::HttpGet(port, "/v1/objects?t=latest");
+    if (!reply || reply->status != 200) return false;
+    const json objects = JsonOf(*reply)["objects"];
+    for (const json& object : objects) {
+      const double reach = std::hypot(object["position"][0].get<double>() + 0.15, object["position"][1].get<double>());
+      if (object["shape"] == "block" && object["status"] == "visible" && reach < 0.15) target = object;
+    }
+    return target.is_object();
+  })) << "perception never instantiated a block within reach";
+  ASSERT_TRUE(target.is_object());
+  const std::string id = target["id"];
+
+  const auto unknown = PostCommand(port, R"({"action":"touch","object":"o999"})");
+  ASSERT_TRUE(unknown.has_value()) << unknown.error();
+  EXPECT_EQ(unknown->status, 404);
+  EXPECT_EQ(JsonOf(*unknown)["error"]["code"], "unknown_object");
+  const auto malformed = PostCommand(port, R"({"action":"juggle","object":")" + id + R"("})");
+  ASSERT_TRUE(malformed.has_value());
+  EXPECT_EQ(malformed->status, 400);
+
+  // touch; once the arm is seen moving the command is in hand, and a second one is refused.
+  const auto joints = [&] { return JsonOf(testing::HttpGet(port, "/v1/world?t=latest").value())["robot"]["joints"]; };
+  const json resting = joints();
+  auto touch = std::async(std::launch::async, [&] { return PostCommand(port, R"({"action":"touch","object":")" + id + R"("})"); });
+  ASSERT_TRUE(PollUntil(milliseconds(20000), [&] {
+    const json now = joints();
+    for (std::size_t i = 0; i < now.size(); ++i) {
+      if (std::abs(now[i].get<double>() - resting[i].get<double>()) > 0.02) return true;
+    }
+    return false;
+  })) << "the arm never moved";
+  const auto busy = PostCommand(port, R"({"action":"look_at","point":[0,0,0]})");
+  ASSERT_TRUE(busy.has_value());
+  EXPECT_EQ(busy->status, 409) << busy->body;
+  EXPECT_EQ(JsonOf(*busy)["error"]["code"], "robot_busy");
+  const auto touched = touch.get();
+  ASSERT_TRUE(touched.has_value()) << touched.error();
+  ASSERT_EQ(touched->status, 200) << touched->body;
+  const json outcome = JsonOf(*touched);
+  EXPECT_EQ(outcome["action"], "touch");
+  EXPECT_EQ(outcome["object"], id);
+  EXPECT_EQ(outcome["outcome"], "succeeded") << outcome.dump();
+  EXPECT_LT(outcome["t_start"].get<double>(), outcome["t_end"].get<double>());
+
+  // What the robot did is in the episode: a touched event at the tick the answer names.
+  ASSERT_TRUE(PollUntil(milliseconds(5000), [&] {
+    const auto reply = testing::HttpGet(port, "/v1/events?type=touched&object=" + id);
+    return reply && reply->status == 200 && JsonOf(*reply)["events"].size() == 1 &&
+           JsonOf(*reply)["events"][0]["tick"] == outcome["tick"];
+  })) << "no touched event for " << id;
+
+  // weigh: the answer's reading becomes the object's weight in the model.
+  const auto weighed = PostCommand(port, R"({"action":"weigh","object":")" + id + R"("})");
+  ASSERT_TRUE(weighed.has_value()) << weighed.error();
+  ASSERT_EQ(weighed->status, 200) << weighed->body;
+  const json weighing = JsonOf(*weighed);
+  ASSERT_EQ(weighing["outcome"], "succeeded") << weighing.dump();
+  const json weight = weighing["weight"];
+  EXPECT_GT(weight["value"].get<double>(), 0.0);
+  EXPECT_EQ(weight["category"], weight["value"].get<double>() >= 0.15 ? "heavy" : "light");
+  ASSERT_TRUE(PollUntil(milliseconds(5000), [&] {
+    const auto reply = testing::HttpGet(port, "/v1/objects/" + id + "?t=latest");
+    return reply && reply->status == 200 && !JsonOf(*reply)["weight"].is_null();
+  }));
+  const json object = JsonOf(testing::HttpGet(port, "/v1/objects/" + id + "?t=latest").value());
+  EXPECT_EQ(object["weight"]["value"], weight["value"]);
+  EXPECT_EQ(object["weight"]["category"], weight["category"]);
+
+  demo.Signal(SIGINT);
+  EXPECT_EQ(demo.Wait(kExitTimeout).code, 0);
 }
 
 TEST(CliDemoRefusesTest, AnExistingDbFileIsLeftAlone) {
