@@ -1,5 +1,6 @@
 #include "query/episode_clock.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -33,7 +34,9 @@ QueryResult<Tick> EpisodeClock::Resolve(TimeSpec t, Tick latest) const {
 }
 
 Tick EpisodeClock::StepTicks(double seconds) const {
-  return std::max<Tick>(1, static_cast<Tick>(std::llround(seconds / dt_seconds_)));
+  // Saturated far below the tick range, so a huge step is one sample, never an overflow.
+  constexpr double kMaxTicks = 1e15;
+  return std::max<Tick>(1, static_cast<Tick>(std::llround(std::min(seconds / dt_seconds_, kMaxTicks))));
 }
 
 }  // namespace simrip

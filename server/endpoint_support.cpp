@@ -47,6 +47,20 @@ std::optional<Response> CheckParams(const QueryParams& params, std::string_view 
                     "; it takes " + (takes.empty() ? std::string("no parameters") : takes));
 }
 
+QueryResult<double> ParseStep(const QueryParams& params, double fallback) {
+  const std::string* text = params.Find("step");
+  if (text == nullptr) return fallback;
+  const QueryResult<double> step = ParseDecimal("step", *text);
+  if (!step) return step;
+  if (*step <= 0.0 || *step > kMaxStepSeconds) {
+    return std::unexpected(QueryError{QueryError::Code::kBadRequest,
+                                      "step=" + text->substr(0, 40) + " must be greater than 0 and at most " +
+                                          std::to_string(static_cast<long>(kMaxStepSeconds)) +
+                                          " seconds; give seconds between samples, e.g. step=0.1"});
+  }
+  return step;
+}
+
 QueryResult<ObjectId> ParseId(const std::string& text) {
   const std::optional<ObjectId> id = ParseObjectId(text);
   if (!id || FormatObjectId(*id) != text) {

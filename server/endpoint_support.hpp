@@ -36,6 +36,12 @@ std::optional<Response> CheckParams(const QueryParams& params, std::string_view 
 //! (unknown_object, with a hint).
 QueryResult<ObjectId> ParseId(const std::string& text);
 
+//! Sample steps longer than this (11.6 days) are refused: past it, step/dt leaves a tick's range.
+inline constexpr double kMaxStepSeconds = 1e6;
+
+//! The `step` parameter: absent is `fallback`; else a decimal in (0, kMaxStepSeconds].
+QueryResult<double> ParseStep(const QueryParams& params, double fallback);
+
 //! A successful result encoded as a 200 JSON body, or its error.
 template <typename T, typename Encode>
 Response Answer(const QueryResult<T>& result, Encode encode) {

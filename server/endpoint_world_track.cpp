@@ -25,13 +25,9 @@ Response WorldTrackEndpoint(const QueryService& service, const QueryParams& para
   if (!from) return ErrorResponse(from.error());
   const QueryResult<TimeSpec> to = ParseTime(params, "to");
   if (!to) return ErrorResponse(to.error());
-  double step = kDefaultStep;
-  if (const std::string* text = params.Find("step")) {
-    const QueryResult<double> parsed = ParseDecimal("step", *text);
-    if (!parsed) return ErrorResponse(parsed.error());
-    if (*parsed <= 0.0) return BadRequest("step=" + text->substr(0, 40) + " must be greater than 0, e.g. step=0.1");
-    step = *parsed;
-  }
+  const QueryResult<double> parsed_step = ParseStep(params, kDefaultStep);
+  if (!parsed_step) return ErrorResponse(parsed_step.error());
+  const double step = *parsed_step;
   const QueryResult<EpisodeStatus> episode = service.Status();
   if (!episode) return ErrorResponse(episode.error());
   const double first = SecondsOf(*from, *episode);

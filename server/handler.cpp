@@ -168,16 +168,8 @@ Response Track(const QueryService& service, const QueryParams& params, const std
   if (!from) return ErrorResponse(from.error());
   const QueryResult<TimeSpec> to = ParseTime(params, "to");
   if (!to) return ErrorResponse(to.error());
-  double step = kDefaultTrackStep;
-  if (const std::string* text = params.Find("step")) {
-    const QueryResult<double> parsed = ParseDecimal("step", *text);
-    if (!parsed) return ErrorResponse(parsed.error());
-    if (*parsed <= 0.0) {
-      return BadRequest("step=" + text->substr(0, 40) +
-                        " must be greater than 0; give seconds between samples, e.g. step=0.1");
-    }
-    step = *parsed;
-  }
+  const QueryResult<double> step = ParseStep(params, kDefaultTrackStep);
+  if (!step) return ErrorResponse(step.error());
   const QueryResult<EpisodeStatus> episode = service.Status();
   if (!episode) return ErrorResponse(episode.error());
   if (episode->latest_tick < 0) {
@@ -189,7 +181,7 @@ Response Track(const QueryService& service, const QueryParams& params, const std
     return BadRequest("from (t=" + nlohmann::json(from_s).dump() + ") is after to (t=" +
                       nlohmann::json(to_s).dump() + "); give from <= to");
   }
-  const double count = SampleCount(from_s, to_s, episode->t_latest, step);
+  const double count = SampleCount(from_s, to_s, episode->t_latest, *step);
   if (count > static_cast<double>(kMaxTrackSamples)) {
     const std::string shown = count < 1e15 ? std::to_string(static_cast<long long>(count))
                                            : std::string("over 10^15");
@@ -197,7 +189,7 @@ Response Track(const QueryService& service, const QueryParams& params, const std
                       std::to_string(kMaxTrackSamples) +
                       "; use a larger step or a shorter from..to range");
   }
-  return Answer(service.Track(*object, *from, *to, step),
+  return Answer(service.Track(*object, *from, *to, *step),
                 [&](const std::vector<TrackSample>& samples) {
                   return TrackJson(*object, samples);
                 });

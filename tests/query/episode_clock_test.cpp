@@ -49,6 +49,8 @@ TEST(EpisodeClockTest, StepsRoundToWholeTicksOfAtLeastOne) {
   EXPECT_EQ(clock.StepTicks(0.1), 10);
   EXPECT_EQ(clock.StepTicks(0.0001), 1);
   EXPECT_EQ(clock.StepTicks(0.026), 3);
+  // Saturates instead of leaving the tick range (llround of 1e300 is undefined).
+  EXPECT_EQ(clock.StepTicks(1e300), 1'000'000'000'000'000);
 }
 
 }  // namespace

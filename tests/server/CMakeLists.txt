@@ -11,6 +11,7 @@ simrip_test(simrip_server_tests
   endpoint_world_track_test.cpp
   live_session_test.cpp
   handler_test.cpp
+  handler_regression_test.cpp
   http_server_test.cpp
   json_views_test.cpp
   openapi_test.cpp
