@@ -43,7 +43,7 @@ WorldView ViewOf(const WorldState& state, const WorldModel& model) {
     const Eigen::Isometry3d X_WH = ForwardKinematics(SelfImageArm(model), SensedAngles(*state.robot)).X_WH;
     const Eigen::Vector3d& p = X_WH.translation();
     const Eigen::Quaterniond q(X_WH.linear());
-    view.robot = RobotView{*state.robot, {p.x(), p.y(), p.z()}, {q.w(), q.x(), q.y(), q.z()}};
+    view.robot = RobotView{*state.robot, {p.x(), p.y(), p.z()}, {q.w(), q.x(), q.y(), q.z()}, state.held};
   }
   view.user_head = state.user_head;
   return view;

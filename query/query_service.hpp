@@ -54,6 +54,7 @@ struct RobotView {
   RobotReading reading;
   Vec3 head_position{};
   std::array<double, 4> head_quaternion{1.0, 0.0, 0.0, 0.0};  //!< w, x, y, z
+  std::optional<ObjectId> holding;  //!< "what was the robot holding at t": its last grasp not yet released
 };
 
 struct WorldView {

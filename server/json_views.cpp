@@ -37,8 +37,8 @@ nlohmann::json RobotJson(const RobotView& robot) {
   return {{"joints", FloatArray(robot.reading.joints)},
           {"forces", FloatArray(robot.reading.forces)},
           {"gripper", ShortestDouble(robot.reading.gripper)},
-          {"head_pose",
-           {{"position", robot.head_position}, {"quaternion", robot.head_quaternion}}}};
+          {"head_pose", {{"position", robot.head_position}, {"quaternion", robot.head_quaternion}}},
+          {"holding", robot.holding ? nlohmann::json(FormatObjectId(*robot.holding)) : nlohmann::json(nullptr)}};
 }
 
 nlohmann::json ObjectList(const std::vector<ObjectView>& objects) {

@@ -6,7 +6,8 @@ namespace simrip {
 namespace {
 
 // Bumped whenever a layout below changes; decoders refuse other versions.
-constexpr std::uint8_t kStateFormat = 3;  //!< 3: objects carry the weight the robot measured
+//! 3: objects carry the weight the robot measured, the state what the gripper holds.
+constexpr std::uint8_t kStateFormat = 3;
 //! 2: kUnseen carries an inferred position and velocity; 3: the robot's acts
 constexpr std::uint8_t kInputFormat = 3;
 constexpr std::uint8_t kModelFormat = 2;
@@ -81,6 +82,7 @@ Bytes EncodeState(const WorldState& state) {
   PutOptional(out, state.robot);
   PutOptional(out, state.user_head);
   PutOptional(out, state.user_head_at_last_move);
+  PutOptional(out, state.held);
   out.Put(static_cast<std::uint32_t>(state.contacts.size()));
   for (const auto& [a, b] : state.contacts) {
     out.Put(a);
@@ -115,6 +117,7 @@ std::expected<WorldState, std::string> DecodeState(std::span<const std::uint8_t>
   state.robot = GetOptional<RobotReading>(in);
   state.user_head = GetOptional<Vec3>(in);
   state.user_head_at_last_move = GetOptional<Vec3>(in);
+  state.held = GetOptional<ObjectId>(in);
   const std::uint32_t contacts = in.GetCount(2 * sizeof(ObjectId));
   state.contacts.resize(contacts);
   for (auto& [a, b] : state.contacts) {

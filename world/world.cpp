@@ -224,8 +224,14 @@ struct World::Impl {
     EventType type = EventType::kTouched;
     switch (act.kind) {
       case RobotActKind::kTouched: type = EventType::kTouched; break;
-      case RobotActKind::kGrasped: type = EventType::kGrasped; break;
-      case RobotActKind::kReleased: type = EventType::kReleased; break;
+      case RobotActKind::kGrasped:
+        type = EventType::kGrasped;
+        scalars.held = act.object;
+        break;
+      case RobotActKind::kReleased:
+        type = EventType::kReleased;
+        if (scalars.held == act.object) scalars.held.reset();
+        break;
       case RobotActKind::kWeighed:
         type = EventType::kWeighed;
         object->state.weight = act.value;

@@ -44,6 +44,7 @@ struct WorldState {
   std::optional<RobotReading> robot;  //!< the held proprioception; poses the self-image
   std::optional<Vec3> user_head;
   std::optional<Vec3> user_head_at_last_move;  //!< anchor of the user_moved hysteresis
+  std::optional<ObjectId> held;  //!< what the gripper holds, as its grasp and release acts said
   std::vector<std::pair<ObjectId, ObjectId>> contacts;  //!< object pairs touching, sorted
   bool operator==(const WorldState&) const = default;
 

@@ -215,6 +215,44 @@ TEST_F(RobotCommandsTest, TouchAndWeighAsTheModelBelievesLandInTheEpisodeAndRepl
   }
 }
 
+TEST_F(RobotCommandsTest, WhatTheRobotHoldsIsInTheModelFromItsGraspUntilItsRelease) {
+  StepUntil([&] { return !source_.scenario().robot_busy(); });
+  RobotCommand grasp;
+  grasp.action = CommandAction::kGrasp;
+  grasp.object = Believed({-0.15, 0.12, 0.025});
+  const int grasped_truth = TrueNearest(ToEigen(grasp.object->centre));
+  const double rest_z = PlantTruth(source_.scenario().plant()).object(grasped_truth).position.z();
+  const Answer grasped = RunAndRecord(grasp, [] {});
+  ASSERT_TRUE(grasped.has_value()) << grasped.error().message;
+  ASSERT_TRUE(grasped->succeeded) << grasped->reason;
+  RobotCommand lift;
+  lift.action = CommandAction::kLift;
+  const Answer lifted = RunAndRecord(lift, [] {});
+  ASSERT_TRUE(lifted.has_value()) << lifted.error().message;
+  ASSERT_TRUE(lifted->succeeded) << lifted->reason;
+  // The plant's truth: the block really is up in the gripper.
+  EXPECT_GT(PlantTruth(source_.scenario().plant()).object(grasped_truth).position.z(), rest_z + 0.05);
+  RobotCommand release;
+  release.action = CommandAction::kRelease;
+  const Answer released = RunAndRecord(release, [] {});
+  ASSERT_TRUE(released.has_value()) << released.error().message;
+  ASSERT_TRUE(released->succeeded) << released->reason;
+  StepUntil([&] { return recorder_->world().tick() % 100 == 0; });
+  Finish();
+
+  // "What was the robot holding at t", asked of the stored episode at the ticks the answers name.
+  auto queries = EpisodeQueries::Open(path_.path()).value();
+  const auto holding = [&](Tick tick) { return queries->WorldAt(TimeSpec::At(tick * model_.dt_seconds())).value().robot->holding; };
+  EXPECT_FALSE(holding(grasped->tick - 1).has_value());
+  EXPECT_EQ(holding(grasped->tick), grasp.object->id);
+  EXPECT_EQ(holding(lifted->tick), grasp.object->id);
+  EXPECT_EQ(holding(released->tick - 1), grasp.object->id);
+  EXPECT_FALSE(holding(released->tick).has_value());
+  const auto grasps = queries->Events(TimeSpec::At(0.0), TimeSpec::Latest(), EventType::kGrasped, grasp.object->id).value();
+  ASSERT_EQ(grasps.size(), 1u);
+  EXPECT_EQ(grasps[0].event.tick, grasped->tick);
+}
+
 TEST(RobotCommandsRecordingTest, ARecordingWithThePlantRunningAheadCarriesOutACommandPostedMidway) {
   // As `simrip demo` does it: the catalogue's source, the plant on its own thread, the target
   // resolved through the queries over the growing file.

@@ -81,7 +81,10 @@ TEST(JsonViewsTest, WorldCarriesRobotFloatsAsTheirShortestDecimals) {
   EXPECT_EQ(json["robot"]["forces"][0].dump(), "0.01");
   EXPECT_EQ(json["robot"]["gripper"].dump(), "0.7");
   EXPECT_EQ(json["robot"]["head_pose"]["quaternion"], (nlohmann::json{1.0, 0.0, 0.0, 0.0}));
+  EXPECT_TRUE(json["robot"]["holding"].is_null());
   EXPECT_TRUE(json["user"].is_null());
+  world.robot->holding = 3;
+  EXPECT_EQ(WorldJson(world)["robot"]["holding"], "o3");
 }
 
 TEST(JsonViewsTest, ObjectsHasNoRobotOrUser) {

@@ -42,11 +42,12 @@ TEST(CodecTest, InputRoundTripsEveryObservationKind) {
   EXPECT_EQ(*decoded, input);
 }
 
-TEST(CodecTest, AWeighedObjectsWeightRoundTrips) {
+TEST(CodecTest, AWeighedObjectsWeightAndTheHeldObjectRoundTrip) {
   const auto run = testing::RunScenario("reference", 3, 20);
   WorldState state = DecodeState(run.states.back()).value();
   ASSERT_GE(state.objects.size(), 2u);
   state.objects[1].weight = 0.2125;
+  state.held = state.objects[1].id;
   const auto decoded = DecodeState(EncodeState(state));
   ASSERT_TRUE(decoded.has_value()) << decoded.error();
   EXPECT_EQ(*decoded, state);

@@ -147,6 +147,7 @@ TEST(WorldTest, TheRobotsActsBecomeEventsAndAWeighingStaysWithTheObject) {
   });
   EXPECT_EQ(robot_events, expected);
   const WorldState state = world.Save();
+  EXPECT_FALSE(state.held.has_value()) << "grasped, then released in the same tick";
   ASSERT_TRUE(state.objects[0].weight.has_value());
   EXPECT_EQ(*state.objects[0].weight, 0.193);
   EXPECT_FALSE(state.objects[1].weight.has_value());
@@ -154,6 +155,38 @@ TEST(WorldTest, TheRobotsActsBecomeEventsAndAWeighingStaysWithTheObject) {
   World restored(WorldModel{}, state);
   restored.Step(TickInput{}, events);
   EXPECT_EQ(restored.Save().objects[0].weight, 0.193);
+}
+
+TEST(WorldTest, TheHeldObjectIsTheLastGraspedUntilItIsReleased) {
+  World world(WorldModel{});
+  std::vector<Event> events;
+  TickInput appear;
+  Observation block;
+  block.kind = ObservationKind::kAppear;
+  block.properties = {Shape::kBlock, 0.0, {0.05, 0.05, 0.05}, {"blue", {40, 60, 220}}, 0.1};
+  block.position = Vec3{-0.15, 0.12, 0.025};
+  Observation other = block;
+  other.position = Vec3{-0.15, -0.12, 0.025};
+  appear.observations = {block, other};
+  world.Step(appear, events);
+  EXPECT_FALSE(world.Save().held.has_value());
+  const auto act = [&](RobotActKind kind, ObjectId id) {
+    TickInput input;
+    input.acts = {{kind, id, 0.0}};
+    world.Step(input, events);
+    return world.Save().held;
+  };
+  EXPECT_EQ(act(RobotActKind::kGrasped, 2), 2u);
+  EXPECT_EQ(world.Save().held, 2u) << "still held a tick later";
+  EXPECT_EQ(act(RobotActKind::kTouched, 1), 2u) << "touching another does not let go";
+  EXPECT_EQ(act(RobotActKind::kReleased, 1), 2u) << "releasing what is not held changes nothing";
+  // What is held is state: a restored world holds it too, and lets go of it on release.
+  World restored(WorldModel{}, world.Save());
+  EXPECT_EQ(restored.Save().held, 2u);
+  TickInput release;
+  release.acts = {{RobotActKind::kReleased, 2, 0.0}};
+  restored.Step(release, events);
+  EXPECT_FALSE(restored.Save().held.has_value());
 }
 
 TEST(WorldTest, TheUserMovingIsNoticed) {
