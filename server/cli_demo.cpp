@@ -1,5 +1,5 @@
 // SimRip — `simrip demo`: the main job. A scenario (by default the simulated tabletop's
-// look_around, perceived through the head camera) recorded live at real time into
+// glance_and_drag, perceived through the head camera) recorded live at real time into
 // an episode file while the server answers queries over it; Ctrl-C stops both cleanly.
 #include <filesystem>
 #include <future>
@@ -23,7 +23,7 @@ namespace {
 struct DemoArgs {
   std::uint16_t port = 8080;
   std::string db;
-  std::string scenario = "look_around";
+  std::string scenario = "glance_and_drag";
   std::uint64_t seed = 1;
   std::optional<double> seconds;
 };
@@ -36,7 +36,12 @@ void PrintTour(const std::string& url, const std::string& db, bool robot) {
             << "  curl '" << url << "/v1/objects?t=latest'\n"
             << "  curl '" << url << "/v1/objects/o1?t=2.5'\n"
             << "  curl '" << url << "/v1/objects/o1/track?from=0&to=5&step=0.5'\n"
-            << "  curl '" << url << "/v1/world?t=latest'\n";
+            << "  curl '" << url << "/v1/world?t=latest'\n"
+            << "  curl '" << url << "/v1/relations?t=latest&viewer=user&relation=left_of'   # what is on the user's left\n"
+            << "  curl '" << url << "/v1/render?t=latest&viewer=user' -o user.png   # the table through the user's eyes\n"
+            << "  curl '" << url << "/v1/events?type=started_moving'\n"
+            << "  curl -X POST " << url
+            << "/v1/simulate -d '{\"horizon\":2,\"changes\":[{\"action\":\"push\",\"object\":\"o1\",\"velocity\":[0.3,0,0]}]}'\n";
   if (robot) {
     std::cout << "  curl -X POST " << url << "/v1/commands -d '{\"action\":\"weigh\",\"object\":\"o1\"}'\n";
   }

@@ -1,6 +1,7 @@
 // SimRip tests — `simrip demo` from outside: recording live while serving, stopping cleanly.
 #include <cmath>
 #include <future>
+#include <set>
 
 #include "plant/truth_log.hpp"
 #include "tests/cli/cli_support.hpp"
@@ -83,30 +84,44 @@ TEST_F(CliDemoTest, RecordsLiveWhileServingAndStopsCleanlyOnSigint) {
   EXPECT_EQ(reader->Inputs(1, 100).size(), 100u);
 }
 
-TEST_F(CliDemoTest, TheDefaultRunsTheTabletopAndTheModelLearnsItsObjectsThroughTheCamera) {
-  demo_ = std::make_unique<ChildProcess>(Simrip({"demo", "--port", "0", "--db", db_.path(), "--seconds", "3"}));
+TEST_F(CliDemoTest, TheDefaultRunsTheTabletopAndTheModelLearnsTheUserAndItsObjectsThroughTheCamera) {
+  demo_ = std::make_unique<ChildProcess>(Simrip({"demo", "--port", "0", "--db", db_.path(), "--seconds", "4"}));
   const std::optional<std::string> first = demo_->ReadLine(kStartTimeout);
   ASSERT_TRUE(first.has_value());
   port_ = ListeningPort(*first).value_or(0);
   ASSERT_NE(port_, 0) << *first;
-  // look_around's yellow block is in the camera's view from the start; perception confirms
-  // it after five frames, so by 1 s of episode time the model holds it (the other two tokens
-  // come into view when the head turns).
-  // Asked at t=1.0 once recorded, whenever the poll gets there: the episode is deterministic.
-  ASSERT_TRUE(PollUntil(milliseconds(10000), [&] {
+  // glance_and_drag: the robot faces the user, then looks down at five tokens; perception
+  // confirms each after five frames, so by t=3 the model holds the user's head and all five.
+  // Asked at t=3.0 once recorded, whenever the poll gets there: the episode is deterministic.
+  ASSERT_TRUE(PollUntil(milliseconds(15000), [&] {
     const std::optional<json> health = Health();
-    return health && (*health)["t_latest"].get<double>() >= 1.0;
+    return health && (*health)["t_latest"].get<double>() >= 3.0;
   }));
-  const auto reply = testing::HttpGet(port_, "/v1/objects?t=1.0");
-  ASSERT_TRUE(reply && reply->status == 200);
-  const json objects = JsonOf(*reply);
-  ASSERT_EQ(objects["objects"].size(), 1u) << objects.dump();
-  EXPECT_EQ(objects["objects"][0]["shape"], "block");
-  EXPECT_EQ(objects["objects"][0]["color"]["name"], "yellow");
-  EXPECT_EQ(objects["objects"][0]["status"], "visible");
+  const auto world_reply = testing::HttpGet(port_, "/v1/world?t=3.0");
+  ASSERT_TRUE(world_reply && world_reply->status == 200);
+  const json world = JsonOf(*world_reply);
+  std::multiset<std::string> colours;
+  for (const json& object : world["objects"]) {
+    colours.insert(object["color"]["name"].get<std::string>());
+    EXPECT_EQ(object["status"], "visible") << object.dump();
+  }
+  EXPECT_EQ(colours, (std::multiset<std::string>{"blue", "green", "purple", "red", "yellow"})) << world.dump();
+  // The user sits at the far side (+x), facing the robot.
+  ASSERT_FALSE(world["user"]["head"].is_null()) << world.dump();
+  EXPECT_GT(world["user"]["head"][0].get<double>(), 0.4);
+  // So the user's point of view answers: "what is on my left" names tokens on the robot's right (-y).
+  const auto left = testing::HttpGet(port_, "/v1/relations?t=3.0&viewer=user&relation=left_of");
+  ASSERT_TRUE(left && left->status == 200) << (left ? left->body : "no answer");
+  const json on_left = JsonOf(*left)["objects"];
+  ASSERT_FALSE(on_left.empty());
+  for (const json& hit : on_left) {
+    const auto object = testing::HttpGet(port_, "/v1/objects/" + hit["id"].get<std::string>() + "?t=3.0");
+    ASSERT_TRUE(object && object->status == 200);
+    EXPECT_LT(JsonOf(*object)["position"][1].get<double>(), 0.0) << hit.dump();
+  }
   demo_->Signal(SIGINT);
   EXPECT_EQ(demo_->Wait(kExitTimeout).code, 0);
-  EXPECT_EQ(OpenReader(db_.path())->meta().scenario, "look_around");
+  EXPECT_EQ(OpenReader(db_.path())->meta().scenario, "glance_and_drag");
 }
 
 TEST_F(CliDemoTest, SigintDuringTheRecordingLeavesAFinishedEpisodeOfWhatWasRecorded) {
