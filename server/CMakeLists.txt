@@ -21,6 +21,7 @@ add_library(simrip_server
   http_session.cpp
   json_body.cpp
   json_views.cpp
+  live_options.cpp
   live_session.cpp
   listener.cpp
   query_string.cpp

@@ -20,6 +20,7 @@
 #include "server/errors.hpp"
 #include "server/json_body.hpp"
 #include "server/json_views.hpp"
+#include "server/live_options.hpp"
 #include "server/openapi.hpp"
 #include "server/query_string.hpp"
 #include "server/router.hpp"
@@ -44,7 +45,8 @@ std::vector<std::string_view> AllowedParams(Endpoint endpoint) {
     case Endpoint::kRelations:
     case Endpoint::kRender:
     case Endpoint::kSimulate:
-    case Endpoint::kCommands: break;  // these check their own
+    case Endpoint::kCommands:
+    case Endpoint::kLive: break;  // these check their own
   }
   return {};
 }
@@ -128,6 +130,15 @@ Response Frames(const Request& request, const QueryParams& params, const Handler
   const auto accepted = sink.Accept(upload);
   if (!accepted) return ErrorResponse(accepted.error().status, accepted.error().code, accepted.error().message);
   return JsonResponse(200, FrameAcceptedJson(*accepted));
+}
+
+//! GET /v1/live without a WebSocket handshake: the session answers the handshakes itself.
+Response UpgradeRequired() {
+  Response refusal = ErrorResponse(426, "upgrade_required",
+                                   "GET /v1/live is a WebSocket; send 'Connection: Upgrade' and 'Upgrade: websocket' "
+                                   "with a Sec-WebSocket-Key, as WebSocket clients do");
+  refusal.headers.emplace_back("Upgrade", "websocket");
+  return refusal;
 }
 
 Response Episodes(const QueryService& service) {
@@ -244,6 +255,10 @@ Response Dispatch(const Request& request, const QueryService& service, const Han
     case Endpoint::kRelations: return RelationsEndpoint(service, *params);
     case Endpoint::kRender: return RenderEndpoint(service, *params);
     case Endpoint::kSimulate: return SimulateEndpoint(request, *params, service);
+    case Endpoint::kLive: {
+      const QueryResult<LiveOptions> live = ParseLiveOptions(query);
+      return live ? UpgradeRequired() : ErrorResponse(live.error());
+    }
     case Endpoint::kCommands:
       if (auto refused = CheckParams(*params, "POST /v1/commands", {})) return *refused;
       return CommandsEndpoint(request, service, options);
@@ -267,6 +282,7 @@ Response Dispatch(const Request& request, const QueryService& service, const Han
     case Endpoint::kRender:
     case Endpoint::kSimulate:
     case Endpoint::kCommands:
+    case Endpoint::kLive:
     case Endpoint::kFrames: break;  // answered above
   }
   return ErrorResponse(500, "internal", "unrouted endpoint; report this as a server bug");

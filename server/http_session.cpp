@@ -99,7 +99,9 @@ class Session : public Connection, public std::enable_shared_from_this<Session> 
     const unsigned version = message.version();
     const bool keep_alive = message.keep_alive();
     const std::string_view target(message.target().data(), message.target().size());
-    if (message.method() == http::verb::get && target.substr(0, target.find('?')) == "/v1/live") {
+    // A WebSocket handshake for the live stream; anything else at /v1/live is the handler's (426).
+    if (message.method() == http::verb::get && target.substr(0, target.find('?')) == "/v1/live" &&
+        beast::websocket::is_upgrade(message)) {
       return OnLive();
     }
     if (context_->jobs.fetch_add(1) >= context_->workers.max_queued) {
@@ -135,18 +137,10 @@ class Session : public Connection, public std::enable_shared_from_this<Session> 
     });
   }
 
-  //! GET /v1/live: a WebSocket handshake hands the socket to a live session; anything else is
-  //! answered here, as the handler only sees requests it can answer with one response.
+  //! A WebSocket handshake to GET /v1/live hands the socket to a live session once its
+  //! parameters pass.
   void OnLive() {
     const http::request<http::string_body>& message = parser_->get();
-    if (!beast::websocket::is_upgrade(message)) {
-      Response refusal = ErrorResponse(
-          426, "upgrade_required",
-          "GET /v1/live is a WebSocket; send 'Connection: Upgrade' and 'Upgrade: websocket' "
-          "with a Sec-WebSocket-Key, as WebSocket clients do");
-      refusal.headers.emplace_back("Upgrade", "websocket");
-      return Write(refusal, message.version(), message.keep_alive());
-    }
     const std::string_view target(message.target().data(), message.target().size());
     const std::size_t mark = target.find('?');
     const QueryResult<LiveOptions> options =

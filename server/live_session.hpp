@@ -12,28 +12,15 @@
 #include <boost/beast/http/string_body.hpp>
 
 #include "query/query_service.hpp"
+#include "server/live_options.hpp"
 #include "server/http_session.hpp"
 
 namespace simrip {
 
-inline constexpr double kLiveDefaultRate = 10.0;  //!< states per second when `rate` is absent
-inline constexpr double kLiveMinRate = 0.1;       //!< below it: 400 (a poll every 10 s at most)
-inline constexpr double kLiveMaxRate = 50.0;      //!< above it: 400 (the recorder commits ~100 Hz)
 //! Messages waiting behind the one being written; a new state finding it full drops the client.
 inline constexpr std::size_t kLiveBacklog = 4;
 //! A write pending longer than this drops the client at the next poll.
 inline constexpr std::chrono::seconds kLiveStallLimit{2};
-
-//! What a client asks of its stream.
-struct LiveOptions {
-  double rate = kLiveDefaultRate;  //!< polls per second; each new tick is sent once
-  bool objects_only = false;       //!< send {"t","tick","objects"} instead of the whole world
-};
-
-//! Parses the query string of /v1/live (without '?'): `rate` (decimal in
-//! [kLiveMinRate, kLiveMaxRate]) and `objects_only` (absent, empty, "true" or "false").
-//! Anything else is a kBadRequest whose message says what to send.
-QueryResult<LiveOptions> ParseLiveOptions(std::string_view query);
 
 //! Answers the WebSocket handshake `upgrade` on `socket`, then sends every new tick of
 //! context->service's latest state as one JSON text message (WorldJson, or ObjectsJson with

@@ -14,8 +14,8 @@ struct Route {
   std::vector<std::string_view> segments;  //!< "{id}" captures one segment
 };
 
-const std::array<Route, 14>& Routes() {
-  static const std::array<Route, 14> routes = {{
+const std::array<Route, 15>& Routes() {
+  static const std::array<Route, 15> routes = {{
       {Endpoint::kHealth, {"v1", "health"}},
       {Endpoint::kEpisodes, {"v1", "episodes"}},
       {Endpoint::kWorld, {"v1", "world"}},
@@ -28,6 +28,7 @@ const std::array<Route, 14>& Routes() {
       {Endpoint::kRender, {"v1", "render"}},
       {Endpoint::kSimulate, {"v1", "simulate"}},
       {Endpoint::kCommands, {"v1", "commands"}},
+      {Endpoint::kLive, {"v1", "live"}},
       {Endpoint::kOpenApi, {"v1", "openapi.json"}},
       {Endpoint::kFrames, {"v1", "frames"}},
   }};

@@ -8,7 +8,7 @@
 namespace simrip {
 
 //! The endpoints of API.md that this server implements.
-enum class Endpoint { kHealth, kEpisodes, kWorld, kObjects, kObject, kTrack, kWorldTrack, kEvents, kRelations, kRender, kSimulate, kCommands, kOpenApi, kFrames };
+enum class Endpoint { kHealth, kEpisodes, kWorld, kObjects, kObject, kTrack, kWorldTrack, kEvents, kRelations, kRender, kSimulate, kCommands, kLive, kOpenApi, kFrames };
 
 //! The endpoint a path names, with its captured segment.
 struct RouteMatch {

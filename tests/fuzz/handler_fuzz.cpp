@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "server/handler.hpp"
-#include "server/live_session.hpp"
+#include "server/live_options.hpp"
 #include "tests/server/fake_query_service.hpp"
 
 namespace {

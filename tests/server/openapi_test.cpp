@@ -186,9 +186,9 @@ TEST_F(OpenApiTest, EveryDocumentedErrorStatusIsReachableAndHasTheErrorShape) {
   int provoked = 0;
   for (const auto& [path, item] : document["paths"].items()) {
     for (const auto& [method, operation] : item.items()) {
-      if (operation.value("x-websocket", false)) continue;  // as above
       for (const auto& [status, documented] : operation["responses"].items()) {
-        if (status == "200") continue;
+        // 101 is the session's handshake, walked over sockets in live_session_test.
+        if (status == "200" || status == "101") continue;
         SCOPED_TRACE(method + " " + path + " -> " + status);
         FakeQueryService service;
         FakeFrameSink frames;
@@ -216,6 +216,8 @@ TEST_F(OpenApiTest, EveryDocumentedErrorStatusIsReachableAndHasTheErrorShape) {
                                                                              : request.target.find("=o1");
           ASSERT_NE(named, std::string::npos) << "no way to provoke 404 here";
           request.target.replace(named, 3, request.target.substr(named, 1) + "o99");
+        } else if (status == "426") {
+          // A plain GET of the WebSocket: the walk's request as it is.
         } else if (status == "409") {
           commands.fail = CommandRefusal{409, "robot_busy", "the robot is busy"};
         } else if (status == "405") {
@@ -247,8 +249,8 @@ TEST_F(OpenApiTest, EveryDocumentedErrorStatusIsReachableAndHasTheErrorShape) {
 }
 
 TEST_F(OpenApiTest, TheLiveStreamIsDocumentedAsTheWebSocketTheSessionServes) {
-  // What the session answers is walked over real sockets in live_session_test; here, that the
-  // document says it: the upgrade, a bad rate, and a plain GET.
+  // The handshake is the session's, walked over real sockets in live_session_test; here, that
+  // the document says it: the upgrade, a bad rate, and a plain GET (the handler's 426).
   const nlohmann::json& live = document["paths"]["/v1/live"]["get"];
   EXPECT_TRUE(live.value("x-websocket", false));
   std::set<std::string> statuses;
