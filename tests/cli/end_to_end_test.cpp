@@ -264,7 +264,9 @@ TEST_F(EndToEndTest, EventsInARangeAreOrderedAndInsideIt) {
   for (std::size_t i = 0; i < events.size(); ++i) {
     EXPECT_GE(events[i]["tick"], 100);
     EXPECT_LE(events[i]["tick"], 300);
-    if (i > 0) EXPECT_GE(events[i]["tick"], events[i - 1]["tick"]);
+    if (i > 0) {
+      EXPECT_GE(events[i]["tick"], events[i - 1]["tick"]);
+    }
   }
   ExpectError(Get(*queries_, "/v1/events?to=8"), 416, "after_latest");
 }
