@@ -103,13 +103,9 @@ QueryResult<EpisodeInfo> EpisodeQueries::Episode() const {
 }
 
 QueryResult<WorldView> EpisodeQueries::WorldAt(TimeSpec t) const {
-  return Guarded([&]() -> QueryResult<WorldView> {
-    Lease lease = Borrow();
-    const auto tick = clock_.Resolve(t, lease->reader().LatestTick());
-    if (!tick) return std::unexpected(tick.error());
-    WorldView view = ViewOf(lease->StateAt(*tick), model_);
-    return view;
-  });
+  const QueryResult<StateAtTime> state = StateAt(t);
+  if (!state) return std::unexpected(state.error());
+  return ViewOf(state->state, model_);
 }
 
 bool EpisodeQueries::WeighedBy(EpisodeReader& reader, ObjectId id, Tick tick, Tick latest) const {

@@ -28,8 +28,8 @@
 namespace simrip {
 namespace {
 
-//! The parameters each endpoint takes; anything else is refused, so a typo ("tt=5") does
-//! not silently mean "latest".
+//! The parameters the endpoints answered in this file take; anything else is refused, so a
+//! typo ("tt=5") does not silently mean "latest". Endpoints in files of their own check theirs.
 std::vector<std::string_view> AllowedParams(Endpoint endpoint) {
   switch (endpoint) {
     case Endpoint::kWorld:
@@ -37,18 +37,8 @@ std::vector<std::string_view> AllowedParams(Endpoint endpoint) {
     case Endpoint::kObject: return {"t"};
     case Endpoint::kTrack: return {"from", "to", "step"};
     case Endpoint::kFrames: return {"t", "joints", "forces", "gripper"};
-    case Endpoint::kHealth:
-    case Endpoint::kEpisodes:
-    case Endpoint::kOpenApi: return {};
-    case Endpoint::kWorldTrack:
-    case Endpoint::kEvents:
-    case Endpoint::kRelations:
-    case Endpoint::kRender:
-    case Endpoint::kSimulate:
-    case Endpoint::kCommands:
-    case Endpoint::kLive: break;  // these check their own
+    default: return {};
   }
-  return {};
 }
 
 Response Health(const QueryService& service, const HandlerOptions& options) {
@@ -248,41 +238,32 @@ Response Dispatch(const Request& request, const QueryService& service, const Han
     return ErrorResponse(params.error());
   }
   if (frames) return Frames(request, *params, options);
-  // Endpoints in files of their own check their own parameters.
+  const auto checked = [&](auto answer) -> Response {
+    if (auto refused = CheckParams(*params, "GET " + std::string(path), AllowedParams(route->endpoint))) {
+      return *refused;
+    }
+    return answer();
+  };
   switch (route->endpoint) {
+    case Endpoint::kHealth: return checked([&] { return Health(service, options); });
+    case Endpoint::kEpisodes: return checked([&] { return Episodes(service); });
+    case Endpoint::kWorld: return checked([&] { return World(service, *params, false); });
+    case Endpoint::kObjects: return checked([&] { return World(service, *params, true); });
+    case Endpoint::kObject: return checked([&] { return Object(service, *params, route->object_id); });
+    case Endpoint::kTrack: return checked([&] { return Track(service, *params, route->object_id); });
+    case Endpoint::kOpenApi: return checked([] { return OpenApi(); });
     case Endpoint::kWorldTrack: return WorldTrackEndpoint(service, *params);
     case Endpoint::kEvents: return EventsEndpoint(service, *params);
     case Endpoint::kRelations: return RelationsEndpoint(service, *params);
     case Endpoint::kRender: return RenderEndpoint(service, *params);
     case Endpoint::kSimulate: return SimulateEndpoint(request, *params, service);
+    case Endpoint::kCommands:
+      if (auto refused = CheckParams(*params, "POST /v1/commands", {})) return *refused;
+      return CommandsEndpoint(request, service, options);
     case Endpoint::kLive: {
       const QueryResult<LiveOptions> live = ParseLiveOptions(query);
       return live ? UpgradeRequired() : ErrorResponse(live.error());
     }
-    case Endpoint::kCommands:
-      if (auto refused = CheckParams(*params, "POST /v1/commands", {})) return *refused;
-      return CommandsEndpoint(request, service, options);
-    default: break;
-  }
-
-  if (auto refused = CheckParams(*params, "GET " + std::string(path), AllowedParams(route->endpoint))) {
-    return *refused;
-  }
-  switch (route->endpoint) {
-    case Endpoint::kHealth: return Health(service, options);
-    case Endpoint::kEpisodes: return Episodes(service);
-    case Endpoint::kWorld: return World(service, *params, false);
-    case Endpoint::kObjects: return World(service, *params, true);
-    case Endpoint::kObject: return Object(service, *params, route->object_id);
-    case Endpoint::kTrack: return Track(service, *params, route->object_id);
-    case Endpoint::kOpenApi: return OpenApi();
-    case Endpoint::kWorldTrack:
-    case Endpoint::kEvents:
-    case Endpoint::kRelations:
-    case Endpoint::kRender:
-    case Endpoint::kSimulate:
-    case Endpoint::kCommands:
-    case Endpoint::kLive:
     case Endpoint::kFrames: break;  // answered above
   }
   return ErrorResponse(500, "internal", "unrouted endpoint; report this as a server bug");

@@ -114,18 +114,23 @@ TEST(WorldTest, RemovedObjectsAreGoneButRemembered) {
   EXPECT_EQ(OfType(events, EventType::kDisappeared).size(), 1u);
 }
 
-TEST(WorldTest, TheRobotsActsBecomeEventsAndAWeighingStaysWithTheObject) {
-  World world{WorldModel{}};
-  std::vector<Event> events;
-  TickInput appear;
+//! o1 and o2, two blue 5 cm blocks on the robot's left and right, for the robot's acts.
+TickInput TwoBlocksAppear() {
   Observation block;
   block.kind = ObservationKind::kAppear;
   block.properties = {Shape::kBlock, 0.0, {0.05, 0.05, 0.05}, {"blue", {40, 60, 220}}, 0.1};
   block.position = Vec3{-0.15, 0.12, 0.025};
   Observation other = block;
   other.position = Vec3{-0.15, -0.12, 0.025};
+  TickInput appear;
   appear.observations = {block, other};
-  world.Step(appear, events);
+  return appear;
+}
+
+TEST(WorldTest, TheRobotsActsBecomeEventsAndAWeighingStaysWithTheObject) {
+  World world{WorldModel{}};
+  std::vector<Event> events;
+  world.Step(TwoBlocksAppear(), events);
   EXPECT_FALSE(world.Save().objects[0].weight.has_value());
 
   TickInput acted;
@@ -160,15 +165,7 @@ TEST(WorldTest, TheRobotsActsBecomeEventsAndAWeighingStaysWithTheObject) {
 TEST(WorldTest, TheHeldObjectIsTheLastGraspedUntilItIsReleased) {
   World world(WorldModel{});
   std::vector<Event> events;
-  TickInput appear;
-  Observation block;
-  block.kind = ObservationKind::kAppear;
-  block.properties = {Shape::kBlock, 0.0, {0.05, 0.05, 0.05}, {"blue", {40, 60, 220}}, 0.1};
-  block.position = Vec3{-0.15, 0.12, 0.025};
-  Observation other = block;
-  other.position = Vec3{-0.15, -0.12, 0.025};
-  appear.observations = {block, other};
-  world.Step(appear, events);
+  world.Step(TwoBlocksAppear(), events);
   EXPECT_FALSE(world.Save().held.has_value());
   const auto act = [&](RobotActKind kind, ObjectId id) {
     TickInput input;
