@@ -193,6 +193,7 @@ bool Objecter3D::CarryWithHand(const ObjectState& object, Observation& observati
   grip.pulled += shift;
   observation.position = ToVec3(p_W);
   observation.velocity = ToVec3(*hand_shift_ / hand_elapsed_);
+  observation.by_hand = true;
   return true;
 }
 

@@ -6,10 +6,12 @@ namespace simrip {
 namespace {
 
 // Bumped whenever a layout below changes; decoders refuse other versions.
-//! 3: objects carry the weight the robot measured, the state what the gripper holds.
-constexpr std::uint8_t kStateFormat = 3;
-//! 2: kUnseen carries an inferred position and velocity; 3: the robot's acts
-constexpr std::uint8_t kInputFormat = 3;
+//! 3: objects carry the weight the robot measured, the state what the gripper holds; 4: objects
+//! say whether the user's hand moved them.
+constexpr std::uint8_t kStateFormat = 4;
+//! 2: kUnseen carries an inferred position and velocity; 3: the robot's acts; 4: observations
+//! say whether the user's hand moved the object.
+constexpr std::uint8_t kInputFormat = 4;
 constexpr std::uint8_t kModelFormat = 2;
 
 template <typename T>
@@ -74,6 +76,7 @@ Bytes EncodeState(const WorldState& state) {
     out.Put(object.first_seen);
     out.Put(object.last_seen);
     out.Put<std::uint8_t>(object.moving);
+    out.Put<std::uint8_t>(object.carried);
     out.Put<std::uint8_t>(object.asleep);
     out.Put(object.rest_ticks);
     out.Put(object.body);
@@ -109,6 +112,7 @@ std::expected<WorldState, std::string> DecodeState(std::span<const std::uint8_t>
     object.first_seen = in.Get<Tick>();
     object.last_seen = in.Get<Tick>();
     object.moving = in.Get<std::uint8_t>() != 0;
+    object.carried = in.Get<std::uint8_t>() != 0;
     object.asleep = in.Get<std::uint8_t>() != 0;
     object.rest_ticks = in.Get<std::int32_t>();
     object.body = in.Get<BodyState>();
@@ -146,12 +150,14 @@ Bytes EncodeInput(const TickInput& input) {
         out.Put(o.object);
         PutOptional(out, o.position);
         PutOptional(out, o.velocity);
+        out.Put<std::uint8_t>(o.by_hand);
         break;
       case ObservationKind::kUnseen:
         out.Put(o.object);
         out.Put(o.unseen_status);
         PutOptional(out, o.position);
         PutOptional(out, o.velocity);
+        out.Put<std::uint8_t>(o.by_hand);
         break;
       case ObservationKind::kRemove:
         out.Put(o.object);
@@ -190,12 +196,14 @@ std::expected<TickInput, std::string> DecodeInput(std::span<const std::uint8_t> 
         o.object = in.Get<ObjectId>();
         o.position = GetOptional<Vec3>(in);
         o.velocity = GetOptional<Vec3>(in);
+        o.by_hand = in.Get<std::uint8_t>() != 0;
         break;
       case ObservationKind::kUnseen:
         o.object = in.Get<ObjectId>();
         o.unseen_status = in.Get<ObjectStatus>();
         o.position = GetOptional<Vec3>(in);
         o.velocity = GetOptional<Vec3>(in);
+        o.by_hand = in.Get<std::uint8_t>() != 0;
         break;
       case ObservationKind::kRemove:
         o.object = in.Get<ObjectId>();

@@ -4,10 +4,10 @@
 
 namespace simrip {
 namespace {
-constexpr std::array<std::string_view, 13> kNames = {
+constexpr std::array<std::string_view, 14> kNames = {
     "appeared",       "entered_view",   "left_view", "occluded",  "disappeared",
     "started_moving", "stopped_moving", "collided",  "user_moved", "grasped",
-    "released",       "touched",        "weighed"};
+    "released",       "touched",        "weighed",   "moved_by_user"};
 }  // namespace
 
 std::string_view EventTypeName(EventType type) { return kNames.at(static_cast<std::size_t>(type)); }

@@ -24,6 +24,7 @@ enum class EventType : std::uint8_t {
   kReleased = 10,
   kTouched = 11,
   kWeighed = 12,
+  kMovedByUser = 13,  //!< the user's hand carried or pushed it (once per carry, until it rests)
 };
 
 struct Event {

@@ -34,6 +34,7 @@ struct Observation {
   std::optional<Vec3> position;  //!< kAppear (required), kUpdate (if measured), kUnseen (if inferred)
   std::optional<Vec3> velocity;  //!< kAppear (absent: at rest), kUpdate, kUnseen (likewise)
   ObjectStatus unseen_status = ObjectStatus::kOutOfView;  //!< kUnseen: out_of_view or occluded
+  bool by_hand = false;  //!< kUpdate, kUnseen: the position or velocity is the user's hand carrying it
   bool operator==(const Observation&) const = default;
 };
 

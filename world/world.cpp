@@ -188,6 +188,10 @@ struct World::Impl {
     TrackedObject* object = Find(o.object);
     if (object == nullptr || object->body == nullptr) return;  // sensing spoke of no live object
     ObjectState& s = object->state;
+    if (o.by_hand && (o.position || o.velocity) && !s.carried) {
+      s.carried = true;
+      events.push_back({tick, EventType::kMovedByUser, s.id, 0});
+    }
     switch (o.kind) {
       case ObservationKind::kUpdate:
         Correct(*object, o);
@@ -262,6 +266,7 @@ struct World::Impl {
         events.push_back({tick, EventType::kStartedMoving, s.id, 0});
       } else if (s.moving && speed < model.moving_stop_speed) {
         s.moving = false;
+        s.carried = false;  // at rest: the next carry is a new move
         events.push_back({tick, EventType::kStoppedMoving, s.id, 0});
       }
     }

@@ -29,6 +29,7 @@ struct ObjectState {
   Tick first_seen = 0;
   Tick last_seen = 0;
   bool moving = false;  //!< hysteresis state behind started_moving/stopped_moving
+  bool carried = false;  //!< the user's hand has moved it since it last rested (moved_by_user said)
   bool asleep = false;  //!< left out of the solver until touched or observed
   std::int32_t rest_ticks = 0;  //!< consecutive ticks below the sleep thresholds
   BodyState body;       //!< frozen at removal for gone objects

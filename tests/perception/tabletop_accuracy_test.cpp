@@ -128,6 +128,24 @@ TEST(TabletopAccuracyTest, TheDraggedBallIsTrackedUnderTheHand) {
   EXPECT_LE(Quantile(errors, 1.0), 0.02) << "within 2 cm throughout";
 }
 
+TEST(TabletopAccuracyTest, WhatTheUserMovedIsWhatTheirHandCarried) {
+  // drag and glance_and_drag: the hand pulls the red ball across the table, once; nothing else
+  // is touched. look_around: the user's hand stays at rest.
+  for (const std::string scenario : {"drag", "glance_and_drag", "look_around"}) {
+    SCOPED_TRACE(scenario);
+    const auto run = testing::RunCoupled(scenario, 1, scenario == "look_around" ? 11.0 : 10.0);
+    std::vector<ObjectId> moved;
+    for (const Event& event : run.events) {
+      if (event.type == EventType::kMovedByUser) moved.push_back(event.object);
+    }
+    if (scenario == "look_around") {
+      EXPECT_TRUE(moved.empty()) << moved.size() << " moved_by_user events";
+    } else {
+      EXPECT_EQ(moved, std::vector<ObjectId>{IdOf(run, TrueIndex(run, "red ball"))});
+    }
+  }
+}
+
 TEST(TabletopAccuracyTest, TheBallRolledOutOfViewIsPredictedIntoTheHiddenBlock) {
   const auto run = testing::RunCoupled("roll_out", 1, 9.0, 1);
   const int ball = TrueIndex(run, "red ball"), block = TrueIndex(run, "blue block");

@@ -32,6 +32,7 @@ TEST(CodecTest, InputRoundTripsEveryObservationKind) {
   unseen.object = 5;
   unseen.unseen_status = ObjectStatus::kOccluded;
   unseen.position = Vec3{0.1, -0.2, 0.03};  // inferred: carried by the user's hand
+  unseen.by_hand = true;
   Observation remove;
   remove.kind = ObservationKind::kRemove;
   remove.object = 6;

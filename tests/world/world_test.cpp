@@ -186,6 +186,44 @@ TEST(WorldTest, TheHeldObjectIsTheLastGraspedUntilItIsReleased) {
   EXPECT_FALSE(restored.Save().held.has_value());
 }
 
+TEST(WorldTest, AnObjectTheUsersHandMovesIsMovedByUserOncePerCarry) {
+  World world(WorldModel{});
+  std::vector<Event> events;
+  world.Step(TwoBlocksAppear(), events);
+  const auto observe = [&](ObjectId id, bool by_hand, std::optional<Vec3> velocity) {
+    Observation seen;
+    seen.kind = ObservationKind::kUpdate;
+    seen.object = id;
+    seen.velocity = velocity;
+    seen.by_hand = by_hand;
+    TickInput input;
+    input.observations = {seen};
+    world.Step(input, events);
+  };
+  const auto moved_by_user = [&] {
+    std::vector<Event> moved;
+    std::copy_if(events.begin(), events.end(), std::back_inserter(moved),
+                 [](const Event& e) { return e.type == EventType::kMovedByUser; });
+    return moved;
+  };
+  observe(2, false, Vec3{0.2, 0.0, 0.0});  // rolling by itself: not the user's doing
+  EXPECT_TRUE(moved_by_user().empty());
+  observe(1, true, std::nullopt);  // a hand on it that moves nothing
+  EXPECT_TRUE(moved_by_user().empty());
+  observe(1, true, Vec3{0.15, 0.0, 0.0});
+  observe(1, true, Vec3{0.15, 0.0, 0.0});  // the same carry
+  ASSERT_EQ(moved_by_user().size(), 1u);
+  EXPECT_EQ(moved_by_user()[0].object, 1u);
+  EXPECT_EQ(moved_by_user()[0].tick, 4);
+  EXPECT_TRUE(world.Save().objects[0].carried);
+  // It comes to rest; the next carry is a move of its own.
+  observe(1, false, Vec3{0.0, 0.0, 0.0});
+  for (int i = 0; i < 5; ++i) world.Step(TickInput{}, events);
+  EXPECT_FALSE(world.Save().objects[0].carried);
+  observe(1, true, Vec3{0.0, 0.15, 0.0});
+  EXPECT_EQ(moved_by_user().size(), 2u);
+}
+
 TEST(WorldTest, TheUserMovingIsNoticed) {
   const WorldModel model;
   const auto run = testing::RunScenario("reference", 1, 6100, model);
