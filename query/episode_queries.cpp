@@ -25,6 +25,16 @@ auto Guarded(Fn&& fn) -> decltype(fn()) {
   }
 }
 
+//! The ticks of from..to, which must be in order.
+QueryResult<std::pair<Tick, Tick>> ResolveRange(const EpisodeClock& clock, TimeSpec from, TimeSpec to, Tick latest) {
+  const auto first = clock.Resolve(from, latest);
+  if (!first) return std::unexpected(first.error());
+  const auto last = clock.Resolve(to, latest);
+  if (!last) return std::unexpected(last.error());
+  if (*first > *last) return std::unexpected(Error(QueryError::Code::kBadRequest, "from must not be after to"));
+  return std::pair{*first, *last};
+}
+
 }  // namespace
 
 class EpisodeQueries::Lease {
@@ -158,30 +168,27 @@ QueryResult<std::vector<TrackSample>> EpisodeQueries::Track(ObjectId id, TimeSpe
     }
     Lease lease = Borrow();
     EpisodeReader& reader = lease->reader();
-    const Tick latest = reader.LatestTick();
-    const auto first = clock_.Resolve(from, latest);
-    if (!first) return std::unexpected(first.error());
-    const auto last = clock_.Resolve(to, latest);
-    if (!last) return std::unexpected(last.error());
-    if (*first > *last) return std::unexpected(Error(QueryError::Code::kBadRequest, "from must not be after to"));
+    const auto range = ResolveRange(clock_, from, to, reader.LatestTick());
+    if (!range) return std::unexpected(range.error());
+    const auto [first, last] = *range;
     const auto object = reader.Object(id);
     if (!object) {
       return std::unexpected(UnknownObject(id));
     }
     const Tick stride = clock_.StepTicks(step);
-    if (static_cast<std::size_t>((*last - *first) / stride) + 1 > kMaxTrackSamples) {
+    if (static_cast<std::size_t>((last - first) / stride) + 1 > kMaxTrackSamples) {
       return std::unexpected(Error(QueryError::Code::kBadRequest,
                                    "at most " + std::to_string(kMaxTrackSamples) + " samples per track; raise step or narrow from..to"));
     }
-    const bool on_grid = *first % meta_.track_period == 0 && stride % meta_.track_period == 0;
-    if (!on_grid && *last - *first > kMaxResimulatedTicks) {
+    const bool on_grid = first % meta_.track_period == 0 && stride % meta_.track_period == 0;
+    if (!on_grid && last - first > kMaxResimulatedTicks) {
       return std::unexpected(Error(QueryError::Code::kBadRequest,
                                    "off the 0.1 s track grid a track may span at most " +
                                        FormatSeconds(clock_.SecondsOf(kMaxResimulatedTicks)) +
                                        " s; narrow from..to or use a step that is a multiple of the grid"));
     }
     std::vector<TrackSample> samples;
-    for (Tick tick = *first; tick <= *last; tick += stride) {
+    for (Tick tick = first; tick <= last; tick += stride) {
       if (tick < object->first_tick) continue;
       ObjectView view;
       const auto row = on_grid ? reader.TrackAtOrBefore(id, tick) : std::nullopt;
@@ -203,14 +210,11 @@ QueryResult<std::vector<EventAtTime>> EpisodeQueries::Events(TimeSpec from, Time
   return Guarded([&]() -> QueryResult<std::vector<EventAtTime>> {
     Lease lease = Borrow();
     EpisodeReader& reader = lease->reader();
-    const Tick latest = reader.LatestTick();
-    const auto first = clock_.Resolve(from, latest);
-    if (!first) return std::unexpected(first.error());
-    const auto last = clock_.Resolve(to, latest);
-    if (!last) return std::unexpected(last.error());
-    if (*first > *last) return std::unexpected(Error(QueryError::Code::kBadRequest, "from must not be after to"));
+    const auto range = ResolveRange(clock_, from, to, reader.LatestTick());
+    if (!range) return std::unexpected(range.error());
+    const auto [first, last] = *range;
     if (object && !reader.Object(*object)) return std::unexpected(UnknownObject(*object));
-    const std::vector<Event> events = reader.Events(*first, *last, type, object);
+    const std::vector<Event> events = reader.Events(first, last, type, object);
     if (events.size() > kMaxEvents) {
       return std::unexpected(Error(QueryError::Code::kBadRequest,
                                    std::to_string(events.size()) + " events match, more than the limit of " +
