@@ -214,11 +214,12 @@ QueryResult<std::vector<EventAtTime>> EpisodeQueries::Events(TimeSpec from, Time
     if (!range) return std::unexpected(range.error());
     const auto [first, last] = *range;
     if (object && !reader.Object(*object)) return std::unexpected(UnknownObject(*object));
-    const std::vector<Event> events = reader.Events(first, last, type, object);
+    // One past the limit tells "too many" without reading them all.
+    const std::vector<Event> events = reader.Events(first, last, type, object, static_cast<std::int64_t>(kMaxEvents) + 1);
     if (events.size() > kMaxEvents) {
       return std::unexpected(Error(QueryError::Code::kBadRequest,
-                                   std::to_string(events.size()) + " events match, more than the limit of " +
-                                       std::to_string(kMaxEvents) + "; narrow from..to or filter by type or object"));
+                                   "more than " + std::to_string(kMaxEvents) +
+                                       " events match; narrow from..to or filter by type or object"));
     }
     std::vector<EventAtTime> answer;
     answer.reserve(events.size());

@@ -51,7 +51,8 @@ SELECT tick, type, object_id, other_id FROM events
 WHERE tick BETWEEN ?1 AND ?2
   AND (?3 IS NULL OR type = ?3)
   AND (?4 IS NULL OR object_id = ?4 OR other_id = ?4)
-ORDER BY tick, rowid)";
+ORDER BY tick, rowid
+LIMIT ?5)";
 
 std::string Sql(const char* head, const char* tail) { return std::string(head) + tail; }
 
@@ -292,12 +293,13 @@ std::vector<TrackRow> EpisodeReader::Track(ObjectId id, Tick from, Tick to) {
 }
 
 std::vector<Event> EpisodeReader::Events(Tick from, Tick to, std::optional<EventType> type,
-                                         std::optional<ObjectId> object) {
+                                         std::optional<ObjectId> object, std::optional<std::int64_t> limit) {
   return impl_->Read("read the events", [&] {
     std::vector<Event> events;
     std::optional<std::string_view> type_name;
     if (type) type_name = EventTypeName(*type);
-    auto row = impl_->select_events.Query(from, to, type_name, object);
+    // SQLite's LIMIT -1 is no limit.
+    auto row = impl_->select_events.Query(from, to, type_name, object, limit.value_or(-1));
     while (row.Next()) {
       const std::string name = row.Text(1);
       const auto parsed = ParseEventType(name);

@@ -99,10 +99,11 @@ class EpisodeReader {
   std::optional<TrackRow> TrackAtOrBefore(ObjectId id, Tick tick);
   std::vector<TrackRow> Track(ObjectId id, Tick from, Tick to);
 
-  //! Events with from <= tick <= to, in order; filters are optional. `object` matches either
-  //! object of an event (both partners of a collision).
+  //! Events with from <= tick <= to, in order, at most `limit` of them; filters are optional.
+  //! `object` matches either object of an event (both partners of a collision).
   std::vector<Event> Events(Tick from, Tick to, std::optional<EventType> type = std::nullopt,
-                            std::optional<ObjectId> object = std::nullopt);
+                            std::optional<ObjectId> object = std::nullopt,
+                            std::optional<std::int64_t> limit = std::nullopt);
 
  private:
   struct Impl;

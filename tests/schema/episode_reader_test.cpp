@@ -187,6 +187,10 @@ TEST(EpisodeReaderTest, EventsFilterByRangeTypeAndEitherObject) {
   EXPECT_EQ(reader->Events(0, 100, EventType::kCollided, 3), std::vector<Event>{events[2]});
   EXPECT_TRUE(reader->Events(0, 100, EventType::kOccluded).empty());
   EXPECT_TRUE(reader->Events(41, 100).empty());
+  // A limit keeps the first ones in order, so a caller can tell "more than N" without reading all.
+  EXPECT_EQ(reader->Events(0, 100, std::nullopt, std::nullopt, 2), std::vector<Event>(events.begin(), events.begin() + 2));
+  EXPECT_EQ(reader->Events(0, 100, std::nullopt, 1, 2), (std::vector<Event>{events[0], events[1]}));
+  EXPECT_EQ(reader->Events(0, 100, std::nullopt, std::nullopt, 99), events);
 }
 
 TEST(EpisodeReaderTest, SeesEachCommitWhileTheWriterGoesOn) {
