@@ -22,7 +22,6 @@ constexpr double kTopMargin = 1.15;
 
 Eigen::Vector3d ToEigen(const Vec3& v) { return {v[0], v[1], v[2]}; }
 
-QueryError BadRequest(std::string message) { return {QueryError::Code::kBadRequest, std::move(message)}; }
 
 render::Primitive ObjectPrimitive(const ObjectState& object) {
   const ObjectProperties& p = object.properties;
@@ -55,12 +54,12 @@ void AddSelfImage(const WorldState& state, const WorldModel& model, render::Scen
 
 QueryResult<void> CheckSize(const ViewSpec& view) {
   if (view.width < kMinViewWidth || view.width > kMaxViewWidth) {
-    return std::unexpected(BadRequest("width=" + std::to_string(view.width) + " is outside " +
+    return std::unexpected(BadRequestError("width=" + std::to_string(view.width) + " is outside " +
                                       std::to_string(kMinViewWidth) + ".." + std::to_string(kMaxViewWidth) +
                                       "; give a width in pixels within those bounds"));
   }
   if (view.height < kMinViewHeight || view.height > kMaxViewHeight) {
-    return std::unexpected(BadRequest("height=" + std::to_string(view.height) + " is outside " +
+    return std::unexpected(BadRequestError("height=" + std::to_string(view.height) + " is outside " +
                                       std::to_string(kMinViewHeight) + ".." + std::to_string(kMaxViewHeight) +
                                       "; give a height in pixels within those bounds"));
   }
@@ -71,10 +70,10 @@ QueryResult<void> CheckSize(const ViewSpec& view) {
 QueryResult<render::Camera> Looking(const render::Intrinsics& intrinsics, const Eigen::Vector3d& eye_W,
                                     const Eigen::Vector3d& look_W) {
   if (!eye_W.allFinite() || !look_W.allFinite()) {
-    return std::unexpected(BadRequest("eye and look must be finite points x,y,z in metres"));
+    return std::unexpected(BadRequestError("eye and look must be finite points x,y,z in metres"));
   }
   auto X_WC = render::LookAt(eye_W, look_W);
-  if (!X_WC) return std::unexpected(BadRequest("eye and look are the same point; look somewhere away from the eye"));
+  if (!X_WC) return std::unexpected(BadRequestError("eye and look are the same point; look somewhere away from the eye"));
   return render::Camera{intrinsics, *X_WC};
 }
 

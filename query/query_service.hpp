@@ -32,6 +32,9 @@ struct QueryError {
 template <typename T>
 using QueryResult = std::expected<T, QueryError>;
 
+//! A kBadRequest error: the request itself is wrong, `message` says how.
+inline QueryError BadRequestError(std::string message) { return {QueryError::Code::kBadRequest, std::move(message)}; }
+
 //! A time as the API takes it: seconds since the episode start, or the latest tick.
 struct TimeSpec {
   bool latest = false;

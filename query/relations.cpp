@@ -23,7 +23,6 @@ constexpr std::array<std::pair<std::string_view, Relation>, 8> kNames{{
 
 Eigen::Vector3d ToEigen(const Vec3& v) { return {v[0], v[1], v[2]}; }
 
-QueryError BadRequest(std::string message) { return {QueryError::Code::kBadRequest, std::move(message)}; }
 
 double PlaneDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return (a - b).head<2>().norm(); }
 
@@ -50,14 +49,14 @@ QueryResult<Anchor> Resolve(const WorldView& world, const Eigen::Isometry3d& X_V
 std::optional<QueryError> CheckRefs(const RelationQuery& query) {
   const bool between = query.relation == Relation::kBetween;
   if (between && !query.ref2) {
-    return BadRequest("between needs two refs: give ref=A&ref2=B (object ids, or viewer)");
+    return BadRequestError("between needs two refs: give ref=A&ref2=B (object ids, or viewer)");
   }
   if (!between && query.ref2) {
-    return BadRequest("ref2 is only for relation=between; " + std::string(RelationName(query.relation)) +
+    return BadRequestError("ref2 is only for relation=between; " + std::string(RelationName(query.relation)) +
                       " takes one ref");
   }
   if (between && query.ref.object == query.ref2->object) {
-    return BadRequest("ref and ref2 are the same; between needs two different refs");
+    return BadRequestError("ref and ref2 are the same; between needs two different refs");
   }
   return std::nullopt;
 }

@@ -12,7 +12,6 @@
 namespace simrip {
 namespace {
 
-QueryError Bad(std::string message) { return {QueryError::Code::kBadRequest, std::move(message)}; }
 
 std::string Numbered(std::size_t index) { return "changes[" + std::to_string(index) + "]"; }
 
@@ -29,15 +28,15 @@ QueryResult<void> CheckValue(const WorldChange& change, std::size_t index) {
   const Vec3& v = change.value;
   if (change.action == WorldChange::Action::kRemove) return {};
   if (!std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); })) {
-    return std::unexpected(Bad(Numbered(index) + " has a value that is not a finite number"));
+    return std::unexpected(BadRequestError(Numbered(index) + " has a value that is not a finite number"));
   }
   if (change.action == WorldChange::Action::kMove &&
       std::any_of(v.begin(), v.end(), [](double x) { return std::abs(x) > kMaxWhatIfCoordinate; })) {
-    return std::unexpected(Bad(Numbered(index) + " moves " + FormatObjectId(change.object) + " more than " +
+    return std::unexpected(BadRequestError(Numbered(index) + " moves " + FormatObjectId(change.object) + " more than " +
                                FormatSeconds(kMaxWhatIfCoordinate) + " m from the table centre on an axis"));
   }
   if (change.action == WorldChange::Action::kPush && std::hypot(v[0], v[1], v[2]) > kMaxWhatIfSpeed) {
-    return std::unexpected(Bad(Numbered(index) + " pushes " + FormatObjectId(change.object) + " faster than " +
+    return std::unexpected(BadRequestError(Numbered(index) + " pushes " + FormatObjectId(change.object) + " faster than " +
                                FormatSeconds(kMaxWhatIfSpeed) + " m/s"));
   }
   return {};
@@ -46,7 +45,7 @@ QueryResult<void> CheckValue(const WorldChange& change, std::size_t index) {
 //! Each change names an object present at the start and not removed by an earlier change.
 QueryResult<void> CheckChanges(const StateAtTime& start, const std::vector<WorldChange>& changes) {
   if (changes.size() > kMaxWhatIfChanges) {
-    return std::unexpected(Bad(std::to_string(changes.size()) + " changes is more than the limit of " +
+    return std::unexpected(BadRequestError(std::to_string(changes.size()) + " changes is more than the limit of " +
                                std::to_string(kMaxWhatIfChanges)));
   }
   std::vector<ObjectId> removed;
@@ -60,11 +59,11 @@ QueryResult<void> CheckChanges(const StateAtTime& start, const std::vector<World
                                             FormatSeconds(start.t) + "; see /v1/objects?t=" + FormatSeconds(start.t)});
     }
     if (object->status == ObjectStatus::kGone) {
-      return std::unexpected(Bad(Numbered(i) + ": " + id + " is gone at t=" + FormatSeconds(start.t) +
+      return std::unexpected(BadRequestError(Numbered(i) + ": " + id + " is gone at t=" + FormatSeconds(start.t) +
                                  "; only objects present then can be changed"));
     }
     if (std::find(removed.begin(), removed.end(), change.object) != removed.end()) {
-      return std::unexpected(Bad(Numbered(i) + " would " + std::string(ActionName(change.action)) + " " + id +
+      return std::unexpected(BadRequestError(Numbered(i) + " would " + std::string(ActionName(change.action)) + " " + id +
                                  ", which an earlier change removes"));
     }
     if (auto valid = CheckValue(change, i); !valid) return valid;
@@ -117,11 +116,11 @@ TickInput ChangesAsInput(const std::vector<WorldChange>& changes) {
 
 QueryResult<Prediction> PredictWhatIf(const StateAtTime& start, const WorldModel& model, const WhatIf& what_if) {
   if (!(what_if.horizon > 0.0 && what_if.horizon <= kMaxWhatIfHorizon)) {
-    return std::unexpected(Bad("horizon must be more than 0 and at most " + FormatSeconds(kMaxWhatIfHorizon) +
+    return std::unexpected(BadRequestError("horizon must be more than 0 and at most " + FormatSeconds(kMaxWhatIfHorizon) +
                                " seconds"));
   }
   if (!(what_if.step > 0.0 && std::isfinite(what_if.step))) {
-    return std::unexpected(Bad("step must be a number of seconds more than 0, e.g. 0.1"));
+    return std::unexpected(BadRequestError("step must be a number of seconds more than 0, e.g. 0.1"));
   }
   if (auto valid = CheckChanges(start, what_if.changes); !valid) return std::unexpected(valid.error());
   const EpisodeClock clock(model.dt);
@@ -131,13 +130,13 @@ QueryResult<Prediction> PredictWhatIf(const StateAtTime& start, const WorldModel
   const std::vector<ObjectId> followed = Followed(start, what_if.changes);
   const std::int64_t work = horizon * std::max<std::int64_t>(1, static_cast<std::int64_t>(followed.size()));
   if (work > kMaxWhatIfWork) {
-    return std::unexpected(Bad("simulating " + std::to_string(horizon) + " ticks of " + std::to_string(followed.size()) +
+    return std::unexpected(BadRequestError("simulating " + std::to_string(horizon) + " ticks of " + std::to_string(followed.size()) +
                                " objects is " + std::to_string(work) + " object-ticks, more than the limit of " +
                                std::to_string(kMaxWhatIfWork) + "; shorten the horizon"));
   }
   const std::int64_t samples = static_cast<std::int64_t>(followed.size()) * (horizon / step + 1);
   if (samples > static_cast<std::int64_t>(kMaxTrackSamples)) {
-    return std::unexpected(Bad("this prediction would have " + std::to_string(samples) +
+    return std::unexpected(BadRequestError("this prediction would have " + std::to_string(samples) +
                                " samples, more than the limit of " + std::to_string(kMaxTrackSamples) +
                                "; use a larger step"));
   }

@@ -2,9 +2,8 @@
 // handing it to the robot and encoding the outcome.
 #include "server/endpoint_commands.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <span>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -39,29 +38,17 @@ std::span<const std::string_view> FieldsOf(CommandAction action) {
   return {};
 }
 
-std::string Joined(std::span<const std::string_view> names) {
-  std::string text;
-  for (std::string_view name : names) text += (text.empty() ? "" : ", ") + std::string(name);
-  return text;
-}
-
 //! What went wrong parsing or resolving: either a response to send or the value.
 template <typename T>
 using Parsed = std::expected<T, Response>;
 
 Parsed<Vec3> ParsePoint(const json& body, std::string_view field) {
-  const json& value = body[std::string(field)];
-  const auto refuse = [&] {
+  // nlohmann's parser takes no NaN or infinity, so three numbers are three finite ones.
+  const std::optional<Vec3> point = JsonVec3(body[std::string(field)]);
+  if (!point) {
     return std::unexpected(BadRequest(std::string(field) + " must be [x, y, z]: three finite numbers, metres in the table frame"));
-  };
-  if (!value.is_array() || value.size() != 3) return refuse();
-  Vec3 point{};
-  for (std::size_t i = 0; i < 3; ++i) {
-    if (!value[i].is_number()) return refuse();
-    point[i] = value[i].get<double>();
-    if (!std::isfinite(point[i])) return refuse();
   }
-  return point;
+  return *point;
 }
 
 //! The object named by `field`, as the model believes it now; a gone one is refused.
@@ -91,18 +78,19 @@ Parsed<CommandTarget> ResolveObject(const json& body, std::string_view field, co
 
 Parsed<RobotCommand> ParseCommand(const json& body, const QueryService& service) {
   if (!body.contains("action") || !body["action"].is_string()) {
-    return std::unexpected(BadRequest("action is required: a string, one of " + Joined(kCommandActionNames)));
+    return std::unexpected(BadRequest("action is required: a string, one of " + JoinedNames(kCommandActionNames)));
   }
   const std::string name = body["action"].get<std::string>();
   const std::optional<CommandAction> action = ParseAction(name);
   if (!action) {
-    return std::unexpected(BadRequest("action '" + name.substr(0, 40) + "' is unknown; use one of " + Joined(kCommandActionNames)));
+    return std::unexpected(BadRequest("action '" + name.substr(0, 40) + "' is unknown; use one of " + JoinedNames(kCommandActionNames)));
   }
   const std::span<const std::string_view> fields = FieldsOf(*action);
-  for (const auto& [key, value] : body.items()) {
-    if (key == "action" || std::find(fields.begin(), fields.end(), key) != fields.end()) continue;
-    return std::unexpected(BadRequest("field '" + key.substr(0, 40) + "' is not taken by " + name + "; it takes action, " +
-                                      Joined(fields)));
+  std::vector<std::string_view> taken{"action"};
+  taken.insert(taken.end(), fields.begin(), fields.end());
+  if (const std::optional<std::string> key = UnknownField(body, taken)) {
+    return std::unexpected(BadRequest("field '" + key->substr(0, 40) + "' is not taken by " + name + "; it takes action, " +
+                                      JoinedNames(fields)));
   }
   RobotCommand command;
   command.action = *action;

@@ -7,17 +7,6 @@
 #include "server/json_views.hpp"
 
 namespace simrip {
-namespace {
-
-//! "appeared, entered_view, ...": what type= may be.
-std::string TypeNames() {
-  std::string names;
-  for (std::string_view name : EventTypeNames()) names += (names.empty() ? "" : ", ") + std::string(name);
-  return names;
-}
-
-}  // namespace
-
 Response EventsEndpoint(const QueryService& service, const QueryParams& params) {
   static constexpr std::array<std::string_view, 4> kAllowed = {"from", "to", "type", "object"};
   if (auto refused = CheckParams(params, "GET /v1/events", kAllowed)) return *refused;
@@ -29,7 +18,7 @@ Response EventsEndpoint(const QueryService& service, const QueryParams& params) 
   std::optional<EventType> type;
   if (const std::string* name = params.Find("type")) {
     type = ParseEventType(*name);
-    if (!type) return BadRequest("type=" + name->substr(0, 40) + " is no event type; use one of " + TypeNames());
+    if (!type) return BadRequest("type=" + name->substr(0, 40) + " is no event type; use one of " + JoinedNames(EventTypeNames()));
   }
   std::optional<ObjectId> object;
   if (const std::string* id = params.Find("object")) {

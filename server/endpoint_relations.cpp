@@ -18,7 +18,6 @@ namespace {
 
 constexpr std::array<std::string_view, 7> kParams{"t", "viewer", "relation", "ref", "ref2", "eye", "look"};
 
-QueryError Bad(std::string message) { return {QueryError::Code::kBadRequest, std::move(message)}; }
 
 QueryResult<RelationRef> ParseRef(const std::string& text) {
   if (text == "viewer") return RelationRef{};
@@ -29,12 +28,12 @@ QueryResult<RelationRef> ParseRef(const std::string& text) {
 
 QueryResult<RelationQuery> ParseQuery(const QueryParams& params) {
   const std::string* relation = params.Find("relation");
-  if (relation == nullptr) return std::unexpected(Bad("relation is required: one of " + std::string(kRelationNames)));
+  if (relation == nullptr) return std::unexpected(BadRequestError("relation is required: one of " + std::string(kRelationNames)));
   RelationQuery query;
   const std::optional<Relation> parsed = ParseRelation(*relation);
   if (!parsed) {
     return std::unexpected(
-        Bad("unknown relation '" + relation->substr(0, 40) + "'; relation is one of " + std::string(kRelationNames)));
+        BadRequestError("unknown relation '" + relation->substr(0, 40) + "'; relation is one of " + std::string(kRelationNames)));
   }
   query.relation = *parsed;
   if (const std::string* ref = params.Find("ref")) {

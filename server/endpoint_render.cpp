@@ -15,7 +15,6 @@
 namespace simrip {
 namespace {
 
-QueryError Bad(std::string message) { return {QueryError::Code::kBadRequest, std::move(message)}; }
 
 //! A whole number of pixels; the bounds are the renderer's to check and report.
 QueryResult<int> ParsePixels(const QueryParams& params, std::string_view name, int fallback) {
@@ -24,7 +23,7 @@ QueryResult<int> ParsePixels(const QueryParams& params, std::string_view name, i
   const QueryResult<double> value = ParseDecimal(name, *text);
   if (!value) return std::unexpected(value.error());
   if (*value != std::floor(*value) || *value < INT_MIN || *value > INT_MAX) {
-    return std::unexpected(Bad(std::string(name) + "=" + text->substr(0, 40) + " is not a whole number of pixels"));
+    return std::unexpected(BadRequestError(std::string(name) + "=" + text->substr(0, 40) + " is not a whole number of pixels"));
   }
   return static_cast<int>(*value);
 }

@@ -22,39 +22,32 @@ using nlohmann::json;
 constexpr std::string_view kExample =
     R"({"t":2.5,"horizon":3,"changes":[{"action":"push","object":"o1","velocity":[0.5,0,0]}]})";
 
-QueryError Bad(std::string message) { return {QueryError::Code::kBadRequest, std::move(message)}; }
 
 //! Refuses the first key of `object` not in `allowed`, naming `where` it is ("the body", "changes[2]").
 QueryResult<void> OnlyFields(const json& object, std::string_view where, std::span<const std::string_view> allowed) {
-  for (const auto& [key, value] : object.items()) {
-    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-    std::string takes;
-    for (std::string_view name : allowed) takes += (takes.empty() ? "" : ", ") + std::string(name);
-    return std::unexpected(
-        Bad(std::string(where) + " has an unknown field '" + key.substr(0, 40) + "'; it takes " + takes));
-  }
-  return {};
+  const std::optional<std::string> unknown = UnknownField(object, allowed);
+  if (!unknown) return {};
+  return std::unexpected(BadRequestError(std::string(where) + " has an unknown field '" + unknown->substr(0, 40) +
+                                         "'; it takes " + JoinedNames(allowed)));
 }
 
 QueryResult<Vec3> ParseVector(const json& change, std::string_view where, const char* field) {
   const auto it = change.find(field);
-  if (it == change.end() || !it->is_array() || it->size() != 3 ||
-      !std::all_of(it->begin(), it->end(), [](const json& x) { return x.is_number(); })) {
-    return std::unexpected(Bad(std::string(where) + "." + field + " must be three numbers [x, y, z]"));
-  }
-  return Vec3{(*it)[0].get<double>(), (*it)[1].get<double>(), (*it)[2].get<double>()};
+  const std::optional<Vec3> value = it == change.end() ? std::nullopt : JsonVec3(*it);
+  if (!value) return std::unexpected(BadRequestError(std::string(where) + "." + field + " must be three numbers [x, y, z]"));
+  return *value;
 }
 
 QueryResult<WorldChange> ParseChange(const json& change, std::size_t index) {
   const std::string where = "changes[" + std::to_string(index) + "]";
-  if (!change.is_object()) return std::unexpected(Bad(where + " must be an object with action and object"));
+  if (!change.is_object()) return std::unexpected(BadRequestError(where + " must be an object with action and object"));
   const auto action = change.find("action");
   if (action == change.end() || !action->is_string()) {
-    return std::unexpected(Bad(where + ".action must be one of remove, move, push"));
+    return std::unexpected(BadRequestError(where + ".action must be one of remove, move, push"));
   }
   const auto object = change.find("object");
   if (object == change.end() || !object->is_string()) {
-    return std::unexpected(Bad(where + ".object must be an object id such as \"o1\""));
+    return std::unexpected(BadRequestError(where + ".object must be an object id such as \"o1\""));
   }
   WorldChange parsed;
   const QueryResult<ObjectId> id = ParseId(object->get<std::string>());
@@ -71,7 +64,7 @@ QueryResult<WorldChange> ParseChange(const json& change, std::size_t index) {
     parsed.action = WorldChange::Action::kPush;
     value_field = "velocity";
   } else {
-    return std::unexpected(Bad(where + ".action '" + name.substr(0, 40) + "' is not one of remove, move, push"));
+    return std::unexpected(BadRequestError(where + ".action '" + name.substr(0, 40) + "' is not one of remove, move, push"));
   }
   std::vector<std::string_view> fields = {"action", "object"};
   if (value_field != nullptr) fields.push_back(value_field);
@@ -89,10 +82,10 @@ QueryResult<double> NumberField(const json& body, const char* field, std::option
   const auto it = body.find(field);
   if (it == body.end()) {
     if (fallback) return *fallback;
-    return std::unexpected(Bad(std::string(field) + " is required: seconds to simulate past t, e.g. " +
+    return std::unexpected(BadRequestError(std::string(field) + " is required: seconds to simulate past t, e.g. " +
                                std::string(kExample)));
   }
-  if (!it->is_number()) return std::unexpected(Bad(std::string(field) + " must be a number of seconds"));
+  if (!it->is_number()) return std::unexpected(BadRequestError(std::string(field) + " must be a number of seconds"));
   return it->get<double>();
 }
 
@@ -106,10 +99,10 @@ QueryResult<SimulateBody> ParseBody(const std::string& text) {
   try {
     body = json::parse(text);
   } catch (const json::exception& error) {
-    return std::unexpected(Bad(std::string("the body is not JSON (") + error.what() + "); send e.g. " +
+    return std::unexpected(BadRequestError(std::string("the body is not JSON (") + error.what() + "); send e.g. " +
                                std::string(kExample)));
   }
-  if (!body.is_object()) return std::unexpected(Bad("the body must be a JSON object such as " + std::string(kExample)));
+  if (!body.is_object()) return std::unexpected(BadRequestError("the body must be a JSON object such as " + std::string(kExample)));
   static constexpr std::array<std::string_view, 4> kFields = {"t", "horizon", "step", "changes"};
   if (auto only = OnlyFields(body, "the body", kFields); !only) return std::unexpected(only.error());
   SimulateBody parsed;
@@ -117,7 +110,7 @@ QueryResult<SimulateBody> ParseBody(const std::string& text) {
     if (t->is_number()) {
       parsed.t = TimeSpec::At(t->get<double>());
     } else if (!(t->is_string() && t->get_ref<const std::string&>() == "latest")) {
-      return std::unexpected(Bad("t must be a number of seconds or \"latest\""));
+      return std::unexpected(BadRequestError("t must be a number of seconds or \"latest\""));
     }
   }
   const QueryResult<double> horizon = NumberField(body, "horizon", std::nullopt);
@@ -127,10 +120,10 @@ QueryResult<SimulateBody> ParseBody(const std::string& text) {
   parsed.what_if.horizon = *horizon;
   parsed.what_if.step = *step;
   if (const auto changes = body.find("changes"); changes != body.end()) {
-    if (!changes->is_array()) return std::unexpected(Bad("changes must be an array of changes"));
+    if (!changes->is_array()) return std::unexpected(BadRequestError("changes must be an array of changes"));
     // Counted before parsing, so a huge list is refused without building it.
     if (changes->size() > kMaxWhatIfChanges) {
-      return std::unexpected(Bad(std::to_string(changes->size()) + " changes is more than the limit of " +
+      return std::unexpected(BadRequestError(std::to_string(changes->size()) + " changes is more than the limit of " +
                                  std::to_string(kMaxWhatIfChanges)));
     }
     for (std::size_t i = 0; i < changes->size(); ++i) {

@@ -1,6 +1,8 @@
 // SimRip — what every endpoint's answering code shares.
 #include "server/endpoint_support.hpp"
 
+#include <algorithm>
+
 #include <cctype>
 
 namespace simrip {
@@ -35,14 +37,39 @@ Response Unauthorized(std::string_view what) {
   return response;
 }
 
+std::string JoinedNames(std::span<const std::string_view> names) {
+  std::string text;
+  for (std::string_view name : names) {
+    if (!text.empty()) text += ", ";
+    text += name;
+  }
+  return text;
+}
+
+std::optional<std::string> UnknownField(const nlohmann::json& object, std::span<const std::string_view> allowed) {
+  for (const auto& [key, value] : object.items()) {
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) return key;
+  }
+  return std::nullopt;
+}
+
+std::optional<Vec3> JsonVec3(const nlohmann::json& value) {
+  if (!value.is_array() || value.size() != 3) return std::nullopt;
+  Vec3 v{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!value[i].is_number()) return std::nullopt;
+    v[i] = value[i].get<double>();
+  }
+  return v;
+}
+
 Response BadRequest(std::string_view message) { return ErrorResponse(400, "bad_request", message); }
 
 std::optional<Response> CheckParams(const QueryParams& params, std::string_view what,
                                     std::span<const std::string_view> allowed) {
   const std::optional<std::string> unknown = params.FirstUnknown(allowed);
   if (!unknown) return std::nullopt;
-  std::string takes;
-  for (std::string_view name : allowed) takes += (takes.empty() ? "" : ", ") + std::string(name);
+  const std::string takes = JoinedNames(allowed);
   return BadRequest("unknown parameter '" + unknown->substr(0, 40) + "' for " + std::string(what) +
                     "; it takes " + (takes.empty() ? std::string("no parameters") : takes));
 }

@@ -17,6 +17,15 @@
 
 namespace simrip {
 
+//! "a, b, c": names as messages list them.
+std::string JoinedNames(std::span<const std::string_view> names);
+
+//! The first key of a JSON object not in `allowed`, so a misspelt field is refused, not ignored.
+std::optional<std::string> UnknownField(const nlohmann::json& object, std::span<const std::string_view> allowed);
+
+//! A JSON [x, y, z] of three numbers; nullopt for anything else.
+std::optional<Vec3> JsonVec3(const nlohmann::json& value);
+
 //! A 400 bad_request with `message`.
 Response BadRequest(std::string_view message);
 

@@ -16,10 +16,6 @@ std::string Echo(std::string_view text) {
   return std::string(text.substr(0, kMaxEcho)) + "...";
 }
 
-QueryError BadRequest(std::string message) {
-  return QueryError{QueryError::Code::kBadRequest, std::move(message)};
-}
-
 int HexValue(char c) {
   if (c >= '0' && c <= '9') return c - '0';
   if (c >= 'a' && c <= 'f') return c - 'a' + 10;
@@ -48,7 +44,7 @@ QueryResult<double> ParseNumber(std::string_view name, std::string_view text,
     }
   }
   if (reason != nullptr) {
-    return std::unexpected(BadRequest(shown + reason + "; " + std::string(hint)));
+    return std::unexpected(BadRequestError(shown + reason + "; " + std::string(hint)));
   }
   return value;
 }
@@ -87,12 +83,12 @@ QueryResult<QueryParams> QueryParams::Parse(std::string_view query) {
     auto name = PercentDecode(raw_name);
     auto value = PercentDecode(raw_value);
     if (!name || !value) {
-      return std::unexpected(BadRequest("malformed percent-escape in '" + Echo(piece) +
+      return std::unexpected(BadRequestError("malformed percent-escape in '" + Echo(piece) +
                                         "'; escapes are % followed by two hex digits"));
     }
     if (result.Find(*name) != nullptr) {
       return std::unexpected(
-          BadRequest("parameter '" + Echo(*name) + "' is given more than once; give it once"));
+          BadRequestError("parameter '" + Echo(*name) + "' is given more than once; give it once"));
     }
     result.params_.emplace_back(std::move(*name), std::move(*value));
   }
