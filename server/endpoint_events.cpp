@@ -10,11 +10,9 @@ namespace simrip {
 Response EventsEndpoint(const QueryService& service, const QueryParams& params) {
   static constexpr std::array<std::string_view, 4> kAllowed = {"from", "to", "type", "object"};
   if (auto refused = CheckParams(params, "GET /v1/events", kAllowed)) return *refused;
-  QueryResult<TimeSpec> from = TimeSpec::At(0.0);
-  if (params.Find("from") != nullptr) from = ParseTime(params, "from");
-  if (!from) return ErrorResponse(from.error());
-  const QueryResult<TimeSpec> to = ParseTime(params, "to");
-  if (!to) return ErrorResponse(to.error());
+  const QueryResult<TimeRange> range = ParseTimeRange(params);
+  if (!range) return ErrorResponse(range.error());
+  const TimeSpec from = range->from, to = range->to;
   std::optional<EventType> type;
   if (const std::string* name = params.Find("type")) {
     type = ParseEventType(*name);
@@ -26,7 +24,7 @@ Response EventsEndpoint(const QueryService& service, const QueryParams& params) 
     if (!parsed) return ErrorResponse(parsed.error());
     object = *parsed;
   }
-  return Answer(service.Events(*from, *to, type, object), [](const std::vector<EventAtTime>& events) {
+  return Answer(service.Events(from, to, type, object), [](const std::vector<EventAtTime>& events) {
     nlohmann::json list = nlohmann::json::array();
     for (const EventAtTime& event : events) list.push_back(EventJson(event.t, event.event));
     return nlohmann::json{{"events", std::move(list)}};

@@ -91,9 +91,11 @@ QueryResult<double> ParseStep(const QueryParams& params, double fallback) {
 QueryResult<ObjectId> ParseId(const std::string& text) {
   const std::optional<ObjectId> id = ParseObjectId(text);
   if (!id || FormatObjectId(*id) != text) {
-    return std::unexpected(QueryError{
-        QueryError::Code::kUnknownObject,
-        "'" + text.substr(0, 40) + "' is not an object id; ids look like o7 (see /v1/objects)"});
+    // Appended, not "'" + text: GCC 12 warns falsely (-Wrestrict) on a literal plus a string.
+    std::string message(1, '\'');
+    message += text.substr(0, 40);
+    message += "' is not an object id; ids look like o7 (see /v1/objects)";
+    return std::unexpected(QueryError{QueryError::Code::kUnknownObject, std::move(message)});
   }
   return *id;
 }

@@ -20,18 +20,16 @@ double SecondsOf(TimeSpec t, const EpisodeStatus& episode) { return t.latest ? e
 Response WorldTrackEndpoint(const QueryService& service, const QueryParams& params) {
   static constexpr std::array<std::string_view, 3> kAllowed = {"from", "to", "step"};
   if (auto refused = CheckParams(params, "GET /v1/world/track", kAllowed)) return *refused;
-  QueryResult<TimeSpec> from = TimeSpec::At(0.0);
-  if (params.Find("from") != nullptr) from = ParseTime(params, "from");
-  if (!from) return ErrorResponse(from.error());
-  const QueryResult<TimeSpec> to = ParseTime(params, "to");
-  if (!to) return ErrorResponse(to.error());
+  const QueryResult<TimeRange> range = ParseTimeRange(params);
+  if (!range) return ErrorResponse(range.error());
+  const TimeSpec from = range->from, to = range->to;
   const QueryResult<double> parsed_step = ParseStep(params, kDefaultStep);
   if (!parsed_step) return ErrorResponse(parsed_step.error());
   const double step = *parsed_step;
   const QueryResult<EpisodeStatus> episode = service.Status();
   if (!episode) return ErrorResponse(episode.error());
-  const double first = SecondsOf(*from, *episode);
-  const double last = SecondsOf(*to, *episode);
+  const double first = SecondsOf(from, *episode);
+  const double last = SecondsOf(to, *episode);
   if (first > last) {
     return BadRequest("from (t=" + nlohmann::json(first).dump() + ") is after to (t=" + nlohmann::json(last).dump() +
                       "); give from <= to");

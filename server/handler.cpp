@@ -164,11 +164,9 @@ double SampleCount(double from, double to, double t_latest, double step) {
 Response Track(const QueryService& service, const QueryParams& params, const std::string& id) {
   const QueryResult<ObjectId> object = ParseId(id);
   if (!object) return ErrorResponse(object.error());
-  QueryResult<TimeSpec> from = TimeSpec::At(0.0);
-  if (params.Find("from") != nullptr) from = ParseTime(params, "from");
-  if (!from) return ErrorResponse(from.error());
-  const QueryResult<TimeSpec> to = ParseTime(params, "to");
-  if (!to) return ErrorResponse(to.error());
+  const QueryResult<TimeRange> range = ParseTimeRange(params);
+  if (!range) return ErrorResponse(range.error());
+  const TimeSpec from = range->from, to = range->to;
   const QueryResult<double> step = ParseStep(params, kDefaultTrackStep);
   if (!step) return ErrorResponse(step.error());
   const QueryResult<EpisodeStatus> episode = service.Status();
@@ -176,8 +174,8 @@ Response Track(const QueryService& service, const QueryParams& params, const std
   if (episode->latest_tick < 0) {
     return ErrorResponse({QueryError::Code::kAfterLatest, "the episode has no committed tick yet; ask again in a moment"});
   }
-  const double from_s = from->latest ? episode->t_latest : from->seconds;
-  const double to_s = to->latest ? episode->t_latest : to->seconds;
+  const double from_s = from.latest ? episode->t_latest : from.seconds;
+  const double to_s = to.latest ? episode->t_latest : to.seconds;
   if (from_s > to_s) {
     return BadRequest("from (t=" + nlohmann::json(from_s).dump() + ") is after to (t=" +
                       nlohmann::json(to_s).dump() + "); give from <= to");
@@ -190,7 +188,7 @@ Response Track(const QueryService& service, const QueryParams& params, const std
                       std::to_string(kMaxTrackSamples) +
                       "; use a larger step or a shorter from..to range");
   }
-  return Answer(service.Track(*object, *from, *to, *step),
+  return Answer(service.Track(*object, from, to, *step),
                 [&](const std::vector<TrackSample>& samples) {
                   return TrackJson(*object, samples);
                 });

@@ -123,4 +123,13 @@ QueryResult<TimeSpec> ParseTime(const QueryParams& params, std::string_view name
   return TimeSpec::At(*seconds);
 }
 
+QueryResult<TimeRange> ParseTimeRange(const QueryParams& params) {
+  QueryResult<TimeSpec> from = TimeSpec::At(0.0);
+  if (params.Find("from") != nullptr) from = ParseTime(params, "from");
+  if (!from) return std::unexpected(from.error());
+  const QueryResult<TimeSpec> to = ParseTime(params, "to");
+  if (!to) return std::unexpected(to.error());
+  return TimeRange{*from, *to};
+}
+
 }  // namespace simrip

@@ -41,4 +41,13 @@ QueryResult<double> ParseDecimal(std::string_view name, std::string_view text);
 //! Negative and huge values pass through: the service answers before_history / after_latest.
 QueryResult<TimeSpec> ParseTime(const QueryParams& params, std::string_view name);
 
+//! from..to as tracks, replays and events take them.
+struct TimeRange {
+  TimeSpec from;
+  TimeSpec to;
+};
+
+//! `from` (absent: the episode's start) and `to` (absent: latest), each as ParseTime reads it.
+QueryResult<TimeRange> ParseTimeRange(const QueryParams& params);
+
 }  // namespace simrip
