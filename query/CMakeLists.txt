@@ -7,5 +7,7 @@ add_library(simrip_query
   relations.cpp
   mental_scene.cpp
   what_if.cpp
+  episode_catalog.cpp
+  episode_library.cpp
 )
 target_link_libraries(simrip_query PUBLIC simrip_world simrip_schema simrip_render simrip_robot opencv_imgcodecs)

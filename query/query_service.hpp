@@ -20,6 +20,7 @@ struct QueryError {
   enum class Code {
     kBadRequest,     //!< 400
     kUnknownObject,  //!< 404: no such object in this episode
+    kUnknownEpisode, //!< 404: no such episode on this server
     kNotYetSeen,     //!< 404: the object exists later, not at that time
     kBeforeHistory,  //!< 416: before the episode's first tick
     kAfterLatest,    //!< 416: after the latest committed tick

@@ -11,6 +11,7 @@ int HttpStatus(QueryError::Code code) {
   switch (code) {
     case QueryError::Code::kBadRequest: return 400;
     case QueryError::Code::kUnknownObject: return 404;
+    case QueryError::Code::kUnknownEpisode: return 404;
     case QueryError::Code::kNotYetSeen: return 404;
     case QueryError::Code::kBeforeHistory: return 416;
     case QueryError::Code::kAfterLatest: return 416;
@@ -23,6 +24,7 @@ std::string_view ErrorCodeName(QueryError::Code code) {
   switch (code) {
     case QueryError::Code::kBadRequest: return "bad_request";
     case QueryError::Code::kUnknownObject: return "unknown_object";
+    case QueryError::Code::kUnknownEpisode: return "unknown_episode";
     case QueryError::Code::kNotYetSeen: return "not_yet_seen";
     case QueryError::Code::kBeforeHistory: return "before_history";
     case QueryError::Code::kAfterLatest: return "after_latest";

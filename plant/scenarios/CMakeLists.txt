@@ -11,6 +11,7 @@ add_library(simrip_scenarios
   crowd.cpp
   user_moves.cpp
   glance_and_drag.cpp
+  scene_file.cpp
 )
 target_include_directories(simrip_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(simrip_scenarios PUBLIC simrip_plant simrip_control)
+target_link_libraries(simrip_scenarios PUBLIC simrip_plant simrip_control PRIVATE nlohmann_json::nlohmann_json)

@@ -10,4 +10,8 @@ simrip_test(simrip_scenario_tests
   tabletop_scenarios_test.cpp
   scenario_behaviour_test.cpp
   occlusion_camera_test.cpp
+  scene_file_test.cpp
+  scene_scenario_test.cpp
 )
+# The example scene files in docs/scenes/, each loaded by the tests.
+target_compile_definitions(simrip_scenario_tests PRIVATE SIMRIP_SCENES_DIR="${PROJECT_SOURCE_DIR}/docs/scenes")

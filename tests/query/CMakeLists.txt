@@ -8,4 +8,5 @@ simrip_test(simrip_query_tests
   relations_truth_test.cpp
   mental_scene_test.cpp
   what_if_test.cpp
+  episode_library_test.cpp
 )
