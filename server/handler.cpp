@@ -41,9 +41,10 @@ std::vector<std::string_view> AllowedParams(Endpoint endpoint) {
   }
 }
 
-Response Health(const QueryService& service, const HandlerOptions& options) {
+Response Health(const QueryService& service, const EpisodeCatalog& catalog, const HandlerOptions& options) {
   return Answer(service.Status(), [&](const EpisodeStatus& status) {
     nlohmann::json health = HealthJson(status);
+    health["episodes"] = catalog.size();
     if (options.frames != nullptr) health["ingest"] = IngestJson(options.frames->Tally());
     return health;
   });
@@ -131,10 +132,25 @@ Response UpgradeRequired() {
   return refusal;
 }
 
-Response Episodes(const QueryService& service) {
-  return Answer(service.Episode(), [](const EpisodeInfo& episode) {
-    return nlohmann::json{{"episodes", nlohmann::json::array({EpisodeJson(episode)})}};
+Response Episodes(const EpisodeCatalog& catalog) {
+  const QueryResult<std::shared_ptr<const QueryService>> fallback = catalog.Find("");
+  if (!fallback) return ErrorResponse(fallback.error());
+  const QueryResult<EpisodeStatus> status = (*fallback)->Status();
+  if (!status) return ErrorResponse(status.error());
+  return Answer(catalog.List(), [&](const std::vector<EpisodeInfo>& episodes) {
+    nlohmann::json listed = nlohmann::json::array();
+    for (const EpisodeInfo& episode : episodes) listed.push_back(EpisodeJson(episode));
+    return nlohmann::json{{"episodes", std::move(listed)}, {"default", status->id}};
   });
+}
+
+//! The episode a request's `episode` parameter names (taken out of `params`), or the default.
+QueryResult<std::shared_ptr<const QueryService>> EpisodeOf(QueryParams& params, const EpisodeCatalog& catalog) {
+  const std::optional<std::string> id = params.Take("episode");
+  if (id && id->empty()) {
+    return std::unexpected(BadRequestError("episode= is empty; give an id from /v1/episodes, or leave it out for the default"));
+  }
+  return catalog.Find(id.value_or(""));
 }
 
 Response World(const QueryService& service, const QueryParams& params, bool objects_only) {
@@ -203,7 +219,7 @@ Response OpenApi() {
   return response;
 }
 
-Response Dispatch(const Request& request, const QueryService& service, const HandlerOptions& options) {
+Response Dispatch(const Request& request, const EpisodeCatalog& catalog, const HandlerOptions& options) {
   const std::string_view target = request.target;
   const std::size_t question = target.find('?');
   const std::string_view path = target.substr(0, question);
@@ -230,7 +246,7 @@ Response Dispatch(const Request& request, const QueryService& service, const Han
     if (frames) options.frames->CountRejected("method");
     return response;
   }
-  const QueryResult<QueryParams> params = QueryParams::Parse(query);
+  QueryResult<QueryParams> params = QueryParams::Parse(query);
   if (!params) {
     if (frames) options.frames->CountRejected("bad_parameter");
     return ErrorResponse(params.error());
@@ -242,14 +258,18 @@ Response Dispatch(const Request& request, const QueryService& service, const Han
     }
     return answer();
   };
+  // The two answers about the server as a whole; every other endpoint is about one episode.
+  if (route->endpoint == Endpoint::kEpisodes) return checked([&] { return Episodes(catalog); });
+  if (route->endpoint == Endpoint::kOpenApi) return checked([] { return OpenApi(); });
+  const QueryResult<std::shared_ptr<const QueryService>> episode = EpisodeOf(*params, catalog);
+  if (!episode) return ErrorResponse(episode.error());
+  const QueryService& service = **episode;
   switch (route->endpoint) {
-    case Endpoint::kHealth: return checked([&] { return Health(service, options); });
-    case Endpoint::kEpisodes: return checked([&] { return Episodes(service); });
+    case Endpoint::kHealth: return checked([&] { return Health(service, catalog, options); });
     case Endpoint::kWorld: return checked([&] { return World(service, *params, false); });
     case Endpoint::kObjects: return checked([&] { return World(service, *params, true); });
     case Endpoint::kObject: return checked([&] { return Object(service, *params, route->object_id); });
     case Endpoint::kTrack: return checked([&] { return Track(service, *params, route->object_id); });
-    case Endpoint::kOpenApi: return checked([] { return OpenApi(); });
     case Endpoint::kWorldTrack: return WorldTrackEndpoint(service, *params);
     case Endpoint::kEvents: return EventsEndpoint(service, *params);
     case Endpoint::kRelations: return RelationsEndpoint(service, *params);
@@ -262,6 +282,8 @@ Response Dispatch(const Request& request, const QueryService& service, const Han
       const QueryResult<LiveOptions> live = ParseLiveOptions(query);
       return live ? UpgradeRequired() : ErrorResponse(live.error());
     }
+    case Endpoint::kEpisodes:
+    case Endpoint::kOpenApi:
     case Endpoint::kFrames: break;  // answered above
   }
   return ErrorResponse(500, "internal", "unrouted endpoint; report this as a server bug");
@@ -270,9 +292,13 @@ Response Dispatch(const Request& request, const QueryService& service, const Han
 }  // namespace
 
 Response Handle(const Request& request, const QueryService& service, const HandlerOptions& options) {
+  return Handle(request, SingleEpisode(service), options);
+}
+
+Response Handle(const Request& request, const EpisodeCatalog& catalog, const HandlerOptions& options) {
   Response response;
   try {
-    response = Dispatch(request, service, options);
+    response = Dispatch(request, catalog, options);
   } catch (const std::exception& error) {
     response = ErrorResponse(500, "internal",
                              std::string("the server failed answering this request: ") +

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "query/episode_catalog.hpp"
 #include "query/query_service.hpp"
 #include "server/command_sink.hpp"
 #include "server/frame_sink.hpp"
@@ -27,8 +28,11 @@ struct HandlerOptions {
   CommandSink* commands = nullptr;
 };
 
-//! Answers `request` from `service` per API.md. Never throws: a failure inside becomes a 500
-//! with the JSON error body. Safe to call from many threads if `service` and the sink are.
+//! Answers `request` per API.md from the episode of `catalog` its `episode` parameter names
+//! (the default when absent). Never throws: a failure inside becomes a 500 with the JSON error
+//! body. Safe to call from many threads if the catalog and the sinks are.
+Response Handle(const Request& request, const EpisodeCatalog& catalog, const HandlerOptions& options = {});
+//! Handle over one episode: `service`'s.
 Response Handle(const Request& request, const QueryService& service, const HandlerOptions& options = {});
 
 }  // namespace simrip

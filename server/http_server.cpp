@@ -25,8 +25,11 @@ struct HttpServer::Impl {
   std::vector<std::thread> threads;
 };
 
+HttpServer::HttpServer(const EpisodeCatalog& catalog, HttpServerConfig config)
+    : catalog_(catalog), config_(config) {}
+
 HttpServer::HttpServer(const QueryService& service, HttpServerConfig config)
-    : service_(service), config_(config) {}
+    : single_(std::make_unique<SingleEpisode>(service)), catalog_(*single_), config_(config) {}
 
 HttpServer::~HttpServer() { Stop(); }
 
@@ -61,7 +64,7 @@ std::expected<std::uint16_t, std::string> HttpServer::Start(const std::string& a
   if (error) return fail("read the bound port of");
 
   impl->context = std::make_shared<SessionContext>(
-      service_,
+      catalog_,
       SessionLimits{config_.read_timeout, config_.header_limit, config_.body_limit},
       config_.max_connections, WorkerPool{impl->pool.get_executor(), config_.max_queued},
       config_.handler);

@@ -8,7 +8,7 @@
 #include <memory>
 #include <string>
 
-#include "query/query_service.hpp"
+#include "query/episode_catalog.hpp"
 #include "server/handler.hpp"
 
 namespace simrip {
@@ -29,10 +29,12 @@ struct HttpServerConfig {
   HandlerOptions handler = {};  //!< the frame sink and token of a server that ingests; must outlive the server
 };
 
-//! Serves the API of one QueryService over HTTP/1.1 (keep-alive, pipelining). The service must
+//! Serves the API of a catalog of episodes, or of one QueryService, over HTTP/1.1 (keep-alive,
+//! pipelining). The catalog or service must
 //! outlive the server. Not copyable; Start once, Stop (or destroy) to end.
 class HttpServer {
  public:
+  explicit HttpServer(const EpisodeCatalog& catalog, HttpServerConfig config = {});
   explicit HttpServer(const QueryService& service, HttpServerConfig config = {});
   ~HttpServer();
   HttpServer(const HttpServer&) = delete;
@@ -51,7 +53,8 @@ class HttpServer {
 
  private:
   struct Impl;
-  const QueryService& service_;
+  std::unique_ptr<SingleEpisode> single_;  //!< the catalog of a server over one service
+  const EpisodeCatalog& catalog_;
   HttpServerConfig config_;
   std::unique_ptr<Impl> impl_;
 };

@@ -122,7 +122,7 @@ class Session : public Connection, public std::enable_shared_from_this<Session> 
     boost::asio::post(context_->workers.executor, [self = shared_from_this(),
                                                    request = std::move(request), version,
                                                    keep_alive] {
-      Response response = Handle(request, self->context_->service, self->context_->handler);
+      Response response = Handle(request, self->context_->catalog, self->context_->handler);
       --self->context_->jobs;
       if (response.status >= 500) {
         spdlog::warn("{} {} -> {}: {}", request.method, request.target, response.status,
@@ -148,7 +148,9 @@ class Session : public Connection, public std::enable_shared_from_this<Session> 
     if (!options) {
       return Write(ErrorResponse(options.error()), message.version(), message.keep_alive());
     }
-    StartLiveSession(stream_.release_socket(), parser_->release(), *options, context_);
+    QueryResult<std::shared_ptr<const QueryService>> episode = context_->catalog.Find(options->episode);
+    if (!episode) return Write(ErrorResponse(episode.error()), message.version(), message.keep_alive());
+    StartLiveSession(stream_.release_socket(), parser_->release(), *options, std::move(*episode), context_);
   }
 
   void OnReadError(const beast::error_code& error) {

@@ -10,7 +10,7 @@
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/thread_pool.hpp>
 
-#include "query/query_service.hpp"
+#include "query/episode_catalog.hpp"
 #include "server/handler.hpp"
 
 namespace simrip {
@@ -30,12 +30,12 @@ struct WorkerPool {
 
 //! What all sessions of one server share. Each session holds a shared_ptr, so it outlives them.
 struct SessionContext {
-  SessionContext(const QueryService& service, SessionLimits limits, std::size_t max_connections,
+  SessionContext(const EpisodeCatalog& catalog, SessionLimits limits, std::size_t max_connections,
                  WorkerPool workers, HandlerOptions handler = {})
-      : service(service), limits(limits), max_connections(max_connections), workers(workers),
+      : catalog(catalog), limits(limits), max_connections(max_connections), workers(workers),
         handler(std::move(handler)) {}
 
-  const QueryService& service;        //!< answers every request; must outlive the server
+  const EpisodeCatalog& catalog;      //!< answers every request; must outlive the server
   const SessionLimits limits;
   const std::size_t max_connections;  //!< cap on open sessions, and separately on refusals
   const WorkerPool workers;

@@ -14,9 +14,9 @@ QueryResult<LiveOptions> ParseLiveOptions(std::string_view query) {
   };
   const QueryResult<QueryParams> params = QueryParams::Parse(query);
   if (!params) return std::unexpected(params.error());
-  static constexpr std::array<std::string_view, 2> kAllowed{"rate", "objects_only"};
+  static constexpr std::array<std::string_view, 3> kAllowed{"rate", "objects_only", "episode"};
   if (const auto unknown = params->FirstUnknown(kAllowed)) {
-    return bad("GET /v1/live takes rate and objects_only, not '" + *unknown + "'");
+    return bad("GET /v1/live takes rate, objects_only and episode, not '" + *unknown + "'");
   }
   static_assert(kLiveMinRate == 0.1 && kLiveMaxRate == 50.0, "the message below spells them");
   LiveOptions options;
@@ -34,6 +34,7 @@ QueryResult<LiveOptions> ParseLiveOptions(std::string_view query) {
     }
     options.objects_only = *flag != "false";
   }
+  if (const std::string* episode = params->Find("episode")) options.episode = *episode;
   return options;
 }
 

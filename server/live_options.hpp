@@ -2,6 +2,7 @@
 // plain GET and by the session before a WebSocket handshake.
 #pragma once
 
+#include <string>
 #include <string_view>
 
 #include "query/query_service.hpp"
@@ -16,10 +17,12 @@ inline constexpr double kLiveMaxRate = 50.0;      //!< above it: 400 (the record
 struct LiveOptions {
   double rate = kLiveDefaultRate;  //!< polls per second; each new tick is sent once
   bool objects_only = false;       //!< send {"t","tick","objects"} instead of the whole world
+  std::string episode;             //!< which episode to follow; empty: the server's default
 };
 
 //! Parses the query string of /v1/live (without '?'): `rate` (decimal in
-//! [kLiveMinRate, kLiveMaxRate]) and `objects_only` (absent, empty, "true" or "false").
+//! [kLiveMinRate, kLiveMaxRate]), `objects_only` (absent, empty, "true" or "false") and
+//! `episode`.
 //! Anything else is a kBadRequest whose message says what to send.
 QueryResult<LiveOptions> ParseLiveOptions(std::string_view query);
 

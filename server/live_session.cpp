@@ -32,13 +32,15 @@ constexpr std::size_t kClientMessageMax = 1024;
 
 class LiveSession : public std::enable_shared_from_this<LiveSession> {
  public:
-  LiveSession(tcp::socket socket, LiveOptions options, std::shared_ptr<SessionContext> context)
+  LiveSession(tcp::socket socket, LiveOptions options, std::shared_ptr<const QueryService> episode,
+              std::shared_ptr<SessionContext> context)
       : ws_(std::move(socket)),
         poll_(ws_.get_executor()),
         deadline_(ws_.get_executor()),
         period_(std::chrono::duration_cast<Clock::duration>(
             std::chrono::duration<double>(1.0 / options.rate))),
         objects_only_(options.objects_only),
+        episode_(std::move(episode)),
         context_(std::move(context)) {
     ++context_->open;
   }
@@ -81,9 +83,9 @@ class LiveSession : public std::enable_shared_from_this<LiveSession> {
     bool recording = true;  // a Status that fails says nothing: keep polling
     try {
       // Status first: when it says recording ended, the state asked next is the last one.
-      const QueryResult<EpisodeStatus> status = context_->service.Status();
+      const QueryResult<EpisodeStatus> status = episode_->Status();
       recording = !status || status->recording;
-      const QueryResult<WorldView> world = context_->service.WorldAt(TimeSpec::Latest());
+      const QueryResult<WorldView> world = episode_->WorldAt(TimeSpec::Latest());
       if (world && (!last_tick_ || world->tick != *last_tick_)) {
         last_tick_ = world->tick;
         if (!Enqueue((objects_only_ ? ObjectsJson(*world) : WorldJson(*world)).dump())) return;
@@ -174,6 +176,7 @@ class LiveSession : public std::enable_shared_from_this<LiveSession> {
   boost::asio::steady_timer deadline_;  //!< bounds the close handshake
   const Clock::duration period_;
   const bool objects_only_;
+  std::shared_ptr<const QueryService> episode_;  //!< the episode followed, held open
   std::shared_ptr<SessionContext> context_;
   http::request<http::string_body> upgrade_;  //!< alive until the handshake completes
   beast::flat_buffer incoming_;
@@ -189,8 +192,9 @@ class LiveSession : public std::enable_shared_from_this<LiveSession> {
 }  // namespace
 
 void StartLiveSession(tcp::socket socket, http::request<http::string_body> upgrade,
-                      LiveOptions options, std::shared_ptr<SessionContext> context) {
-  std::make_shared<LiveSession>(std::move(socket), options, std::move(context))
+                      LiveOptions options, std::shared_ptr<const QueryService> episode,
+                      std::shared_ptr<SessionContext> context) {
+  std::make_shared<LiveSession>(std::move(socket), options, std::move(episode), std::move(context))
       ->Accept(std::move(upgrade));
 }
 

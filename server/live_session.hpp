@@ -23,12 +23,13 @@ inline constexpr std::size_t kLiveBacklog = 4;
 inline constexpr std::chrono::seconds kLiveStallLimit{2};
 
 //! Answers the WebSocket handshake `upgrade` on `socket`, then sends every new tick of
-//! context->service's latest state as one JSON text message (WorldJson, or ObjectsJson with
+//! `episode`'s latest state as one JSON text message (WorldJson, or ObjectsJson with
 //! objects_only), until the episode stops recording (close 1000 "recording ended" after the last
 //! tick), the client leaves, or the client falls behind (close 1008 with a reason, counted in
 //! context->live_dropped). Counts itself in context->open.
 void StartLiveSession(boost::asio::ip::tcp::socket socket,
                       boost::beast::http::request<boost::beast::http::string_body> upgrade,
-                      LiveOptions options, std::shared_ptr<SessionContext> context);
+                      LiveOptions options, std::shared_ptr<const QueryService> episode,
+                      std::shared_ptr<SessionContext> context);
 
 }  // namespace simrip

@@ -101,6 +101,15 @@ const std::string* QueryParams::Find(std::string_view name) const {
   return it == params_.end() ? nullptr : &it->second;
 }
 
+std::optional<std::string> QueryParams::Take(std::string_view name) {
+  auto it = std::find_if(params_.begin(), params_.end(),
+                         [name](const auto& param) { return param.first == name; });
+  if (it == params_.end()) return std::nullopt;
+  std::string value = std::move(it->second);
+  params_.erase(it);
+  return value;
+}
+
 std::optional<std::string> QueryParams::FirstUnknown(
     std::span<const std::string_view> allowed) const {
   for (const auto& [name, value] : params_) {

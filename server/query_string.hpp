@@ -26,6 +26,10 @@ class QueryParams {
   //! The decoded value of `name`, or nullptr when absent.
   const std::string* Find(std::string_view name) const;
 
+  //! Removes `name` and answers its value (nullopt when absent): for a parameter the dispatcher
+  //! consumes before the endpoint sees the rest.
+  std::optional<std::string> Take(std::string_view name);
+
   //! The first parameter whose name is not in `allowed`, so typos are not silently ignored.
   std::optional<std::string> FirstUnknown(std::span<const std::string_view> allowed) const;
 

@@ -82,16 +82,16 @@ std::optional<ObjectView> FakeQueryService::ObjectAtTick(ObjectId id, Tick tick)
 
 QueryResult<EpisodeStatus> FakeQueryService::Status() const {
   if (auto error = Check({.method = "Status"})) return std::unexpected(*error);
-  return EpisodeStatus{"ep-test", static_cast<Tick>(std::llround(t_latest / kDt)), t_latest, true};
+  return EpisodeStatus{id, static_cast<Tick>(std::llround(t_latest / kDt)), t_latest, true};
 }
 
 QueryResult<EpisodeInfo> FakeQueryService::Episode() const {
   if (auto error = Check({.method = "Episode"})) return std::unexpected(*error);
   EpisodeInfo info;
-  info.id = "ep-test";
+  info.id = id;
   info.scenario = "two_objects";
   info.seed = 42;
-  info.started_at = "2024-05-01T10:00:00Z";
+  info.started_at = started_at;
   info.dt = kDt;
   info.latest_tick = static_cast<Tick>(std::llround(t_latest / kDt));
   info.t_latest = t_latest;

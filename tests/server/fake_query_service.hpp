@@ -29,6 +29,8 @@ class FakeQueryService : public QueryService {
   bool throws = false;             //!< when set, every method throws std::runtime_error
   bool with_robot = true;          //!< whether WorldAt reports a robot and a user
   double t_latest = 10.0;
+  std::string id = "ep-test";
+  std::string started_at = "2024-05-01T10:00:00Z";
 
   QueryResult<EpisodeStatus> Status() const override;
   QueryResult<EpisodeInfo> Episode() const override;

@@ -23,7 +23,8 @@ TEST_F(HandlerTest, HealthReportsEpisodeAndLatestTime) {
   EXPECT_EQ(Body(response), (nlohmann::json{{"status", "ok"},
                                             {"episode", "ep-test"},
                                             {"t_latest", 10.0},
-                                            {"recording", true}}));
+                                            {"recording", true},
+                                            {"episodes", 1}}));
   EXPECT_EQ(Header(response, "Cache-Control"), "no-store");
 }
 
@@ -171,6 +172,69 @@ TEST_F(HandlerTest, PercentEncodedPathSegmentsAreDecoded) {
   const Response response = Get(service, "/v1/objects/%6F1?t=1");
   ASSERT_EQ(response.status, 200) << response.body;
   EXPECT_EQ(Body(response)["id"], "o1");
+}
+
+// --- episodes -----------------------------------------------------------------------------
+
+//! Two fake episodes; "ep-late" started later, so it is the default.
+class TwoEpisodes final : public EpisodeCatalog {
+ public:
+  TwoEpisodes() {
+    early->id = "ep-early";
+    late->id = "ep-late";
+    late->started_at = "2024-05-02T10:00:00Z";
+    late->t_latest = 4.0;
+  }
+  QueryResult<std::vector<EpisodeInfo>> List() const override {
+    return std::vector<EpisodeInfo>{*early->Episode(), *late->Episode()};
+  }
+  QueryResult<std::shared_ptr<const QueryService>> Find(std::string_view id) const override {
+    if (id.empty() || id == "ep-late") return late;
+    if (id == "ep-early") return early;
+    return std::unexpected(QueryError{QueryError::Code::kUnknownEpisode, "no such episode; see /v1/episodes"});
+  }
+  std::size_t size() const override { return 2; }
+
+  std::shared_ptr<FakeQueryService> early = std::make_shared<FakeQueryService>();
+  std::shared_ptr<FakeQueryService> late = std::make_shared<FakeQueryService>();
+};
+
+Response GetFrom(const EpisodeCatalog& catalog, const std::string& target) { return Handle({"GET", target, ""}, catalog); }
+
+TEST(HandlerEpisodesTest, TheEpisodeParameterChoosesWhichEpisodeAnswers) {
+  TwoEpisodes catalog;
+  EXPECT_EQ(Body(GetFrom(catalog, "/v1/health"))["episode"], "ep-late");
+  EXPECT_EQ(Body(GetFrom(catalog, "/v1/health"))["episodes"], 2);
+  EXPECT_EQ(Body(GetFrom(catalog, "/v1/health?episode=ep-early"))["episode"], "ep-early");
+  // ep-late ends at t=4, ep-early at t=10: each answers from its own history.
+  EXPECT_EQ(GetFrom(catalog, "/v1/objects/o1?t=6").status, 416);
+  EXPECT_EQ(GetFrom(catalog, "/v1/objects/o1?t=6&episode=ep-early").status, 200);
+  EXPECT_TRUE(catalog.late->QueryCalls().size() == 1 && catalog.early->QueryCalls().size() == 1);
+  EXPECT_EQ(GetFrom(catalog, "/v1/objects/o1/track?from=0&to=8&step=1&episode=ep-early").status, 200);
+}
+
+TEST(HandlerEpisodesTest, AnUnknownOrEmptyEpisodeIsRefusedBeforeAnyQuery) {
+  TwoEpisodes catalog;
+  const Response unknown = GetFrom(catalog, "/v1/world?t=1&episode=ep-none");
+  EXPECT_EQ(unknown.status, 404);
+  EXPECT_EQ(Body(unknown)["error"]["code"], "unknown_episode");
+  const Response empty = GetFrom(catalog, "/v1/world?t=1&episode=");
+  EXPECT_EQ(empty.status, 400);
+  EXPECT_NE(Body(empty)["error"]["message"].get<std::string>().find("/v1/episodes"), std::string::npos);
+  EXPECT_TRUE(catalog.early->QueryCalls().empty());
+  EXPECT_TRUE(catalog.late->QueryCalls().empty());
+}
+
+TEST(HandlerEpisodesTest, EpisodesListsEveryEpisodeAndNamesTheDefault) {
+  TwoEpisodes catalog;
+  const nlohmann::json listed = Body(GetFrom(catalog, "/v1/episodes"));
+  ASSERT_EQ(listed["episodes"].size(), 2u);
+  EXPECT_EQ(listed["episodes"][0]["id"], "ep-early");
+  EXPECT_EQ(listed["episodes"][1]["id"], "ep-late");
+  EXPECT_EQ(listed["episodes"][1]["t_latest"], 4.0);
+  EXPECT_EQ(listed["default"], "ep-late");
+  // The list is about the server, not one episode: an episode parameter there is a typo.
+  EXPECT_EQ(GetFrom(catalog, "/v1/episodes?episode=ep-early").status, 400);
 }
 
 // --- error mapping ------------------------------------------------------------------------

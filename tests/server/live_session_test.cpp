@@ -253,6 +253,18 @@ TEST_F(LiveSessionTest, BadParametersAre400BeforeTheUpgrade) {
   }
 }
 
+TEST_F(LiveSessionTest, AnUnknownEpisodeIs404BeforeTheUpgradeAndTheServedOneStreams) {
+  Start();
+  LiveClient refused(port);
+  websocket::response_type refusal;
+  EXPECT_EQ(refused.Handshake("/v1/live?episode=ep-other", refusal), websocket::error::upgrade_declined);
+  EXPECT_EQ(refusal.result_int(), 404);
+  EXPECT_EQ(nlohmann::json::parse(refusal.body())["error"]["code"], "unknown_episode");
+  LiveClient client(port);
+  client.Open("/v1/live?episode=ep-live&rate=50");
+  EXPECT_EQ(client.NextTick(), 0);
+}
+
 TEST_F(LiveSessionTest, APlainGetIs426UpgradeRequired) {
   Start();
   boost::asio::io_context io;

@@ -60,6 +60,14 @@ Request RequestFor(const std::string& method, const std::string& target, const n
   return request;
 }
 
+//! Whether the operation documents the `episode` query parameter.
+bool TakesEpisode(const nlohmann::json& operation) {
+  for (const auto& parameter : operation.value("parameters", nlohmann::json::array())) {
+    if (parameter.value("$ref", "") == "#/components/parameters/episode") return true;
+  }
+  return false;
+}
+
 class OpenApiTest : public ::testing::Test {
  protected:
   void SetUp() override { document = nlohmann::json::parse(OpenApiDocument()); }
@@ -163,6 +171,34 @@ TEST_F(OpenApiTest, EveryRefResolves) {
   walk(document);
 }
 
+TEST_F(OpenApiTest, EveryOperationAboutAnEpisodeTakesEpisodeAndRefusesAnUnknownOne) {
+  int operations = 0;
+  for (const auto& [path, item] : document["paths"].items()) {
+    for (const auto& [method, operation] : item.items()) {
+      SCOPED_TRACE(method + " " + path);
+      const bool about_the_server = path == "/v1/episodes" || path == "/v1/openapi.json" || path == "/v1/frames";
+      EXPECT_EQ(TakesEpisode(operation), !about_the_server);
+      if (about_the_server || operation.value("x-websocket", false)) continue;
+      FakeQueryService service;
+      FakeFrameSink frames;
+      FakeCommandSink commands;
+      const HandlerOptions options{&frames, "", &commands};
+      // The walk's target names the documented example, the fake's own episode.
+      Request request = RequestFor(method, Target(path, operation), operation);
+      EXPECT_EQ(Handle(request, service, options).status, 200);
+      const std::size_t episode = request.target.find("episode=ep-test");
+      ASSERT_NE(episode, std::string::npos) << request.target;
+      request.target.replace(episode, 15, "episode=nope");
+      const Response refused = Handle(request, service, options);
+      EXPECT_EQ(refused.status, 404);
+      EXPECT_EQ(Body(refused)["error"]["code"], "unknown_episode");
+      ASSERT_TRUE(operation["responses"].contains("404"));
+      ++operations;
+    }
+  }
+  EXPECT_EQ(operations, 11);
+}
+
 TEST_F(OpenApiTest, EveryOperationAnswersItsDocumentedSuccess) {
   for (const auto& [path, item] : document["paths"].items()) {
     for (const auto& [method, operation] : item.items()) {
@@ -210,12 +246,17 @@ TEST_F(OpenApiTest, EveryDocumentedErrorStatusIsReachableAndHasTheErrorShape) {
           ASSERT_NE(named, std::string::npos) << "no way to provoke 404 here";
           request.body.replace(named, 4, "\"o99\"");
         } else if (status == "404") {
-          // An unknown object, named in the path or in the "object" parameter.
+          // An unknown object, named in the path or in the "object" parameter; else an unknown episode.
           request.target = Target(path, operation);
           const std::size_t named = path.find("{id}") != std::string::npos ? request.target.find("/o1")
                                                                              : request.target.find("=o1");
-          ASSERT_NE(named, std::string::npos) << "no way to provoke 404 here";
-          request.target.replace(named, 3, request.target.substr(named, 1) + "o99");
+          if (named != std::string::npos) {
+            request.target.replace(named, 3, request.target.substr(named, 1) + "o99");
+          } else {
+            const std::size_t episode = request.target.find("episode=ep-test");
+            ASSERT_NE(episode, std::string::npos) << "no way to provoke 404 here";
+            request.target.replace(episode, 15, "episode=nope");
+          }
         } else if (status == "426") {
           // A plain GET of the WebSocket: the walk's request as it is.
         } else if (status == "409") {
@@ -257,8 +298,8 @@ TEST_F(OpenApiTest, TheLiveStreamIsDocumentedAsTheWebSocketTheSessionServes) {
   for (const auto& [status, response] : live["responses"].items()) statuses.insert(status);
   EXPECT_EQ(statuses, (std::set<std::string>{"101", "400", "426"}));
   std::set<std::string> parameters;
-  for (const auto& parameter : live["parameters"]) parameters.insert(parameter["name"].get<std::string>());
-  EXPECT_EQ(parameters, (std::set<std::string>{"rate", "objects_only"}));
+  for (const auto& parameter : live["parameters"]) parameters.insert(Resolve(parameter)["name"].get<std::string>());
+  EXPECT_EQ(parameters, (std::set<std::string>{"rate", "objects_only", "episode"}));
 }
 
 TEST_F(OpenApiTest, DocumentedErrorCodesCoverThoseTheServerSends) {
