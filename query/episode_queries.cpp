@@ -108,6 +108,8 @@ QueryResult<EpisodeInfo> EpisodeQueries::Episode() const {
     info.recording = status->recording;
     info.object_count = lease->reader().Objects().size();
     info.size_bytes = lease->reader().SizeBytes();
+    info.scene_file = meta_.scene_file;
+    info.finished = lease->reader().Finished();
     return info;
   });
 }

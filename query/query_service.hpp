@@ -114,6 +114,8 @@ struct EpisodeInfo {
   bool recording = false;
   std::size_t object_count = 0;
   std::int64_t size_bytes = 0;
+  std::string scene_file;  //!< the scene file it was recorded from; empty for a built-in scenario
+  bool finished = false;   //!< the recorder stopped cleanly: the episode will not grow
 };
 
 //! A track longer than this is refused with bad_request, so one request cannot build a huge answer.

@@ -3,6 +3,7 @@
 # The migrations, in version order: the file for version N must be named N_*.sql (zero-padded).
 set(SIMRIP_SCHEMA_MIGRATIONS
   sql/001_initial.sql
+  sql/002_scene.sql
 )
 
 # Embed each migration's text as a raw string literal in a generated source, so the library

@@ -20,10 +20,16 @@ constexpr int kBusyTimeoutMs = 5000;
 // (2 MB) makes random lookups in an hour-long episode go to the file for most leaves.
 constexpr std::int64_t kCacheKiB = 16 * 1024;
 
-constexpr const char* kSelectMeta = R"(
+constexpr const char* kMetaColumns = R"(
 SELECT episode_id, scenario, seed, software_version, started_at, dt_ns, keyframe_period,
-       track_period, model
-FROM episode)";
+       track_period, model, )";
+
+constexpr const char* kSummaryColumns = R"(
+SELECT episode_id, scenario, seed, started_at, dt_ns, latest_tick, finished,
+       (SELECT count(*) FROM objects), )";
+
+// The first schema version with episode.scene and episode.scene_file.
+constexpr std::int64_t kSceneVersion = 2;
 
 constexpr const char* kSelectProgress = "SELECT latest_tick, finished FROM episode";
 
@@ -56,11 +62,69 @@ LIMIT ?5)";
 
 std::string Sql(const char* head, const char* tail) { return std::string(head) + tail; }
 
+//! `head` followed by the scene columns `columns`, or NULLs in a file older than them.
+std::string WithScene(const char* head, const char* columns, std::int64_t version) {
+  std::string sql(head);
+  sql += version >= kSceneVersion ? columns : "NULL";
+  sql += " FROM episode";
+  return sql;
+}
+
 StoreError Error(StoreError::Code code, const std::filesystem::path& path, const std::string& why) {
   return StoreError{code, path.string() + ": " + why};
 }
 
 Bytes Copy(std::span<const std::uint8_t> bytes) { return Bytes(bytes.begin(), bytes.end()); }
+
+std::int64_t FileBytesWithWal(const std::filesystem::path& path) {
+  std::int64_t total = 0;
+  for (const char* suffix : {"", "-wal"}) {
+    std::filesystem::path file = path;
+    file += suffix;
+    std::error_code missing;
+    const auto size = std::filesystem::file_size(file, missing);
+    if (!missing) total += static_cast<std::int64_t>(size);
+  }
+  return total;
+}
+
+//! A file opened read-only that says it is an episode this build reads.
+struct EpisodeFile {
+  Database db;
+  std::int64_t version;  //!< its schema version, PRAGMA user_version
+};
+
+//! Opens `path` and checks its identity and version; throws SqliteError, naming the step in
+//! `doing`.
+std::expected<EpisodeFile, StoreError> OpenEpisodeFile(const std::filesystem::path& path, std::string& doing) {
+  if (auto error = ProbeEpisodeFile(path)) return std::unexpected(*error);
+  doing = "open";
+  Database db(path, SQLITE_OPEN_READONLY);
+  sqlite3_busy_timeout(db.get(), kBusyTimeoutMs);
+  doing = "read the file header";
+  if (std::stoll(db.Pragma("application_id")) != kApplicationId) {
+    return std::unexpected(Error(StoreError::Code::kNotAnEpisode, path,
+                                 "an SQLite file without SimRip's tables, not an episode"));
+  }
+  const std::int64_t version = std::stoll(db.Pragma("user_version"));
+  if (auto newer = CheckVersion(path, version)) return std::unexpected(*newer);
+  if (version < 1) {
+    return std::unexpected(Error(StoreError::Code::kNotAnEpisode, path,
+                                 "a SimRip file with no schema yet, not an episode"));
+  }
+  return EpisodeFile{std::move(db), version};
+}
+
+StoreError OpenFailure(const SqliteError& error, const std::filesystem::path& path, std::string_view doing) {
+  StoreError store_error = ToStoreError(error, path, doing);
+  // Tables missing from a file that says it is an episode: damage, not an I/O fault.
+  if ((error.code & 0xff) == SQLITE_ERROR) store_error.code = StoreError::Code::kCorrupt;
+  return store_error;
+}
+
+StoreError EmptyEpisodeTable(const std::filesystem::path& path) {
+  return Error(StoreError::Code::kCorrupt, path, "the episode table is empty; restore the file from a copy");
+}
 
 }  // namespace
 
@@ -141,7 +205,6 @@ struct EpisodeReader::Impl {
 
   std::filesystem::path path;
   Database db;
-  Statement select_meta{db, kSelectMeta, Statement::kOnce};
   Statement select_progress{db, kSelectProgress};
   Statement keyframe_at_or_before{db, kKeyframeAtOrBefore};
   Statement select_chunks{db, kSelectChunks};
@@ -162,35 +225,20 @@ EpisodeReader::~EpisodeReader() = default;
 
 std::expected<std::unique_ptr<EpisodeReader>, StoreError> EpisodeReader::Open(
     const std::filesystem::path& path) {
-  if (auto error = ProbeEpisodeFile(path)) return std::unexpected(*error);
-
   std::string doing = "open";
   try {
-    Database db(path, SQLITE_OPEN_READONLY);
-    sqlite3_busy_timeout(db.get(), kBusyTimeoutMs);
-    db.SetPragma("cache_size", -kCacheKiB);
-    doing = "read the file header";
-    if (std::stoll(db.Pragma("application_id")) != kApplicationId) {
-      return std::unexpected(Error(StoreError::Code::kNotAnEpisode, path,
-                                   "an SQLite file without SimRip's tables, not an episode"));
-    }
-    const std::int64_t version = std::stoll(db.Pragma("user_version"));
-    if (auto newer = CheckVersion(path, version)) return std::unexpected(*newer);
-    if (version < 1) {
-      return std::unexpected(Error(StoreError::Code::kNotAnEpisode, path,
-                                   "a SimRip file with no schema yet, not an episode"));
-    }
+    auto file = OpenEpisodeFile(path, doing);
+    if (!file) return std::unexpected(file.error());
+    file->db.SetPragma("cache_size", -kCacheKiB);
 
     // The file claims to be an episode: from here on, anything missing means damage.
     doing = "read the episode's tables";
-    auto impl = std::make_unique<Impl>(path, std::move(db));
+    EpisodeMeta meta;
     {
-      auto row = impl->select_meta.Query();
-      if (!row.Next()) {
-        return std::unexpected(Error(StoreError::Code::kCorrupt, path,
-                                     "the episode table is empty; restore the file from a copy"));
-      }
-      EpisodeMeta& meta = impl->meta;
+      Statement select_meta(file->db, WithScene(kMetaColumns, "scene, scene_file", file->version),
+                            Statement::kOnce);
+      auto row = select_meta.Query();
+      if (!row.Next()) return std::unexpected(EmptyEpisodeTable(path));
       meta.episode_id = row.Text(0);
       meta.scenario = row.Text(1);
       meta.seed = static_cast<std::uint64_t>(row.Int(2));
@@ -200,14 +248,42 @@ std::expected<std::unique_ptr<EpisodeReader>, StoreError> EpisodeReader::Open(
       meta.keyframe_period = row.Int(6);
       meta.track_period = row.Int(7);
       meta.model = Copy(row.Blob(8));
+      meta.scene = row.Text(9);
+      meta.scene_file = row.Text(10);
     }
+    auto impl = std::make_unique<Impl>(path, std::move(file->db));
+    impl->meta = std::move(meta);
     impl->Progress();
     return std::unique_ptr<EpisodeReader>(new EpisodeReader(std::move(impl)));
   } catch (const SqliteError& error) {
-    StoreError store_error = ToStoreError(error, path, doing);
-    // Tables missing from a file that says it is an episode: damage, not an I/O fault.
-    if ((error.code & 0xff) == SQLITE_ERROR) store_error.code = StoreError::Code::kCorrupt;
-    return std::unexpected(store_error);
+    return std::unexpected(OpenFailure(error, path, doing));
+  }
+}
+
+std::expected<EpisodeSummary, StoreError> SummarizeEpisode(const std::filesystem::path& path) {
+  std::string doing = "open";
+  try {
+    auto file = OpenEpisodeFile(path, doing);
+    if (!file) return std::unexpected(file.error());
+    doing = "read the episode's tables";
+    // One statement, so the row and the object count come from one committed state.
+    Statement select(file->db, WithScene(kSummaryColumns, "scene_file", file->version), Statement::kOnce);
+    auto row = select.Query();
+    if (!row.Next()) return std::unexpected(EmptyEpisodeTable(path));
+    EpisodeSummary summary;
+    summary.episode_id = row.Text(0);
+    summary.scenario = row.Text(1);
+    summary.seed = static_cast<std::uint64_t>(row.Int(2));
+    summary.started_at = row.Text(3);
+    summary.dt_ns = row.Int(4);
+    summary.latest_tick = row.Int(5);
+    summary.finished = row.Int(6) != 0;
+    summary.object_count = row.Int(7);
+    summary.scene_file = row.Text(8);
+    summary.size_bytes = FileBytesWithWal(path);
+    return summary;
+  } catch (const SqliteError& error) {
+    return std::unexpected(OpenFailure(error, path, doing));
   }
 }
 
@@ -217,17 +293,7 @@ Tick EpisodeReader::LatestTick() { return impl_->Progress().first; }
 
 bool EpisodeReader::Finished() { return impl_->Progress().second; }
 
-std::int64_t EpisodeReader::SizeBytes() {
-  std::int64_t total = 0;
-  for (const char* suffix : {"", "-wal"}) {
-    std::filesystem::path file = impl_->path;
-    file += suffix;
-    std::error_code missing;
-    const auto size = std::filesystem::file_size(file, missing);
-    if (!missing) total += static_cast<std::int64_t>(size);
-  }
-  return total;
-}
+std::int64_t EpisodeReader::SizeBytes() { return FileBytesWithWal(impl_->path); }
 
 std::optional<std::pair<Tick, Bytes>> EpisodeReader::KeyframeAtOrBefore(Tick tick) {
   return impl_->Read("read a keyframe", [&]() -> std::optional<std::pair<Tick, Bytes>> {

@@ -25,6 +25,8 @@ struct EpisodeMeta {
   std::int64_t keyframe_period = 50;  //!< ticks between keyframes
   std::int64_t track_period = 10;     //!< ticks between track samples (unchanged ones may be left out)
   Bytes model;                   //!< EncodeModel(WorldModel)
+  std::string scene;       //!< the tabletop as scene-file JSON; empty (NULL) when there is none
+  std::string scene_file;  //!< the scene file's name when recorded with --scene; empty (NULL) otherwise
 };
 
 struct ObjectRow {

@@ -111,4 +111,22 @@ class EpisodeReader {
   std::unique_ptr<Impl> impl_;
 };
 
+//! What a list of episodes shows of one file, read without opening it for queries.
+struct EpisodeSummary {
+  std::string episode_id;
+  std::string scenario;
+  std::string scene_file;  //!< empty unless recorded from a scene file
+  std::uint64_t seed = 0;
+  std::string started_at;
+  std::int64_t dt_ns = 0;
+  Tick latest_tick = -1;
+  bool finished = false;
+  std::int64_t object_count = 0;
+  std::int64_t size_bytes = 0;  //!< the file on disk, WAL included
+};
+
+//! Reads `path`'s episode row, object count and size on disk, and closes the file again: no
+//! model, scene or prepared queries, so far cheaper than EpisodeReader::Open. Fails as Open does.
+std::expected<EpisodeSummary, StoreError> SummarizeEpisode(const std::filesystem::path& path);
+
 }  // namespace simrip

@@ -22,8 +22,8 @@ constexpr std::int64_t kPageSize = 4096;
 
 constexpr const char* kInsertEpisode = R"(
 INSERT INTO episode (singleton, episode_id, scenario, seed, software_version, started_at, dt_ns,
-                     keyframe_period, track_period, model)
-VALUES (1, ?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9))";
+                     keyframe_period, track_period, model, scene, scene_file)
+VALUES (1, ?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11))";
 
 constexpr const char* kUpsertObject = R"(
 INSERT INTO objects (id, shape, radius_m, size_x_m, size_y_m, size_z_m, color_name,
@@ -55,6 +55,11 @@ constexpr const char* kSetLatest = "UPDATE episode SET latest_tick = ?1, finishe
 // 0 means "no object" in an Event; the table says so with NULL.
 std::optional<ObjectId> NullIfZero(ObjectId id) {
   return id == 0 ? std::nullopt : std::optional<ObjectId>(id);
+}
+
+// An empty scene or scene file name means none; the table says so with NULL.
+std::optional<std::string_view> NullIfEmpty(const std::string& text) {
+  return text.empty() ? std::nullopt : std::optional<std::string_view>(text);
 }
 
 void RemoveEpisodeFiles(const std::filesystem::path& path) {
@@ -197,7 +202,8 @@ std::expected<std::unique_ptr<EpisodeWriter>, StoreError> EpisodeWriter::Create(
       doing = "write the episode metadata";
       Statement(db, kInsertEpisode, Statement::kOnce)
           .Run(meta.episode_id, meta.scenario, meta.seed, meta.software_version, meta.started_at,
-               meta.dt_ns, meta.keyframe_period, meta.track_period, meta.model);
+               meta.dt_ns, meta.keyframe_period, meta.track_period, meta.model,
+               NullIfEmpty(meta.scene), NullIfEmpty(meta.scene_file));
       doing = "prepare the episode's statements";
       auto impl = std::make_unique<Impl>(path, std::move(db));
       impl->begin.Run();

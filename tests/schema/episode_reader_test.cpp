@@ -48,6 +48,22 @@ void MakeEpisode(const std::filesystem::path& path) {
   if (!writer->Finish(1000)) throw std::runtime_error("finish failed");
 }
 
+//! A file as SimRip wrote it at schema version 1: only the first migration, and its episode row.
+void MakeVersion1Episode(const std::filesystem::path& path) {
+  Database db(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+  db.Exec(std::string(Migrations()[0].sql).c_str());
+  db.SetPragma("user_version", 1);
+  const EpisodeMeta meta = SampleMeta();
+  Statement(db, R"(
+    INSERT INTO episode (singleton, episode_id, scenario, seed, software_version, started_at, dt_ns,
+                         keyframe_period, track_period, model, latest_tick, finished)
+    VALUES (1, ?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, 40, 1))", Statement::kOnce)
+      .Run(meta.episode_id, meta.scenario, meta.seed, meta.software_version, meta.started_at, meta.dt_ns,
+           meta.keyframe_period, meta.track_period, meta.model);
+  Statement(db, "INSERT INTO objects VALUES (1, 'ball', 0.03, 0, 0, 0, 'blue', 0, 0, 255, 0.2, 0)", Statement::kOnce)
+      .Run();
+}
+
 Code OpenError(const std::filesystem::path& path, std::string* message = nullptr) {
   const auto reader = EpisodeReader::Open(path);
   if (reader) throw std::runtime_error("opened " + path.string());
@@ -76,6 +92,86 @@ TEST(EpisodeReaderTest, OtherFilesAreNotEpisodes) {
   EXPECT_EQ(OpenError(dir / "other.sqlite", &message), Code::kNotAnEpisode);
   EXPECT_NE(message.find("other.sqlite"), std::string::npos);
   EXPECT_EQ(OpenError(dir / "bare.sqlite"), Code::kNotAnEpisode);
+}
+
+TEST(EpisodeReaderTest, OpensAVersion1FileAsHavingNoScene) {
+  testing::TempDir dir;
+  const auto path = dir / "v1.sqlite";
+  MakeVersion1Episode(path);
+  auto reader = MustOpen(path);
+  EXPECT_EQ(reader->meta().episode_id, SampleMeta().episode_id);
+  EXPECT_EQ(reader->meta().model, SampleMeta().model);
+  EXPECT_TRUE(reader->meta().scene.empty());
+  EXPECT_TRUE(reader->meta().scene_file.empty());
+  EXPECT_EQ(reader->LatestTick(), 40);
+  EXPECT_EQ(reader->Objects().size(), 1u);
+
+  const auto summary = SummarizeEpisode(path);
+  ASSERT_TRUE(summary.has_value()) << summary.error().message;
+  EXPECT_EQ(summary->episode_id, SampleMeta().episode_id);
+  EXPECT_TRUE(summary->scene_file.empty());
+  EXPECT_EQ(summary->latest_tick, 40);
+  EXPECT_EQ(summary->object_count, 1);
+}
+
+TEST(EpisodeReaderTest, SummaryReadsTheEpisodeRowObjectCountAndSize) {
+  testing::TempDir dir;
+  const auto path = dir / "episode.sqlite";
+  EpisodeMeta meta = SampleMeta();
+  meta.scene = R"({"objects":[]})";
+  meta.scene_file = "empty_table.json";
+  {
+    auto writer = EpisodeWriter::Create(path, meta);
+    ASSERT_TRUE(writer.has_value()) << writer.error().message;
+    for (ObjectId id = 1; id <= 3; ++id) (*writer)->AddObject(SampleObject(id));
+    (*writer)->AddKeyframe(0, SampleState(0));
+    Record(**writer, 1, 250);
+    ASSERT_TRUE((*writer)->Finish(250).has_value());
+  }
+  const auto summary = SummarizeEpisode(path);
+  ASSERT_TRUE(summary.has_value()) << summary.error().message;
+  EXPECT_EQ(summary->episode_id, meta.episode_id);
+  EXPECT_EQ(summary->scenario, meta.scenario);
+  EXPECT_EQ(summary->scene_file, "empty_table.json");
+  EXPECT_EQ(summary->seed, meta.seed);
+  EXPECT_EQ(summary->started_at, meta.started_at);
+  EXPECT_EQ(summary->dt_ns, meta.dt_ns);
+  EXPECT_EQ(summary->latest_tick, 250);
+  EXPECT_TRUE(summary->finished);
+  EXPECT_EQ(summary->object_count, 3);
+  EXPECT_EQ(summary->size_bytes, static_cast<std::int64_t>(std::filesystem::file_size(path)));
+  EXPECT_EQ(summary->size_bytes, MustOpen(path)->SizeBytes());
+}
+
+TEST(EpisodeReaderTest, SummaryOfALiveFileShowsWhatIsCommitted) {
+  testing::TempDir dir;
+  const auto path = dir / "episode.sqlite";
+  auto writer = MustCreate(path);
+  EXPECT_EQ(SummarizeEpisode(path).value().latest_tick, -1);
+  writer->AddObject(SampleObject(1));
+  writer->AddKeyframe(0, SampleState(0));
+  Record(*writer, 1, 100);
+  ASSERT_TRUE(writer->Commit(100).has_value());
+  writer->AddObject(SampleObject(2));  // not committed: not counted
+  const EpisodeSummary summary = SummarizeEpisode(path).value();
+  EXPECT_EQ(summary.latest_tick, 100);
+  EXPECT_FALSE(summary.finished);
+  EXPECT_EQ(summary.object_count, 1);
+  EXPECT_GT(summary.size_bytes, static_cast<std::int64_t>(std::filesystem::file_size(path)))
+      << "the WAL counts too";
+}
+
+TEST(EpisodeReaderTest, SummaryFailsAsOpenDoes) {
+  testing::TempDir dir;
+  std::ofstream(dir / "notes.txt") << "not a database at all, but long enough to look at...\n";
+  MakeEpisode(dir / "future.sqlite");
+  Database(dir / "future.sqlite", SQLITE_OPEN_READWRITE).SetPragma("user_version", 99);
+  for (const char* name : {"nope.sqlite", "notes.txt", "future.sqlite"}) {
+    const auto summary = SummarizeEpisode(dir / name);
+    ASSERT_FALSE(summary.has_value()) << name;
+    EXPECT_EQ(summary.error().code, OpenError(dir / name)) << name;
+    EXPECT_NE(summary.error().message.find(name), std::string::npos) << summary.error().message;
+  }
 }
 
 TEST(EpisodeReaderTest, NewerVersionIsRefusedWithBothVersions) {

@@ -154,6 +154,30 @@ TEST(EpisodeWriterTest, EveryRowKindRoundTrips) {
   for (Tick tick = 1; tick <= 100; ++tick) EXPECT_EQ(inputs[tick - 1], SampleInput(tick));
 }
 
+TEST(EpisodeWriterTest, SceneAndSceneFileRoundTrip) {
+  testing::TempDir dir;
+  const auto path = dir / "episode.sqlite";
+  EpisodeMeta meta = SampleMeta();
+  meta.scene = R"({"objects":[{"shape":"ball","radius":0.03,"color":"blue","position":[0.1,0.2]}]})";
+  meta.scene_file = "my_table.json";
+  auto writer = EpisodeWriter::Create(path, meta);
+  ASSERT_TRUE(writer.has_value()) << writer.error().message;
+  ASSERT_TRUE((*writer)->Finish(0).has_value());
+  EXPECT_EQ(MustOpen(path)->meta().scene, meta.scene);
+  EXPECT_EQ(MustOpen(path)->meta().scene_file, meta.scene_file);
+  EXPECT_EQ(Query(path, "SELECT scene_file FROM episode"), "my_table.json");
+}
+
+TEST(EpisodeWriterTest, NoSceneIsStoredAsNull) {
+  testing::TempDir dir;
+  const auto path = dir / "episode.sqlite";
+  ASSERT_TRUE(MustCreate(path)->Commit(0).has_value());
+  EXPECT_EQ(Query(path, "SELECT scene IS NULL AND scene_file IS NULL FROM episode"), "1");
+  auto reader = MustOpen(path);
+  EXPECT_TRUE(reader->meta().scene.empty());
+  EXPECT_TRUE(reader->meta().scene_file.empty());
+}
+
 TEST(EpisodeWriterTest, InputsSpanChunksAndCommits) {
   testing::TempDir dir;
   const auto path = dir / "episode.sqlite";

@@ -158,5 +158,42 @@ TEST(MigrationsTest, ViewsSpeakSecondsMetresAndNames) {
   EXPECT_EQ(chunk.Int(3), 6000);
 }
 
+TEST(MigrationsTest, EpisodeViewShowsTheSceneAndTheDuration) {
+  Database db = Memory();
+  ASSERT_TRUE(Migrate(db, ":memory:").has_value());
+  db.Exec(R"(
+    INSERT INTO episode (singleton, episode_id, scenario, seed, software_version, started_at,
+                         dt_ns, keyframe_period, track_period, model, latest_tick, scene, scene_file)
+    VALUES (1, 'e', 'scene', 7, 'v', 'now', 10000000, 50, 10, x'0102', 1234, '{"objects":[]}', 'table.json');
+  )");
+  Statement episode(db, "SELECT duration_s, latest_t, scene_file, scene FROM episode_t");
+  auto row = episode.Query();
+  ASSERT_TRUE(row.Next());
+  EXPECT_DOUBLE_EQ(row.Real(0), 12.34);
+  EXPECT_DOUBLE_EQ(row.Real(1), 12.34);
+  EXPECT_EQ(row.Text(2), "table.json");
+  EXPECT_EQ(row.Text(3), R"({"objects":[]})");
+}
+
+TEST(MigrationsTest, Version1FileGainsEmptySceneColumns) {
+  Database db = Memory();
+  db.Exec(std::string(Migrations()[0].sql).c_str());
+  db.SetPragma("user_version", 1);
+  db.Exec(R"(
+    INSERT INTO episode (singleton, episode_id, scenario, seed, software_version, started_at,
+                         dt_ns, keyframe_period, track_period, model, latest_tick)
+    VALUES (1, 'old', 'reference', 7, 'v', 'then', 10000000, 50, 10, x'0102', 500);
+  )");
+  ASSERT_TRUE(Migrate(db, "old.sqlite").has_value());
+  EXPECT_EQ(std::stoi(db.Pragma("user_version")), SupportedVersion());
+  Statement episode(db, "SELECT episode_id, duration_s, scene IS NULL, scene_file IS NULL FROM episode_t");
+  auto row = episode.Query();
+  ASSERT_TRUE(row.Next());
+  EXPECT_EQ(row.Text(0), "old");
+  EXPECT_DOUBLE_EQ(row.Real(1), 5.0);
+  EXPECT_EQ(row.Int(2), 1);
+  EXPECT_EQ(row.Int(3), 1);
+}
+
 }  // namespace
 }  // namespace simrip
