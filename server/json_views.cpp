@@ -117,8 +117,10 @@ nlohmann::json EpisodeJson(const EpisodeInfo& episode) {
           {"t_latest", LatestTime(episode.latest_tick, episode.t_latest)},
           {"tick_latest", episode.latest_tick},
           {"recording", episode.recording},
+          {"finished", episode.finished},
           {"object_count", episode.object_count},
-          {"size_bytes", episode.size_bytes}};
+          {"size_bytes", episode.size_bytes},
+          {"scene_file", episode.scene_file.empty() ? nlohmann::json() : nlohmann::json(episode.scene_file)}};
 }
 
 nlohmann::json HealthJson(const EpisodeStatus& episode) {

@@ -42,8 +42,10 @@ TEST_F(HandlerTest, EpisodesListsTheEpisodeWithItsRange) {
                                                  {"t_latest", 10.0},
                                                  {"tick_latest", 1000},
                                                  {"recording", true},
+                                                 {"finished", false},
                                                  {"object_count", 2},
-                                                 {"size_bytes", 123456}}));
+                                                 {"size_bytes", 123456},
+                                                 {"scene_file", nullptr}}));
   EXPECT_EQ(Header(response, "Cache-Control"), "no-store");
 }
 

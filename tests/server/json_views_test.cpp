@@ -123,6 +123,15 @@ TEST(JsonViewsTest, EpisodeKeepsLargeSeedsExact) {
   EXPECT_EQ(EpisodeJson(info)["seed"].dump(), "18446744073709551615");
 }
 
+TEST(JsonViewsTest, EpisodeNamesItsSceneFileOrNull) {
+  EpisodeInfo info;
+  info.finished = true;
+  EXPECT_TRUE(EpisodeJson(info)["scene_file"].is_null());
+  EXPECT_EQ(EpisodeJson(info)["finished"], true);
+  info.scene_file = "two_blues.json";
+  EXPECT_EQ(EpisodeJson(info)["scene_file"], "two_blues.json");
+}
+
 TEST(JsonViewsTest, HealthIsOkWithEpisodeAndRange) {
   EpisodeStatus info;
   info.id = "e1";
