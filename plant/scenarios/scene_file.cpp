@@ -401,8 +401,9 @@ void ReadActionFields(const Json& value, const std::string& path, SceneAction& a
   }
 }
 
+//! An action without "at" starts with the one before it in its list (queued straight after it).
 SceneAction ReadAction(const Json& value, const std::string& path, std::span<const ActionForm> forms,
-                       std::string_view actor) {
+                       std::string_view actor, double previous_at) {
   RequireObject(value, path, "an action");
   const std::string name = ReadString(Required(value, path, "action", "give the action's name, e.g. \"wait\""),
                                       Field(path, "action"));
@@ -410,6 +411,7 @@ SceneAction ReadAction(const Json& value, const std::string& path, std::span<con
   RequireKnownFields(value, path, form.fields, Cat({"\"", form.name, "\""}));
   SceneAction action;
   action.kind = form.kind;
+  action.at = previous_at;
   if (const Json* at = Find(value, "at")) action.at = ReadNumber(*at, Field(path, "at"));
   ReadActionFields(value, path, action);
   return action;
@@ -421,7 +423,11 @@ void ReadActorScript(const Json& script, std::string_view actor, std::span<const
   if (list == nullptr) return;
   const std::string path = Field("script", actor);
   if (!list->is_array()) Fail(path, Cat({"must be an array of actions [{…}, …]; got ", Described(*list)}));
-  for (std::size_t i = 0; i < list->size(); ++i) actions.push_back(ReadAction((*list)[i], Index(path, i), forms, actor));
+  double previous_at = 0.0;
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    actions.push_back(ReadAction((*list)[i], Index(path, i), forms, actor, previous_at));
+    previous_at = actions.back().at;
+  }
 }
 
 std::vector<SceneAction> ReadScript(const Json& script) {
@@ -760,9 +766,9 @@ std::string_view ActionName(Kind kind) {
   return std::ranges::find(forms, kind, &ActionForm::kind)->name;
 }
 
-Json ActionJson(const SceneAction& action) {
+Json ActionJson(const SceneAction& action, double previous_at) {
   Json json = {{"action", ActionName(action.kind)}};
-  if (action.at != 0.0) json["at"] = action.at;
+  if (action.at != previous_at) json["at"] = action.at;
   switch (action.kind) {
     case Kind::kUserWait:
     case Kind::kRobotWait:
@@ -796,7 +802,13 @@ Json ActionJson(const SceneAction& action) {
 
 Json ScriptJson(const std::vector<SceneAction>& actions) {
   Json user = Json::array(), robot = Json::array();
-  for (const SceneAction& action : actions) (IsUserAction(action.kind) ? user : robot).push_back(ActionJson(action));
+  double user_at = 0.0, robot_at = 0.0;
+  for (const SceneAction& action : actions) {
+    const bool by_user = IsUserAction(action.kind);
+    double& previous_at = by_user ? user_at : robot_at;
+    (by_user ? user : robot).push_back(ActionJson(action, previous_at));
+    previous_at = action.at;
+  }
   Json script = Json::object();
   if (!user.empty()) script["user"] = std::move(user);
   if (!robot.empty()) script["robot"] = std::move(robot);

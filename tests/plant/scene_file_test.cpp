@@ -3,6 +3,7 @@
 #include "plant/scenarios/scene_file.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <filesystem>
@@ -376,6 +377,19 @@ std::string WithScript(std::string_view script) {
   return Cat({R"({"seconds": 20, "objects": [)", kBlockA, ", ", kBlockB, R"(], "script": {)", script, "}}"});
 }
 
+TEST(SceneFileTest, AnActionWithoutAtStartsWithThePreviousOneOfItsList) {
+  const auto scene = ParseScene(WithScript(R"("user": [{"action": "wait", "seconds": 1, "at": 3}, {"action": "wait", "seconds": 2}],
+                                              "robot": [{"action": "weigh", "object": "a"}])"));
+  ASSERT_TRUE(scene.has_value()) << scene.error().message();
+  ASSERT_EQ(scene->actions.size(), 3u);
+  EXPECT_EQ(scene->actions[1].at, 3.0) << "queued straight after the wait at 3 s";
+  EXPECT_EQ(scene->actions[2].at, 0.0) << "the robot's list starts at 0, whatever the user's does";
+  const nlohmann::json written = nlohmann::json::parse(SceneToJson(*scene));
+  EXPECT_EQ(written["script"]["user"][0]["at"], 3.0);
+  EXPECT_FALSE(written["script"]["user"][1].contains("at")) << written.dump();
+  EXPECT_EQ(ParseScene(SceneToJson(*scene))->actions, scene->actions);
+}
+
 const std::vector<BadFile>& BadFiles() {
   static const std::vector<BadFile> kFiles{
       // The file as a whole.
@@ -592,8 +606,8 @@ const std::vector<BadFile>& BadFiles() {
        "script.user[1].at", "3 is before the previous user action's (5)"},
       {"at_decreasing_robot",
        WithScript(R"("user": [{"action": "wait", "seconds": 1, "at": 9}],
-                     "robot": [{"action": "wait", "seconds": 1, "at": 4}, {"action": "weigh", "object": "a"}])"),
-       "script.robot[1].at", "0 is before the previous robot action's (4)"},
+                     "robot": [{"action": "wait", "seconds": 1, "at": 4}, {"action": "weigh", "object": "a", "at": 2}])"),
+       "script.robot[1].at", "2 is before the previous robot action's (4)"},
       {"wait_zero_seconds", WithScript(R"("user": [{"action": "wait", "seconds": 0}])"), "script.user[0].seconds",
        "give more than 0 and at most 1000 seconds"},
       {"robot_wait_negative", WithScript(R"("robot": [{"action": "wait", "seconds": -2}])"),
