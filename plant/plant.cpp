@@ -175,6 +175,7 @@ struct Plant::Impl {
     pose.translation() = spec.position;
     pose.linear() = spec.orientation.normalized().toRotationMatrix();
     objects.push_back(MakeBody(geom, mass, PlantKey::kFirstObject + index, pose));
+    dBodySetLinearVel(objects.back(), spec.velocity.x(), spec.velocity.y(), spec.velocity.z());
     specs.push_back(spec);
     return index;
   }

@@ -27,6 +27,7 @@ struct PlantObjectSpec {
   TrueColour colour;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();          //!< centre, in W
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  //!< of the centre at the start, m/s in W
 };
 
 //! The person across the table: a head on a seat that slides along the far side, and one

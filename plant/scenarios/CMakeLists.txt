@@ -1,6 +1,8 @@
 # The scripted scenarios drive Ripley through control/, so they sit apart from the plant.
 add_library(simrip_scenarios
   tabletop_scenario.cpp
+  user_actions.cpp
+  scene_actions.cpp
   layout.cpp
   tabletop_scenarios.cpp
   drag.cpp

@@ -5,42 +5,32 @@
 // path: a block in it would be pushed along unseen under the palm.
 #include "plant/scenarios/layout.hpp"
 #include "plant/scenarios/scenario_factories.hpp"
-#include "plant/user_script.hpp"
+#include "plant/scenarios/scene_actions.hpp"
+#include "plant/scenarios/tabletop_scenarios.hpp"
 
 namespace simrip {
-namespace {
 
-constexpr double kBall = 0.06;  //!< diameter, m
-const Eigen::Vector2d kDragged(-0.05, 0.1);
-
-class GlanceAndDragScenario : public TabletopScenario {
- public:
-  explicit GlanceAndDragScenario(std::uint64_t seed)
-      : TabletopScenario(seed, WatchPose(ArmModel::Ripley(), {0.75, 0.0, 0.3})) {
-    AddObject(BallOnTable("red ball", TokenColour("red"), kBall, 0.05, kDragged.x(), kDragged.y()));
-    AddObject(BlockOnTable("blue block", TokenColour("blue"), 0.05, 0.1, 0.1, -0.15));
-    AddObject(BallOnTable("green ball", TokenColour("green"), kBall, 0.05, -0.15, -0.05));
-    AddObject(BlockOnTable("yellow block", TokenColour("yellow"), 0.04, 0.08, 0.2, -0.03));
-    AddObject(BallOnTable("purple ball", TokenColour("purple"), kBall, 0.05, 0.05, -0.2));
-    QueueRobotPause(0.5);
-    QueueRobot([](Skills& skills) { return skills.LookAt({0.05, 0.0, 0.0}); });
-    const UserSpec& spec = plant().config().user;
-    const Eigen::Vector3d centre(kDragged.x(), kDragged.y(), kBall / 2.0);
-    const Eigen::Vector3d hook = HandBehindBall(spec, centre, kBall / 2.0, 0.0);
-    user()
-        .Wait(2.5)
-        .MoveHand(hook + Eigen::Vector3d(0.0, 0.0, 0.05), 1.5)
-        .Press(1.0, 1.2)
-        .Drag({{0.3, kDragged.y()}}, 0.15)
-        .Lift(0.1, 0.5)
-        .MoveHand(spec.hand_rest, 1.5);
-  }
-};
-
-}  // namespace
+Scene GlanceAndDragScene(std::uint64_t) {
+  Scene scene;
+  scene.look_at = {0.75, 0.0, 0.3};
+  scene.objects = {
+      TokenBall("red ball", "red", 0.06, 0.05, -0.05, 0.1),
+      TokenBlock("blue block", "blue", 0.05, 0.1, 0.1, -0.15),
+      TokenBall("green ball", "green", 0.06, 0.05, -0.15, -0.05),
+      TokenBlock("yellow block", "yellow", 0.04, 0.08, 0.2, -0.03),
+      TokenBall("purple ball", "purple", 0.06, 0.05, 0.05, -0.2),
+  };
+  scene.actions = {
+      UserWait(2.5),
+      Drag("red ball", DragPointForHandAt(scene.objects.front(), 0.3), 0.15),
+      RobotWait(0.5),
+      LookAt({0.05, 0.0, 0.0}),
+  };
+  return scene;
+}
 
 std::unique_ptr<TabletopScenario> MakeGlanceAndDragScenario(std::uint64_t seed) {
-  return std::make_unique<GlanceAndDragScenario>(seed);
+  return MakeTabletopScenario("glance_and_drag", seed);
 }
 
 }  // namespace simrip

@@ -3,11 +3,27 @@
 
 #include <array>
 #include <stdexcept>
-#include <string>
+#include <utility>
 
+#include "plant/scenarios/user_actions.hpp"
 #include "robot/inverse_kinematics.hpp"
 
 namespace simrip {
+namespace {
+
+SceneObject Token(std::string name, PlantShape shape, std::string_view colour, double size, double mass, double x,
+                  double y) {
+  SceneObject object;
+  object.name = std::move(name);
+  object.shape = shape;
+  object.size = Eigen::Vector3d::Constant(size);
+  object.colour = TokenColour(colour);
+  object.mass = mass;
+  object.position = Eigen::Vector2d(x, y);
+  return object;
+}
+
+}  // namespace
 
 TrueColour TokenColour(std::string_view name) {
   static const std::array<TrueColour, 5> kColours{{{"red", {200, 30, 30}},
@@ -21,15 +37,26 @@ TrueColour TokenColour(std::string_view name) {
   throw std::invalid_argument("no token colour named " + std::string(name));
 }
 
-PlantObjectSpec BallOnTable(std::string name, const TrueColour& colour, double diameter, double mass, double x,
-                            double y) {
-  return {std::move(name), PlantShape::kBall, Eigen::Vector3d::Constant(diameter), mass, colour,
-          Eigen::Vector3d(x, y, diameter / 2.0)};
+SceneObject TokenBall(std::string name, std::string_view colour, double diameter, double mass, double x, double y) {
+  return Token(std::move(name), PlantShape::kBall, colour, diameter, mass, x, y);
 }
 
-PlantObjectSpec BlockOnTable(std::string name, const TrueColour& colour, double edge, double mass, double x, double y) {
-  return {std::move(name), PlantShape::kBlock, Eigen::Vector3d::Constant(edge), mass, colour,
-          Eigen::Vector3d(x, y, edge / 2.0)};
+SceneObject TokenBlock(std::string name, std::string_view colour, double edge, double mass, double x, double y) {
+  return Token(std::move(name), PlantShape::kBlock, colour, edge, mass, x, y);
+}
+
+std::mt19937_64 LayoutRandom(std::uint64_t seed) {
+  // A fixed odd constant keeps the layout's stream apart from the noise's.
+  return std::mt19937_64(seed ^ 0x9E3779B97F4A7C15ull);
+}
+
+double Jitter(std::mt19937_64& random, double amplitude) {
+  return std::uniform_real_distribution<double>(-amplitude, amplitude)(random);
+}
+
+Eigen::Vector2d DragPointForHandAt(const SceneObject& ball, double hand_x) {
+  const Eigen::Vector3d hook = DragHook(UserSpec{}, ball, 0.0);
+  return {hand_x - (hook.x() - ball.position.x()), ball.position.y()};
 }
 
 JointVector WatchPose(const ArmModel& arm, const Eigen::Vector3d& look_W) {

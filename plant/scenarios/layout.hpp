@@ -1,10 +1,13 @@
-// SimRip — what the scenarios share in laying out a tabletop: the colours, object specs
-// resting on the table, and the robot's pose for watching a region of it.
+// SimRip — what the built-in scenes share in laying out a tabletop: the token colours, balls and
+// blocks for a Scene, the layout's jitter, and the robot's pose for watching a point.
 #pragma once
 
+#include <cstdint>
+#include <random>
+#include <string>
 #include <string_view>
 
-#include "plant/plant_config.hpp"
+#include "plant/scenarios/scene.hpp"
 #include "robot/arm_model.hpp"
 
 namespace simrip {
@@ -12,11 +15,19 @@ namespace simrip {
 //! One of the five token colours: "red", "green", "blue", "yellow", "purple".
 TrueColour TokenColour(std::string_view name);
 
-//! A ball of `diameter` resting on the table at (x, y).
-PlantObjectSpec BallOnTable(std::string name, const TrueColour& colour, double diameter, double mass, double x,
-                            double y);
-//! A cube of edge `edge` resting on the table at (x, y), faces along W's axes.
-PlantObjectSpec BlockOnTable(std::string name, const TrueColour& colour, double edge, double mass, double x, double y);
+//! A ball of `diameter` in a token colour, resting on the table at (x, y).
+SceneObject TokenBall(std::string name, std::string_view colour, double diameter, double mass, double x, double y);
+//! A cube of edge `edge` in a token colour, resting on the table at (x, y).
+SceneObject TokenBlock(std::string name, std::string_view colour, double edge, double mass, double x, double y);
+
+//! The layout's generator for `seed`: a stream apart from the sensor noise's, seeded alike.
+std::mt19937_64 LayoutRandom(std::uint64_t seed);
+//! Uniform in [−amplitude, amplitude].
+double Jitter(std::mt19937_64& random, double amplitude);
+
+//! The target of a drag pulling `ball` along +x, toward the user, that ends with the hand at
+//! x = `hand_x` (the hand ends as far past the target as the hook is past the ball's centre).
+Eigen::Vector2d DragPointForHandAt(const SceneObject& ball, double hand_x);
 
 //! Joint angles with the camera's optical axis through `look_W`, solved from the arm standing
 //! straight up (so the head rises high over the table and sees much of it). Throws

@@ -1,21 +1,26 @@
-// SimRip — one factory per scenario, each defined in its own file; the registry
-// (tabletop_scenarios.hpp) names them.
+// SimRip — the built-in scenarios' scenes, one builder per scenario, each in its own file,
+// laying the table out from the seed; the registry (tabletop_scenarios.hpp) names them and
+// gives each its name, description and length.
 #pragma once
 
 #include <cstdint>
 #include <memory>
 
+#include "plant/scenarios/scene.hpp"
 #include "plant/scenarios/tabletop_scenario.hpp"
 
 namespace simrip {
 
-std::unique_ptr<TabletopScenario> MakeDragScenario(std::uint64_t seed);
-std::unique_ptr<TabletopScenario> MakeRollOutScenario(std::uint64_t seed);
-std::unique_ptr<TabletopScenario> MakeLookAroundScenario(std::uint64_t seed);
-std::unique_ptr<TabletopScenario> MakeOcclusionScenario(std::uint64_t seed);
-std::unique_ptr<TabletopScenario> MakeWeighScenario(std::uint64_t seed);
-std::unique_ptr<TabletopScenario> MakeCrowdScenario(std::uint64_t seed);
-std::unique_ptr<TabletopScenario> MakeUserMovesScenario(std::uint64_t seed);
+Scene DragScene(std::uint64_t seed);
+Scene RollOutScene(std::uint64_t seed);
+Scene LookAroundScene(std::uint64_t seed);
+Scene OcclusionScene(std::uint64_t seed);
+Scene WeighScene(std::uint64_t seed);
+Scene CrowdScene(std::uint64_t seed);
+Scene UserMovesScene(std::uint64_t seed);
+Scene GlanceAndDragScene(std::uint64_t seed);
+
+//! MakeTabletopScenario("glance_and_drag", seed), under the name tests/query call it by.
 std::unique_ptr<TabletopScenario> MakeGlanceAndDragScenario(std::uint64_t seed);
 
 }  // namespace simrip

@@ -1,26 +1,100 @@
-// SimRip — running a scenario: the robot's queue of procedures and the plant, step by step.
+// SimRip — running a scene: its objects and seat in the plant, its script's actions as they fall
+// due, the robot's queue of procedures, step by step.
 #include "plant/scenarios/tabletop_scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <utility>
+#include <stdexcept>
+
+#include "plant/scenarios/layout.hpp"
 
 namespace simrip {
+namespace {
 
-PlantConfig TabletopScenario::ConfigFor(std::uint64_t seed, const JointVector& initial_pose) {
+PlantObjectSpec RestingOnTable(const SceneObject& object) {
+  PlantObjectSpec spec;
+  spec.name = object.name;
+  spec.shape = object.shape;
+  spec.size = object.size;
+  spec.mass = object.mass;
+  spec.colour = object.colour;
+  spec.position = Eigen::Vector3d(object.position.x(), object.position.y(), object.size.z() / 2.0);
+  spec.velocity = object.velocity;
+  return spec;
+}
+
+bool NamesObject(SceneAction::Kind kind) {
+  return kind == SceneAction::Kind::kPush || kind == SceneAction::Kind::kDrag || kind == SceneAction::Kind::kWeigh;
+}
+
+}  // namespace
+
+PlantConfig TabletopScenario::ConfigFor(const Scene& scene, std::uint64_t seed) {
   PlantConfig config;
   config.seed = seed;
-  config.initial_angles = initial_pose;
+  config.initial_angles = WatchPose(config.arm, scene.look_at);
+  config.user = UserSeatedAt(scene.seat);
   return config;
 }
 
-TabletopScenario::TabletopScenario(std::uint64_t seed, const JointVector& initial_pose)
-    : plant_(ConfigFor(seed, initial_pose)),
+TabletopScenario::TabletopScenario(const Scene& scene, std::uint64_t seed)
+    : scene_(scene),
+      plant_(ConfigFor(scene_, seed)),
       controller_(plant_.config().arm, plant_.sensors()),
       skills_(controller_),
-      // A fixed odd constant keeps the layout's stream apart from the noise's, seeded alike.
-      layout_random_(seed ^ 0x9E3779B97F4A7C15ull) {}
+      user_(plant_.config().user) {
+  for (const SceneObject& object : scene_.objects) plant_.AddObject(RestingOnTable(object));
+  for (std::size_t i = 0; i < scene_.actions.size(); ++i) {
+    const SceneAction& action = scene_.actions[i];
+    ObjectFor(action);  // a missing object fails now, not mid-run
+    if (action.at == 0.0) {
+      Perform(action);
+    } else {
+      later_.emplace_back(std::llround(action.at / kControlPeriodSeconds), i);
+    }
+  }
+  // Stable: actions due on the same step keep the scene's order.
+  std::ranges::stable_sort(later_, {}, &std::pair<std::int64_t, std::size_t>::first);
+}
 
 TabletopScenario::~TabletopScenario() = default;
+
+const SceneObject* TabletopScenario::ObjectFor(const SceneAction& action) const {
+  if (!NamesObject(action.kind)) return nullptr;
+  const auto it = std::ranges::find(scene_.objects, action.object, &SceneObject::name);
+  if (it == scene_.objects.end()) {
+    std::string message = "the scene has no object named '";
+    message += action.object;
+    message += "'";
+    throw std::invalid_argument(message);
+  }
+  return &*it;
+}
+
+void TabletopScenario::Perform(const SceneAction& action) {
+  using Kind = SceneAction::Kind;
+  switch (action.kind) {
+    case Kind::kUserWait:
+    case Kind::kPush:
+    case Kind::kDrag:
+    case Kind::kHover:
+    case Kind::kMoveSeat:
+      user_.Perform(action, ObjectFor(action), plant_.user());
+      return;
+    case Kind::kRobotWait:
+      QueueRobotPause(action.seconds);
+      return;
+    case Kind::kLookAt:
+      QueueRobot([point = action.point](Skills& skills) { return skills.LookAt(point); });
+      return;
+    case Kind::kWeigh: {
+      const SceneObject& object = *ObjectFor(action);
+      const Eigen::Vector3d centre(object.position.x(), object.position.y(), object.size.z() / 2.0);
+      QueueRobot([centre, size = object.size](Skills& skills) { return skills.Weigh(centre, size); });
+      return;
+    }
+  }
+}
 
 void TabletopScenario::QueueRobot(std::function<std::unique_ptr<Procedure>(Skills&)> make) {
   queue_.push_back(std::move(make));
@@ -47,12 +121,10 @@ bool TabletopScenario::TryRun(std::function<std::unique_ptr<Procedure>(Skills&)>
   return true;
 }
 
-double TabletopScenario::Jitter(double amplitude) {
-  return std::uniform_real_distribution<double>(-amplitude, amplitude)(layout_random_);
-}
-
 void TabletopScenario::Step() {
-  OnStep();
+  for (; next_later_ < later_.size() && later_[next_later_].first <= steps_; ++next_later_) {
+    Perform(scene_.actions[later_[next_later_].second]);
+  }
   if (!procedure_ && !queue_.empty()) {
     procedure_ = queue_.front()(skills_);
     queue_.pop_front();

@@ -1,19 +1,22 @@
-// SimRip — a scripted tabletop scenario: a plant, Ripley's controller running procedures from
-// the script, and the user's scripted hand and seat, advanced one 5 ms control step at a time.
-// Same seed, same run, bit for bit: the seed fixes the sensor noise and the layout's jitter.
+// SimRip — a tabletop scenario: a plant laid out from a Scene, Ripley's controller running the
+// procedures the scene's script (or a client) asks for, and the user's scripted hand and seat,
+// advanced one 5 ms control step at a time. Same scene and seed, same run, bit for bit.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <deque>
 #include <functional>
 #include <memory>
-#include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "control/arm_controller.hpp"
 #include "control/procedures.hpp"
 #include "plant/plant.hpp"
+#include "plant/scenarios/scene.hpp"
+#include "plant/scenarios/user_actions.hpp"
 
 namespace simrip {
 
@@ -26,11 +29,18 @@ struct RobotRecord {
 
 class TabletopScenario {
  public:
-  virtual ~TabletopScenario();
+  //! The scene at step 0: the robot watching scene.look_at (held there with gravity
+  //! compensation), the user at scene.seat, the objects resting where the scene puts them, and
+  //! the actions at 0 begun. An action at `at` > 0 starts on step llround(at / 5 ms), before
+  //! anything moves; pushes, drags and weighs aim at their object where the scene laid it out.
+  //! `seed` fixes the sensor noise. Throws std::invalid_argument for an action naming an object
+  //! the scene lacks, std::runtime_error when the robot cannot face look_at.
+  TabletopScenario(const Scene& scene, std::uint64_t seed);
+  ~TabletopScenario();
   TabletopScenario(const TabletopScenario&) = delete;
   TabletopScenario& operator=(const TabletopScenario&) = delete;
 
-  //! One 5 ms control step: timed script events, the robot's tick, the plant's step.
+  //! One 5 ms control step: the script's actions due now, the robot's tick, the plant's step.
   void Step();
   //! Steps until `seconds` of scenario time have passed since the start.
   void RunUntil(double seconds);
@@ -51,33 +61,22 @@ class TabletopScenario {
   //! finishes in. Answers false, doing nothing, while the script's own procedures run or wait.
   bool TryRun(std::function<std::unique_ptr<Procedure>(Skills&)> make, std::function<void(const RobotRecord&)> done);
 
- protected:
-  //! The robot starts at `initial_pose`, held there with gravity compensation.
-  TabletopScenario(std::uint64_t seed, const JointVector& initial_pose);
-
-  //! Called at the start of every step, before anything moves: for events at set times.
-  virtual void OnStep() {}
-
+ private:
+  static PlantConfig ConfigFor(const Scene& scene, std::uint64_t seed);
+  const SceneObject* ObjectFor(const SceneAction& action) const;
+  void Perform(const SceneAction& action);
   //! Queues a robot procedure, built when the one before it ends (so it starts from there).
   void QueueRobot(std::function<std::unique_ptr<Procedure>(Skills&)> make);
   //! Queues a pause: the controller holds its pose for `seconds`.
   void QueueRobotPause(double seconds);
 
-  PlantObjectIndex AddObject(const PlantObjectSpec& spec) { return plant_.AddObject(spec); }
-  UserScript& user() { return plant_.user(); }
-  const ArmModel& arm() const { return plant_.config().arm; }
-  //! The layout's generator: seeded from the scenario's seed, apart from the sensor noise.
-  std::mt19937_64& layout_random() { return layout_random_; }
-  //! Uniform in [−amplitude, amplitude], from the layout's generator.
-  double Jitter(double amplitude);
-
- private:
-  static PlantConfig ConfigFor(std::uint64_t seed, const JointVector& initial_pose);
-
+  Scene scene_;
   Plant plant_;
   ArmController controller_;
   Skills skills_;
-  std::mt19937_64 layout_random_;
+  UserActor user_;
+  std::vector<std::pair<std::int64_t, std::size_t>> later_;  //!< (step, action index), by step
+  std::size_t next_later_ = 0;
   std::deque<std::function<std::unique_ptr<Procedure>(Skills&)>> queue_;
   std::unique_ptr<Procedure> procedure_;
   std::function<void(const RobotRecord&)> on_done_;  //!< the running procedure's, if TryRun's

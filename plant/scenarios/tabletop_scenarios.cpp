@@ -1,4 +1,4 @@
-// SimRip — the registry: names, descriptions and default lengths beside each factory.
+// SimRip — the registry: names, descriptions and default lengths beside each scene's builder.
 #include "plant/scenarios/tabletop_scenarios.hpp"
 
 #include "plant/scenarios/scenario_factories.hpp"
@@ -8,31 +8,29 @@ namespace {
 
 struct Entry {
   ScenarioInfo info;
-  std::unique_ptr<TabletopScenario> (*make)(std::uint64_t);
+  Scene (*lay_out)(std::uint64_t);
 };
 
 const std::vector<Entry>& Entries() {
   static const std::vector<Entry> kEntries{
       {{"drag", "the user's hand hooks a ball and pulls it across the table toward the user's edge", 8.0},
-       &MakeDragScenario},
+       &DragScene},
       {{"roll_out", "the robot sees a block, turns away; the user's hand flicks a ball out of view into the block",
         9.0},
-       &MakeRollOutScenario},
+       &RollOutScene},
       {{"look_around", "the robot turns its head left, right and back, so objects leave and re-enter its view",
         11.0},
-       &MakeLookAroundScenario},
+       &LookAroundScene},
       {{"occlusion", "the user's hand hovers between the camera and a block for a while, then withdraws", 6.0},
-       &MakeOcclusionScenario},
-      {{"weigh", "two look-alike blocks of 0.1 and 0.2 kg; the robot weighs each in turn", 40.0},
-       &MakeWeighScenario},
-      {{"crowd", "20 tokens (5 colours, 2 sizes, balls and blocks) laid out apart on the table", 2.0},
-       &MakeCrowdScenario},
+       &OcclusionScene},
+      {{"weigh", "two look-alike blocks of 0.1 and 0.2 kg; the robot weighs each in turn", 40.0}, &WeighScene},
+      {{"crowd", "20 tokens (5 colours, 2 sizes, balls and blocks) laid out apart on the table", 2.0}, &CrowdScene},
       {{"user_moves", "the user walks to another seat along the far side while the objects stay put", 6.0},
-       &MakeUserMovesScenario},
+       &UserMovesScene},
       {{"glance_and_drag",
         "the robot glances at the user, then watches five tokens while the user drags the red ball toward their edge",
         10.0},
-       &MakeGlanceAndDragScenario},
+       &GlanceAndDragScene},
   };
   return kEntries;
 }
@@ -48,11 +46,25 @@ const std::vector<ScenarioInfo>& TabletopScenarios() {
   return kInfos;
 }
 
-std::unique_ptr<TabletopScenario> MakeTabletopScenario(std::string_view name, std::uint64_t seed) {
+std::optional<Scene> BuiltInScene(std::string_view name, std::uint64_t seed) {
   for (const Entry& entry : Entries()) {
-    if (entry.info.name == name) return entry.make(seed);
+    if (entry.info.name != name) continue;
+    Scene scene = entry.lay_out(seed);
+    scene.name = entry.info.name;
+    scene.description = entry.info.description;
+    scene.seconds = entry.info.default_seconds;
+    return scene;
   }
-  return nullptr;
+  return std::nullopt;
+}
+
+std::unique_ptr<TabletopScenario> MakeSceneScenario(const Scene& scene, std::uint64_t seed) {
+  return std::make_unique<TabletopScenario>(scene, seed);
+}
+
+std::unique_ptr<TabletopScenario> MakeTabletopScenario(std::string_view name, std::uint64_t seed) {
+  const std::optional<Scene> scene = BuiltInScene(name, seed);
+  return scene ? MakeSceneScenario(*scene, seed) : nullptr;
 }
 
 }  // namespace simrip
