@@ -16,6 +16,7 @@ enum class PlantShape : std::uint8_t { kBall, kBlock };
 struct TrueColour {
   std::string name;                //!< e.g. "blue"
   std::array<std::uint8_t, 3> rgb{};
+  bool operator==(const TrueColour&) const = default;
 };
 
 //! A passive object as it really is.

@@ -34,4 +34,10 @@ std::unique_ptr<InputSource> MakeInputSource(const std::string& name, std::uint6
   throw std::invalid_argument("unknown scenario " + name);
 }
 
+std::unique_ptr<InputSource> MakeSceneSource(const Scene& scene, std::uint64_t seed, const WorldModel& model,
+                                             const std::filesystem::path& truth_path, RobotCommands* commands) {
+  return std::make_unique<TabletopSource>(MakeSceneScenario(scene, seed), seed, model, truth_path, TabletopOptions{},
+                                          commands);
+}
+
 }  // namespace simrip

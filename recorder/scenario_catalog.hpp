@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "plant/scenarios/scene.hpp"
 #include "recorder/input_source.hpp"
 #include "recorder/robot_commands.hpp"
 
@@ -26,6 +27,12 @@ const CatalogEntry* FindScenario(const std::string& name);
 //! (may be null; scripted scenarios have no robot to command).
 std::unique_ptr<InputSource> MakeInputSource(const std::string& name, std::uint64_t seed,
                                              const WorldModel& model, const std::filesystem::path& truth_path,
+                                             RobotCommands* commands = nullptr);
+
+//! The input source for a tabletop of the user's own, as MakeInputSource's for a tabletop
+//! scenario: the plant runs `scene`, and `seed` drives its sensor noise.
+std::unique_ptr<InputSource> MakeSceneSource(const Scene& scene, std::uint64_t seed, const WorldModel& model,
+                                             const std::filesystem::path& truth_path,
                                              RobotCommands* commands = nullptr);
 
 }  // namespace simrip

@@ -1,10 +1,14 @@
 #include "recorder/scenario_recording.hpp"
 
 #include <chrono>
+#include <cstdio>
+#include <random>
 #include <ctime>
 #include <stdexcept>
 #include <thread>
 
+#include "plant/scenarios/scene_file.hpp"
+#include "plant/scenarios/tabletop_scenarios.hpp"
 #include "plant/truth_log.hpp"
 #include "recorder/scenario_catalog.hpp"
 #include "world/codec.hpp"
@@ -21,11 +25,30 @@ std::string UtcStamp(const char* format) {
   return text;
 }
 
+//! Eight hex digits from the system's entropy: two recordings of one scenario and seed in the
+//! same second still get distinct ids, so a library can serve both.
+std::string RandomSuffix() {
+  char text[9];
+  std::snprintf(text, sizeof text, "%08x", std::random_device()());
+  return text;
+}
+
+//! The tabletop the plan runs, as scene JSON; empty for a scripted scenario.
+std::string SceneJsonOf(const RecordingPlan& plan) {
+  if (plan.scene) return SceneToJson(*plan.scene);
+  const std::optional<Scene> built_in = BuiltInScene(plan.scenario, plan.seed);
+  return built_in ? SceneToJson(*built_in) : std::string();
+}
+
 }  // namespace
 
 EpisodeMeta MetaFor(const RecordingPlan& plan) {
   EpisodeMeta meta;
-  meta.episode_id = plan.scenario + "-s" + std::to_string(plan.seed) + "-" + UtcStamp("%Y%m%dT%H%M%SZ");
+  meta.episode_id = plan.scenario;
+  meta.episode_id.append("-s").append(std::to_string(plan.seed)).append("-").append(UtcStamp("%Y%m%dT%H%M%SZ"));
+  meta.episode_id.append("-").append(RandomSuffix());
+  meta.scene = SceneJsonOf(plan);
+  meta.scene_file = plan.scene_file;
   meta.scenario = plan.scenario;
   meta.seed = plan.seed;
   meta.software_version = SIMRIP_VERSION;
@@ -40,16 +63,18 @@ EpisodeMeta MetaFor(const RecordingPlan& plan) {
 std::expected<Tick, StoreError> RecordScenario(const RecordingPlan& plan, const std::filesystem::path& out,
                                                const std::atomic<bool>& stop,
                                                const std::function<void(Tick)>& on_commit) {
-  const CatalogEntry* entry = FindScenario(plan.scenario);
-  if (entry == nullptr) throw std::invalid_argument("unknown scenario " + plan.scenario);
-  const std::filesystem::path truth = entry->tabletop ? TruthPathFor(out) : std::filesystem::path();
+  const CatalogEntry* entry = plan.scene ? nullptr : FindScenario(plan.scenario);
+  if (!plan.scene && entry == nullptr) throw std::invalid_argument("unknown scenario " + plan.scenario);
+  const bool tabletop = plan.scene || entry->tabletop;
+  const std::filesystem::path truth = tabletop ? TruthPathFor(out) : std::filesystem::path();
   if (!truth.empty() && std::filesystem::exists(truth)) {
     return std::unexpected(StoreError{StoreError::Code::kExists,
                                       truth.string() + ": already exists; refusing to overwrite ground truth, choose a new path"});
   }
   auto writer = EpisodeWriter::Create(out, MetaFor(plan));
   if (!writer) return std::unexpected(writer.error());
-  auto script = MakeInputSource(plan.scenario, plan.seed, plan.model, truth, plan.commands);
+  auto script = plan.scene ? MakeSceneSource(*plan.scene, plan.seed, plan.model, truth, plan.commands)
+                           : MakeInputSource(plan.scenario, plan.seed, plan.model, truth, plan.commands);
   Recorder recorder(plan.model, **writer, plan.options);
   const auto start = std::chrono::steady_clock::now();
   Tick reported = 0;

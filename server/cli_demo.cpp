@@ -1,5 +1,5 @@
 // SimRip — `simrip demo`: the main job. A scenario (by default the simulated tabletop's
-// glance_and_drag, perceived through the head camera) recorded live at real time into
+// glance_and_drag, perceived through the head camera) or a scene file recorded live at real time into
 // an episode file while the server answers queries over it; Ctrl-C stops both cleanly.
 #include <filesystem>
 #include <future>
@@ -24,6 +24,7 @@ struct DemoArgs {
   std::uint16_t port = 8080;
   std::string db;
   std::string scenario = "glance_and_drag";
+  std::string scene;  //!< a scene file, instead of the scenario
   std::uint64_t seed = 1;
   std::optional<double> seconds;
 };
@@ -71,7 +72,8 @@ class RecordingFlag {
 
 int Demo(const DemoArgs& args) {
   InstallStopSignal();
-  auto plan = PlanFor(args.scenario, args.seed, args.seconds, true);
+  auto plan = args.scene.empty() ? PlanFor(args.scenario, args.seed, args.seconds, true)
+                                 : PlanForScene(args.scene, args.seed, args.seconds, true);
   if (!plan) {
     std::cerr << "simrip demo: " << plan.error() << "\n";
     return kExitUsage;
@@ -84,7 +86,7 @@ int Demo(const DemoArgs& args) {
 
   // A tabletop's robot takes clients' commands; it outlives both the recording and the server.
   RobotCommands robot;
-  const bool tabletop = FindScenario(args.scenario)->tabletop;
+  const bool tabletop = plan->scene || FindScenario(args.scenario)->tabletop;
   if (tabletop) plan->commands = &robot;
 
   std::promise<void> first_commit;
@@ -141,7 +143,10 @@ void AddDemoCommand(CLI::App& app, CommandRun& run) {
   auto args = std::make_shared<DemoArgs>();
   command->add_option("--port", args->port, "TCP port; 0 picks a free one")->capture_default_str();
   command->add_option("--db", args->db, "the new episode file; default: a fresh file in the temporary directory");
-  command->add_option("--scenario", args->scenario, "built-in scenario (see `simrip scenarios`)")->capture_default_str();
+  CLI::Option* scenario =
+      command->add_option("--scenario", args->scenario, "built-in scenario (see `simrip scenarios`)")->capture_default_str();
+  command->add_option("--scene", args->scene, "a tabletop of your own instead: a scene file (docs/SCENES.md)")
+      ->excludes(scenario);
   command->add_option("--seed", args->seed, "scenario seed")->check(CLI::NonNegativeNumber)->capture_default_str();
   command->add_option("--seconds", args->seconds, "stop recording after this long (keeps serving); default: never");
   command->callback([&run, args] { run = [args] { return Demo(*args); }; });

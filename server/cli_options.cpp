@@ -2,7 +2,27 @@
 
 #include <cmath>
 
+#include "plant/scenarios/scene_file.hpp"
+
 namespace simrip {
+namespace {
+
+//! Sets the plan's length: `seconds`, else `default_seconds`, or until stopped when
+//! `forever_by_default`.
+std::expected<RecordingPlan, std::string> WithLength(RecordingPlan plan, std::optional<double> seconds,
+                                                     double default_seconds, bool forever_by_default) {
+  if (!seconds && forever_by_default) return plan;  // ticks = 0: until stopped
+  const double length = seconds.value_or(default_seconds);
+  const double dt = plan.model.dt_seconds();
+  if (!std::isfinite(length) || length < dt || length > kMaxEpisodeSeconds) {
+    return std::unexpected("--seconds must be between " + std::to_string(dt) + " (one tick) and " +
+                           std::to_string(static_cast<long>(kMaxEpisodeSeconds)));
+  }
+  plan.ticks = static_cast<Tick>(std::llround(length / dt));
+  return plan;
+}
+
+}  // namespace
 
 std::expected<RecordingPlan, std::string> PlanFor(const std::string& scenario, std::uint64_t seed,
                                                   std::optional<double> seconds, bool forever_by_default) {
@@ -16,15 +36,24 @@ std::expected<RecordingPlan, std::string> PlanFor(const std::string& scenario, s
   RecordingPlan plan;
   plan.scenario = scenario;
   plan.seed = seed;
-  if (!seconds && forever_by_default) return plan;  // ticks = 0: until stopped
-  const double length = seconds.value_or(info->default_seconds);
-  const double dt = plan.model.dt_seconds();
-  if (!std::isfinite(length) || length < dt || length > kMaxEpisodeSeconds) {
-    return std::unexpected("--seconds must be between " + std::to_string(dt) + " (one tick) and " +
-                           std::to_string(static_cast<long>(kMaxEpisodeSeconds)));
+  return WithLength(std::move(plan), seconds, info->default_seconds, forever_by_default);
+}
+
+std::expected<RecordingPlan, std::string> PlanForScene(const std::filesystem::path& path, std::uint64_t seed,
+                                                       std::optional<double> seconds, bool forever_by_default) {
+  std::expected<Scene, SceneError> scene = LoadSceneFile(path);
+  if (!scene) {
+    std::string reason = path.string();
+    reason.append(": ").append(scene.error().message());
+    return std::unexpected(reason);
   }
-  plan.ticks = static_cast<Tick>(std::llround(length / dt));
-  return plan;
+  RecordingPlan plan;
+  plan.scenario = scene->name;
+  plan.seed = seed;
+  plan.scene_file = path.filename().string();
+  const double default_seconds = scene->seconds;
+  plan.scene = std::move(*scene);
+  return WithLength(std::move(plan), seconds, default_seconds, forever_by_default);
 }
 
 std::expected<LiveServer, std::string> LiveServer::Open(const std::filesystem::path& db) {

@@ -26,6 +26,11 @@ inline constexpr double kMaxEpisodeSeconds = 1e7;
 std::expected<RecordingPlan, std::string> PlanFor(const std::string& scenario, std::uint64_t seed,
                                                   std::optional<double> seconds, bool forever_by_default);
 
+//! A plan for the scene file at `path`, as PlanFor (the default length is the scene's own).
+//! Fails with one line naming the file, the field and the reason for a file that does not load.
+std::expected<RecordingPlan, std::string> PlanForScene(const std::filesystem::path& path, std::uint64_t seed,
+                                                       std::optional<double> seconds, bool forever_by_default);
+
 //! "http://ADDR:PORT", with an IPv6 address in brackets.
 std::string ServerUrl(const std::string& address, std::uint16_t port);
 

@@ -14,6 +14,7 @@ namespace {
 
 struct RecordArgs {
   std::string scenario;
+  std::string scene;
   std::string out;
   std::optional<double> seconds;
   std::uint64_t seed = 1;
@@ -21,7 +22,12 @@ struct RecordArgs {
 
 int Record(const RecordArgs& args) {
   InstallStopSignal();
-  const auto plan = PlanFor(args.scenario, args.seed, args.seconds, false);
+  if (args.scenario.empty() == args.scene.empty()) {
+    std::cerr << "simrip record: give either --scenario NAME or --scene FILE\n";
+    return kExitUsage;
+  }
+  const auto plan = args.scene.empty() ? PlanFor(args.scenario, args.seed, args.seconds, false)
+                                       : PlanForScene(args.scene, args.seed, args.seconds, false);
   if (!plan) {
     std::cerr << "simrip record: " << plan.error() << "\n";
     return kExitUsage;
@@ -42,9 +48,12 @@ int Record(const RecordArgs& args) {
 }  // namespace
 
 void AddRecordCommand(CLI::App& app, CommandRun& run) {
-  CLI::App* command = app.add_subcommand("record", "Run a scripted scenario headless, as fast as it can, into FILE");
+  CLI::App* command =
+      app.add_subcommand("record", "Run a scripted scenario or a scene file headless, as fast as it can, into FILE");
   auto args = std::make_shared<RecordArgs>();
-  command->add_option("--scenario", args->scenario, "built-in scenario (see `simrip scenarios`)")->required();
+  CLI::Option* scenario = command->add_option("--scenario", args->scenario, "built-in scenario (see `simrip scenarios`)");
+  command->add_option("--scene", args->scene, "a tabletop of your own: a scene file (docs/SCENES.md)")
+      ->excludes(scenario);
   command->add_option("--out", args->out, "the new episode file (must not exist)")->required();
   command->add_option("--seconds", args->seconds, "episode length; default: the scenario's own");
   command->add_option("--seed", args->seed, "scenario seed: the same seed gives the same episode")

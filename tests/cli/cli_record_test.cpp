@@ -189,5 +189,69 @@ TEST(CliRecordTest, TheSameSeedGivesTheSameEpisodeAndAnotherSeedAnother) {
   EXPECT_NE(a.keyframes.back(), c.keyframes.back());
 }
 
+// --- record --scene ------------------------------------------------------------------------
+
+constexpr const char* kTwoTokens = R"({
+  "name": "two_tokens",
+  "seconds": 1,
+  "objects": [
+    {"name": "red ball", "shape": "ball", "size": 0.06, "color": "red", "mass": 0.05, "position": [0.0, 0.1]},
+    {"name": "blue block", "shape": "block", "size": 0.05, "color": [40, 60, 220], "mass": 0.2, "position": [-0.1, -0.1]}
+  ]
+})";
+
+TEST(CliRecordSceneTest, ASceneFileIsRecordedAndTheEpisodeCarriesItsScene) {
+  TempFolder folder("cli-scene");
+  const std::filesystem::path scene = folder.path() / "tokens.json";
+  WriteFile(scene, kTwoTokens);
+  const std::filesystem::path out = folder.path() / "tokens.db";
+  const ChildExit done = testing::Run(Simrip({"record", "--scene", scene.string(), "--out", out.string()}));
+  ASSERT_EQ(done.code, 0) << done.err;
+  EXPECT_NE(done.out.find("100 ticks"), std::string::npos) << "the scene's own length, 1 s: " << done.out;
+  const auto reader = OpenReader(out);
+  EXPECT_EQ(reader->meta().scenario, "two_tokens");
+  EXPECT_EQ(reader->meta().scene_file, "tokens.json");
+  const json stored = json::parse(reader->meta().scene);
+  ASSERT_EQ(stored["objects"].size(), 2u);
+  EXPECT_EQ(stored["objects"][1]["mass"], 0.2);
+  EXPECT_TRUE(std::filesystem::exists(folder.path() / "tokens.truth.db")) << "a tabletop keeps its truth beside";
+  // The stored scene is itself a scene file: recording it again gives the same tabletop.
+  WriteFile(folder.path() / "again.json", reader->meta().scene);
+  const ChildExit again = testing::Run(
+      Simrip({"record", "--scene", (folder.path() / "again.json").string(), "--out", (folder.path() / "again.db").string()}));
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_EQ(OpenReader(folder.path() / "again.db")->meta().scene, reader->meta().scene);
+}
+
+TEST(CliRecordSceneTest, ABadSceneFileIsBadUsageNamingTheFieldAndNothingIsWritten) {
+  TempFolder folder("cli-scene-bad");
+  const std::filesystem::path scene = folder.path() / "pink.json";
+  std::string text = kTwoTokens;
+  text.replace(text.find("\"red\""), 5, "\"pink\"");
+  WriteFile(scene, text);
+  const std::filesystem::path out = folder.path() / "pink.db";
+  const ChildExit done = testing::Run(Simrip({"record", "--scene", scene.string(), "--out", out.string()}));
+  EXPECT_EQ(done.code, 2);
+  ExpectOneLineNaming(done.err, "objects[0].color");
+  EXPECT_NE(done.err.find("pink.json"), std::string::npos) << done.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  const ChildExit demo = testing::Run(Simrip({"demo", "--port", "0", "--scene", scene.string()}));
+  EXPECT_EQ(demo.code, 2);
+  ExpectOneLineNaming(demo.err, "objects[0].color");
+}
+
+TEST(CliRecordSceneTest, SceneAndScenarioTogetherOrNeitherAreBadUsage) {
+  TempFolder folder("cli-scene-usage");
+  WriteFile(folder.path() / "s.json", kTwoTokens);
+  const std::filesystem::path out = folder.path() / "s.db";
+  const ChildExit both = testing::Run(Simrip(
+      {"record", "--scene", (folder.path() / "s.json").string(), "--scenario", "bounce", "--out", out.string()}));
+  EXPECT_EQ(both.code, 2) << both.err;
+  const ChildExit neither = testing::Run(Simrip({"record", "--out", out.string()}));
+  EXPECT_EQ(neither.code, 2) << neither.err;
+  EXPECT_NE(neither.err.find("--scene"), std::string::npos) << neither.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
 }  // namespace
 }  // namespace simrip

@@ -116,7 +116,8 @@ TEST_F(CliServeTest, AnswersHealthAndObjectsAsTheHandlerDoesOverTheSameFile) {
   EXPECT_EQ(JsonOf(health), (json{{"status", "ok"},
                                   {"episode", reader->meta().episode_id},
                                   {"t_latest", 2.0},
-                                  {"recording", false}}));
+                                  {"recording", false},
+                                  {"episodes", 1}}));
 
   const testing::HttpReply object = Get("/v1/objects/o3?t=1.55");
   ASSERT_EQ(object.status, 200) << object.body;
@@ -167,6 +168,61 @@ TEST_F(CliServeTest, ASecondServerOnTheSamePortFailsWithOneLine) {
   EXPECT_EQ(std::count(done.err.begin(), done.err.end(), '\n'), 1) << done.err;
   EXPECT_EQ(Get("/v1/health").status, 200) << "the first server must be unaffected";
   ExpectCleanStop();
+}
+
+// --- serve: a folder of episodes ----------------------------------------------------------
+
+TEST(CliServeLibraryTest, AFolderOfEpisodesIsServedEachAnsweringForItselfAndUnknownIdsAre404) {
+  TempFolder folder("cli-library");
+  ASSERT_NO_FATAL_FAILURE(RecordInProcess(folder.path() / "short.db", "bounce", 100));
+  ASSERT_NO_FATAL_FAILURE(RecordInProcess(folder.path() / "long.db", "reference", 300));
+  WriteFile(folder.path() / "notes.txt", "a note kept beside the episodes, not an episode\n");
+  const std::string short_id = OpenReader(folder.path() / "short.db")->meta().episode_id;
+  const std::string long_id = OpenReader(folder.path() / "long.db")->meta().episode_id;
+
+  ChildProcess server(Simrip({"serve", folder.path().string(), "--port", "0"}));
+  const std::optional<std::string> line = server.ReadLine(kStartTimeout);
+  ASSERT_TRUE(line.has_value()) << server.Wait(kExitTimeout).err;
+  const std::optional<std::uint16_t> port = ListeningPort(*line);
+  ASSERT_TRUE(port.has_value()) << *line;
+  const auto get = [&](const std::string& target) {
+    const auto reply = testing::HttpGet(*port, target);
+    if (!reply) ADD_FAILURE() << target << ": " << reply.error();
+    return reply.value_or(testing::HttpReply{});
+  };
+
+  const json listed = JsonOf(get("/v1/episodes"));
+  ASSERT_EQ(listed["episodes"].size(), 2u) << listed.dump();
+  for (const json& episode : listed["episodes"]) {
+    const bool is_short = episode["id"] == short_id;
+    EXPECT_TRUE(is_short || episode["id"] == long_id) << episode.dump();
+    EXPECT_EQ(episode["t_latest"], is_short ? 1.0 : 3.0);
+    EXPECT_EQ(episode["scenario"], is_short ? "bounce" : "reference");
+    EXPECT_EQ(episode["size_bytes"], std::filesystem::file_size(folder.path() / (is_short ? "short.db" : "long.db")));
+    EXPECT_EQ(episode["object_count"], OpenReader(folder.path() / (is_short ? "short.db" : "long.db"))->Objects().size());
+  }
+  // Each episode answers from its own history: t=2 is past the short one's end.
+  EXPECT_EQ(get("/v1/objects?t=2&episode=" + short_id).status, 416);
+  EXPECT_EQ(get("/v1/objects?t=2&episode=" + long_id).status, 200);
+  EXPECT_EQ(JsonOf(get("/v1/health?episode=" + short_id))["episode"], short_id);
+  const testing::HttpReply unknown = get("/v1/world?t=0&episode=no-such-episode");
+  EXPECT_EQ(unknown.status, 404);
+  EXPECT_EQ(JsonOf(unknown)["error"]["code"], "unknown_episode");
+
+  server.Signal(SIGINT);
+  const ChildExit done = server.Wait(kExitTimeout);
+  EXPECT_EQ(done.code, 0) << done.err;
+  // The file that is not an episode was skipped, and said so.
+  EXPECT_NE(done.err.find("notes.txt"), std::string::npos) << done.err;
+}
+
+TEST(CliServeLibraryTest, NoPathIsBadUsageAndAFolderWithoutEpisodesFails) {
+  const ChildExit bare = testing::Run(Simrip({"serve", "--port", "0"}));
+  EXPECT_EQ(bare.code, 2) << bare.err;
+  TempFolder empty("cli-library-empty");
+  const ChildExit done = testing::Run(Simrip({"serve", empty.path().string(), "--port", "0"}));
+  EXPECT_EQ(done.code, 1);
+  ExpectOneLineNaming(done.err, empty.path().string());
 }
 
 }  // namespace
