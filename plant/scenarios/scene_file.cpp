@@ -7,6 +7,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <numbers>
 #include <fstream>
 #include <initializer_list>
 #include <set>
@@ -36,6 +37,8 @@ constexpr double kMaxSize = 0.2;
 constexpr double kMaxMass = 5.0;
 constexpr double kMaxLaunchSpeed = 5.0;
 constexpr double kMaxHandSpeed = 2.0;
+constexpr double kMinHandMove = 0.01;     //!< m a push or drag must move its object
+constexpr double kMaxSlantDegrees = 5.0;  //!< how far off an axis a push or drag may run
 constexpr double kMaxActionSeconds = 1000.0;
 constexpr double kPointBoxHalf = 1.5;  //!< |x|, |y| of a point to look at or hover over
 constexpr double kPointBoxTop = 1.5;   //!< its z runs from the table top to this
@@ -658,6 +661,27 @@ void CheckTarget(const Eigen::Vector3d& to, const std::string& path) {
   }
 }
 
+//! The hand moves an object reliably only straight along x or y: on a slanted line the contact's
+//! friction, acting along x and y apart, lets the object slip out sideways (0.14-0.18 m off
+//! at 45°). So a push or a drag must run within kMaxSlantDegrees of an axis.
+void CheckAlongAnAxis(const Scene& scene, const SceneAction& action, const std::string& path) {
+  const SceneObject& object = *std::ranges::find(scene.objects, action.object, &SceneObject::name);
+  const Eigen::Vector2d move = action.point.head<2>() - object.position;
+  const std::string from = Cat({" from the object at [", Num(object.position.x()), ", ", Num(object.position.y()), "]"});
+  if (move.norm() < kMinHandMove) {
+    Fail(path, Cat({"is within ", Num(kMinHandMove), " m of where it starts", from, "; give a point further along x or y"}));
+  }
+  const double slant = std::atan2(move.cwiseAbs().minCoeff(), move.cwiseAbs().maxCoeff()) * 180.0 / std::numbers::pi;
+  if (slant > kMaxSlantDegrees) {
+    const bool along_x = std::abs(move.x()) >= std::abs(move.y());
+    const Eigen::Vector2d straight = along_x ? Eigen::Vector2d(action.point.x(), object.position.y())
+                                             : Eigen::Vector2d(object.position.x(), action.point.y());
+    Fail(path, Cat({"runs ", Num(std::round(slant)), "° off the table's axes", from,
+                    "; the hand moves objects reliably only along x or y (within ", Num(kMaxSlantDegrees),
+                    "°), so give e.g. [", Num(straight.x()), ", ", Num(straight.y()), "]"}));
+  }
+}
+
 void CheckHandSpeed(double speed, const std::string& path) {
   CheckFinite(speed, path);
   if (speed <= 0.0 || speed > kMaxHandSpeed) {
@@ -677,6 +701,7 @@ void CheckActionFields(const Scene& scene, const SceneAction& action, const std:
       CheckObjectNamed(scene, action.object, Field(path, "object"));
       CheckTarget(action.point, Field(path, "to"));
       CheckHandSpeed(action.speed, Field(path, "speed"));
+      CheckAlongAnAxis(scene, action, Field(path, "to"));
       return;
     case Kind::kHover:
       CheckPointInBox(action.point, Field(path, "point"));

@@ -164,7 +164,7 @@ TEST(SceneFileTest, ParsesEveryFieldOfAFullScene) {
     "script": {
       "user": [
         {"action": "wait", "seconds": 1.5},
-        {"action": "push", "object": "rolling", "to": [0.1, 0.35], "at": 2},
+        {"action": "push", "object": "rolling", "to": [0.05, 0.3], "at": 2},
         {"action": "drag", "object": "heavy blue", "to": [0.2, 0.12], "speed": 0.1, "at": 4},
         {"action": "hover", "point": [0, 0.3, 0.2], "seconds": 2, "at": 9},
         {"action": "move_seat", "seat": -0.4, "seconds": 3, "at": 12}
@@ -212,7 +212,7 @@ TEST(SceneFileTest, ParsesEveryFieldOfAFullScene) {
   EXPECT_EQ(a[0].at, 0.0);
   EXPECT_EQ(a[1].kind, Kind::kPush);
   EXPECT_EQ(a[1].object, "rolling");
-  EXPECT_EQ(a[1].point, Eigen::Vector3d(0.1, 0.35, 0.0));
+  EXPECT_EQ(a[1].point, Eigen::Vector3d(0.05, 0.3, 0.0));
   EXPECT_EQ(a[1].speed, 0.35);
   EXPECT_EQ(a[1].at, 2.0);
   EXPECT_EQ(a[2].kind, Kind::kDrag);
@@ -620,6 +620,12 @@ const std::vector<BadFile>& BadFiles() {
        "script.user[0].seat", "seat -0.65 m is past the end of the far side"},
       {"move_seat_zero_seconds", WithScript(R"("user": [{"action": "move_seat", "seat": 0.2, "seconds": 0}])"),
        "script.user[0].seconds", "give more than 0"},
+      {"push_slanted", WithScript(R"("user": [{"action": "push", "object": "b", "to": [0.05, 0.3]}])"),
+       "script.user[0].to", "runs 27° off the table's axes from the object at [-0.15, 0.2]; the hand moves objects reliably only along x or y (within 5°), so give e.g. [0.05, 0.2]"},
+      {"drag_slanted", WithScript(R"("user": [{"action": "drag", "object": "a", "to": [0.05, -0.2]}])"),
+       "script.user[0].to", "so give e.g. [0, -0.2]"},
+      {"drag_nowhere", WithScript(R"("user": [{"action": "drag", "object": "a", "to": [0.005, 0]}])"),
+       "script.user[0].to", "is within 0.01 m of where it starts"},
       {"push_speed_zero", WithScript(R"("user": [{"action": "push", "object": "a", "to": [0, 0], "speed": 0}])"),
        "script.user[0].speed", "0 m/s is not a usable hand speed"},
       {"drag_speed_too_fast", WithScript(R"("user": [{"action": "drag", "object": "a", "to": [0, 0], "speed": 2.5}])"),
