@@ -667,16 +667,17 @@ void CheckTarget(const Eigen::Vector3d& to, const std::string& path) {
 void CheckAlongAnAxis(const Scene& scene, const SceneAction& action, const std::string& path) {
   const SceneObject& object = *std::ranges::find(scene.objects, action.object, &SceneObject::name);
   const Eigen::Vector2d move = action.point.head<2>() - object.position;
-  const std::string from = Cat({" from the object at [", Num(object.position.x()), ", ", Num(object.position.y()), "]"});
+  const std::string start = Cat({"[", Num(object.position.x()), ", ", Num(object.position.y()), "]"});
   if (move.norm() < kMinHandMove) {
-    Fail(path, Cat({"is within ", Num(kMinHandMove), " m of where it starts", from, "; give a point further along x or y"}));
+    Fail(path, Cat({"is within ", Num(kMinHandMove), " m of the object, which starts at ", start,
+                    "; give a point further along x or y"}));
   }
   const double slant = std::atan2(move.cwiseAbs().minCoeff(), move.cwiseAbs().maxCoeff()) * 180.0 / std::numbers::pi;
   if (slant > kMaxSlantDegrees) {
     const bool along_x = std::abs(move.x()) >= std::abs(move.y());
     const Eigen::Vector2d straight = along_x ? Eigen::Vector2d(action.point.x(), object.position.y())
                                              : Eigen::Vector2d(object.position.x(), action.point.y());
-    Fail(path, Cat({"runs ", Num(std::round(slant)), "° off the table's axes", from,
+    Fail(path, Cat({"runs ", Num(std::round(slant)), "° off the table's axes from the object at ", start,
                     "; the hand moves objects reliably only along x or y (within ", Num(kMaxSlantDegrees),
                     "°), so give e.g. [", Num(straight.x()), ", ", Num(straight.y()), "]"}));
   }

@@ -625,7 +625,7 @@ const std::vector<BadFile>& BadFiles() {
       {"drag_slanted", WithScript(R"("user": [{"action": "drag", "object": "a", "to": [0.05, -0.2]}])"),
        "script.user[0].to", "so give e.g. [0, -0.2]"},
       {"drag_nowhere", WithScript(R"("user": [{"action": "drag", "object": "a", "to": [0.005, 0]}])"),
-       "script.user[0].to", "is within 0.01 m of where it starts"},
+       "script.user[0].to", "is within 0.01 m of the object, which starts at [0, 0]"},
       {"push_speed_zero", WithScript(R"("user": [{"action": "push", "object": "a", "to": [0, 0], "speed": 0}])"),
        "script.user[0].speed", "0 m/s is not a usable hand speed"},
       {"drag_speed_too_fast", WithScript(R"("user": [{"action": "drag", "object": "a", "to": [0, 0], "speed": 2.5}])"),
