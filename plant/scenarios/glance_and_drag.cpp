@@ -6,7 +6,6 @@
 #include "plant/scenarios/layout.hpp"
 #include "plant/scenarios/scenario_factories.hpp"
 #include "plant/scenarios/scene_actions.hpp"
-#include "plant/scenarios/tabletop_scenarios.hpp"
 
 namespace simrip {
 
@@ -27,10 +26,6 @@ Scene GlanceAndDragScene(std::uint64_t) {
       LookAt({0.05, 0.0, 0.0}),
   };
   return scene;
-}
-
-std::unique_ptr<TabletopScenario> MakeGlanceAndDragScenario(std::uint64_t seed) {
-  return MakeTabletopScenario("glance_and_drag", seed);
 }
 
 }  // namespace simrip

@@ -4,10 +4,8 @@
 #pragma once
 
 #include <cstdint>
-#include <memory>
 
 #include "plant/scenarios/scene.hpp"
-#include "plant/scenarios/tabletop_scenario.hpp"
 
 namespace simrip {
 
@@ -19,8 +17,5 @@ Scene WeighScene(std::uint64_t seed);
 Scene CrowdScene(std::uint64_t seed);
 Scene UserMovesScene(std::uint64_t seed);
 Scene GlanceAndDragScene(std::uint64_t seed);
-
-//! MakeTabletopScenario("glance_and_drag", seed), under the name tests/query call it by.
-std::unique_ptr<TabletopScenario> MakeGlanceAndDragScenario(std::uint64_t seed);
 
 }  // namespace simrip

@@ -1,6 +1,9 @@
 // SimRip tests — `simrip` usage, `scenarios` and `record`, from outside: exit statuses, messages, the files written.
 #include "tests/cli/cli_support.hpp"
 
+#include "plant/scenarios/scene_file.hpp"
+#include "plant/scenarios/tabletop_scenarios.hpp"
+
 namespace simrip {
 namespace {
 
@@ -251,6 +254,32 @@ TEST(CliRecordSceneTest, SceneAndScenarioTogetherOrNeitherAreBadUsage) {
   EXPECT_EQ(neither.code, 2) << neither.err;
   EXPECT_NE(neither.err.find("--scene"), std::string::npos) << neither.err;
   EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(CliRecordSceneTest, ABuiltInScenePrintedAndRecordedFromTheFileGivesTheBuiltInsEpisode) {
+  TempFolder folder("cli-scene-builtin");
+  const ChildExit printed = testing::Run(Simrip({"scenarios", "--scene", "drag", "--seed", "4"}));
+  ASSERT_EQ(printed.code, 0) << printed.err;
+  EXPECT_EQ(printed.out, SceneToJson(*BuiltInScene("drag", 4)) + "\n");
+  WriteFile(folder.path() / "drag4.json", printed.out);
+  const std::filesystem::path from_file = folder.path() / "from_file.db";
+  const std::filesystem::path built_in = folder.path() / "built_in.db";
+  ASSERT_EQ(testing::Run(Simrip({"record", "--scene", (folder.path() / "drag4.json").string(), "--seed", "4",
+                                 "--seconds", "1", "--out", from_file.string()}))
+                .code,
+            0);
+  ASSERT_EQ(testing::Run(Simrip({"record", "--scenario", "drag", "--seed", "4", "--seconds", "1", "--out",
+                                 built_in.string()}))
+                .code,
+            0);
+  // One way to describe a tabletop: the file runs exactly the built-in's episode.
+  EXPECT_TRUE(ContentOf(from_file, 100) == ContentOf(built_in, 100));
+  EXPECT_EQ(OpenReader(from_file)->meta().scene, OpenReader(built_in)->meta().scene);
+  EXPECT_EQ(OpenReader(built_in)->meta().scene_file, "");
+
+  const ChildExit scripted = testing::Run(Simrip({"scenarios", "--scene", "bounce"}));
+  EXPECT_EQ(scripted.code, 2);
+  ExpectOneLineNaming(scripted.err, "glance_and_drag");
 }
 
 }  // namespace

@@ -14,7 +14,7 @@
 
 #include <gtest/gtest.h>
 
-#include "plant/scenarios/scenario_factories.hpp"
+#include "plant/scenarios/tabletop_scenarios.hpp"
 #include "query/episode_queries.hpp"
 #include "query/relations.hpp"
 #include "recorder/tabletop_source.hpp"
@@ -37,7 +37,7 @@ struct Recorded {
 
 Recorded Record(const std::filesystem::path& path, std::uint64_t seed, Tick ticks) {
   const WorldModel model;
-  TabletopSource source(MakeGlanceAndDragScenario(seed), seed, model, {},
+  TabletopSource source(MakeTabletopScenario("glance_and_drag", seed), seed, model, {},
                         TabletopOptions{.perception = {}, .plant_runs_ahead = false});
   Recorded recorded;
   testing::RecordWithLiveStates(
