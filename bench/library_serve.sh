@@ -32,11 +32,14 @@ url=$(grep -o 'http://[0-9.:]*' "$log")
 echo "start to listening: $(awk "BEGIN {printf \"%.3f\", $ready - $start}") s"
 grep -E 'VmRSS|VmHWM' "/proc/$server/status" | tr -s ' \t' ' ' | sed 's/^/  at listening: /'
 
-listing=$(curl -s -w '\n%{time_total}' "$url/v1/episodes")
-echo "/v1/episodes: $(echo "$listing" | head -1 | grep -o '"id"' | wc -l) listed in $(echo "$listing" | tail -1) s"
-ids=$(echo "$listing" | head -1 | grep -o '"id":"[^"]*"' | cut -d'"' -f4 | head -100)
-first=$(date +%s.%N)
-for id in $ids; do curl -s -o /dev/null "$url/v1/world?t=latest&episode=$id"; done
-done_at=$(date +%s.%N)
-echo "first query of 100 episodes (each opened lazily): $(awk "BEGIN {printf \"%.2f\", ($done_at - $first) * 10}") ms each"
+body=$(curl -s "$url/v1/episodes")
+listed_in=$(curl -s -o /dev/null -w '%{time_total}' "$url/v1/episodes")
+echo "/v1/episodes: $(grep -o '"id"' <<<"$body" | wc -l) listed in $listed_in s"
+# One curl for 100 episodes, so the times are the server's, not a process start each.
+urls=()
+for id in $(grep -o '"id":"[^"]*"' <<<"$body" | cut -d'"' -f4 | awk 'NR <= 100'); do
+  urls+=("$url/v1/world?t=latest&episode=$id" -o /dev/null)
+done
+times=$(curl -s -w '%{time_total}\n' "${urls[@]}")
+echo "first query of each of 100 episodes (opened lazily): $(awk '{sum += $1} END {printf "%.2f", 1000 * sum / NR}' <<<"$times") ms mean, $(sort -n <<<"$times" | awk '{a[NR] = $1} END {printf "%.2f", 1000 * a[int(NR / 2) + 1]}') ms median"
 grep -E 'VmRSS|VmHWM' "/proc/$server/status" | tr -s ' \t' ' ' | sed 's/^/  after 100 episodes: /'
