@@ -11,6 +11,7 @@
 
 #include "plant/scenarios/scene_actions.hpp"
 #include "plant/scenarios/scene_file.hpp"
+#include "tests/plant/sensor_bytes.hpp"
 
 namespace simrip {
 namespace {
@@ -111,19 +112,10 @@ void ExpectSameScene(const Scene& a, const Scene& b, const std::string& what) {
   EXPECT_EQ(a.actions, b.actions) << what;
 }
 
-//! The raw bytes of the sensors after the latest step, field by field (no padding).
+//! The raw bytes of the sensors after the latest step.
 std::vector<unsigned char> SensorBytes(const TabletopScenario& s) {
   std::vector<unsigned char> bytes;
-  const auto append = [&bytes](const void* data, std::size_t size) {
-    const auto* b = static_cast<const unsigned char*>(data);
-    bytes.insert(bytes.end(), b, b + size);
-  };
-  const Proprioception& p = s.sensors();
-  append(&p.tick, sizeof p.tick);
-  append(p.joint_angles.data(), sizeof(double) * kArmJoints);
-  append(p.joint_torques.data(), sizeof(double) * kArmJoints);
-  append(&p.gripper_opening, sizeof p.gripper_opening);
-  append(&p.gripper_pressure, sizeof p.gripper_pressure);
+  testing::AppendSensorBytes(s, bytes);
   return bytes;
 }
 

@@ -6,6 +6,8 @@
 #include <cstring>
 #include <set>
 
+#include "tests/plant/sensor_bytes.hpp"
+
 namespace simrip {
 namespace {
 
@@ -15,17 +17,7 @@ std::vector<unsigned char> SensorBytes(std::string_view name, std::uint64_t seed
   std::vector<unsigned char> bytes;
   for (int i = 0; i < steps; ++i) {
     scenario->Step();
-    const Proprioception& p = scenario->sensors();
-    // Field by field: the struct's padding bytes are not part of the stream.
-    const auto append = [&bytes](const void* data, std::size_t size) {
-      const auto* b = static_cast<const unsigned char*>(data);
-      bytes.insert(bytes.end(), b, b + size);
-    };
-    append(&p.tick, sizeof p.tick);
-    append(p.joint_angles.data(), sizeof(double) * kArmJoints);
-    append(p.joint_torques.data(), sizeof(double) * kArmJoints);
-    append(&p.gripper_opening, sizeof p.gripper_opening);
-    append(&p.gripper_pressure, sizeof p.gripper_pressure);
+    testing::AppendSensorBytes(*scenario, bytes);
   }
   return bytes;
 }
