@@ -63,6 +63,7 @@ add_subdirectory(control)
 add_subdirectory(schema)
 add_subdirectory(query)
 add_subdirectory(recorder)
+add_subdirectory(web)
 add_subdirectory(server)
 
 enable_testing()

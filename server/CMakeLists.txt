@@ -30,7 +30,8 @@ add_library(simrip_server
 )
 target_include_directories(simrip_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(simrip_server
-  PUBLIC simrip_query nlohmann_json::nlohmann_json Boost::headers spdlog::spdlog Threads::Threads)
+  PUBLIC simrip_query nlohmann_json::nlohmann_json Boost::headers spdlog::spdlog Threads::Threads
+  PRIVATE simrip_web)
 
 # The `simrip` executable: the command line of API.md over the libraries above.
 add_executable(simrip

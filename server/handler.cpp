@@ -24,6 +24,7 @@
 #include "server/openapi.hpp"
 #include "server/query_string.hpp"
 #include "server/router.hpp"
+#include "web/web_assets.hpp"
 
 namespace simrip {
 namespace {
@@ -210,6 +211,21 @@ Response Track(const QueryService& service, const QueryParams& params, const std
                 });
 }
 
+//! GET / and GET /web/{file}: the viewer page and its files, as compiled in from web/.
+Response ViewerFile(std::string_view name) {
+  const std::optional<WebAsset> asset = FindWebAsset(name);
+  if (!asset) {
+    return ErrorResponse(404, "not_found",
+                         "the viewer has no file '" + std::string(name.substr(0, 80)) + "'; the page is at /");
+  }
+  Response response;
+  response.content_type = std::string(asset->content_type);
+  response.body = std::string(asset->body);
+  // Fixed for the life of the binary, as the API document.
+  response.headers.emplace_back("Cache-Control", "max-age=300");
+  return response;
+}
+
 Response OpenApi() {
   Response response;
   response.content_type = "application/json";
@@ -258,9 +274,11 @@ Response Dispatch(const Request& request, const EpisodeCatalog& catalog, const H
     }
     return answer();
   };
-  // The two answers about the server as a whole; every other endpoint is about one episode.
+  // The answers about the server as a whole; every other endpoint is about one episode.
   if (route->endpoint == Endpoint::kEpisodes) return checked([&] { return Episodes(catalog); });
   if (route->endpoint == Endpoint::kOpenApi) return checked([] { return OpenApi(); });
+  if (route->endpoint == Endpoint::kViewerPage) return checked([] { return ViewerFile("index.html"); });
+  if (route->endpoint == Endpoint::kViewerFile) return checked([&] { return ViewerFile(route->segment); });
   const QueryResult<std::shared_ptr<const QueryService>> episode = EpisodeOf(*params, catalog);
   if (!episode) return ErrorResponse(episode.error());
   const QueryService& service = **episode;
@@ -268,8 +286,8 @@ Response Dispatch(const Request& request, const EpisodeCatalog& catalog, const H
     case Endpoint::kHealth: return checked([&] { return Health(service, catalog, options); });
     case Endpoint::kWorld: return checked([&] { return World(service, *params, false); });
     case Endpoint::kObjects: return checked([&] { return World(service, *params, true); });
-    case Endpoint::kObject: return checked([&] { return Object(service, *params, route->object_id); });
-    case Endpoint::kTrack: return checked([&] { return Track(service, *params, route->object_id); });
+    case Endpoint::kObject: return checked([&] { return Object(service, *params, route->segment); });
+    case Endpoint::kTrack: return checked([&] { return Track(service, *params, route->segment); });
     case Endpoint::kWorldTrack: return WorldTrackEndpoint(service, *params);
     case Endpoint::kEvents: return EventsEndpoint(service, *params);
     case Endpoint::kRelations: return RelationsEndpoint(service, *params);
@@ -284,6 +302,8 @@ Response Dispatch(const Request& request, const EpisodeCatalog& catalog, const H
     }
     case Endpoint::kEpisodes:
     case Endpoint::kOpenApi:
+    case Endpoint::kViewerPage:
+    case Endpoint::kViewerFile:
     case Endpoint::kFrames: break;  // answered above
   }
   return ErrorResponse(500, "internal", "unrouted endpoint; report this as a server bug");

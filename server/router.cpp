@@ -11,11 +11,11 @@ namespace {
 
 struct Route {
   Endpoint endpoint;
-  std::vector<std::string_view> segments;  //!< "{id}" captures one segment
+  std::vector<std::string_view> segments;  //!< "{id}" or "{file}" captures one segment
 };
 
-const std::array<Route, 15>& Routes() {
-  static const std::array<Route, 15> routes = {{
+const std::array<Route, 17>& Routes() {
+  static const std::array<Route, 17> routes = {{
       {Endpoint::kHealth, {"v1", "health"}},
       {Endpoint::kEpisodes, {"v1", "episodes"}},
       {Endpoint::kWorld, {"v1", "world"}},
@@ -31,6 +31,8 @@ const std::array<Route, 15>& Routes() {
       {Endpoint::kLive, {"v1", "live"}},
       {Endpoint::kOpenApi, {"v1", "openapi.json"}},
       {Endpoint::kFrames, {"v1", "frames"}},
+      {Endpoint::kViewerPage, {""}},
+      {Endpoint::kViewerFile, {"web", "{file}"}},
   }};
   return routes;
 }
@@ -60,8 +62,8 @@ std::optional<RouteMatch> MatchRoute(std::string_view path) {
     RouteMatch match{route.endpoint, {}};
     bool matched = true;
     for (std::size_t i = 0; i < segments.size() && matched; ++i) {
-      if (route.segments[i] == "{id}") {
-        match.object_id = segments[i];
+      if (route.segments[i].starts_with('{')) {
+        match.segment = segments[i];
       } else {
         matched = route.segments[i] == segments[i];
       }

@@ -8,12 +8,15 @@
 namespace simrip {
 
 //! The endpoints of API.md that this server implements.
-enum class Endpoint { kHealth, kEpisodes, kWorld, kObjects, kObject, kTrack, kWorldTrack, kEvents, kRelations, kRender, kSimulate, kCommands, kLive, kOpenApi, kFrames };
+enum class Endpoint { kHealth, kEpisodes, kWorld, kObjects, kObject, kTrack, kWorldTrack, kEvents, kRelations, kRender, kSimulate, kCommands, kLive, kOpenApi, kFrames,
+  kViewerPage,   //!< GET /: the viewer page (web/index.html)
+  kViewerFile,   //!< GET /web/{file}: the page's scripts and styles
+};
 
 //! The endpoint a path names, with its captured segment.
 struct RouteMatch {
   Endpoint endpoint;  //!< which handler answers
-  std::string object_id;  //!< the decoded {id} segment for kObject and kTrack, unvalidated
+  std::string segment;  //!< the decoded {id} of kObject and kTrack, or {file} of kViewerFile; unvalidated
 };
 
 //! Matches a path (no query string) segment by segment after percent-decoding each, so

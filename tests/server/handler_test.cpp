@@ -1,5 +1,6 @@
 // SimRip — tests of the pure request handler: every route, error mapping and malformed input.
 #include "server/handler.hpp"
+#include "web/web_assets.hpp"
 
 #include <gtest/gtest.h>
 
@@ -174,6 +175,34 @@ TEST_F(HandlerTest, PercentEncodedPathSegmentsAreDecoded) {
   const Response response = Get(service, "/v1/objects/%6F1?t=1");
   ASSERT_EQ(response.status, 200) << response.body;
   EXPECT_EQ(Body(response)["id"], "o1");
+}
+
+// --- the viewer page ----------------------------------------------------------------------
+
+TEST_F(HandlerTest, TheViewerPageAndEachOfItsFilesAreServedWithTheirTypes) {
+  const Response page = Get(service, "/");
+  ASSERT_EQ(page.status, 200);
+  EXPECT_EQ(page.content_type, "text/html; charset=utf-8");
+  EXPECT_NE(page.body.find("<html"), std::string::npos);
+  ASSERT_GE(WebAssets().size(), 3u);
+  for (const WebAsset& asset : WebAssets()) {
+    const Response file = Get(service, "/web/" + std::string(asset.name));
+    EXPECT_EQ(file.status, 200) << asset.name;
+    EXPECT_EQ(file.body, asset.body) << asset.name;
+    EXPECT_EQ(file.content_type, asset.content_type) << asset.name;
+  }
+  EXPECT_EQ(Get(service, "/web/viewer.js").content_type, "text/javascript; charset=utf-8");
+  EXPECT_EQ(Get(service, "/web/viewer.css").content_type, "text/css; charset=utf-8");
+  EXPECT_TRUE(service.QueryCalls().empty()) << "the page's files ask nothing of the episode";
+}
+
+TEST_F(HandlerTest, AnUnknownViewerFileIs404AndThePageTakesNoParametersOrPosts) {
+  const Response missing = Get(service, "/web/nope.js");
+  EXPECT_EQ(missing.status, 404);
+  EXPECT_EQ(Body(missing)["error"]["code"], "not_found");
+  EXPECT_EQ(Get(service, "/web/..%2Fopenapi.json").status, 404);
+  EXPECT_EQ(Get(service, "/?x=1").status, 400);
+  EXPECT_EQ(Handle({"POST", "/", ""}, service).status, 405);
 }
 
 // --- episodes -----------------------------------------------------------------------------
@@ -453,7 +482,7 @@ TEST_F(HandlerTest, SampleCountOnlyCountsRecordedHistory) {
 // --- paths and methods --------------------------------------------------------------------
 
 TEST_F(HandlerTest, UnknownPathsAreNotFound) {
-  for (const char* target : {"/", "/v1", "/v1/", "/v1/health/", "/v2/health", "/health",
+  for (const char* target : {"//", "/web", "/v1", "/v1/", "/v1/health/", "/v2/health", "/health",
                              "/v1/objects/o1/track/x", "/v1/objects/o1/tracks", "v1/health",
                              "*", "", "/V1/health", "/v1//health"}) {
     SCOPED_TRACE(target);
