@@ -65,6 +65,7 @@ add_subdirectory(query)
 add_subdirectory(recorder)
 add_subdirectory(web)
 add_subdirectory(server)
+add_subdirectory(analysis)
 
 enable_testing()
 include(GoogleTest)

@@ -20,5 +20,6 @@ void AddRecordCommand(CLI::App& app, CommandRun& run);
 void AddServeCommand(CLI::App& app, CommandRun& run);
 void AddDemoCommand(CLI::App& app, CommandRun& run);
 void AddIngestCommand(CLI::App& app, CommandRun& run);
+void AddAnalyzeCommand(CLI::App& app, CommandRun& run);
 
 }  // namespace simrip

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   simrip::AddServeCommand(app, run);
   simrip::AddDemoCommand(app, run);
   simrip::AddIngestCommand(app, run);
+  simrip::AddAnalyzeCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {

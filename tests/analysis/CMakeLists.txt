@@ -1,0 +1,1 @@
+# SimRip tests — analysis/ (being built)

@@ -1,0 +1,1 @@
+# SimRip tests — the clients (being built)

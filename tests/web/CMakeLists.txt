@@ -1,0 +1,1 @@
+# SimRip tests — the viewer page in a real browser (being built)
