@@ -52,12 +52,9 @@ EpisodeFileList ListEpisodeFiles(std::span<const std::filesystem::path> paths) {
   EpisodeFileList list;
   for (const std::filesystem::path& path : paths) {
     std::error_code error;
-    const auto status = std::filesystem::status(path, error);
-    if (status.type() == std::filesystem::file_type::not_found) {
-      list.failures.push_back(Skipped(path, "no such episode file or folder"));
-    } else if (error) {
-      list.failures.push_back(Skipped(path, error.message()));
-    } else if (std::filesystem::is_directory(status)) {
+    // A path that is missing or cannot be looked at is kept as a named file: opening it fails
+    // with the store's reason, and it counts among the failed episodes.
+    if (std::filesystem::is_directory(path, error)) {
       AddFolder(path, list);
     } else {
       list.files.push_back(EpisodeFile{path, false});

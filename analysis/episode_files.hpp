@@ -19,13 +19,13 @@ struct EpisodeFile {
 struct EpisodeFileList {
   std::vector<EpisodeFile> files;  //!< sorted by path, each path once
   std::vector<std::string> notes;  //!< "skipped FILE: why" for ground truth left out of folders
-  std::vector<std::string> failures;  //!< "skipped PATH: why" for paths missing or unreadable
+  std::vector<std::string> failures;  //!< "skipped FOLDER: why" for folders that cannot be listed
 };
 
 //! Expands `paths` (files, or folders of them, not recursing). In folders, SQLite's sidecars
 //! (-wal, -shm, -journal beside their file) are left out silently and ground truth (*.truth.db)
-//! with a note. A path that does not exist or a folder that cannot be listed is a failure;
-//! whether a file is an episode is only found when it is opened.
+//! with a note. A folder that cannot be listed is a failure; any other path, missing ones
+//! included, is a named file: whether it is an episode is found when it is opened.
 EpisodeFileList ListEpisodeFiles(std::span<const std::filesystem::path> paths);
 
 }  // namespace simrip

@@ -63,11 +63,13 @@ TEST_F(AnalyzeCli, WritesCsvToAFile) {
 TEST_F(AnalyzeCli, FailsWithStatusOneForABadFileButAnswersTheRest) {
   const auto cut = folder_.path() / "cut.db";
   analysis_testing::WriteFile(cut, analysis_testing::FileBytes(Library() / "b.db").substr(0, 3000));
-  const ChildExit run = Simrip({"analyze", "--queries", queries_, cut, Library() / "r.db"});
+  const auto missing = folder_.path() / "missing.db";
+  const ChildExit run = Simrip({"analyze", "--queries", queries_, cut, Library() / "r.db", missing});
   EXPECT_EQ(run.code, 1) << run.err;
   EXPECT_EQ(Lines(run.out), 7u);
   EXPECT_NE(run.err.find("skipped " + cut.string() + ": "), std::string::npos) << run.err;
-  EXPECT_TRUE(run.err.ends_with("analyze: 2/2 episodes, 1 failed\n")) << run.err;
+  EXPECT_NE(run.err.find("skipped " + missing.string() + ": no such episode file"), std::string::npos) << run.err;
+  EXPECT_TRUE(run.err.ends_with("analyze: 3/3 episodes, 2 failed\n")) << run.err;
 }
 
 TEST_F(AnalyzeCli, RefusesBadQueryLinesBeforeRunning) {

@@ -22,17 +22,18 @@ TEST(EpisodeFiles, ListsFoldersAndFilesInPathOrder) {
   const std::vector<std::filesystem::path> paths = {root / "z.db", root / "lib", root / "lib" / "b.db",
                                                     root / "missing.db"};
   const EpisodeFileList list = ListEpisodeFiles(paths);
-  ASSERT_EQ(list.files.size(), 3u);
+  ASSERT_EQ(list.files.size(), 4u);
   EXPECT_EQ(list.files[0].path, root / "lib" / "a.db");
   EXPECT_TRUE(list.files[0].from_folder);
   EXPECT_EQ(list.files[1].path, root / "lib" / "b.db");
   EXPECT_FALSE(list.files[1].from_folder) << "named as well as found: answered as the named file";
-  EXPECT_EQ(list.files[2].path, root / "z.db");
+  EXPECT_EQ(list.files[2].path, root / "missing.db");
+  EXPECT_FALSE(list.files[2].from_folder) << "a missing path fails when it is opened";
+  EXPECT_EQ(list.files[3].path, root / "z.db");
   ASSERT_EQ(list.notes.size(), 1u);
   EXPECT_EQ(list.notes[0], "skipped " + (root / "lib" / "t.truth.db").string() +
                                ": ground truth beside a tabletop episode, not an episode");
-  ASSERT_EQ(list.failures.size(), 1u);
-  EXPECT_EQ(list.failures[0], "skipped " + (root / "missing.db").string() + ": no such episode file or folder");
+  EXPECT_TRUE(list.failures.empty());
 }
 
 }  // namespace
