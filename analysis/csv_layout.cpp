@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <initializer_list>
 #include <string_view>
 #include <utility>
 
@@ -110,6 +111,7 @@ ordered_json ValueAt(const ordered_json& body, std::string_view path, const Bind
       node = &(*node)[bound->second];
     }
     if (node->is_array()) {
+      if (!IsIndex(token)) return nullptr;
       const std::size_t index = std::stoul(std::string(token));
       if (index >= node->size()) return nullptr;
       node = &(*node)[index];
@@ -125,8 +127,8 @@ ordered_json ValueAt(const ordered_json& body, std::string_view path, const Bind
   return *node;
 }
 
-//! Every binding of `source`'s nested arrays in `body`, in order: element 0 of the first array
-//! with each element of the next, and so on.
+//! Every binding of the nested `arrays` under `node`, from `depth` on, in order: element 0 of
+//! the first array with each element of the next, and so on; `prefix` names the arrays above.
 void Bindings(const ordered_json& node, const std::vector<std::string>& arrays, std::size_t depth,
               std::string prefix, Binding& binding, std::vector<Binding>& out) {
   if (depth == arrays.size()) {
