@@ -443,7 +443,10 @@ function startLive() {
     if (socket !== session.socket) return;
     session.socket = null;
     showLive(false);
-    note(`live stream closed (${event.code}${event.reason ? ": " + event.reason : ""})`);
+    const closed = `live stream closed (${event.code}${event.reason ? ": " + event.reason : ""})`;
+    // 1000 is the server's "recording ended"; anything else cut the stream short.
+    if (event.code === 1000) note(closed);
+    else report(new Error(closed));
     refreshEpisode();
   });
 }
@@ -471,6 +474,12 @@ async function fetchEpisodes() {
   return answer;
 }
 
+//! Live mode is offered only while the episode records.
+function showRecording(episode) {
+  elements.live.disabled = !episode.recording;
+  elements.live.title = episode.recording ? "follow the recording as it grows" : "this episode is not recording";
+}
+
 function currentEpisode() {
   return session.episodes.find((episode) => episode.id === state.episode);
 }
@@ -483,7 +492,7 @@ async function refreshEpisode() {
     const episode = currentEpisode();
     if (!episode) return;
     setTimeline(episode.t_latest);
-    elements.live.disabled = !episode.recording;
+    showRecording(episode);
     seek(state.t);
     askEvents();
     loadTracks();
@@ -500,8 +509,7 @@ function openEpisode(id) {
   session.dt = episode.dt > 0 ? episode.dt : 0.1;
   session.events = [];
   setTimeline(episode.t_latest);
-  elements.live.disabled = !episode.recording;
-  elements.live.title = episode.recording ? "follow the recording as it grows" : "this episode is not recording";
+  showRecording(episode);
   seek(episode.t_latest);
   askEvents();
   loadTracks();

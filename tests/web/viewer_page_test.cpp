@@ -396,6 +396,22 @@ TEST_F(ViewerPageTest, TheEventMarksAreTheEpisodesEventsAndClickingOneSeeksThere
   EXPECT_EQ(State()["t"], events[last]["t"]);
 }
 
+TEST_F(ViewerPageTest, PlayingAtFourTimesRunsTheTimelineToItsEndAndPauses) {
+  ASSERT_NO_FATAL_FAILURE(OpenFinishedPage());
+  ASSERT_NO_FATAL_FAILURE(SeekTo(4.0));
+  Eval("(() => { const speed = document.querySelector('#speed'); speed.value = '4'; "
+       "speed.dispatchEvent(new Event('change')); document.querySelector('#play').click(); })()");
+  ASSERT_TRUE(WaitFor("viewerState.playing && viewerState.t > 4"));
+  const double playing = State()["t"];
+  ASSERT_TRUE(WaitFor("!viewerState.playing && viewerState.settled")) << "playing should stop at the end";
+  const json stopped = State();
+  EXPECT_EQ(stopped["t"], kRecordedSeconds) << stopped.dump();
+  EXPECT_GT(stopped["t"].get<double>(), playing);
+  EXPECT_EQ(stopped["objectsT"], kRecordedSeconds) << "the objects follow the play: " << stopped.dump();
+  EXPECT_EQ(std::stod(RenderParam("t")), kRecordedSeconds);
+  EXPECT_EQ(Eval("document.querySelector('#play').textContent"), "Play");
+}
+
 //! Whether an RGBA pixel is clearly red (the red ball: rgb 141, 22, 22, shaded).
 bool IsRed(const json& pixel) {
   const int r = pixel[0];
