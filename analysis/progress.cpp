@@ -35,11 +35,12 @@ void Progress::Note(std::string_view line) {
   if (terminal_ && shown_) out_ << "\r\033[K";
   out_ << line << '\n';
   if (terminal_ && shown_) Show(shown_done_, shown_failed_);
+  noted_since_shown_ = !terminal_;
   out_.flush();
 }
 
 void Progress::Finish(std::size_t done, std::size_t failed) {
-  if (!shown_ || done != shown_done_ || failed != shown_failed_) Show(done, failed);
+  if (!shown_ || noted_since_shown_ || done != shown_done_ || failed != shown_failed_) Show(done, failed);
   if (terminal_) out_ << '\n';
   out_.flush();
 }
@@ -55,6 +56,7 @@ void Progress::Show(std::size_t done, std::size_t failed) {
   out_.flush();
   last_shown_ = std::chrono::steady_clock::now();
   shown_ = true;
+  noted_since_shown_ = false;
   shown_done_ = done;
   shown_failed_ = failed;
 }

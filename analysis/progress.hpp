@@ -20,7 +20,8 @@ class Progress {
   void Update(std::size_t done, std::size_t failed);
   //! A line of its own (a skipped file), kept clear of the bar.
   void Note(std::string_view line);
-  //! The last state, always shown; on a terminal the bar's line is then ended.
+  //! The last state, shown unless it is already the last line; on a terminal the bar's line
+  //! is then ended.
   void Finish(std::size_t done, std::size_t failed);
 
  private:
@@ -32,6 +33,8 @@ class Progress {
   std::chrono::milliseconds interval_;
   std::chrono::steady_clock::time_point last_shown_{};
   bool shown_ = false;
+  //! Plain lines only: a note came after the last state shown, so the final one is shown again.
+  bool noted_since_shown_ = false;
   std::size_t shown_done_ = 0;
   std::size_t shown_failed_ = 0;
 };

@@ -35,6 +35,18 @@ TEST(Progress, ShowsAtMostAFewUpdatesASecondButAlwaysTheLast) {
   EXPECT_EQ(out.str(), "analyze: 0/50 episodes, 0 failed\nanalyze: 50/50 episodes, 2 failed\n");
 }
 
+TEST(Progress, EndsWithTheStateAfterTheLastNote) {
+  std::ostringstream out;
+  Progress progress(out, false, 2, milliseconds(0));
+  progress.Update(2, 1);
+  progress.Note("skipped x.db: not an episode");
+  progress.Finish(2, 1);
+  EXPECT_EQ(out.str(),
+            "analyze: 2/2 episodes, 1 failed\n"
+            "skipped x.db: not an episode\n"
+            "analyze: 2/2 episodes, 1 failed\n");
+}
+
 TEST(Progress, RedrawsABarInPlaceOnATerminal) {
   std::ostringstream out;
   Progress progress(out, true, 4, milliseconds(0));
