@@ -19,6 +19,8 @@ foreach(file IN LISTS SIMRIP_WEB_FILES)
   if(NOT clash EQUAL -1)
     message(FATAL_ERROR "web/${name} contains the raw-string delimiter )simrip_web")
   endif()
+  # An edited file re-runs the configure step, so the server never keeps an old page.
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${file}")
   string(APPEND SIMRIP_WEB_ENTRIES "    {\"${name}\", \"${type}\", R\"simrip_web(${text})simrip_web\"},\n")
 endforeach()
 configure_file(web_assets.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp" @ONLY)
