@@ -23,9 +23,17 @@ ChromiumProcess::ChromiumProcess(const std::string& url, const std::filesystem::
   const std::string log = (profile / "chromium.log").string();
   const std::string user_data = "--user-data-dir=" + profile.string();
   // --no-sandbox: the tests may run as root, where chromium refuses its sandbox.
-  std::vector<std::string> args = {kChromiumPath,        "--headless=new",         "--no-sandbox",
-                                   "--disable-gpu",      "--remote-debugging-port=0", user_data,
-                                   "--window-size=1280,900", "--no-first-run",    "--no-default-browser-check",
+  // --disable-dev-shm-usage: containers often give /dev/shm only 64 MB, where chromium crashes.
+  std::vector<std::string> args = {kChromiumPath,
+                                   "--headless=new",
+                                   "--no-sandbox",
+                                   "--disable-dev-shm-usage",
+                                   "--disable-gpu",
+                                   "--remote-debugging-port=0",
+                                   user_data,
+                                   "--window-size=1280,900",
+                                   "--no-first-run",
+                                   "--no-default-browser-check",
                                    url};
   std::vector<char*> argv;
   for (std::string& arg : args) argv.push_back(arg.data());
