@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "recorder/recorder.hpp"
 #include "recorder/scenario_catalog.hpp"
 #include "recorder/scenario_recording.hpp"
@@ -33,6 +35,25 @@ class TempEpisodePath {
       std::filesystem::remove(path_.string() + suffix);
     }
   }
+  std::filesystem::path path_;
+};
+
+//! A fresh folder in the temporary directory, removed with everything in it when it goes.
+class TempFolder {
+ public:
+  explicit TempFolder(const std::string& stem) {
+    static std::atomic<int> counter{0};
+    path_ = std::filesystem::temp_directory_path() /
+            (stem + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~TempFolder() { std::filesystem::remove_all(path_); }
+  TempFolder(const TempFolder&) = delete;
+  TempFolder& operator=(const TempFolder&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
   std::filesystem::path path_;
 };
 

@@ -10,33 +10,16 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
 
 #include <gtest/gtest.h>
 
 #include "analysis/query_file.hpp"
 #include "recorder/scenario_recording.hpp"
+#include "tests/recorded_episode.hpp"
 
 namespace simrip::analysis_testing {
 
-//! A fresh folder in the temporary directory, removed with everything in it when it goes.
-class TempFolder {
- public:
-  explicit TempFolder(const std::string& stem) {
-    static std::atomic<int> counter{0};
-    path_ = std::filesystem::temp_directory_path() /
-            (stem + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempFolder() { std::filesystem::remove_all(path_); }
-  TempFolder(const TempFolder&) = delete;
-  TempFolder& operator=(const TempFolder&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
+using testing::TempFolder;
 
 //! Records `ticks` ticks of the built-in `scenario` into `out`, as `simrip record` would (a
 //! tabletop also writes its ground truth beside it).

@@ -36,6 +36,7 @@ using std::chrono::milliseconds;
 using testing::ChildExit;
 using testing::ChildProcess;
 using testing::TempEpisodePath;
+using testing::TempFolder;
 
 // Generous bounds: they only matter when something is broken, and then the test fails.
 constexpr milliseconds kStartTimeout{10000};
@@ -91,22 +92,6 @@ inline void RecordInProcess(const std::filesystem::path& path, const std::string
   ASSERT_EQ(*recorded, ticks);
 }
 
-//! A fresh folder in the temporary directory, removed with everything in it when it goes.
-class TempFolder {
- public:
-  explicit TempFolder(const std::string& stem) {
-    static std::atomic<int> counter{0};
-    path_ = std::filesystem::temp_directory_path() /
-            (stem + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempFolder() { std::filesystem::remove_all(path_); }
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
 
 //! Runs SQL on a file through the C API, creating the file if needed.
 inline void Sqlite(const std::filesystem::path& path, const std::string& sql) {
