@@ -14,6 +14,9 @@ add_library(simrip_scenarios
   user_moves.cpp
   glance_and_drag.cpp
   scene_file.cpp
+  scene_reader.cpp
+  scene_checks.cpp
+  scene_writer.cpp
 )
 target_include_directories(simrip_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(simrip_scenarios PUBLIC simrip_plant simrip_control PRIVATE nlohmann_json::nlohmann_json)
