@@ -11,6 +11,9 @@ simrip_test(simrip_scenario_tests
   scenario_behaviour_test.cpp
   occlusion_camera_test.cpp
   scene_file_test.cpp
+  scene_reader_test.cpp
+  scene_checks_test.cpp
+  scene_writer_test.cpp
   scene_scenario_test.cpp
 )
 # The example scene files in docs/scenes/, each loaded by the tests.
