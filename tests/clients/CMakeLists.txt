@@ -1,5 +1,5 @@
 # SimRip tests — the clients: clients/python/simrip_client.py against real simrip servers.
-# Each unittest class of test_simrip_client.py is one ctest test, PythonClient<Class>, run with
+# Each test module is one ctest test, PythonClient<Name>, run with
 # the built simrip as $SIMRIP (the default target builds it; a missing binary marks the tests
 # not run) and the client's folder on PYTHONPATH.
 find_package(Python3 3.11 COMPONENTS Interpreter)
@@ -9,17 +9,17 @@ if(NOT Python3_Interpreter_FOUND)
 endif()
 
 set(simrip_python_client_tests
-  Queries QueryTests
-  Errors ErrorTests
-  Episodes EpisodeSelectionTests
-  Commands CommandTests
-  Frames FrameTests
-  Example ExampleTests
+  Queries test_queries
+  Errors test_errors
+  Episodes test_episodes
+  Commands test_commands
+  Frames test_frames
+  Example test_example
 )
 while(simrip_python_client_tests)
-  list(POP_FRONT simrip_python_client_tests name class)
+  list(POP_FRONT simrip_python_client_tests name module)
   add_test(NAME PythonClient${name}
-           COMMAND ${Python3_EXECUTABLE} -m unittest -v test_simrip_client.${class}
+           COMMAND ${Python3_EXECUTABLE} -m unittest -v ${module}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(PythonClient${name} PROPERTIES
     ENVIRONMENT "SIMRIP=$<TARGET_FILE:simrip>;PYTHONPATH=${PROJECT_SOURCE_DIR}/clients/python;PYTHONDONTWRITEBYTECODE=1"
