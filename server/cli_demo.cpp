@@ -32,7 +32,7 @@ struct DemoArgs {
 void PrintTour(const std::string& url, const std::string& db, bool robot) {
   std::cout << "listening on " << url << "\n"
             << "recording into " << db << " (Ctrl-C stops; the episode stays intact)\n"
-            << "try:\n"
+            << "open " << url << "/ in a browser for the viewer page, or try:\n"
             << "  curl " << url << "/v1/health\n"
             << "  curl '" << url << "/v1/objects?t=latest'\n"
             << "  curl '" << url << "/v1/objects/o1?t=2.5'\n"
