@@ -93,6 +93,10 @@ QueryResult<EpisodeStatus> EpisodeQueries::Status() const {
 }
 
 QueryResult<EpisodeInfo> EpisodeQueries::Episode() const {
+  // Finished before the latest tick: once it is true the file no longer grows, so the tick read
+  // after it is the last one (read the other way round, a commit could fall in between).
+  const QueryResult<bool> finished = Guarded([&]() -> QueryResult<bool> { return Borrow()->reader().Finished(); });
+  if (!finished) return std::unexpected(finished.error());
   const auto status = Status();
   if (!status) return std::unexpected(status.error());
   return Guarded([&]() -> QueryResult<EpisodeInfo> {
@@ -109,7 +113,7 @@ QueryResult<EpisodeInfo> EpisodeQueries::Episode() const {
     info.object_count = lease->reader().Objects().size();
     info.size_bytes = lease->reader().SizeBytes();
     info.scene_file = meta_.scene_file;
-    info.finished = lease->reader().Finished();
+    info.finished = *finished;
     return info;
   });
 }
