@@ -12,6 +12,12 @@ QueryResult<std::vector<EpisodeInfo>> SingleEpisode::List() const {
   return std::vector<EpisodeInfo>{std::move(*episode)};
 }
 
+QueryResult<std::string> SingleEpisode::DefaultId() const {
+  QueryResult<EpisodeStatus> status = service_->Status();
+  if (!status) return std::unexpected(status.error());
+  return std::move(status->id);
+}
+
 QueryResult<std::shared_ptr<const QueryService>> SingleEpisode::Find(std::string_view id) const {
   if (id.empty()) return service_;
   QueryResult<EpisodeStatus> status = service_->Status();

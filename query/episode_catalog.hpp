@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -22,6 +23,8 @@ class EpisodeCatalog {
   virtual QueryResult<std::shared_ptr<const QueryService>> Find(std::string_view id) const = 0;
   //! How many episodes List would give, without opening any.
   virtual std::size_t size() const = 0;
+  //! The id an empty id means (Find's default), without opening any episode.
+  virtual QueryResult<std::string> DefaultId() const = 0;
 };
 
 //! One QueryService as a catalog (simrip demo, ingest, tests): every id but its own is unknown.
@@ -32,6 +35,7 @@ class SingleEpisode final : public EpisodeCatalog {
   QueryResult<std::vector<EpisodeInfo>> List() const override;
   QueryResult<std::shared_ptr<const QueryService>> Find(std::string_view id) const override;
   std::size_t size() const override { return 1; }
+  QueryResult<std::string> DefaultId() const override;
 
  private:
   std::shared_ptr<const QueryService> service_;  //!< non-owning

@@ -41,6 +41,7 @@ class EpisodeLibrary final : public EpisodeCatalog {
   //! max_open; a service handed out stays valid while its pointer is held. Thread-safe.
   QueryResult<std::shared_ptr<const QueryService>> Find(std::string_view id) const override;
   std::size_t size() const override { return episodes_.size(); }
+  QueryResult<std::string> DefaultId() const override { return episodes_[default_].id; }
 
   //! One line for each file Open skipped, saying which and why.
   const std::vector<std::string>& notes() const { return notes_; }

@@ -134,14 +134,12 @@ Response UpgradeRequired() {
 }
 
 Response Episodes(const EpisodeCatalog& catalog) {
-  const QueryResult<std::shared_ptr<const QueryService>> fallback = catalog.Find("");
+  const QueryResult<std::string> fallback = catalog.DefaultId();
   if (!fallback) return ErrorResponse(fallback.error());
-  const QueryResult<EpisodeStatus> status = (*fallback)->Status();
-  if (!status) return ErrorResponse(status.error());
   return Answer(catalog.List(), [&](const std::vector<EpisodeInfo>& episodes) {
     nlohmann::json listed = nlohmann::json::array();
     for (const EpisodeInfo& episode : episodes) listed.push_back(EpisodeJson(episode));
-    return nlohmann::json{{"episodes", std::move(listed)}, {"default", status->id}};
+    return nlohmann::json{{"episodes", std::move(listed)}, {"default", *fallback}};
   });
 }
 

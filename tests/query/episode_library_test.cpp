@@ -79,7 +79,7 @@ void ExpectSameWorld(const WorldView& a, const WorldView& b) {
 bool Contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 TEST(EpisodeLibraryTest, ListsEveryEpisodeOfAFolderByIdWithoutOpeningAny) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   const Tick ticks[] = {300, 100, 200};
   std::vector<std::pair<std::string, std::filesystem::path>> recorded;
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
@@ -91,6 +91,10 @@ TEST(EpisodeLibraryTest, ListsEveryEpisodeOfAFolderByIdWithoutOpeningAny) {
   EXPECT_TRUE(library->notes().empty());
   const std::vector<EpisodeInfo> list = library->List().value();
   EXPECT_EQ(library->open_count(), 0u) << "listing opens nothing";
+  const std::string default_id = library->DefaultId().value();
+  EXPECT_EQ(library->open_count(), 0u) << "naming the default opens nothing";
+  EXPECT_EQ(IdOf(*library->Find("").value()), default_id);
+  EXPECT_EQ(library->open_count(), 1u);
 
   std::sort(recorded.begin(), recorded.end());
   ASSERT_EQ(list.size(), 3u);
@@ -108,7 +112,7 @@ TEST(EpisodeLibraryTest, ListsEveryEpisodeOfAFolderByIdWithoutOpeningAny) {
 }
 
 TEST(EpisodeLibraryTest, AnswersAsTheEpisodeOpenedDirectly) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   const std::string a = Record(dir / "a.db", 1, 150);
   const std::string b = Record(dir / "b.db", 2, 250);
   auto library = MustOpen({dir.path()});
@@ -129,8 +133,8 @@ TEST(EpisodeLibraryTest, AnswersAsTheEpisodeOpenedDirectly) {
 }
 
 TEST(EpisodeLibraryTest, TakesFoldersAndFilesTogether) {
-  testing::TempDir folder;
-  testing::TempDir elsewhere;
+  testing::TempFolder folder;
+  testing::TempFolder elsewhere;
   const std::string a = Record(folder / "a.db", 1, 50);
   const std::string b = Record(folder / "b.db", 2, 50);
   const std::string c = Record(elsewhere / "c.sqlite", 3, 50);
@@ -140,7 +144,7 @@ TEST(EpisodeLibraryTest, TakesFoldersAndFilesTogether) {
 }
 
 TEST(EpisodeLibraryTest, SkipsTruthAndOtherFilesOfAFolderWithANoteEach) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   const std::string id = Record(dir / "ep.db", 1, 50);
   std::ofstream(dir / "ep.truth.db") << "ground truth stands here";
   std::ofstream(dir / "notes.txt") << "not a database at all, but long enough to look at...\n";
@@ -160,11 +164,11 @@ TEST(EpisodeLibraryTest, SkipsTruthAndOtherFilesOfAFolderWithANoteEach) {
 }
 
 TEST(EpisodeLibraryTest, MissingPathsNonEpisodeFilesAndEmptyFoldersAreErrors) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   Record(dir / "ep.db", 1, 50);
   std::ofstream(dir / "notes.txt") << "not a database at all, but long enough to look at...\n";
-  testing::TempDir empty;
-  testing::TempDir strays;
+  testing::TempFolder empty;
+  testing::TempFolder strays;
   std::ofstream(strays / "readme.txt") << "nothing recorded here, only words and more words.......\n";
 
   const std::string missing = OpenError({dir.path(), dir / "nope.db"});
@@ -179,7 +183,7 @@ TEST(EpisodeLibraryTest, MissingPathsNonEpisodeFilesAndEmptyFoldersAreErrors) {
 }
 
 TEST(EpisodeLibraryTest, ASecondFileWithTheSameIdIsSkippedNamingBoth) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   const std::string id = Record(dir / "a.db", 1, 50);
   std::filesystem::copy_file(dir / "a.db", dir / "b.db");
   auto library = MustOpen({dir.path()});
@@ -191,11 +195,11 @@ TEST(EpisodeLibraryTest, ASecondFileWithTheSameIdIsSkippedNamingBoth) {
 }
 
 TEST(EpisodeLibraryTest, TheDefaultIsTheOnlyEpisodeOrTheOneStartedLatest) {
-  testing::TempDir one;
+  testing::TempFolder one;
   const std::string only = Record(one / "only.db", 1, 50);
   EXPECT_EQ(IdOf(*MustOpen({one.path()})->Find("").value()), only);
 
-  testing::TempDir dir;
+  testing::TempFolder dir;
   std::vector<std::string> ids;
   const char* starts[] = {"2026-01-02T00:00:00Z", "2026-01-03T00:00:00Z", "2026-01-01T00:00:00Z"};
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
@@ -211,7 +215,7 @@ TEST(EpisodeLibraryTest, TheDefaultIsTheOnlyEpisodeOrTheOneStartedLatest) {
 }
 
 TEST(EpisodeLibraryTest, AnUnknownIdNamesAFewIdsToUse) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   const std::string id = Record(dir / "ep0.db", 1, 50);
   std::vector<std::string> ids = {id};
   for (int copy = 1; copy <= 6; ++copy) {
@@ -233,7 +237,7 @@ TEST(EpisodeLibraryTest, AnUnknownIdNamesAFewIdsToUse) {
 }
 
 TEST(EpisodeLibraryTest, OpensLazilyAndClosesTheLeastRecentlyUsedPastMaxOpen) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   const std::string a = Record(dir / "a.db", 1, 120);
   const std::string b = Record(dir / "b.db", 2, 120);
   const std::string c = Record(dir / "c.db", 3, 120);
@@ -261,7 +265,7 @@ TEST(EpisodeLibraryTest, OpensLazilyAndClosesTheLeastRecentlyUsedPastMaxOpen) {
 }
 
 TEST(EpisodeLibraryTest, AnUnfinishedEpisodeIsProbedAgainOnEveryList) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   Record(dir / "done.db", 1, 50);
   RecordingPlan plan;
   plan.seed = 2;
@@ -287,7 +291,7 @@ TEST(EpisodeLibraryTest, AnUnfinishedEpisodeIsProbedAgainOnEveryList) {
 }
 
 TEST(EpisodeLibraryTest, AFileThatFailsToOpenIsAnInternalErrorNamingIt) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   const std::string id = Record(dir / "ep.db", 1, 50);
   auto library = MustOpen({dir.path()});
   std::ofstream(dir / "ep.db", std::ios::trunc) << "overwritten by something else entirely, long enough\n";
@@ -299,7 +303,7 @@ TEST(EpisodeLibraryTest, AFileThatFailsToOpenIsAnInternalErrorNamingIt) {
 }
 
 TEST(EpisodeLibraryTest, FindsFromManyThreadsAtOnce) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   std::vector<std::string> ids;
   std::vector<Tick> latest;
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {

@@ -225,6 +225,7 @@ class TwoEpisodes final : public EpisodeCatalog {
     return std::unexpected(QueryError{QueryError::Code::kUnknownEpisode, "no such episode; see /v1/episodes"});
   }
   std::size_t size() const override { return 2; }
+  QueryResult<std::string> DefaultId() const override { return "ep-late"; }
 
   std::shared_ptr<FakeQueryService> early = std::make_shared<FakeQueryService>();
   std::shared_ptr<FakeQueryService> late = std::make_shared<FakeQueryService>();
