@@ -13,6 +13,7 @@
 #include "recorder/recorder.hpp"
 #include "recorder/scenario_catalog.hpp"
 #include "recorder/scenario_recording.hpp"
+#include "tests/temp_folder.hpp"
 #include "world/codec.hpp"
 
 namespace simrip::testing {
@@ -38,24 +39,6 @@ class TempEpisodePath {
   std::filesystem::path path_;
 };
 
-//! A fresh folder in the temporary directory, removed with everything in it when it goes.
-class TempFolder {
- public:
-  explicit TempFolder(const std::string& stem) {
-    static std::atomic<int> counter{0};
-    path_ = std::filesystem::temp_directory_path() /
-            (stem + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempFolder() { std::filesystem::remove_all(path_); }
-  TempFolder(const TempFolder&) = delete;
-  TempFolder& operator=(const TempFolder&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
 
 struct LiveEpisode {
   std::vector<Bytes> states;  //!< states[t]: the live world's encoded state at tick t

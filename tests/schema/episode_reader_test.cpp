@@ -72,14 +72,14 @@ Code OpenError(const std::filesystem::path& path, std::string* message = nullptr
 }
 
 TEST(EpisodeReaderTest, MissingFileIsNotFound) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   std::string message;
   EXPECT_EQ(OpenError(dir / "nope.sqlite", &message), Code::kNotFound);
   EXPECT_NE(message.find("nope.sqlite"), std::string::npos);
 }
 
 TEST(EpisodeReaderTest, OtherFilesAreNotEpisodes) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   std::ofstream(dir / "notes.txt") << "not a database at all, but long enough to look at...\n";
   EXPECT_EQ(OpenError(dir / "notes.txt"), Code::kNotAnEpisode);
   {
@@ -95,7 +95,7 @@ TEST(EpisodeReaderTest, OtherFilesAreNotEpisodes) {
 }
 
 TEST(EpisodeReaderTest, OpensAVersion1FileAsHavingNoScene) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   const auto path = dir / "v1.sqlite";
   MakeVersion1Episode(path);
   auto reader = MustOpen(path);
@@ -115,7 +115,7 @@ TEST(EpisodeReaderTest, OpensAVersion1FileAsHavingNoScene) {
 }
 
 TEST(EpisodeReaderTest, SummaryReadsTheEpisodeRowObjectCountAndSize) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   const auto path = dir / "episode.sqlite";
   EpisodeMeta meta = SampleMeta();
   meta.scene = R"({"objects":[]})";
@@ -144,7 +144,7 @@ TEST(EpisodeReaderTest, SummaryReadsTheEpisodeRowObjectCountAndSize) {
 }
 
 TEST(EpisodeReaderTest, SummaryOfALiveFileShowsWhatIsCommitted) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   const auto path = dir / "episode.sqlite";
   auto writer = MustCreate(path);
   EXPECT_EQ(SummarizeEpisode(path).value().latest_tick, -1);
@@ -162,7 +162,7 @@ TEST(EpisodeReaderTest, SummaryOfALiveFileShowsWhatIsCommitted) {
 }
 
 TEST(EpisodeReaderTest, SummaryFailsAsOpenDoes) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   std::ofstream(dir / "notes.txt") << "not a database at all, but long enough to look at...\n";
   MakeEpisode(dir / "future.sqlite");
   Database(dir / "future.sqlite", SQLITE_OPEN_READWRITE).SetPragma("user_version", 99);
@@ -175,7 +175,7 @@ TEST(EpisodeReaderTest, SummaryFailsAsOpenDoes) {
 }
 
 TEST(EpisodeReaderTest, NewerVersionIsRefusedWithBothVersions) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   const auto path = dir / "future.sqlite";
   MakeEpisode(path);
   Database(path, SQLITE_OPEN_READWRITE).SetPragma("user_version", 99);
@@ -188,7 +188,7 @@ TEST(EpisodeReaderTest, NewerVersionIsRefusedWithBothVersions) {
 }
 
 TEST(EpisodeReaderTest, TruncatedFilesAreCorrupt) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   const auto path = dir / "episode.sqlite";
   MakeEpisode(path);
   const auto size = std::filesystem::file_size(path);
@@ -199,7 +199,7 @@ TEST(EpisodeReaderTest, TruncatedFilesAreCorrupt) {
 }
 
 TEST(EpisodeReaderTest, DamageFoundAfterOpenThrowsStoreFailure) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   const auto path = dir / "episode.sqlite";
   MakeEpisode(path);
   std::vector<std::int64_t> pages;
@@ -229,7 +229,7 @@ TEST(EpisodeReaderTest, DamageFoundAfterOpenThrowsStoreFailure) {
 }
 
 TEST(EpisodeReaderTest, LookupsFindTheLatestRowAtOrBefore) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   const auto path = dir / "episode.sqlite";
   {
     auto writer = MustCreate(path);
@@ -261,7 +261,7 @@ TEST(EpisodeReaderTest, LookupsFindTheLatestRowAtOrBefore) {
 }
 
 TEST(EpisodeReaderTest, EventsFilterByRangeTypeAndEitherObject) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   const auto path = dir / "episode.sqlite";
   const std::vector<Event> events = {{10, EventType::kAppeared, 1, 0},
                                      {20, EventType::kCollided, 2, 1},
@@ -290,7 +290,7 @@ TEST(EpisodeReaderTest, EventsFilterByRangeTypeAndEitherObject) {
 }
 
 TEST(EpisodeReaderTest, SeesEachCommitWhileTheWriterGoesOn) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   const auto path = dir / "episode.sqlite";
   auto writer = MustCreate(path);
   auto reader = MustOpen(path);
@@ -317,7 +317,7 @@ TEST(EpisodeReaderTest, SeesEachCommitWhileTheWriterGoesOn) {
 }
 
 TEST(EpisodeReaderTest, ReadsConcurrentlyWithAWriterThread) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   const auto path = dir / "episode.sqlite";
   auto writer = MustCreate(path);
   ASSERT_TRUE(writer->Commit(0).has_value());
@@ -353,7 +353,7 @@ TEST(EpisodeReaderTest, ReadsConcurrentlyWithAWriterThread) {
 }
 
 TEST(EpisodeReaderTest, OpensWhatAKilledRecorderLeft) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   const auto path = dir / "episode.sqlite";
   int ready[2];
   ASSERT_EQ(::pipe(ready), 0);

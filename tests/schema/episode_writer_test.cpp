@@ -33,7 +33,7 @@ bool Exists(const std::filesystem::path& path, const char* suffix) {
 }
 
 TEST(EpisodeWriterTest, RefusesAnExistingPathAndLeavesItAlone) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   const auto path = dir / "taken.sqlite";
   std::ofstream(path) << "precious";
   const auto writer = EpisodeWriter::Create(path, SampleMeta());
@@ -52,7 +52,7 @@ TEST(EpisodeWriterTest, RefusesAnExistingPathAndLeavesItAlone) {
 }
 
 TEST(EpisodeWriterTest, MissingDirectoryIsAnIoErrorAndLeavesNoFile) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   const auto path = dir / "no-such-dir" / "episode.sqlite";
   const auto writer = EpisodeWriter::Create(path, SampleMeta());
   ASSERT_FALSE(writer.has_value());
@@ -62,7 +62,7 @@ TEST(EpisodeWriterTest, MissingDirectoryIsAnIoErrorAndLeavesNoFile) {
 }
 
 TEST(EpisodeWriterTest, MisuseThrows) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   EpisodeMeta bad = SampleMeta();
   bad.dt_ns = 0;
   EXPECT_THROW((void)EpisodeWriter::Create(dir / "bad.sqlite", bad), std::invalid_argument);
@@ -84,7 +84,7 @@ TEST(EpisodeWriterTest, MisuseThrows) {
 }
 
 TEST(EpisodeWriterTest, EveryRowKindRoundTrips) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   const auto path = dir / "episode.sqlite";
   auto writer = MustCreate(path);
   for (ObjectId id = 1; id <= 3; ++id) writer->AddObject(SampleObject(id));
@@ -155,7 +155,7 @@ TEST(EpisodeWriterTest, EveryRowKindRoundTrips) {
 }
 
 TEST(EpisodeWriterTest, SceneAndSceneFileRoundTrip) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   const auto path = dir / "episode.sqlite";
   EpisodeMeta meta = SampleMeta();
   meta.scene = R"({"objects":[{"shape":"ball","radius":0.03,"color":"blue","position":[0.1,0.2]}]})";
@@ -169,7 +169,7 @@ TEST(EpisodeWriterTest, SceneAndSceneFileRoundTrip) {
 }
 
 TEST(EpisodeWriterTest, NoSceneIsStoredAsNull) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   const auto path = dir / "episode.sqlite";
   ASSERT_TRUE(MustCreate(path)->Commit(0).has_value());
   EXPECT_EQ(Query(path, "SELECT scene IS NULL AND scene_file IS NULL FROM episode"), "1");
@@ -179,7 +179,7 @@ TEST(EpisodeWriterTest, NoSceneIsStoredAsNull) {
 }
 
 TEST(EpisodeWriterTest, InputsSpanChunksAndCommits) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   const auto path = dir / "episode.sqlite";
   auto writer = MustCreate(path);
   auto reader = MustOpen(path);
@@ -216,7 +216,7 @@ TEST(EpisodeWriterTest, InputsSpanChunksAndCommits) {
 }
 
 TEST(EpisodeWriterTest, UncommittedRowsAreInvisibleAndLostWithTheWriter) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   const auto path = dir / "episode.sqlite";
   auto writer = MustCreate(path);
   writer->AddObject(SampleObject(1));
@@ -251,7 +251,7 @@ TEST(EpisodeWriterTest, UncommittedRowsAreInvisibleAndLostWithTheWriter) {
 }
 
 TEST(EpisodeWriterTest, FinishLeavesOnePlainSoundFile) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   const auto path = dir / "episode.sqlite";
   auto writer = MustCreate(path);
   EXPECT_EQ(Query(path, "PRAGMA journal_mode"), "wal");
@@ -281,7 +281,7 @@ TEST(EpisodeWriterTest, FinishLeavesOnePlainSoundFile) {
 }
 
 TEST(EpisodeWriterTest, FinishWithAReaderAttachedStaysWalAndComplete) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   const auto path = dir / "episode.sqlite";
   auto writer = MustCreate(path);
   auto reader = MustOpen(path);
@@ -300,7 +300,7 @@ TEST(EpisodeWriterTest, FinishWithAReaderAttachedStaysWalAndComplete) {
 }
 
 TEST(EpisodeWriterTest, FullDiskFailsTheCommitAndKeepsEarlierOnes) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   const auto path = dir / "episode.sqlite";
   // PRAGMA max_page_count makes SQLite report SQLITE_FULL exactly as a full disk would.
   auto writer = MustCreate(path, WriterOptions{.max_file_bytes = 256 * 1024});
@@ -343,7 +343,7 @@ TEST(EpisodeWriterTest, FullDiskFailsTheCommitAndKeepsEarlierOnes) {
 TEST(EpisodeWriterTest, AnHourFitsTheSpaceBudget) {
   // Six minutes at the rates the design budgets (100 ticks/s, 60-byte inputs, a 5 KB keyframe
   // every 50 ticks, 20 track rows every 10 ticks) must stay under a tenth of 100 MB.
-  testing::TempDir dir;
+  testing::TempFolder dir;
   const auto path = dir / "episode.sqlite";
   auto writer = MustCreate(path);
   constexpr Tick kTicks = 36'000;

@@ -23,7 +23,7 @@ void WriteText(const std::filesystem::path& path, const std::string& text) {
 }
 
 TEST(FileProbeTest, MissingFileIsNotFound) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   const auto error = ProbeEpisodeFile(dir / "missing.sqlite");
   ASSERT_TRUE(error.has_value());
   EXPECT_EQ(error->code, Code::kNotFound);
@@ -31,7 +31,7 @@ TEST(FileProbeTest, MissingFileIsNotFound) {
 }
 
 TEST(FileProbeTest, DirectoriesEmptyFilesAndOtherFormatsAreNotEpisodes) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   WriteText(dir / "empty", "");
   WriteText(dir / "text", "SQLite format 2 -- a near miss, and long enough to hold a header.....");
   WriteText(dir / "short", "hello");
@@ -43,13 +43,13 @@ TEST(FileProbeTest, DirectoriesEmptyFilesAndOtherFormatsAreNotEpisodes) {
 }
 
 TEST(FileProbeTest, WholeSqliteFilePasses) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   MakeSqlite(dir / "db", 40);
   EXPECT_FALSE(ProbeEpisodeFile(dir / "db").has_value());
 }
 
 TEST(FileProbeTest, TruncatedFilesAreCorrupt) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   MakeSqlite(dir / "db", 40);
   const auto size = std::filesystem::file_size(dir / "db");
   ASSERT_GT(size, 8 * 4096u);
@@ -67,7 +67,7 @@ TEST(FileProbeTest, TruncatedFilesAreCorrupt) {
 TEST(FileProbeTest, PageCountIsNotTrustedWhileAWalHoldsFrames) {
   // A recorder killed mid-checkpoint leaves a main file shorter than its header says, with
   // the WAL that completes it: SQLite recovers that, so the probe must not call it corrupt.
-  testing::TempDir dir;
+  testing::TempFolder dir;
   MakeSqlite(dir / "db", 40);
   testing::CopyPrefix(dir / "db", dir / "cut", 4 * 4096);
   WriteText(dir / "cut-wal", std::string(4096 + 32, 'w'));

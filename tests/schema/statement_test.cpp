@@ -76,7 +76,7 @@ TEST(StatementTest, FailuresThrowWithSqliteCodeAndMessage) {
 }
 
 TEST(StatementTest, FinishedCursorReleasesItsSnapshot) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   const auto path = dir / "wal.sqlite";
   Database writer(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
   EXPECT_EQ(writer.Pragma("journal_mode = WAL"), "wal");
@@ -97,7 +97,7 @@ TEST(StatementTest, FinishedCursorReleasesItsSnapshot) {
 }
 
 TEST(DatabaseTest, OpenFailureNamesTheProblem) {
-  testing::TempDir dir;
+  testing::TempFolder dir;
   try {
     Database db(dir / "no" / "such" / "dir.sqlite", SQLITE_OPEN_READONLY);
     FAIL() << "opened a file in a missing directory";
