@@ -73,24 +73,38 @@ def grey_png(width: int, height: int) -> bytes:
     )
 
 
-class RecordedEpisodeCase(unittest.TestCase):
-    """A class-wide server over one short glance_and_drag episode."""
+class ServerCase(unittest.TestCase):
+    """A class-wide simrip server with its files in a temporary folder; start_server says which."""
 
     folder: tempfile.TemporaryDirectory[str]
     server: Server
     client: SimRipClient
 
     @classmethod
+    def start_server(cls, folder: Path) -> Server:
+        """The server the class's tests talk to, its files in `folder`."""
+        raise NotImplementedError
+
+    @classmethod
     def setUpClass(cls) -> None:
         cls.folder = tempfile.TemporaryDirectory(prefix="simrip-client-test-")
-        episode = record("glance_and_drag", Path(cls.folder.name) / "glance.db", SECONDS)
-        cls.server = Server("serve", "--db", str(episode))
+        cls.server = cls.start_server(Path(cls.folder.name))
         cls.client = cls.server.client
 
     @classmethod
     def tearDownClass(cls) -> None:
         cls.server.stop()
         cls.folder.cleanup()
+
+
+class RecordedEpisodeCase(ServerCase):
+    """A class-wide server over one short glance_and_drag episode."""
+
+    @classmethod
+    def start_server(cls, folder: Path) -> Server:
+        return Server(
+            "serve", "--db", str(record("glance_and_drag", folder / "glance.db", SECONDS))
+        )
 
     def assertError(
         self, status: int, code: str, call: Any, *args: Any, **kwargs: Any

@@ -2,32 +2,19 @@
 
 from __future__ import annotations
 
-import tempfile
-import unittest
 from pathlib import Path
 
-from simrip_client import SimRipClient, SimRipError
+from simrip_client import SimRipError
 from simrip_servers import Server, poll
+from client_cases import ServerCase
 
 
-class CommandTests(unittest.TestCase):
+class CommandTests(ServerCase):
     """POST /v1/commands on a live `simrip demo`."""
 
-    folder: tempfile.TemporaryDirectory[str]
-    server: Server
-    client: SimRipClient
-
     @classmethod
-    def setUpClass(cls) -> None:
-        cls.folder = tempfile.TemporaryDirectory(prefix="simrip-client-test-")
-        episode = Path(cls.folder.name) / "demo.db"
-        cls.server = Server("demo", "--seconds", "3", "--db", str(episode))
-        cls.client = cls.server.client
-
-    @classmethod
-    def tearDownClass(cls) -> None:
-        cls.server.stop()
-        cls.folder.cleanup()
+    def start_server(cls, folder: Path) -> Server:
+        return Server("demo", "--seconds", "3", "--db", str(folder / "demo.db"))
 
     def first_object(self) -> str:
         """An object the live model holds, once it has seen one."""

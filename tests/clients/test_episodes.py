@@ -2,37 +2,24 @@
 
 from __future__ import annotations
 
-import tempfile
-import unittest
 from pathlib import Path
 from typing import Any
 
-from simrip_client import SimRipClient, SimRipError
+from simrip_client import SimRipError
 from simrip_servers import Server, record
-from client_cases import SECONDS, png_size
+from client_cases import SECONDS, png_size, ServerCase
 
 
-class EpisodeSelectionTests(unittest.TestCase):
+class EpisodeSelectionTests(ServerCase):
     """episode= picks among the episodes of a served folder."""
 
-    folder: tempfile.TemporaryDirectory[str]
-    server: Server
-    client: SimRipClient
-
     @classmethod
-    def setUpClass(cls) -> None:
-        cls.folder = tempfile.TemporaryDirectory(prefix="simrip-client-test-")
-        library = Path(cls.folder.name) / "library"
+    def start_server(cls, folder: Path) -> Server:
+        library = folder / "library"
         library.mkdir()
         record("glance_and_drag", library / "glance.db", SECONDS)
         record("bounce", library / "bounce.db", 2)
-        cls.server = Server("serve", str(library))
-        cls.client = cls.server.client
-
-    @classmethod
-    def tearDownClass(cls) -> None:
-        cls.server.stop()
-        cls.folder.cleanup()
+        return Server("serve", str(library))
 
     def by_scenario(self) -> dict[str, dict[str, Any]]:
         """The listed episodes by scenario name."""

@@ -2,35 +2,29 @@
 
 from __future__ import annotations
 
-import tempfile
-import unittest
 from pathlib import Path
 
 from simrip_client import SimRipClient, SimRipError
 from simrip_servers import Server
-from client_cases import grey_png
+from client_cases import grey_png, ServerCase
 
 
-class FrameTests(unittest.TestCase):
+class FrameTests(ServerCase):
     """POST /v1/frames with a bearer token on `simrip ingest --serve --token`."""
 
     TOKEN = "client-test-token"
 
-    folder: tempfile.TemporaryDirectory[str]
-    server: Server
-
     @classmethod
-    def setUpClass(cls) -> None:
-        cls.folder = tempfile.TemporaryDirectory(prefix="simrip-client-test-")
-        episode = Path(cls.folder.name) / "ingest.db"
-        cls.server = Server(
-            "ingest", "--serve", "--out", str(episode), "--token", cls.TOKEN, token=cls.TOKEN
+    def start_server(cls, folder: Path) -> Server:
+        return Server(
+            "ingest",
+            "--serve",
+            "--out",
+            str(folder / "ingest.db"),
+            "--token",
+            cls.TOKEN,
+            token=cls.TOKEN,
         )
-
-    @classmethod
-    def tearDownClass(cls) -> None:
-        cls.server.stop()
-        cls.folder.cleanup()
 
     def test_frames_need_the_token_and_are_counted(self) -> None:
         frame = grey_png(640, 480)
