@@ -2,48 +2,23 @@
 #include "analysis/episode_files.hpp"
 
 #include <algorithm>
-#include <string_view>
-#include <system_error>
 #include <tuple>
+
+#include "query/episode_folder.hpp"
 
 namespace simrip {
 namespace {
 
-// What SQLite keeps beside a live or interrupted episode: part of that file, not one of its own.
-constexpr std::string_view kSidecarSuffixes[] = {"-wal", "-shm", "-journal"};
-
-bool IsSidecar(const std::filesystem::path& file) {
-  const std::string name = file.string();
-  return std::any_of(std::begin(kSidecarSuffixes), std::end(kSidecarSuffixes), [&](std::string_view suffix) {
-    std::error_code ignored;
-    return name.ends_with(suffix) && std::filesystem::exists(name.substr(0, name.size() - suffix.size()), ignored);
-  });
-}
-
-std::string Skipped(const std::filesystem::path& path, std::string_view why) {
-  std::string line = "skipped ";
-  line += path.string();
-  line += ": ";
-  line += why;
-  return line;
-}
-
 void AddFolder(const std::filesystem::path& folder, EpisodeFileList& list) {
-  std::error_code error;
-  for (std::filesystem::directory_iterator it(folder, error), end; !error && it != end; it.increment(error)) {
-    std::error_code ignored;
-    if (!it->is_regular_file(ignored) || IsSidecar(it->path())) continue;
-    if (it->path().filename().string().ends_with(".truth.db")) {
-      list.notes.push_back(Skipped(it->path(), "ground truth beside a tabletop episode, not an episode"));
-      continue;
-    }
-    list.files.push_back(EpisodeFile{it->path(), true});
+  auto listed = ListEpisodeFolder(folder);
+  if (!listed) {
+    std::string failure = "skipped ";
+    failure += listed.error();
+    list.failures.push_back(std::move(failure));
+    return;
   }
-  if (error) {
-    std::string why = "cannot list the folder: ";
-    why += error.message();
-    list.failures.push_back(Skipped(folder, why));
-  }
+  list.notes.insert(list.notes.end(), listed->notes.begin(), listed->notes.end());
+  for (std::filesystem::path& file : listed->candidates) list.files.push_back(EpisodeFile{std::move(file), true});
 }
 
 }  // namespace

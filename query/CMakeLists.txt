@@ -9,5 +9,6 @@ add_library(simrip_query
   what_if.cpp
   episode_catalog.cpp
   episode_library.cpp
+  episode_folder.cpp
 )
 target_link_libraries(simrip_query PUBLIC simrip_world simrip_schema simrip_render simrip_robot opencv_imgcodecs)

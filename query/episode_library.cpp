@@ -8,53 +8,13 @@
 #include <utility>
 
 #include "query/episode_clock.hpp"
+#include "query/episode_folder.hpp"
 
 namespace simrip {
 namespace {
 
 // How many ids an unknown-episode message suggests.
 constexpr std::size_t kSuggestedIds = 5;
-
-// What SQLite keeps beside a live or interrupted episode: part of that file, not one of its own.
-constexpr std::string_view kSidecarSuffixes[] = {"-wal", "-shm", "-journal"};
-
-bool EndsWith(const std::filesystem::path& file, std::string_view suffix) {
-  return file.filename().string().ends_with(suffix);
-}
-
-bool IsSidecar(const std::filesystem::path& file) {
-  const std::string name = file.string();
-  return std::any_of(std::begin(kSidecarSuffixes), std::end(kSidecarSuffixes), [&](std::string_view suffix) {
-    std::error_code ignored;
-    return name.ends_with(suffix) && std::filesystem::exists(name.substr(0, name.size() - suffix.size()), ignored);
-  });
-}
-
-//! The regular files directly in `folder`, in name order.
-std::expected<std::vector<std::filesystem::path>, std::string> FilesIn(const std::filesystem::path& folder) {
-  std::vector<std::filesystem::path> files;
-  std::error_code error;
-  for (std::filesystem::directory_iterator it(folder, error), end; !error && it != end; it.increment(error)) {
-    std::error_code ignored;
-    if (it->is_regular_file(ignored)) files.push_back(it->path());
-  }
-  if (error) {
-    std::string message = folder.string();
-    message += ": cannot list the folder: ";
-    message += error.message();
-    return std::unexpected(message);
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
-std::string Skipped(const std::filesystem::path& file, std::string_view why) {
-  std::string note = "skipped ";
-  note += file.string();
-  note += ": ";
-  note += why;
-  return note;
-}
 
 //! A StoreError's message already starts with the file's name.
 std::string Skipped(const StoreError& error) {
@@ -112,7 +72,7 @@ std::expected<std::unique_ptr<EpisodeLibrary>, std::string> EpisodeLibrary::Open
       why += Quoted(summary.episode_id);
       why += " is already in the library from ";
       why += first->second.string();
-      notes.push_back(Skipped(file, why));
+      notes.push_back(SkippedNote(file, why));
       return;
     }
     std::string id = summary.episode_id;
@@ -132,14 +92,10 @@ std::expected<std::unique_ptr<EpisodeLibrary>, std::string> EpisodeLibrary::Open
       shelve(path, std::move(*summary));
       continue;
     }
-    const auto files = FilesIn(path);
-    if (!files) return std::unexpected(files.error());
-    for (const std::filesystem::path& file : *files) {
-      if (IsSidecar(file)) continue;
-      if (EndsWith(file, ".truth.db")) {
-        notes.push_back(Skipped(file, "ground truth beside a tabletop episode, not an episode"));
-        continue;
-      }
+    auto folder = ListEpisodeFolder(path);
+    if (!folder) return std::unexpected(folder.error());
+    notes.insert(notes.end(), folder->notes.begin(), folder->notes.end());
+    for (const std::filesystem::path& file : folder->candidates) {
       auto summary = SummarizeEpisode(file);
       if (!summary) {
         notes.push_back(Skipped(summary.error()));

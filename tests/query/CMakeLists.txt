@@ -9,4 +9,5 @@ simrip_test(simrip_query_tests
   mental_scene_test.cpp
   what_if_test.cpp
   episode_library_test.cpp
+  episode_folder_test.cpp
 )
