@@ -55,6 +55,8 @@ struct Plant::Impl {
   std::mt19937_64 noise;
   Proprioception sensed;
   std::array<double, 2> finger_forces{0.0, 0.0};
+  std::vector<PlantContact> contact_log;
+  std::vector<std::size_t> touching;  //!< contact_log's spells that went on in the latest step
   UserScript user;
   std::unique_ptr<UserBody> user_body;
 
@@ -218,9 +220,37 @@ struct Plant::Impl {
     }
     finger_forces = contacts->FingerForcesAndClear();
     ++sensed.tick;
+    LogTouches();
     Sense(applied);
   }
+
+  //! Extends the spells that go on into this step and starts the others.
+  void LogTouches() {
+    std::vector<std::size_t> now;
+    for (const ObjectTouch& touch : contacts->touches()) {
+      const auto spell = std::find_if(touching.begin(), touching.end(), [&](std::size_t i) {
+        return contact_log[i].object == touch.object && contact_log[i].part == touch.part;
+      });
+      if (spell != touching.end()) {
+        contact_log[*spell].last_step = sensed.tick;
+        now.push_back(*spell);
+      } else {
+        now.push_back(contact_log.size());
+        contact_log.push_back({touch.object, touch.part, sensed.tick, sensed.tick});
+      }
+    }
+    touching = std::move(now);
+  }
 };
+
+std::string_view ContactPartName(ContactPart part) {
+  switch (part) {
+    case ContactPart::kFinger: return "finger";
+    case ContactPart::kArm: return "arm";
+    case ContactPart::kHand: return "hand";
+  }
+  return "?";
+}
 
 Plant::Plant(const PlantConfig& config) : impl_(std::make_unique<Impl>(config)) {}
 Plant::~Plant() = default;
@@ -272,6 +302,8 @@ Eigen::Vector3d PlantTruth::grasp_point() const {
 double PlantTruth::gripper_opening() const { return plant_.impl_->TrueOpening(); }
 
 std::array<double, 2> PlantTruth::finger_forces() const { return plant_.impl_->finger_forces; }
+
+const std::vector<PlantContact>& PlantTruth::contacts() const { return plant_.impl_->contact_log; }
 
 Eigen::Vector3d PlantTruth::user_head() const { return plant_.impl_->user_body->head(); }
 

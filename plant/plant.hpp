@@ -4,7 +4,9 @@
 // true state is read through PlantTruth, which only tests and the scene's author use.
 #pragma once
 
+#include <cstdint>
 #include <memory>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -16,6 +18,22 @@
 namespace simrip {
 
 using PlantObjectIndex = int;  //!< order of AddObject, from 0
+
+//! What touched an object: either gripper finger, any other part of the robot (links, head),
+//! or the user's hand (palm or fingers).
+enum class ContactPart : std::uint8_t { kFinger, kArm, kHand };
+
+//! "finger", "arm" or "hand".
+std::string_view ContactPartName(ContactPart part);
+
+//! An object touched by one part on every step from first_step to last_step (counted as
+//! Proprioception::tick: the first step is 1).
+struct PlantContact {
+  PlantObjectIndex object = 0;
+  ContactPart part = ContactPart::kFinger;
+  std::int64_t first_step = 0;
+  std::int64_t last_step = 0;
+};
 
 //! The arm's parts a person's hand can push.
 enum class ArmPart : std::uint8_t { kLink0, kLink1, kLink2, kLink3, kLink4, kLink5, kLink6, kHead };
@@ -72,6 +90,10 @@ class PlantTruth {
   double gripper_opening() const;      //!< noiseless
   //! Each finger's total contact force on objects in the latest step.
   std::array<double, 2> finger_forces() const;
+  //! Every spell of an object touched by the robot or the user's hand so far, in order of its
+  //! first step (then key order); a spell still touching at the latest step ends there. One
+  //! entry per unbroken spell, so holding an object costs nothing more per step.
+  const std::vector<PlantContact>& contacts() const;
   Eigen::Vector3d user_head() const;  //!< the centre of the user's head, in W
   //! X_W(hand): origin at the palm's centre, +x the direction the hand pulls, +z up.
   Eigen::Isometry3d user_hand() const;

@@ -3,11 +3,22 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace simrip {
 namespace {
 
 constexpr int kMaxContactsPerPair = 4;
+
+//! The part of a pair that touches its object, if the pair is the robot or the user's hand on
+//! an object. Objects have the largest keys, so an object paired with anything else is b.
+std::optional<ContactPart> TouchingPart(const GeomPair& pair) {
+  if (!PlantKey::IsObject(pair.key_b) || PlantKey::IsObject(pair.key_a)) return std::nullopt;
+  if (PlantKey::IsFinger(pair.key_a)) return ContactPart::kFinger;
+  if (PlantKey::IsArm(pair.key_a)) return ContactPart::kArm;
+  if (PlantKey::IsUserHand(pair.key_a)) return ContactPart::kHand;
+  return std::nullopt;
+}
 
 }  // namespace
 
@@ -24,6 +35,7 @@ void PlantContacts::Collide() {
     // The user's head is only placed, past the table's edge where nothing reaches it.
     return pair.key_a != PlantKey::kUserHead && pair.key_b != PlantKey::kUserHead;
   });
+  touches_.clear();
   for (const GeomPair& pair : pairs) Collide(pair);
 }
 
@@ -31,6 +43,10 @@ void PlantContacts::Collide(const GeomPair& candidate) {
   std::array<dContact, kMaxContactsPerPair> contacts{};
   const int count = dCollide(candidate.a, candidate.b, kMaxContactsPerPair, &contacts[0].geom, sizeof(dContact));
   if (count == 0) return;
+  if (const std::optional<ContactPart> part = TouchingPart(candidate)) {
+    const ObjectTouch touch{static_cast<PlantObjectIndex>(candidate.key_b - PlantKey::kFirstObject), *part};
+    if (std::find(touches_.begin(), touches_.end(), touch) == touches_.end()) touches_.push_back(touch);
+  }
   const bool finger_on_object = PlantKey::IsFinger(candidate.key_a) && PlantKey::IsObject(candidate.key_b);
   // Rubber finger pads and the user's skin grip alike.
   const bool any_finger = PlantKey::IsFinger(candidate.key_a) || PlantKey::IsFinger(candidate.key_b) ||

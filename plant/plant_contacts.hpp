@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <ode/ode.h>
 
+#include "plant/plant.hpp"
 #include "plant/plant_config.hpp"
 #include "world/ordered_pairs.hpp"
 
@@ -31,6 +32,13 @@ inline bool IsUserHand(std::uint64_t key) { return key == kUserPalm || key == kU
 inline bool IsObject(std::uint64_t key) { return key >= kFirstObject; }
 }  // namespace PlantKey
 
+//! An object touched by a part during one step.
+struct ObjectTouch {
+  PlantObjectIndex object;
+  ContactPart part;
+  bool operator==(const ObjectTouch&) const = default;
+};
+
 class PlantContacts {
  public:
   PlantContacts(dWorldID world, dSpaceID space, const PlantConfig& config);
@@ -40,6 +48,9 @@ class PlantContacts {
   void Collide();
   //! After the step: each finger's summed normal force on objects. Then drops the contacts.
   std::array<double, 2> FingerForcesAndClear();
+  //! The objects the robot or the user's hand touches in this step's contacts, each pair once,
+  //! in key order. Only observed: nothing here changes the contacts' joints.
+  const std::vector<ObjectTouch>& touches() const { return touches_; }
 
  private:
   struct FingerContact {
@@ -55,6 +66,7 @@ class PlantContacts {
   dJointGroupID group_;
   std::deque<dJointFeedback> feedback_;  //!< stable addresses while ODE writes into them
   std::vector<FingerContact> finger_contacts_;
+  std::vector<ObjectTouch> touches_;
 };
 
 }  // namespace simrip

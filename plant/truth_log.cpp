@@ -1,8 +1,13 @@
+// SimRip — the ground-truth log: SQLite tables of the plant's true state, one transaction per commit.
 #include "plant/truth_log.hpp"
 
 #include <sqlite3.h>
 
+#include <algorithm>
+#include <optional>
 #include <stdexcept>
+#include <string_view>
+#include <vector>
 
 #include "schema/database.hpp"
 #include "schema/statement.hpp"
@@ -29,6 +34,12 @@ CREATE TABLE truth_robot (
   q0 REAL, q1 REAL, q2 REAL, q3 REAL, q4 REAL, q5 REAL, q6 REAL,  -- noiseless joint angles
   gripper_opening REAL
 );
+CREATE TABLE truth_contacts (  -- only ticks with a contact, but every such tick, not only truth_poses' samples
+  tick INTEGER NOT NULL,    -- an episode tick (10 ms) during any of whose plant steps
+  object INTEGER NOT NULL,  -- this object (truth_objects.object) was touched
+  part TEXT NOT NULL,       -- by 'finger' (either gripper finger), 'arm' (the robot's links or head) or 'hand' (the user's)
+  PRIMARY KEY (object, tick, part)
+) WITHOUT ROWID;
 )sql";
 
 //! A new truth file with its tables; refuses to overwrite one.
@@ -58,6 +69,41 @@ struct TruthLog::Impl {
   Statement put_object{db, "INSERT INTO truth_objects VALUES (?1,?2,?3,?4,?5,?6,?7,?8,?9,?10,?11)", Statement::kOnce};
   Statement put_pose{db, "INSERT OR REPLACE INTO truth_poses VALUES (?1,?2,?3,?4,?5,?6,?7,?8,?9)"};
   Statement put_robot{db, "INSERT OR REPLACE INTO truth_robot VALUES (?1,?2,?3,?4,?5,?6,?7,?8,?9)"};
+  Statement put_contact{db, "INSERT OR IGNORE INTO truth_contacts VALUES (?1,?2,?3)"};
+
+  //! The episode tick and plant step of the latest WriteState: the plant's steps since then
+  //! belong to the ticks since then, spread evenly (each tick is a whole number of steps).
+  struct Sample {
+    std::int64_t tick;
+    std::int64_t step;
+  };
+  std::optional<Sample> sampled;
+  std::size_t settled = 0;  //!< the plant's contact spells before this one ended before `sampled`
+
+  void WriteContacts(const PlantTruth& truth, const Sample now) {
+    const std::vector<PlantContact>& spells = truth.contacts();
+    if (sampled && now.step > sampled->step && now.tick > sampled->tick) {
+      const std::int64_t steps = now.step - sampled->step;
+      const std::int64_t ticks = now.tick - sampled->tick;
+      // The step's tick: steps sampled->step+1 .. +steps/ticks belong to tick sampled->tick+1.
+      const auto tick_of = [&](std::int64_t step) {
+        return sampled->tick + ((step - sampled->step) * ticks + steps - 1) / steps;
+      };
+      for (std::size_t i = settled; i < spells.size(); ++i) {
+        const PlantContact& spell = spells[i];
+        const std::int64_t first = std::max(spell.first_step, sampled->step + 1);
+        const std::int64_t last = std::min(spell.last_step, now.step);
+        if (first > last) continue;
+        const std::string_view part = ContactPartName(spell.part);
+        for (std::int64_t tick = tick_of(first); tick <= tick_of(last); ++tick) {
+          put_contact.Run(tick, std::int64_t{spell.object}, part);
+        }
+      }
+    }
+    // A spell still touching at the latest step may go on; the ones before it are done.
+    while (settled < spells.size() && spells[settled].last_step < now.step) ++settled;
+    sampled = now;
+  }
 };
 
 TruthLog::TruthLog(const std::filesystem::path& path) : impl_(std::make_unique<Impl>(path)) { impl_->begin.Run(); }
@@ -92,6 +138,7 @@ void TruthLog::WriteState(const Plant& plant, std::int64_t episode_tick) {
   const JointVector angles = truth.joint_angles();
   impl_->put_robot.Run(episode_tick, angles[0], angles[1], angles[2], angles[3], angles[4], angles[5], angles[6],
                        truth.gripper_opening());
+  impl_->WriteContacts(truth, {episode_tick, plant.sensors().tick});
 }
 
 void TruthLog::Commit() {

@@ -1,6 +1,7 @@
 // SimRip — ground truth written beside an episode: where every object, the arm and the user
-// really were, for tests and accuracy measurements only. Its own SQLite file, so nothing that
-// reads episodes (world/, sensing/, query/) ever opens it by accident.
+// really were, and what the robot or the user's hand touched, for tests and accuracy
+// measurements only. Its own SQLite file, so nothing that reads episodes (world/, sensing/,
+// query/) ever opens it by accident.
 #pragma once
 
 #include <cstdint>
@@ -22,7 +23,9 @@ class TruthLog {
 
   //! The true objects, once, after the scene is laid out.
   void WriteObjects(const Plant& plant);
-  //! The true state at an episode tick (the mental model's 10 ms ticks).
+  //! The true state at an episode tick (the mental model's 10 ms ticks), and every tick since
+  //! the previous call in which the robot or the user's hand touched an object (the plant's
+  //! contact spells). Contacts before the first call are not written.
   void WriteState(const Plant& plant, std::int64_t episode_tick);
   //! Makes everything written so far durable.
   void Commit();

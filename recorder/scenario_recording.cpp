@@ -79,7 +79,11 @@ std::expected<Tick, StoreError> RecordScenario(const RecordingPlan& plan, const 
   const auto start = std::chrono::steady_clock::now();
   Tick reported = 0;
   for (Tick tick = 1; (plan.ticks == 0 || tick <= plan.ticks) && !stop.load(); ++tick) {
-    if (plan.real_time) std::this_thread::sleep_until(start + tick * plan.model.dt);
+    // Each deadline from the start's whole ticks, so rounding never accumulates over an episode.
+    if (plan.real_time) {
+      const std::chrono::duration<double, std::nano> due = tick * plan.model.dt / plan.pace;
+      std::this_thread::sleep_until(start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(due));
+    }
     if (auto stepped = recorder.Step(script->InputFor(tick, recorder.world())); !stepped) return std::unexpected(stepped.error());
     if (on_commit && recorder.committed_tick() != reported) on_commit(reported = recorder.committed_tick());
   }

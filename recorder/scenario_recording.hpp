@@ -24,6 +24,7 @@ struct RecordingPlan {
   std::uint64_t seed = 1;
   Tick ticks = 0;          //!< how many ticks to record; 0 means until `stop` is set
   bool real_time = false;  //!< pace ticks to the wall clock (the demo) or run flat out
+  double pace = 1.0;       //!< episode seconds per wall second when real_time
   WorldModel model;
   RecorderOptions options;
   //! A tabletop scenario's robot takes clients' commands from here (simrip demo); may be null.

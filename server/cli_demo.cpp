@@ -27,6 +27,7 @@ struct DemoArgs {
   std::string scene;  //!< a scene file, instead of the scenario
   std::uint64_t seed = 1;
   std::optional<double> seconds;
+  double pace = 1.0;  //!< episode seconds per wall-clock second
 };
 
 void PrintTour(const std::string& url, const std::string& db, bool robot) {
@@ -79,6 +80,7 @@ int Demo(const DemoArgs& args) {
     return kExitUsage;
   }
   plan->real_time = true;
+  plan->pace = args.pace;
   plan->options.commit_period = 10;  // answers lag the live world by at most 0.1 s
   const std::filesystem::path db =
       args.db.empty() ? std::filesystem::temp_directory_path() / ("simrip-demo-" + std::to_string(::getpid()) + ".db")
@@ -149,6 +151,11 @@ void AddDemoCommand(CLI::App& app, CommandRun& run) {
       ->excludes(scenario);
   command->add_option("--seed", args->seed, "scenario seed")->check(CLI::NonNegativeNumber)->capture_default_str();
   command->add_option("--seconds", args->seconds, "stop recording after this long (keeps serving); default: never");
+  command
+      ->add_option("--pace", args->pace,
+                   "episode seconds per wall-clock second: 4 runs the tabletop four times faster than real time")
+      ->check(CLI::Range(0.1, 50.0))
+      ->capture_default_str();
   command->callback([&run, args] { run = [args] { return Demo(*args); }; });
 }
 

@@ -159,7 +159,45 @@ TEST_F(CliDemoTest, HealthSaysNotRecordingOnceTheRecordingHasEnded) {
   EXPECT_EQ(Health().value_or(json{})["t_latest"], 1.0);
 }
 
+TEST_F(CliDemoTest, APacedDemoRecordsItsWholeEpisodeAndThenSaysSo) {
+  // Ten episode seconds per wall second: the same episode, just sooner.
+  demo_ = std::make_unique<ChildProcess>(Simrip(
+      {"demo", "--port", "0", "--db", db_.path(), "--scenario", "bounce", "--seconds", "5", "--pace", "10"}));
+  const std::optional<std::string> first = demo_->ReadLine(kStartTimeout);
+  ASSERT_TRUE(first.has_value()) << "no listening line; " << demo_->Wait(kExitTimeout).err;
+  port_ = ListeningPort(*first).value_or(0);
+  ASSERT_NE(port_, 0) << *first;
+  ASSERT_TRUE(PollUntil(milliseconds(20000), [&] {
+    const std::optional<json> health = Health();
+    return health && (*health)["recording"] == false;
+  })) << "the paced recording never ended";
+  EXPECT_EQ(Health().value_or(json{})["t_latest"], 5.0);
+  EXPECT_EQ(testing::HttpGet(port_, "/v1/objects/o1?t=5").value().status, 200);
+  demo_->Signal(SIGINT);
+  const ChildExit done = demo_->Wait(kExitTimeout);
+  EXPECT_EQ(done.code, 0) << done.err;
+  const auto reader = OpenReader(db_.path());
+  EXPECT_TRUE(reader->Finished());
+  EXPECT_EQ(reader->LatestTick(), 500);
+  EXPECT_EQ(reader->Inputs(1, 500).size(), 500u);
+}
+
 // --- demo: the tabletop robot takes commands ---------------------------------------------
+
+//! The first column of the first row `sql` answers from the truth file, as text ("" if none).
+std::string TruthScalar(const std::filesystem::path& path, const std::string& sql) {
+  sqlite3* db = nullptr;
+  sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr);
+  sqlite3_stmt* statement = nullptr;
+  std::string value;
+  if (sqlite3_prepare_v2(db, sql.c_str(), -1, &statement, nullptr) == SQLITE_OK && sqlite3_step(statement) == SQLITE_ROW &&
+      sqlite3_column_text(statement, 0) != nullptr) {
+    value = reinterpret_cast<const char*>(sqlite3_column_text(statement, 0));
+  }
+  sqlite3_finalize(statement);
+  sqlite3_close(db);
+  return value;
+}
 
 //! POSTs `body` to /v1/commands; a procedure may take seconds of real time.
 std::expected<testing::HttpReply, std::string> PostCommand(std::uint16_t port, const std::string& body) {
@@ -259,6 +297,26 @@ TEST(CliDemoCommandsTest, TheTabletopRobotTouchesAndWeighsWhatTheModelBelievesAn
 
   demo.Signal(SIGINT);
   EXPECT_EQ(demo.Wait(kExitTimeout).code, 0);
+
+  // The plant's truth agrees: during the touch the robot touched the believed block, the
+  // true object nearest where the model put it, and nothing else.
+  const auto touch_start = std::llround(outcome["t_start"].get<double>() * 100);
+  const auto touch_end = std::llround(outcome["t_end"].get<double>() * 100);
+  const std::string sample = std::to_string(touch_start / 10 * 10);
+  const std::string nearest = TruthScalar(
+      truth.path, "SELECT object FROM truth_poses WHERE tick = " + sample + " ORDER BY (x - " +
+                      std::to_string(target["position"][0].get<double>()) + ") * (x - " +
+                      std::to_string(target["position"][0].get<double>()) + ") + (y - " +
+                      std::to_string(target["position"][1].get<double>()) + ") * (y - " +
+                      std::to_string(target["position"][1].get<double>()) + ") LIMIT 1");
+  const std::string during = " FROM truth_contacts WHERE part <> 'hand' AND tick BETWEEN " +
+                             std::to_string(touch_start) + " AND " + std::to_string(touch_end);
+  EXPECT_EQ(TruthScalar(truth.path, "SELECT group_concat(DISTINCT object)" + during), nearest);
+  EXPECT_NE(TruthScalar(truth.path, "SELECT count(*)" + during), "0");
+  // The weighing held it in the fingers, for longer than the touch.
+  EXPECT_GT(std::stoi(TruthScalar(truth.path, "SELECT count(*) FROM truth_contacts WHERE part = 'finger' AND object = " +
+                                                  nearest + " AND tick > " + std::to_string(touch_end))),
+            50);
 }
 
 TEST(CliDemoRefusesTest, AnExistingDbFileIsLeftAlone) {
@@ -279,6 +337,18 @@ TEST(CliDemoRefusesTest, AnUnknownScenarioIsBadUsage) {
   EXPECT_EQ(done.code, 2);
   ExpectOneLineNaming(done.err, "juggle");
   EXPECT_FALSE(std::filesystem::exists(db.path()));
+}
+
+TEST(CliDemoRefusesTest, APaceOutsideItsRangeOrNotANumberIsBadUsage) {
+  TempEpisodePath db("cli-demo-pace");
+  for (const char* pace : {"0", "0.05", "100", "x"}) {
+    const ChildExit done = testing::Run(
+        Simrip({"demo", "--port", "0", "--db", db.path(), "--scenario", "bounce", "--seconds", "1", "--pace", pace}));
+    EXPECT_EQ(done.code, 2) << "--pace " << pace;
+    EXPECT_NE(done.err.find("--pace"), std::string::npos) << "--pace " << pace << ": " << done.err;
+    EXPECT_EQ(done.out.find("listening"), std::string::npos) << done.out;
+    EXPECT_FALSE(std::filesystem::exists(db.path()));
+  }
 }
 
 }  // namespace

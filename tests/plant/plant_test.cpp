@@ -122,6 +122,66 @@ TEST(PlantTest, FingersCloseOnAnObjectAndSensePressure) {
   EXPECT_EQ(empty.sensors().gripper_pressure, 0.0);
 }
 
+//! The spells of `object` in the plant's contact log.
+std::vector<PlantContact> ContactsOf(const Plant& plant, PlantObjectIndex object) {
+  std::vector<PlantContact> spells;
+  for (const PlantContact& spell : PlantTruth(plant).contacts()) {
+    if (spell.object == object) spells.push_back(spell);
+  }
+  return spells;
+}
+
+TEST(PlantTest, TheTruthKnowsWhatTheFingersAndTheUsersHandTouchAndWhatNothingTouched) {
+  JointVector q;
+  q << 0.0, 1.16, 0.0, 0.76, 0.0, 1.22, 0.0;  // grasp point near (0, 0, 0.035), approach −z
+  Plant plant(Quiet(q));
+  const Eigen::Vector3d grasp = PlantTruth(plant).grasp_point();
+  const PlantObjectIndex held = plant.AddObject(
+      {"block", PlantShape::kBlock, {0.05, 0.05, 0.05}, 0.1, {"green", {0, 200, 0}}, {grasp.x(), grasp.y(), 0.025}});
+  const PlantObjectIndex alone =
+      plant.AddObject({"far block", PlantShape::kBlock, {0.04, 0.04, 0.04}, 0.1, {"red", {200, 0, 0}}, {0.2, -0.3, 0.02}});
+  const Eigen::Vector3d start(0.1, 0.25, 0.03);
+  const PlantObjectIndex ball =
+      plant.AddObject({"ball", PlantShape::kBall, Eigen::Vector3d::Constant(0.06), 0.05, {"blue", {0, 0, 200}}, start});
+  const Eigen::Vector3d over = HandBehindBall(plant.config().user, start, 0.03, 0.0);
+  plant.user().MoveHand(over + Eigen::Vector3d(0, 0, 0.05), 1.0).Press(1.0, 0.5).Drag({{0.2, 0.25}}, 0.15);
+  ActuatorCommand command;
+  command.gripper_force = 8.0;
+  for (int i = 0; i < 700; ++i) {
+    command.torque = HoldTorques(plant, q);
+    plant.Step(command);
+  }
+  ASSERT_GT(PlantTruth(plant).object(ball).position.x(), start.x() + 0.05) << "the user never moved the ball";
+  const std::int64_t now = plant.sensors().tick;
+  // Squeezed from the first steps on and still held: one unbroken spell of the fingers.
+  const std::vector<PlantContact> grip = ContactsOf(plant, held);
+  ASSERT_EQ(grip.size(), 1u);
+  EXPECT_EQ(grip[0].part, ContactPart::kFinger);
+  EXPECT_LT(grip[0].first_step, 100);
+  EXPECT_EQ(grip[0].last_step, now);
+  // The ball only ever felt the user's hand, and from the press on.
+  const std::vector<PlantContact> pushed = ContactsOf(plant, ball);
+  ASSERT_FALSE(pushed.empty());
+  for (const PlantContact& spell : pushed) EXPECT_EQ(spell.part, ContactPart::kHand);
+  EXPECT_GT(pushed.front().first_step, 200) << "touched before the hand came down";
+  EXPECT_TRUE(ContactsOf(plant, alone).empty());
+  EXPECT_EQ(ContactPartName(ContactPart::kFinger), "finger");
+  EXPECT_EQ(ContactPartName(ContactPart::kArm), "arm");
+  EXPECT_EQ(ContactPartName(ContactPart::kHand), "hand");
+}
+
+TEST(PlantTest, AnObjectFallingOnTheArmTouchesTheArm) {
+  Plant plant(Quiet(Pose()));
+  const Eigen::Vector3d head = PlantTruth(plant).head_pose().translation();
+  const PlantObjectIndex ball = plant.AddObject(
+      {"ball", PlantShape::kBall, Eigen::Vector3d::Constant(0.04), 0.02, {"red", {200, 0, 0}}, head + Eigen::Vector3d(0, 0, 0.15)});
+  for (int i = 0; i < 200; ++i) plant.Step({HoldTorques(plant, Pose()), 0.0});
+  const std::vector<PlantContact> spells = ContactsOf(plant, ball);
+  ASSERT_FALSE(spells.empty()) << "the ball missed the arm";
+  EXPECT_EQ(spells.front().part, ContactPart::kArm);
+  EXPECT_GT(spells.front().first_step, 1) << "it was dropped from above";
+}
+
 std::vector<Proprioception> SensorStream(std::uint64_t seed) {
   PlantConfig config;
   config.seed = seed;

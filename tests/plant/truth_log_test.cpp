@@ -3,8 +3,15 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
+#include <set>
+#include <string>
+#include <tuple>
+#include <vector>
+
 #include <gtest/gtest.h>
 
+#include "robot/dynamics.hpp"
 #include "tests/recorded_episode.hpp"
 
 namespace simrip {
@@ -45,6 +52,83 @@ TEST(TruthLogTest, RecordsTrueObjectsAndTheirPosesAtEpisodeTicks) {
   EXPECT_EQ(QueryReal(path.path(), "SELECT count(*) FROM truth_poses"), 2.0);
   EXPECT_NEAR(QueryReal(path.path(), "SELECT x FROM truth_poses WHERE tick = 10"), 0.1, 1e-3);
   EXPECT_EQ(QueryReal(path.path(), "SELECT count(*) FROM truth_robot"), 2.0);
+}
+
+//! The (tick, object, part) rows of truth_contacts, in key order.
+std::vector<std::tuple<std::int64_t, int, std::string>> ContactRows(const std::filesystem::path& path) {
+  sqlite3* db = nullptr;
+  sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr);
+  sqlite3_stmt* statement = nullptr;
+  sqlite3_prepare_v2(db, "SELECT tick, object, part FROM truth_contacts ORDER BY tick, object, part", -1, &statement,
+                     nullptr);
+  std::vector<std::tuple<std::int64_t, int, std::string>> rows;
+  while (sqlite3_step(statement) == SQLITE_ROW) {
+    rows.emplace_back(sqlite3_column_int64(statement, 0), sqlite3_column_int(statement, 1),
+                      reinterpret_cast<const char*>(sqlite3_column_text(statement, 2)));
+  }
+  sqlite3_finalize(statement);
+  sqlite3_close(db);
+  return rows;
+}
+
+//! Holds `q` with inertia-scaled PD plus gravity, from truth.
+JointVector HoldTorques(const Plant& plant, const JointVector& q) {
+  const ArmModel& arm = plant.config().arm;
+  const PlantTruth truth(plant);
+  const double w = 20.0;
+  return GravityTorques(arm, truth.joint_angles()) +
+         MassMatrix(arm, truth.joint_angles()) * (w * w * (q - truth.joint_angles()) - 2.0 * w * truth.joint_rates());
+}
+
+TEST(TruthLogTest, RecordsEveryTickTheFingersHoldAnObjectAndNothingForAnObjectNobodyTouched) {
+  testing::TempEpisodePath path("truth-contacts");
+  JointVector q;
+  q << 0.0, 1.16, 0.0, 0.76, 0.0, 1.22, 0.0;  // grasp point near (0, 0, 0.035), approach −z
+  PlantConfig config;
+  config.initial_angles = q;
+  Plant plant(config);
+  const Eigen::Vector3d grasp = PlantTruth(plant).grasp_point();
+  plant.AddObject({"block", PlantShape::kBlock, {0.05, 0.05, 0.05}, 0.1, {"green", {0, 200, 0}}, {grasp.x(), grasp.y(), 0.025}});
+  plant.AddObject({"far block", PlantShape::kBlock, {0.04, 0.04, 0.04}, 0.1, {"red", {200, 0, 0}}, {0.2, -0.3, 0.02}});
+  constexpr int kTicks = 60;
+  {
+    TruthLog log(path.path());
+    log.WriteObjects(plant);
+    log.WriteState(plant, 0);
+    ActuatorCommand command;
+    for (int tick = 1; tick <= kTicks; ++tick) {
+      // The fingers close from tick 5 and open again after tick 45.
+      command.gripper_force = tick >= 5 && tick <= 45 ? 8.0 : -3.0;
+      for (int step = 0; step < 2; ++step) {
+        command.torque = HoldTorques(plant, q);
+        plant.Step(command);
+      }
+      if (tick % 10 == 0) log.WriteState(plant, tick);  // sampled as the recorder does
+    }
+  }
+  const auto rows = ContactRows(path.path());
+  // The rows are exactly the plant's spells, each step in its episode tick (two steps a tick):
+  // every tick the fingers held the block, between the samples too.
+  std::vector<std::tuple<std::int64_t, int, std::string>> expected;
+  for (const PlantContact& spell : PlantTruth(plant).contacts()) {
+    for (std::int64_t tick = (spell.first_step + 1) / 2; tick <= (spell.last_step + 1) / 2; ++tick) {
+      expected.emplace_back(tick, spell.object, std::string(ContactPartName(spell.part)));
+    }
+  }
+  std::sort(expected.begin(), expected.end());
+  expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
+  EXPECT_EQ(rows, expected);
+  ASSERT_FALSE(rows.empty());
+  std::set<std::int64_t> held;
+  for (const auto& [tick, object, part] : rows) {
+    EXPECT_EQ(object, 0) << "tick " << tick << ": the far block has no row";
+    EXPECT_EQ(part, "finger") << "tick " << tick;
+    held.insert(tick);
+  }
+  EXPECT_EQ(held.size(), rows.size());
+  for (std::int64_t tick = 15; tick <= 45; ++tick) EXPECT_TRUE(held.contains(tick)) << "tick " << tick;
+  EXPECT_FALSE(held.contains(1)) << "touched before the fingers closed";
+  EXPECT_FALSE(held.contains(kTicks)) << "still touching after the fingers opened";
 }
 
 TEST(TruthLogTest, AnExistingFileIsNeverOverwritten) {
