@@ -39,23 +39,23 @@ struct WeighSamples {
 
 Skills::Skills(ArmController& controller, const SkillOptions& options) : controller_(controller), options_(options) {}
 
-double Skills::MoveTime(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {
-  return std::max(options_.min_move_time, (to - from).norm() / options_.speed);
+double Skills::MoveTime(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double pace) const {
+  return std::max(options_.min_move_time, (to - from).norm() / options_.speed) / pace;
 }
 
 Eigen::Vector3d Skills::TargetPoint() const {
   return ForwardKinematics(controller_.model(), controller_.joint_target()).grasp_W;
 }
 
-Phase Skills::Move(std::string name, std::function<ReachTarget()> goal_fn) {
+Phase Skills::Move(std::string name, std::function<ReachTarget()> goal_fn, double pace) {
   auto goal = std::make_shared<ReachTarget>();
   auto duration = std::make_shared<double>(0.0);
   Phase phase;
   phase.name = std::move(name);
-  phase.start = [this, goal, duration, goal_fn]() -> std::string {
+  phase.start = [this, goal, duration, goal_fn, pace]() -> std::string {
     *goal = goal_fn();
     const ArmFrames f = ForwardKinematics(controller_.model(), controller_.joint_target());
-    *duration = MoveTime(f.grasp_W + goal->tool_offset * f.approach(), goal->position);
+    *duration = MoveTime(f.grasp_W + goal->tool_offset * f.approach(), goal->position, pace);
     const IkResult r = controller_.MoveTo(*goal, *duration);
     return r.ok() ? std::string() : Describe(r);
   };
@@ -107,26 +107,27 @@ Phase Skills::Open() {
           }};
 }
 
-std::unique_ptr<Procedure> Skills::LookAt(const Eigen::Vector3d& point) {
+std::unique_ptr<Procedure> Skills::LookAt(const Eigen::Vector3d& point, double pace) {
+  const double turn_time = 1.0 / pace;
   Phase turn;
   turn.name = "turn";
-  turn.start = [this, point]() -> std::string {
+  turn.start = [this, point, turn_time]() -> std::string {
     const IkResult r = SolveLookAt(controller_.model(), point, controller_.joint_target());
     if (!r.ok()) return Format("cannot face the point (best gaze %.3f rad off)", r.angle_error);
-    controller_.MoveJoints(r.q, 1.0);
+    controller_.MoveJoints(r.q, turn_time);
     return {};
   };
-  turn.tick = [this, point](const Proprioception& sensed, double t) {
+  turn.tick = [this, point, turn_time](const Proprioception& sensed, double t) {
     const ArmFrames f = ForwardKinematics(controller_.model(), sensed.joint_angles);
     const double off = std::acos(std::clamp(f.gaze().dot((point - f.X_WH.translation()).normalized()), -1.0, 1.0));
     if (controller_.motion_done() && off < 0.03) return PhaseResult::Next();
-    if (t > 1.0 + options_.settle_timeout) return PhaseResult::Fail(Format("gaze %.3f rad off", off));
+    if (t > turn_time + options_.settle_timeout) return PhaseResult::Fail(Format("gaze %.3f rad off", off));
     return PhaseResult::Continue();
   };
   return std::make_unique<Procedure>(controller_, "look_at", std::vector<Phase>{turn});
 }
 
-std::unique_ptr<Procedure> Skills::Touch(const Eigen::Vector3d& point) {
+std::unique_ptr<Procedure> Skills::Touch(const Eigen::Vector3d& point, double pace) {
   const double tip = controller_.model().gripper.finger_size.z() / 2.0;
   Phase close{"close",
               [this] {
@@ -136,38 +137,38 @@ std::unique_ptr<Procedure> Skills::Touch(const Eigen::Vector3d& point) {
               [](const Proprioception&, double) { return PhaseResult::Next(); }};
   std::vector<Phase> phases{
       close,
-      Move("hover", [=, this] { return ReachTarget{point + Eigen::Vector3d(0, 0, options_.hover), kDown, {}, tip}; }),
-      Move("touch", [=] { return ReachTarget{point, kDown, {}, tip}; })};
+      Move("hover", [=, this] { return ReachTarget{point + Eigen::Vector3d(0, 0, options_.hover), kDown, {}, tip}; }, pace),
+      Move("touch", [=] { return ReachTarget{point, kDown, {}, tip}; }, pace)};
   return std::make_unique<Procedure>(controller_, "touch", std::move(phases));
 }
 
-std::unique_ptr<Procedure> Skills::PointAt(const Eigen::Vector3d& point) {
+std::unique_ptr<Procedure> Skills::PointAt(const Eigen::Vector3d& point, double pace) {
   Phase aim;
   aim.name = "aim";
   auto goal = std::make_shared<ReachTarget>();
-  aim.start = [this, point, goal]() -> std::string {
+  aim.start = [this, point, goal, pace]() -> std::string {
     const ArmModel& m = controller_.model();
     const Eigen::Vector3d shoulder = m.base + Eigen::Vector3d(0, 0, m.links[0].length + 0.15);
     const Eigen::Vector3d along = (point - shoulder).normalized();
     IkResult last;
     for (double standoff : {0.25, 0.35, 0.45, 0.6}) {
       *goal = ReachTarget{point - standoff * along, along, {}, 0.0};
-      last = controller_.MoveTo(*goal, MoveTime(TargetPoint(), goal->position));
+      last = controller_.MoveTo(*goal, MoveTime(TargetPoint(), goal->position, pace));
       if (last.ok()) return {};
     }
     return Describe(last);
   };
-  aim.tick = [this, point, goal](const Proprioception& sensed, double t) {
+  aim.tick = [this, point, goal, pace](const Proprioception& sensed, double t) {
     const ArmFrames f = ForwardKinematics(controller_.model(), sensed.joint_angles);
     const double off = std::acos(std::clamp(f.approach().dot((point - f.grasp_W).normalized()), -1.0, 1.0));
     if (controller_.motion_done() && off < 0.03) return PhaseResult::Next();
-    if (t > 4.0 + options_.settle_timeout) return PhaseResult::Fail(Format("pointing %.3f rad off", off));
+    if (t > 4.0 / pace + options_.settle_timeout) return PhaseResult::Fail(Format("pointing %.3f rad off", off));
     return PhaseResult::Continue();
   };
   return std::make_unique<Procedure>(controller_, "point_at", std::vector<Phase>{aim});
 }
 
-std::vector<Phase> Skills::GraspPhases(const Eigen::Vector3d& centre, const Eigen::Vector3d& size) {
+std::vector<Phase> Skills::GraspPhases(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace) {
   const ArmModel& m = controller_.model();
   // Low objects are held above their centre so the fingertips clear the table.
   const double grasp_z = std::max(centre.z(), m.gripper.finger_size.z() / 2.0 + options_.fingertip_clearance);
@@ -188,19 +189,22 @@ std::vector<Phase> Skills::GraspPhases(const Eigen::Vector3d& centre, const Eige
                  },
                  [](const Proprioception&, double) { return PhaseResult::Next(); }};
   return {check, Open(),
-          Move("hover", [=, this] { return ReachTarget{at + Eigen::Vector3d(0, 0, options_.hover), kDown, across}; }),
-          Move("descend", [=] { return ReachTarget{at, kDown, across}; }), Squeeze(), remember};
+          Move("hover", [=, this] { return ReachTarget{at + Eigen::Vector3d(0, 0, options_.hover), kDown, across}; }, pace),
+          Move("descend", [=] { return ReachTarget{at, kDown, across}; }, pace), Squeeze(), remember};
 }
 
-std::unique_ptr<Procedure> Skills::Grasp(const Eigen::Vector3d& centre, const Eigen::Vector3d& size) {
-  return std::make_unique<Procedure>(controller_, "grasp", GraspPhases(centre, size));
+std::unique_ptr<Procedure> Skills::Grasp(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace) {
+  return std::make_unique<Procedure>(controller_, "grasp", GraspPhases(centre, size, pace));
 }
 
-std::unique_ptr<Procedure> Skills::Lift(double height) {
-  Phase up = Move("lift", [this, height] {
-    ReachTarget goal{TargetPoint() + Eigen::Vector3d(0, 0, height), kDown, Eigen::Vector3d::UnitY()};
-    return goal;
-  });
+std::unique_ptr<Procedure> Skills::Lift(double height, double pace) {
+  Phase up = Move(
+      "lift",
+      [this, height] {
+        ReachTarget goal{TargetPoint() + Eigen::Vector3d(0, 0, height), kDown, Eigen::Vector3d::UnitY()};
+        return goal;
+      },
+      pace);
   Phase check{"check grip", nullptr, [this](const Proprioception& sensed, double) {
                 if (holding_ && sensed.gripper_pressure < options_.min_pressure) {
                   holding_.reset();
@@ -211,7 +215,7 @@ std::unique_ptr<Procedure> Skills::Lift(double height) {
   return std::make_unique<Procedure>(controller_, "lift", std::vector<Phase>{up, check});
 }
 
-std::vector<Phase> Skills::PutPhases(const Eigen::Vector3d& place) {
+std::vector<Phase> Skills::PutPhases(const Eigen::Vector3d& place, double pace) {
   auto grasp_at = [this, place] {
     return Eigen::Vector3d(place.x(), place.y(), place.z() + (holding_ ? holding_->grasp_height : 0.0) + 0.003);
   };
@@ -219,35 +223,44 @@ std::vector<Phase> Skills::PutPhases(const Eigen::Vector3d& place) {
               [this]() -> std::string { return holding_ ? std::string() : std::string("holding nothing"); },
               [](const Proprioception&, double) { return PhaseResult::Next(); }};
   return {check,
-          Move("carry",
-               [=, this] {
-                 return ReachTarget{grasp_at() + Eigen::Vector3d(0, 0, options_.hover), kDown, Eigen::Vector3d::UnitY()};
-               }),
-          Move("lower", [=] { return ReachTarget{grasp_at(), kDown, Eigen::Vector3d::UnitY()}; }), Open(),
-          Move("retreat", [=, this] {
-            return ReachTarget{grasp_at() + Eigen::Vector3d(0, 0, options_.hover), kDown, Eigen::Vector3d::UnitY()};
-          })};
+          Move(
+              "carry",
+              [=, this] {
+                return ReachTarget{grasp_at() + Eigen::Vector3d(0, 0, options_.hover), kDown, Eigen::Vector3d::UnitY()};
+              },
+              pace),
+          Move("lower", [=] { return ReachTarget{grasp_at(), kDown, Eigen::Vector3d::UnitY()}; }, pace), Open(),
+          Move(
+              "retreat",
+              [=, this] {
+                return ReachTarget{grasp_at() + Eigen::Vector3d(0, 0, options_.hover), kDown, Eigen::Vector3d::UnitY()};
+              },
+              pace)};
 }
 
-std::unique_ptr<Procedure> Skills::Put(const Eigen::Vector3d& place) {
-  return std::make_unique<Procedure>(controller_, "put", PutPhases(place));
+std::unique_ptr<Procedure> Skills::Put(const Eigen::Vector3d& place, double pace) {
+  return std::make_unique<Procedure>(controller_, "put", PutPhases(place, pace));
 }
 
-std::unique_ptr<Procedure> Skills::Release() {
+std::unique_ptr<Procedure> Skills::Release(double pace) {
   std::vector<Phase> phases{
-      Open(), Move("back off", [this] { return ReachTarget{TargetPoint() + Eigen::Vector3d(0, 0, 0.05), kDown, {}}; })};
+      Open(),
+      Move("back off", [this] { return ReachTarget{TargetPoint() + Eigen::Vector3d(0, 0, 0.05), kDown, {}}; }, pace)};
   return std::make_unique<Procedure>(controller_, "release", std::move(phases));
 }
 
-std::unique_ptr<Procedure> Skills::Weigh(const Eigen::Vector3d& centre, const Eigen::Vector3d& size) {
-  std::vector<Phase> phases = GraspPhases(centre, size);
-  phases.push_back(Move("lift", [this] { return ReachTarget{TargetPoint() + Eigen::Vector3d(0, 0, 0.1), kDown, Eigen::Vector3d::UnitY()}; }));
+std::unique_ptr<Procedure> Skills::Weigh(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace) {
+  std::vector<Phase> phases = GraspPhases(centre, size, pace);
+  phases.push_back(Move(
+      "lift", [this] { return ReachTarget{TargetPoint() + Eigen::Vector3d(0, 0, 0.1), kDown, Eigen::Vector3d::UnitY()}; },
+      pace));
   auto samples = std::make_shared<WeighSamples>();
   for (int stroke = 0; stroke < options_.weigh_strokes; ++stroke) {
     const double dz = (stroke % 2 == 0 ? -1.0 : 1.0) * options_.weigh_stroke;
-    phases.push_back(Move("stroke", [this, dz] {
-      return ReachTarget{TargetPoint() + Eigen::Vector3d(0, 0, dz), kDown, Eigen::Vector3d::UnitY()};
-    }));
+    phases.push_back(Move(
+        "stroke",
+        [this, dz] { return ReachTarget{TargetPoint() + Eigen::Vector3d(0, 0, dz), kDown, Eigen::Vector3d::UnitY()}; },
+        pace));
     // Held still, the sensed torques carry gravity on the arm and the load: what the model's
     // gravity torques leave over, projected on a unit load's torques, is the load's mass.
     phases.push_back({"sample", nullptr, [this, samples](const Proprioception& sensed, double t) {
@@ -270,7 +283,7 @@ std::unique_ptr<Procedure> Skills::Weigh(const Eigen::Vector3d& centre, const Ei
                       r.reading = std::pair(mean, std::sqrt(square / std::max<std::size_t>(1, kg.size() - 1)));
                       return r;
                     }});
-  for (Phase& phase : PutPhases(centre)) phases.push_back(std::move(phase));
+  for (Phase& phase : PutPhases(centre, pace)) phases.push_back(std::move(phase));
   return std::make_unique<Procedure>(controller_, "weigh", std::move(phases));
 }
 

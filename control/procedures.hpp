@@ -36,37 +36,40 @@ struct Holding {
   double grasp_height = 0.0;  //!< the grasp point's height above the object's centre
 };
 
+//! Each procedure takes a `pace`: its arm moves go at pace × SkillOptions' speed, each taking
+//! 1/pace the time, floor (min_move_time) included; 0.5 is slow, 1 normal. The gripper's
+//! timings and weighing's settle and sampling windows do not scale.
 class Skills {
  public:
   explicit Skills(ArmController& controller, const SkillOptions& options = {});
 
   //! Turns the head so the camera's optical axis passes through `point`.
-  std::unique_ptr<Procedure> LookAt(const Eigen::Vector3d& point);
+  std::unique_ptr<Procedure> LookAt(const Eigen::Vector3d& point, double pace = 1.0);
   //! Brings the closed fingertips down onto `point` (e.g. an object's top) from above.
-  std::unique_ptr<Procedure> Touch(const Eigen::Vector3d& point);
+  std::unique_ptr<Procedure> Touch(const Eigen::Vector3d& point, double pace = 1.0);
   //! Points the closed gripper at `point` from a distance.
-  std::unique_ptr<Procedure> PointAt(const Eigen::Vector3d& point);
+  std::unique_ptr<Procedure> PointAt(const Eigen::Vector3d& point, double pace = 1.0);
   //! Opens, comes down over the object from above, squeezes; fails if it closes on nothing.
-  std::unique_ptr<Procedure> Grasp(const Eigen::Vector3d& centre, const Eigen::Vector3d& size);
+  std::unique_ptr<Procedure> Grasp(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace = 1.0);
   //! Raises the grasp point by `height`; fails if the held object slips out.
-  std::unique_ptr<Procedure> Lift(double height);
+  std::unique_ptr<Procedure> Lift(double height, double pace = 1.0);
   //! Carries the held object so its centre comes to `place`, sets it down and lets go.
-  std::unique_ptr<Procedure> Put(const Eigen::Vector3d& place);
+  std::unique_ptr<Procedure> Put(const Eigen::Vector3d& place, double pace = 1.0);
   //! Opens the fingers and backs away upward.
-  std::unique_ptr<Procedure> Release();
+  std::unique_ptr<Procedure> Release(double pace = 1.0);
   //! Grasps, lifts, moves up and down reading joint torques, puts the object back. The
   //! outcome's value is the load the self-model does not explain, in kg, with its spread.
-  std::unique_ptr<Procedure> Weigh(const Eigen::Vector3d& centre, const Eigen::Vector3d& size);
+  std::unique_ptr<Procedure> Weigh(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace = 1.0);
 
   const std::optional<Holding>& holding() const { return holding_; }
 
  private:
-  Phase Move(std::string name, std::function<ReachTarget()> goal);
+  Phase Move(std::string name, std::function<ReachTarget()> goal, double pace);
   Phase Squeeze();
   Phase Open();
-  std::vector<Phase> GraspPhases(const Eigen::Vector3d& centre, const Eigen::Vector3d& size);
-  std::vector<Phase> PutPhases(const Eigen::Vector3d& place);
-  double MoveTime(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const;
+  std::vector<Phase> GraspPhases(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace);
+  std::vector<Phase> PutPhases(const Eigen::Vector3d& place, double pace);
+  double MoveTime(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double pace) const;
   Eigen::Vector3d TargetPoint() const;  //!< where the controller's target point is now
 
   ArmController& controller_;

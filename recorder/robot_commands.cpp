@@ -11,6 +11,17 @@ namespace {
 //! m between the held object and the one it is put next to.
 constexpr double kBesideGap = 0.03;
 
+//! Skills' pace for each manner. At 1.6 every procedure still settles and succeeds, and weighing
+//! at that pace (its strokes included) reads the masses as well as at 1.
+double PaceOf(Manner manner) {
+  switch (manner) {
+    case Manner::kSlow: return 0.5;
+    case Manner::kNormal: return 1.0;
+    case Manner::kFast: return 1.6;
+  }
+  return 1.0;
+}
+
 Eigen::Vector3d ToEigen(const Vec3& v) { return {v[0], v[1], v[2]}; }
 
 //! The point a command aims at: its point, else its object's centre.
@@ -38,18 +49,19 @@ std::string Id(ObjectId id) { return FormatObjectId(id); }
 
 std::unique_ptr<Procedure> MakeProcedure(Skills& skills, const RobotCommand& command,
                                          const std::optional<HeldObject>& held) {
+  const double pace = PaceOf(command.manner);
   switch (command.action) {
     case CommandAction::kTouch: {
       const CommandTarget& object = *command.object;
-      return skills.Touch(ToEigen(object.centre) + Eigen::Vector3d(0, 0, object.size[2] / 2.0));
+      return skills.Touch(ToEigen(object.centre) + Eigen::Vector3d(0, 0, object.size[2] / 2.0), pace);
     }
-    case CommandAction::kLookAt: return skills.LookAt(AimOf(command));
-    case CommandAction::kPointAt: return skills.PointAt(AimOf(command));
-    case CommandAction::kGrasp: return skills.Grasp(ToEigen(command.object->centre), ToEigen(command.object->size));
-    case CommandAction::kWeigh: return skills.Weigh(ToEigen(command.object->centre), ToEigen(command.object->size));
-    case CommandAction::kLift: return skills.Lift(command.height);
-    case CommandAction::kPut: return skills.Put(PlaceOf(command, held.value_or(HeldObject{})));
-    case CommandAction::kRelease: return skills.Release();
+    case CommandAction::kLookAt: return skills.LookAt(AimOf(command), pace);
+    case CommandAction::kPointAt: return skills.PointAt(AimOf(command), pace);
+    case CommandAction::kGrasp: return skills.Grasp(ToEigen(command.object->centre), ToEigen(command.object->size), pace);
+    case CommandAction::kWeigh: return skills.Weigh(ToEigen(command.object->centre), ToEigen(command.object->size), pace);
+    case CommandAction::kLift: return skills.Lift(command.height, pace);
+    case CommandAction::kPut: return skills.Put(PlaceOf(command, held.value_or(HeldObject{})), pace);
+    case CommandAction::kRelease: return skills.Release(pace);
   }
   return nullptr;
 }

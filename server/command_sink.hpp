@@ -32,6 +32,21 @@ inline std::optional<CommandAction> ParseAction(std::string_view name) {
   return std::nullopt;
 }
 
+//! How fast the arm moves while carrying a command out.
+enum class Manner { kSlow, kNormal, kFast };
+
+//! "slow", "normal", "fast".
+inline constexpr std::array<std::string_view, 3> kMannerNames = {"slow", "normal", "fast"};
+
+inline std::string_view MannerName(Manner manner) { return kMannerNames[static_cast<std::size_t>(manner)]; }
+
+inline std::optional<Manner> ParseManner(std::string_view name) {
+  for (std::size_t i = 0; i < kMannerNames.size(); ++i) {
+    if (kMannerNames[i] == name) return static_cast<Manner>(i);
+  }
+  return std::nullopt;
+}
+
 //! An object as the mental model believes it at the latest tick.
 struct CommandTarget {
   ObjectId id = 0;
@@ -55,6 +70,7 @@ struct RobotCommand {
   Placement placement = Placement::kPlace;     //!< put only
   std::optional<CommandTarget> reference;      //!< put kOn / kNextTo: the other object
   double height = 0.1;                         //!< lift: m to raise the grasp point
+  Manner manner = Manner::kNormal;             //!< every action: how fast the arm moves
 };
 
 //! A weighing procedure's reading.

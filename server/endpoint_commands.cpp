@@ -88,13 +88,20 @@ Parsed<RobotCommand> ParseCommand(const json& body, const QueryService& service)
   const std::span<const std::string_view> fields = FieldsOf(*action);
   std::vector<std::string_view> taken{"action"};
   taken.insert(taken.end(), fields.begin(), fields.end());
+  taken.push_back("manner");  // every action moves the arm
   if (const std::optional<std::string> key = UnknownField(body, taken)) {
-    return std::unexpected(BadRequest("field '" + key->substr(0, 40) + "' is not taken by " + name + "; it takes action, " +
-                                      JoinedNames(fields)));
+    return std::unexpected(BadRequest("field '" + key->substr(0, 40) + "' is not taken by " + name + "; it takes " +
+                                      JoinedNames(taken)));
   }
   RobotCommand command;
   command.action = *action;
   const auto has = [&](std::string_view field) { return body.contains(std::string(field)); };
+  if (has("manner")) {
+    const json& manner = body["manner"];
+    const std::optional<Manner> parsed = manner.is_string() ? ParseManner(manner.get<std::string>()) : std::nullopt;
+    if (!parsed) return std::unexpected(BadRequest("manner must be one of " + JoinedNames(kMannerNames)));
+    command.manner = *parsed;
+  }
   const bool needs_object = *action == CommandAction::kTouch || *action == CommandAction::kGrasp ||
                             *action == CommandAction::kWeigh;
   if (needs_object && !has("object")) {
@@ -137,8 +144,9 @@ Parsed<RobotCommand> ParseCommand(const json& body, const QueryService& service)
   return command;
 }
 
-json OutcomeJson(CommandAction action, const CommandOutcome& outcome) {
-  json answer = {{"action", ActionName(action)},
+json OutcomeJson(const RobotCommand& command, const CommandOutcome& outcome) {
+  json answer = {{"action", ActionName(command.action)},
+                 {"manner", MannerName(command.manner)},
                  {"object", outcome.object != 0 ? json(FormatObjectId(outcome.object)) : json(nullptr)},
                  {"outcome", outcome.succeeded ? "succeeded" : "failed"},
                  {"t_start", outcome.t_start},
@@ -169,7 +177,7 @@ Response CommandsEndpoint(const Request& request, const QueryService& service, c
   if (!command) return command.error();
   const auto outcome = options.commands->Run(*command);
   if (!outcome) return ErrorResponse(outcome.error().status, outcome.error().code, outcome.error().message);
-  return JsonResponse(200, OutcomeJson(command->action, *outcome));
+  return JsonResponse(200, OutcomeJson(*command, *outcome));
 }
 
 }  // namespace simrip

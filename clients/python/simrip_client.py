@@ -384,6 +384,7 @@ class SimRipClient:
         on: str | None = None,
         next_to: str | None = None,
         height: float | None = None,
+        manner: str | None = None,
         episode: str | None = None,
     ) -> dict[str, Any]:
         """The robot acts on an object of the mental model and answers when it is done.
@@ -392,7 +393,8 @@ class SimRipClient:
         ``object_id`` is the object acted on (touch, grasp, weigh; look_at and point_at unless
         ``point``), or for lift, put and release the one in hand; put takes one of ``place``
         (``[x, y, z]``), ``on`` or ``next_to`` (object ids); lift takes ``height`` in metres,
-        (0, 0.3]. The client's token, if any, is sent. Returns ``{"action", "object",
+        (0, 0.3]; every action takes ``manner``, slow, normal (the server's default) or fast.
+        The client's token, if any, is sent. Returns ``{"action", "manner", "object",
         "outcome": "succeeded" | "failed", "reason" (when failed), "weight" (weigh),
         "t_start", "t_end", "tick"}``. Raises SimRipError 400 bad_request, 401 unauthorized,
         404 unknown_object, 404 not_found (a server that drives no robot: only ``simrip demo``
@@ -407,6 +409,7 @@ class SimRipClient:
                 "on": on,
                 "next_to": next_to,
                 "height": height,
+                "manner": manner,
             }
         )
         return self._post_json("/v1/commands", {"episode": episode}, body, self.command_timeout)

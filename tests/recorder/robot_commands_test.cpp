@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <future>
+#include <map>
 
 #include <gtest/gtest.h>
 
@@ -251,6 +252,59 @@ TEST_F(RobotCommandsTest, WhatTheRobotHoldsIsInTheModelFromItsGraspUntilItsRelea
   const auto grasps = queries->Events(TimeSpec::At(0.0), TimeSpec::Latest(), EventType::kGrasped, grasp.object->id).value();
   ASSERT_EQ(grasps.size(), 1u);
   EXPECT_EQ(grasps[0].event.tick, grasped->tick);
+}
+
+TEST_F(RobotCommandsTest, ASlowTouchTakesLongerAndAFastOneShorterAndSlowAndFastWeighingsReadTheMass) {
+  StepUntil([&] { return !source_.scenario().robot_busy(); });
+  const auto run = [&](const RobotCommand& command) {
+    const Answer answer = RunAndRecord(command, [] {});
+    EXPECT_TRUE(answer.has_value()) << answer.error().message;
+    if (!answer) return CommandOutcome{};
+    EXPECT_TRUE(answer->succeeded) << ActionName(command.action) << " " << MannerName(command.manner) << ": "
+                                   << answer->reason;
+    return *answer;
+  };
+  // Each touch starts from the same gaze, so the manner alone sets its duration.
+  std::map<Manner, double> touch_seconds;
+  RobotCommand look;
+  look.action = CommandAction::kLookAt;
+  look.point = Vec3{0.0, 0.0, 0.0};
+  for (const Manner manner : {Manner::kNormal, Manner::kSlow, Manner::kFast}) {
+    run(look);
+    RobotCommand touch;
+    touch.action = CommandAction::kTouch;
+    touch.manner = manner;
+    touch.object = Believed({-0.15, 0.12, 0.025});
+    const CommandOutcome touched = run(touch);
+    touch_seconds[manner] = touched.t_end - touched.t_start;
+    std::printf("touch %s: %.3f s\n", std::string(MannerName(manner)).c_str(), touch_seconds[manner]);
+  }
+  EXPECT_GT(touch_seconds[Manner::kSlow], touch_seconds[Manner::kNormal]);
+  EXPECT_LT(touch_seconds[Manner::kFast], touch_seconds[Manner::kNormal]);
+
+  // A slow weighing of one block, then a fast one of the other: each reads its mass as well
+  // as a normal one does (a weighed block is set down a little off, so it is not weighed twice).
+  run(look);
+  for (const auto& [manner, near] : {std::pair(Manner::kSlow, Eigen::Vector3d(-0.15, -0.12, 0.025)),
+                                     std::pair(Manner::kFast, Eigen::Vector3d(-0.15, 0.12, 0.025))}) {
+    RobotCommand weigh;
+    weigh.action = CommandAction::kWeigh;
+    weigh.manner = manner;
+    weigh.object = Believed(near);
+    const double mass = PlantTruth(source_.scenario().plant()).object_spec(TrueNearest(ToEigen(weigh.object->centre))).mass;
+    const CommandOutcome weighed = run(weigh);
+    ASSERT_TRUE(weighed.weight.has_value()) << MannerName(manner);
+    std::printf("weigh %s: read %.4f ± %.4f kg, true %.3f kg, in %.3f s\n", std::string(MannerName(manner)).c_str(),
+                weighed.weight->value, weighed.weight->spread, mass, weighed.t_end - weighed.t_start);
+    EXPECT_NEAR(weighed.weight->value, mass, 0.15 * mass) << MannerName(manner);
+  }
+
+  // The manner changes only the plant's motion: the stored inputs still replay the live model.
+  StepUntil([&] { return recorder_->world().tick() % 100 == 0; });
+  Finish();
+  StateReconstructor replay(std::move(EpisodeReader::Open(path_.path()).value()), model_);
+  const Tick last = static_cast<Tick>(states_.size()) - 1;
+  ASSERT_EQ(EncodeState(replay.StateAt(last)), states_.at(last));
 }
 
 TEST(RobotCommandsRecordingTest, ARecordingWithThePlantRunningAheadCarriesOutACommandPostedMidway) {

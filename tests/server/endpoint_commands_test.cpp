@@ -2,6 +2,10 @@
 // handed (objects as the model believes them), the answers, and every refusal.
 #include "server/endpoint_commands.hpp"
 
+#include <iterator>
+#include <string>
+#include <utility>
+
 #include <gtest/gtest.h>
 
 #include "tests/server/fake_query_service.hpp"
@@ -73,11 +77,32 @@ TEST_F(CommandsEndpointTest, TouchHandsTheRobotTheObjectAsTheModelBelievesItNow)
   EXPECT_DOUBLE_EQ(command.object->centre[0], 1.0);
   EXPECT_DOUBLE_EQ(command.object->centre[1], 0.2);
   EXPECT_EQ(command.object->size, (Vec3{0.06, 0.06, 0.06}));
+  EXPECT_EQ(command.manner, Manner::kNormal) << "no manner is the normal one";
   ASSERT_EQ(service_.QueryCalls().size(), 1u);
   EXPECT_TRUE(service_.QueryCalls()[0].t.latest);
   const auto body = Body(response);
   EXPECT_EQ(body, nlohmann::json::parse(
-                      R"({"action":"touch","object":"o1","outcome":"succeeded","t_start":10.2,"t_end":13.5,"tick":1350})"));
+                      R"({"action":"touch","manner":"normal","object":"o1","outcome":"succeeded","t_start":10.2,"t_end":13.5,"tick":1350})"));
+}
+
+TEST_F(CommandsEndpointTest, EveryActionTakesAMannerWhichReachesTheRobotAndIsEchoed) {
+  const std::pair<std::string, Manner> cases[] = {
+      {R"({"action":"touch","object":"o1","manner":"slow"})", Manner::kSlow},
+      {R"({"action":"look_at","point":[0.1,-0.2,0],"manner":"fast"})", Manner::kFast},
+      {R"({"action":"grasp","object":"o1","manner":"normal"})", Manner::kNormal},
+      {R"({"action":"lift","manner":"slow"})", Manner::kSlow},
+      {R"({"action":"put","place":[0.0,0.1,0.0],"manner":"fast"})", Manner::kFast},
+      {R"({"action":"weigh","object":"o2","manner":"slow"})", Manner::kSlow},
+      {R"({"action":"point_at","object":"o2","manner":"fast"})", Manner::kFast},
+      {R"({"action":"release","manner":"slow"})", Manner::kSlow},
+  };
+  for (const auto& [request, manner] : cases) {
+    const Response response = Post(request);
+    ASSERT_EQ(response.status, 200) << request << ": " << response.body;
+    EXPECT_EQ(robot_.commands.back().manner, manner) << request;
+    EXPECT_EQ(Body(response)["manner"], MannerName(manner)) << request;
+  }
+  EXPECT_EQ(robot_.commands.size(), std::size(cases));
 }
 
 TEST_F(CommandsEndpointTest, AWeighingAnswersItsReadingAndWhetherThatIsHeavy) {
@@ -134,6 +159,11 @@ TEST_F(CommandsEndpointTest, MalformedBodiesAreRefusedNamingTheField) {
   ExpectError(Post(R"({"action":"touch"})"), 400, "bad_request", "object is required");
   ExpectError(Post(R"({"action":"touch","object":3})"), 400, "bad_request", "object must be an object id");
   ExpectError(Post(R"({"action":"touch","object":"o1","speed":2})"), 400, "bad_request", "'speed'");
+  ExpectError(Post(R"({"action":"release","speed":2})"), 400, "bad_request", "it takes action, object, manner");
+  ExpectError(Post(R"({"action":"touch","object":"o1","manner":"quickly"})"), 400, "bad_request",
+              "manner must be one of slow, normal, fast");
+  ExpectError(Post(R"({"action":"release","manner":2})"), 400, "bad_request", "manner must be one of");
+  ExpectError(Post(R"({"action":"release","manner":"Slow"})"), 400, "bad_request", "manner must be one of");
   ExpectError(Post(R"({"action":"look_at"})"), 400, "bad_request", "exactly one of object");
   ExpectError(Post(R"({"action":"point_at","object":"o1","point":[0,0,0]})"), 400, "bad_request", "exactly one");
   ExpectError(Post(R"({"action":"look_at","point":[0,0]})"), 400, "bad_request", "point must be [x, y, z]");
