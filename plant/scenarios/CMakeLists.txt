@@ -13,6 +13,7 @@ add_library(simrip_scenarios
   crowd.cpp
   user_moves.cpp
   glance_and_drag.cpp
+  grounding.cpp
   scene_file.cpp
   scene_reader.cpp
   scene_checks.cpp

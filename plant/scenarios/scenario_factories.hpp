@@ -17,5 +17,6 @@ Scene WeighScene(std::uint64_t seed);
 Scene CrowdScene(std::uint64_t seed);
 Scene UserMovesScene(std::uint64_t seed);
 Scene GlanceAndDragScene(std::uint64_t seed);
+Scene GroundingScene(std::uint64_t seed);
 
 }  // namespace simrip

@@ -31,6 +31,11 @@ const std::vector<Entry>& Entries() {
         "the robot glances at the user, then watches five tokens while the user drags the red ball toward their edge",
         10.0},
        &GlanceAndDragScene},
+      {{"grounding",
+        "three look-alike blue blocks, one light, among distractors; the robot glances at the user, who then moves "
+        "to the other end of the far side",
+        12.0},
+       &GroundingScene},
   };
   return kEntries;
 }

@@ -20,7 +20,7 @@ TEST(CliUsageTest, ScenariosListsEachBuiltInScenarioWithItsDescription) {
   for (std::string line; std::getline(lines, line);) listed.push_back(line);
   const std::vector<std::string> names = {"reference",   "bounce",    "leave_return", "drag",  "roll_out",
                                           "look_around", "occlusion", "weigh",        "crowd", "user_moves",
-                                          "glance_and_drag"};
+                                          "glance_and_drag", "grounding"};
   ASSERT_EQ(listed.size(), names.size()) << done.out;
   for (std::size_t i = 0; i < names.size(); ++i) {
     EXPECT_TRUE(listed[i].starts_with(names[i] + " ")) << listed[i];

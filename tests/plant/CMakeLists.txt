@@ -15,6 +15,7 @@ simrip_test(simrip_scenario_tests
   scene_checks_test.cpp
   scene_writer_test.cpp
   scene_scenario_test.cpp
+  grounding_scene_test.cpp
 )
 # The example scene files in docs/scenes/, each loaded by the tests.
 target_compile_definitions(simrip_scenario_tests PRIVATE SIMRIP_SCENES_DIR="${PROJECT_SOURCE_DIR}/docs/scenes")

@@ -36,7 +36,7 @@ TEST(TabletopScenariosTest, RegistryNamesEveryScenarioAndNothingElse) {
     EXPECT_EQ(scenario->sensors().tick, 1);
   }
   EXPECT_EQ(names, (std::set<std::string>{"drag", "roll_out", "look_around", "occlusion", "weigh", "crowd",
-                                          "user_moves", "glance_and_drag"}));
+                                          "user_moves", "glance_and_drag", "grounding"}));
   EXPECT_EQ(MakeTabletopScenario("no_such_scenario", 1), nullptr);
   EXPECT_EQ(MakeTabletopScenario("", 1), nullptr);
 }

@@ -6,6 +6,7 @@ simrip_test(simrip_query_tests
   viewer_test.cpp
   relations_test.cpp
   relations_truth_test.cpp
+  grounding_scene_model_test.cpp
   mental_scene_test.cpp
   what_if_test.cpp
   episode_library_test.cpp
