@@ -66,6 +66,7 @@ add_subdirectory(recorder)
 add_subdirectory(web)
 add_subdirectory(server)
 add_subdirectory(analysis)
+add_subdirectory(clients/language)
 
 enable_testing()
 include(GoogleTest)

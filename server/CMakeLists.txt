@@ -43,6 +43,7 @@ add_executable(simrip
   cli_demo.cpp
   cli_ingest.cpp
   cli_analyze.cpp
+  cli_language.cpp
   stop_signal.cpp
 )
-target_link_libraries(simrip PRIVATE simrip_server simrip_recorder simrip_analysis CLI11::CLI11)
+target_link_libraries(simrip PRIVATE simrip_server simrip_recorder simrip_analysis simrip_language CLI11::CLI11)

@@ -21,5 +21,7 @@ void AddServeCommand(CLI::App& app, CommandRun& run);
 void AddDemoCommand(CLI::App& app, CommandRun& run);
 void AddIngestCommand(CLI::App& app, CommandRun& run);
 void AddAnalyzeCommand(CLI::App& app, CommandRun& run);
+//! `say` and `chat`: the language-grounding client, over a running server's HTTP API.
+void AddLanguageCommands(CLI::App& app, CommandRun& run);
 
 }  // namespace simrip

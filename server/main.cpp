@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   simrip::AddDemoCommand(app, run);
   simrip::AddIngestCommand(app, run);
   simrip::AddAnalyzeCommand(app, run);
+  simrip::AddLanguageCommands(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {

@@ -1,0 +1,361 @@
+// SimRip — the conversation loop: parse, ground (weighing first when a word needs it), plan,
+// act, answer; clarifying questions and honest refusals instead of guesses.
+#include "clients/language/conversation.hpp"
+
+#include <cctype>
+#include <cmath>
+
+#include "clients/language/answers.hpp"
+#include "clients/language/executor.hpp"
+#include "clients/language/parser.hpp"
+#include "clients/language/phrases.hpp"
+#include "clients/language/planner.hpp"
+#include "clients/language/utterance_json.hpp"
+
+namespace simrip::language {
+namespace {
+
+using nlohmann::json;
+
+//! Weighing changes what is known, never what the words say: two rounds always settle it.
+constexpr int kMaxWeighingRounds = 2;
+
+Reply Make(Reply::Status status, std::string english, json extra = json::object()) {
+  Reply reply{status, std::move(english), std::move(extra)};
+  return reply;
+}
+
+json CandidatesJson(const std::vector<Candidate>& candidates) {
+  json list = json::array();
+  for (const Candidate& c : candidates) list.push_back({{"id", c.id}, {"score", c.score}});
+  return list;
+}
+
+//! The English of what a step did: "touched the blue block (o3)".
+std::string DoneWords(const StepResult& r, const std::vector<ObjectRecord>& objects) {
+  const json& c = r.step.command;
+  const std::string action = c.at("action").get<std::string>();
+  std::string object = c.contains("object") ? c["object"].get<std::string>() : std::string();
+  if (object.empty() && r.outcome.is_object() && r.outcome.contains("object") && r.outcome["object"].is_string()) {
+    object = r.outcome["object"].get<std::string>();
+  }
+  std::string name = object;
+  for (const ObjectRecord& o : objects) {
+    if (o.id == object) name = ObjectName(o);
+  }
+  if (action == "weigh") {
+    const std::string reading = r.outcome.contains("weight") ? " (" + Kilograms(r.outcome["weight"].at("value").get<double>()) + ")" : "";
+    return "weighed " + name + reading;
+  }
+  if (action == "touch") return "touched " + name;
+  if (action == "grasp") return "picked up " + name;
+  if (action == "lift") return "";
+  if (action == "put") return "put " + name + " down";
+  if (action == "look_at") return "looked at " + name;
+  if (action == "point_at") return "pointed at " + name;
+  if (action == "release") return "dropped " + name;
+  return action + " " + name;
+}
+
+std::string Sentence(std::string text) {
+  if (!text.empty()) text[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(text[0])));
+  return text;
+}
+
+}  // namespace
+
+std::string_view StatusName(Reply::Status status) {
+  switch (status) {
+    case Reply::Status::kDone: return "done";
+    case Reply::Status::kAnswered: return "answered";
+    case Reply::Status::kClarify: return "clarify";
+    case Reply::Status::kNothingDone: return "nothing_done";
+    case Reply::Status::kNotUnderstood: return "not_understood";
+    case Reply::Status::kFailed: return "failed";
+    case Reply::Status::kPlanned: return "planned";
+  }
+  return "failed";
+}
+
+Conversation::Conversation(ApiClient& api, bool act) : api_(api), act_(act), memory_(api), grounder_(memory_, colours_) {}
+
+Reply Conversation::Say(const std::string& text) {
+  memory_.Refresh();
+  if (pending_) {
+    if (std::optional<Reply> answered = ResolvePending(text)) return *answered;
+  }
+  auto parsed = Parse(text);
+  if (!parsed) {
+    return Make(Reply::Status::kNotUnderstood, parsed.error().message, {{"utterance", text}, {"status", "not_understood"}, {"answer", parsed.error().message}});
+  }
+  GroundingContext context;
+  context.it = it_;
+  return Handle(*parsed, context);
+}
+
+Reply Conversation::Handle(const Utterance& utterance, GroundingContext context) {
+  auto now = memory_.Now();
+  if (!now) return Finish(Make(Reply::Status::kFailed, now.error().message), utterance);
+  LearnColours(*now);
+  return utterance.question ? Ask(utterance, context, *now) : Command(utterance, context, *now);
+}
+
+void Conversation::LearnColours(double now) {
+  colours_ = ColourRegions();
+  std::vector<double> times{now};
+  if (auto start = memory_.Start()) times.push_back(*start);
+  for (double t : times) {
+    if (auto objects = memory_.ObjectsAt(t)) {
+      for (const ObjectRecord& o : *objects) colours_.Learn(o.colour_name, o.rgb);
+    }
+  }
+}
+
+bool Conversation::Weigh(const std::vector<std::string>& ids, json& done, Reply& failure) {
+  auto held = memory_.HeldAt(*memory_.Now());
+  auto objects = memory_.PresentAt(*memory_.Now());
+  if (!held || !objects) {
+    failure = Make(Reply::Status::kFailed, (!held ? held.error() : objects.error()).message);
+    return false;
+  }
+  PlanningScene scene{*objects, *held, std::nullopt};
+  const std::vector<PlanStep> steps = WeighingSteps(ids, *held, scene);
+  const std::vector<StepResult> results = Execute(api_, steps);
+  for (const StepResult& r : results) done.push_back({{"command", r.step.command}, {"outcome", r.outcome}});
+  if (!AllSucceeded(results, steps.size())) {
+    failure = Make(Reply::Status::kFailed, "I could not " + results.back().step.why + ": " + results.back().reason + ".");
+    return false;
+  }
+  memory_.Refresh();  // the weights are in the model now, and time has moved on
+  return true;
+}
+
+Reply Conversation::Ask(const Utterance& utterance, GroundingContext& context, double now) {
+  json done = json::array();
+  for (int round = 0;; ++round) {
+    QuestionAnswer answer = AnswerQuestion(utterance, grounder_, memory_, colours_, context, now);
+    switch (answer.status) {
+      case QuestionAnswer::Status::kAnswered:
+        it_ = answer.referents.empty() ? it_ : answer.referents;
+        return Finish(Make(Reply::Status::kAnswered, answer.english,
+                           {{"facts", answer.facts}, {"referents", answer.referents}, {"done", done}}),
+                      utterance);
+      case QuestionAnswer::Status::kFailed: return Finish(Make(Reply::Status::kFailed, answer.english), utterance);
+      case QuestionAnswer::Status::kAmbiguous:
+        return Clarify(utterance, utterance.question->subject, answer.candidates, now);
+      case QuestionAnswer::Status::kNeedsWeights: break;
+    }
+    json plan = json::array();
+    for (const std::string& id : answer.to_weigh) plan.push_back({{"action", "weigh"}, {"object", id}});
+    if (!act_ || round >= kMaxWeighingRounds) {
+      return Finish(Make(Reply::Status::kPlanned, "I would have to weigh " + ListOf(answer.to_weigh) + " first.", {{"plan", plan}}),
+                    utterance);
+    }
+    Reply failure;
+    if (!Weigh(answer.to_weigh, done, failure)) return Finish(failure, utterance);
+    auto later = memory_.Now();
+    if (!later) return Finish(Make(Reply::Status::kFailed, later.error().message), utterance);
+    now = *later;
+  }
+}
+
+Reply Conversation::Command(const Utterance& utterance, GroundingContext& context, double now) {
+  json done = json::array();
+  json referents = json::array();
+  for (int round = 0;; ++round) {
+    std::vector<std::string> to_weigh;
+    std::optional<Reply> stop;
+    referents = json::array();
+    // Grounds one description; false when the utterance must stop (reply in `stop`).
+    const auto ground = [&](int index, std::vector<std::string>& ids) {
+      Grounding g = grounder_.Ground(utterance, index, now, context);
+      switch (g.status) {
+        case Grounding::Status::kResolved:
+          for (const Candidate& c : g.referents) ids.push_back(c.id);
+          referents.push_back({{"description", utterance.descriptions[index].text},
+                               {"ids", ids},
+                               {"candidates", CandidatesJson(g.candidates)}});
+          return true;
+        case Grounding::Status::kNeedsWeights:
+          for (const std::string& id : g.to_weigh) {
+            if (std::find(to_weigh.begin(), to_weigh.end(), id) == to_weigh.end()) to_weigh.push_back(id);
+          }
+          return true;
+        case Grounding::Status::kAmbiguous: stop = Clarify(utterance, index, g.candidates, now); return false;
+        case Grounding::Status::kNone:
+          stop = Make(Reply::Status::kNothingDone, g.explanation + " So I did nothing.");
+          return false;
+        case Grounding::Status::kFailed: stop = Make(Reply::Status::kFailed, g.explanation); return false;
+      }
+      return false;
+    };
+
+    if (utterance.condition) {
+      const Condition& condition = *utterance.condition;
+      std::vector<std::string> ids;
+      Grounding g = grounder_.Ground(utterance, condition.description, now, context);
+      if (g.status == Grounding::Status::kFailed) return Finish(Make(Reply::Status::kFailed, g.explanation), utterance);
+      if (g.status == Grounding::Status::kNeedsWeights) {
+        to_weigh = g.to_weigh;
+      } else {
+        const bool exists = g.status == Grounding::Status::kResolved || g.status == Grounding::Status::kAmbiguous;
+        const std::string kind = KindPhrase(utterance.descriptions[condition.description]);
+        if (exists == condition.negated) {
+          const std::string why = exists ? "There is a " + kind + ", so I did nothing." : g.explanation + " So I did nothing.";
+          return Finish(Make(Reply::Status::kNothingDone, why, {{"condition", exists}}), utterance);
+        }
+        if (exists) {
+          const std::vector<Candidate>& found = g.status == Grounding::Status::kResolved ? g.referents : g.candidates;
+          context.bound[condition.description] = {found.front().id};
+        }
+      }
+    }
+
+    std::vector<GroundedAction> grounded;
+    for (const Action& action : utterance.actions) {
+      GroundedAction a{action, {}, {}, {}};
+      if (action.object >= 0 && !ground(action.object, a.objects)) return Finish(*stop, utterance);
+      if (action.instrument >= 0) {
+        std::vector<std::string> ids;
+        if (!ground(action.instrument, ids)) return Finish(*stop, utterance);
+        if (!ids.empty()) a.instrument = ids.front();
+      }
+      for (int destination : action.destination) {
+        std::vector<std::string> ids;
+        if (!ground(destination, ids)) return Finish(*stop, utterance);
+        if (!ids.empty()) a.destination.push_back(ids.front());
+      }
+      grounded.push_back(std::move(a));
+    }
+
+    if (!to_weigh.empty()) {
+      json plan = json::array();
+      for (const std::string& id : to_weigh) plan.push_back({{"action", "weigh"}, {"object", id}});
+      if (!act_ || round >= kMaxWeighingRounds) {
+        return Finish(Make(Reply::Status::kPlanned, "First I must weigh " + ListOf(to_weigh) + "; what I do next depends on it.",
+                           {{"plan", plan}, {"then", "re-ground after weighing"}}),
+                      utterance);
+      }
+      Reply failure;
+      if (!Weigh(to_weigh, done, failure)) return Finish(failure, utterance);
+      auto later = memory_.Now();
+      if (!later) return Finish(Make(Reply::Status::kFailed, later.error().message), utterance);
+      now = *later;
+      continue;
+    }
+
+    auto objects = memory_.PresentAt(now);
+    auto held = memory_.HeldAt(now);
+    if (!objects || !held) return Finish(Make(Reply::Status::kFailed, (!objects ? objects.error() : held.error()).message), utterance);
+    PlanningScene scene{*objects, *held, std::nullopt};
+    if (auto frame = memory_.UserFrame(now)) scene.speaker = *frame;
+    auto steps = PlanSteps(grounded, scene);
+    if (!steps) return Finish(Make(Reply::Status::kNothingDone, steps.error() + " So I did nothing."), utterance);
+    json plan = json::array();
+    for (const PlanStep& s : *steps) plan.push_back({{"command", s.command}, {"why", s.why}});
+    if (!grounded.empty() && !grounded.back().objects.empty()) it_ = grounded.back().objects;
+    if (!act_) {
+      return Finish(Make(Reply::Status::kPlanned, "I would " + std::to_string(steps->size()) + " step(s).",
+                         {{"plan", plan}, {"referents", referents}}),
+                    utterance);
+    }
+    const std::vector<StepResult> results = Execute(api_, *steps);
+    std::vector<std::string> words;
+    for (const json& d : done) {
+      if (d["command"]["action"] != "weigh" || !d["outcome"].contains("weight")) continue;
+      words.push_back("weighed " + d["command"]["object"].get<std::string>() + " (" +
+                      Kilograms(d["outcome"]["weight"]["value"].get<double>()) + ")");
+    }
+    for (const StepResult& r : results) {
+      done.push_back({{"command", r.step.command}, {"outcome", r.outcome}});
+      if (r.succeeded && !r.step.optional) {
+        if (std::string w = DoneWords(r, *objects); !w.empty()) words.push_back(w);
+      }
+    }
+    const bool all = AllSucceeded(results, steps->size());
+    std::string english = words.empty() ? "There was nothing to do." : Sentence(ListOf(words)) + ".";
+    if (utterance.corrected) english = "All right, not that one. " + english;
+    if (!all) english += " I could not " + results.back().step.why + ": " + results.back().reason + ".";
+    return Finish(Make(all ? Reply::Status::kDone : Reply::Status::kFailed, english,
+                       {{"plan", plan}, {"referents", referents}, {"done", done}}),
+                  utterance);
+  }
+}
+
+Reply Conversation::Clarify(const Utterance& utterance, int description, const std::vector<Candidate>& candidates, double now) {
+  std::vector<std::string> ids;
+  for (const Candidate& c : candidates) ids.push_back(c.id);
+  // Tell them apart by whom each is nearer, else by the speaker's left and right, else by id.
+  std::vector<std::string> phrases;
+  auto user = memory_.UserHeadAt(now);
+  auto robot = memory_.RobotHeadAt(now);
+  auto objects = memory_.PresentAt(now);
+  if (user && *user && robot && objects && ids.size() == 2) {
+    std::vector<bool> nearer_user;
+    for (const std::string& id : ids) {
+      for (const ObjectRecord& o : *objects) {
+        if (o.id != id) continue;
+        const double to_user = std::hypot(o.position[0] - (**user)[0], o.position[1] - (**user)[1]);
+        const double to_robot = std::hypot(o.position[0] - (*robot)[0], o.position[1] - (*robot)[1]);
+        nearer_user.push_back(to_user < to_robot);
+      }
+    }
+    if (nearer_user.size() == 2 && nearer_user[0] != nearer_user[1]) {
+      for (bool mine : nearer_user) phrases.push_back(mine ? "the one near you" : "the one near me");
+    }
+  }
+  if (phrases.empty()) {
+    for (const std::string& id : ids) phrases.push_back(id);
+  }
+  const std::string kind = KindPhrase(utterance.descriptions[description]);
+  std::string options = phrases.front();
+  for (std::size_t i = 1; i < phrases.size(); ++i) options += (i + 1 == phrases.size() ? " or " : ", ") + phrases[i];
+  const std::string question = "Which " + kind + " do you mean: " + options + "?";
+  GroundingContext context;
+  context.it = it_;
+  pending_ = Pending{utterance, context, description, ids};
+  return Finish(Make(Reply::Status::kClarify, question, {{"candidates", CandidatesJson(candidates)}, {"options", phrases}}),
+                utterance);
+}
+
+std::optional<Reply> Conversation::ResolvePending(const std::string& text) {
+  Pending pending = std::move(*pending_);
+  pending_.reset();
+  auto whole = Parse(text);
+  if (whole && (whole->question || !whole->actions.empty())) return std::nullopt;  // a new request
+  // The answer names one of the candidates: an id, or a description in an object's place.
+  std::string choice;
+  for (const std::string& id : pending.candidates) {
+    if (text.find(id) != std::string::npos) choice = id;
+  }
+  if (choice.empty()) {
+    auto as_object = Parse("touch " + text);
+    if (!as_object || as_object->actions.empty() || as_object->actions.front().object < 0) return std::nullopt;
+    auto now = memory_.Now();
+    if (!now) return Make(Reply::Status::kFailed, now.error().message);
+    LearnColours(*now);
+    Grounding g = grounder_.Ground(*as_object, as_object->actions.front().object, *now, pending.context);
+    std::vector<Candidate> fits;
+    for (const Candidate& c : g.candidates) {
+      if (std::find(pending.candidates.begin(), pending.candidates.end(), c.id) != pending.candidates.end()) fits.push_back(c);
+    }
+    if (fits.empty() || (fits.size() > 1 && fits[0].score < 1.5 * fits[1].score)) {
+      pending_ = pending;  // still not clear: the question stands
+      return Make(Reply::Status::kClarify, "I still cannot tell which one you mean; say its id: " + ListOf(pending.candidates) + ".",
+                  {{"utterance", text}, {"status", "clarify"}, {"candidates", pending.candidates}});
+    }
+    choice = fits.front().id;
+  }
+  pending.context.bound[pending.description] = {choice};
+  return Handle(pending.utterance, pending.context);
+}
+
+Reply Conversation::Finish(Reply reply, const Utterance& utterance) {
+  reply.json["utterance"] = utterance.text;
+  reply.json["status"] = StatusName(reply.status);
+  reply.json["answer"] = reply.english;
+  reply.json["parse"] = ToJson(utterance);
+  return reply;
+}
+
+}  // namespace simrip::language

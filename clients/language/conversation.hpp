@@ -1,0 +1,73 @@
+// SimRip — one conversation with the robot: parse what the person said, ground it in the
+// server's memory, weigh what must be weighed, ask when the words fit several objects equally,
+// refuse honestly when they fit none, act, and answer in English and as JSON. It remembers
+// what "it" was and the question it asked, so the next utterance can answer it.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "clients/language/api_client.hpp"
+#include "clients/language/colour_regions.hpp"
+#include "clients/language/grounder.hpp"
+#include "clients/language/memory.hpp"
+#include "clients/language/utterance.hpp"
+
+namespace simrip::language {
+
+struct Reply {
+  enum class Status {
+    kDone,           //!< the robot did what was asked
+    kAnswered,       //!< a question, answered
+    kClarify,        //!< the robot asks which object was meant; nothing was done
+    kNothingDone,    //!< a false presupposition or an impossible request, said honestly
+    kNotUnderstood,  //!< the words did not parse
+    kFailed,         //!< the server refused or the robot's procedure failed
+    kPlanned,        //!< planned only (acting off): the plan, or the weighing it starts with
+  };
+  Status status = Status::kNotUnderstood;
+  std::string english;
+  //! utterance, status, answer, parse, referents (ids and scores per description), plan
+  //! (the commands), done (each command's outcome), and candidates when asking.
+  nlohmann::json json;
+};
+
+std::string_view StatusName(Reply::Status status);
+
+class Conversation {
+ public:
+  //! With `act` false the robot only plans: no command is sent, not even a weighing.
+  explicit Conversation(ApiClient& api, bool act = true);
+
+  Reply Say(const std::string& text);
+
+ private:
+  Reply Handle(const Utterance& utterance, GroundingContext context);
+  Reply Ask(const Utterance& utterance, GroundingContext& context, double now);
+  Reply Command(const Utterance& utterance, GroundingContext& context, double now);
+  //! Weighs `ids` (planning only, without acting); false with the reply set on failure.
+  bool Weigh(const std::vector<std::string>& ids, nlohmann::json& done, Reply& failure);
+  std::optional<Reply> ResolvePending(const std::string& text);
+  Reply Clarify(const Utterance& utterance, int description, const std::vector<Candidate>& candidates, double now);
+  void LearnColours(double now);
+  Reply Finish(Reply reply, const Utterance& utterance);
+
+  ApiClient& api_;
+  bool act_;
+  Memory memory_;
+  ColourRegions colours_;
+  Grounder grounder_;
+  std::vector<std::string> it_;  //!< what the last utterance was about
+  struct Pending {
+    Utterance utterance;
+    GroundingContext context;
+    int description = -1;
+    std::vector<std::string> candidates;
+  };
+  std::optional<Pending> pending_;  //!< the question the robot asked
+};
+
+}  // namespace simrip::language

@@ -1,0 +1,215 @@
+// SimRip — planning commands: one gripper, so whatever is held is put down before the robot
+// grasps or weighs something else; place points worked out in the speaker's view.
+#include "clients/language/planner.hpp"
+
+#include <cmath>
+
+namespace simrip::language {
+namespace {
+
+using nlohmann::json;
+
+//! How high "pick up" and "lift" raise the object: clear of its neighbours.
+constexpr double kLiftHeight = 0.1;
+//! The gap left between an object put beside another and that other.
+constexpr double kPlaceGap = 0.03;
+//! "put X away from Y" carries X this much further from Y.
+constexpr double kAwayDistance = 0.15;
+//! "give me X": the place this far from the user's head, toward the table's middle, in the
+//! table plane, and no further toward the user than the arm reaches well.
+constexpr double kGiveDistance = 0.45;
+constexpr double kGiveMaxX = 0.3;
+
+const ObjectRecord& Find(const PlanningScene& scene, const std::string& id) {
+  for (const ObjectRecord& o : scene.objects) {
+    if (o.id == id) return o;
+  }
+  throw std::out_of_range("no object " + id + " in the planning scene");
+}
+
+std::string MannerName(Manner manner) {
+  switch (manner) {
+    case Manner::kSlowly: return "slow";
+    case Manner::kQuickly: return "fast";
+    case Manner::kNormal: break;
+  }
+  return "normal";
+}
+
+//! Plans steps while tracking what the gripper holds and where each object will be.
+class StepWriter {
+ public:
+  explicit StepWriter(const PlanningScene& scene) : scene_(scene), held_(scene.held) {}
+
+  void Add(json command, std::string why, Manner manner, bool optional = false) {
+    if (manner != Manner::kNormal) command["manner"] = MannerName(manner);
+    steps_.push_back({std::move(command), std::move(why), optional});
+  }
+  //! Before the hand goes to `id`: a look at it, unless the camera saw it last and the arm has
+  //! not moved since. The head camera rides on the arm, so after a reach or a weighing the
+  //! objects are out of view and their beliefs can be a few centimetres stale.
+  void LookBeforeReaching(const std::string& id, Manner manner) {
+    const bool seen = !arm_moved_ && Find(scene_, id).status == "visible";
+    if (!seen) Add({{"action", "look_at"}, {"object", id}}, "look at " + id + " to see where it is now", manner, true);
+    arm_moved_ = true;
+  }
+  //! Puts down what the gripper holds, unless it is `keep`.
+  void FreeGripper(Manner manner, const std::string& keep = {}) {
+    if (!held_ || *held_ == keep) return;
+    const ObjectRecord& held = Find(scene_, *held_);
+    Add({{"action", "put"}, {"place", {held.position[0], held.position[1], 0.0}}}, "put down " + *held_ + " first", manner);
+    held_.reset();
+    arm_moved_ = true;
+  }
+  void Hold(const std::string& id, Manner manner, const std::string& why) {
+    if (held_ == id) return;
+    FreeGripper(manner);
+    LookBeforeReaching(id, manner);
+    Add({{"action", "grasp"}, {"object", id}}, why, manner);
+    Add({{"action", "lift"}, {"object", id}, {"height", kLiftHeight}}, why, manner);
+    held_ = id;
+  }
+  void Released() { held_.reset(); }
+  const std::optional<std::string>& held() const { return held_; }
+  std::vector<PlanStep> Take() { return std::move(steps_); }
+
+ private:
+  const PlanningScene& scene_;
+  std::optional<std::string> held_;
+  bool arm_moved_ = false;
+  std::vector<PlanStep> steps_;
+};
+
+json PlacePoint(double x, double y) { return json::array({x, y, 0.0}); }
+
+//! Where put sets `object` down relative to `destination`, for the relations /v1/commands
+//! does not take itself (on and next_to it does).
+std::expected<json, std::string> PlaceFor(const GroundedAction& a, const ObjectRecord& object,
+                                          const PlanningScene& scene) {
+  const ObjectRecord& ref = Find(scene, a.destination.front());
+  const double gap = (std::max(object.size[0], object.size[1]) + std::max(ref.size[0], ref.size[1])) / 2.0 + kPlaceGap;
+  if (a.action.put == PutRelation::kAwayFrom) {
+    const double dx = object.position[0] - ref.position[0], dy = object.position[1] - ref.position[1];
+    const double d = std::max(1e-6, std::hypot(dx, dy));
+    return PlacePoint(object.position[0] + dx / d * kAwayDistance, object.position[1] + dy / d * kAwayDistance);
+  }
+  if (a.action.put == PutRelation::kBetween) {
+    const ObjectRecord& other = Find(scene, a.destination.back());
+    return PlacePoint((ref.position[0] + other.position[0]) / 2, (ref.position[1] + other.position[1]) / 2);
+  }
+  if (!scene.speaker) return std::unexpected(std::string("I have not seen you yet, so I do not know your front from your back."));
+  const ViewFrame& view = *scene.speaker;
+  Point along = view.forward;
+  double sign = 1.0;
+  switch (a.action.put) {
+    case PutRelation::kBehind: break;  // further from the speaker
+    case PutRelation::kInFrontOf: sign = -1.0; break;
+    case PutRelation::kLeftOf: along = view.left; break;
+    case PutRelation::kRightOf: along = view.left, sign = -1.0; break;
+    default: break;
+  }
+  return PlacePoint(ref.position[0] + sign * along[0] * gap, ref.position[1] + sign * along[1] * gap);
+}
+
+std::expected<void, std::string> PlanOne(const GroundedAction& a, const std::string& id, const PlanningScene& scene,
+                                         StepWriter& out) {
+  const Manner manner = a.action.manner;
+  switch (a.action.verb) {
+    case Action::Verb::kTouch:
+      if (!a.instrument.empty()) {
+        const ObjectRecord& tool = Find(scene, a.instrument);
+        out.Hold(a.instrument, manner, "take " + a.instrument + " to touch with");
+        out.LookBeforeReaching(id, manner);
+        out.Add({{"action", "touch"}, {"object", id}}, "touch " + id + " with " + a.instrument, manner);
+        out.Add({{"action", "put"}, {"place", PlacePoint(tool.position[0], tool.position[1])}}, "put " + a.instrument + " back",
+                manner);
+        out.Released();
+        return {};
+      }
+      out.FreeGripper(manner);
+      out.LookBeforeReaching(id, manner);
+      out.Add({{"action", "touch"}, {"object", id}}, "touch " + id, manner);
+      return {};
+    case Action::Verb::kPickUp:
+    case Action::Verb::kLift:
+      if (out.held() == id) return {};
+      out.Hold(id, manner, "pick up " + id);
+      return {};
+    case Action::Verb::kWeigh:
+      out.FreeGripper(manner);
+      out.LookBeforeReaching(id, manner);
+      out.Add({{"action", "weigh"}, {"object", id}}, "weigh " + id, manner);
+      return {};
+    case Action::Verb::kLookAt: out.Add({{"action", "look_at"}, {"object", id}}, "look at " + id, manner); return {};
+    case Action::Verb::kPointAt: out.Add({{"action", "point_at"}, {"object", id}}, "point at " + id, manner); return {};
+    case Action::Verb::kDrop:
+      if (out.held() != id) return std::unexpected("I am not holding " + id + ".");
+      out.Add({{"action", "release"}, {"object", id}}, "drop " + id, manner);
+      out.Released();
+      return {};
+    case Action::Verb::kGiveMe: {
+      if (!scene.speaker) return std::unexpected(std::string("I have not seen you yet, so I do not know where to put it."));
+      const Point& head = scene.speaker->origin;
+      const double d = std::max(1e-6, std::hypot(head[0], head[1]));
+      const double x = std::min(kGiveMaxX, head[0] - head[0] / d * kGiveDistance);
+      const double y = head[1] - head[1] / d * kGiveDistance;
+      out.Hold(id, manner, "pick up " + id + " for you");
+      out.Add({{"action", "put"}, {"object", id}, {"place", PlacePoint(x, y)}}, "put " + id + " down in front of you", manner);
+      out.Released();
+      return {};
+    }
+    case Action::Verb::kPut: {
+      const ObjectRecord& object = Find(scene, id);
+      out.Hold(id, manner, "pick up " + id + " to move it");
+      json command = {{"action", "put"}, {"object", id}};
+      if (a.destination.empty()) {
+        command["place"] = PlacePoint(object.position[0], object.position[1]);
+      } else if (a.action.put == PutRelation::kOn) {
+        command["on"] = a.destination.front();
+      } else if (a.action.put == PutRelation::kNextTo) {
+        command["next_to"] = a.destination.front();
+      } else {
+        auto place = PlaceFor(a, object, scene);
+        if (!place) return std::unexpected(place.error());
+        command["place"] = *place;
+      }
+      out.Add(std::move(command), "put " + id + " down", manner);
+      out.Released();
+      return {};
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+std::expected<std::vector<PlanStep>, std::string> PlanSteps(const std::vector<GroundedAction>& actions,
+                                                            const PlanningScene& scene) {
+  StepWriter out(scene);
+  for (const GroundedAction& a : actions) {
+    if (a.action.verb == Action::Verb::kDrop && a.objects.empty()) {
+      if (!out.held()) return std::unexpected(std::string("I am not holding anything."));
+      if (auto planned = PlanOne(a, *out.held(), scene, out); !planned) return std::unexpected(planned.error());
+      continue;
+    }
+    for (const std::string& id : a.objects) {
+      if (auto planned = PlanOne(a, id, scene, out); !planned) return std::unexpected(planned.error());
+    }
+  }
+  return out.Take();
+}
+
+std::vector<PlanStep> WeighingSteps(const std::vector<std::string>& ids, const std::optional<std::string>& held,
+                                    const PlanningScene& scene) {
+  PlanningScene holding = scene;
+  holding.held = held;
+  StepWriter out(holding);
+  for (const std::string& id : ids) {
+    out.FreeGripper(Manner::kNormal);
+    out.LookBeforeReaching(id, Manner::kNormal);
+    out.Add({{"action", "weigh"}, {"object", id}}, "weigh " + id + " to tell how heavy it is", Manner::kNormal);
+  }
+  return out.Take();
+}
+
+}  // namespace simrip::language

@@ -1,0 +1,21 @@
+# SimRip tests — the language-grounding client.
+# The parser alone: utterances to their structure, no server.
+set(SIMRIP_TEST_LIBS simrip_language)
+simrip_test(simrip_language_parser_tests
+  tokenizer_test.cpp
+  parser_references_test.cpp
+  parser_commands_test.cpp
+  parser_questions_test.cpp
+)
+
+# Against real demos: the client over HTTP, the plant's truth checked after the robot acts.
+set(SIMRIP_TEST_LIBS simrip_language SQLite::SQLite3)
+simrip_test(simrip_language_tests
+  ${PROJECT_SOURCE_DIR}/tests/cli/child_process.cpp
+  ${PROJECT_SOURCE_DIR}/tests/cli/http_client.cpp
+  tabletop_demo.cpp
+  headline_test.cpp
+  grounding_words_test.cpp
+)
+add_dependencies(simrip_language_tests simrip)
+target_compile_definitions(simrip_language_tests PRIVATE SIMRIP_EXECUTABLE="$<TARGET_FILE:simrip>")
