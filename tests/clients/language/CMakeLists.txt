@@ -16,6 +16,7 @@ simrip_test(simrip_language_tests
   tabletop_demo.cpp
   headline_test.cpp
   grounding_words_test.cpp
+  history_words_test.cpp
 )
 add_dependencies(simrip_language_tests simrip)
 target_compile_definitions(simrip_language_tests PRIVATE SIMRIP_EXECUTABLE="$<TARGET_FILE:simrip>")

@@ -137,6 +137,13 @@ std::set<std::string> TabletopDemo::RobotTouched(std::int64_t from, std::int64_t
   return names;
 }
 
+double TabletopDemo::TrueMass(const std::string& name) const {
+  TruthQuery q(truth_path_, "SELECT mass FROM truth_objects WHERE name = ?");
+  q.Bind(1, name);
+  if (!q.Next()) throw std::runtime_error("no true object named " + name);
+  return q.Real(0);
+}
+
 std::vector<std::string> TabletopDemo::TrueNames() const {
   TruthQuery q(truth_path_, "SELECT name FROM truth_objects ORDER BY object");
   std::vector<std::string> names;

@@ -40,6 +40,8 @@ class TabletopDemo {
   TruePoint TruePosition(const std::string& name, std::int64_t tick) const;
   //! The names of the objects any part of the robot touched in [from, to].
   std::set<std::string> RobotTouched(std::int64_t from, std::int64_t to) const;
+  //! The true object's mass, kg.
+  double TrueMass(const std::string& name) const;
   //! The names of every true object.
   std::vector<std::string> TrueNames() const;
 
