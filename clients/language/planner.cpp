@@ -15,10 +15,9 @@ constexpr double kLiftHeight = 0.1;
 constexpr double kPlaceGap = 0.03;
 //! "put X away from Y" carries X this much further from Y.
 constexpr double kAwayDistance = 0.15;
-//! "give me X": the place this far from the user's head, toward the table's middle, in the
-//! table plane, and no further toward the user than the arm reaches well.
-constexpr double kGiveDistance = 0.45;
-constexpr double kGiveMaxX = 0.3;
+//! "give me X" carries X toward the user's head up to here: the arm reaches down onto the
+//! table only to about the table's middle line (x ≈ 0.01 m in W).
+constexpr double kReachX = 0.0;
 
 const ObjectRecord& Find(const PlanningScene& scene, const std::string& id) {
   for (const ObjectRecord& o : scene.objects) {
@@ -149,12 +148,17 @@ std::expected<void, std::string> PlanOne(const GroundedAction& a, const std::str
       return {};
     case Action::Verb::kGiveMe: {
       if (!scene.speaker) return std::unexpected(std::string("I have not seen you yet, so I do not know where to put it."));
+      const ObjectRecord& object = Find(scene, id);
       const Point& head = scene.speaker->origin;
-      const double d = std::max(1e-6, std::hypot(head[0], head[1]));
-      const double x = std::min(kGiveMaxX, head[0] - head[0] / d * kGiveDistance);
-      const double y = head[1] - head[1] / d * kGiveDistance;
+      if (object.position[0] >= kReachX || head[0] <= kReachX) {
+        return std::unexpected("I cannot bring " + id + " any nearer to you than it is.");
+      }
+      // Along the line from the object to the user's head, as far as the arm reaches.
+      const double s = (kReachX - object.position[0]) / (head[0] - object.position[0]);
+      const double y = object.position[1] + s * (head[1] - object.position[1]);
       out.Hold(id, manner, "pick up " + id + " for you");
-      out.Add({{"action", "put"}, {"object", id}, {"place", PlacePoint(x, y)}}, "put " + id + " down in front of you", manner);
+      out.Add({{"action", "put"}, {"object", id}, {"place", PlacePoint(kReachX, y)}}, "put " + id + " down in front of you",
+              manner);
       out.Released();
       return {};
     }

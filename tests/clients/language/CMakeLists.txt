@@ -1,7 +1,9 @@
 # SimRip tests — the language-grounding client.
-# The parser alone: utterances to their structure, no server.
+# No server: utterances to their structure, colour regions, plans.
 set(SIMRIP_TEST_LIBS simrip_language)
-simrip_test(simrip_language_parser_tests
+simrip_test(simrip_language_unit_tests
+  colour_regions_test.cpp
+  planner_test.cpp
   tokenizer_test.cpp
   parser_references_test.cpp
   parser_commands_test.cpp
