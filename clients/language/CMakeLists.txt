@@ -15,6 +15,7 @@ add_library(simrip_language
   planner.cpp
   executor.cpp
   answers.cpp
+  clarify.cpp
   conversation.cpp
 )
 target_include_directories(simrip_language PUBLIC ${PROJECT_SOURCE_DIR})

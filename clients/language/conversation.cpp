@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "clients/language/answers.hpp"
+#include "clients/language/clarify.hpp"
 #include "clients/language/executor.hpp"
 #include "clients/language/parser.hpp"
 #include "clients/language/phrases.hpp"
@@ -285,28 +286,7 @@ Reply Conversation::Command(const Utterance& utterance, GroundingContext& contex
 Reply Conversation::Clarify(const Utterance& utterance, int description, const std::vector<Candidate>& candidates, double now) {
   std::vector<std::string> ids;
   for (const Candidate& c : candidates) ids.push_back(c.id);
-  // Tell them apart by whom each is nearer, else by the speaker's left and right, else by id.
-  std::vector<std::string> phrases;
-  auto user = memory_.UserHeadAt(now);
-  auto robot = memory_.RobotHeadAt(now);
-  auto objects = memory_.PresentAt(now);
-  if (user && *user && robot && objects && ids.size() == 2) {
-    std::vector<bool> nearer_user;
-    for (const std::string& id : ids) {
-      for (const ObjectRecord& o : *objects) {
-        if (o.id != id) continue;
-        const double to_user = std::hypot(o.position[0] - (**user)[0], o.position[1] - (**user)[1]);
-        const double to_robot = std::hypot(o.position[0] - (*robot)[0], o.position[1] - (*robot)[1]);
-        nearer_user.push_back(to_user < to_robot);
-      }
-    }
-    if (nearer_user.size() == 2 && nearer_user[0] != nearer_user[1]) {
-      for (bool mine : nearer_user) phrases.push_back(mine ? "the one near you" : "the one near me");
-    }
-  }
-  if (phrases.empty()) {
-    for (const std::string& id : ids) phrases.push_back(id);
-  }
+  const std::vector<std::string> phrases = DistinguishingPhrases(ids, memory_, now);
   const std::string kind = KindPhrase(utterance.descriptions[description]);
   std::string options = phrases.front();
   for (std::size_t i = 1; i < phrases.size(); ++i) options += (i + 1 == phrases.size() ? " or " : ", ") + phrases[i];
@@ -324,10 +304,7 @@ std::optional<Reply> Conversation::ResolvePending(const std::string& text) {
   auto whole = Parse(text);
   if (whole && (whole->question || !whole->actions.empty())) return std::nullopt;  // a new request
   // The answer names one of the candidates: an id, or a description in an object's place.
-  std::string choice;
-  for (const std::string& id : pending.candidates) {
-    if (text.find(id) != std::string::npos) choice = id;
-  }
+  std::string choice = NamedId(text, pending.candidates);
   if (choice.empty()) {
     auto as_object = Parse("touch " + text);
     if (!as_object || as_object->actions.empty() || as_object->actions.front().object < 0) return std::nullopt;
