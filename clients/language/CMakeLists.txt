@@ -14,6 +14,7 @@ add_library(simrip_language
   grounder.cpp
   planner.cpp
   executor.cpp
+  step_words.cpp
   answers.cpp
   clarify.cpp
   conversation.cpp

@@ -72,6 +72,7 @@ ApiResult<nlohmann::json> ApiClient::Post(const std::string& target, const nlohm
 }
 
 ApiResult<nlohmann::json> ApiClient::Exchange(bool post, const std::string& target, const std::string& body) {
+  ++requests_;
   http::request<http::string_body> request{post ? http::verb::post : http::verb::get, target, 11};
   request.set(http::field::host, host_);
   request.set(http::field::accept, "application/json");

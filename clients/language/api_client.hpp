@@ -37,6 +37,8 @@ class ApiClient {
   ApiResult<nlohmann::json> Post(const std::string& target, const nlohmann::json& body);
 
   const std::string& server() const { return server_; }
+  //! Requests sent so far: what an utterance costs in round trips.
+  std::size_t requests() const { return requests_; }
 
  private:
   struct Connection;
@@ -46,6 +48,7 @@ class ApiClient {
   std::string host_;
   std::string port_;
   std::unique_ptr<Connection> connection_;
+  std::size_t requests_ = 0;
 };
 
 }  // namespace simrip::language

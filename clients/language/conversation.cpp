@@ -11,6 +11,7 @@
 #include "clients/language/parser.hpp"
 #include "clients/language/phrases.hpp"
 #include "clients/language/planner.hpp"
+#include "clients/language/step_words.hpp"
 #include "clients/language/utterance_json.hpp"
 
 namespace simrip::language {
@@ -30,37 +31,6 @@ json CandidatesJson(const std::vector<Candidate>& candidates) {
   json list = json::array();
   for (const Candidate& c : candidates) list.push_back({{"id", c.id}, {"score", c.score}});
   return list;
-}
-
-//! The English of what a step did: "touched the blue block (o3)".
-std::string DoneWords(const StepResult& r, const std::vector<ObjectRecord>& objects) {
-  const json& c = r.step.command;
-  const std::string action = c.at("action").get<std::string>();
-  std::string object = c.contains("object") ? c["object"].get<std::string>() : std::string();
-  if (object.empty() && r.outcome.is_object() && r.outcome.contains("object") && r.outcome["object"].is_string()) {
-    object = r.outcome["object"].get<std::string>();
-  }
-  std::string name = object;
-  for (const ObjectRecord& o : objects) {
-    if (o.id == object) name = ObjectName(o);
-  }
-  if (action == "weigh") {
-    const std::string reading = r.outcome.contains("weight") ? " (" + Kilograms(r.outcome["weight"].at("value").get<double>()) + ")" : "";
-    return "weighed " + name + reading;
-  }
-  if (action == "touch") return "touched " + name;
-  if (action == "grasp") return "picked up " + name;
-  if (action == "lift") return "";
-  if (action == "put") return "put " + name + " down";
-  if (action == "look_at") return "looked at " + name;
-  if (action == "point_at") return "pointed at " + name;
-  if (action == "release") return "dropped " + name;
-  return action + " " + name;
-}
-
-std::string Sentence(std::string text) {
-  if (!text.empty()) text[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(text[0])));
-  return text;
 }
 
 }  // namespace
@@ -112,18 +82,22 @@ void Conversation::LearnColours(double now) {
   }
 }
 
+std::expected<std::vector<PlanStep>, Reply> Conversation::WeighingPlan(const std::vector<std::string>& ids, double now) {
+  auto held = memory_.HeldAt(now);
+  auto objects = memory_.PresentAt(now);
+  if (!held || !objects) return std::unexpected(Make(Reply::Status::kFailed, (!held ? held.error() : objects.error()).message));
+  return WeighingSteps(ids, *held, PlanningScene{*objects, *held, std::nullopt});
+}
+
 bool Conversation::Weigh(const std::vector<std::string>& ids, json& done, Reply& failure) {
-  auto held = memory_.HeldAt(*memory_.Now());
-  auto objects = memory_.PresentAt(*memory_.Now());
-  if (!held || !objects) {
-    failure = Make(Reply::Status::kFailed, (!held ? held.error() : objects.error()).message);
+  auto steps = WeighingPlan(ids, *memory_.Now());
+  if (!steps) {
+    failure = steps.error();
     return false;
   }
-  PlanningScene scene{*objects, *held, std::nullopt};
-  const std::vector<PlanStep> steps = WeighingSteps(ids, *held, scene);
-  const std::vector<StepResult> results = Execute(api_, steps);
+  const std::vector<StepResult> results = Execute(api_, *steps);
   for (const StepResult& r : results) done.push_back({{"command", r.step.command}, {"outcome", r.outcome}});
-  if (!AllSucceeded(results, steps.size())) {
+  if (!AllSucceeded(results, steps->size())) {
     failure = Make(Reply::Status::kFailed, "I could not " + results.back().step.why + ": " + results.back().reason + ".");
     return false;
   }
@@ -146,10 +120,11 @@ Reply Conversation::Ask(const Utterance& utterance, GroundingContext& context, d
         return Clarify(utterance, utterance.question->subject, answer.candidates, now);
       case QuestionAnswer::Status::kNeedsWeights: break;
     }
-    json plan = json::array();
-    for (const std::string& id : answer.to_weigh) plan.push_back({{"action", "weigh"}, {"object", id}});
     if (!act_ || round >= kMaxWeighingRounds) {
-      return Finish(Make(Reply::Status::kPlanned, "I would have to weigh " + ListOf(answer.to_weigh) + " first.", {{"plan", plan}}),
+      auto plan = WeighingPlan(answer.to_weigh, now);
+      if (!plan) return Finish(plan.error(), utterance);
+      return Finish(Make(Reply::Status::kPlanned, "I would have to weigh " + ListOf(answer.to_weigh) + " first.",
+                         {{"plan", PlanJson(*plan)}}),
                     utterance);
     }
     Reply failure;
@@ -230,11 +205,11 @@ Reply Conversation::Command(const Utterance& utterance, GroundingContext& contex
     }
 
     if (!to_weigh.empty()) {
-      json plan = json::array();
-      for (const std::string& id : to_weigh) plan.push_back({{"action", "weigh"}, {"object", id}});
       if (!act_ || round >= kMaxWeighingRounds) {
+        auto plan = WeighingPlan(to_weigh, now);
+        if (!plan) return Finish(plan.error(), utterance);
         return Finish(Make(Reply::Status::kPlanned, "First I must weigh " + ListOf(to_weigh) + "; what I do next depends on it.",
-                           {{"plan", plan}, {"then", "re-ground after weighing"}}),
+                           {{"plan", PlanJson(*plan)}, {"then", "re-ground after weighing"}}),
                       utterance);
       }
       Reply failure;
@@ -252,25 +227,24 @@ Reply Conversation::Command(const Utterance& utterance, GroundingContext& contex
     if (auto frame = memory_.UserFrame(now)) scene.speaker = *frame;
     auto steps = PlanSteps(grounded, scene);
     if (!steps) return Finish(Make(Reply::Status::kNothingDone, steps.error() + " So I did nothing."), utterance);
-    json plan = json::array();
-    for (const PlanStep& s : *steps) plan.push_back({{"command", s.command}, {"why", s.why}});
+    const json plan = PlanJson(*steps);
     if (!grounded.empty() && !grounded.back().objects.empty()) it_ = grounded.back().objects;
     if (!act_) {
-      return Finish(Make(Reply::Status::kPlanned, "I would " + std::to_string(steps->size()) + " step(s).",
-                         {{"plan", plan}, {"referents", referents}}),
+      return Finish(Make(Reply::Status::kPlanned, PlanSentence(*steps, *objects), {{"plan", plan}, {"referents", referents}}),
                     utterance);
     }
     const std::vector<StepResult> results = Execute(api_, *steps);
     std::vector<std::string> words;
     for (const json& d : done) {
-      if (d["command"]["action"] != "weigh" || !d["outcome"].contains("weight")) continue;
-      words.push_back("weighed " + d["command"]["object"].get<std::string>() + " (" +
-                      Kilograms(d["outcome"]["weight"]["value"].get<double>()) + ")");
+      const PlanStep weighing{d["command"], "", false};
+      if (std::string w = StepWords(weighing, d["outcome"], *objects, true); d["command"]["action"] == "weigh" && !w.empty()) {
+        words.push_back(w);
+      }
     }
     for (const StepResult& r : results) {
       done.push_back({{"command", r.step.command}, {"outcome", r.outcome}});
-      if (r.succeeded && !r.step.optional) {
-        if (std::string w = DoneWords(r, *objects); !w.empty()) words.push_back(w);
+      if (r.succeeded) {
+        if (std::string w = StepWords(r.step, r.outcome, *objects, true); !w.empty()) words.push_back(w);
       }
     }
     const bool all = AllSucceeded(results, steps->size());
@@ -293,7 +267,7 @@ Reply Conversation::Clarify(const Utterance& utterance, int description, const s
   const std::string question = "Which " + kind + " do you mean: " + options + "?";
   GroundingContext context;
   context.it = it_;
-  pending_ = Pending{utterance, context, description, ids};
+  pending_ = Pending{utterance, context, description, candidates, phrases};
   return Finish(Make(Reply::Status::kClarify, question, {{"candidates", CandidatesJson(candidates)}, {"options", phrases}}),
                 utterance);
 }
@@ -303,8 +277,16 @@ std::optional<Reply> Conversation::ResolvePending(const std::string& text) {
   pending_.reset();
   auto whole = Parse(text);
   if (whole && (whole->question || !whole->actions.empty())) return std::nullopt;  // a new request
-  // The answer names one of the candidates: an id, or a description in an object's place.
-  std::string choice = NamedId(text, pending.candidates);
+  // The answer names one of the candidates: an id, the question's own words for one ("the one
+  // on my left" for "the one on your left"), or a description in an object's place.
+  std::vector<std::string> ids;
+  for (const Candidate& c : pending.candidates) ids.push_back(c.id);
+  std::string choice = NamedId(text, ids);
+  const std::string said = SwapPerson(Lowercase(text));
+  for (std::size_t i = 0; choice.empty() && i < pending.options.size(); ++i) {
+    const std::string option = pending.options[i].substr(0, pending.options[i].rfind(" ("));
+    if (option != ids[i] && said.find(option) != std::string::npos) choice = ids[i];
+  }
   if (choice.empty()) {
     auto as_object = Parse("touch " + text);
     if (!as_object || as_object->actions.empty() || as_object->actions.front().object < 0) return std::nullopt;
@@ -314,12 +296,16 @@ std::optional<Reply> Conversation::ResolvePending(const std::string& text) {
     Grounding g = grounder_.Ground(*as_object, as_object->actions.front().object, *now, pending.context);
     std::vector<Candidate> fits;
     for (const Candidate& c : g.candidates) {
-      if (std::find(pending.candidates.begin(), pending.candidates.end(), c.id) != pending.candidates.end()) fits.push_back(c);
+      if (std::find(ids.begin(), ids.end(), c.id) != ids.end()) fits.push_back(c);
     }
     if (fits.empty() || (fits.size() > 1 && fits[0].score < 1.5 * fits[1].score)) {
       pending_ = pending;  // still not clear: the question stands
-      return Make(Reply::Status::kClarify, "I still cannot tell which one you mean; say its id: " + ListOf(pending.candidates) + ".",
-                  {{"utterance", text}, {"status", "clarify"}, {"candidates", pending.candidates}});
+      std::string options = ids.front();
+      for (std::size_t i = 1; i < ids.size(); ++i) options += (i + 1 == ids.size() ? " or " : ", ") + ids[i];
+      const std::string english = "I still cannot tell which one you mean; say its id: " + options + ".";
+      return Make(Reply::Status::kClarify, english,
+                  {{"utterance", text}, {"status", "clarify"}, {"answer", english},
+                   {"candidates", CandidatesJson(pending.candidates)}, {"options", pending.options}});
     }
     choice = fits.front().id;
   }

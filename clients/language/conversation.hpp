@@ -14,6 +14,7 @@
 #include "clients/language/colour_regions.hpp"
 #include "clients/language/grounder.hpp"
 #include "clients/language/memory.hpp"
+#include "clients/language/planner.hpp"
 #include "clients/language/utterance.hpp"
 
 namespace simrip::language {
@@ -48,7 +49,9 @@ class Conversation {
   Reply Handle(const Utterance& utterance, GroundingContext context);
   Reply Ask(const Utterance& utterance, GroundingContext& context, double now);
   Reply Command(const Utterance& utterance, GroundingContext& context, double now);
-  //! Weighs `ids` (planning only, without acting); false with the reply set on failure.
+  //! The steps that weigh `ids` from the robot's state at `now`.
+  std::expected<std::vector<PlanStep>, Reply> WeighingPlan(const std::vector<std::string>& ids, double now);
+  //! Weighs `ids`; false with the reply set on failure.
   bool Weigh(const std::vector<std::string>& ids, nlohmann::json& done, Reply& failure);
   std::optional<Reply> ResolvePending(const std::string& text);
   Reply Clarify(const Utterance& utterance, int description, const std::vector<Candidate>& candidates, double now);
@@ -65,7 +68,8 @@ class Conversation {
     Utterance utterance;
     GroundingContext context;
     int description = -1;
-    std::vector<std::string> candidates;
+    std::vector<Candidate> candidates;
+    std::vector<std::string> options;  //!< the phrase the question gave each candidate
   };
   std::optional<Pending> pending_;  //!< the question the robot asked
 };

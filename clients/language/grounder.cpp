@@ -29,7 +29,9 @@ constexpr double kSameRatio = 1.25;
 constexpr double kSameWeightRatio = 1.1;
 //! "that was on my left" looks back at most this many moments between the start and now.
 constexpr int kMaxPastSamples = 16;
-constexpr double kPastSampleSpacing = 0.5;  //!< s between those moments, at most
+//! s between those moments at least; a long episode spreads the 16 wider, so a state that
+//! held for less than the spacing may be missed.
+constexpr double kPastSampleSpacing = 0.5;
 
 std::string RelationName(Relation relation) {
   switch (relation) {

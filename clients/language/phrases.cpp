@@ -1,6 +1,7 @@
 // SimRip — the client's English phrases.
 #include "clients/language/phrases.hpp"
 
+#include <cctype>
 #include <cstdio>
 #include <sstream>
 
@@ -64,6 +65,11 @@ std::string ClausePhrase(const Utterance& utterance, const SpatialClause& clause
     case Relation::kBetween: return "between " + ref(0) + " and " + ref(1);
   }
   return "there";
+}
+
+std::string Lowercase(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
 }
 
 std::string ObjectName(const ObjectRecord& object) {

@@ -20,6 +20,8 @@ std::string Bare(const Description& d);
 std::string ClausePhrase(const Utterance& utterance, const SpatialClause& clause);
 //! The speaker's words in the robot's person: my ↔ your, me ↔ you, I → you.
 std::string SwapPerson(const std::string& words);
+//! `text` in lower case (ASCII).
+std::string Lowercase(std::string text);
 //! "the blue block (o3)".
 std::string ObjectName(const ObjectRecord& object);
 //! "the red ball (o1), the blue block (o3) and the green ball (o4)"; "nothing" when empty.

@@ -18,6 +18,7 @@ simrip_test(simrip_language_tests
   tabletop_demo.cpp
   headline_test.cpp
   grounding_words_test.cpp
+  cli_language_test.cpp
   history_words_test.cpp
 )
 add_dependencies(simrip_language_tests simrip)
