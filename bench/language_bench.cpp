@@ -31,6 +31,7 @@ void PlanUtterance(benchmark::State& state, const std::string& utterance) {
   ApiClient api(Server());
   Conversation conversation(api, /*act=*/false);
   std::vector<double> ms;
+  const std::size_t requests_before = api.requests();
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
     const Reply reply = conversation.Say(utterance);
@@ -42,10 +43,29 @@ void PlanUtterance(benchmark::State& state, const std::string& utterance) {
     benchmark::DoNotOptimize(reply);
   }
   std::sort(ms.begin(), ms.end());
+  state.counters["requests"] = static_cast<double>(api.requests() - requests_before) / static_cast<double>(ms.size());
   state.counters["p50_ms"] = ms[ms.size() / 2];
   state.counters["p99_ms"] = ms[std::min(ms.size() - 1, ms.size() * 99 / 100)];
   state.counters["vs_20ms"] = ms[ms.size() / 2] / 20.0;  // the target's ceiling: below 1 meets it
 }
+
+//! The ceiling: one round trip of the cheapest request on the same connection and server.
+void HealthRoundTrip(benchmark::State& state) {
+  ApiClient api(Server());
+  std::vector<double> ms;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    auto health = api.Get("/v1/health");
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    if (!health) {
+      state.SkipWithError(health.error().message.c_str());
+      return;
+    }
+  }
+  std::sort(ms.begin(), ms.end());
+  state.counters["p50_ms"] = ms[ms.size() / 2];
+}
+BENCHMARK(HealthRoundTrip)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 
 const char* const kUtterances[] = {
     "touch the heavy blue block that was on my left",
