@@ -44,8 +44,12 @@ void PrintTour(const std::string& url, const std::string& db, bool robot) {
             << "  curl '" << url << "/v1/events?type=started_moving'\n"
             << "  curl -X POST " << url
             << "/v1/simulate -d '{\"horizon\":2,\"changes\":[{\"action\":\"push\",\"object\":\"o1\",\"velocity\":[0.3,0,0]}]}'\n";
+  std::cout << "or in English (the same binary's say and chat):\n"
+            << "  simrip say --server " << url << " \"what is on my left\"\n";
   if (robot) {
-    std::cout << "  curl -X POST " << url << "/v1/commands -d '{\"action\":\"weigh\",\"object\":\"o1\"}'\n";
+    std::cout << "  curl -X POST " << url << "/v1/commands -d '{\"action\":\"weigh\",\"object\":\"o1\"}'\n"
+              << "  simrip say --server " << url << " \"touch the blue block\"\n"
+              << "  simrip chat --server " << url << "\n";
   }
   std::cout << std::flush;
 }

@@ -27,7 +27,7 @@ class CliDemoTest : public ::testing::Test {
     // The rest of the tour: where it records, then example queries against this very port.
     for (std::optional<std::string> line; (line = demo_->ReadLine(milliseconds(2000)));) {
       tour_ += *line + "\n";
-      if (line->find("/v1/world") != std::string::npos) break;
+      if (line->find("simrip say") != std::string::npos) break;
     }
   }
 
@@ -49,6 +49,7 @@ TEST_F(CliDemoTest, RecordsLiveWhileServingAndStopsCleanlyOnSigint) {
   const std::string url = "http://127.0.0.1:" + std::to_string(port_);
   EXPECT_NE(tour_.find(url + "/v1/health"), std::string::npos) << tour_;
   EXPECT_NE(tour_.find(url + "/v1/objects"), std::string::npos) << tour_;
+  EXPECT_NE(tour_.find("simrip say --server " + url + " \""), std::string::npos) << tour_;
 
   const std::optional<json> early = Health();
   ASSERT_TRUE(early.has_value());
