@@ -1,5 +1,6 @@
 #include "perception/objecter_3d.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -28,6 +29,11 @@ double SizeOf(const ObjectProperties& properties) {
 //! The radius of a sphere holding the whole object.
 double BoundingRadius(const ObjectProperties& properties) {
   return properties.shape == Shape::kBall ? properties.radius : 0.5 * ToEigen(properties.size).norm();
+}
+
+//! The radius of the largest disc inside the object's footprint on the table, about its centre.
+double FootprintInnerRadius(const ObjectProperties& properties) {
+  return properties.shape == Shape::kBall ? properties.radius : 0.5 * std::min(properties.size[0], properties.size[1]);
 }
 
 Observation About(ObservationKind kind, ObjectId id) {
@@ -255,8 +261,19 @@ std::vector<Observation> Objecter3D::Update(const FramePercepts& frame, const Wo
   ObjectId next_id = belief.next_id;
   for (std::size_t i = 0; i < percepts.size(); ++i) {
     if (object_of[i] >= 0 || !Instantiable(percepts[i])) continue;
+    // Two objects resting on the table cannot be closer, centre to centre, than the larger's
+    // inner radius. A percept there is an object the model has, seen in another guise (a
+    // block whose outline read round in this frame: another shape, and a size read for that
+    // shape), not a new one: made, it would stand inside that object, and the world would push
+    // it off, out of view, to be made again from the next such frame.
+    const ObjectProperties properties = PropertiesOf(percepts[i]);
+    const bool inside_known = std::any_of(alive.begin(), alive.end(), [&](const ObjectState* object) {
+      const double reach = std::max(FootprintInnerRadius(object->properties), FootprintInnerRadius(properties));
+      return (percepts[i].p_W - ToEigen(object->body.position)).head<2>().norm() < reach;
+    });
+    if (inside_known) continue;
     Observation appear = About(ObservationKind::kAppear, 0);
-    appear.properties = PropertiesOf(percepts[i]);
+    appear.properties = properties;
     Eigen::Vector3d p_W = percepts[i].p_W;
     p_W.z() = RestingHeight(appear.properties);
     appear.position = ToVec3(p_W);

@@ -1,10 +1,11 @@
 // SimRip — the 3-D Objecter: decides, frame by frame, what the percepts mean for the mental
 // model's objects. A percept near an object's predicted position, of its colour, size and
-// shape, is that object seen again; one matching nothing, confirmed by the 2-D Objecter and
-// lying on the table, is a new object; an object not seen is out of view when the camera's
-// pose puts it outside the image, occluded when it should be in sight, and gone after being
-// missed in sight for `disappear_after` frames. Its decisions are observations, logged with
-// the tick they drive, so a replayed episode makes the very same decisions.
+// shape, is that object seen again; one matching nothing, confirmed by the 2-D Objecter,
+// lying on the table and not inside an object the model has, is a new object; an object not
+// seen is out of view when the camera's pose puts it outside the image, occluded when it
+// should be in sight, and gone after being missed in sight for `disappear_after` frames. Its
+// decisions are observations, logged with the tick they drive, so a replayed episode makes the
+// very same decisions.
 #pragma once
 
 #include <map>

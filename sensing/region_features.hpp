@@ -19,7 +19,10 @@ struct ShapeConfig {
   double corner_tolerance = 0.08;
   //! A block's silhouette simplifies to 4–6 corners (its top, plus the side faces in view); a
   //! ball's, an ellipse, needs many short chords within the same tolerance (≥ 8 at 0.08 R).
-  int max_square_corners = 6;
+  //! The line between them lies midway, one corner clear of each: a blunt corner of a block,
+  //! rounded by the image's blur and seen from low and near, splits into two vertices about
+  //! every other frame of a still head, and a limit of 6 made that block a ball in those frames.
+  int max_square_corners = 7;
 };
 
 struct RegionFeatures {

@@ -3,6 +3,8 @@
 // the documented number of frames, and re-identification of an object coming back into view.
 #include "perception/objecter_3d.hpp"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "perception/colour_names.hpp"
@@ -76,6 +78,34 @@ TEST(Objecter3DTest, AConfirmedPerceptOnTheTableBecomesAnObject) {
   // Resting on the table: the centre is half an edge up, whatever height the percept said.
   EXPECT_EQ(observations[0].position, (Vec3{0.05, 0.1, 0.03}));
   EXPECT_EQ(loop.Object(1).status, ObjectStatus::kVisible);
+}
+
+TEST(Objecter3DTest, APerceptInsideAKnownObjectIsNotANewObject) {
+  // The far block of `grounding` (seed 3) seen from low and near: every other frame its
+  // outline read round, so its percept was a ball, 1 cm off and 6 cm across (the size a ball
+  // of its area would have), shaded darker. That matches the block beyond the gate, and made a
+  // new ball inside it, which the world pushed off the block, out of view, again and again.
+  Loop loop;
+  loop.Frame({Percept({0.05, 0.1, 0.0}, kBlue, 0.04, Shape::kBlock)});
+  loop.Frame({Percept({0.05, 0.1, 0.0}, kBlue, 0.04, Shape::kBlock)});
+  ObjectPercept as_ball = Percept({0.042, 0.107, 0.0}, kBlue, 0.058, Shape::kBall);
+  as_ball.lab += Eigen::Vector3d(-20.0, -9.0, 15.0);
+  for (int frame = 0; frame < 4; ++frame) {
+    for (const Observation& observation : loop.Frame({as_ball})) {
+      EXPECT_NE(observation.kind, ObservationKind::kAppear) << "frame " << frame;
+    }
+    loop.Frame({Percept({0.05, 0.1, 0.0}, kBlue, 0.04, Shape::kBlock)});
+  }
+  EXPECT_EQ(loop.world.Save().next_id, 2u);
+  EXPECT_EQ(loop.Object(1).status, ObjectStatus::kVisible);
+  EXPECT_NEAR(loop.Object(1).body.position[0], 0.05, 1e-3);
+
+  // One beside it, touching, is new: two resting objects are that far apart at least.
+  const auto beside = loop.Frame({Percept({0.05, 0.1, 0.0}, kBlue, 0.04, Shape::kBlock),
+                                  Percept({0.05, 0.141, 0.0}, kRed, 0.04, Shape::kBlock)});
+  EXPECT_EQ(std::count_if(beside.begin(), beside.end(),
+                          [](const Observation& o) { return o.kind == ObservationKind::kAppear; }),
+            1);
 }
 
 TEST(Objecter3DTest, ASightingMovesTheObjectOnlyBeyondTheNoise) {

@@ -17,6 +17,7 @@
 #include "query/state_reconstructor.hpp"
 #include "recorder/tabletop_source.hpp"
 #include "tests/recorded_episode.hpp"
+#include "world/world.hpp"
 
 namespace simrip {
 namespace {
@@ -349,6 +350,79 @@ TEST(RobotCommandsRecordingTest, ARecordingWithThePlantRunningAheadCarriesOutACo
   ASSERT_EQ(events.size(), 1u);
   EXPECT_EQ(events[0].event.tick, touched->tick);
   EXPECT_EQ(commands.Run(touch).error().code, "robot_stopped");
+}
+
+TEST(RobotCommandsGhostTest, ATouchThenALookFromLowAndNearMakeNoObjectsTheTableDoesNotHold) {
+  // grounding, seed 3: touching the blue ball and looking back at the table leaves the head low
+  // and near, from where the far blue block's outline has a blunt corner. Its shape flickered
+  // to round every other frame, and each flicker made a 6 cm "blue ball" on top of the block,
+  // which ODE pushed off it, out of view: a stream of ghosts while the head stood still.
+  constexpr std::uint64_t kSeed = 3;
+  const WorldModel model;
+  RobotCommands commands;
+  TabletopSource source(MakeTabletopScenario("grounding", kSeed), kSeed, model, {}, TabletopOptions{{}, false},
+                        &commands);
+  World world(model);
+  std::vector<Event> events;
+  const auto step = [&] {
+    const Tick tick = world.tick() + 1;
+    world.Step(source.InputFor(tick, world), events);
+  };
+  const auto run = [&](const RobotCommand& command) {
+    std::future<Answer> answer = std::async(std::launch::async, [&] { return commands.Run(command); });
+    while (answer.wait_for(std::chrono::milliseconds(0)) != std::future_status::ready) {
+      if (world.tick() > 6000) {
+        commands.Close();
+        break;
+      }
+      step();
+    }
+    return answer.get();
+  };
+  while (source.scenario().robot_busy() || world.tick() < 1000) step();
+  const PlantTruth truth(source.scenario().plant());
+  int ball = -1;
+  for (int i = 0; i < truth.object_count(); ++i) {
+    if (truth.object_spec(i).name == "blue ball") ball = i;
+  }
+  ASSERT_GE(ball, 0);
+  const WorldState before = world.Save();
+  ASSERT_EQ(before.objects.size(), 6u);
+  const ObjectState* believed = nullptr;
+  for (const ObjectState& object : before.objects) {
+    if (!believed || (ToEigen(object.body.position) - truth.object(ball).position).norm() <
+                         (ToEigen(believed->body.position) - truth.object(ball).position).norm()) {
+      believed = &object;
+    }
+  }
+  ASSERT_EQ(believed->properties.shape, Shape::kBall);
+  RobotCommand touch;
+  touch.action = CommandAction::kTouch;
+  const double d = 2.0 * believed->properties.radius;
+  touch.object = CommandTarget{believed->id, believed->body.position, {d, d, d}};
+  const Answer touched = run(touch);
+  ASSERT_TRUE(touched.has_value()) << touched.error().message;
+  ASSERT_TRUE(touched->succeeded) << touched->reason;
+  RobotCommand look;
+  look.action = CommandAction::kLookAt;
+  look.point = Vec3{-0.12, -0.02, 0.0};
+  const Answer looked = run(look);
+  ASSERT_TRUE(looked.has_value()) << looked.error().message;
+  ASSERT_TRUE(looked->succeeded) << looked->reason;
+  const Tick still_from = world.tick();
+  while (world.tick() < still_from + 1000) step();  // 10 s of a still head
+
+  const WorldState after = world.Save();
+  EXPECT_EQ(after.next_id, before.next_id) << "the model made objects the table does not hold";
+  for (const ObjectState& object : after.objects) {
+    EXPECT_EQ(object.status, ObjectStatus::kVisible) << "o" << object.id;
+    double nearest = 1e9;
+    for (int i = 0; i < truth.object_count(); ++i) {
+      nearest = std::min(nearest, (ToEigen(object.body.position) - truth.object(i).position).head<2>().norm());
+    }
+    EXPECT_LT(nearest, 0.02) << "o" << object.id << " is where no true object is";
+  }
+  commands.Close();
 }
 
 TEST(RobotCommandsMailboxTest, AWaitingClientHearsThatTheRobotStoppedWhenTheRecordingEnds) {

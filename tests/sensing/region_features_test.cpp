@@ -54,5 +54,20 @@ TEST(RegionFeaturesTest, DiscsAndEllipsesAreRoundSquaresAndHexagonsAreSquare) {
   }
 }
 
+// The far 4 cm block of `grounding` (seed 3) as the head camera saw it from low and near after
+// a touch and a look: a hexagon whose left corner, rounded by the image's blur, simplified to
+// two vertices about every other frame (the outline of such a frame, moved), which a limit of
+// 6 corners called round. It is a block.
+TEST(RegionFeaturesTest, AHexagonWithOneBluntCornerIsStillSquare) {
+  Drawn d;
+  std::vector<cv::Point> outline{{506, 66}, {481, 83}, {478, 90}, {484, 122}, {516, 132}, {544, 111}, {541, 73}};
+  for (cv::Point& p : outline) p -= cv::Point(400, 0);
+  cv::fillConvexPoly(d.mask, outline, 255);
+  const auto f = Describe(d);
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_EQ(f[0].corners, 7) << "the blunt corner no longer splits: this test lost its point";
+  EXPECT_EQ(f[0].shape, Shape::kSquare) << "corners " << f[0].corners;
+}
+
 }  // namespace
 }  // namespace simrip::sensing
