@@ -19,6 +19,7 @@ simrip_test(simrip_language_tests
   headline_test.cpp
   grounding_words_test.cpp
   cli_language_test.cpp
+  robot_acts_test.cpp
   history_words_test.cpp
 )
 add_dependencies(simrip_language_tests simrip)

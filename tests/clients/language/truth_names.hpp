@@ -21,7 +21,7 @@ inline constexpr double kGroundingSettled = 12.0;
 class TruthNames {
  public:
   //! Maps every object the model has now to its true object, at the model's latest tick.
-  TruthNames(const TabletopDemo& demo, language::ApiClient& api) {
+  TruthNames(const TabletopDemo& demo, language::ApiClient& api) : demo_(demo), api_(api) {
     auto objects = api.Get("/v1/objects?t=latest");
     if (!objects) throw std::runtime_error(objects.error().message);
     const std::int64_t tick = (*objects)["tick"].get<std::int64_t>();
@@ -32,11 +32,19 @@ class TruthNames {
       names_[o["id"].get<std::string>()] = demo.TrueNameAt({p[0].get<double>(), p[1].get<double>(), p[2].get<double>()}, tick);
     }
   }
-  //! The true name of the model's `id`; "?" for an id the model did not have.
+  //! The true name of the model's `id`; an id the model made later (it re-identified an
+  //! object it had lost) is named where the model has it now; "?" for an id it never had.
   std::string OfId(const nlohmann::json& id) const {
     if (!id.is_string()) return "-";
     const auto found = names_.find(id.get<std::string>());
-    return found == names_.end() ? "?" : found->second;
+    if (found != names_.end()) return found->second;
+    auto object = api_.Get("/v1/objects/" + id.get<std::string>() + "?t=latest");
+    if (!object) return "?";
+    const std::int64_t tick = (*object)["tick"].get<std::int64_t>() / 10 * 10;  // a truth sample
+    demo_.WaitForTruth(tick);
+    const auto p = (*object)["position"];
+    return names_[id.get<std::string>()] =
+               demo_.TrueNameAt({p[0].get<double>(), p[1].get<double>(), p[2].get<double>()}, tick);
   }
   //! The true names of the objects a plan's steps act on, in order, each once.
   std::vector<std::string> Of(const nlohmann::json& plan) const {
@@ -57,7 +65,9 @@ class TruthNames {
   }
 
  private:
-  std::map<std::string, std::string> names_;
+  const TabletopDemo& demo_;
+  language::ApiClient& api_;
+  mutable std::map<std::string, std::string> names_;
 };
 
 }  // namespace simrip::language_testing
