@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "robot/dynamics.hpp"
+#include "tests/plant/hold_torques.hpp"
 #include "robot/kinematics.hpp"
 
 namespace simrip {
@@ -15,14 +16,7 @@ JointVector Pose() {
   return q;
 }
 
-//! Holds `q` with inertia-scaled PD (20 rad/s, critically damped) plus gravity, from truth.
-JointVector HoldTorques(const Plant& plant, const JointVector& q) {
-  const ArmModel& arm = plant.config().arm;
-  const PlantTruth truth(plant);
-  const double w = 20.0;
-  return GravityTorques(arm, truth.joint_angles()) +
-         MassMatrix(arm, truth.joint_angles()) * (w * w * (q - truth.joint_angles()) - 2.0 * w * truth.joint_rates());
-}
+using testing::HoldTorques;
 
 PlantConfig Quiet(const JointVector& q) {
   PlantConfig config;

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "robot/dynamics.hpp"
+#include "tests/plant/hold_torques.hpp"
 #include "tests/recorded_episode.hpp"
 
 namespace simrip {
@@ -71,14 +72,7 @@ std::vector<std::tuple<std::int64_t, int, std::string>> ContactRows(const std::f
   return rows;
 }
 
-//! Holds `q` with inertia-scaled PD plus gravity, from truth.
-JointVector HoldTorques(const Plant& plant, const JointVector& q) {
-  const ArmModel& arm = plant.config().arm;
-  const PlantTruth truth(plant);
-  const double w = 20.0;
-  return GravityTorques(arm, truth.joint_angles()) +
-         MassMatrix(arm, truth.joint_angles()) * (w * w * (q - truth.joint_angles()) - 2.0 * w * truth.joint_rates());
-}
+using testing::HoldTorques;
 
 TEST(TruthLogTest, RecordsEveryTickTheFingersHoldAnObjectAndNothingForAnObjectNobodyTouched) {
   testing::TempEpisodePath path("truth-contacts");
