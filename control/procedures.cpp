@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "robot/dynamics.hpp"
+#include "robot/inverse_kinematics.hpp"
 #include "robot/kinematics.hpp"
 
 namespace simrip {
@@ -131,14 +132,63 @@ std::unique_ptr<Procedure> Skills::Touch(const Eigen::Vector3d& point, double pa
   const double tip = controller_.model().gripper.finger_size.z() / 2.0;
   Phase close{"close",
               [this] {
-                controller_.SetGripperForce(options_.open_force);  // closed fingers make one probe
+                controller_.SetGripperForce(options_.touch_close_force);  // closed fingers make one probe
                 return std::string();
               },
               [](const Proprioception&, double) { return PhaseResult::Next(); }};
+  // The believed top may be off by a centimetre or two, and the arm is heavy next to a 50 g
+  // ball: a move that ends on the believed top may strike the true one at speed, or press into
+  // it, and a ball struck or pressed off its top rolls away. So the fingertips come down to
+  // just above the believed top, then feel their way down slowly, stop at the first contact
+  // (the sensed tool point falling behind the descending target: the arm is held up by
+  // something) and back off straight up at once.
+  const Eigen::Vector3d above = point + Eigen::Vector3d(0, 0, options_.touch_probe_above);
+  const Eigen::Vector3d bottom = point - Eigen::Vector3d(0, 0, options_.touch_probe_below);
+  const double probe_speed = options_.touch_probe_speed * pace;
+  const double probe_time = (above - bottom).norm() / probe_speed;
+  auto contact = std::make_shared<Eigen::Vector3d>(point);
+  auto behind = std::make_shared<int>(0);
+  Phase probe;
+  probe.name = "probe";
+  probe.start = [this, tip, bottom, probe_time, behind]() -> std::string {
+    const ArmFrames f = ForwardKinematics(controller_.model(), controller_.joint_target());
+    const Eigen::Vector3d from = f.grasp_W + tip * f.approach();
+    const IkResult r = SolveReach(controller_.model(), ReachTarget{bottom, kDown, {}, tip}, controller_.joint_target());
+    if (!r.ok()) return Describe(r);
+    // At a constant speed, so the speed at contact is the probe's whatever the belief's error.
+    controller_.Follow(
+        [from, bottom, probe_time, tip](double t) {
+          return ReachTarget{from + std::clamp(t / probe_time, 0.0, 1.0) * (bottom - from), kDown, {}, tip};
+        },
+        probe_time);
+    *behind = 0;
+    return {};
+  };
+  probe.tick = [this, tip, probe_time, bottom, contact, behind](const Proprioception& sensed, double t) {
+    const ArmFrames f = ForwardKinematics(controller_.model(), sensed.joint_angles);
+    const Eigen::Vector3d at = f.grasp_W + tip * f.approach();
+    const std::optional<ReachTarget>& goal = controller_.reach_target();
+    const double lag = goal ? at.z() - goal->position.z() : 0.0;
+    *behind = lag > options_.touch_contact_lag ? *behind + 1 : 0;
+    if (*behind >= 2) {
+      *contact = at;
+      // Stop where the fingertips are, so the PD stops pressing.
+      controller_.Follow([at, tip](double) { return ReachTarget{at, kDown, {}, tip}; }, 0.0);
+      return PhaseResult::Next();
+    }
+    if (t > probe_time + 0.5) {
+      return PhaseResult::Fail(Format("felt nothing down to z = %.3f m", bottom.z()));
+    }
+    return PhaseResult::Continue();
+  };
   std::vector<Phase> phases{
       close,
       Move("hover", [=, this] { return ReachTarget{point + Eigen::Vector3d(0, 0, options_.hover), kDown, {}, tip}; }, pace),
-      Move("touch", [=] { return ReachTarget{point, kDown, {}, tip}; }, pace)};
+      Move("approach", [=] { return ReachTarget{above, kDown, {}, tip}; }, pace),
+      probe,
+      Move("back off",
+           [=, this] { return ReachTarget{*contact + Eigen::Vector3d(0, 0, options_.touch_back_off), kDown, {}, tip}; },
+           pace)};
   return std::make_unique<Procedure>(controller_, "touch", std::move(phases));
 }
 

@@ -23,6 +23,12 @@ struct SkillOptions {
   double open_force = 3.0;        //!< N per finger holding the fingers open
   double min_pressure = 2.0;      //!< N: less, and the fingers hold nothing
   double hover = 0.08;            //!< m above a grasp, touch or place before descending
+  double touch_probe_above = 0.02;  //!< m above the believed top where a touch starts feeling its way down
+  double touch_probe_below = 0.02;  //!< m below it where a touch that felt nothing gives up
+  double touch_probe_speed = 0.01;  //!< m/s of that descent, at pace 1
+  double touch_contact_lag = 0.001;  //!< m the fingertips fall behind the descent when something holds them up
+  double touch_close_force = 1.0;  //!< N per finger holding the fingers closed for a touch
+  double touch_back_off = 0.006;    //!< m a touch rises straight up after the contact
   double fingertip_clearance = 0.005;  //!< m between fingertips and table when grasping low objects
   double weigh_stroke = 0.05;     //!< m up and down while weighing
   int weigh_strokes = 4;
