@@ -93,6 +93,16 @@ std::vector<std::string> EventObjects(Memory& memory, const std::string& type, d
   return ids;
 }
 
+//! "the red block (o3) at 0.20 kg and the blue ball (o5) at 0.05 kg": each with its latest reading.
+std::string WeighedList(const std::vector<ObjectRecord>& objects, const std::vector<std::string>& ids) {
+  std::vector<std::string> names = Names(objects, ids);
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    const ObjectRecord* o = Find(objects, ids[i]);
+    if (o != nullptr && o->weight) names[i] += " at " + Kilograms(*o->weight);
+  }
+  return ListOf(names);
+}
+
 }  // namespace
 
 std::string PlacePhrase(const ObjectRecord& object, Memory& memory, double t) {
@@ -143,15 +153,20 @@ QuestionAnswer AnswerQuestion(const Utterance& utterance, Grounder& grounder, Me
                  {{"t", at}, {"holding", **held}});
     }
     case Question::Kind::kWhatMoved:
-    case Question::Kind::kWhatTouched: {
+    case Question::Kind::kWhatTouched:
+    case Question::Kind::kWhatWeighed: {
       const bool moved = q.kind == Question::Kind::kWhatMoved;
+      const bool weighed = q.kind == Question::Kind::kWhatWeighed;
       const double from = q.time.kind == TimeRef::Kind::kPast ? 0.0 : at;
       std::string error;
-      const auto ids = EventObjects(memory, moved ? "moved_by_user" : "touched", from, now, error);
+      const auto ids = EventObjects(memory, moved ? "moved_by_user" : weighed ? "weighed" : "touched", from, now, error);
       if (!error.empty()) return Failure(error);
       auto latest = memory.ObjectsAt(now);
       if (!latest) return Failure(latest.error().message);
-      if (ids.empty()) return Say(moved ? "I did not see you move anything." : "I have not touched anything.");
+      if (ids.empty()) {
+        return Say(moved ? "I did not see you move anything." : weighed ? "I have not weighed anything." : "I have not touched anything.");
+      }
+      if (weighed) return Say("I weighed " + WeighedList(*latest, ids) + ".", ids);
       return Say((moved ? "You moved " : "I touched ") + ListOf(Names(*latest, ids)) + ".", ids);
     }
     default: break;
@@ -177,6 +192,19 @@ QuestionAnswer AnswerQuestion(const Utterance& utterance, Grounder& grounder, Me
       return Say("Yes: " + ListOf(Names(*objects, ids)) + ".", ids, {{"exists", true}});
     }
     return *Unresolved(g);
+  }
+  if (q.kind == Question::Kind::kWhich) {
+    if (g.status == Grounding::Status::kNone) return Say("None. " + g.explanation, {}, {{"objects", json::array()}});
+    std::vector<std::string> ids;
+    for (const Candidate& c : g.status == Grounding::Status::kResolved ? g.referents : g.candidates) ids.push_back(c.id);
+    if (g.status == Grounding::Status::kAmbiguous) {
+      return Say("I cannot tell which: " + ListOf(Names(*objects, ids)) + " fit about equally.", ids, {{"objects", ids}});
+    }
+    if (auto other = Unresolved(g)) return *other;
+    const std::string be = IsPast(q.time) ? (ids.size() == 1 ? "was" : "were") : (ids.size() == 1 ? "is" : "are");
+    std::string english = ListOf(Names(*objects, ids)) + " " + be + " " + SwapPerson(Lowercase(q.predicate)) + when + ".";
+    english[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(english[0])));
+    return Say(english, ids, {{"objects", ids}});
   }
   if (q.kind == Question::Kind::kWhat) {
     const Description& subject = utterance.descriptions[static_cast<std::size_t>(q.subject)];

@@ -8,7 +8,7 @@ namespace simrip::language {
 namespace parsing {
 
 Utterance Parser::Run() {
-  if (AtAny({"where", "what", "how", "is there", "are there", "was there", "were there",
+  if (AtAny({"where", "what", "which", "how", "is there", "are there", "was there", "were there",
              "do you see", "can you see", "did you see"})) {
     ParseQuestion();
   } else {
@@ -297,6 +297,8 @@ void Parser::ParseQuestion() {
     question.subject = ParseSubject(Said(start));
   } else if (Accept("what")) {
     ParseWhat(question, start);
+  } else if (Accept("which")) {
+    ParseWhich(question, start);
   } else if (Accept("how")) {
     ParseHow(question, start);
   } else {
@@ -332,6 +334,8 @@ void Parser::ParseWhat(Question& question, std::size_t start) {
     } else if (Accept("you")) {
       if (AcceptAny({"touch", "tap"})) {
         question.kind = QuestionKind::kWhatTouched;
+      } else if (Accept("weigh")) {
+        question.kind = QuestionKind::kWhatWeighed;
       } else if (AcceptAny({"hold", "pick up", "grab", "lift", "carry"})) {
         question.kind = QuestionKind::kWhatHolding;
       } else {
@@ -367,6 +371,36 @@ void Parser::ParseWhat(Question& question, std::size_t start) {
   }
 }
 
+// "which ball is on my left", "which of the blocks was the heaviest", "which balls are red":
+// the words after "is" narrow the subject, which takes every match unless they rank it.
+void Parser::ParseWhich(Question& question, std::size_t start) {
+  question.kind = QuestionKind::kWhich;
+  Accept("of");
+  question.subject = ParseSubject(Said(start), Determiner::kAll);
+  if (!AcceptBe()) Fail(Concat({"I expected 'is' or 'was' after ", Quoted(Said(start))}));
+  // A copy: the clauses parsed here add descriptions, which may move the subject's.
+  Description subject = Desc(question.subject);
+  const std::size_t predicate = pos_;
+  if (MatchSpatial(Rest())) {
+    subject.spatial.push_back(ParseSpatial());
+    untensed_.emplace_back(question.subject, subject.spatial.size() - 1);
+  } else {
+    Accept("the");
+    bool modified = false;
+    while (ParsePremodifier(subject)) modified = true;
+    if (!modified) {
+      Fail(Concat({"I expected a place or a property after ", Quoted(Said(start)),
+                   ", such as 'on my left' or 'the heaviest'"}));
+    }
+    Accept("one");
+    if (subject.superlative || subject.ordinal) subject.determiner = Determiner::kThe;
+    ParseSuperlativeReference(subject);
+    DefaultDistanceReference(subject);
+  }
+  Desc(question.subject) = std::move(subject);
+  question.predicate = Said(predicate);
+}
+
 void Parser::ParseHow(Question& question, std::size_t start) {
   question.kind = QuestionKind::kHowHeavy;
   if (Accept("heavy")) {
@@ -388,7 +422,8 @@ void Parser::ParseHow(Question& question, std::size_t start) {
     if (AcceptBe()) {
       Accept("there");
       if (MatchSpatial(Rest())) {
-        Desc(question.subject).spatial.push_back(ParseSpatial());
+        SpatialClause clause = ParseSpatial();  // first: its references may move the subject
+        Desc(question.subject).spatial.push_back(std::move(clause));
         untensed_.emplace_back(question.subject, Desc(question.subject).spatial.size() - 1);
         Desc(question.subject).text = Said(subject_start);  // "balls are on my left"
       }

@@ -135,6 +135,8 @@ class Parser {
                           std::vector<std::size_t>& untensed);
   // "the one closest to me", "the ball farthest from the red block", "the closest ball to you".
   bool ParseSuperlativeReference(Description& description);
+  // "the closest ball" with no reference named: closest to the speaker.
+  void DefaultDistanceReference(Description& description);
   // "that is on my left", "which was left of the red ball at the start", "that you touched".
   bool ParseRelativeClause(Description& description);
   // "(that) you were holding", "(that) I moved", "you touched 5 seconds ago".
@@ -174,6 +176,7 @@ class Parser {
   int ParseSubject(std::string_view after, Determiner bare = Determiner::kThe);
   void ParseQuestion();
   void ParseWhat(Question& question, std::size_t start);
+  void ParseWhich(Question& question, std::size_t start);
   void ParseHow(Question& question, std::size_t start);
 
   std::vector<Token> tokens_;

@@ -103,18 +103,20 @@ std::optional<int> Parser::TryParseSingle(const NounOptions& options) {
   }
   std::vector<std::size_t> untensed;
   ParsePostmodifiers(description, options, untensed);
-  if (description.superlative && IsDistance(*description.superlative) &&
-      !description.superlative_ref) {
-    SpatialClause from_me;  // "the closest ball": closest to the speaker
-    from_me.relation =
-        *description.superlative == Superlative::kNearest ? Relation::kClosestTo : Relation::kFar;
-    from_me.body = Perspective::kSpeaker;
-    description.superlative_ref = std::move(from_me);
-  }
+  DefaultDistanceReference(description);
   description.text = Said(start);
   const int index = Add(std::move(description));
   for (std::size_t clause : untensed) untensed_.emplace_back(index, clause);
   return index;
+}
+
+// "the closest ball" with no reference named: closest to the speaker.
+void Parser::DefaultDistanceReference(Description& description) {
+  if (!description.superlative || !IsDistance(*description.superlative) || description.superlative_ref) return;
+  SpatialClause from_me;
+  from_me.relation = *description.superlative == Superlative::kNearest ? Relation::kClosestTo : Relation::kFar;
+  from_me.body = Perspective::kSpeaker;
+  description.superlative_ref = std::move(from_me);
 }
 
 bool Parser::ParseDeterminer(Description& description) {

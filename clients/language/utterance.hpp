@@ -127,11 +127,16 @@ struct Question {
     kIsThere,      //!< is there an X [time]
     kWhatMoved,    //!< what did I move [time]
     kWhatTouched,  //!< what did you touch [time]
+    kWhatWeighed,  //!< what did you weigh [time]
+    kWhich,        //!< which ball is on my left / which block is the heaviest: `predicate` says
     kWhereWillBe,  //!< where will X be in N seconds
   };
   Kind kind = Kind::kWhere;
   int subject = -1;  //!< the description asked about; kWhat: a description of "what" with the clause
   TimeRef time;
+  //! kWhich: the words after "is" as said ("on my left", "the heaviest"), already folded into
+  //! `subject`; kept for the answer.
+  std::string predicate;
 };
 
 //! A whole utterance: either a question or commands (possibly under a condition), with every

@@ -210,6 +210,10 @@ std::string_view Name(Question::Kind kind) {
       return "what_moved";
     case Question::Kind::kWhatTouched:
       return "what_touched";
+    case Question::Kind::kWhatWeighed:
+      return "what_weighed";
+    case Question::Kind::kWhich:
+      return "which";
     case Question::Kind::kWhereWillBe:
       return "where_will_be";
   }
@@ -295,6 +299,7 @@ json ToJson(const Utterance& utterance) {
     out["question"] = {{"kind", Name(utterance.question->kind)},
                        {"subject", utterance.question->subject},
                        {"time", ToJson(utterance.question->time)}};
+    if (!utterance.question->predicate.empty()) out["question"]["predicate"] = utterance.question->predicate;
   }
   if (utterance.condition) {
     out["condition"] = {{"description", utterance.condition->description},

@@ -169,5 +169,20 @@ TEST_F(GroundingWords, QuestionsAnsweredFromMemory) {
   });
 }
 
+TEST_F(GroundingWords, WhichQuestionsNarrowAndRank) {
+  Check({
+      {"which ball is on my left", Status::kAnswered, {kGreen}, "ball (o"},
+      {"which ball is on my left", Status::kAnswered, {kGreen}, "is on your left."},
+      {"which blocks are on my right", Status::kAnswered, {kRed, kHeavy, kLight}, "are on your right", true},
+      {"which block was on my right at the start", Status::kAnswered, {kOther}, "was on your right at the start"},
+      {"which block is closest to me", Status::kAnswered, {kOther}, "is closest to you"},
+      {"which of the blocks is closest to you", Status::kAnswered, {kLight}, "is closest to me"},
+      {"which ball is on your left", Status::kAnswered, {}, "None"},
+      {"which ball is red", Status::kAnswered, {}, "None"},
+      {"which thing is green", Status::kAnswered, {kGreen}, "is green"},
+      {"what did you weigh", Status::kAnswered, {}, "not weighed anything"},
+  });
+}
+
 }  // namespace
 }  // namespace simrip::language_testing

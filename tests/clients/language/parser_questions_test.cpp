@@ -104,6 +104,8 @@ const ParseCase kQuestions[] = {
     {"how many blocks were there", {{"q/time/kind", "past"}}},
     {"how many balls are on my left",
      {{"d0/spatial/0/relation", "left_of"}, {"d0/text", "balls are on my left"}}},
+    {"how many balls are left of the big red block near the green ball",
+     {{"d0/spatial/0/refs", "[2]"}, {"d2/colour", "red"}, {"d2/spatial/0/refs", "[1]"}, {"d1/colour", "green"}}},
     // Holding, moved, touched.
     {"what are you holding",
      {{"q/kind", "what_holding"}, {"q/time/kind", "now"}, {"q/subject", "-1"}}},
@@ -115,6 +117,30 @@ const ParseCase kQuestions[] = {
     {"what did I move 10 seconds ago", {{"q/kind", "what_moved"}, {"q/time/kind", "ago"}}},
     {"what did you touch", {{"q/kind", "what_touched"}, {"q/time/kind", "past"}}},
     {"what did you touch at the start", {{"q/kind", "what_touched"}, {"q/time/kind", "start"}}},
+    {"what did you weigh", {{"q/kind", "what_weighed"}, {"q/time/kind", "past"}, {"q/subject", "-1"}}},
+    {"what did you weigh 5 seconds ago", {{"q/kind", "what_weighed"}, {"q/time/kind", "ago"}}},
+    // Which.
+    {"which ball is on my left",
+     {{"q/kind", "which"},
+      {"q/predicate", "on my left"},
+      {"d0/determiner", "all"},
+      {"d0/shape", "ball"},
+      {"d0/spatial/0/relation", "left_of"},
+      {"d0/spatial/0/time/kind", "now"}}},
+    {"which blocks were left of the red ball at the start",
+     {{"q/time/kind", "start"},
+      {"d0/spatial/0/refs", "[1]"},
+      {"d0/spatial/0/time/kind", "start"},
+      {"d1/colour", "red"}}},
+    {"which block is the heaviest",
+     {{"q/predicate", "the heaviest"}, {"d0/superlative", "heaviest"}, {"d0/determiner", "the"}}},
+    {"which of the balls is red", {{"d0/colour", "red"}, {"d0/determiner", "all"}, {"q/predicate", "red"}}},
+    {"which blue block is heavy", {{"d0/colour", "blue"}, {"d0/weight", "heavy"}, {"d0/determiner", "all"}}},
+    {"which one is closest to me",
+     {{"d0/superlative", "nearest"}, {"d0/superlative_ref/body", "speaker"}, {"q/predicate", "closest to me"}}},
+    {"which ball is the closest one",
+     {{"d0/superlative", "nearest"}, {"d0/superlative_ref/relation", "closest_to"}}},
+    {"which ball is closest to the red block", {{"d0/superlative_ref/refs", "[1]"}, {"d1/colour", "red"}}},
     // Is there.
     {"is there a green ball",
      {{"q/kind", "is_there"},
@@ -142,7 +168,8 @@ TEST(ParserQuestions, KeepsTheUtteranceAsTyped) {
 
 TEST(ParserQuestions, UnfinishedQuestionsAreRefused) {
   for (const char* text :
-       {"where is", "where will the ball be", "what colour", "how many", "what is"}) {
+       {"where is", "where will the ball be", "what colour", "how many", "what is", "which ball",
+        "which ball is", "which ball is touch", "which is on my left"}) {
     EXPECT_FALSE(Parse(text).has_value()) << text;
   }
 }

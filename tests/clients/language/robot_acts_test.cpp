@@ -141,6 +141,7 @@ TEST(RobotActs, WeighsThenKnowsTheWeightAndTouchesWhatItWeighed) {
       {"how heavy is the red block", Status::kAnswered, {kRed}, "heavy"},
       {"touch the block that you weighed", Status::kDone, {kRed}, "Touched", false, TouchedOnly(kRed)},
       {"what did you touch", Status::kAnswered, {kRed}, "I touched"},
+      {"what did you weigh", Status::kAnswered, {kRed}, " kg"},
   });
 }
 
