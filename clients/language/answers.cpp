@@ -1,6 +1,7 @@
 // SimRip — question answering over the server's memory.
 #include "clients/language/answers.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <set>
@@ -103,6 +104,57 @@ std::string WeighedList(const std::vector<ObjectRecord>& objects, const std::vec
   return ListOf(names);
 }
 
+//! "is the blue ball on my left": yes when the test holds every referent of the subject. A
+//! weight word asks of the subject's own readings (weighing it first when it never was):
+//! weighing every object of its kind would be wasted.
+QuestionAnswer AnswerIsIt(const Utterance& utterance, const Grounding& subject, Grounder& grounder, Memory& memory,
+                          const GroundingContext& context, double at, double now) {
+  const Question& q = *utterance.question;
+  if (auto other = Unresolved(subject)) return *other;
+  std::vector<std::string> ids;
+  for (const Candidate& c : subject.referents) ids.push_back(c.id);
+  auto latest = memory.ObjectsAt(now);
+  if (!latest) return Failure(latest.error().message);
+  Utterance unweighed = utterance;
+  Description& test = unweighed.descriptions.at(static_cast<std::size_t>(q.test));
+  std::set<std::string> wrong_weight;
+  if (test.weight && !test.superlative) {
+    const std::string wanted = *test.weight == Description::Weight::kHeavy ? "heavy" : "light";
+    QuestionAnswer weigh;
+    weigh.status = QuestionAnswer::Status::kNeedsWeights;
+    for (const std::string& id : ids) {
+      const ObjectRecord* o = Find(*latest, id);
+      if (o == nullptr || !o->weight) weigh.to_weigh.push_back(id);
+      else if (o->weight_category != wanted) wrong_weight.insert(id);
+    }
+    if (!weigh.to_weigh.empty()) return weigh;
+    test.weight.reset();
+  }
+  const Grounding fit = grounder.Ground(unweighed, q.test, at, context);
+  if (fit.status == Grounding::Status::kFailed || fit.status == Grounding::Status::kNeedsWeights) return *Unresolved(fit);
+  if (fit.status == Grounding::Status::kAmbiguous) {
+    std::vector<std::string> tied;
+    for (const Candidate& c : fit.candidates) tied.push_back(c.id);
+    return Say("I cannot tell: " + ListOf(Names(*latest, tied)) + " fit about equally.", tied);
+  }
+  std::vector<std::string> holding;
+  for (const std::string& id : ids) {
+    const auto in = [&](const Candidate& c) { return c.id == id; };
+    const bool fits = fit.status == Grounding::Status::kResolved &&
+                      std::any_of(fit.referents.begin(), fit.referents.end(), in);
+    if (fits && !wrong_weight.contains(id)) holding.push_back(id);
+  }
+  const auto be = [&](std::size_t count) {
+    return IsPast(q.time) ? (count == 1 ? " was " : " were ") : (count == 1 ? " is " : " are ");
+  };
+  const std::string asked = SwapPerson(Lowercase(q.predicate)) + TimeWords(q.time, at) + ".";
+  const bool holds = holding.size() == ids.size();
+  const json facts = {{"holds", holds}, {"holding", holding}};
+  if (holds) return Say("Yes: " + ListOf(Names(*latest, ids)) + be(ids.size()) + asked, ids, facts);
+  if (holding.empty()) return Say("No: " + ListOf(Names(*latest, ids)) + be(ids.size()) + "not " + asked, ids, facts);
+  return Say("No: only " + ListOf(Names(*latest, holding)) + be(holding.size()) + asked, ids, facts);
+}
+
 }  // namespace
 
 std::string PlacePhrase(const ObjectRecord& object, Memory& memory, double t) {
@@ -193,6 +245,7 @@ QuestionAnswer AnswerQuestion(const Utterance& utterance, Grounder& grounder, Me
     }
     return *Unresolved(g);
   }
+  if (q.kind == Question::Kind::kIsIt) return AnswerIsIt(utterance, g, grounder, memory, context, at, now);
   if (q.kind == Question::Kind::kWhich) {
     if (g.status == Grounding::Status::kNone) return Say("None. " + g.explanation, {}, {{"objects", json::array()}});
     std::vector<std::string> ids;

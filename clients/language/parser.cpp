@@ -8,7 +8,7 @@ namespace simrip::language {
 namespace parsing {
 
 Utterance Parser::Run() {
-  if (AtAny({"where", "what", "which", "how", "is there", "are there", "was there", "were there",
+  if (AtAny({"where", "what", "which", "how", "is", "are", "was", "were",
              "do you see", "can you see", "did you see"})) {
     ParseQuestion();
   } else {
@@ -301,14 +301,15 @@ void Parser::ParseQuestion() {
     ParseWhich(question, start);
   } else if (Accept("how")) {
     ParseHow(question, start);
+  } else if (AcceptAny({"was there", "were there", "did you see"})) {
+    tense_ = TimeKind::kPast;
+    ParseIsThere(question, start);
+  } else if (AcceptAny({"is there", "are there", "do you see", "can you see"})) {
+    ParseIsThere(question, start);
+  } else if (AcceptBe()) {
+    ParseIsIt(question, start);
   } else {
-    if (AcceptAny({"was there", "were there", "did you see"})) {
-      tense_ = TimeKind::kPast;
-    } else {
-      AcceptAny({"is there", "are there", "do you see", "can you see"});
-    }
-    question.kind = QuestionKind::kIsThere;
-    question.subject = ParseSubject(Said(start), Determiner::kA);
+    FailHere();
   }
   question.time = TryParseTime().value_or(
       TimeRef{.kind = tense_, .seconds = 0.0, .event = {}, .event_object = -1});
@@ -318,6 +319,11 @@ void Parser::ParseQuestion() {
     }
   }
   utterance_.question = question;
+}
+
+void Parser::ParseIsThere(Question& question, std::size_t start) {
+  question.kind = QuestionKind::kIsThere;
+  question.subject = ParseSubject(Said(start), Determiner::kA);
 }
 
 void Parser::ParseWhat(Question& question, std::size_t start) {
@@ -381,24 +387,100 @@ void Parser::ParseWhich(Question& question, std::size_t start) {
   // A copy: the clauses parsed here add descriptions, which may move the subject's.
   Description subject = Desc(question.subject);
   const std::size_t predicate = pos_;
-  if (MatchSpatial(Rest())) {
-    subject.spatial.push_back(ParseSpatial());
-    untensed_.emplace_back(question.subject, subject.spatial.size() - 1);
-  } else {
-    Accept("the");
-    bool modified = false;
-    while (ParsePremodifier(subject)) modified = true;
-    if (!modified) {
-      Fail(Concat({"I expected a place or a property after ", Quoted(Said(start)),
-                   ", such as 'on my left' or 'the heaviest'"}));
-    }
-    Accept("one");
-    if (subject.superlative || subject.ordinal) subject.determiner = Determiner::kThe;
-    ParseSuperlativeReference(subject);
-    DefaultDistanceReference(subject);
-  }
+  const bool placed = ParsePredicate(subject, start);
   Desc(question.subject) = std::move(subject);
+  if (placed) untensed_.emplace_back(question.subject, Desc(question.subject).spatial.size() - 1);
   question.predicate = Said(predicate);
+}
+
+// "is the blue ball on my left", "was the red block heavy", "is it the biggest": the subject
+// as said, and a test: what the predicate picks out among everything the subject's words fit
+// ("the blue balls on my left"), or for a ranking among the things of its kind ("the
+// heaviest block").
+void Parser::ParseIsIt(Question& question, std::size_t start) {
+  // The subject's noun phrase would take "on my left" in "is the blue ball on my left" as its
+  // own: it ends at the last word that leaves a whole predicate (and a time) after it.
+  for (std::size_t end = tokens_.size() - 1; end > pos_; --end) {
+    Parser trial = *this;
+    Question attempt = question;
+    if (trial.TryIsIt(attempt, start, end)) {
+      *this = std::move(trial);
+      question = std::move(attempt);
+      return;
+    }
+  }
+  ParseIsItUpTo(question, start, tokens_.size());  // no split fits: fail with this reading's reason
+}
+
+bool Parser::TryIsIt(Question& question, std::size_t start, std::size_t subject_end) {
+  try {
+    ParseIsItUpTo(question, start, subject_end);
+  } catch (const Failure&) {
+    return false;
+  }
+  const std::size_t here = pos_;
+  TryParseTime();
+  const bool whole = AtEnd();
+  pos_ = here;
+  return whole;
+}
+
+void Parser::ParseIsItUpTo(Question& question, std::size_t start, std::size_t subject_end) {
+  question.kind = QuestionKind::kIsIt;
+  std::vector<Token> all = tokens_;
+  tokens_.resize(subject_end);
+  question.subject = ParseSubject(Said(start));
+  if (!AtEnd()) Fail(Concat({"I expected a place or a property after ", Quoted(Said(start))}));
+  tokens_ = std::move(all);
+  const std::size_t predicate = pos_;
+  Description asked;
+  asked.determiner = Determiner::kAll;
+  const bool placed = ParsePredicate(asked, start);
+  question.predicate = Said(predicate);
+
+  const Description& subject = Desc(question.subject);
+  const bool plain = subject.determiner != Determiner::kIt && subject.join == Description::Join::kNone;
+  const bool ranked = asked.superlative || asked.ordinal;
+  Description test = plain && !ranked ? subject : Description{};
+  test.shape = plain ? subject.shape : Shape::kAny;
+  test.determiner = asked.determiner;
+  test.ordinal = asked.ordinal;
+  test.superlative = asked.superlative;
+  test.superlative_ref = asked.superlative_ref;
+  if (asked.colour) test.colour = asked.colour;
+  if (asked.size) test.size = asked.size;
+  if (asked.weight) test.weight = asked.weight;
+  for (SpatialClause& clause : asked.spatial) test.spatial.push_back(std::move(clause));
+  test.text = Said(start);
+  std::vector<std::size_t> untensed;  // the copied clauses take the question's time, as the subject's do
+  for (const auto& [description, clause] : untensed_) {
+    if (description == question.subject && plain && !ranked) untensed.push_back(clause);
+  }
+  if (placed) untensed.push_back(test.spatial.size() - 1);
+  question.test = Add(std::move(test));
+  for (std::size_t clause : untensed) untensed_.emplace_back(question.test, clause);
+}
+
+// What a which or yes/no question asks of its subject: a place ("on my left", "left of the
+// red ball") or properties ("red", "heavy", "the biggest", "closest to me"), added to
+// `description`; true when it was a place.
+bool Parser::ParsePredicate(Description& description, std::size_t start) {
+  if (MatchSpatial(Rest())) {
+    description.spatial.push_back(ParseSpatial());
+    return true;
+  }
+  Accept("the");
+  bool modified = false;
+  while (ParsePremodifier(description)) modified = true;
+  if (!modified) {
+    Fail(Concat({"I expected a place or a property after ", Quoted(Said(start)),
+                 ", such as 'on my left' or 'the heaviest'"}));
+  }
+  Accept("one");
+  if (description.superlative || description.ordinal) description.determiner = Determiner::kThe;
+  ParseSuperlativeReference(description);
+  DefaultDistanceReference(description);
+  return false;
 }
 
 void Parser::ParseHow(Question& question, std::size_t start) {

@@ -177,6 +177,15 @@ class Parser {
   void ParseQuestion();
   void ParseWhat(Question& question, std::size_t start);
   void ParseWhich(Question& question, std::size_t start);
+  void ParseIsThere(Question& question, std::size_t start);
+  void ParseIsIt(Question& question, std::size_t start);
+  // One reading of a yes/no question: the subject in the words before `subject_end`, the
+  // predicate after; TryIsIt: false when it fails or leaves more than a time after it.
+  bool TryIsIt(Question& question, std::size_t start, std::size_t subject_end);
+  void ParseIsItUpTo(Question& question, std::size_t start, std::size_t subject_end);
+  // What a which or yes/no question asks of its subject, added to `description`; true when
+  // it was a place.
+  bool ParsePredicate(Description& description, std::size_t start);
   void ParseHow(Question& question, std::size_t start);
 
   std::vector<Token> tokens_;

@@ -125,6 +125,7 @@ struct Question {
     kHowMany,      //!< how many X are there [time]
     kWhatHolding,  //!< what are/were you holding [time]
     kIsThere,      //!< is there an X [time]
+    kIsIt,         //!< is the blue ball on my left / was it heavy: `test` holds the predicate
     kWhatMoved,    //!< what did I move [time]
     kWhatTouched,  //!< what did you touch [time]
     kWhatWeighed,  //!< what did you weigh [time]
@@ -134,9 +135,12 @@ struct Question {
   Kind kind = Kind::kWhere;
   int subject = -1;  //!< the description asked about; kWhat: a description of "what" with the clause
   TimeRef time;
-  //! kWhich: the words after "is" as said ("on my left", "the heaviest"), already folded into
-  //! `subject`; kept for the answer.
+  //! kWhich, kIsIt: the words after "is" as said ("on my left", "the heaviest"), folded into
+  //! `subject` (kWhich) or `test` (kIsIt); kept for the answer.
   std::string predicate;
+  //! kIsIt: every object the subject's words fit, narrowed by the predicate; the answer is yes
+  //! when it holds the subject's referent.
+  int test = -1;
 };
 
 //! A whole utterance: either a question or commands (possibly under a condition), with every

@@ -206,6 +206,8 @@ std::string_view Name(Question::Kind kind) {
       return "what_holding";
     case Question::Kind::kIsThere:
       return "is_there";
+    case Question::Kind::kIsIt:
+      return "is_it";
     case Question::Kind::kWhatMoved:
       return "what_moved";
     case Question::Kind::kWhatTouched:
@@ -300,6 +302,7 @@ json ToJson(const Utterance& utterance) {
                        {"subject", utterance.question->subject},
                        {"time", ToJson(utterance.question->time)}};
     if (!utterance.question->predicate.empty()) out["question"]["predicate"] = utterance.question->predicate;
+    if (utterance.question->test >= 0) out["question"]["test"] = utterance.question->test;
   }
   if (utterance.condition) {
     out["condition"] = {{"description", utterance.condition->description},

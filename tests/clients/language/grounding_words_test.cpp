@@ -184,5 +184,22 @@ TEST_F(GroundingWords, WhichQuestionsNarrowAndRank) {
   });
 }
 
+TEST_F(GroundingWords, YesNoQuestionsTestTheirSubject) {
+  Check({
+      {"is the green ball on my left", Status::kAnswered, {kGreen}, "Yes: the green ball"},
+      {"is the blue ball on my left", Status::kAnswered, {kBall}, "is not on your left."},
+      {"was the blue ball on my left at the start", Status::kAnswered, {kBall}, "Yes"},
+      {"is the ball on my left green", Status::kAnswered, {kGreen}, "Yes"},
+      {"is the green ball blue", Status::kAnswered, {kGreen}, "No"},
+      {"is the block on my left closest to me", Status::kAnswered, {kOther}, "Yes"},
+      {"is the red block closest to me", Status::kAnswered, {kRed}, "No"},
+      {"is the red block heavy", Status::kPlanned, {kRed}, "weigh"},
+      {"is the ball on my right", Status::kClarify, {}, "Which ball"},
+      {"is the black ball on my left", Status::kAnswered, {}, "never seen anything black"},
+      {"are the balls on my left", Status::kAnswered, {kGreen, kBall}, "No: only the green ball", true},
+      {"are the balls on my left at the start", Status::kAnswered, {kGreen, kBall}, "Yes", true},
+  });
+}
+
 }  // namespace
 }  // namespace simrip::language_testing

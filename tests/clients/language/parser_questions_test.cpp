@@ -141,6 +141,32 @@ const ParseCase kQuestions[] = {
     {"which ball is the closest one",
      {{"d0/superlative", "nearest"}, {"d0/superlative_ref/relation", "closest_to"}}},
     {"which ball is closest to the red block", {{"d0/superlative_ref/refs", "[1]"}, {"d1/colour", "red"}}},
+    // Is it so.
+    {"is the blue ball on my left",
+     {{"q/kind", "is_it"},
+      {"q/subject", "0"},
+      {"q/test", "1"},
+      {"q/predicate", "on my left"},
+      {"d0/determiner", "the"},
+      {"d1/determiner", "all"},
+      {"d1/colour", "blue"},
+      {"d1/shape", "ball"},
+      {"d1/spatial/0/relation", "left_of"}}},
+    {"was the ball on my left red at the start",
+     {{"q/time/kind", "start"},
+      {"d0/spatial/0/time/kind", "start"},
+      {"d1/spatial/0/time/kind", "start"},
+      {"d1/colour", "red"},
+      {"q/predicate", "red"}}},
+    {"is the red block heavy", {{"q/kind", "is_it"}, {"d1/weight", "heavy"}, {"d1/colour", "red"}}},
+    {"is the red ball blue", {{"d0/colour", "red"}, {"d1/colour", "blue"}}},
+    {"is the red block the heaviest",
+     {{"d1/superlative", "heaviest"}, {"d1/shape", "block"}, {"d1/colour", "null"}, {"d1/determiner", "the"}}},
+    {"is it near the green ball",
+     {{"d0/determiner", "it"}, {"d2/shape", "any"}, {"d2/spatial/0/relation", "near"}, {"d2/spatial/0/refs", "[1]"}}},
+    {"are the balls closest to me", {{"d0/determiner", "all"}, {"d1/superlative", "nearest"}}},
+    {"was the block left of the red ball 5 seconds ago",
+     {{"q/time/kind", "ago"}, {"d2/spatial/0/time/kind", "ago"}, {"d2/spatial/0/refs", "[1]"}}},
     // Is there.
     {"is there a green ball",
      {{"q/kind", "is_there"},
@@ -169,7 +195,8 @@ TEST(ParserQuestions, KeepsTheUtteranceAsTyped) {
 TEST(ParserQuestions, UnfinishedQuestionsAreRefused) {
   for (const char* text :
        {"where is", "where will the ball be", "what colour", "how many", "what is", "which ball",
-        "which ball is", "which ball is touch", "which is on my left"}) {
+        "which ball is", "which ball is touch", "which is on my left", "is the ball", "is the ball the",
+        "is touch the ball"}) {
     EXPECT_FALSE(Parse(text).has_value()) << text;
   }
 }

@@ -148,6 +148,7 @@ TEST(RobotActs, WeighsThenKnowsTheWeightAndTouchesWhatItWeighed) {
 TEST(RobotActs, WeighsWhenAskedHowHeavy) {
   OnAFreshTable({
       {"how heavy is the green ball", Status::kAnswered, {kGreen}, "light", false, ReadsTheMass(kGreen)},
+      {"is the green ball heavy", Status::kAnswered, {kGreen}, "No: the green ball"},
       {"what were you holding at the start", Status::kAnswered, {}, "nothing"},
   });
 }
