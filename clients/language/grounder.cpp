@@ -141,7 +141,9 @@ Grounding Grounder::Ground(const Utterance& utterance, int index, double t, cons
   if (scores.empty()) return None("I know of no " + Bare(d) + ".");
   for (int except : d.except) {
     Grounding excluded = Ground(utterance, except, t, context);
-    if (excluded.status == Grounding::Status::kFailed) return excluded;
+    if (excluded.status == Grounding::Status::kFailed || excluded.status == Grounding::Status::kNeedsWeights) {
+      return excluded;
+    }
     for (const Candidate& c : excluded.status == Grounding::Status::kResolved ? excluded.referents : excluded.candidates) {
       scores.erase(c.id);
     }

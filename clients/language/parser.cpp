@@ -461,9 +461,9 @@ void Parser::ParseIsItUpTo(Question& question, std::size_t start, std::size_t su
   for (std::size_t clause : untensed) untensed_.emplace_back(question.test, clause);
 }
 
-// What a which or yes/no question asks of its subject: a place ("on my left", "left of the
-// red ball") or properties ("red", "heavy", "the biggest", "closest to me"), added to
-// `description`; true when it was a place.
+// What a which or yes/no question or a relative clause says of its subject: a place ("on my
+// left", "left of the red ball") or properties ("red", "heavy", "the biggest", "closest to
+// me"), added to `description`; true when it was a place.
 bool Parser::ParsePredicate(Description& description, std::size_t start) {
   if (MatchSpatial(Rest())) {
     description.spatial.push_back(ParseSpatial());

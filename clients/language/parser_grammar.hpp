@@ -137,7 +137,8 @@ class Parser {
   bool ParseSuperlativeReference(Description& description);
   // "the closest ball" with no reference named: closest to the speaker.
   void DefaultDistanceReference(Description& description);
-  // "that is on my left", "which was left of the red ball at the start", "that you touched".
+  // "that is on my left", "which was left of the red ball at the start", "that you touched",
+  // "that is not red".
   bool ParseRelativeClause(Description& description);
   // "(that) you were holding", "(that) I moved", "you touched 5 seconds ago".
   bool ParseHistory(Description& description);
@@ -183,8 +184,8 @@ class Parser {
   // predicate after; TryIsIt: false when it fails or leaves more than a time after it.
   bool TryIsIt(Question& question, std::size_t start, std::size_t subject_end);
   void ParseIsItUpTo(Question& question, std::size_t start, std::size_t subject_end);
-  // What a which or yes/no question asks of its subject, added to `description`; true when
-  // it was a place.
+  // What a which or yes/no question or a relative clause says of its subject, added to
+  // `description`; true when it was a place.
   bool ParsePredicate(Description& description, std::size_t start);
   void ParseHow(Question& question, std::size_t start);
 

@@ -199,7 +199,9 @@ bool Parser::ParseSuperlativeReference(Description& description) {
   return true;
 }
 
-// "that is on my left", "which was left of the red ball at the start", "that you touched".
+// "that is on my left", "which was left of the red ball at the start", "that you touched",
+// "that is heavy"; negated, "that is not red", "that was not on my left": every object the
+// clause holds for is excluded, as "except" would.
 bool Parser::ParseRelativeClause(Description& description) {
   const std::size_t start = pos_;
   if (!AcceptAny({"that", "which", "who"})) return false;
@@ -211,13 +213,16 @@ bool Parser::ParseRelativeClause(Description& description) {
     pos_ = start;
     return false;
   }
-  if (!MatchSpatial(Rest())) {
-    Fail(Concat({"I expected a place after ", Quoted(Said(start)),
-                 ", such as 'on my left' or 'near the red ball'"}));
+  const bool negated = Accept("not");
+  Description excluded;
+  excluded.determiner = Determiner::kAll;
+  excluded.shape = description.shape;
+  Description& clause = negated ? excluded : description;
+  if (ParsePredicate(clause, start)) clause.spatial.back().time = TryParseTime().value_or(tense);
+  if (negated) {
+    excluded.text = Said(start);
+    description.except.push_back(Add(std::move(excluded)));
   }
-  SpatialClause clause = ParseSpatial();
-  clause.time = TryParseTime().value_or(tense);
-  description.spatial.push_back(std::move(clause));
   return true;
 }
 

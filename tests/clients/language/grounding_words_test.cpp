@@ -184,6 +184,18 @@ TEST_F(GroundingWords, WhichQuestionsNarrowAndRank) {
   });
 }
 
+TEST_F(GroundingWords, RelativeClausesOfPropertiesAndTheirNegation) {
+  Check({
+      {"touch the ball that is blue", Status::kPlanned, {kBall}},
+      {"touch the ball that is not on my left", Status::kPlanned, {kBall}},
+      {"touch the ball that isn't blue", Status::kPlanned, {kGreen}},
+      {"touch the block that is not blue", Status::kPlanned, {kRed}},
+      {"touch the blue block that is not on my right", Status::kPlanned, {kOther}},
+      {"touch the ball that was not on my left at the start", Status::kNothingDone, {}},
+      {"touch all the blocks that are not red", Status::kPlanned, {kHeavy, kOther, kLight}, "", true},
+  });
+}
+
 TEST_F(GroundingWords, YesNoQuestionsTestTheirSubject) {
   Check({
       {"is the green ball on my left", Status::kAnswered, {kGreen}, "Yes: the green ball"},

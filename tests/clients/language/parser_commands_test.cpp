@@ -174,7 +174,7 @@ const RefusalCase kRefusals[] = {
     {"pick the ball", "I expected 'up'"},
     {"the red ball", "I expected something to do"},
     {"touch the red ball the blue ball", "I didn't understand 'the'"},
-    {"touch the ball that was", "I expected a place after 'that was'"},
+    {"touch the ball that was", "I expected a place or a property after 'that was'"},
     {"if there is a green ball", "I expected something to do"},
     {"if it is red, touch it", "I didn't understand 'it'"},
 };
