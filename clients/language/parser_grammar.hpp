@@ -124,6 +124,9 @@ class Parser {
   bool AtNounPhrase() const;
   // A noun phrase with its "and"/"or" alternatives and "except" exclusions.
   int ParseObject(std::string_view after, const NounOptions& options = {});
+  // "the red block, the green ball and the blue ball": the items after commas, kept only when
+  // an "and" or "or" ends the list.
+  void ParseCommaItems(std::vector<int>& parts, NounOptions& part);
   // "and" joins objects unless a new command follows ("touch X and pick up Y", "and then").
   bool AtConjunction(std::string_view connector) const;
   void ParseExcept(int head);

@@ -35,13 +35,15 @@ int Parser::ParseObject(std::string_view after, const NounOptions& options) {
   if (!first) FailExpectedObject(after);
   if (options.single) return *first;
   ParseExcept(*first);
+  NounOptions part = options;
+  if (Desc(*first).shape != Shape::kAny) part.one_shape = Desc(*first).shape;
+  std::vector<int> parts = {*first};
+  ParseCommaItems(parts, part);
   if (!AtConjunction("and") && !AtConjunction("or")) return *first;
   const std::string connector(Word());
   Description joined;
   joined.join = connector == "and" ? Description::Join::kAnd : Description::Join::kOr;
-  joined.parts = {*first};
-  NounOptions part = options;
-  if (Desc(*first).shape != Shape::kAny) part.one_shape = Desc(*first).shape;
+  joined.parts = std::move(parts);
   while (AtConjunction(connector)) {
     ++pos_;
     const std::optional<int> next = TryParseSingle(part);
@@ -51,6 +53,33 @@ int Parser::ParseObject(std::string_view after, const NounOptions& options) {
   }
   joined.text = Said(start);
   return Add(std::move(joined));
+}
+
+// "the red block, the green ball and the blue ball": the objects after commas join `parts`
+// only when an "and" or "or" ends the list (", the blue one" alone may be a correction).
+// "one" stands for the shape named last ("the red block, the green ball and the blue one").
+void Parser::ParseCommaItems(std::vector<int>& parts, NounOptions& part) {
+  Parser trial = *this;
+  NounOptions options = part;
+  std::vector<int> items;
+  while (trial.Accept(kComma)) {
+    if (trial.AtConjunction("and") || trial.AtConjunction("or")) break;  // "X, Y, and Z"
+    if (!trial.AtNounPhrase() || trial.AtAction(0, false)) return;
+    std::optional<int> item;
+    try {
+      item = trial.TryParseSingle(options);
+    } catch (const Failure&) {
+      return;
+    }
+    if (!item) return;
+    trial.ParseExcept(*item);
+    items.push_back(*item);
+    if (trial.Desc(*item).shape != Shape::kAny) options.one_shape = trial.Desc(*item).shape;
+  }
+  if (items.empty() || (!trial.AtConjunction("and") && !trial.AtConjunction("or"))) return;
+  *this = std::move(trial);
+  part = options;
+  parts.insert(parts.end(), items.begin(), items.end());
 }
 
 // "and" joins objects unless a new command follows ("touch X and pick up Y", "and then").

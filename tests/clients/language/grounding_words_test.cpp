@@ -98,6 +98,8 @@ TEST_F(GroundingWords, OrdinalsAndSuperlatives) {
 TEST_F(GroundingWords, CombinationsConditionsCorrectionsAndManner) {
   Check({
       {"touch the blue ball and the green ball", Status::kPlanned, {kBall, kGreen}},
+      {"touch the red block, the green ball and the blue ball", Status::kPlanned, {kRed, kGreen, kBall}},
+      {"touch the purple ball, the pink block or the green ball", Status::kPlanned, {kGreen}},
       {"touch the red block or the blue ball", Status::kPlanned, {kRed}},
       {"touch the purple ball or the blue ball", Status::kPlanned, {kBall}},
       {"touch the purple ball or the pink block", Status::kNothingDone, {}},
