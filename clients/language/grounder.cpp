@@ -312,7 +312,10 @@ std::expected<std::vector<std::string>, Grounding> Grounder::References(const Ut
 
 std::expected<Grounder::Scores, ApiError> Grounder::SpatialAt(const SpatialClause& clause,
                                                               const std::vector<std::string>& refs, double t) {
-  const Perspective perspective = clause.refs.empty() && clause.body ? *clause.body : clause.viewer;
+  // A body named as the reference ("near me", "between you and the red block") is the
+  // viewer's: the relation's "viewer" ref.
+  const bool body_ref = clause.body && (refs.empty() || clause.relation == Relation::kBetween);
+  const Perspective perspective = body_ref ? *clause.body : clause.viewer;
   std::string viewer = "viewer=user";
   if (perspective == Perspective::kRobot) {
     // The robot's own left is its body's: the body faces +x in W (DESIGN.md 3), while its head
@@ -323,8 +326,10 @@ std::expected<Grounder::Scores, ApiError> Grounder::SpatialAt(const SpatialClaus
     std::snprintf(eye, sizeof eye, "eye=%.4f,0,%.4f&look=%.4f,0,%.4f", (*head)[0], (*head)[2], (*head)[0] + 1.0, (*head)[2]);
     viewer = eye;
   }
-  auto hits = memory_.Relation(t, viewer, RelationName(clause.relation), refs.empty() ? "viewer" : refs[0],
-                               refs.size() > 1 ? refs[1] : std::string());
+  const bool between_body = clause.relation == Relation::kBetween && refs.size() == 1;
+  auto hits = memory_.Relation(t, viewer, RelationName(clause.relation),
+                               refs.empty() || between_body ? "viewer" : refs[0],
+                               between_body ? refs[0] : refs.size() > 1 ? refs[1] : std::string());
   if (!hits) return std::unexpected(hits.error());
   Scores scores;
   for (const RelationHit& hit : *hits) {

@@ -298,11 +298,15 @@ SpatialClause Parser::ParseSpatial() {
   if (phrase.reference == SpatialPhrase::Reference::kObject) {
     ParseReference(clause, Said(start));
   } else if (phrase.reference == SpatialPhrase::Reference::kTwoObjects) {
-    clause.refs.push_back(ParseObject(Said(start), Single()));
+    ParseReference(clause, Said(start));  // "between me and the red block": one may be a body
     if (!Accept("and")) {
       Fail(Concat({"I expected 'and' and a second object after ", Quoted(Said(start))}));
     }
-    clause.refs.push_back(ParseObject("and", Single()));
+    ParseReference(clause, "and");
+    if (clause.refs.empty()) {
+      Fail(Concat({"I can tell what is between two objects, or between you or me and an object, but not ",
+                   Quoted(Said(start))}));
+    }
   }
   if (const std::optional<ViewpointPhrase> viewpoint = MatchViewpoint(Rest())) {
     clause.viewer = viewpoint->viewer;

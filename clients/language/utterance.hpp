@@ -43,9 +43,11 @@ struct SpatialClause {
   Relation relation = Relation::kLeftOf;
   Perspective viewer = Perspective::kSpeaker;
   //! The reference objects as indexes into Utterance::descriptions: none for the viewer's own
-  //! body ("on my left", "near me", "closest to you"), one, or two for between.
+  //! body ("on my left", "near me", "closest to you"), one, or two for between (one when the
+  //! other end is a body: "between me and the red block").
   std::vector<int> refs;
-  //! "near me" / "closest to you": the body named, which may differ from the viewer.
+  //! "near me" / "closest to you" / "between you and X": the body named, which may differ from
+  //! the viewer.
   std::optional<Perspective> body;
   TimeRef time;  //!< "that is" (kNow), "that was" (kPast), "at the start", ...
 };

@@ -58,6 +58,9 @@ TEST_F(GroundingWords, PerspectiveAndRelationsNow) {
       {"touch the blue block near you", Status::kClarify, {}},
       {"touch the ball between the red block and the green ball", Status::kNothingDone, {}},
       {"touch the ball left of the green ball", Status::kNothingDone, {}},
+      {"touch the block between me and the green ball", Status::kPlanned, {kOther}},
+      {"what is between you and the red block", Status::kAnswered, {kHeavy}, "Between the red block and me"},
+      {"touch the ball between me and the red block", Status::kNothingDone, {}},
   });
 }
 

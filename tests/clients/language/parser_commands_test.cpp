@@ -175,6 +175,7 @@ const RefusalCase kRefusals[] = {
     {"the red ball", "I expected something to do"},
     {"touch the red ball the blue ball", "I didn't understand 'the'"},
     {"touch the ball that was", "I expected a place or a property after 'that was'"},
+    {"touch the ball between me and you", "but not 'between me and you'"},
     {"if there is a green ball", "I expected something to do"},
     {"if it is red, touch it", "I didn't understand 'it'"},
 };

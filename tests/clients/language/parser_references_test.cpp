@@ -140,6 +140,13 @@ const ParseCase kCases[] = {
       {"d2/spatial/0/refs", "[0,1]"},
       {"d0/colour", "red"},
       {"d1/colour", "blue"}}},
+    {"touch the ball between me and the red block",
+     {{"a0/object", "1"},
+      {"d1/spatial/0/relation", "between"},
+      {"d1/spatial/0/refs", "[0]"},
+      {"d1/spatial/0/body", "speaker"}}},
+    {"touch the ball between the red block and you",
+     {{"d1/spatial/0/refs", "[0]"}, {"d1/spatial/0/body", "robot"}}},
     // Relative clauses: tense and time.
     {"touch the block that is heavy", {{"d0/weight", "heavy"}, {"d0/shape", "block"}, {"#d", "1"}}},
     {"touch the ball that is the biggest", {{"d0/superlative", "biggest"}, {"d0/determiner", "the"}}},
