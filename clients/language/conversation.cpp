@@ -180,9 +180,13 @@ Reply Conversation::Command(const Utterance& utterance, GroundingContext& contex
           const std::string why = exists ? "There is a " + kind + ", so I did nothing." : g.explanation + " So I did nothing.";
           return Finish(Make(Reply::Status::kNothingDone, why, {{"condition", exists}}), utterance);
         }
-        if (exists) {
-          const std::vector<Candidate>& found = g.status == Grounding::Status::kResolved ? g.referents : g.candidates;
-          context.bound[condition.description] = {found.front().id};
+        if (exists) {  // "them" after "if there are two balls" is both; an unclear one, the best
+          std::vector<std::string>& bound = context.bound[condition.description];
+          if (g.status == Grounding::Status::kResolved) {
+            for (const Candidate& c : g.referents) bound.push_back(c.id);
+          } else {
+            bound = {g.candidates.front().id};
+          }
         }
       }
     }

@@ -97,6 +97,24 @@ const ObjectRecord* Find(const std::vector<ObjectRecord>& objects, const std::st
 
 double PlanarDistance(const Point& a, const Point& b) { return std::hypot(a[0] - b[0], a[1] - b[1]); }
 
+//! "two balls": the best two; "the two blue blocks": the two, when just so many fit or the two
+//! fit clearly better than the rest. Fewer than asked for is a false presupposition.
+Grounding Counted(const Description& d, const std::vector<Candidate>& ranked) {
+  const std::size_t n = static_cast<std::size_t>(*d.count);
+  const std::string kinds = KindPhrase(d) + "s";
+  if (ranked.size() < n) {
+    return None(ranked.size() == 1 ? "I know of only one " + KindPhrase(d) + "."
+                                   : "I know of only " + std::to_string(ranked.size()) + " " + kinds + ".");
+  }
+  const std::vector<Candidate> best(ranked.begin(), ranked.begin() + static_cast<std::ptrdiff_t>(n));
+  const bool definite = d.determiner == Description::Determiner::kThe;
+  if (definite && ranked.size() > n && ranked[n - 1].score < kClearlyBetter * ranked[n].score) {
+    return None("I know of " + std::to_string(ranked.size()) + " " + kinds + ", not " + std::to_string(n) +
+                ": tell me which.");
+  }
+  return Resolved(best, ranked);
+}
+
 }  // namespace
 
 std::vector<Candidate> SortedCandidates(const std::map<std::string, double>& scores) {
@@ -185,6 +203,7 @@ Grounding Grounder::Ground(const Utterance& utterance, int index, double t, cons
 
   std::vector<Candidate> ranked = SortedCandidates(scores);
   if (d.superlative || d.ordinal) return ApplyRank(utterance, d, t, context, *objects, std::move(ranked));
+  if (d.count) return Counted(d, ranked);
   switch (d.determiner) {
     case Description::Determiner::kAll: return Resolved(ranked, ranked);
     case Description::Determiner::kA: return Resolved({ranked.front()}, ranked);

@@ -52,6 +52,9 @@ struct NounOptions {
   Determiner bare = Determiner::kThe;  //!< without a determiner ("there is no green ball": kA)
 };
 
+//! The most a count may say: the number words go up to "twenty".
+inline constexpr int kMaxCount = 20;
+
 inline NounOptions Single() {
   NounOptions options;
   options.single = true;
@@ -121,6 +124,8 @@ class Parser {
     return static_cast<int>(utterance_.descriptions.size()) - 1;
   }
   std::size_t PronounLength() const;
+  // "two balls": the count a number before a description word gives (2 to kMaxCount).
+  std::optional<int> CountHere() const;
   bool AtNounPhrase() const;
   // A noun phrase with its "and"/"or" alternatives and "except" exclusions.
   int ParseObject(std::string_view after, const NounOptions& options = {});

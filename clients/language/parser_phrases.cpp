@@ -2,6 +2,8 @@
 // their clauses (spatial, relative, history, superlative references) and time phrases.
 #include "clients/language/parser_grammar.hpp"
 
+#include <cmath>
+
 namespace simrip::language::parsing {
 namespace {
 
@@ -23,8 +25,15 @@ std::size_t Parser::PronounLength() const {
   return 0;
 }
 
+std::optional<int> Parser::CountHere() const {
+  if (AtEnd() || !tokens_[pos_].number) return std::nullopt;
+  const double n = *tokens_[pos_].number;
+  if (n < 2 || n > kMaxCount || n != std::floor(n) || !IsDescriptionWord(Word(1))) return std::nullopt;
+  return static_cast<int>(n);
+}
+
 bool Parser::AtNounPhrase() const {
-  return PronounLength() > 0 || IsDescriptionWord(Word()) ||
+  return PronounLength() > 0 || IsDescriptionWord(Word()) || CountHere() ||
          AtAny({"the", "a", "an", "any", "some", "all", "every", "each", "both", "these", "those"});
 }
 
@@ -116,7 +125,10 @@ std::optional<int> Parser::TryParseSingle(const NounOptions& options) {
   Description description;
   description.determiner = options.bare;
   const bool determined = ParseDeterminer(description);
-  bool modified = false;
+  const bool definite = determined && description.determiner == Determiner::kThe;
+  description.count = CountHere();
+  if (description.count) ++pos_;
+  bool modified = description.count.has_value();
   while (ParsePremodifier(description)) modified = true;
   const std::optional<NounWord> noun = ShapeNoun(Word());
   if (noun) {
@@ -130,9 +142,13 @@ std::optional<int> Parser::TryParseSingle(const NounOptions& options) {
     if (!determined) return std::nullopt;
     FailExpectedObject(Said(start));
   }
+  if (description.count) description.determiner = definite ? Determiner::kThe : Determiner::kA;
   std::vector<std::size_t> untensed;
   ParsePostmodifiers(description, options, untensed);
   DefaultDistanceReference(description);
+  if (description.count && (description.superlative || description.ordinal)) {
+    Fail(Concat({"I can pick out the one that ranks first, not ", Quoted(Said(start))}));
+  }
   description.text = Said(start);
   const int index = Add(std::move(description));
   for (std::size_t clause : untensed) untensed_.emplace_back(index, clause);

@@ -80,6 +80,8 @@ struct Description {
   enum class Weight { kHeavy, kLight };
   std::optional<Weight> weight;
   std::optional<int> ordinal;  //!< "the second ball": 2, counted left to right from the speaker
+  //! "two balls" (any two: kA), "the three blocks" (just so many fit: kThe); from 2 up.
+  std::optional<int> count;
   std::optional<Superlative> superlative;
   //! For kNearest/kFarthest: the reference ("closest to me": empty refs with body kSpeaker).
   std::optional<SpatialClause> superlative_ref;

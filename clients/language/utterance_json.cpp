@@ -244,6 +244,7 @@ json ToJson(const Description& description, std::size_t index) {
     out["weight"] = description.weight == Description::Weight::kHeavy ? "heavy" : "light";
   }
   if (description.ordinal) out["ordinal"] = *description.ordinal;
+  if (description.count) out["count"] = *description.count;
   if (description.superlative) out["superlative"] = Name(*description.superlative);
   if (description.superlative_ref) out["superlative_ref"] = ToJson(*description.superlative_ref);
   for (const SpatialClause& clause : description.spatial) out["spatial"].push_back(ToJson(clause));

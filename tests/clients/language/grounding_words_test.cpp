@@ -201,6 +201,20 @@ TEST_F(GroundingWords, RelativeClausesOfPropertiesAndTheirNegation) {
   });
 }
 
+TEST_F(GroundingWords, CountsTakeJustSoMany) {
+  Check({
+      {"touch two balls", Status::kPlanned, {kBall, kGreen}, "", true},
+      {"touch the two balls", Status::kPlanned, {kBall, kGreen}, "", true},
+      {"touch the three blue blocks", Status::kPlanned, {kHeavy, kOther, kLight}, "", true},
+      {"touch the two blue blocks", Status::kNothingDone, {}, "3 blue blocks, not 2"},
+      {"touch the two blue blocks that were on my left", Status::kPlanned, {kHeavy, kLight}, "", true},
+      {"touch three balls", Status::kNothingDone, {}, "only 2 balls"},
+      {"touch two red blocks", Status::kNothingDone, {}, "only one red block"},
+      {"if there are two balls, touch them", Status::kPlanned, {kBall, kGreen}, "", true},
+      {"if there are blue blocks, touch them", Status::kPlanned, {kHeavy, kOther, kLight}, "", true},
+  });
+}
+
 TEST_F(GroundingWords, YesNoQuestionsTestTheirSubject) {
   Check({
       {"is the green ball on my left", Status::kAnswered, {kGreen}, "Yes: the green ball"},

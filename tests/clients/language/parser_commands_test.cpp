@@ -176,6 +176,8 @@ const RefusalCase kRefusals[] = {
     {"touch the red ball the blue ball", "I didn't understand 'the'"},
     {"touch the ball that was", "I expected a place or a property after 'that was'"},
     {"touch the ball between me and you", "but not 'between me and you'"},
+    {"touch the two biggest balls", "not 'the two biggest balls'"},
+    {"touch 2.5 balls", "not '2.5'"},
     {"if there is a green ball", "I expected something to do"},
     {"if it is red, touch it", "I didn't understand 'it'"},
 };

@@ -206,6 +206,13 @@ const ParseCase kCases[] = {
     {"touch the block that you weighed",
      {{"d0/history/0/kind", "weighed_by_robot"}, {"d0/shape", "block"}}},
     {"touch the ball that you held at the start", {{"d0/history/0/time/kind", "start"}}},
+    // Counts.
+    {"touch two balls", {{"d0/count", "2"}, {"d0/determiner", "a"}, {"d0/shape", "ball"}}},
+    {"pick up the three blue blocks", {{"d0/count", "3"}, {"d0/determiner", "the"}, {"d0/colour", "blue"}}},
+    {"touch 2 red things on my left", {{"d0/count", "2"}, {"d0/spatial/0/relation", "left_of"}}},
+    {"touch the blue one", {{"d0/count", "null"}, {"d0/shape", "any"}}},
+    {"if there are two red blocks, touch them", {{"d0/count", "2"}, {"c/description", "0"}}},
+    {"touch the red ball and then two blocks", {{"#a", "2"}, {"d1/count", "2"}}},
     // Joins and exclusions.
     {"touch the red ball and the blue one",
      {{"a0/object", "2"},
