@@ -94,6 +94,22 @@ std::vector<std::string> EventObjects(Memory& memory, const std::string& type, d
   return ids;
 }
 
+//! What "what did you touch" and its kin ask of the events, and how the answer says it.
+struct ActWords {
+  const char* event;
+  const char* did;   //!< before the objects: "I touched "
+  const char* none;  //!< when there are none
+};
+
+ActWords ActWordsFor(Question::Kind kind) {
+  switch (kind) {
+    case Question::Kind::kWhatMoved: return {"moved_by_user", "You moved ", "I did not see you move anything."};
+    case Question::Kind::kWhatWeighed: return {"weighed", "I weighed ", "I have not weighed anything."};
+    case Question::Kind::kWhatReleased: return {"released", "I put down ", "I have not put anything down."};
+    default: return {"touched", "I touched ", "I have not touched anything."};
+  }
+}
+
 //! "the red block (o3) at 0.20 kg and the blue ball (o5) at 0.05 kg": each with its latest reading.
 std::string WeighedList(const std::vector<ObjectRecord>& objects, const std::vector<std::string>& ids) {
   std::vector<std::string> names = Names(objects, ids);
@@ -206,20 +222,18 @@ QuestionAnswer AnswerQuestion(const Utterance& utterance, Grounder& grounder, Me
     }
     case Question::Kind::kWhatMoved:
     case Question::Kind::kWhatTouched:
-    case Question::Kind::kWhatWeighed: {
-      const bool moved = q.kind == Question::Kind::kWhatMoved;
-      const bool weighed = q.kind == Question::Kind::kWhatWeighed;
+    case Question::Kind::kWhatWeighed:
+    case Question::Kind::kWhatReleased: {
+      const ActWords words = ActWordsFor(q.kind);
       const double from = q.time.kind == TimeRef::Kind::kPast ? 0.0 : at;
       std::string error;
-      const auto ids = EventObjects(memory, moved ? "moved_by_user" : weighed ? "weighed" : "touched", from, now, error);
+      const auto ids = EventObjects(memory, words.event, from, now, error);
       if (!error.empty()) return Failure(error);
       auto latest = memory.ObjectsAt(now);
       if (!latest) return Failure(latest.error().message);
-      if (ids.empty()) {
-        return Say(moved ? "I did not see you move anything." : weighed ? "I have not weighed anything." : "I have not touched anything.");
-      }
-      if (weighed) return Say("I weighed " + WeighedList(*latest, ids) + ".", ids);
-      return Say((moved ? "You moved " : "I touched ") + ListOf(Names(*latest, ids)) + ".", ids);
+      if (ids.empty()) return Say(words.none);
+      const std::string list = q.kind == Question::Kind::kWhatWeighed ? WeighedList(*latest, ids) : ListOf(Names(*latest, ids));
+      return Say(words.did + list + ".", ids);
     }
     default: break;
   }

@@ -417,10 +417,11 @@ bool Grounder::ApplyHistory(const Utterance& utterance, const HistoryClause& cla
     if (!held) return failure = Failed(held.error()), false;
     if (*held) fits.insert(**held);
   } else {
-    const char* type = clause.kind == HistoryClause::Kind::kHeldByRobot     ? "grasped"
-                       : clause.kind == HistoryClause::Kind::kMovedByUser   ? "moved_by_user"
-                       : clause.kind == HistoryClause::Kind::kTouchedByRobot ? "touched"
-                                                                             : "weighed";
+    const char* type = clause.kind == HistoryClause::Kind::kHeldByRobot       ? "grasped"
+                       : clause.kind == HistoryClause::Kind::kMovedByUser     ? "moved_by_user"
+                       : clause.kind == HistoryClause::Kind::kTouchedByRobot  ? "touched"
+                       : clause.kind == HistoryClause::Kind::kReleasedByRobot ? "released"
+                                                                               : "weighed";
     double from = 0.0;
     if (clause.time.kind != TimeRef::Kind::kPast) {
       std::string why;

@@ -342,6 +342,8 @@ void Parser::ParseWhat(Question& question, std::size_t start) {
         question.kind = QuestionKind::kWhatTouched;
       } else if (Accept("weigh")) {
         question.kind = QuestionKind::kWhatWeighed;
+      } else if (AcceptAny({"put down", "drop", "release", "let go of"})) {
+        question.kind = QuestionKind::kWhatReleased;
       } else if (AcceptAny({"hold", "pick up", "grab", "lift", "carry"})) {
         question.kind = QuestionKind::kWhatHolding;
       } else {

@@ -291,11 +291,10 @@ bool Parser::ParseHistory(Description& description) {
     history.kind = HistoryClause::Kind::kHeldByRobot;
   } else if (event->event == "weighed") {
     history.kind = HistoryClause::Kind::kWeighedByRobot;
-  } else if (event->event == "user_moved") {
-    history.kind = HistoryClause::Kind::kMovedByUser;
+  } else if (event->event == "released") {
+    history.kind = HistoryClause::Kind::kReleasedByRobot;
   } else {
-    Fail(Concat({"I remember what I touched, held or weighed and what you moved, but not ",
-                 Quoted(Said(start))}));
+    history.kind = HistoryClause::Kind::kMovedByUser;  // the only act of the user's
   }
   history.time.kind = event->present ? TimeKind::kNow : TimeKind::kPast;
   if (const std::optional<TimeRef> time = TryParseTime()) history.time = *time;

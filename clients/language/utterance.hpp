@@ -52,9 +52,10 @@ struct SpatialClause {
   TimeRef time;  //!< "that is" (kNow), "that was" (kPast), "at the start", ...
 };
 
-//! What happened to an object: "that you were holding", "that I moved", "that you touched".
+//! What happened to an object: "that you were holding", "that I moved", "that you touched",
+//! "that you put down".
 struct HistoryClause {
-  enum class Kind { kHeldByRobot, kMovedByUser, kTouchedByRobot, kWeighedByRobot };
+  enum class Kind { kHeldByRobot, kMovedByUser, kTouchedByRobot, kWeighedByRobot, kReleasedByRobot };
   Kind kind = Kind::kHeldByRobot;
   TimeRef time;  //!< kPast unless the clause names a time
 };
@@ -133,6 +134,7 @@ struct Question {
     kWhatMoved,    //!< what did I move [time]
     kWhatTouched,  //!< what did you touch [time]
     kWhatWeighed,  //!< what did you weigh [time]
+    kWhatReleased,  //!< what did you put down / drop [time]
     kWhich,        //!< which ball is on my left / which block is the heaviest: `predicate` says
     kWhereWillBe,  //!< where will X be in N seconds
   };

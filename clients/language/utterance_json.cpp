@@ -64,6 +64,8 @@ std::string_view Name(HistoryClause::Kind kind) {
       return "moved_by_user";
     case HistoryClause::Kind::kTouchedByRobot:
       return "touched_by_robot";
+    case HistoryClause::Kind::kReleasedByRobot:
+      return "released_by_robot";
     case HistoryClause::Kind::kWeighedByRobot:
       return "weighed_by_robot";
   }
@@ -214,6 +216,8 @@ std::string_view Name(Question::Kind kind) {
       return "what_touched";
     case Question::Kind::kWhatWeighed:
       return "what_weighed";
+    case Question::Kind::kWhatReleased:
+      return "what_released";
     case Question::Kind::kWhich:
       return "which";
     case Question::Kind::kWhereWillBe:

@@ -186,6 +186,8 @@ TEST_F(GroundingWords, WhichQuestionsNarrowAndRank) {
       {"which ball is red", Status::kAnswered, {}, "None"},
       {"which thing is green", Status::kAnswered, {kGreen}, "is green"},
       {"what did you weigh", Status::kAnswered, {}, "not weighed anything"},
+      {"what did you put down", Status::kAnswered, {}, "not put anything down"},
+      {"touch the ball that you dropped", Status::kNothingDone, {}, "I know of no ball"},
   });
 }
 

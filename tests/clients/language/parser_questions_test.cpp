@@ -119,6 +119,8 @@ const ParseCase kQuestions[] = {
     {"what did you touch at the start", {{"q/kind", "what_touched"}, {"q/time/kind", "start"}}},
     {"what did you weigh", {{"q/kind", "what_weighed"}, {"q/time/kind", "past"}, {"q/subject", "-1"}}},
     {"what did you weigh 5 seconds ago", {{"q/kind", "what_weighed"}, {"q/time/kind", "ago"}}},
+    {"what did you put down", {{"q/kind", "what_released"}, {"q/time/kind", "past"}}},
+    {"what did you drop at the start", {{"q/kind", "what_released"}, {"q/time/kind", "start"}}},
     // Which.
     {"which ball is on my left",
      {{"q/kind", "which"},

@@ -206,6 +206,9 @@ const ParseCase kCases[] = {
     {"touch the block that you weighed",
      {{"d0/history/0/kind", "weighed_by_robot"}, {"d0/shape", "block"}}},
     {"touch the ball that you held at the start", {{"d0/history/0/time/kind", "start"}}},
+    {"touch the ball that you put down", {{"d0/history/0/kind", "released_by_robot"}}},
+    {"touch the block you dropped 5 seconds ago",
+     {{"d0/history/0/kind", "released_by_robot"}, {"d0/history/0/time/kind", "ago"}}},
     // Counts.
     {"touch two balls", {{"d0/count", "2"}, {"d0/determiner", "a"}, {"d0/shape", "ball"}}},
     {"pick up the three blue blocks", {{"d0/count", "3"}, {"d0/determiner", "the"}, {"d0/colour", "blue"}}},

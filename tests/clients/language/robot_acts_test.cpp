@@ -172,6 +172,7 @@ TEST(RobotActs, LiftsAndDrops) {
   OnAFreshTable({
       {"lift the red block", Status::kDone, {kRed}, "Picked up", false, Lifted(kRed)},
       {"drop it", Status::kDone, {kRed}, "Dropped", false, OnTheTable(kRed)},
+      {"what did you drop", Status::kAnswered, {kRed}, "I put down"},
   });
 }
 
