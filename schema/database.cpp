@@ -4,6 +4,14 @@
 #include "schema/statement.hpp"
 
 namespace simrip {
+namespace {
+
+// Another process may hold the file a moment (a recorder and servers share it: WAL recovery,
+// a checkpoint, a reader opening it as it is made): long enough to ride that out, short enough
+// to report a stuck file.
+constexpr int kBusyTimeoutMs = 5000;
+
+}  // namespace
 
 SqliteError::SqliteError(int code, const std::string& message)
     : std::runtime_error(message), code(code) {}
@@ -16,6 +24,7 @@ Database::Database(const std::filesystem::path& path, int flags) {
     if (db == nullptr) throw SqliteError(rc, sqlite3_errstr(rc));
     Fail(rc);
   }
+  sqlite3_busy_timeout(db, kBusyTimeoutMs);
 }
 
 void Database::Exec(const char* sql) {

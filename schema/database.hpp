@@ -20,7 +20,8 @@ struct SqliteError : std::runtime_error {
 
 class Database {
  public:
-  //! sqlite3_open_v2 with `flags` plus extended result codes; throws SqliteError.
+  //! sqlite3_open_v2 with `flags` plus extended result codes, waiting up to 5 s for a file
+  //! another connection holds locked; throws SqliteError.
   Database(const std::filesystem::path& path, int flags);
 
   sqlite3* get() const { return db_.get(); }

@@ -12,10 +12,6 @@
 namespace simrip {
 namespace {
 
-// Long enough to ride out a writer's WAL recovery or checkpoint, short enough to report a
-// stuck file.
-constexpr int kBusyTimeoutMs = 5000;
-
 // Room for the upper levels of every b-tree and a working set of leaves; SQLite's default
 // (2 MB) makes random lookups in an hour-long episode go to the file for most leaves.
 constexpr std::int64_t kCacheKiB = 16 * 1024;
@@ -100,7 +96,6 @@ std::expected<EpisodeFile, StoreError> OpenEpisodeFile(const std::filesystem::pa
   if (auto error = ProbeEpisodeFile(path)) return std::unexpected(*error);
   doing = "open";
   Database db(path, SQLITE_OPEN_READONLY);
-  sqlite3_busy_timeout(db.get(), kBusyTimeoutMs);
   doing = "read the file header";
   if (std::stoll(db.Pragma("application_id")) != kApplicationId) {
     return std::unexpected(Error(StoreError::Code::kNotAnEpisode, path,

@@ -5,6 +5,7 @@ simrip_test(simrip_schema_tests
   statement_test.cpp
   store_errors_test.cpp
   input_chunk_test.cpp
+  database_test.cpp
   file_probe_test.cpp
   migrations_test.cpp
   episode_writer_test.cpp
