@@ -48,7 +48,8 @@ Eigen::Vector3d Skills::TargetPoint() const {
   return ForwardKinematics(controller_.model(), controller_.joint_target()).grasp_W;
 }
 
-Phase Skills::Move(std::string name, std::function<ReachTarget()> goal_fn, double pace) {
+Phase Skills::Move(std::string name, std::function<ReachTarget()> goal_fn, double pace,
+                   std::function<bool(const Eigen::Vector3d&)> held_short) {
   auto goal = std::make_shared<ReachTarget>();
   auto duration = std::make_shared<double>(0.0);
   Phase phase;
@@ -60,21 +61,26 @@ Phase Skills::Move(std::string name, std::function<ReachTarget()> goal_fn, doubl
     const IkResult r = controller_.MoveTo(*goal, *duration);
     return r.ok() ? std::string() : Describe(r);
   };
-  phase.tick = [this, goal, duration](const Proprioception& sensed, double t) {
+  phase.tick = [this, goal, duration, held_short](const Proprioception& sensed, double t) {
     const ArmFrames f = ForwardKinematics(controller_.model(), sensed.joint_angles);
-    const double error = (f.grasp_W + goal->tool_offset * f.approach() - goal->position).norm();
+    const Eigen::Vector3d off = f.grasp_W + goal->tool_offset * f.approach() - goal->position;
+    const double error = off.norm();
     // An unknown load sags the arm a few millimetres under PD (0.2 kg: about 6 mm).
     const double tolerance = holding_ ? options_.loaded_settle_tolerance : options_.settle_tolerance;
-    if (controller_.motion_done() && error < tolerance &&
-        controller_.estimated_rates().norm() < 0.05) {
-      return PhaseResult::Next();
-    }
+    const bool still = controller_.motion_done() && controller_.estimated_rates().norm() < 0.05;
+    if (still && (error < tolerance || (held_short && held_short(off)))) return PhaseResult::Next();
     if (t > *duration + options_.settle_timeout) {
       return PhaseResult::Fail(Format("did not settle: %.3f m from the target", error));
     }
     return PhaseResult::Continue();
   };
   return phase;
+}
+
+Phase Skills::Lower(std::function<ReachTarget()> goal, double pace) {
+  return Move("lower", std::move(goal), pace, [this](const Eigen::Vector3d& off) {
+    return off.z() > 0.0 && off.z() < options_.landing_tolerance && off.head<2>().norm() < options_.loaded_settle_tolerance;
+  });
 }
 
 Phase Skills::Squeeze() {
@@ -279,7 +285,7 @@ std::vector<Phase> Skills::PutPhases(const Eigen::Vector3d& place, double pace) 
                 return ReachTarget{grasp_at() + Eigen::Vector3d(0, 0, options_.hover), kDown, Eigen::Vector3d::UnitY()};
               },
               pace),
-          Move("lower", [=] { return ReachTarget{grasp_at(), kDown, Eigen::Vector3d::UnitY()}; }, pace), Open(),
+          Lower([=] { return ReachTarget{grasp_at(), kDown, Eigen::Vector3d::UnitY()}; }, pace), Open(),
           Move(
               "retreat",
               [=, this] {

@@ -29,6 +29,7 @@ struct SkillOptions {
   double touch_contact_lag = 0.001;  //!< m the fingertips fall behind the descent when something holds them up
   double touch_close_force = 1.0;  //!< N per finger holding the fingers closed for a touch
   double touch_back_off = 0.006;    //!< m a touch rises straight up after the contact
+  double landing_tolerance = 0.04;  //!< m above a lowering's goal where a held object may land
   double fingertip_clearance = 0.005;  //!< m between fingertips and table when grasping low objects
   double weigh_stroke = 0.05;     //!< m up and down while weighing
   int weigh_strokes = 4;
@@ -70,7 +71,13 @@ class Skills {
   const std::optional<Holding>& holding() const { return holding_; }
 
  private:
-  Phase Move(std::string name, std::function<ReachTarget()> goal, double pace);
+  //! A move to `goal`; it ends when the sensed tool point settles there or, where
+  //! `held_short` says so of the point's offset from the goal, short of it.
+  Phase Move(std::string name, std::function<ReachTarget()> goal, double pace,
+             std::function<bool(const Eigen::Vector3d&)> held_short = {});
+  //! A move lowering the held object onto its place: it also ends when the object lands
+  //! early (it slipped down in the fingers while carried), the arm held up above the goal.
+  Phase Lower(std::function<ReachTarget()> goal, double pace);
   Phase Squeeze();
   Phase Open();
   std::vector<Phase> GraspPhases(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace);

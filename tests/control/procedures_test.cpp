@@ -91,6 +91,32 @@ TEST(ProceduresTest, GraspLiftPutAndReleaseMoveTheObject) {
   EXPECT_FALSE(skills.holding().has_value());
 }
 
+//! Grasps a block and puts it down where it is believed to sink `too_low` below its true
+//! resting height: as if it slipped that far down in the fingers while carried.
+ProcedureOutcome PutBelievedTooLow(double too_low, Eigen::Vector3d& landed) {
+  Plant plant(ReadyConfig());
+  const Eigen::Vector3d centre(-0.2, -0.15, 0.025);
+  const PlantObjectIndex block = plant.AddObject(Block(centre, 0.15));
+  ArmController controller(plant.config().arm, plant.sensors());
+  Skills skills(controller);
+  auto grasp = skills.Grasp(centre, kBlockSize);
+  EXPECT_TRUE(RunProcedure(plant, *grasp).ok());
+  auto put = skills.Put(Eigen::Vector3d(-0.1, 0.1, 0.025 - too_low));
+  const ProcedureOutcome outcome = RunProcedure(plant, *put);
+  landed = PlantTruth(plant).object(block).position;
+  return outcome;
+}
+
+TEST(ProceduresTest, AHeldObjectThatLandsShortOfItsPlaceIsPutDownThere) {
+  // Before, the lowering waited for the arm to reach the goal the table held it from, and the
+  // put failed ("did not settle") with the object still in the fingers.
+  Eigen::Vector3d landed;
+  const ProcedureOutcome outcome = PutBelievedTooLow(0.02, landed);
+  ASSERT_TRUE(outcome.ok()) << outcome.reason;
+  EXPECT_NEAR(landed.z(), 0.025, 0.003);  // resting on the table, out of the fingers
+  EXPECT_LT((landed - Eigen::Vector3d(-0.1, 0.1, 0.025)).head<2>().norm(), 0.03);
+}
+
 TEST(ProceduresTest, GraspingNothingFails) {
   Plant plant(ReadyConfig());
   ArmController controller(plant.config().arm, plant.sensors());
