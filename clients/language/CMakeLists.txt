@@ -6,6 +6,7 @@ add_library(simrip_language
   lexicon.cpp
   parser.cpp
   parser_phrases.cpp
+  parser_questions.cpp
   utterance_json.cpp
   api_client.cpp
   colour_regions.cpp
