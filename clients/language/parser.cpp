@@ -56,12 +56,14 @@ void Parser::ParseCommands() {
     }
     if (prefixed) Accept(kComma);
   }
-  if (!AtAction(0, false)) {
-    Fail(AtEnd() ? std::string("I expected something to do, such as 'touch the red ball'")
-                 : Concat({"I expected something to do, such as 'touch' or 'pick up', not ",
-                           Quoted(Word())}));
+  if (!ParseDeclined()) {
+    if (!AtAction(0, false)) {
+      Fail(AtEnd() ? std::string("I expected something to do, such as 'touch the red ball'")
+                   : Concat({"I expected something to do, such as 'touch' or 'pick up', not ",
+                             Quoted(Word())}));
+    }
+    ParseActionItem(companion);
   }
-  ParseActionItem(companion);
   while (ParseNextItem()) {
   }
   for (Action& action : afterwards) utterance_.actions.push_back(std::move(action));
@@ -149,11 +151,12 @@ bool Parser::ParseNextItem() {
   AcceptAny({kComma, kDash});
   Accept("and");
   const bool then = Accept("then");
+  if (pos_ > start && ParseDeclined()) return true;
   if (pos_ > start && AtAction(0, false)) {
     ParseActionItem(-1);
     return true;
   }
-  if (then && AtNounPhrase()) {
+  if (then && !utterance_.actions.empty() && AtNounPhrase()) {
     Action next;
     next.verb = utterance_.actions.back().verb;
     next.object = ParseObject("then");
@@ -163,6 +166,16 @@ bool Parser::ParseNextItem() {
   }
   pos_ = start;
   return false;
+}
+
+// "don't touch the red ball" ("don't" is "do not"): kept as said, for the answer, and not done.
+bool Parser::ParseDeclined() {
+  if (!At("do not") || !AtAction(2, false)) return false;
+  pos_ += 2;
+  const std::size_t start = pos_;
+  ParseVerbPhrase(false);
+  utterance_.declined.push_back(Said(start));
+  return true;
 }
 
 // "— no — the blue one", ", I mean the blue one", "no, wait, weigh it instead": a noun phrase

@@ -132,7 +132,8 @@ class Parser {
   // "the red block, the green ball and the blue ball": the items after commas, kept only when
   // an "and" or "or" ends the list.
   void ParseCommaItems(std::vector<int>& parts, NounOptions& part);
-  // "and" joins objects unless a new command follows ("touch X and pick up Y", "and then").
+  // "and" joins objects unless a new command follows ("touch X and pick up Y", "and then",
+  // "and don't drop it").
   bool AtConjunction(std::string_view connector) const;
   void ParseExcept(int head);
   std::optional<int> TryParseSingle(const NounOptions& options);
@@ -173,6 +174,8 @@ class Parser {
   // The next command after ",", "and", "then": a verb phrase, a correction, or (after "then")
   // a new object for the same verb ("touch X and then Y").
   bool ParseNextItem();
+  // "don't touch the red ball": kept as said, for the answer, and not done.
+  bool ParseDeclined();
   // "— no — the blue one", ", I mean the blue one", "no, wait, weigh it instead": a noun phrase
   // replaces the last action's object ("one" keeping its shape), a verb phrase the action.
   bool ParseCorrection();

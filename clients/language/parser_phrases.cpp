@@ -91,9 +91,10 @@ void Parser::ParseCommaItems(std::vector<int>& parts, NounOptions& part) {
   parts.insert(parts.end(), items.begin(), items.end());
 }
 
-// "and" joins objects unless a new command follows ("touch X and pick up Y", "and then").
+// "and" joins objects unless a new command follows ("touch X and pick up Y", "and then",
+// "and don't drop it").
 bool Parser::AtConjunction(std::string_view connector) const {
-  return At(connector) && !At("then", 1) && !At("rather", 1) && !AtAction(1, false);
+  return At(connector) && !At("then", 1) && !At("rather", 1) && !AtAction(1, false) && !At("do not", 1);
 }
 
 void Parser::ParseExcept(int head) {

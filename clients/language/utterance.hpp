@@ -159,6 +159,8 @@ struct Utterance {
   //! "no — the blue one", "I mean the blue one": the parser already applied the correction;
   //! kept so the answer can acknowledge it.
   bool corrected = false;
+  //! "don't touch the red ball": the verb phrases declined, as said; parsed, never done.
+  std::vector<std::string> declined;
   std::string text;  //!< the utterance as typed
 };
 

@@ -314,6 +314,7 @@ json ToJson(const Utterance& utterance) {
                         {"negated", utterance.condition->negated}};
   }
   out["corrected"] = utterance.corrected;
+  out["declined"] = utterance.declined;
   return out;
 }
 

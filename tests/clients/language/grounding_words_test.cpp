@@ -102,6 +102,9 @@ TEST_F(GroundingWords, CombinationsConditionsCorrectionsAndManner) {
   Check({
       {"touch the blue ball and the green ball", Status::kPlanned, {kBall, kGreen}},
       {"touch the red block, the green ball and the blue ball", Status::kPlanned, {kRed, kGreen, kBall}},
+      {"don't touch the red block", Status::kNothingDone, {}, "All right, I will not touch the red block."},
+      {"don't touch the red block, touch the blue ball", Status::kPlanned, {kBall}, "I will not touch the red block"},
+      {"do not give me the blue ball", Status::kNothingDone, {}, "I will not give you the blue ball"},
       {"touch the purple ball, the pink block or the green ball", Status::kPlanned, {kGreen}},
       {"touch the red block or the blue ball", Status::kPlanned, {kRed}},
       {"touch the purple ball or the blue ball", Status::kPlanned, {kBall}},

@@ -126,6 +126,12 @@ const ParseCase kCommands[] = {
      {{"d0/determiner", "all"}, {"a0/verb", "weigh"}, {"a0/object", "0"}}},
     {"touch the green ball if there is one",
      {{"c/description", "0"}, {"a0/object", "0"}, {"#d", "1"}}},
+    // Declined: parsed, kept as said, never an action.
+    {"don't touch the red ball", {{"#a", "0"}, {"declined", "[\"touch the red ball\"]"}}},
+    {"do not touch the red ball, touch the blue one",
+     {{"#a", "1"}, {"a0/object", "1"}, {"d1/colour", "blue"}, {"declined", "[\"touch the red ball\"]"}}},
+    {"pick up the red block and don't drop it",
+     {{"#a", "1"}, {"a0/verb", "pick_up"}, {"declined", "[\"drop it\"]"}}},
     // Self-corrections.
     {"pick up the red ball — no — the blue one",
      {{"corrected", "true"},
@@ -177,6 +183,7 @@ const RefusalCase kRefusals[] = {
     {"touch the ball that was", "I expected a place or a property after 'that was'"},
     {"touch the ball between me and you", "but not 'between me and you'"},
     {"touch the two biggest balls", "not 'the two biggest balls'"},
+    {"don't touch the red ball, then the blue one", "I didn't understand ','"},
     {"touch 2.5 balls", "not '2.5'"},
     {"if there is a green ball", "I expected something to do"},
     {"if it is red, touch it", "I didn't understand 'it'"},
