@@ -65,6 +65,11 @@ std::optional<QuestionAnswer> Unresolved(const Grounding& g) {
 //! "I" or "you" past tense words for the time asked about.
 bool IsPast(const TimeRef& time) { return time.kind != TimeRef::Kind::kNow && time.kind != TimeRef::Kind::kFuture; }
 
+//! "is", "are", "was" or "were", for `count` things at the time asked about.
+std::string Be(const TimeRef& time, std::size_t count) {
+  return IsPast(time) ? (count == 1 ? "was" : "were") : (count == 1 ? "is" : "are");
+}
+
 std::vector<std::string> Names(const std::vector<ObjectRecord>& objects, const std::vector<std::string>& ids) {
   std::vector<std::string> names;
   for (const std::string& id : ids) {
@@ -160,9 +165,7 @@ QuestionAnswer AnswerIsIt(const Utterance& utterance, const Grounding& subject, 
                       std::any_of(fit.referents.begin(), fit.referents.end(), in);
     if (fits && !wrong_weight.contains(id)) holding.push_back(id);
   }
-  const auto be = [&](std::size_t count) {
-    return IsPast(q.time) ? (count == 1 ? " was " : " were ") : (count == 1 ? " is " : " are ");
-  };
+  const auto be = [&](std::size_t count) { return " " + Be(q.time, count) + " "; };
   const std::string asked = SwapPerson(Lowercase(q.predicate)) + TimeWords(q.time, at) + ".";
   const bool holds = holding.size() == ids.size();
   const json facts = {{"holds", holds}, {"holding", holding}};
@@ -240,13 +243,13 @@ QuestionAnswer AnswerQuestion(const Utterance& utterance, Grounder& grounder, Me
 
   Grounding g = grounder.Ground(utterance, q.subject, at, context);
   if (q.kind == Question::Kind::kHowMany) {
-    if (g.status == Grounding::Status::kNone) return Say("There " + std::string(IsPast(q.time) ? "were" : "are") + " none" + when + ": " + g.explanation, {}, {{"count", 0}});
+    if (g.status == Grounding::Status::kNone) return Say("There " + Be(q.time, 0) + " none" + when + ": " + g.explanation, {}, {{"count", 0}});
     if (auto other = Unresolved(g); other && g.status != Grounding::Status::kAmbiguous) return *other;
     const std::vector<Candidate>& found = g.status == Grounding::Status::kResolved ? g.referents : g.candidates;
     std::vector<std::string> ids;
     for (const Candidate& c : found) ids.push_back(c.id);
     const std::string noun = KindPhrase(utterance.descriptions[q.subject]);
-    return Say("There " + std::string(IsPast(q.time) ? (ids.size() == 1 ? "was " : "were ") : (ids.size() == 1 ? "is " : "are ")) +
+    return Say("There " + Be(q.time, ids.size()) + " " +
                    std::to_string(ids.size()) + " " + noun + (ids.size() == 1 ? "" : "s") + when + ": " + ListOf(Names(*objects, ids)) + ".",
                ids, {{"count", ids.size()}});
   }
@@ -268,8 +271,8 @@ QuestionAnswer AnswerQuestion(const Utterance& utterance, Grounder& grounder, Me
       return Say("I cannot tell which: " + ListOf(Names(*objects, ids)) + " fit about equally.", ids, {{"objects", ids}});
     }
     if (auto other = Unresolved(g)) return *other;
-    const std::string be = IsPast(q.time) ? (ids.size() == 1 ? "was" : "were") : (ids.size() == 1 ? "is" : "are");
-    std::string english = ListOf(Names(*objects, ids)) + " " + be + " " + SwapPerson(Lowercase(q.predicate)) + when + ".";
+    std::string english =
+        ListOf(Names(*objects, ids)) + " " + Be(q.time, ids.size()) + " " + SwapPerson(Lowercase(q.predicate)) + when + ".";
     english[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(english[0])));
     return Say(english, ids, {{"objects", ids}});
   }
