@@ -134,42 +134,28 @@ std::unique_ptr<Procedure> Skills::LookAt(const Eigen::Vector3d& point, double p
   return std::make_unique<Procedure>(controller_, "look_at", std::vector<Phase>{turn});
 }
 
-std::unique_ptr<Procedure> Skills::Touch(const Eigen::Vector3d& point, double pace) {
-  const double tip = controller_.model().gripper.finger_size.z() / 2.0;
-  Phase close{"close",
-              [this] {
-                controller_.SetGripperForce(options_.touch_close_force);  // closed fingers make one probe
-                return std::string();
-              },
-              [](const Proprioception&, double) { return PhaseResult::Next(); }};
-  // The believed top may be off by a centimetre or two, and the arm is heavy next to a 50 g
-  // ball: a move that ends on the believed top may strike the true one at speed, or press into
-  // it, and a ball struck or pressed off its top rolls away. So the fingertips come down to
-  // just above the believed top, then feel their way down slowly, stop at the first contact
-  // (the sensed tool point falling behind the descending target: the arm is held up by
-  // something) and back off straight up at once.
-  const Eigen::Vector3d above = point + Eigen::Vector3d(0, 0, options_.touch_probe_above);
-  const Eigen::Vector3d bottom = point - Eigen::Vector3d(0, 0, options_.touch_probe_below);
-  const double probe_speed = options_.touch_probe_speed * pace;
-  const double probe_time = (above - bottom).norm() / probe_speed;
-  auto contact = std::make_shared<Eigen::Vector3d>(point);
-  auto behind = std::make_shared<int>(0);
+Phase Skills::FeelDown(const Eigen::Vector3d& from, const Eigen::Vector3d& bottom, double tip, double pace,
+                       std::shared_ptr<Eigen::Vector3d> contact) {
+  const double probe_time = (from - bottom).norm() / (options_.touch_probe_speed * pace);
+  auto behind = std::make_shared<int>(0);  //!< ticks in a row the fingertips lagged the descent
   Phase probe;
   probe.name = "probe";
   probe.start = [this, tip, bottom, probe_time, behind]() -> std::string {
     const ArmFrames f = ForwardKinematics(controller_.model(), controller_.joint_target());
-    const Eigen::Vector3d from = f.grasp_W + tip * f.approach();
+    const Eigen::Vector3d start = f.grasp_W + tip * f.approach();
     const IkResult r = SolveReach(controller_.model(), ReachTarget{bottom, kDown, {}, tip}, controller_.joint_target());
     if (!r.ok()) return Describe(r);
     // At a constant speed, so the speed at contact is the probe's whatever the belief's error.
     controller_.Follow(
-        [from, bottom, probe_time, tip](double t) {
-          return ReachTarget{from + std::clamp(t / probe_time, 0.0, 1.0) * (bottom - from), kDown, {}, tip};
+        [start, bottom, probe_time, tip](double t) {
+          return ReachTarget{start + std::clamp(t / probe_time, 0.0, 1.0) * (bottom - start), kDown, {}, tip};
         },
         probe_time);
     *behind = 0;
     return {};
   };
+  // A contact: the sensed tool point falls behind the descending target (something holds the
+  // arm up) two ticks in a row.
   probe.tick = [this, tip, probe_time, bottom, contact, behind](const Proprioception& sensed, double t) {
     const ArmFrames f = ForwardKinematics(controller_.model(), sensed.joint_angles);
     const Eigen::Vector3d at = f.grasp_W + tip * f.approach();
@@ -187,11 +173,30 @@ std::unique_ptr<Procedure> Skills::Touch(const Eigen::Vector3d& point, double pa
     }
     return PhaseResult::Continue();
   };
+  return probe;
+}
+
+std::unique_ptr<Procedure> Skills::Touch(const Eigen::Vector3d& point, double pace) {
+  const double tip = controller_.model().gripper.finger_size.z() / 2.0;
+  Phase close{"close",
+              [this] {
+                controller_.SetGripperForce(options_.touch_close_force);  // closed fingers make one probe
+                return std::string();
+              },
+              [](const Proprioception&, double) { return PhaseResult::Next(); }};
+  // The believed top may be off by a centimetre or two, and the arm is heavy next to a 50 g
+  // ball: a move that ends on the believed top may strike the true one at speed, or press into
+  // it, and a ball struck or pressed off its top rolls away. So the fingertips come down to
+  // just above the believed top, then feel their way down slowly and back off straight up
+  // from the first contact.
+  const Eigen::Vector3d above = point + Eigen::Vector3d(0, 0, options_.touch_probe_above);
+  const Eigen::Vector3d bottom = point - Eigen::Vector3d(0, 0, options_.touch_probe_below);
+  auto contact = std::make_shared<Eigen::Vector3d>(point);
   std::vector<Phase> phases{
       close,
       Move("hover", [=, this] { return ReachTarget{point + Eigen::Vector3d(0, 0, options_.hover), kDown, {}, tip}; }, pace),
       Move("approach", [=] { return ReachTarget{above, kDown, {}, tip}; }, pace),
-      probe,
+      FeelDown(above, bottom, tip, pace, contact),
       Move("back off",
            [=, this] { return ReachTarget{*contact + Eigen::Vector3d(0, 0, options_.touch_back_off), kDown, {}, tip}; },
            pace)};

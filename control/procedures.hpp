@@ -78,6 +78,11 @@ class Skills {
   //! A move lowering the held object onto its place: it also ends when the object lands
   //! early (it slipped down in the fingers while carried), the arm held up above the goal.
   Phase Lower(std::function<ReachTarget()> goal, double pace);
+  //! Descends from where the fingertips are (`from`, which times it) to `bottom` at the touch
+  //! probe's speed and ends at the first contact, where the fingertips stop and `contact` is
+  //! set; fails when nothing was felt.
+  Phase FeelDown(const Eigen::Vector3d& from, const Eigen::Vector3d& bottom, double tip, double pace,
+                 std::shared_ptr<Eigen::Vector3d> contact);
   Phase Squeeze();
   Phase Open();
   std::vector<Phase> GraspPhases(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace);

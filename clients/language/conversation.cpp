@@ -33,13 +33,19 @@ json CandidatesJson(const std::vector<Candidate>& candidates) {
   return list;
 }
 
-//! "All right, I will not touch the red ball. ": what the utterance declined, in the robot's
+//! "All right, I will not touch the red ball.": what the utterance declined, in the robot's
 //! words; "" when it declined nothing.
 std::string DeclinedWords(const Utterance& utterance) {
   if (utterance.declined.empty()) return "";
   std::vector<std::string> phrases;
   for (const std::string& said : utterance.declined) phrases.push_back(SwapPerson(Lowercase(said)));
-  return "All right, I will not " + ListOf(phrases) + ". ";
+  return "All right, I will not " + ListOf(phrases) + ".";
+}
+
+//! `english` after what the utterance declined, if anything.
+std::string AfterDeclined(const Utterance& utterance, const std::string& english) {
+  const std::string declined = DeclinedWords(utterance);
+  return declined.empty() ? english : declined + " " + english;
 }
 
 }  // namespace
@@ -145,8 +151,7 @@ Reply Conversation::Ask(const Utterance& utterance, GroundingContext& context, d
 }
 
 Reply Conversation::Command(const Utterance& utterance, GroundingContext& context, double now) {
-  const std::string declined = DeclinedWords(utterance);
-  if (utterance.actions.empty()) return Finish(Make(Reply::Status::kNothingDone, declined.substr(0, declined.size() - 1)), utterance);
+  if (utterance.actions.empty()) return Finish(Make(Reply::Status::kNothingDone, DeclinedWords(utterance)), utterance);
   json done = json::array();
   json referents = json::array();
   for (int round = 0;; ++round) {
@@ -245,7 +250,7 @@ Reply Conversation::Command(const Utterance& utterance, GroundingContext& contex
     const json plan = PlanJson(*steps);
     if (!grounded.empty() && !grounded.back().objects.empty()) it_ = grounded.back().objects;
     if (!act_) {
-      return Finish(Make(Reply::Status::kPlanned, declined + PlanSentence(*steps, *objects), {{"plan", plan}, {"referents", referents}}),
+      return Finish(Make(Reply::Status::kPlanned, AfterDeclined(utterance, PlanSentence(*steps, *objects)), {{"plan", plan}, {"referents", referents}}),
                     utterance);
     }
     const std::vector<StepResult> results = Execute(api_, *steps);
@@ -265,7 +270,7 @@ Reply Conversation::Command(const Utterance& utterance, GroundingContext& contex
     const bool all = AllSucceeded(results, steps->size());
     std::string english = words.empty() ? "There was nothing to do." : Sentence(ListOf(words)) + ".";
     if (utterance.corrected) english = "All right, not that one. " + english;
-    english = declined + english;
+    english = AfterDeclined(utterance, english);
     if (!all) english += " I could not " + results.back().step.why + ": " + results.back().reason + ".";
     return Finish(Make(all ? Reply::Status::kDone : Reply::Status::kFailed, english,
                        {{"plan", plan}, {"referents", referents}, {"done", done}}),

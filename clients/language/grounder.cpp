@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <set>
+#include <utility>
 
 #include "clients/language/phrases.hpp"
 
@@ -333,7 +334,8 @@ std::expected<Grounder::Scores, ApiError> Grounder::SpatialAt(const SpatialClaus
                                                               const std::vector<std::string>& refs, double t) {
   // A body named as the reference ("near me", "between you and the red block") is the
   // viewer's: the relation's "viewer" ref.
-  const bool body_ref = clause.body && (refs.empty() || clause.relation == Relation::kBetween);
+  const bool between_body = clause.relation == Relation::kBetween && refs.size() == 1;
+  const bool body_ref = clause.body && (refs.empty() || between_body);
   const Perspective perspective = body_ref ? *clause.body : clause.viewer;
   std::string viewer = "viewer=user";
   if (perspective == Perspective::kRobot) {
@@ -345,10 +347,10 @@ std::expected<Grounder::Scores, ApiError> Grounder::SpatialAt(const SpatialClaus
     std::snprintf(eye, sizeof eye, "eye=%.4f,0,%.4f&look=%.4f,0,%.4f", (*head)[0], (*head)[2], (*head)[0] + 1.0, (*head)[2]);
     viewer = eye;
   }
-  const bool between_body = clause.relation == Relation::kBetween && refs.size() == 1;
-  auto hits = memory_.Relation(t, viewer, RelationName(clause.relation),
-                               refs.empty() || between_body ? "viewer" : refs[0],
-                               between_body ? refs[0] : refs.size() > 1 ? refs[1] : std::string());
+  std::string ref = refs.empty() ? "viewer" : refs[0];
+  std::string ref2 = refs.size() > 1 ? refs[1] : std::string();
+  if (between_body) ref2 = std::exchange(ref, "viewer");
+  auto hits = memory_.Relation(t, viewer, RelationName(clause.relation), ref, ref2);
   if (!hits) return std::unexpected(hits.error());
   Scores scores;
   for (const RelationHit& hit : *hits) {
