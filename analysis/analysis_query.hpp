@@ -9,7 +9,7 @@
 
 namespace simrip {
 
-//! What a query line asks, each the counterpart of one endpoint of API.md.
+//! What a query line asks, each the counterpart of one endpoint of the API (server/openapi.json).
 enum class QueryKind {
   kObject,     //!< GET /v1/objects/{id}?t=
   kWorld,      //!< GET /v1/world?t=

@@ -7,7 +7,7 @@
 # Usage: bench/analyze_scaling.sh [N]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-simrip=build/server/simrip
+simrip=build/app/simrip
 count=${1:-50}
 runs=${RUNS:-3}
 folder=${TMPDIR:-/tmp}/simrip-bench-analyze-$count

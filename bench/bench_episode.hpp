@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "recorder/scenario_recording.hpp"
+#include "tabletop/scenario_recording.hpp"
 
 namespace simrip::bench {
 

@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 command -v wrk >/dev/null || { echo "installing wrk"; ${SUDO:-} apt-get install -y -qq wrk; }
 
-simrip=build/server/simrip
+simrip=build/app/simrip
 per_endpoint=${1:-5}
 mixed=${2:-60}
 db=$(mktemp -u "${TMPDIR:-/tmp}/simrip-demo-load-XXXXXX.db")

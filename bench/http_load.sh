@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 command -v wrk >/dev/null || { echo "installing wrk"; ${SUDO:-} apt-get install -y -qq wrk; }
 
-simrip=build/server/simrip
+simrip=build/app/simrip
 episode=${1:-${TMPDIR:-/tmp}/simrip-bench-reference-3600s.db}
 duration=${2:-10}
 if [ ! -f "$episode" ]; then

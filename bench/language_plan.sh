@@ -5,8 +5,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 work=$(mktemp -d)
 trap 'kill "$server" 2>/dev/null || true; rm -rf "$work"' EXIT
-build/server/simrip record --scenario grounding --seed 0 --out "$work/grounding.db" >/dev/null
-build/server/simrip serve --db "$work/grounding.db" --port 0 >"$work/serve.log" 2>&1 &
+build/app/simrip record --scenario grounding --seed 0 --out "$work/grounding.db" >/dev/null
+build/app/simrip serve --db "$work/grounding.db" --port 0 >"$work/serve.log" 2>&1 &
 server=$!
 for _ in $(seq 100); do
   url=$(grep -o 'http://127.0.0.1:[0-9]*' "$work/serve.log" || true)

@@ -10,9 +10,9 @@
 #include <unistd.h>
 
 #include "query/episode_library.hpp"
-#include "recorder/scenario_recording.hpp"
-#include "schema/database.hpp"
-#include "schema/statement.hpp"
+#include "tabletop/scenario_recording.hpp"
+#include "database/database.hpp"
+#include "database/statement.hpp"
 
 namespace simrip {
 namespace {

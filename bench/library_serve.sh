@@ -6,7 +6,7 @@
 # once and kept. Usage: bench/library_serve.sh [N]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-simrip=build/server/simrip
+simrip=build/app/simrip
 count=${1:-1000}
 folder=${TMPDIR:-/tmp}/simrip-bench-library-$count
 if [ ! -f "$folder/complete" ]; then

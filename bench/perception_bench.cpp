@@ -6,7 +6,7 @@
 
 #include "perception/perception.hpp"
 #include "plant/head_camera.hpp"
-#include "plant/scenarios/tabletop_scenarios.hpp"
+#include "tabletop/scenario_registry.hpp"
 #include "robot/kinematics.hpp"
 #include "world/world.hpp"
 

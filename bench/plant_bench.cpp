@@ -4,7 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "plant/head_camera.hpp"
-#include "plant/scenarios/tabletop_scenarios.hpp"
+#include "tabletop/scenario_registry.hpp"
 
 namespace simrip {
 namespace {

@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "plant/truth_log.hpp"
-#include "recorder/scenario_recording.hpp"
+#include "tabletop/scenario_recording.hpp"
 
 namespace simrip {
 namespace {

@@ -12,23 +12,23 @@
 namespace simrip::render {
 namespace {
 
-Scene Tabletop() {
-  Scene scene;
-  scene.background = {40, 44, 52};
-  scene.floor = Floor{-0.75, {90, 80, 70}};
-  scene.light = Light{Eigen::Vector3d(0.3, 0.4, 1.0), 0.3};
-  scene.primitives.push_back(MakeTable({0.9, 1.2, 0.05}, {180, 150, 110}));
+Drawing Tabletop() {
+  Drawing drawing;
+  drawing.background = {40, 44, 52};
+  drawing.floor = Floor{-0.75, {90, 80, 70}};
+  drawing.light = Light{Eigen::Vector3d(0.3, 0.4, 1.0), 0.3};
+  drawing.primitives.push_back(MakeTable({0.9, 1.2, 0.05}, {180, 150, 110}));
   const std::array<Rgb, 5> colors{{{220, 40, 40}, {40, 90, 220}, {40, 180, 60}, {230, 200, 40}, {200, 200, 200}}};
   for (int i = 0; i < 20; ++i) {
     const Eigen::Vector3d spot(-0.3 + 0.15 * (i % 5), -0.45 + 0.3 * (i / 5), 0.0);
     if (i % 2 == 0) {
-      scene.primitives.push_back({Sphere{spot + Eigen::Vector3d(0, 0, 0.03), 0.03}, colors[i % 5]});
+      drawing.primitives.push_back({Sphere{spot + Eigen::Vector3d(0, 0, 0.03), 0.03}, colors[i % 5]});
     } else {
       Box block;
       block.X_WP.translation() = spot + Eigen::Vector3d(0, 0, 0.025);
       block.X_WP.linear() = Eigen::AngleAxisd(0.3 * i, Eigen::Vector3d::UnitZ()).toRotationMatrix();
       block.size = {0.05, 0.05, 0.05};
-      scene.primitives.push_back({block, colors[(i + 2) % 5]});
+      drawing.primitives.push_back({block, colors[(i + 2) % 5]});
     }
   }
   // The arm bent toward the table, joints alternating yaw and pitch as in world/kinematics.
@@ -43,14 +43,14 @@ Scene Tabletop() {
     link.X_WP = X_WJ * Eigen::Translation3d(0, 0, lengths[i] / 2.0);
     link.radius = 0.03;
     link.length = lengths[i];
-    scene.primitives.push_back({link, {120, 120, 130}});
+    drawing.primitives.push_back({link, {120, 120, 130}});
     X_WJ.translate(Eigen::Vector3d(0, 0, lengths[i]));
   }
   Box head;
   head.X_WP = X_WJ * Eigen::Translation3d(0, 0, 0.04);
   head.size = {0.10, 0.14, 0.08};
-  scene.primitives.push_back({head, {60, 60, 70}});
-  return scene;
+  drawing.primitives.push_back({head, {60, 60, 70}});
+  return drawing;
 }
 
 Camera View(int width, int view) {
@@ -61,9 +61,9 @@ Camera View(int width, int view) {
   return camera;
 }
 
-void Count(benchmark::State& state, const Scene& scene, const Camera& camera) {
-  const cv::Mat ids = RenderWithIds(scene, camera).value().ids;
-  state.counters["primitives"] = static_cast<double>(scene.primitives.size());
+void Count(benchmark::State& state, const Drawing& drawing, const Camera& camera) {
+  const cv::Mat ids = RenderWithIds(drawing, camera).value().ids;
+  state.counters["primitives"] = static_cast<double>(drawing.primitives.size());
   state.counters["covered"] = static_cast<double>(cv::countNonZero(ids >= 0)) / static_cast<double>(ids.total());
   state.counters["Mpx_per_s"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * ids.total() / 1e6, benchmark::Counter::kIsRate);
@@ -72,26 +72,26 @@ void Count(benchmark::State& state, const Scene& scene, const Camera& camera) {
 //! A simulated camera's loop: one Rendering drawn into frame after frame.
 //! Args: image width (height is 3/4 of it), view (0 the user's eyes, 1 above the table).
 static void BM_RenderInto(benchmark::State& state) {
-  const Scene scene = Tabletop();
+  const Drawing drawing = Tabletop();
   const Camera camera = View(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   Rendering frame;
   for (auto _ : state) {
-    RenderInto(scene, camera, frame).value();
+    RenderInto(drawing, camera, frame).value();
     benchmark::DoNotOptimize(frame.image.data);
   }
-  Count(state, scene, camera);
+  Count(state, drawing, camera);
 }
 BENCHMARK(BM_RenderInto)->ArgsProduct({{320, 640}, {0, 1}})->Unit(benchmark::kMillisecond);
 
 //! One-off renders: fresh images every frame, so page faults on new memory are in the figure.
 static void BM_Render(benchmark::State& state) {
-  const Scene scene = Tabletop();
+  const Drawing drawing = Tabletop();
   const Camera camera = View(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   for (auto _ : state) {
-    cv::Mat image = Render(scene, camera).value();
+    cv::Mat image = Render(drawing, camera).value();
     benchmark::DoNotOptimize(image.data);
   }
-  Count(state, scene, camera);
+  Count(state, drawing, camera);
 }
 BENCHMARK(BM_Render)->ArgsProduct({{320, 640}, {0, 1}})->Unit(benchmark::kMillisecond);
 

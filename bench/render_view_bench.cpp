@@ -1,13 +1,13 @@
 // SimRip bench — GET /v1/render's work but the state lookup: the mental model of a tabletop
 // (20 balls and blocks, the self-image, the user's head) drawn from each viewer and encoded as
 // PNG at 320x240, the target being 10 ms per request; then the PNG encoding alone with OpenCV's
-// defaults (level -1) and at each zlib level, which is why query/mental_scene.cpp names none.
+// defaults (level -1) and at each zlib level, which is why query/mental_drawing.cpp names none.
 #include <vector>
 
 #include <benchmark/benchmark.h>
 #include <opencv2/imgcodecs.hpp>
 
-#include "query/mental_scene.hpp"
+#include "query/mental_drawing.hpp"
 #include "render/render.hpp"
 
 namespace simrip {
@@ -64,7 +64,7 @@ void BM_EncodePng(benchmark::State& bench) {
   const WorldModel model;
   ViewSpec view;
   view.viewer.kind = ViewerKind::kUser;
-  const cv::Mat image = render::Render(MentalScene(state, model, false), *ViewCamera(state, model, view)).value();
+  const cv::Mat image = render::Render(MentalDrawing(state, model, false), *ViewCamera(state, model, view)).value();
   // Level -1 is OpenCV's default, which RenderViewPng uses: no parameters at all.
   std::vector<int> params;
   if (bench.range(0) >= 0) params = {cv::IMWRITE_PNG_COMPRESSION, static_cast<int>(bench.range(0))};

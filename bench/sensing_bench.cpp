@@ -10,7 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "plant/head_camera.hpp"
-#include "plant/scenarios/tabletop_scenarios.hpp"
+#include "tabletop/scenario_registry.hpp"
 #include "sensing/background_colours.hpp"
 #include "sensing/objecter_2d.hpp"
 #include "sensing/region_features.hpp"

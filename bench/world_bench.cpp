@@ -1,12 +1,12 @@
 // SimRip bench — one step of the mental model against a bare ODE world of the same bodies
-// (DESIGN.md section 5's ceiling: 20 spheres + a 7-link arm with contacts).
+// (the reference ceiling of docs/BENCHMARKS.md: 20 spheres + a 7-link arm with contacts).
 #include <benchmark/benchmark.h>
 #include <ode/ode.h>
 
 #include <vector>
 
 #include "world/codec.hpp"
-#include "world/scripted_scenario.hpp"
+#include "tabletop/scenario_registry.hpp"
 #include "world/world.hpp"
 
 namespace simrip {
@@ -18,7 +18,7 @@ constexpr int kWarmupTicks = 200;
 struct WarmWorld {
   WorldModel model;
   World world{model};
-  std::unique_ptr<ScriptedScenario> script = MakeScenario("reference", 1, model);
+  std::unique_ptr<ScriptedScenario> script = MakeScriptedScenario("reference", 1, model);
   std::vector<Event> events;
   Tick tick = 1;
   WarmWorld() {

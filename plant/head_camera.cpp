@@ -6,7 +6,7 @@
 #include <thread>
 #include <vector>
 
-#include "plant/true_scene.hpp"
+#include "plant/true_drawing.hpp"
 #include "robot/body_io.hpp"
 
 namespace simrip {
@@ -72,7 +72,7 @@ bool HeadCamera::Due(std::int64_t tick) const { return tick % ticks_per_frame_ =
 CameraFrame HeadCamera::Capture(const Plant& plant, std::int64_t tick) {
   const render::Camera camera{intrinsics_, PlantTruth(plant).camera_pose()};
   const int threads = std::clamp(config_.threads, 1, config_.height);
-  if (auto failed = render::RenderImageInto(TrueScene(plant), camera, rendering_, threads); !failed) {
+  if (auto failed = render::RenderImageInto(TrueDrawing(plant), camera, rendering_, threads); !failed) {
     throw std::runtime_error("the head camera could not render: " + failed.error());
   }
   CameraFrame frame;

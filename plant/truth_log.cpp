@@ -9,8 +9,8 @@
 #include <string_view>
 #include <vector>
 
-#include "schema/database.hpp"
-#include "schema/statement.hpp"
+#include "database/database.hpp"
+#include "database/statement.hpp"
 
 namespace simrip {
 namespace {

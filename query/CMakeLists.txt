@@ -5,7 +5,7 @@ add_library(simrip_query
   episode_queries.cpp
   viewer.cpp
   relations.cpp
-  mental_scene.cpp
+  mental_drawing.cpp
   what_if.cpp
   episode_catalog.cpp
   episode_library.cpp

@@ -15,7 +15,7 @@ QueryError UnknownObject(ObjectId id) {
                "no object " + FormatObjectId(id) + " in this episode; GET /v1/objects lists them");
 }
 
-//! Runs a query, turning a file that fails under us into an internal error (DESIGN 6.4).
+//! Runs a query, turning a file that fails under us into an internal error (errors are converted at the boundary: docs/ARCHITECTURE.md, section 5).
 template <typename Fn>
 auto Guarded(Fn&& fn) -> decltype(fn()) {
   try {

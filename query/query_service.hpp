@@ -15,7 +15,7 @@
 
 namespace simrip {
 
-//! Why a question has no answer. Kept distinct all the way to the HTTP status (DESIGN 6.3).
+//! Why a question has no answer. Kept distinct all the way to the HTTP status (docs/ARCHITECTURE.md, section 5).
 struct QueryError {
   enum class Code {
     kBadRequest,     //!< 400

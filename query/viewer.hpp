@@ -1,6 +1,6 @@
 // SimRip — a viewer's frame V in the table frame W, from the mental model at one time.
 //
-// V (DESIGN 3): origin at the viewer's eye, +x forward = the gaze projected onto the table
+// V (docs/ARCHITECTURE.md, section 5): origin at the viewer's eye, +x forward = the gaze projected onto the table
 // plane, +y the viewer's left, +z up (W's +z). V is level by construction, so "left of" is a
 // sign test on p_V.y and heights never tilt it.
 #pragma once

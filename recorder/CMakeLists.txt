@@ -1,11 +1,9 @@
+# SimRip — simrip_recorder: steps the mental model and stores every tick, and ingests a real
+# robot's frames. Links neither the plant nor the controller: this is the real-robot path.
 add_library(simrip_recorder
   recorder.cpp
-  scenario_recording.cpp
-  scenario_catalog.cpp
-  plant_feed.cpp
-  tabletop_source.cpp
+  episode_meta.cpp
   ingest_source.cpp
-  robot_commands.cpp
 )
-target_link_libraries(simrip_recorder PUBLIC simrip_world simrip_perception simrip_schema simrip_scenarios)
+target_link_libraries(simrip_recorder PUBLIC simrip_world simrip_perception simrip_schema)
 target_compile_definitions(simrip_recorder PRIVATE SIMRIP_VERSION="${PROJECT_VERSION}")

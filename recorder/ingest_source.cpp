@@ -6,7 +6,7 @@
 
 #include <charconv>
 
-#include "recorder/scenario_recording.hpp"
+#include "recorder/episode_meta.hpp"
 
 namespace simrip {
 namespace {
@@ -25,12 +25,7 @@ bool AllFinite(std::span<const double> values) {
 }
 
 EpisodeMeta IngestMeta(const IngestConfig& config) {
-  RecordingPlan plan;
-  plan.scenario = "ingest";
-  plan.seed = 0;
-  plan.model = config.model;
-  plan.options = config.options;
-  EpisodeMeta meta = MetaFor(plan);
+  EpisodeMeta meta = NewEpisodeMeta("ingest", 0, config.model, config.options);
   std::string stamp;
   for (char c : meta.started_at) {
     if (c != '-' && c != ':') stamp += c;

@@ -2,9 +2,6 @@
 // perception, which matches what it sees to the mental model's belief (closed loop).
 #pragma once
 
-#include <memory>
-
-#include "world/scripted_scenario.hpp"
 #include "world/world.hpp"
 
 namespace simrip {
@@ -15,16 +12,6 @@ class InputSource {
   //! The input that drives the step into `tick` (1, 2, 3, ... in order); `belief` is the live
   //! mental model as the previous step left it.
   virtual TickInput InputFor(Tick tick, const World& belief) = 0;
-};
-
-//! A scripted scenario as a source: it reads nothing of the belief.
-class ScriptSource final : public InputSource {
- public:
-  explicit ScriptSource(std::unique_ptr<ScriptedScenario> script) : script_(std::move(script)) {}
-  TickInput InputFor(Tick tick, const World&) override { return script_->InputFor(tick); }
-
- private:
-  std::unique_ptr<ScriptedScenario> script_;
 };
 
 }  // namespace simrip

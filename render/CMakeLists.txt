@@ -1,6 +1,6 @@
-# SimRip — software renderer: plain-value scenes through a pinhole camera into cv::Mat images.
+# SimRip — software renderer: plain-value drawings through a pinhole camera into cv::Mat images.
 add_library(simrip_render
-  scene.cpp
+  drawing.cpp
   camera.cpp
   check.cpp
   screen_rect.cpp

@@ -67,18 +67,18 @@ std::expected<void, std::string> CheckCamera(const Camera& camera) {
   return {};
 }
 
-std::expected<void, std::string> CheckScene(const Scene& scene) {
-  if (scene.primitives.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+std::expected<void, std::string> CheckDrawing(const Drawing& drawing) {
+  if (drawing.primitives.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
     return std::unexpected("more primitives than the id image can number");
-  for (std::size_t i = 0; i < scene.primitives.size(); ++i) {
-    auto checked = std::visit([](const auto& shape) { return CheckShape(shape); }, scene.primitives[i].shape);
+  for (std::size_t i = 0; i < drawing.primitives.size(); ++i) {
+    auto checked = std::visit([](const auto& shape) { return CheckShape(shape); }, drawing.primitives[i].shape);
     if (!checked) return std::unexpected("primitive " + std::to_string(i) + ": " + checked.error());
   }
-  if (scene.floor && !Bounded(scene.floor->z)) return std::unexpected("floor height is not finite within kMaxExtent");
-  const Eigen::Vector3d& l = scene.light.toward_light_W;
+  if (drawing.floor && !Bounded(drawing.floor->z)) return std::unexpected("floor height is not finite within kMaxExtent");
+  const Eigen::Vector3d& l = drawing.light.toward_light_W;
   if (!l.allFinite() || !(l.norm() > 0.0)) return std::unexpected("light direction is zero or not finite");
-  if (!(scene.light.ambient >= 0.0 && scene.light.ambient <= 1.0))
-    return std::unexpected("ambient " + Text(scene.light.ambient) + " is not in [0, 1]");
+  if (!(drawing.light.ambient >= 0.0 && drawing.light.ambient <= 1.0))
+    return std::unexpected("ambient " + Text(drawing.light.ambient) + " is not in [0, 1]");
   return {};
 }
 

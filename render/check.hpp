@@ -7,7 +7,7 @@
 #include <string>
 
 #include "render/camera.hpp"
-#include "render/scene.hpp"
+#include "render/drawing.hpp"
 
 namespace simrip::render {
 
@@ -21,6 +21,6 @@ std::expected<void, std::string> CheckCamera(const Camera& camera);
 
 //! Finite, non-negative sizes and finite positions within kMaxExtent, rigid poses, a non-zero
 //! light direction and ambient in [0, 1]; at most INT32_MAX primitives, so ids fit the id image.
-std::expected<void, std::string> CheckScene(const Scene& scene);
+std::expected<void, std::string> CheckDrawing(const Drawing& drawing);
 
 }  // namespace simrip::render

@@ -1,9 +1,9 @@
 // SimRip — the colours of everything on the tabletop but its objects, shared by the plant's
-// true scene and the mental model's synthetic views: a mental view and a camera frame of the
+// true drawing and the mental model's synthetic views: a mental view and a camera frame of the
 // same moment then look alike, and what differs is belief.
 #pragma once
 
-#include "render/scene.hpp"
+#include "render/drawing.hpp"
 
 namespace simrip::render {
 

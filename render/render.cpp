@@ -214,20 +214,20 @@ void DrawBox(Canvas& canvas, const Intrinsics& k, const Eigen::Isometry3d& X_CP,
   canvas.DrawBox(*rect, R_PC, eye_P, R_PC * toward_light_C, rgb, id, half);
 }
 
-std::expected<void, std::string> RenderAll(const Scene& scene, const Camera& camera, bool with_ids, int threads,
+std::expected<void, std::string> RenderAll(const Drawing& drawing, const Camera& camera, bool with_ids, int threads,
                                            Rendering& out) {
   if (auto ok = CheckCamera(camera); !ok) return std::unexpected(ok.error());
-  if (auto ok = CheckScene(scene); !ok) return std::unexpected(ok.error());
+  if (auto ok = CheckDrawing(drawing); !ok) return std::unexpected(ok.error());
   const Intrinsics& k = camera.intrinsics;
   const Eigen::Isometry3d X_CW = camera.X_WC.inverse(Eigen::Isometry);
-  const Eigen::Vector3d toward_light_W = scene.light.toward_light_W.normalized();
+  const Eigen::Vector3d toward_light_W = drawing.light.toward_light_W.normalized();
   const Eigen::Vector3d toward_light_C = X_CW.linear() * toward_light_W;
 
-  const Canvas frame(k, scene.light.ambient, scene.background, with_ids, out);
+  const Canvas frame(k, drawing.light.ambient, drawing.background, with_ids, out);
   const auto draw = [&](Canvas canvas) {
-    if (!(scene.floor && canvas.ClearToFloor(camera.X_WC, *scene.floor, toward_light_W))) canvas.Clear();
-    for (std::size_t i = 0; i < scene.primitives.size(); ++i) {
-      const Primitive& primitive = scene.primitives[i];
+    if (!(drawing.floor && canvas.ClearToFloor(camera.X_WC, *drawing.floor, toward_light_W))) canvas.Clear();
+    for (std::size_t i = 0; i < drawing.primitives.size(); ++i) {
+      const Primitive& primitive = drawing.primitives[i];
       const auto id = static_cast<std::int32_t>(i);
       if (const auto* s = std::get_if<Sphere>(&primitive.shape)) {
         // A sphere's frame is C moved to its centre: no rotation per pixel.
@@ -247,7 +247,7 @@ std::expected<void, std::string> RenderAll(const Scene& scene, const Camera& cam
   };
   // Every pixel is computed alone, by the same code whichever thread draws it: the frame is
   // the same bits for any number of threads. Rows interleave so the threads share the work
-  // whatever part of the image the scene fills.
+  // whatever part of the image the drawing fills.
   const int bands = std::clamp(threads, 1, std::max(1, k.height));
   std::vector<std::jthread> helpers;
   helpers.reserve(static_cast<std::size_t>(bands - 1));
@@ -258,23 +258,23 @@ std::expected<void, std::string> RenderAll(const Scene& scene, const Camera& cam
 
 }  // namespace
 
-std::expected<void, std::string> RenderInto(const Scene& scene, const Camera& camera, Rendering& out) {
-  return RenderAll(scene, camera, true, 1, out);
+std::expected<void, std::string> RenderInto(const Drawing& drawing, const Camera& camera, Rendering& out) {
+  return RenderAll(drawing, camera, true, 1, out);
 }
 
-std::expected<void, std::string> RenderImageInto(const Scene& scene, const Camera& camera, Rendering& out,
+std::expected<void, std::string> RenderImageInto(const Drawing& drawing, const Camera& camera, Rendering& out,
                                                  int threads) {
-  return RenderAll(scene, camera, false, threads, out);
+  return RenderAll(drawing, camera, false, threads, out);
 }
 
-std::expected<Rendering, std::string> RenderWithIds(const Scene& scene, const Camera& camera) {
+std::expected<Rendering, std::string> RenderWithIds(const Drawing& drawing, const Camera& camera) {
   Rendering out;
-  if (auto ok = RenderInto(scene, camera, out); !ok) return std::unexpected(std::move(ok.error()));
+  if (auto ok = RenderInto(drawing, camera, out); !ok) return std::unexpected(std::move(ok.error()));
   return out;
 }
 
-std::expected<cv::Mat, std::string> Render(const Scene& scene, const Camera& camera) {
-  auto rendering = RenderWithIds(scene, camera);
+std::expected<cv::Mat, std::string> Render(const Drawing& drawing, const Camera& camera) {
+  auto rendering = RenderWithIds(drawing, camera);
   if (!rendering) return std::unexpected(std::move(rendering.error()));
   return std::move(rendering->image);
 }

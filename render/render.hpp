@@ -1,4 +1,4 @@
-// SimRip — the software renderer: a scene seen through a pinhole camera, with exact per-pixel
+// SimRip — the software renderer: a drawing seen through a pinhole camera, with exact per-pixel
 // occlusion, Lambert shading plus ambient, and which primitive every pixel shows.
 #pragma once
 
@@ -9,7 +9,7 @@
 #include <opencv2/core/mat.hpp>
 
 #include "render/camera.hpp"
-#include "render/scene.hpp"
+#include "render/drawing.hpp"
 
 namespace simrip::render {
 
@@ -19,31 +19,31 @@ inline constexpr std::int32_t kFloorId = -2;      //!< id of a pixel showing the
 //! One frame, each image the intrinsics' size with row 0 at the top.
 struct Rendering {
   cv::Mat image;  //!< CV_8UC3 in OpenCV's BGR order
-  cv::Mat ids;    //!< CV_32SC1: index into Scene::primitives, or kFloorId, or kNoPrimitive
+  cv::Mat ids;    //!< CV_32SC1: index into Drawing::primitives, or kFloorId, or kNoPrimitive
   cv::Mat depth;  //!< CV_64FC1: z_C in metres of what each pixel shows, +infinity where nothing
 };
 
 //! Each pixel shows the nearest surface its centre's ray enters beyond kNearDepth. Inputs
-//! CheckCamera or CheckScene refuse (0x0 or oversized images, NaNs, negative sizes, ...) give
+//! CheckCamera or CheckDrawing refuse (0x0 or oversized images, NaNs, negative sizes, ...) give
 //! their error message, and `out` is left as it was.
 //!
 //! Reuses out's buffers when they already have this size, as cv::VideoCapture::read does: a
 //! camera rendering every frame allocates nothing after the first (fresh buffers cost page
 //! faults comparable to the drawing itself), but shallow copies of an earlier frame's images
 //! see them overwritten; clone() what must outlive the next frame.
-std::expected<void, std::string> RenderInto(const Scene& scene, const Camera& camera, Rendering& out);
+std::expected<void, std::string> RenderInto(const Drawing& drawing, const Camera& camera, Rendering& out);
 
 //! RenderInto without the id image: out.ids is released and never written, the image and
 //! depth are RenderInto's to the bit. For cameras, which deliver only the colours. With
 //! `threads` > 1 that many threads (this one and threads - 1 started for the frame) draw
 //! interleaved rows; the result is the same bits for any number.
-std::expected<void, std::string> RenderImageInto(const Scene& scene, const Camera& camera, Rendering& out,
+std::expected<void, std::string> RenderImageInto(const Drawing& drawing, const Camera& camera, Rendering& out,
                                                  int threads = 1);
 
 //! RenderInto fresh buffers.
-std::expected<Rendering, std::string> RenderWithIds(const Scene& scene, const Camera& camera);
+std::expected<Rendering, std::string> RenderWithIds(const Drawing& drawing, const Camera& camera);
 
 //! RenderWithIds' image alone.
-std::expected<cv::Mat, std::string> Render(const Scene& scene, const Camera& camera);
+std::expected<cv::Mat, std::string> Render(const Drawing& drawing, const Camera& camera);
 
 }  // namespace simrip::render

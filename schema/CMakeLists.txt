@@ -29,8 +29,6 @@ endforeach()
 configure_file(migrations_sql.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/migrations_sql.cpp" @ONLY)
 
 add_library(simrip_schema
-  database.cpp
-  statement.cpp
   store_errors.cpp
   file_probe.cpp
   migrations.cpp
@@ -39,4 +37,4 @@ add_library(simrip_schema
   episode_writer.cpp
   episode_reader.cpp
 )
-target_link_libraries(simrip_schema PUBLIC simrip_world PRIVATE SQLite::SQLite3)
+target_link_libraries(simrip_schema PUBLIC simrip_world simrip_database)

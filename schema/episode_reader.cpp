@@ -1,12 +1,12 @@
 // SimRip — EpisodeReader: answers from one episode file, read-only, while it may still grow.
 #include <string>
 
-#include "schema/database.hpp"
+#include "database/database.hpp"
 #include "schema/episode_store.hpp"
 #include "schema/file_probe.hpp"
 #include "schema/input_chunk.hpp"
 #include "schema/migrations.hpp"
-#include "schema/statement.hpp"
+#include "database/statement.hpp"
 #include "schema/store_errors.hpp"
 
 namespace simrip {

@@ -8,11 +8,11 @@
 #include <stdexcept>
 #include <string>
 
-#include "schema/database.hpp"
+#include "database/database.hpp"
 #include "schema/episode_store.hpp"
 #include "schema/input_chunk.hpp"
 #include "schema/migrations.hpp"
-#include "schema/statement.hpp"
+#include "database/statement.hpp"
 #include "schema/store_errors.hpp"
 
 namespace simrip {

@@ -8,7 +8,7 @@
 #include <span>
 #include <string_view>
 
-#include "schema/database.hpp"
+#include "database/database.hpp"
 #include "schema/episode_store.hpp"
 
 namespace simrip {

@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-#include "schema/database.hpp"
+#include "database/database.hpp"
 #include "schema/episode_store.hpp"
 
 namespace simrip {

@@ -51,6 +51,62 @@ bool Moments(const std::vector<cv::Vec3d>& x, const std::vector<std::uint8_t>& k
   return true;
 }
 
+//! The histogram bin of a block mean.
+int BinOf(const cv::Vec3d& x) {
+  const auto q = [](double v) { return std::clamp(static_cast<int>(v) >> kBinShift, 0, kBins - 1); };
+  return (q(x[0]) * kBins + q(x[1])) * kBins + q(x[2]);
+}
+
+//! Mean shift from the centre of bin `peak` over the samples not yet taken, within radius² `r2`.
+cv::Vec3d ShiftToMode(const std::vector<cv::Vec3d>& mean, const std::vector<std::uint8_t>& taken, int peak, double r2) {
+  const double w = 1 << kBinShift;
+  cv::Vec3d centre((peak / kBins / kBins + 0.5) * w, (peak / kBins % kBins + 0.5) * w, (peak % kBins + 0.5) * w);
+  for (int step = 0; step < kMaxShiftSteps; ++step) {
+    cv::Vec3d sum(0, 0, 0);
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < mean.size(); ++i) {
+      if (taken[i] != 0) continue;
+      const cv::Vec3d d = mean[i] - centre;
+      if (d.dot(d) <= r2) {
+        sum += mean[i];
+        ++count;
+      }
+    }
+    if (count == 0) break;
+    const cv::Vec3d next = sum / static_cast<double>(count);
+    const cv::Vec3d shift = next - centre;
+    centre = next;
+    if (shift.dot(shift) < 0.01) break;
+  }
+  return centre;
+}
+
+//! Trimmed fit to the raw pixels of a mode's `members`: object and edge pixels whose block mean
+//! fell near the mode sit far out in the raw spread and are cut (beyond Mahalanobis² `trim`),
+//! then the cut is corrected for by `consistency`. False when too few pixels are left to fit.
+bool TrimmedFit(const std::vector<cv::Vec3d>& raw, const std::vector<std::uint8_t>& member, std::size_t members,
+                double trim, double consistency, BackgroundGaussian& g) {
+  if (!Moments(raw, member, g.mean, g.covariance)) return false;
+  std::vector<std::uint8_t> kept(raw.size(), 0);
+  std::size_t last = members;
+  for (int pass = 0; pass < 10; ++pass) {
+    const cv::Matx33d inverse = (g.covariance + cv::Matx33d::eye() * kRoundingVariance).inv(cv::DECOMP_CHOLESKY);
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < raw.size(); ++i) {
+      kept[i] = member[i] != 0 && Mahalanobis2(raw[i] - g.mean, inverse) <= trim;
+      count += kept[i];
+    }
+    cv::Vec3d m;
+    cv::Matx33d c;
+    if (!Moments(raw, kept, m, c)) break;
+    g.mean = m;
+    g.covariance = c * consistency;
+    if (count == last) break;
+    last = count;
+  }
+  return true;
+}
+
 }  // namespace
 
 BackgroundColours::BackgroundColours(const BackgroundColoursConfig& config) : config_(config) {
@@ -117,12 +173,8 @@ void BackgroundColours::Fit() {
   const double consistency = ChiSquare3(config_.trim_squared) / ChiSquare5(config_.trim_squared);
   const cv::Matx33d floor = cv::Matx33d::eye() * config_.min_variance;
 
-  std::vector<std::uint8_t> taken(n, 0), member(n, 0), kept(n, 0);
+  std::vector<std::uint8_t> taken(n, 0), member(n, 0);
   std::vector<int> histogram(static_cast<std::size_t>(kBins) * kBins * kBins);
-  const auto bin = [](const cv::Vec3d& x) {
-    const auto q = [](double v) { return std::clamp(static_cast<int>(v) >> kBinShift, 0, kBins - 1); };
-    return (q(x[0]) * kBins + q(x[1])) * kBins + q(x[2]);
-  };
   std::size_t left = n;
   gaussians_.clear();
   // Modes in order of their histogram peak; small ones (objects, skin, edges) are taken out and
@@ -132,58 +184,22 @@ void BackgroundColours::Fit() {
        ++search) {
     std::ranges::fill(histogram, 0);
     for (std::size_t i = 0; i < n; ++i) {
-      if (taken[i] == 0) ++histogram[bin(mean[i])];
+      if (taken[i] == 0) ++histogram[BinOf(mean[i])];
     }
     const auto peak = static_cast<int>(std::ranges::max_element(histogram) - histogram.begin());
-    const double w = 1 << kBinShift;
-    cv::Vec3d centre((peak / kBins / kBins + 0.5) * w, (peak / kBins % kBins + 0.5) * w, (peak % kBins + 0.5) * w);
-    for (int step = 0; step < kMaxShiftSteps; ++step) {
-      cv::Vec3d sum(0, 0, 0);
-      std::size_t count = 0;
-      for (std::size_t i = 0; i < n; ++i) {
-        if (taken[i] != 0) continue;
-        const cv::Vec3d d = mean[i] - centre;
-        if (d.dot(d) <= r2) {
-          sum += mean[i];
-          ++count;
-        }
-      }
-      if (count == 0) break;
-      const cv::Vec3d next = sum / static_cast<double>(count);
-      const cv::Vec3d shift = next - centre;
-      centre = next;
-      if (shift.dot(shift) < 0.01) break;
-    }
+    const cv::Vec3d centre = ShiftToMode(mean, taken, peak, r2);
     std::size_t members = 0;
     for (std::size_t i = 0; i < n; ++i) {
       const cv::Vec3d d = mean[i] - centre;
-      member[i] = taken[i] == 0 && (d.dot(d) <= r2 || bin(mean[i]) == peak);
+      member[i] = taken[i] == 0 && (d.dot(d) <= r2 || BinOf(mean[i]) == peak);
       members += member[i];
       taken[i] |= member[i];
     }
     left -= members;
     if (members < need || LargestPiece(member) < config_.min_fraction) continue;
 
-    // Trimmed fit to the raw pixels of the mode: object and edge pixels whose block mean fell
-    // near the mode sit far out in the raw spread and are cut, then the cut is corrected for.
     BackgroundGaussian g;
-    if (!Moments(raw, member, g.mean, g.covariance)) continue;
-    std::size_t last = members;
-    for (int pass = 0; pass < 10; ++pass) {
-      const cv::Matx33d inverse = (g.covariance + cv::Matx33d::eye() * kRoundingVariance).inv(cv::DECOMP_CHOLESKY);
-      std::size_t count = 0;
-      for (std::size_t i = 0; i < n; ++i) {
-        kept[i] = member[i] != 0 && Mahalanobis2(raw[i] - g.mean, inverse) <= config_.trim_squared;
-        count += kept[i];
-      }
-      cv::Vec3d m;
-      cv::Matx33d c;
-      if (!Moments(raw, kept, m, c)) break;
-      g.mean = m;
-      g.covariance = c * consistency;
-      if (count == last) break;
-      last = count;
-    }
+    if (!TrimmedFit(raw, member, members, config_.trim_squared, consistency, g)) continue;
     g.covariance += floor;
     g.inverse = g.covariance.inv(cv::DECOMP_CHOLESKY);
     g.fraction = static_cast<double>(members) / static_cast<double>(n);

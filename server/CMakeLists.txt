@@ -7,7 +7,12 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS openapi.json)
 configure_file(openapi.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/openapi.cpp @ONLY)
 
 add_library(simrip_server
+  endpoint_table.cpp
+  api_endpoints.cpp
   endpoint_support.cpp
+  endpoint_world.cpp
+  endpoint_frames.cpp
+  endpoint_server.cpp
   endpoint_events.cpp
   endpoint_relations.cpp
   endpoint_render.cpp
@@ -25,25 +30,9 @@ add_library(simrip_server
   live_session.cpp
   listener.cpp
   query_string.cpp
-  router.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/openapi.cpp
 )
 target_include_directories(simrip_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(simrip_server
-  PUBLIC simrip_query nlohmann_json::nlohmann_json Boost::headers spdlog::spdlog Threads::Threads
+  PUBLIC simrip_query simrip_ports nlohmann_json::nlohmann_json Boost::headers spdlog::spdlog Threads::Threads
   PRIVATE simrip_web)
-
-# The `simrip` executable: the command line of API.md over the libraries above.
-add_executable(simrip
-  main.cpp
-  cli_options.cpp
-  cli_scenarios.cpp
-  cli_record.cpp
-  cli_serve.cpp
-  cli_demo.cpp
-  cli_ingest.cpp
-  cli_analyze.cpp
-  cli_language.cpp
-  stop_signal.cpp
-)
-target_link_libraries(simrip PRIVATE simrip_server simrip_recorder simrip_analysis simrip_language CLI11::CLI11)

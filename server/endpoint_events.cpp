@@ -8,8 +8,6 @@
 
 namespace simrip {
 Response EventsEndpoint(const QueryService& service, const QueryParams& params) {
-  static constexpr std::array<std::string_view, 4> kAllowed = {"from", "to", "type", "object"};
-  if (auto refused = CheckParams(params, "GET /v1/events", kAllowed)) return *refused;
   const QueryResult<TimeRange> range = ParseTimeRange(params);
   if (!range) return ErrorResponse(range.error());
   const TimeSpec from = range->from, to = range->to;

@@ -16,8 +16,6 @@
 namespace simrip {
 namespace {
 
-constexpr std::array<std::string_view, 7> kParams{"t", "viewer", "relation", "ref", "ref2", "eye", "look"};
-
 
 QueryResult<RelationRef> ParseRef(const std::string& text) {
   if (text == "viewer") return RelationRef{};
@@ -93,7 +91,6 @@ nlohmann::json AnswerJson(const WorldView& world, const ViewerSpec& viewer, cons
 }  // namespace
 
 Response RelationsEndpoint(const QueryService& service, const QueryParams& params) {
-  if (auto refused = CheckParams(params, "GET /v1/relations", kParams)) return *refused;
   const QueryResult<TimeSpec> t = ParseTime(params, "t");
   if (!t) return ErrorResponse(t.error());
   const QueryResult<ViewerSpec> viewer = ParseViewerParams(params, true);

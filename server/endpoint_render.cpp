@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "query/mental_scene.hpp"
+#include "query/mental_drawing.hpp"
 #include "server/endpoint_support.hpp"
 #include "server/viewer_params.hpp"
 
@@ -45,8 +45,6 @@ QueryResult<ViewSpec> ParseView(const QueryParams& params) {
 }  // namespace
 
 Response RenderEndpoint(const QueryService& service, const QueryParams& params) {
-  static constexpr std::array<std::string_view, 6> kAllowed = {"t", "viewer", "width", "height", "eye", "look"};
-  if (auto refused = CheckParams(params, "GET /v1/render", kAllowed)) return *refused;
   const QueryResult<TimeSpec> t = ParseTime(params, "t");
   if (!t) return ErrorResponse(t.error());
   const QueryResult<ViewSpec> view = ParseView(params);

@@ -160,9 +160,7 @@ json PredictionJson(const Prediction& prediction) {
 
 }  // namespace
 
-Response SimulateEndpoint(const Request& request, const QueryParams& params, const QueryService& service) {
-  static constexpr std::array<std::string_view, 0> kNoParams = {};
-  if (auto refused = CheckParams(params, "POST /v1/simulate", kNoParams)) return *refused;
+Response SimulateEndpoint(const Request& request, const QueryService& service) {
   const QueryResult<SimulateBody> body = ParseBody(request.body);
   if (!body) return ErrorResponse(body.error());
   const QueryResult<StateAtTime> start = service.StateAt(body->t);

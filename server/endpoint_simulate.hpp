@@ -5,7 +5,6 @@
 
 #include "query/query_service.hpp"
 #include "server/http_message.hpp"
-#include "server/query_string.hpp"
 
 namespace simrip {
 
@@ -13,6 +12,6 @@ namespace simrip {
 //! "changes":[{"action":"remove"|"move"|"push","object":ID,"position"|"velocity":[x,y,z]}]}
 //! (t default latest, step default 0.1 s, changes default none). Answers {"t","tick","horizon",
 //! "step","tracks":[{"id","samples":[{"t","tick","position","velocity","status"}]}],"events"}.
-Response SimulateEndpoint(const Request& request, const QueryParams& params, const QueryService& service);
+Response SimulateEndpoint(const Request& request, const QueryService& service);
 
 }  // namespace simrip

@@ -18,8 +18,6 @@ double SecondsOf(TimeSpec t, const EpisodeStatus& episode) { return t.latest ? e
 }  // namespace
 
 Response WorldTrackEndpoint(const QueryService& service, const QueryParams& params) {
-  static constexpr std::array<std::string_view, 3> kAllowed = {"from", "to", "step"};
-  if (auto refused = CheckParams(params, "GET /v1/world/track", kAllowed)) return *refused;
   const QueryResult<TimeRange> range = ParseTimeRange(params);
   if (!range) return ErrorResponse(range.error());
   const TimeSpec from = range->from, to = range->to;

@@ -8,7 +8,7 @@
 
 namespace simrip {
 
-//! The HTTP status a query error becomes (DESIGN 6.4: errors are converted once, here).
+//! The HTTP status a query error becomes (errors are converted once, here: docs/ARCHITECTURE.md, section 5).
 int HttpStatus(QueryError::Code code);
 
 //! The API's name for a query error: "bad_request", "unknown_object", ...

@@ -99,10 +99,11 @@ class Session : public Connection, public std::enable_shared_from_this<Session> 
     const unsigned version = message.version();
     const bool keep_alive = message.keep_alive();
     const std::string_view target(message.target().data(), message.target().size());
-    // A WebSocket handshake for the live stream; anything else at /v1/live is the handler's (426).
-    if (message.method() == http::verb::get && target.substr(0, target.find('?')) == "/v1/live" &&
+    // A WebSocket handshake for the live stream; anything else there is the handler's (426).
+    const std::optional<EndpointMatch> match = EndpointsOf(context_->handler).Match(target.substr(0, target.find('?')));
+    if (match && match->endpoint->websocket && message.method() == http::verb::get &&
         beast::websocket::is_upgrade(message)) {
-      return OnLive();
+      return OnLive(*match->endpoint);
     }
     if (context_->jobs.fetch_add(1) >= context_->workers.max_queued) {
       --context_->jobs;
@@ -139,12 +140,12 @@ class Session : public Connection, public std::enable_shared_from_this<Session> 
 
   //! A WebSocket handshake to GET /v1/live hands the socket to a live session once its
   //! parameters pass.
-  void OnLive() {
+  void OnLive(const Endpoint& live) {
     const http::request<http::string_body>& message = parser_->get();
     const std::string_view target(message.target().data(), message.target().size());
     const std::size_t mark = target.find('?');
     const QueryResult<LiveOptions> options =
-        ParseLiveOptions(mark == std::string_view::npos ? "" : target.substr(mark + 1));
+        ParseLiveOptions(mark == std::string_view::npos ? "" : target.substr(mark + 1), ParamsOf(live));
     if (!options) {
       return Write(ErrorResponse(options.error()), message.version(), message.keep_alive());
     }
@@ -171,9 +172,8 @@ class Session : public Connection, public std::enable_shared_from_this<Session> 
     if (error == http::error::body_limit) {
       // A frame too big to read is still a frame refused: /v1/health counts it.
       const std::string target(parser_->get().target());
-      if (context_->handler.frames != nullptr && target.substr(0, target.find('?')) == "/v1/frames") {
-        context_->handler.frames->CountRejected("payload_too_large");
-      }
+      const std::optional<EndpointMatch> match = EndpointsOf(context_->handler).Match(target.substr(0, target.find('?')));
+      if (match && match->endpoint->refused) match->endpoint->refused(context_->handler, "payload_too_large");
       return Write(ErrorResponse(413, "payload_too_large",
                                  "the request body exceeds " +
                                      std::to_string(context_->limits.body_limit) +

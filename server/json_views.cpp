@@ -1,4 +1,4 @@
-// SimRip — the JSON shapes of API.md, built from the query service's views.
+// SimRip — the JSON shapes of the API (server/openapi.json), built from the query service's views.
 #include "server/json_views.hpp"
 
 #include <charconv>
@@ -113,7 +113,7 @@ nlohmann::json EpisodeJson(const EpisodeInfo& episode) {
           {"seed", episode.seed},
           {"started_at", episode.started_at},
           {"dt", episode.dt},
-          {"t_first", 0.0},  // an episode's time starts at its first tick (API.md)
+          {"t_first", 0.0},  // an episode's time starts at its first tick
           {"t_latest", LatestTime(episode.latest_tick, episode.t_latest)},
           {"tick_latest", episode.latest_tick},
           {"recording", episode.recording},

@@ -1,4 +1,4 @@
-// SimRip — the JSON shapes of API.md, built from the query service's views.
+// SimRip — the JSON shapes of the API (server/openapi.json), built from the query service's views.
 #pragma once
 
 #include <vector>
@@ -6,7 +6,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "query/query_service.hpp"
-#include "server/frame_sink.hpp"
+#include "ports/frame_sink.hpp"
 
 namespace simrip {
 

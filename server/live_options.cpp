@@ -1,22 +1,34 @@
 // SimRip — the parameters of GET /v1/live.
 #include "server/live_options.hpp"
 
-#include <array>
 #include <string>
 
 #include "server/query_string.hpp"
 
 namespace simrip {
+namespace {
 
-QueryResult<LiveOptions> ParseLiveOptions(std::string_view query) {
+
+//! "a, b and c".
+std::string Listed(std::span<const std::string_view> names) {
+  std::string listed;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) listed += i + 1 == names.size() ? " and " : ", ";
+    listed += names[i];
+  }
+  return listed;
+}
+
+}  // namespace
+
+QueryResult<LiveOptions> ParseLiveOptions(std::string_view query, std::span<const std::string_view> allowed) {
   const auto bad = [](std::string message) {
     return std::unexpected(QueryError{QueryError::Code::kBadRequest, std::move(message)});
   };
   const QueryResult<QueryParams> params = QueryParams::Parse(query);
   if (!params) return std::unexpected(params.error());
-  static constexpr std::array<std::string_view, 3> kAllowed{"rate", "objects_only", "episode"};
-  if (const auto unknown = params->FirstUnknown(kAllowed)) {
-    return bad("GET /v1/live takes rate, objects_only and episode, not '" + *unknown + "'");
+  if (const auto unknown = params->FirstUnknown(allowed)) {
+    return bad("GET /v1/live takes " + Listed(allowed) + ", not '" + *unknown + "'");
   }
   static_assert(kLiveMinRate == 0.1 && kLiveMaxRate == 50.0, "the message below spells them");
   LiveOptions options;

@@ -2,6 +2,7 @@
 // plain GET and by the session before a WebSocket handshake.
 #pragma once
 
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -22,8 +23,8 @@ struct LiveOptions {
 
 //! Parses the query string of /v1/live (without '?'): `rate` (decimal in
 //! [kLiveMinRate, kLiveMaxRate]), `objects_only` (absent, empty, "true" or "false") and
-//! `episode`.
-//! Anything else is a kBadRequest whose message says what to send.
-QueryResult<LiveOptions> ParseLiveOptions(std::string_view query);
+//! `episode`. A name not in `allowed` (the endpoint table's: those three) is a kBadRequest
+//! whose message says what to send.
+QueryResult<LiveOptions> ParseLiveOptions(std::string_view query, std::span<const std::string_view> allowed);
 
 }  // namespace simrip

@@ -1,4 +1,5 @@
-// SimRip — "heavy" grounded as a range of the weighing procedure's reading (DESIGN.md 1).
+// SimRip — "heavy" grounded as a range of the weighing procedure's reading, as the paper grounds
+// it (docs/ARCHITECTURE.md, section 1).
 #pragma once
 
 #include <string_view>

@@ -11,34 +11,12 @@
 #include <unistd.h>
 
 #include "recorder/recorder.hpp"
-#include "recorder/scenario_catalog.hpp"
-#include "recorder/scenario_recording.hpp"
+#include "tabletop/scenario_registry.hpp"
+#include "tabletop/scenario_recording.hpp"
 #include "tests/temp_folder.hpp"
 #include "world/codec.hpp"
 
 namespace simrip::testing {
-
-//! A fresh path in the temporary directory, removed (with WAL files) when it goes.
-class TempEpisodePath {
- public:
-  explicit TempEpisodePath(const std::string& stem) {
-    static std::atomic<int> counter{0};
-    path_ = std::filesystem::temp_directory_path() /
-            (stem + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ".db");
-    Remove();
-  }
-  ~TempEpisodePath() { Remove(); }
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  void Remove() {
-    for (const char* suffix : {"", "-wal", "-shm", "-journal"}) {
-      std::filesystem::remove(path_.string() + suffix);
-    }
-  }
-  std::filesystem::path path_;
-};
-
 
 struct LiveEpisode {
   std::vector<Bytes> states;  //!< states[t]: the live world's encoded state at tick t

@@ -1,4 +1,4 @@
-// SimRip tests — a fresh folder in the temporary directory for one test's files.
+// SimRip tests — fresh folders and episode paths in the temporary directory for one test's files.
 #pragma once
 
 #include <atomic>
@@ -31,6 +31,27 @@ class TempFolder {
   std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
 
  private:
+  std::filesystem::path path_;
+};
+
+//! A fresh path in the temporary directory, removed (with WAL files) when it goes.
+class TempEpisodePath {
+ public:
+  explicit TempEpisodePath(const std::string& stem) {
+    static std::atomic<int> counter{0};
+    path_ = std::filesystem::temp_directory_path() /
+            (stem + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ".db");
+    Remove();
+  }
+  ~TempEpisodePath() { Remove(); }
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  void Remove() {
+    for (const char* suffix : {"", "-wal", "-shm", "-journal"}) {
+      std::filesystem::remove(path_.string() + suffix);
+    }
+  }
   std::filesystem::path path_;
 };
 

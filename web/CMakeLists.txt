@@ -1,4 +1,4 @@
-# SimRip — simrip_web: the viewer page's static files (web/*.html, *.js, *.css), compiled into
+# SimRip — simrip_web: the inspector page's static files (web/*.html, *.js, *.css), compiled into
 # the server so the page works from the binary alone, with no network and no install step.
 file(GLOB SIMRIP_WEB_FILES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*.html ${CMAKE_CURRENT_SOURCE_DIR}/*.js ${CMAKE_CURRENT_SOURCE_DIR}/*.css)

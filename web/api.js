@@ -1,4 +1,4 @@
-// SimRip — the viewer's client of the server's API: JSON and PNG requests that turn an error
+// SimRip — the inspector's client of the server's API: JSON and PNG requests that turn an error
 // answer ({"error":{"code","message"}}) into an ApiError, and a "latest wins" request slot.
 
 //! An answer the server refused, with its error code ("not_yet_seen") and message.

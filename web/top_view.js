@@ -1,6 +1,6 @@
 // SimRip — the tracks canvas: a straight-down render of the table as background and each
 // object's track drawn over it, mapped from table coordinates W to pixels exactly as the
-// server's renderer projects them (render/camera.cpp, query/mental_scene.cpp).
+// server's renderer projects them (render/camera.cpp, query/mental_drawing.cpp).
 
 //! The free camera the background is rendered with: straight down onto the table centre from
 //! this height (metres), which frames the 0.9 × 1.2 m table with room around it.

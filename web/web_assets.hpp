@@ -1,4 +1,4 @@
-// SimRip — the viewer page's files, as compiled into the server from web/.
+// SimRip — the inspector page's files, as compiled into the server from web/.
 #pragma once
 
 #include <optional>

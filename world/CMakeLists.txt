@@ -9,8 +9,6 @@ add_library(simrip_world
   ordered_pairs.cpp
   contact_pass.cpp
   world.cpp
-  scenario_parts.cpp
-  scripted_scenario.cpp
 )
 target_include_directories(simrip_world PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(simrip_world PUBLIC simrip_robot PkgConfig::ODE Eigen3::Eigen Threads::Threads)

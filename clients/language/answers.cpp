@@ -2,11 +2,12 @@
 #include "clients/language/answers.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
+#include <iterator>
 #include <set>
 
 #include "clients/language/phrases.hpp"
+#include "clients/language/step_words.hpp"
 
 namespace simrip::language {
 namespace {
@@ -40,26 +41,41 @@ QuestionAnswer Failure(std::string why) {
   return answer;
 }
 
+QuestionAnswer NeedsWeights(std::vector<std::string> to_weigh) {
+  QuestionAnswer answer;
+  answer.status = QuestionAnswer::Status::kNeedsWeights;
+  answer.to_weigh = std::move(to_weigh);
+  return answer;
+}
+
+QuestionAnswer Ambiguous(std::vector<Candidate> candidates) {
+  QuestionAnswer answer;
+  answer.status = QuestionAnswer::Status::kAmbiguous;
+  answer.candidates = std::move(candidates);
+  return answer;
+}
+
 //! A grounding that is not a plain answer, as the question's answer; nullopt when resolved.
 std::optional<QuestionAnswer> Unresolved(const Grounding& g) {
   switch (g.status) {
     case Grounding::Status::kResolved: return std::nullopt;
     case Grounding::Status::kNone: return Say(g.explanation);
     case Grounding::Status::kFailed: return Failure(g.explanation);
-    case Grounding::Status::kNeedsWeights: {
-      QuestionAnswer answer;
-      answer.status = QuestionAnswer::Status::kNeedsWeights;
-      answer.to_weigh = g.to_weigh;
-      return answer;
-    }
-    case Grounding::Status::kAmbiguous: {
-      QuestionAnswer answer;
-      answer.status = QuestionAnswer::Status::kAmbiguous;
-      answer.candidates = g.candidates;
-      return answer;
-    }
+    case Grounding::Status::kNeedsWeights: return NeedsWeights(g.to_weigh);
+    case Grounding::Status::kAmbiguous: return Ambiguous(g.candidates);
   }
   return std::nullopt;
+}
+
+std::vector<std::string> Ids(const std::vector<Candidate>& candidates) {
+  std::vector<std::string> ids;
+  for (const Candidate& c : candidates) ids.push_back(c.id);
+  return ids;
+}
+
+//! What a grounding found: its referents when resolved, else its candidates.
+const std::vector<Candidate>& Found(const Grounding& g) {
+  return g.status == Grounding::Status::kResolved ? g.referents : g.candidates;
 }
 
 //! "I" or "you" past tense words for the time asked about.
@@ -125,37 +141,110 @@ std::string WeighedList(const std::vector<ObjectRecord>& objects, const std::vec
   return ListOf(names);
 }
 
+//! A question with what answering it may need: where to look, the time it asks about (`at`, said as
+//! `when`) and the objects remembered then.
+struct Asked {
+  const Utterance& utterance;
+  const Question& question;
+  Grounder& grounder;
+  Memory& memory;
+  const ColourRegions& colours;
+  const GroundingContext& context;
+  double now;
+  double at;
+  std::string when;
+  const std::vector<ObjectRecord>& objects;
+
+  //! The question's subject, grounded at the time asked about.
+  Grounding Subject() const { return grounder.Ground(utterance, question.subject, at, context); }
+};
+
+//! "what are you holding", "what have you held": the grasp at the time, or every one so far.
+QuestionAnswer AnswerHolding(const Asked& a) {
+  const TimeRef& time = a.question.time;
+  if (time.kind == TimeRef::Kind::kPast) {
+    std::string error;
+    const auto held = EventObjects(a.memory, "grasped", 0.0, a.now, error);
+    if (!error.empty()) return Failure(error);
+    return Say(held.empty() ? "I have not held anything." : "I have held " + ListOf(Names(a.objects, held)) + ".", held);
+  }
+  auto held = a.memory.HeldAt(a.at);
+  if (!held) return Failure(held.error().message);
+  const std::string verb = IsPast(time) ? "was" : "am";
+  if (!*held) return Say("I " + verb + " holding nothing" + a.when + ".", {}, {{"t", a.at}, {"holding", nullptr}});
+  return Say("I " + verb + " holding " + ListOf(Names(a.objects, {**held})) + a.when + ".", {**held},
+             {{"t", a.at}, {"holding", **held}});
+}
+
+//! "what did you touch" and its kin: the objects of the acts since the time asked about.
+QuestionAnswer AnswerActs(const Asked& a) {
+  const Question& q = a.question;
+  const ActWords words = ActWordsFor(q.kind);
+  const double from = q.time.kind == TimeRef::Kind::kPast ? 0.0 : a.at;
+  std::string error;
+  const auto ids = EventObjects(a.memory, words.event, from, a.now, error);
+  if (!error.empty()) return Failure(error);
+  auto latest = a.memory.ObjectsAt(a.now);
+  if (!latest) return Failure(latest.error().message);
+  if (ids.empty()) return Say(words.none);
+  const std::string list = q.kind == Question::Kind::kWhatWeighed ? WeighedList(*latest, ids) : ListOf(Names(*latest, ids));
+  return Say(words.did + list + ".", ids);
+}
+
+//! "how many balls are there": every object the subject fits, ambiguous or not.
+QuestionAnswer AnswerHowMany(const Asked& a) {
+  const Question& q = a.question;
+  const Grounding g = a.Subject();
+  if (g.status == Grounding::Status::kNone) {
+    return Say("There " + Be(q.time, 0) + " none" + a.when + ": " + g.explanation, {}, {{"count", 0}});
+  }
+  if (auto other = Unresolved(g); other && g.status != Grounding::Status::kAmbiguous) return *other;
+  const std::vector<std::string> ids = Ids(Found(g));
+  const std::string noun = KindPhrase(a.utterance.descriptions[q.subject]);
+  const std::string counted = std::to_string(ids.size()) + " " + noun + (ids.size() == 1 ? "" : "s");
+  return Say("There " + Be(q.time, ids.size()) + " " + counted + a.when + ": " + ListOf(Names(a.objects, ids)) + ".", ids,
+             {{"count", ids.size()}});
+}
+
+//! "is there a green ball": yes with every candidate, when any fits.
+QuestionAnswer AnswerIsThere(const Asked& a) {
+  const Grounding g = a.Subject();
+  if (g.status == Grounding::Status::kNone) return Say("No. " + g.explanation, {}, {{"exists", false}});
+  if (g.status == Grounding::Status::kResolved || g.status == Grounding::Status::kAmbiguous) {
+    const std::vector<std::string> ids = Ids(g.candidates);
+    return Say("Yes: " + ListOf(Names(a.objects, ids)) + ".", ids, {{"exists", true}});
+  }
+  return *Unresolved(g);
+}
+
 //! "is the blue ball on my left": yes when the test holds every referent of the subject. A
 //! weight word asks of the subject's own readings (weighing it first when it never was):
 //! weighing every object of its kind would be wasted.
-QuestionAnswer AnswerIsIt(const Utterance& utterance, const Grounding& subject, Grounder& grounder, Memory& memory,
-                          const GroundingContext& context, double at, double now) {
-  const Question& q = *utterance.question;
+QuestionAnswer AnswerIsIt(const Asked& a) {
+  const Question& q = a.question;
+  const Grounding subject = a.Subject();
   if (auto other = Unresolved(subject)) return *other;
-  std::vector<std::string> ids;
-  for (const Candidate& c : subject.referents) ids.push_back(c.id);
-  auto latest = memory.ObjectsAt(now);
+  const std::vector<std::string> ids = Ids(subject.referents);
+  auto latest = a.memory.ObjectsAt(a.now);
   if (!latest) return Failure(latest.error().message);
-  Utterance unweighed = utterance;
+  Utterance unweighed = a.utterance;
   Description& test = unweighed.descriptions.at(static_cast<std::size_t>(q.test));
   std::set<std::string> wrong_weight;
   if (test.weight && !test.superlative) {
     const std::string wanted = *test.weight == Description::Weight::kHeavy ? "heavy" : "light";
-    QuestionAnswer weigh;
-    weigh.status = QuestionAnswer::Status::kNeedsWeights;
+    std::vector<std::string> to_weigh;
     for (const std::string& id : ids) {
       const ObjectRecord* o = Find(*latest, id);
-      if (o == nullptr || !o->weight) weigh.to_weigh.push_back(id);
+      if (o == nullptr || !o->weight) to_weigh.push_back(id);
       else if (o->weight_category != wanted) wrong_weight.insert(id);
     }
-    if (!weigh.to_weigh.empty()) return weigh;
+    if (!to_weigh.empty()) return NeedsWeights(to_weigh);
     test.weight.reset();
   }
-  const Grounding fit = grounder.Ground(unweighed, q.test, at, context);
+  const Grounding fit = a.grounder.Ground(unweighed, q.test, a.at, a.context);
   if (fit.status == Grounding::Status::kFailed || fit.status == Grounding::Status::kNeedsWeights) return *Unresolved(fit);
   if (fit.status == Grounding::Status::kAmbiguous) {
-    std::vector<std::string> tied;
-    for (const Candidate& c : fit.candidates) tied.push_back(c.id);
+    const std::vector<std::string> tied = Ids(fit.candidates);
     return Say("I cannot tell: " + ListOf(Names(*latest, tied)) + " fit about equally.", tied);
   }
   std::vector<std::string> holding;
@@ -166,13 +255,114 @@ QuestionAnswer AnswerIsIt(const Utterance& utterance, const Grounding& subject, 
     if (fits && !wrong_weight.contains(id)) holding.push_back(id);
   }
   const auto be = [&](std::size_t count) { return " " + Be(q.time, count) + " "; };
-  const std::string asked = SwapPerson(Lowercase(q.predicate)) + TimeWords(q.time, at) + ".";
+  const std::string asked = SwapPerson(Lowercase(q.predicate)) + TimeWords(q.time, a.at) + ".";
   const bool holds = holding.size() == ids.size();
   const json facts = {{"holds", holds}, {"holding", holding}};
   if (holds) return Say("Yes: " + ListOf(Names(*latest, ids)) + be(ids.size()) + asked, ids, facts);
   if (holding.empty()) return Say("No: " + ListOf(Names(*latest, ids)) + be(ids.size()) + "not " + asked, ids, facts);
   return Say("No: only " + ListOf(Names(*latest, holding)) + be(holding.size()) + asked, ids, facts);
 }
+
+//! "which ball is on my left": the subject narrowed by the predicate, said in the user's person.
+QuestionAnswer AnswerWhich(const Asked& a) {
+  const Question& q = a.question;
+  const Grounding g = a.Subject();
+  if (g.status == Grounding::Status::kNone) return Say("None. " + g.explanation, {}, {{"objects", json::array()}});
+  const std::vector<std::string> ids = Ids(Found(g));
+  if (g.status == Grounding::Status::kAmbiguous) {
+    return Say("I cannot tell which: " + ListOf(Names(a.objects, ids)) + " fit about equally.", ids, {{"objects", ids}});
+  }
+  if (auto other = Unresolved(g)) return *other;
+  const std::string english =
+      ListOf(Names(a.objects, ids)) + " " + Be(q.time, ids.size()) + " " + SwapPerson(Lowercase(q.predicate)) + a.when + ".";
+  return Say(Sentence(english), ids, {{"objects", ids}});
+}
+
+//! "what is on my left": whatever the subject's clause fits, ambiguous or not.
+QuestionAnswer AnswerWhat(const Asked& a) {
+  const Grounding g = a.Subject();
+  const Description& subject = a.utterance.descriptions[static_cast<std::size_t>(a.question.subject)];
+  const std::string where = Sentence(subject.spatial.empty() ? "I see" : ClausePhrase(a.utterance, subject.spatial.front()));
+  if (g.status == Grounding::Status::kNone) return Say(where + a.when + ": nothing.", {}, {{"objects", json::array()}});
+  if (auto other = Unresolved(g); other && g.status != Grounding::Status::kAmbiguous) return *other;
+  const std::vector<std::string> ids = Ids(Found(g));
+  return Say(where + a.when + ": " + ListOf(Names(a.objects, ids)) + ".", ids, {{"objects", ids}});
+}
+
+QuestionAnswer AnswerWhere(const Asked& a, const ObjectRecord& object) {
+  const std::string was = Be(a.question.time, 1);
+  std::string english = ObjectName(object) + " " + was + " at " + Metres(object.position) + a.when;
+  const std::string place = PlacePhrase(object, a.memory, a.at);
+  if (!place.empty()) english += ", " + place;
+  if (object.status == "out_of_view") english += "; it " + was + " out of my view, so that is where I believe it to be";
+  if (object.status == "occluded") english += "; it " + was + " hidden from my view, so that is where I believe it to be";
+  english[0] = 'T';
+  return Say(english + ".", {object.id}, {{"t", a.at}, {"position", PointJson(object.position)}, {"status", object.status}});
+}
+
+QuestionAnswer AnswerColour(const Asked& a, const ObjectRecord& object) {
+  const std::string word = a.colours.BestWord(object.rgb);
+  return Say("It " + Be(a.question.time, 1) + " " + word + ": " + ObjectName(object) + ".", {object.id},
+             {{"colour", word}, {"rgb", object.rgb}});
+}
+
+QuestionAnswer AnswerShape(const Asked& a, const ObjectRecord& object) {
+  return Say("It " + Be(a.question.time, 1) + " a " + object.shape + ": " + ObjectName(object) + ".", {object.id},
+             {{"shape", object.shape}});
+}
+
+//! "how heavy is it": the latest reading, whatever the time asked about; a weighing when none.
+QuestionAnswer AnswerHowHeavy(const Asked& a, const ObjectRecord& object) {
+  auto latest = a.memory.ObjectsAt(a.now);
+  if (!latest) return Failure(latest.error().message);
+  const ObjectRecord* current = Find(*latest, object.id);
+  if (current == nullptr || !current->weight) return NeedsWeights({object.id});
+  return Say(ObjectName(object) + " weighs " + Kilograms(*current->weight) + ": " + current->weight_category + ".", {object.id},
+             {{"weight", *current->weight}, {"category", current->weight_category}});
+}
+
+QuestionAnswer AnswerWhereWillBe(const Asked& a, const ObjectRecord& object) {
+  const double horizon = a.question.time.seconds;
+  auto predicted = a.memory.PredictedPosition(object.id, horizon);
+  if (!predicted) return Failure(predicted.error().message);
+  return Say("In " + Seconds(horizon) + " " + ObjectName(object) + " will be at " + Metres(*predicted) + " (it is at " +
+                 Metres(object.position) + " now).",
+             {object.id}, {{"position", PointJson(*predicted)}, {"horizon", horizon}});
+}
+
+//! A question about one object: `answer` once the subject is just one, else why it is not.
+template <QuestionAnswer (*answer)(const Asked&, const ObjectRecord&)>
+QuestionAnswer AboutOne(const Asked& a) {
+  const Grounding g = a.Subject();
+  if (auto other = Unresolved(g)) return *other;
+  if (g.referents.size() != 1) return Ambiguous(g.referents);
+  return answer(a, *Find(a.objects, g.referents.front().id));
+}
+
+struct KindAnswer {
+  Question::Kind kind;
+  QuestionAnswer (*answer)(const Asked&);
+};
+
+//! Each kind of question's answer: the robot's own acts need no subject; every other kind
+//! grounds its subject first, and AboutOne's need it to be one object.
+constexpr KindAnswer kAnswers[] = {
+    {Question::Kind::kWhatHolding, AnswerHolding},
+    {Question::Kind::kWhatMoved, AnswerActs},
+    {Question::Kind::kWhatTouched, AnswerActs},
+    {Question::Kind::kWhatWeighed, AnswerActs},
+    {Question::Kind::kWhatReleased, AnswerActs},
+    {Question::Kind::kHowMany, AnswerHowMany},
+    {Question::Kind::kIsThere, AnswerIsThere},
+    {Question::Kind::kIsIt, AnswerIsIt},
+    {Question::Kind::kWhich, AnswerWhich},
+    {Question::Kind::kWhat, AnswerWhat},
+    {Question::Kind::kWhere, AboutOne<AnswerWhere>},
+    {Question::Kind::kWhatColour, AboutOne<AnswerColour>},
+    {Question::Kind::kWhatShape, AboutOne<AnswerShape>},
+    {Question::Kind::kHowHeavy, AboutOne<AnswerHowHeavy>},
+    {Question::Kind::kWhereWillBe, AboutOne<AnswerWhereWillBe>},
+};
 
 }  // namespace
 
@@ -203,138 +393,11 @@ QuestionAnswer AnswerQuestion(const Utterance& utterance, Grounder& grounder, Me
   const std::optional<double> resolved = grounder.Resolve(q.time, utterance, now, context, why);
   if (!resolved) return Say(why);
   const double at = q.kind == Question::Kind::kWhereWillBe ? now : *resolved;
-  const std::string was = IsPast(q.time) ? "was" : "is";
-  const std::string when = TimeWords(q.time, at);
   auto objects = memory.ObjectsAt(at);
   if (!objects) return Failure(objects.error().message);
-
-  switch (q.kind) {
-    case Question::Kind::kWhatHolding: {
-      if (q.time.kind == TimeRef::Kind::kPast) {
-        std::string error;
-        const auto held = EventObjects(memory, "grasped", 0.0, now, error);
-        if (!error.empty()) return Failure(error);
-        return Say(held.empty() ? "I have not held anything." : "I have held " + ListOf(Names(*objects, held)) + ".", held);
-      }
-      auto held = memory.HeldAt(at);
-      if (!held) return Failure(held.error().message);
-      const std::string verb = IsPast(q.time) ? "was" : "am";
-      if (!*held) return Say("I " + verb + " holding nothing" + when + ".", {}, {{"t", at}, {"holding", nullptr}});
-      return Say("I " + verb + " holding " + ListOf(Names(*objects, {**held})) + when + ".", {**held},
-                 {{"t", at}, {"holding", **held}});
-    }
-    case Question::Kind::kWhatMoved:
-    case Question::Kind::kWhatTouched:
-    case Question::Kind::kWhatWeighed:
-    case Question::Kind::kWhatReleased: {
-      const ActWords words = ActWordsFor(q.kind);
-      const double from = q.time.kind == TimeRef::Kind::kPast ? 0.0 : at;
-      std::string error;
-      const auto ids = EventObjects(memory, words.event, from, now, error);
-      if (!error.empty()) return Failure(error);
-      auto latest = memory.ObjectsAt(now);
-      if (!latest) return Failure(latest.error().message);
-      if (ids.empty()) return Say(words.none);
-      const std::string list = q.kind == Question::Kind::kWhatWeighed ? WeighedList(*latest, ids) : ListOf(Names(*latest, ids));
-      return Say(words.did + list + ".", ids);
-    }
-    default: break;
-  }
-
-  Grounding g = grounder.Ground(utterance, q.subject, at, context);
-  if (q.kind == Question::Kind::kHowMany) {
-    if (g.status == Grounding::Status::kNone) return Say("There " + Be(q.time, 0) + " none" + when + ": " + g.explanation, {}, {{"count", 0}});
-    if (auto other = Unresolved(g); other && g.status != Grounding::Status::kAmbiguous) return *other;
-    const std::vector<Candidate>& found = g.status == Grounding::Status::kResolved ? g.referents : g.candidates;
-    std::vector<std::string> ids;
-    for (const Candidate& c : found) ids.push_back(c.id);
-    const std::string noun = KindPhrase(utterance.descriptions[q.subject]);
-    return Say("There " + Be(q.time, ids.size()) + " " +
-                   std::to_string(ids.size()) + " " + noun + (ids.size() == 1 ? "" : "s") + when + ": " + ListOf(Names(*objects, ids)) + ".",
-               ids, {{"count", ids.size()}});
-  }
-  if (q.kind == Question::Kind::kIsThere) {
-    if (g.status == Grounding::Status::kNone) return Say("No. " + g.explanation, {}, {{"exists", false}});
-    if (g.status == Grounding::Status::kResolved || g.status == Grounding::Status::kAmbiguous) {
-      std::vector<std::string> ids;
-      for (const Candidate& c : g.candidates) ids.push_back(c.id);
-      return Say("Yes: " + ListOf(Names(*objects, ids)) + ".", ids, {{"exists", true}});
-    }
-    return *Unresolved(g);
-  }
-  if (q.kind == Question::Kind::kIsIt) return AnswerIsIt(utterance, g, grounder, memory, context, at, now);
-  if (q.kind == Question::Kind::kWhich) {
-    if (g.status == Grounding::Status::kNone) return Say("None. " + g.explanation, {}, {{"objects", json::array()}});
-    std::vector<std::string> ids;
-    for (const Candidate& c : g.status == Grounding::Status::kResolved ? g.referents : g.candidates) ids.push_back(c.id);
-    if (g.status == Grounding::Status::kAmbiguous) {
-      return Say("I cannot tell which: " + ListOf(Names(*objects, ids)) + " fit about equally.", ids, {{"objects", ids}});
-    }
-    if (auto other = Unresolved(g)) return *other;
-    std::string english =
-        ListOf(Names(*objects, ids)) + " " + Be(q.time, ids.size()) + " " + SwapPerson(Lowercase(q.predicate)) + when + ".";
-    english[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(english[0])));
-    return Say(english, ids, {{"objects", ids}});
-  }
-  if (q.kind == Question::Kind::kWhat) {
-    const Description& subject = utterance.descriptions[static_cast<std::size_t>(q.subject)];
-    std::string where = subject.spatial.empty() ? "I see" : ClausePhrase(utterance, subject.spatial.front());
-    where[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(where[0])));
-    if (g.status == Grounding::Status::kNone) return Say(where + when + ": nothing.", {}, {{"objects", json::array()}});
-    if (auto other = Unresolved(g); other && g.status != Grounding::Status::kAmbiguous) return *other;
-    std::vector<std::string> ids;
-    for (const Candidate& c : g.status == Grounding::Status::kResolved ? g.referents : g.candidates) ids.push_back(c.id);
-    return Say(where + when + ": " + ListOf(Names(*objects, ids)) + ".", ids, {{"objects", ids}});
-  }
-  if (auto other = Unresolved(g)) return *other;
-  if (g.referents.size() != 1) {
-    QuestionAnswer answer;
-    answer.status = QuestionAnswer::Status::kAmbiguous;
-    answer.candidates = g.referents;
-    return answer;
-  }
-  const ObjectRecord& object = *Find(*objects, g.referents.front().id);
-  const std::string name = ObjectName(object);
-  switch (q.kind) {
-    case Question::Kind::kWhere: {
-      std::string english = name + " " + was + " at " + Metres(object.position) + when;
-      const std::string place = PlacePhrase(object, memory, at);
-      if (!place.empty()) english += ", " + place;
-      if (object.status == "out_of_view") english += "; it " + was + " out of my view, so that is where I believe it to be";
-      if (object.status == "occluded") english += "; it " + was + " hidden from my view, so that is where I believe it to be";
-      english[0] = 'T';
-      return Say(english + ".", {object.id}, {{"t", at}, {"position", PointJson(object.position)}, {"status", object.status}});
-    }
-    case Question::Kind::kWhatColour: {
-      const std::string word = colours.BestWord(object.rgb);
-      return Say("It " + was + " " + word + ": " + name + ".", {object.id},
-                 {{"colour", word}, {"rgb", object.rgb}});
-    }
-    case Question::Kind::kWhatShape:
-      return Say("It " + was + " a " + object.shape + ": " + name + ".", {object.id}, {{"shape", object.shape}});
-    case Question::Kind::kHowHeavy: {
-      auto latest = memory.ObjectsAt(now);
-      if (!latest) return Failure(latest.error().message);
-      const ObjectRecord* current = Find(*latest, object.id);
-      if (current == nullptr || !current->weight) {
-        QuestionAnswer answer;
-        answer.status = QuestionAnswer::Status::kNeedsWeights;
-        answer.to_weigh = {object.id};
-        return answer;
-      }
-      return Say(name + " weighs " + Kilograms(*current->weight) + ": " + current->weight_category + ".", {object.id},
-                 {{"weight", *current->weight}, {"category", current->weight_category}});
-    }
-    case Question::Kind::kWhereWillBe: {
-      auto predicted = memory.PredictedPosition(object.id, q.time.seconds);
-      if (!predicted) return Failure(predicted.error().message);
-      return Say("In " + Seconds(q.time.seconds) + " " + name + " will be at " + Metres(*predicted) + " (it is at " +
-                     Metres(object.position) + " now).",
-                 {object.id}, {{"position", PointJson(*predicted)}, {"horizon", q.time.seconds}});
-    }
-    default: break;
-  }
-  return Failure("I cannot answer that kind of question yet.");
+  const auto answerer = std::ranges::find(kAnswers, q.kind, &KindAnswer::kind);
+  if (answerer == std::end(kAnswers)) return Failure("I cannot answer that kind of question yet.");
+  return answerer->answer({utterance, q, grounder, memory, colours, context, now, at, TimeWords(q.time, at), *objects});
 }
 
 }  // namespace simrip::language

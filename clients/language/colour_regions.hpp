@@ -1,5 +1,5 @@
-// SimRip — colour words grounded as regions of the vision's colour space (DESIGN.md 1:
-// "blue" is a region of the vision's colour space). The regions are learned from what the
+// SimRip — colour words grounded as regions of the vision's colour space: "blue" is a region
+// of it, where the objects the vision called blue lie. The regions are learned from what the
 // vision reports — each object's measured RGB under the name vision gave it — not set by
 // fixed thresholds: a Gaussian per word in chromaticity and brightness, and an object's
 // membership of a word is that word's share of the likelihood among all learned words.

@@ -2,8 +2,10 @@
 // act, answer; clarifying questions and honest refusals instead of guesses.
 #include "clients/language/conversation.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <utility>
 
 #include "clients/language/answers.hpp"
 #include "clients/language/clarify.hpp"
@@ -46,6 +48,33 @@ std::string DeclinedWords(const Utterance& utterance) {
 std::string AfterDeclined(const Utterance& utterance, const std::string& english) {
   const std::string declined = DeclinedWords(utterance);
   return declined.empty() ? english : declined + " " + english;
+}
+
+//! "I could not <why the step was planned>: <why it failed>."
+std::string CouldNot(const StepResult& failed) { return "I could not " + failed.step.why + ": " + failed.reason + "."; }
+
+//! What the robot did, in its words: the weighings already in `done`, then each step that
+//! succeeded (appending every result to `done`), and what failed if `all` did not succeed.
+std::string DoneWords(const Utterance& utterance, const std::vector<StepResult>& results, bool all,
+                      const std::vector<ObjectRecord>& objects, json& done) {
+  std::vector<std::string> words;
+  for (const json& d : done) {
+    const PlanStep weighing{d["command"], "", false};
+    if (std::string w = StepWords(weighing, d["outcome"], objects, true); d["command"]["action"] == "weigh" && !w.empty()) {
+      words.push_back(w);
+    }
+  }
+  for (const StepResult& r : results) {
+    done.push_back({{"command", r.step.command}, {"outcome", r.outcome}});
+    if (r.succeeded) {
+      if (std::string w = StepWords(r.step, r.outcome, objects, true); !w.empty()) words.push_back(w);
+    }
+  }
+  std::string english = words.empty() ? "There was nothing to do." : Sentence(ListOf(words)) + ".";
+  if (utterance.corrected) english = "All right, not that one. " + english;
+  english = AfterDeclined(utterance, english);
+  if (!all) english.append(" ").append(CouldNot(results.back()));
+  return english;
 }
 
 }  // namespace
@@ -113,7 +142,7 @@ bool Conversation::Weigh(const std::vector<std::string>& ids, json& done, Reply&
   const std::vector<StepResult> results = Execute(api_, *steps);
   for (const StepResult& r : results) done.push_back({{"command", r.step.command}, {"outcome", r.outcome}});
   if (!AllSucceeded(results, steps->size())) {
-    failure = Make(Reply::Status::kFailed, "I could not " + results.back().step.why + ": " + results.back().reason + ".");
+    failure = Make(Reply::Status::kFailed, CouldNot(results.back()));
     return false;
   }
   memory_.Refresh();  // the weights are in the model now, and time has moved on
@@ -135,147 +164,134 @@ Reply Conversation::Ask(const Utterance& utterance, GroundingContext& context, d
         return Clarify(utterance, utterance.question->subject, answer.candidates, now);
       case QuestionAnswer::Status::kNeedsWeights: break;
     }
-    if (!act_ || round >= kMaxWeighingRounds) {
-      auto plan = WeighingPlan(answer.to_weigh, now);
-      if (!plan) return Finish(plan.error(), utterance);
-      return Finish(Make(Reply::Status::kPlanned, "I would have to weigh " + ListOf(answer.to_weigh) + " first.",
-                         {{"plan", PlanJson(*plan)}}),
-                    utterance);
-    }
-    Reply failure;
-    if (!Weigh(answer.to_weigh, done, failure)) return Finish(failure, utterance);
-    auto later = memory_.Now();
-    if (!later) return Finish(Make(Reply::Status::kFailed, later.error().message), utterance);
-    now = *later;
+    Reply planned = Make(Reply::Status::kPlanned, "I would have to weigh " + ListOf(answer.to_weigh) + " first.");
+    if (std::optional<Reply> stop = WeighFirst(answer.to_weigh, round, std::move(planned), done, now)) return Finish(*stop, utterance);
   }
+}
+
+std::optional<Reply> Conversation::WeighFirst(const std::vector<std::string>& ids, int round, Reply planned, json& done,
+                                              double& now) {
+  if (!act_ || round >= kMaxWeighingRounds) {
+    auto plan = WeighingPlan(ids, now);
+    if (!plan) return plan.error();
+    planned.json["plan"] = PlanJson(*plan);
+    return planned;
+  }
+  Reply failure;
+  if (!Weigh(ids, done, failure)) return failure;
+  auto later = memory_.Now();
+  if (!later) return Make(Reply::Status::kFailed, later.error().message);
+  now = *later;
+  return std::nullopt;
 }
 
 Reply Conversation::Command(const Utterance& utterance, GroundingContext& context, double now) {
   if (utterance.actions.empty()) return Finish(Make(Reply::Status::kNothingDone, DeclinedWords(utterance)), utterance);
   json done = json::array();
-  json referents = json::array();
   for (int round = 0;; ++round) {
-    std::vector<std::string> to_weigh;
-    std::optional<Reply> stop;
-    referents = json::array();
-    // Grounds one description; false when the utterance must stop (reply in `stop`).
-    const auto ground = [&](int index, std::vector<std::string>& ids) {
-      Grounding g = grounder_.Ground(utterance, index, now, context);
-      switch (g.status) {
-        case Grounding::Status::kResolved:
-          for (const Candidate& c : g.referents) ids.push_back(c.id);
-          referents.push_back({{"description", utterance.descriptions[index].text},
-                               {"ids", ids},
-                               {"candidates", CandidatesJson(g.candidates)}});
-          return true;
-        case Grounding::Status::kNeedsWeights:
-          for (const std::string& id : g.to_weigh) {
-            if (std::find(to_weigh.begin(), to_weigh.end(), id) == to_weigh.end()) to_weigh.push_back(id);
-          }
-          return true;
-        case Grounding::Status::kAmbiguous: stop = Clarify(utterance, index, g.candidates, now); return false;
-        case Grounding::Status::kNone:
-          stop = Make(Reply::Status::kNothingDone, g.explanation + " So I did nothing.");
-          return false;
-        case Grounding::Status::kFailed: stop = Make(Reply::Status::kFailed, g.explanation); return false;
-      }
-      return false;
-    };
-
-    if (utterance.condition) {
-      const Condition& condition = *utterance.condition;
-      std::vector<std::string> ids;
-      Grounding g = grounder_.Ground(utterance, condition.description, now, context);
-      if (g.status == Grounding::Status::kFailed) return Finish(Make(Reply::Status::kFailed, g.explanation), utterance);
-      if (g.status == Grounding::Status::kNeedsWeights) {
-        to_weigh = g.to_weigh;
-      } else {
-        const bool exists = g.status == Grounding::Status::kResolved || g.status == Grounding::Status::kAmbiguous;
-        const std::string kind = KindPhrase(utterance.descriptions[condition.description]);
-        if (exists == condition.negated) {
-          const std::string why = exists ? "There is a " + kind + ", so I did nothing." : g.explanation + " So I did nothing.";
-          return Finish(Make(Reply::Status::kNothingDone, why, {{"condition", exists}}), utterance);
-        }
-        if (exists) {  // "them" after "if there are two balls" is both; an unclear one, the best
-          std::vector<std::string>& bound = context.bound[condition.description];
-          if (g.status == Grounding::Status::kResolved) {
-            for (const Candidate& c : g.referents) bound.push_back(c.id);
-          } else {
-            bound = {g.candidates.front().id};
-          }
-        }
-      }
-    }
-
-    std::vector<GroundedAction> grounded;
-    for (const Action& action : utterance.actions) {
-      GroundedAction a{action, {}, {}, {}};
-      if (action.object >= 0 && !ground(action.object, a.objects)) return Finish(*stop, utterance);
-      if (action.instrument >= 0) {
-        std::vector<std::string> ids;
-        if (!ground(action.instrument, ids)) return Finish(*stop, utterance);
-        if (!ids.empty()) a.instrument = ids.front();
-      }
-      for (int destination : action.destination) {
-        std::vector<std::string> ids;
-        if (!ground(destination, ids)) return Finish(*stop, utterance);
-        if (!ids.empty()) a.destination.push_back(ids.front());
-      }
-      grounded.push_back(std::move(a));
-    }
-
-    if (!to_weigh.empty()) {
-      if (!act_ || round >= kMaxWeighingRounds) {
-        auto plan = WeighingPlan(to_weigh, now);
-        if (!plan) return Finish(plan.error(), utterance);
-        return Finish(Make(Reply::Status::kPlanned, "First I must weigh " + ListOf(to_weigh) + "; what I do next depends on it.",
-                           {{"plan", PlanJson(*plan)}, {"then", "re-ground after weighing"}}),
-                      utterance);
-      }
-      Reply failure;
-      if (!Weigh(to_weigh, done, failure)) return Finish(failure, utterance);
-      auto later = memory_.Now();
-      if (!later) return Finish(Make(Reply::Status::kFailed, later.error().message), utterance);
-      now = *later;
-      continue;
-    }
-
-    auto objects = memory_.PresentAt(now);
-    auto held = memory_.HeldAt(now);
-    if (!objects || !held) return Finish(Make(Reply::Status::kFailed, (!objects ? objects.error() : held.error()).message), utterance);
-    PlanningScene scene{*objects, *held, std::nullopt};
-    if (auto frame = memory_.UserFrame(now)) scene.speaker = *frame;
-    auto steps = PlanSteps(grounded, scene);
-    if (!steps) return Finish(Make(Reply::Status::kNothingDone, steps.error() + " So I did nothing."), utterance);
-    const json plan = PlanJson(*steps);
-    if (!grounded.empty() && !grounded.back().objects.empty()) it_ = grounded.back().objects;
-    if (!act_) {
-      return Finish(Make(Reply::Status::kPlanned, AfterDeclined(utterance, PlanSentence(*steps, *objects)), {{"plan", plan}, {"referents", referents}}),
-                    utterance);
-    }
-    const std::vector<StepResult> results = Execute(api_, *steps);
-    std::vector<std::string> words;
-    for (const json& d : done) {
-      const PlanStep weighing{d["command"], "", false};
-      if (std::string w = StepWords(weighing, d["outcome"], *objects, true); d["command"]["action"] == "weigh" && !w.empty()) {
-        words.push_back(w);
-      }
-    }
-    for (const StepResult& r : results) {
-      done.push_back({{"command", r.step.command}, {"outcome", r.outcome}});
-      if (r.succeeded) {
-        if (std::string w = StepWords(r.step, r.outcome, *objects, true); !w.empty()) words.push_back(w);
-      }
-    }
-    const bool all = AllSucceeded(results, steps->size());
-    std::string english = words.empty() ? "There was nothing to do." : Sentence(ListOf(words)) + ".";
-    if (utterance.corrected) english = "All right, not that one. " + english;
-    english = AfterDeclined(utterance, english);
-    if (!all) english += " I could not " + results.back().step.why + ": " + results.back().reason + ".";
-    return Finish(Make(all ? Reply::Status::kDone : Reply::Status::kFailed, english,
-                       {{"plan", plan}, {"referents", referents}, {"done", done}}),
-                  utterance);
+    CommandGrounding found;
+    if (std::optional<Reply> stop = GroundCondition(utterance, context, now, found)) return Finish(*stop, utterance);
+    auto grounded = GroundActions(utterance, context, now, found);
+    if (!grounded) return Finish(grounded.error(), utterance);
+    if (found.to_weigh.empty()) return Finish(Act(utterance, *grounded, found.referents, done, now), utterance);
+    Reply planned = Make(Reply::Status::kPlanned, "First I must weigh " + ListOf(found.to_weigh) + "; what I do next depends on it.",
+                         {{"then", "re-ground after weighing"}});
+    if (std::optional<Reply> stop = WeighFirst(found.to_weigh, round, std::move(planned), done, now)) return Finish(*stop, utterance);
   }
+}
+
+std::optional<Reply> Conversation::GroundCondition(const Utterance& utterance, GroundingContext& context, double now,
+                                                   CommandGrounding& found) {
+  if (!utterance.condition) return std::nullopt;
+  const Condition& condition = *utterance.condition;
+  Grounding g = grounder_.Ground(utterance, condition.description, now, context);
+  if (g.status == Grounding::Status::kFailed) return Make(Reply::Status::kFailed, g.explanation);
+  if (g.status == Grounding::Status::kNeedsWeights) {
+    found.to_weigh = g.to_weigh;
+    return std::nullopt;
+  }
+  const bool exists = g.status == Grounding::Status::kResolved || g.status == Grounding::Status::kAmbiguous;
+  const std::string kind = KindPhrase(utterance.descriptions[condition.description]);
+  if (exists == condition.negated) {
+    const std::string why = exists ? "There is a " + kind + ", so I did nothing." : g.explanation + " So I did nothing.";
+    return Make(Reply::Status::kNothingDone, why, {{"condition", exists}});
+  }
+  if (exists) {  // "them" after "if there are two balls" is both; an unclear one, the best
+    std::vector<std::string>& bound = context.bound[condition.description];
+    if (g.status == Grounding::Status::kResolved) {
+      for (const Candidate& c : g.referents) bound.push_back(c.id);
+    } else {
+      bound = {g.candidates.front().id};
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<Reply> Conversation::GroundReference(const Utterance& utterance, int index, const GroundingContext& context,
+                                                   double now, CommandGrounding& found, std::vector<std::string>& ids) {
+  Grounding g = grounder_.Ground(utterance, index, now, context);
+  switch (g.status) {
+    case Grounding::Status::kResolved:
+      for (const Candidate& c : g.referents) ids.push_back(c.id);
+      found.referents.push_back({{"description", utterance.descriptions[index].text},
+                                 {"ids", ids},
+                                 {"candidates", CandidatesJson(g.candidates)}});
+      return std::nullopt;
+    case Grounding::Status::kNeedsWeights:
+      for (const std::string& id : g.to_weigh) {
+        if (std::find(found.to_weigh.begin(), found.to_weigh.end(), id) == found.to_weigh.end()) found.to_weigh.push_back(id);
+      }
+      return std::nullopt;
+    case Grounding::Status::kAmbiguous: return Clarify(utterance, index, g.candidates, now);
+    case Grounding::Status::kNone: return Make(Reply::Status::kNothingDone, g.explanation + " So I did nothing.");
+    case Grounding::Status::kFailed: return Make(Reply::Status::kFailed, g.explanation);
+  }
+  std::unreachable();
+}
+
+std::expected<std::vector<GroundedAction>, Reply> Conversation::GroundActions(const Utterance& utterance,
+                                                                            const GroundingContext& context, double now,
+                                                                            CommandGrounding& found) {
+  std::vector<GroundedAction> grounded;
+  for (const Action& action : utterance.actions) {
+    GroundedAction a{action, {}, {}, {}};
+    if (action.object >= 0) {
+      if (auto stop = GroundReference(utterance, action.object, context, now, found, a.objects)) return std::unexpected(*stop);
+    }
+    if (action.instrument >= 0) {
+      std::vector<std::string> ids;
+      if (auto stop = GroundReference(utterance, action.instrument, context, now, found, ids)) return std::unexpected(*stop);
+      if (!ids.empty()) a.instrument = ids.front();
+    }
+    for (int destination : action.destination) {
+      std::vector<std::string> ids;
+      if (auto stop = GroundReference(utterance, destination, context, now, found, ids)) return std::unexpected(*stop);
+      if (!ids.empty()) a.destination.push_back(ids.front());
+    }
+    grounded.push_back(std::move(a));
+  }
+  return grounded;
+}
+
+Reply Conversation::Act(const Utterance& utterance, const std::vector<GroundedAction>& grounded, const json& referents,
+                        json& done, double now) {
+  auto objects = memory_.PresentAt(now);
+  auto held = memory_.HeldAt(now);
+  if (!objects || !held) return Make(Reply::Status::kFailed, (!objects ? objects.error() : held.error()).message);
+  PlanningScene scene{*objects, *held, std::nullopt};
+  if (auto frame = memory_.UserFrame(now)) scene.speaker = *frame;
+  auto steps = PlanSteps(grounded, scene);
+  if (!steps) return Make(Reply::Status::kNothingDone, steps.error() + " So I did nothing.");
+  const json plan = PlanJson(*steps);
+  if (!grounded.empty() && !grounded.back().objects.empty()) it_ = grounded.back().objects;
+  if (!act_) {
+    return Make(Reply::Status::kPlanned, AfterDeclined(utterance, PlanSentence(*steps, *objects)), {{"plan", plan}, {"referents", referents}});
+  }
+  const std::vector<StepResult> results = Execute(api_, *steps);
+  const bool all = AllSucceeded(results, steps->size());
+  const std::string english = DoneWords(utterance, results, all, *objects, done);
+  return Make(all ? Reply::Status::kDone : Reply::Status::kFailed, english,
+              {{"plan", plan}, {"referents", referents}, {"done", done}});
 }
 
 Reply Conversation::Clarify(const Utterance& utterance, int description, const std::vector<Candidate>& candidates, double now) {

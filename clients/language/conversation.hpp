@@ -49,6 +49,30 @@ class Conversation {
   Reply Handle(const Utterance& utterance, GroundingContext context);
   Reply Ask(const Utterance& utterance, GroundingContext& context, double now);
   Reply Command(const Utterance& utterance, GroundingContext& context, double now);
+  //! What grounding a command's words found in one round: the objects to weigh before it can
+  //! go on, and each description's referents for the reply.
+  struct CommandGrounding {
+    std::vector<std::string> to_weigh;
+    nlohmann::json referents = nlohmann::json::array();
+  };
+  //! Tests the command's condition, binding what it found; the reply to stop with when it
+  //! does not hold or cannot be tested.
+  std::optional<Reply> GroundCondition(const Utterance& utterance, GroundingContext& context, double now,
+                                       CommandGrounding& found);
+  //! Grounds the description `index` into `ids`; the reply to stop with when it is unclear,
+  //! fits nothing or fails.
+  std::optional<Reply> GroundReference(const Utterance& utterance, int index, const GroundingContext& context, double now,
+                                       CommandGrounding& found, std::vector<std::string>& ids);
+  std::expected<std::vector<GroundedAction>, Reply> GroundActions(const Utterance& utterance,
+                                                                  const GroundingContext& context, double now,
+                                                                  CommandGrounding& found);
+  //! Plans the grounded actions and, when acting, carries them out.
+  Reply Act(const Utterance& utterance, const std::vector<GroundedAction>& grounded, const nlohmann::json& referents,
+            nlohmann::json& done, double now);
+  //! Weighs `ids` and moves `now` past the weighing; the reply to stop with instead: `planned`
+  //! with the weighing plan when only planning or after kMaxWeighingRounds, or the failure.
+  std::optional<Reply> WeighFirst(const std::vector<std::string>& ids, int round, Reply planned, nlohmann::json& done,
+                                  double& now);
   //! The steps that weigh `ids` from the robot's state at `now`.
   std::expected<std::vector<PlanStep>, Reply> WeighingPlan(const std::vector<std::string>& ids, double now);
   //! Weighs `ids`; false with the reply set on failure.

@@ -84,6 +84,14 @@ Grounding Resolved(std::vector<Candidate> referents, std::vector<Candidate> cand
   return g;
 }
 
+Grounding NeedsWeights(std::vector<std::string> to_weigh, std::vector<Candidate> candidates) {
+  Grounding g;
+  g.status = Grounding::Status::kNeedsWeights;
+  g.to_weigh = std::move(to_weigh);
+  g.candidates = std::move(candidates);
+  return g;
+}
+
 //! Errors that mean "the model did not know yet at that time", which a look back skips.
 bool NotKnownThen(const ApiError& error) {
   return error.status == 404 || error.status == 416;
@@ -116,6 +124,23 @@ Grounding Counted(const Description& d, const std::vector<Candidate>& ranked) {
   return Resolved(best, ranked);
 }
 
+//! "all the balls": every one; "a ball": the best; "the ball": the best only when it fits
+//! clearly better than the next, else those about as good, for the speaker to choose among.
+Grounding Chosen(Description::Determiner determiner, const std::vector<Candidate>& ranked) {
+  switch (determiner) {
+    case Description::Determiner::kAll: return Resolved(ranked, ranked);
+    case Description::Determiner::kA: return Resolved({ranked.front()}, ranked);
+    default: break;
+  }
+  if (ranked.size() == 1 || ranked[0].score >= kClearlyBetter * ranked[1].score) return Resolved({ranked.front()}, ranked);
+  Grounding ambiguous;
+  ambiguous.status = Grounding::Status::kAmbiguous;
+  for (const Candidate& c : ranked) {
+    if (c.score * kClearlyBetter > ranked.front().score) ambiguous.candidates.push_back(c);
+  }
+  return ambiguous;
+}
+
 }  // namespace
 
 std::vector<Candidate> SortedCandidates(const std::map<std::string, double>& scores) {
@@ -140,8 +165,33 @@ Grounding Grounder::Ground(const Utterance& utterance, int index, double t, cons
   if (d.colour && !colours_.Knows(*d.colour)) {
     return None("I have never seen anything " + *d.colour + ".");
   }
+  Scores scores = ShapeAndColourFits(d, *objects);
+  if (scores.empty()) return None("There is no " + KindPhrase(d) + ".");
+
+  Grounding failure;
+  for (const HistoryClause& clause : d.history) {
+    if (!ApplyHistory(utterance, clause, t, context, scores, failure)) return failure;
+  }
+  if (scores.empty()) return None("I know of no " + Bare(d) + ".");
+  for (int except : d.except) {
+    if (!ApplyExcept(utterance, except, t, context, scores, failure)) return failure;
+  }
+  for (const SpatialClause& clause : d.spatial) {
+    if (!ApplySpatial(utterance, clause, t, context, scores, failure)) return failure;
+  }
+  if (d.size) ApplySize(*d.size, *objects, scores);
+  if (scores.empty()) return None("I know of no " + Bare(d) + ".");
+  if (d.weight && !ApplyWeight(*d.weight, *objects, scores, failure)) return failure;
+
+  std::vector<Candidate> ranked = SortedCandidates(scores);
+  if (d.superlative || d.ordinal) return ApplyRank(utterance, d, t, context, *objects, std::move(ranked));
+  if (d.count) return Counted(d, ranked);
+  return Chosen(d.determiner, ranked);
+}
+
+Grounder::Scores Grounder::ShapeAndColourFits(const Description& d, const std::vector<ObjectRecord>& objects) const {
   Scores scores;
-  for (const ObjectRecord& o : *objects) {
+  for (const ObjectRecord& o : objects) {
     if (!ShapeFits(d.shape, o.shape)) continue;
     double score = 1.0;
     if (d.colour) {
@@ -151,72 +201,44 @@ Grounding Grounder::Ground(const Utterance& utterance, int index, double t, cons
     }
     scores[o.id] = score;
   }
-  if (scores.empty()) return None("There is no " + KindPhrase(d) + ".");
+  return scores;
+}
 
-  Grounding failure;
-  for (const HistoryClause& clause : d.history) {
-    if (!ApplyHistory(utterance, clause, t, context, scores, failure)) return failure;
+bool Grounder::ApplyExcept(const Utterance& utterance, int except, double t, const GroundingContext& context,
+                           Scores& scores, Grounding& failure) {
+  Grounding excluded = Ground(utterance, except, t, context);
+  if (excluded.status == Grounding::Status::kFailed || excluded.status == Grounding::Status::kNeedsWeights) {
+    return failure = excluded, false;
   }
-  if (scores.empty()) return None("I know of no " + Bare(d) + ".");
-  for (int except : d.except) {
-    Grounding excluded = Ground(utterance, except, t, context);
-    if (excluded.status == Grounding::Status::kFailed || excluded.status == Grounding::Status::kNeedsWeights) {
-      return excluded;
-    }
-    for (const Candidate& c : excluded.status == Grounding::Status::kResolved ? excluded.referents : excluded.candidates) {
-      scores.erase(c.id);
-    }
+  for (const Candidate& c : excluded.status == Grounding::Status::kResolved ? excluded.referents : excluded.candidates) {
+    scores.erase(c.id);
   }
-  for (const SpatialClause& clause : d.spatial) {
-    if (!ApplySpatial(utterance, clause, t, context, scores, failure)) return failure;
-  }
-  if (d.size) ApplySize(*d.size, *objects, scores);
-  if (scores.empty()) return None("I know of no " + Bare(d) + ".");
+  return true;
+}
 
-  if (d.weight) {
-    std::vector<std::string> unknown;
-    for (const auto& [id, score] : scores) {
-      if (!Find(*objects, id)->weight) unknown.push_back(id);
-    }
-    if (!unknown.empty()) {
-      Grounding g;
-      g.status = Grounding::Status::kNeedsWeights;
-      g.to_weigh = unknown;
-      g.candidates = SortedCandidates(scores);
-      return g;
-    }
-    const std::string wanted = *d.weight == Description::Weight::kHeavy ? "heavy" : "light";
-    std::string weighed;
-    double extreme = 0.0;
-    for (const auto& [id, score] : scores) {
-      const double w = *Find(*objects, id)->weight;
-      weighed += (weighed.empty() ? "" : ", ") + id + " weighs " + Kilograms(w);
-      extreme = wanted == "heavy" ? std::max(extreme, w) : (extreme == 0.0 ? w : std::min(extreme, w));
-    }
-    std::erase_if(scores, [&](const auto& entry) { return Find(*objects, entry.first)->weight_category != wanted; });
-    if (scores.empty()) return None("None of them is " + wanted + ": " + weighed + ".");
-    // Among several heavy ones, the heavier fits "heavy" better (and the lighter "light").
-    for (auto& [id, score] : scores) {
-      const double w = *Find(*objects, id)->weight;
-      score *= wanted == "heavy" ? w / extreme : extreme / w;
-    }
+bool Grounder::ApplyWeight(Description::Weight weight, const std::vector<ObjectRecord>& objects, Scores& scores,
+                           Grounding& failure) const {
+  std::vector<std::string> unknown;
+  for (const auto& [id, score] : scores) {
+    if (!Find(objects, id)->weight) unknown.push_back(id);
   }
-
-  std::vector<Candidate> ranked = SortedCandidates(scores);
-  if (d.superlative || d.ordinal) return ApplyRank(utterance, d, t, context, *objects, std::move(ranked));
-  if (d.count) return Counted(d, ranked);
-  switch (d.determiner) {
-    case Description::Determiner::kAll: return Resolved(ranked, ranked);
-    case Description::Determiner::kA: return Resolved({ranked.front()}, ranked);
-    default: break;
+  if (!unknown.empty()) return failure = NeedsWeights(unknown, SortedCandidates(scores)), false;
+  const std::string wanted = weight == Description::Weight::kHeavy ? "heavy" : "light";
+  std::string weighed;
+  double extreme = 0.0;
+  for (const auto& [id, score] : scores) {
+    const double w = *Find(objects, id)->weight;
+    weighed += (weighed.empty() ? "" : ", ") + id + " weighs " + Kilograms(w);
+    extreme = wanted == "heavy" ? std::max(extreme, w) : (extreme == 0.0 ? w : std::min(extreme, w));
   }
-  if (ranked.size() == 1 || ranked[0].score >= kClearlyBetter * ranked[1].score) return Resolved({ranked.front()}, ranked);
-  Grounding ambiguous;
-  ambiguous.status = Grounding::Status::kAmbiguous;
-  for (const Candidate& c : ranked) {
-    if (c.score * kClearlyBetter > ranked.front().score) ambiguous.candidates.push_back(c);
+  std::erase_if(scores, [&](const auto& entry) { return Find(objects, entry.first)->weight_category != wanted; });
+  if (scores.empty()) return failure = None("None of them is " + wanted + ": " + weighed + "."), false;
+  // Among several heavy ones, the heavier fits "heavy" better (and the lighter "light").
+  for (auto& [id, score] : scores) {
+    const double w = *Find(objects, id)->weight;
+    score *= wanted == "heavy" ? w / extreme : extreme / w;
   }
-  return ambiguous;
+  return true;
 }
 
 Grounding Grounder::GroundJoined(const Utterance& utterance, const Description& d, double t, const GroundingContext& context) {
@@ -339,8 +361,9 @@ std::expected<Grounder::Scores, ApiError> Grounder::SpatialAt(const SpatialClaus
   const Perspective perspective = body_ref ? *clause.body : clause.viewer;
   std::string viewer = "viewer=user";
   if (perspective == Perspective::kRobot) {
-    // The robot's own left is its body's: the body faces +x in W (DESIGN.md 3), while its head
-    // camera often looks straight down, where the gaze gives no left at all.
+    // The robot's own left is its body's: the body faces +x in W (the table frame: +x from the
+    // robot's base toward the user, +y the robot's left), while its head camera often looks
+    // straight down, where the gaze gives no left at all.
     auto head = memory_.RobotHeadAt(t);
     if (!head) return std::unexpected(head.error());
     char eye[128];
@@ -484,13 +507,7 @@ Grounding Grounder::ApplyRank(const Utterance& utterance, const Description& d, 
     for (const Candidate& c : ranked) {
       if (!Find(objects, c.id)->weight) unknown.push_back(c.id);
     }
-    if (!unknown.empty() && ranked.size() > 1) {
-      Grounding g;
-      g.status = Grounding::Status::kNeedsWeights;
-      g.to_weigh = unknown;
-      g.candidates = ranked;
-      return g;
-    }
+    if (!unknown.empty() && ranked.size() > 1) return NeedsWeights(unknown, ranked);
     for (const Candidate& c : ranked) {
       const double w = Find(objects, c.id)->weight.value_or(1.0);
       measure[c.id] = *superlative == Superlative::kHeaviest ? std::log(w) : -std::log(w);

@@ -59,6 +59,8 @@ class Grounder {
 
   Grounding GroundJoined(const Utterance& utterance, const Description& d, double t, const GroundingContext& context);
   Grounding GroundPronoun(const GroundingContext& context, double t);
+  //! Each object's fit to the words of shape and colour; those that miss are left out.
+  Scores ShapeAndColourFits(const Description& d, const std::vector<ObjectRecord>& objects) const;
   //! The ids `index` refers to, as a reference of a relation (one each, definite).
   std::expected<std::vector<std::string>, Grounding> References(const Utterance& utterance, const std::vector<int>& refs,
                                                                 double t, const GroundingContext& context);
@@ -69,7 +71,14 @@ class Grounder {
   std::expected<Scores, ApiError> SpatialAt(const SpatialClause& clause, const std::vector<std::string>& refs, double t);
   bool ApplyHistory(const Utterance& utterance, const HistoryClause& clause, double t, const GroundingContext& context,
                     Scores& scores, Grounding& failure);
+  //! Removes what "except" names; false with `failure` set when that needs weights or fails.
+  bool ApplyExcept(const Utterance& utterance, int except, double t, const GroundingContext& context, Scores& scores,
+                   Grounding& failure);
   void ApplySize(Description::Size size, const std::vector<ObjectRecord>& objects, Scores& scores) const;
+  //! Keeps those of the weight named, the heavier scoring higher for heavy (the lighter for
+  //! light); false with `failure` set to the weighing needed or to why none is of that weight.
+  bool ApplyWeight(Description::Weight weight, const std::vector<ObjectRecord>& objects, Scores& scores,
+                   Grounding& failure) const;
   //! Picks the superlative's or ordinal's one, or the weights it needs.
   Grounding ApplyRank(const Utterance& utterance, const Description& d, double t, const GroundingContext& context,
                       const std::vector<ObjectRecord>& objects, std::vector<Candidate> ranked);

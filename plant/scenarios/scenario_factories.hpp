@@ -1,5 +1,5 @@
 // SimRip — the built-in scenarios' scenes, one builder per scenario, each in its own file,
-// laying the table out from the seed; the registry (tabletop_scenarios.hpp) names them and
+// laying the table out from the seed; the registry (tabletop/scenario_registry.hpp) names them and
 // gives each its name, description and length.
 #pragma once
 

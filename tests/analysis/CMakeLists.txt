@@ -1,6 +1,6 @@
 # SimRip tests — analysis/: query lines and files, the episode list, answers through the handler,
 # the writers, progress, the parallel batch, and `simrip analyze` run as a child process.
-set(SIMRIP_TEST_LIBS simrip_analysis simrip_recorder)
+set(SIMRIP_TEST_LIBS simrip_analysis simrip_tabletop)
 simrip_test(simrip_analysis_tests
   ../cli/child_process.cpp
   analyze_cli_test.cpp

@@ -14,7 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "analysis/query_file.hpp"
-#include "recorder/scenario_recording.hpp"
+#include "tabletop/scenario_recording.hpp"
 #include "tests/recorded_episode.hpp"
 
 namespace simrip::analysis_testing {

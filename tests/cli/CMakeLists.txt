@@ -1,11 +1,11 @@
 # SimRip tests — end to end: the real recorder, store, queries and handler in one process
 # (simrip_end_to_end_tests), and the real `simrip` binary driven from outside (simrip_cli_tests).
-set(SIMRIP_TEST_LIBS simrip_server simrip_recorder)
+set(SIMRIP_TEST_LIBS simrip_server simrip_tabletop)
 simrip_test(simrip_end_to_end_tests
   end_to_end_test.cpp
 )
 
-set(SIMRIP_TEST_LIBS simrip_server simrip_recorder SQLite::SQLite3)
+set(SIMRIP_TEST_LIBS simrip_server simrip_tabletop SQLite::SQLite3)
 simrip_test(simrip_cli_tests
   child_process.cpp
   http_client.cpp

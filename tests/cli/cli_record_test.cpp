@@ -2,7 +2,7 @@
 #include "tests/cli/cli_support.hpp"
 
 #include "plant/scenarios/scene_file.hpp"
-#include "plant/scenarios/tabletop_scenarios.hpp"
+#include "tabletop/scenario_registry.hpp"
 
 namespace simrip {
 namespace {

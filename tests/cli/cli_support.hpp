@@ -20,12 +20,12 @@
 #include <sqlite3.h>
 
 #include "query/episode_queries.hpp"
-#include "recorder/scenario_recording.hpp"
+#include "tabletop/scenario_recording.hpp"
 #include "server/handler.hpp"
 #include "tests/cli/child_process.hpp"
 #include "tests/cli/http_client.hpp"
 #include "tests/recorded_episode.hpp"
-#include "recorder/scenario_catalog.hpp"
+#include "tabletop/scenario_registry.hpp"
 
 
 namespace simrip::cli_testing {

@@ -15,8 +15,8 @@
 #include "tests/recorded_episode.hpp"
 #include "tests/server/server_test_util.hpp"
 #include "world/codec.hpp"
-#include "world/scenario_parts.hpp"
-#include "world/scripted_scenario.hpp"
+#include "scripted/scenario_parts.hpp"
+#include "tabletop/scenario_registry.hpp"
 
 namespace simrip {
 namespace {
@@ -42,7 +42,7 @@ std::string SecondsText(Tick tick) {
 //! leave_return as scripted, plus one ball that only appears at kLateTick, so "not yet seen"
 //! and "appeared later" are exercised over the same recording.
 std::function<TickInput(Tick, const World&)> LeaveReturnWithLateArrival() {
-  std::shared_ptr<ScriptedScenario> script = MakeScenario("leave_return", 1, WorldModel{});
+  std::shared_ptr<ScriptedScenario> script = MakeScriptedScenario("leave_return", 1, WorldModel{});
   return [script](Tick tick, const World&) {
     TickInput input = script->InputFor(tick);
     if (tick == kLateTick) {

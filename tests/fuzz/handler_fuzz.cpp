@@ -38,7 +38,7 @@ std::string TakeLine(std::string_view& rest) {
   return line;
 }
 
-//! {"error":{"code":STRING,"message":STRING}}, the shape of every error (API.md).
+//! {"error":{"code":STRING,"message":STRING}}, the shape of every error (server/openapi.json).
 bool IsErrorBody(std::string_view text) {
   const nlohmann::json body = nlohmann::json::parse(text, nullptr, false);
   if (!body.is_object() || !body.contains("error")) return false;
@@ -67,7 +67,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view target = request.target;
   const std::string_view query =
       target.find('?') == std::string_view::npos ? "" : target.substr(target.find('?') + 1);
-  const auto live = ParseLiveOptions(query);
+  const auto live = ParseLiveOptions(query, ParamsOf(*ApiEndpoints().Match("/v1/live")->endpoint));
   if (live && !(live->rate >= kLiveMinRate && live->rate <= kLiveMaxRate)) std::abort();
   // A fresh service per input: the fake logs its calls, and one input must not see another's.
   const simrip::testing::FakeQueryService service;

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "plant/scenarios/tabletop_scenarios.hpp"
-#include "recorder/tabletop_source.hpp"
+#include "tabletop/scenario_registry.hpp"
+#include "tabletop/tabletop_source.hpp"
 #include "world/world.hpp"
 
 namespace simrip::testing {

@@ -5,7 +5,7 @@ simrip_test(simrip_plant_tests
   user_test.cpp
   truth_log_test.cpp
 )
-set(SIMRIP_TEST_LIBS simrip_scenarios)
+set(SIMRIP_TEST_LIBS simrip_scenarios simrip_tabletop)
 simrip_test(simrip_scenario_tests
   tabletop_scenarios_test.cpp
   scenario_behaviour_test.cpp

@@ -13,7 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "plant/scenarios/scene_file.hpp"
-#include "plant/scenarios/tabletop_scenarios.hpp"
+#include "tabletop/scenario_registry.hpp"
 #include "tests/plant/camera_truth.hpp"
 
 namespace simrip {

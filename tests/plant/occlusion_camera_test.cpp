@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "plant/head_camera.hpp"
-#include "plant/scenarios/tabletop_scenarios.hpp"
+#include "tabletop/scenario_registry.hpp"
 #include "tests/plant/camera_truth.hpp"
 
 namespace simrip {

@@ -3,7 +3,7 @@
 
 #include <set>
 
-#include "plant/scenarios/tabletop_scenarios.hpp"
+#include "tabletop/scenario_registry.hpp"
 #include "tests/plant/camera_truth.hpp"
 
 namespace simrip {

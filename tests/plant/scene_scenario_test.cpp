@@ -2,6 +2,7 @@
 // script action's effect in the plant's truth, `at` delaying an action, and every built-in
 // scenario being the scene it lays out.
 #include "plant/scenarios/tabletop_scenarios.hpp"
+#include "tabletop/scenario_registry.hpp"
 
 #include <gtest/gtest.h>
 

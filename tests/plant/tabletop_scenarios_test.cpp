@@ -1,5 +1,5 @@
 // SimRip — the scenario registry and determinism: same seed, same sensor stream, bit for bit.
-#include "plant/scenarios/tabletop_scenarios.hpp"
+#include "tabletop/scenario_registry.hpp"
 
 #include <gtest/gtest.h>
 

@@ -6,9 +6,9 @@
 #include <atomic>
 #include <thread>
 
-#include "recorder/scenario_recording.hpp"
-#include "schema/database.hpp"
-#include "schema/statement.hpp"
+#include "tabletop/scenario_recording.hpp"
+#include "database/database.hpp"
+#include "database/statement.hpp"
 #include "tests/schema/episode_fixtures.hpp"
 
 namespace simrip {

@@ -6,7 +6,7 @@
 
 #include "query/object_views.hpp"
 #include "tests/recorded_episode.hpp"
-#include "world/scenario_parts.hpp"
+#include "scripted/scenario_parts.hpp"
 
 namespace simrip {
 namespace {

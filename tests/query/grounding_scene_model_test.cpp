@@ -12,7 +12,7 @@
 
 #include <gtest/gtest.h>
 
-#include "plant/scenarios/tabletop_scenarios.hpp"
+#include "tabletop/scenario_registry.hpp"
 #include "query/episode_queries.hpp"
 #include "query/relations.hpp"
 #include "tests/recorded_episode.hpp"

@@ -14,10 +14,10 @@
 
 #include <gtest/gtest.h>
 
-#include "plant/scenarios/tabletop_scenarios.hpp"
+#include "tabletop/scenario_registry.hpp"
 #include "query/episode_queries.hpp"
 #include "query/relations.hpp"
-#include "recorder/tabletop_source.hpp"
+#include "tabletop/tabletop_source.hpp"
 #include "tests/recorded_episode.hpp"
 
 namespace simrip {

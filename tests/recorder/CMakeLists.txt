@@ -1,10 +1,8 @@
-set(SIMRIP_TEST_LIBS simrip_recorder simrip_query SQLite::SQLite3)
+set(SIMRIP_TEST_LIBS simrip_recorder simrip_tabletop simrip_query SQLite::SQLite3)
 simrip_test(simrip_recorder_tests
   recorder_test.cpp
   crash_safety_test.cpp
-  tabletop_recording_test.cpp
   ingest_source_test.cpp
-  robot_commands_test.cpp
 )
 add_dependencies(simrip_recorder_tests simrip)
 target_compile_definitions(simrip_recorder_tests PRIVATE SIMRIP_EXECUTABLE="$<TARGET_FILE:simrip>")

@@ -1,6 +1,6 @@
 // SimRip tests — a real robot's input made from the simulated tabletop: the head camera's
 // frames with the joint angles, forces and gripper sensed when each was taken, captured by the
-// plant feed recorder/tabletop_source.cpp runs (a frame before the plant steps into its tick),
+// plant feed tabletop/tabletop_source.cpp runs (a frame before the plant steps into its tick),
 // so ingesting them must reproduce the TabletopSource path. Only tests read the plant's truth.
 #pragma once
 
@@ -11,9 +11,9 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "plant/head_camera.hpp"
-#include "plant/scenarios/tabletop_scenarios.hpp"
-#include "recorder/plant_feed.hpp"
-#include "recorder/tabletop_source.hpp"
+#include "tabletop/scenario_registry.hpp"
+#include "tabletop/plant_feed.hpp"
+#include "tabletop/tabletop_source.hpp"
 
 namespace simrip::testing {
 

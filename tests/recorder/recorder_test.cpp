@@ -27,7 +27,7 @@ TEST_F(RecorderTest, CommitsComeEveryPeriodAndOnlyThen) {
   RecordingPlan plan;
   auto writer = EpisodeWriter::Create(path_.path(), MetaFor(plan)).value();
   Recorder recorder(plan.model, *writer, RecorderOptions{});
-  auto script = MakeScenario("bounce", 1, plan.model);
+  auto script = MakeScriptedScenario("bounce", 1, plan.model);
   for (Tick tick = 1; tick <= 250; ++tick) ASSERT_TRUE(recorder.Step(script->InputFor(tick)));
   auto reader = EpisodeReader::Open(path_.path()).value();
   EXPECT_EQ(reader->LatestTick(), 200);

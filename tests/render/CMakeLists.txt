@@ -1,7 +1,7 @@
 # SimRip — tests of the software renderer: ray tests, camera model, input checks, render loop.
 set(SIMRIP_TEST_LIBS simrip_render)
 simrip_test(simrip_render_tests
-  scene_test.cpp
+  drawing_test.cpp
   camera_test.cpp
   check_test.cpp
   intersect_test.cpp

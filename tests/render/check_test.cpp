@@ -18,10 +18,10 @@ std::string CameraError(const Camera& camera) {
   return checked ? "" : checked.error();
 }
 
-std::string SceneError(const Primitive& primitive) {
-  Scene scene;
-  scene.primitives = {MakeTable({1, 1, 0.1}, {}), MakeTable({1, 1, 0.1}, {}), primitive};
-  const auto checked = CheckScene(scene);
+std::string DrawingError(const Primitive& primitive) {
+  Drawing drawing;
+  drawing.primitives = {MakeTable({1, 1, 0.1}, {}), MakeTable({1, 1, 0.1}, {}), primitive};
+  const auto checked = CheckDrawing(drawing);
   return checked ? "" : checked.error();
 }
 
@@ -70,48 +70,48 @@ TEST(CheckCameraTest, RefusesPosesThatAreNotRigid) {
   }
 }
 
-TEST(CheckSceneTest, AcceptsZeroSizesAndNamesTheBadPrimitive) {
-  EXPECT_EQ(SceneError({Sphere{{0, 0, 0}, 0.0}, {}}), "");
-  EXPECT_EQ(SceneError({Box{Eigen::Isometry3d::Identity(), {0, 0, 0}}, {}}), "");
-  EXPECT_EQ(SceneError({Cylinder{Eigen::Isometry3d::Identity(), 0.0, 0.0}, {}}), "");
-  EXPECT_EQ(SceneError({Sphere{{0, 0, 0}, -1.0}, {}}).rfind("primitive 2: sphere radius -1", 0), 0u);
+TEST(CheckDrawingTest, AcceptsZeroSizesAndNamesTheBadPrimitive) {
+  EXPECT_EQ(DrawingError({Sphere{{0, 0, 0}, 0.0}, {}}), "");
+  EXPECT_EQ(DrawingError({Box{Eigen::Isometry3d::Identity(), {0, 0, 0}}, {}}), "");
+  EXPECT_EQ(DrawingError({Cylinder{Eigen::Isometry3d::Identity(), 0.0, 0.0}, {}}), "");
+  EXPECT_EQ(DrawingError({Sphere{{0, 0, 0}, -1.0}, {}}).rfind("primitive 2: sphere radius -1", 0), 0u);
 }
 
-TEST(CheckSceneTest, RefusesNonFiniteNegativeAndHugeShapes) {
+TEST(CheckDrawingTest, RefusesNonFiniteNegativeAndHugeShapes) {
   for (double bad : {-0.1, kNaN, kInf, 1e300}) {
-    EXPECT_NE(SceneError({Sphere{{0, 0, 0}, bad}, {}}), "") << bad;
-    EXPECT_NE(SceneError({Box{Eigen::Isometry3d::Identity(), {0.1, bad, 0.1}}, {}}), "") << bad;
-    EXPECT_NE(SceneError({Cylinder{Eigen::Isometry3d::Identity(), 0.1, bad}, {}}), "") << bad;
-    EXPECT_NE(SceneError({Cylinder{Eigen::Isometry3d::Identity(), bad, 0.1}, {}}), "") << bad;
+    EXPECT_NE(DrawingError({Sphere{{0, 0, 0}, bad}, {}}), "") << bad;
+    EXPECT_NE(DrawingError({Box{Eigen::Isometry3d::Identity(), {0.1, bad, 0.1}}, {}}), "") << bad;
+    EXPECT_NE(DrawingError({Cylinder{Eigen::Isometry3d::Identity(), 0.1, bad}, {}}), "") << bad;
+    EXPECT_NE(DrawingError({Cylinder{Eigen::Isometry3d::Identity(), bad, 0.1}, {}}), "") << bad;
   }
   for (double bad : {kNaN, -kInf, 2.0 * kMaxExtent}) {
-    EXPECT_NE(SceneError({Sphere{{0, bad, 0}, 0.1}, {}}).find("centre"), std::string::npos) << bad;
+    EXPECT_NE(DrawingError({Sphere{{0, bad, 0}, 0.1}, {}}).find("centre"), std::string::npos) << bad;
     Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
     X_WP.translation().z() = bad;
-    EXPECT_NE(SceneError({Box{X_WP, {0.1, 0.1, 0.1}}, {}}).find("pose"), std::string::npos) << bad;
+    EXPECT_NE(DrawingError({Box{X_WP, {0.1, 0.1, 0.1}}, {}}).find("pose"), std::string::npos) << bad;
   }
   Eigen::Isometry3d sheared = Eigen::Isometry3d::Identity();
   sheared.linear()(0, 1) = 0.5;
-  EXPECT_NE(SceneError({Box{sheared, {0.1, 0.1, 0.1}}, {}}).find("rigid"), std::string::npos);
-  EXPECT_NE(SceneError({Cylinder{sheared, 0.1, 0.1}, {}}).find("rigid"), std::string::npos);
+  EXPECT_NE(DrawingError({Box{sheared, {0.1, 0.1, 0.1}}, {}}).find("rigid"), std::string::npos);
+  EXPECT_NE(DrawingError({Cylinder{sheared, 0.1, 0.1}, {}}).find("rigid"), std::string::npos);
 }
 
-TEST(CheckSceneTest, RefusesBadLightAndFloor) {
-  Scene scene;
-  scene.light.toward_light_W = Eigen::Vector3d::Zero();
-  EXPECT_FALSE(CheckScene(scene));
-  scene.light.toward_light_W = Eigen::Vector3d(0, kNaN, 1);
-  EXPECT_FALSE(CheckScene(scene));
-  scene.light.toward_light_W = Eigen::Vector3d(0, 0, 5);
-  EXPECT_TRUE(CheckScene(scene));
+TEST(CheckDrawingTest, RefusesBadLightAndFloor) {
+  Drawing drawing;
+  drawing.light.toward_light_W = Eigen::Vector3d::Zero();
+  EXPECT_FALSE(CheckDrawing(drawing));
+  drawing.light.toward_light_W = Eigen::Vector3d(0, kNaN, 1);
+  EXPECT_FALSE(CheckDrawing(drawing));
+  drawing.light.toward_light_W = Eigen::Vector3d(0, 0, 5);
+  EXPECT_TRUE(CheckDrawing(drawing));
   for (double ambient : {-0.01, 1.01, kNaN}) {
-    scene.light.ambient = ambient;
-    EXPECT_FALSE(CheckScene(scene)) << ambient;
+    drawing.light.ambient = ambient;
+    EXPECT_FALSE(CheckDrawing(drawing)) << ambient;
   }
-  scene.light.ambient = 1.0;
-  EXPECT_TRUE(CheckScene(scene));
-  scene.floor = Floor{kNaN, {}};
-  EXPECT_FALSE(CheckScene(scene));
+  drawing.light.ambient = 1.0;
+  EXPECT_TRUE(CheckDrawing(drawing));
+  drawing.floor = Floor{kNaN, {}};
+  EXPECT_FALSE(CheckDrawing(drawing));
 }
 
 }  // namespace

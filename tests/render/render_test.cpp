@@ -29,7 +29,7 @@ Camera Looking(const V& eye, const V& target) {
 
 double Focal() { return IntrinsicsFromHorizontalFov(kWidth, kHeight, kHfov).fx; }
 
-Rendering Draw(const Scene& scene, const Camera& camera) { return RenderWithIds(scene, camera).value(); }
+Rendering Draw(const Drawing& drawing, const Camera& camera) { return RenderWithIds(drawing, camera).value(); }
 
 Primitive Ball(const V& center, double radius, Rgb color = {200, 30, 30}) { return {Sphere{center, radius}, color}; }
 
@@ -95,9 +95,9 @@ int CountInColumn(const Rendering& r, int col, std::int32_t id) {
 int Span(double half) { return 2 * static_cast<int>(std::floor(half)) + 1; }
 
 TEST(RenderTest, SphereStraightAheadIsThePinholeCircle) {
-  Scene scene;
-  scene.primitives = {Ball({0, 0, 0.3}, 0.2)};
-  const Rendering r = Draw(scene, Looking({-2, 0, 0.3}, {0, 0, 0.3}));
+  Drawing drawing;
+  drawing.primitives = {Ball({0, 0, 0.3}, 0.2)};
+  const Rendering r = Draw(drawing, Looking({-2, 0, 0.3}, {0, 0, 0.3}));
   // The silhouette is the cone tangent to the sphere: radius f * tan(asin(r / d)).
   const double radius_px = Focal() * 0.2 / std::sqrt(2.0 * 2.0 - 0.2 * 0.2);
   const Region region = RegionOf(r, 0);
@@ -109,10 +109,10 @@ TEST(RenderTest, SphereStraightAheadIsThePinholeCircle) {
 }
 
 TEST(RenderTest, OffAxisSphereLandsWhereProjectPutsItsCentre) {
-  Scene scene;
-  scene.primitives = {Ball({0.1, 0.35, 0.5}, 0.04)};
+  Drawing drawing;
+  drawing.primitives = {Ball({0.1, 0.35, 0.5}, 0.04)};
   const Camera camera = Looking({-1.5, -0.2, 0.1}, {0, 0, 0});
-  const Region region = RegionOf(Draw(scene, camera), 0);
+  const Region region = RegionOf(Draw(drawing, camera), 0);
   const Eigen::Vector2d uv = Project(camera, {0.1, 0.35, 0.5}).value();
   ASSERT_GT(region.count, 50);
   EXPECT_NEAR(region.mean_u, uv.x(), 1.0);
@@ -123,7 +123,7 @@ TEST(RenderTest, NearerHidesFartherWhateverTheirOrder) {
   const Camera camera = Looking({-2, 0, 0}, {0, 0, 0});
   const Primitive near = Ball({-0.5, 0, 0}, 0.1, {220, 0, 0});
   const Primitive far = Block({0.5, 0, 0}, {0.6, 0.6, 0.6}, {0, 0, 220});
-  Scene near_first, far_first;
+  Drawing near_first, far_first;
   near_first.primitives = {near, far};
   far_first.primitives = {far, near};
   const Rendering a = Draw(near_first, camera), b = Draw(far_first, camera);
@@ -150,11 +150,11 @@ TEST(RenderTest, DepthIsResolvedPerPixelNotPerObject) {
   const Eigen::Vector2d upper = Project(camera, {-0.0866, 0, 0.05}).value();
   const Eigen::Vector2d lower = Project(camera, {-0.0866, 0, -0.05}).value();
   for (bool table_first : {true, false}) {
-    Scene scene;
-    scene.primitives = {MakeTable({0.9, 1.2, 0.05}, {180, 150, 110}), Ball({0, 0, 0}, 0.1)};
-    if (!table_first) std::swap(scene.primitives[0], scene.primitives[1]);
+    Drawing drawing;
+    drawing.primitives = {MakeTable({0.9, 1.2, 0.05}, {180, 150, 110}), Ball({0, 0, 0}, 0.1)};
+    if (!table_first) std::swap(drawing.primitives[0], drawing.primitives[1]);
     const std::int32_t table = table_first ? 0 : 1, ball = 1 - table;
-    const Rendering r = Draw(scene, camera);
+    const Rendering r = Draw(drawing, camera);
     EXPECT_EQ(IdAt(r, std::lround(upper.y()), std::lround(upper.x())), ball);
     EXPECT_EQ(IdAt(r, std::lround(lower.y()), std::lround(lower.x())), table);
   }
@@ -165,9 +165,9 @@ TEST(RenderTest, BoxFaceOnSpansItsNearFacesProjection) {
   // The near face at x = -0.1 is 1.9 m away; the side faces point away from the eye.
   const int cols = Span(Focal() * 0.2 / 1.9), rows = Span(Focal() * 0.15 / 1.9);
   for (const Primitive& box : {Block({0, 0, 0}, {0.2, 0.4, 0.3}), Block({0, 0, 0}, {0.4, 0.2, 0.3}, {}, M_PI / 2)}) {
-    Scene scene;
-    scene.primitives = {box};
-    const Region region = RegionOf(Draw(scene, camera), 0);
+    Drawing drawing;
+    drawing.primitives = {box};
+    const Region region = RegionOf(Draw(drawing, camera), 0);
     EXPECT_EQ(region.col1 - region.col0 + 1, cols);
     EXPECT_EQ(region.row1 - region.row0 + 1, rows);
     EXPECT_EQ(region.col0 + region.col1, 2 * 160);
@@ -178,7 +178,7 @@ TEST(RenderTest, BoxFaceOnSpansItsNearFacesProjection) {
 
 TEST(RenderTest, CylinderSideOnIsARoundedTubeAndEndOnADisc) {
   const Camera camera = Looking({-2, 0, 0}, {0, 0, 0});
-  Scene side;
+  Drawing side;
   side.primitives = {Tube(Eigen::Isometry3d::Identity(), 0.1, 0.4)};
   const Rendering s = Draw(side, camera);
   // Across: tangent lines to the tube at 2 m, narrower than a 0.2 m box's near face (29 px).
@@ -190,7 +190,7 @@ TEST(RenderTest, CylinderSideOnIsARoundedTubeAndEndOnADisc) {
 
   Eigen::Isometry3d along_gaze = Eigen::Isometry3d::Identity();
   along_gaze.linear() = Eigen::AngleAxisd(M_PI / 2, V::UnitY()).toRotationMatrix();  // axis along +x
-  Scene end;
+  Drawing end;
   end.primitives = {Tube(along_gaze, 0.1, 0.4)};
   const Rendering e = Draw(end, camera);
   const double disc_px = Focal() * 0.1 / 1.8;  // the near cap at 1.8 m
@@ -201,13 +201,13 @@ TEST(RenderTest, CylinderSideOnIsARoundedTubeAndEndOnADisc) {
 
 TEST(RenderTest, ShadingIsLambertPlusAmbient) {
   const Camera camera = Looking({-2, 0, 0}, {0, 0, 0});
-  Scene scene;
+  Drawing drawing;
   const Rgb color{200, 100, 50};
-  scene.primitives = {Block({0, 0, 0}, {0.2, 0.4, 0.3}, color)};
-  scene.light.ambient = 0.2;
+  drawing.primitives = {Block({0, 0, 0}, {0.2, 0.4, 0.3}, color)};
+  drawing.light.ambient = 0.2;
   const auto face = [&](const V& toward_light) {
-    scene.light.toward_light_W = toward_light;
-    return Render(scene, camera).value().at<cv::Vec3b>(120, 160);
+    drawing.light.toward_light_W = toward_light;
+    return Render(drawing, camera).value().at<cv::Vec3b>(120, 160);
   };
   // The face's normal is -x, toward the eye.
   EXPECT_EQ(face({-1, 0, 0}), Bgr(color));
@@ -217,11 +217,11 @@ TEST(RenderTest, ShadingIsLambertPlusAmbient) {
 }
 
 TEST(RenderTest, SurfaceFacingTheLightIsBrighterThanOneAtGrazing) {
-  Scene scene;
+  Drawing drawing;
   const Rgb color{100, 200, 150};
-  scene.primitives = {Ball({0, 0, 0}, 0.3, color)};
-  scene.light = Light{V::UnitZ(), 0.25};
-  const Rendering r = Draw(scene, Looking({-2, 0, 0}, {0, 0, 0}));
+  drawing.primitives = {Ball({0, 0, 0}, 0.3, color)};
+  drawing.light = Light{V::UnitZ(), 0.25};
+  const Rendering r = Draw(drawing, Looking({-2, 0, 0}, {0, 0, 0}));
   const double radius_px = Focal() * 0.3 / std::sqrt(4.0 - 0.09);
   const cv::Vec3b centre = r.image.at<cv::Vec3b>(120, 160);  // normal toward the eye: 90 deg to the light
   const cv::Vec3b top = r.image.at<cv::Vec3b>(120 - static_cast<int>(0.8 * radius_px), 160);
@@ -231,10 +231,10 @@ TEST(RenderTest, SurfaceFacingTheLightIsBrighterThanOneAtGrazing) {
 }
 
 TEST(RenderTest, BackgroundShowsWhereNothingIs) {
-  Scene scene;
-  scene.background = {1, 2, 3};
-  scene.primitives = {Ball({0, 0, 0}, 0.1, {250, 250, 250})};
-  const Rendering r = Draw(scene, Looking({-2, 0.3, 0.4}, {0, 0, 0}));
+  Drawing drawing;
+  drawing.background = {1, 2, 3};
+  drawing.primitives = {Ball({0, 0, 0}, 0.1, {250, 250, 250})};
+  const Rendering r = Draw(drawing, Looking({-2, 0.3, 0.4}, {0, 0, 0}));
   const int background = cv::countNonZero(r.ids == kNoPrimitive);
   EXPECT_EQ(background + cv::countNonZero(r.ids == 0), kWidth * kHeight);
   EXPECT_GT(background, kWidth * kHeight / 2);
@@ -244,57 +244,57 @@ TEST(RenderTest, BackgroundShowsWhereNothingIs) {
 }
 
 TEST(RenderTest, FloorFillsBelowTheHorizonOnlyFromAbove) {
-  Scene scene;
-  scene.floor = Floor{-0.75, {90, 80, 70}};
-  scene.light.toward_light_W = V::UnitZ();
-  const Rendering r = Draw(scene, Looking({0, 0, -0.25}, {1, 0, -0.25}));
+  Drawing drawing;
+  drawing.floor = Floor{-0.75, {90, 80, 70}};
+  drawing.light.toward_light_W = V::UnitZ();
+  const Rendering r = Draw(drawing, Looking({0, 0, -0.25}, {1, 0, -0.25}));
   for (int row : {0, 60, 119}) EXPECT_EQ(CountInRow(r, row, kNoPrimitive), kWidth) << row;
   for (int row : {121, 180, 240}) EXPECT_EQ(CountInRow(r, row, kFloorId), kWidth) << row;
   EXPECT_EQ(r.image.at<cv::Vec3b>(200, 10), Bgr({90, 80, 70}));
-  const Rendering below = Draw(scene, Looking({0, 0, -1.0}, {1, 0, -2.0}));
+  const Rendering below = Draw(drawing, Looking({0, 0, -1.0}, {1, 0, -2.0}));
   EXPECT_EQ(cv::countNonZero(below.ids == kFloorId), 0);
 }
 
 TEST(RenderTest, LookAtTargetRendersAtTheImageCentre) {
-  Scene scene;
-  scene.primitives = {Ball({0.1, 0.2, 0.05}, 0.03)};
-  const Region region = RegionOf(Draw(scene, Looking({0.9, -0.5, 0.6}, {0.1, 0.2, 0.05})), 0);
+  Drawing drawing;
+  drawing.primitives = {Ball({0.1, 0.2, 0.05}, 0.03)};
+  const Region region = RegionOf(Draw(drawing, Looking({0.9, -0.5, 0.6}, {0.1, 0.2, 0.05})), 0);
   ASSERT_GT(region.count, 100);
   EXPECT_NEAR(region.mean_u, 160.0, 0.5);
   EXPECT_NEAR(region.mean_v, 120.0, 0.5);
 }
 
 TEST(RenderTest, ObjectsBehindTheCameraAreNotDrawn) {
-  Scene scene;
-  scene.primitives = {Ball({-1, 0, 0}, 0.3), Block({-2, 0, 0}, {1, 1, 1}),
+  Drawing drawing;
+  drawing.primitives = {Ball({-1, 0, 0}, 0.3), Block({-2, 0, 0}, {1, 1, 1}),
                       Tube(Eigen::Isometry3d::Identity(), 0.2, 0.2)};
-  std::get<Cylinder>(scene.primitives[2].shape).X_WP.translation() = V(-0.5, 0.2, 0);
-  const Rendering r = Draw(scene, Looking({0, 0, 0}, {1, 0, 0}));
+  std::get<Cylinder>(drawing.primitives[2].shape).X_WP.translation() = V(-0.5, 0.2, 0);
+  const Rendering r = Draw(drawing, Looking({0, 0, 0}, {1, 0, 0}));
   EXPECT_EQ(cv::countNonZero(r.ids != kNoPrimitive), 0);
 }
 
 TEST(RenderTest, ACameraInsideABoxSeesOutOfIt) {
   // The robot's camera sits inside its own head box.
-  Scene scene;
-  scene.primitives = {Block({0.6, 0, 0.5}, {0.1, 0.14, 0.08}), Ball({1.5, 0, 0.5}, 0.1)};
-  const Rendering r = Draw(scene, Looking({0.6, 0, 0.5}, {1.5, 0, 0.5}));
+  Drawing drawing;
+  drawing.primitives = {Block({0.6, 0, 0.5}, {0.1, 0.14, 0.08}), Ball({1.5, 0, 0.5}, 0.1)};
+  const Rendering r = Draw(drawing, Looking({0.6, 0, 0.5}, {1.5, 0, 0.5}));
   EXPECT_EQ(cv::countNonZero(r.ids == 0), 0);
   EXPECT_EQ(IdAt(r, 120, 160), 1);
 }
 
 TEST(RenderTest, ZeroSizedShapesAreNeverSeen) {
-  Scene scene;
+  Drawing drawing;
   Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
   X_WP.translation() = V(0, 0.2, 0);
-  scene.primitives = {Ball({0, 0, 0}, 0.0), Block({0, -0.2, 0}, {0.2, 0.0, 0.2}), Tube(X_WP, 0.1, 0.0)};
-  const Rendering r = Draw(scene, Looking({-2, 0, 0}, {0, 0, 0}));  // the ball's centre is on a pixel ray
+  drawing.primitives = {Ball({0, 0, 0}, 0.0), Block({0, -0.2, 0}, {0.2, 0.0, 0.2}), Tube(X_WP, 0.1, 0.0)};
+  const Rendering r = Draw(drawing, Looking({-2, 0, 0}, {0, 0, 0}));  // the ball's centre is on a pixel ray
   EXPECT_EQ(cv::countNonZero(r.ids != kNoPrimitive), 0);
 }
 
-TEST(RenderTest, EmptySceneIsAllBackgroundInOpenCvsLayout) {
-  Scene scene;
-  scene.background = {10, 20, 30};
-  const Rendering r = Draw(scene, Looking({0, 0, 1}, {0, 0, 0}));
+TEST(RenderTest, EmptyDrawingIsAllBackgroundInOpenCvsLayout) {
+  Drawing drawing;
+  drawing.background = {10, 20, 30};
+  const Rendering r = Draw(drawing, Looking({0, 0, 1}, {0, 0, 0}));
   EXPECT_EQ(r.image.type(), CV_8UC3);
   EXPECT_EQ(r.ids.type(), CV_32SC1);
   EXPECT_EQ(r.image.size(), cv::Size(kWidth, kHeight));
@@ -306,9 +306,9 @@ TEST(RenderTest, EmptySceneIsAllBackgroundInOpenCvsLayout) {
 }
 
 TEST(RenderTest, DepthImageHoldsTheDepthOfWhatEachPixelShows) {
-  Scene scene;
-  scene.primitives = {Block({0, 0, 0}, {0.2, 0.4, 0.3})};
-  const Rendering r = Draw(scene, Looking({-2, 0, 0}, {0, 0, 0}));
+  Drawing drawing;
+  drawing.primitives = {Block({0, 0, 0}, {0.2, 0.4, 0.3})};
+  const Rendering r = Draw(drawing, Looking({-2, 0, 0}, {0, 0, 0}));
   EXPECT_EQ(r.depth.type(), CV_64FC1);
   EXPECT_NEAR(r.depth.at<double>(120, 160), 1.9, 1e-12);
   EXPECT_NEAR(r.depth.at<double>(120 + 10, 160 + 20), 1.9, 1e-12);  // depth along the axis, not range
@@ -316,43 +316,43 @@ TEST(RenderTest, DepthImageHoldsTheDepthOfWhatEachPixelShows) {
 }
 
 TEST(RenderTest, RenderIntoReusesItsBuffersAndKeepsThemOnError) {
-  Scene scene;
-  scene.primitives = {Ball({0, 0, 0}, 0.2)};
+  Drawing drawing;
+  drawing.primitives = {Ball({0, 0, 0}, 0.2)};
   const Camera camera = Looking({-2, 0, 0}, {0, 0, 0});
   Rendering frame;
-  ASSERT_TRUE(RenderInto(scene, camera, frame));
+  ASSERT_TRUE(RenderInto(drawing, camera, frame));
   const uchar* pixels = frame.image.data;
-  std::get<Sphere>(scene.primitives[0].shape).p_WP = V(0, 0.3, 0);
-  ASSERT_TRUE(RenderInto(scene, camera, frame));
+  std::get<Sphere>(drawing.primitives[0].shape).p_WP = V(0, 0.3, 0);
+  ASSERT_TRUE(RenderInto(drawing, camera, frame));
   EXPECT_EQ(frame.image.data, pixels);
-  const Rendering fresh = Draw(scene, camera);
+  const Rendering fresh = Draw(drawing, camera);
   EXPECT_EQ(cv::norm(frame.image, fresh.image, cv::NORM_INF), 0.0);
   EXPECT_EQ(cv::countNonZero(frame.ids != fresh.ids), 0);
   EXPECT_NE(IdAt(frame, 120, 160), 0);  // the moved ball no longer covers the centre
 
   Camera broken = camera;
   broken.intrinsics.fx = 0.0;
-  EXPECT_FALSE(RenderInto(scene, broken, frame));
+  EXPECT_FALSE(RenderInto(drawing, broken, frame));
   EXPECT_EQ(cv::norm(frame.image, fresh.image, cv::NORM_INF), 0.0);
 }
 
 TEST(RenderTest, HostileInputsGiveAnErrorAndNoImage) {
-  Scene scene;
-  scene.primitives = {Ball({0, 0, 0}, 0.1)};
+  Drawing drawing;
+  drawing.primitives = {Ball({0, 0, 0}, 0.1)};
   Camera camera = Looking({-2, 0, 0}, {0, 0, 0});
   camera.intrinsics.width = camera.intrinsics.height = 0;
-  const auto empty = RenderWithIds(scene, camera);
+  const auto empty = RenderWithIds(drawing, camera);
   ASSERT_FALSE(empty);
   EXPECT_NE(empty.error().find("0x0"), std::string::npos);
   camera.intrinsics.width = camera.intrinsics.height = 100000;
-  EXPECT_FALSE(Render(scene, camera));
+  EXPECT_FALSE(Render(drawing, camera));
   camera.intrinsics.width = camera.intrinsics.height = 1;
   camera.intrinsics.cx = camera.intrinsics.cy = 0.0;
-  const auto one = RenderWithIds(scene, camera);
+  const auto one = RenderWithIds(drawing, camera);
   ASSERT_TRUE(one);
   EXPECT_EQ(IdAt(*one, 0, 0), 0);
-  scene.primitives.push_back(Ball({0, 0, 0}, std::nan("")));
-  const auto bad = Render(scene, camera);
+  drawing.primitives.push_back(Ball({0, 0, 0}, std::nan("")));
+  const auto bad = Render(drawing, camera);
   ASSERT_FALSE(bad);
   EXPECT_NE(bad.error().find("primitive 1"), std::string::npos);
 }
@@ -365,7 +365,7 @@ struct Reference {
   V normal_W = V::Zero();
 };
 
-Reference CastThroughEverything(const Scene& scene, const Camera& camera, int row, int col) {
+Reference CastThroughEverything(const Drawing& drawing, const Camera& camera, int row, int col) {
   const V eye = camera.X_WC.translation();
   const V d_W = camera.X_WC.linear() * PixelRay(camera.intrinsics, col, row);
   Reference best;
@@ -377,9 +377,9 @@ Reference CastThroughEverything(const Scene& scene, const Camera& camera, int ro
       best.runner_up = std::min(best.runner_up, t);
     }
   };
-  for (std::size_t i = 0; i < scene.primitives.size(); ++i) {
+  for (std::size_t i = 0; i < drawing.primitives.size(); ++i) {
     const auto id = static_cast<std::int32_t>(i);
-    const auto& shape = scene.primitives[i].shape;
+    const auto& shape = drawing.primitives[i].shape;
     std::optional<Hit> hit;
     Eigen::Matrix3d R_WP = Eigen::Matrix3d::Identity();
     if (const auto* s = std::get_if<Sphere>(&shape)) {
@@ -393,8 +393,8 @@ Reference CastThroughEverything(const Scene& scene, const Camera& camera, int ro
     }
     if (hit) consider(id, hit->t, R_WP * hit->normal);
   }
-  if (scene.floor && eye.z() > scene.floor->z && d_W.z() < 0.0) {
-    const double t = (scene.floor->z - eye.z()) / d_W.z();
+  if (drawing.floor && eye.z() > drawing.floor->z && d_W.z() < 0.0) {
+    const double t = (drawing.floor->z - eye.z()) / d_W.z();
     if (t > kNearDepth) consider(kFloorId, t, V::UnitZ());
   }
   return best;
@@ -410,9 +410,9 @@ TEST(RenderTest, MatchesRayCastingEveryPrimitiveOnEveryPixel) {
   };
   int compared = 0, covered = 0, behind = 0, cut = 0;
   for (int trial = 0; trial < 30; ++trial) {
-    Scene scene;
-    scene.floor = Floor{-1.2, {90, 90, 90}};
-    scene.light = Light{V(u(rng), u(rng), 1.0), 0.3};
+    Drawing drawing;
+    drawing.floor = Floor{-1.2, {90, 90, 90}};
+    drawing.light = Light{V(u(rng), u(rng), 1.0), 0.3};
     std::vector<V> centers_W;
     for (int i = 0; i < 12; ++i) {
       Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
@@ -422,13 +422,13 @@ TEST(RenderTest, MatchesRayCastingEveryPrimitiveOnEveryPixel) {
       const Rgb color{static_cast<std::uint8_t>(40 + 17 * i), static_cast<std::uint8_t>(200 - 11 * i), 120};
       switch (i % 3) {
         case 0:
-          scene.primitives.push_back({Sphere{X_WP.translation(), size(rng) / 2}, color});
+          drawing.primitives.push_back({Sphere{X_WP.translation(), size(rng) / 2}, color});
           break;
         case 1:
-          scene.primitives.push_back({Box{X_WP, V(size(rng), size(rng), size(rng))}, color});
+          drawing.primitives.push_back({Box{X_WP, V(size(rng), size(rng), size(rng))}, color});
           break;
         default:
-          scene.primitives.push_back({Cylinder{X_WP, size(rng) / 2, size(rng)}, color});
+          drawing.primitives.push_back({Cylinder{X_WP, size(rng) / 2, size(rng)}, color});
           break;
       }
     }
@@ -439,17 +439,17 @@ TEST(RenderTest, MatchesRayCastingEveryPrimitiveOnEveryPixel) {
       behind += z_C < 0.0;
       cut += std::abs(z_C) < 0.025;  // every shape reaches at least 0.025 m from its centre
     }
-    const Rendering r = Draw(scene, camera);
+    const Rendering r = Draw(drawing, camera);
     for (int row = 0; row < 48; ++row) {
       for (int col = 0; col < 64; ++col) {
-        const Reference ref = CastThroughEverything(scene, camera, row, col);
+        const Reference ref = CastThroughEverything(drawing, camera, row, col);
         if (ref.runner_up - ref.t < 1e-9 * ref.t) continue;  // a tie either answer may win
         ++compared;
         covered += ref.id >= 0;
         ASSERT_EQ(IdAt(r, row, col), ref.id) << "trial " << trial << " pixel " << col << "," << row;
         if (ref.id == kNoPrimitive) continue;
-        const Rgb rgb = ref.id == kFloorId ? scene.floor->color : scene.primitives[ref.id].color;
-        const double lambert = std::max(0.0, ref.normal_W.dot(scene.light.toward_light_W.normalized()));
+        const Rgb rgb = ref.id == kFloorId ? drawing.floor->color : drawing.primitives[ref.id].color;
+        const double lambert = std::max(0.0, ref.normal_W.dot(drawing.light.toward_light_W.normalized()));
         const cv::Vec3b expected = Bgr(rgb, 0.3 + 0.7 * lambert), got = r.image.at<cv::Vec3b>(row, col);
         for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(got[ch], expected[ch], 1) << "trial " << trial;
       }
@@ -467,31 +467,31 @@ TEST(RenderTest, RenderImageIntoIsRenderIntoWithoutIds) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0), size(0.05, 0.6);
   for (int trial = 0; trial < 20; ++trial) {
-    Scene scene;
-    scene.floor = Floor{-1.2, {90, 90, 90}};
-    scene.primitives.push_back(MakeTable({0.9, 1.2, 0.05}, {170, 140, 105}));
+    Drawing drawing;
+    drawing.floor = Floor{-1.2, {90, 90, 90}};
+    drawing.primitives.push_back(MakeTable({0.9, 1.2, 0.05}, {170, 140, 105}));
     for (int i = 0; i < 12; ++i) {
       Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
       X_WP.linear() = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
       X_WP.translation() = V(u(rng), u(rng), u(rng));
       const Rgb color{static_cast<std::uint8_t>(40 + 17 * i), 100, 120};
-      if (i % 3 == 0) scene.primitives.push_back({Sphere{X_WP.translation(), size(rng) / 2}, color});
-      if (i % 3 == 1) scene.primitives.push_back({Box{X_WP, V(size(rng), size(rng), size(rng))}, color});
-      if (i % 3 == 2) scene.primitives.push_back({Cylinder{X_WP, size(rng) / 2, size(rng)}, color});
+      if (i % 3 == 0) drawing.primitives.push_back({Sphere{X_WP.translation(), size(rng) / 2}, color});
+      if (i % 3 == 1) drawing.primitives.push_back({Box{X_WP, V(size(rng), size(rng), size(rng))}, color});
+      if (i % 3 == 2) drawing.primitives.push_back({Cylinder{X_WP, size(rng) / 2, size(rng)}, color});
     }
     const Camera camera{IntrinsicsFromHorizontalFov(160, 120, 1.2),
                         LookAt(V(1.5 * u(rng), 1.5 * u(rng), 1.0 + u(rng)), V(0.2 * u(rng), 0.2 * u(rng), 0.0)).value()};
-    const Rendering full = Draw(scene, camera);
+    const Rendering full = Draw(drawing, camera);
     Rendering image_only;
     image_only.ids = cv::Mat(3, 3, CV_32SC1, cv::Scalar(7));
-    ASSERT_TRUE(RenderImageInto(scene, camera, image_only).has_value());
+    ASSERT_TRUE(RenderImageInto(drawing, camera, image_only).has_value());
     EXPECT_TRUE(image_only.ids.empty());
     EXPECT_EQ(cv::norm(full.image, image_only.image, cv::NORM_INF), 0.0) << "trial " << trial;
     ASSERT_EQ(full.depth.size(), image_only.depth.size());
     EXPECT_EQ(std::memcmp(full.depth.data, image_only.depth.data, full.depth.total() * sizeof(double)), 0);
     for (const int threads : {2, 3}) {  // interleaved rows drawn by more threads: the same bits
       Rendering shared;
-      ASSERT_TRUE(RenderImageInto(scene, camera, shared, threads).has_value());
+      ASSERT_TRUE(RenderImageInto(drawing, camera, shared, threads).has_value());
       EXPECT_EQ(cv::norm(full.image, shared.image, cv::NORM_INF), 0.0) << "trial " << trial << ", " << threads;
       EXPECT_EQ(std::memcmp(full.depth.data, shared.depth.data, full.depth.total() * sizeof(double)), 0);
     }
@@ -500,13 +500,13 @@ TEST(RenderTest, RenderImageIntoIsRenderIntoWithoutIds) {
 
 TEST(RenderTest, BoxDepthIsIntersectBoxsEnteringTime) {
   // The box path tries only the faces turned to the eye, yet finds IntersectBox's very t.
-  Scene scene;
+  Drawing drawing;
   Box box;
   box.X_WP.linear() = Eigen::AngleAxisd(0.4, V(0.3, 0.2, 1.0).normalized()).toRotationMatrix();
   box.size = V(0.9, 1.2, 0.05);
-  scene.primitives.push_back({box, {170, 140, 105}});
+  drawing.primitives.push_back({box, {170, 140, 105}});
   const Camera camera = Looking(V(0.9, 0.5, 0.7), V(0.0, 0.0, 0.0));
-  const Rendering r = Draw(scene, camera);
+  const Rendering r = Draw(drawing, camera);
   // The renderer's rays, built as it builds them, so the two agree to the bit.
   const Eigen::Isometry3d X_CP = camera.X_WC.inverse(Eigen::Isometry) * box.X_WP;
   const Eigen::Matrix3d R_PC = X_CP.linear().transpose();

@@ -11,7 +11,7 @@
 #include "episode_fixtures.hpp"
 #include "schema/episode_store.hpp"
 #include "schema/migrations.hpp"
-#include "schema/statement.hpp"
+#include "database/statement.hpp"
 
 namespace simrip {
 namespace {

@@ -4,7 +4,7 @@
 #include "episode_fixtures.hpp"
 #include "schema/episode_store.hpp"
 #include "schema/input_chunk.hpp"
-#include "schema/statement.hpp"
+#include "database/statement.hpp"
 
 namespace simrip {
 namespace {

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "episode_fixtures.hpp"
-#include "schema/database.hpp"
+#include "database/database.hpp"
 
 namespace simrip {
 namespace {

@@ -6,7 +6,7 @@
 #include <set>
 
 #include "episode_fixtures.hpp"
-#include "schema/statement.hpp"
+#include "database/statement.hpp"
 
 namespace simrip {
 namespace {

@@ -1,6 +1,6 @@
 # SimRip — tests of sensing: colour models, regions, features, projection, the Objecter, the
 # user's head from skin colour and from the face cascade; against plant truth.
-set(SIMRIP_TEST_LIBS simrip_sensing simrip_scenarios)
+set(SIMRIP_TEST_LIBS simrip_sensing simrip_tabletop)
 simrip_test(simrip_sensing_tests
   background_colours_test.cpp
   regions_test.cpp

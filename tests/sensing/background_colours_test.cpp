@@ -15,8 +15,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "plant/head_camera.hpp"
-#include "plant/scenarios/tabletop_scenarios.hpp"
-#include "plant/true_scene.hpp"
+#include "tabletop/scenario_registry.hpp"
+#include "plant/true_drawing.hpp"
 #include "render/render.hpp"
 #include "tests/plant/camera_truth.hpp"
 #include "tests/sensing/tabletop_frames.hpp"
@@ -142,11 +142,11 @@ Truth Check(const BackgroundColours& model, const Plant& plant, HeadCamera& came
   const cv::Mat lab = ToLab(camera.Capture(plant, 0).image);
   cv::Mat foreground;
   model.Segment(lab, foreground);
-  const auto rendering = render::RenderWithIds(TrueScene(plant), {camera.intrinsics(), testing::TrueCamera(plant)});
+  const auto rendering = render::RenderWithIds(TrueDrawing(plant), {camera.intrinsics(), testing::TrueCamera(plant)});
   EXPECT_TRUE(rendering.has_value());
   if (!rendering) return {};
   const cv::Mat& ids = rendering->ids;
-  // TrueScene lists the table, then the objects in order, then the arm and the user.
+  // TrueDrawing lists the table, then the objects in order, then the arm and the user.
   const int objects = static_cast<int>(PlantTruth(plant).object_count());
   std::vector<int> pixels(objects, 0), found(objects, 0);
   std::vector<bool> at_border(objects, false);

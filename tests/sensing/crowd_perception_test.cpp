@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "plant/scenarios/layout.hpp"
-#include "plant/scenarios/tabletop_scenarios.hpp"
+#include "tabletop/scenario_registry.hpp"
 #include "robot/kinematics.hpp"
 #include "sensing/colour_models.hpp"
 #include "sensing/table_projection.hpp"

@@ -6,7 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "plant/head_camera.hpp"
-#include "plant/scenarios/tabletop_scenarios.hpp"
+#include "tabletop/scenario_registry.hpp"
 
 namespace simrip::sensing {
 namespace {

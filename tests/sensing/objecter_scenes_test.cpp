@@ -12,7 +12,7 @@
 
 #include <gtest/gtest.h>
 
-#include "plant/scenarios/tabletop_scenarios.hpp"
+#include "tabletop/scenario_registry.hpp"
 #include "sensing/objecter_2d.hpp"
 #include "tests/plant/camera_truth.hpp"
 #include "tests/sensing/tabletop_frames.hpp"

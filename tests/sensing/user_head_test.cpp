@@ -19,7 +19,7 @@
 namespace simrip::sensing {
 namespace {
 
-constexpr std::array<std::uint8_t, 3> kSkin{224, 172, 138};   // plant/true_scene.cpp's user
+constexpr std::array<std::uint8_t, 3> kSkin{224, 172, 138};   // plant/true_drawing.cpp's user
 constexpr std::array<std::uint8_t, 3> kTable{170, 140, 105};  // and its table top
 constexpr std::array<std::uint8_t, 3> kBackdrop{60, 64, 72};
 

@@ -16,5 +16,5 @@ simrip_test(simrip_server_tests
   json_views_test.cpp
   openapi_test.cpp
   query_string_test.cpp
-  router_test.cpp
+  endpoint_table_test.cpp
 )

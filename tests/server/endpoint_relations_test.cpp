@@ -6,6 +6,7 @@
 // robot's head at (-0.4, 0, 0.5) gazing straight up with the top of its image toward -y, so
 // its forward is -y and its left +x.
 #include "server/endpoint_relations.hpp"
+#include "server/handler.hpp"
 
 #include <gtest/gtest.h>
 
@@ -21,7 +22,7 @@ using testing::ExpectError;
 Response Relations(const QueryService& service, const std::string& query) {
   const auto params = QueryParams::Parse(query);
   EXPECT_TRUE(params) << query;
-  return RelationsEndpoint(service, *params);
+  return Handle(Request{"GET", "/v1/relations?" + query, ""}, service);
 }
 
 std::vector<std::string> Ids(const Response& response) {

@@ -1,12 +1,13 @@
 // SimRip — tests of GET /v1/render over the fake episode: o1 a blue ball, o2 a red block out of view.
 #include "server/endpoint_render.hpp"
+#include "server/handler.hpp"
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
-#include "query/mental_scene.hpp"
+#include "query/mental_drawing.hpp"
 #include "tests/server/fake_query_service.hpp"
 #include "tests/server/server_test_util.hpp"
 

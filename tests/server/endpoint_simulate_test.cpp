@@ -1,6 +1,7 @@
 // SimRip — tests of POST /v1/simulate over the fake episode: at t=2 o1 is a blue ball at
 // (0.2, 0.2) rolling along +x, o2 a red block at (-0.1, -0.2), out of view.
 #include "server/endpoint_simulate.hpp"
+#include "server/handler.hpp"
 
 #include <algorithm>
 
@@ -13,7 +14,7 @@ namespace simrip::testing {
 namespace {
 
 Response Simulate(const QueryService& service, const std::string& body, const std::string& query = "") {
-  return SimulateEndpoint(Request{"POST", "/v1/simulate", body}, QueryParams::Parse(query).value(), service);
+  return Handle(Request{"POST", query.empty() ? "/v1/simulate" : "/v1/simulate?" + query, body}, service);
 }
 
 nlohmann::json Ok(const QueryService& service, const std::string& body) {

@@ -1,5 +1,6 @@
 // SimRip — tests of the pure request handler: every route, error mapping and malformed input.
 #include "server/handler.hpp"
+#include "server/endpoint_world.hpp"
 #include "web/web_assets.hpp"
 
 #include <gtest/gtest.h>
@@ -177,9 +178,9 @@ TEST_F(HandlerTest, PercentEncodedPathSegmentsAreDecoded) {
   EXPECT_EQ(Body(response)["id"], "o1");
 }
 
-// --- the viewer page ----------------------------------------------------------------------
+// --- the inspector page ----------------------------------------------------------------------
 
-TEST_F(HandlerTest, TheViewerPageAndEachOfItsFilesAreServedWithTheirTypes) {
+TEST_F(HandlerTest, TheInspectorPageAndEachOfItsFilesAreServedWithTheirTypes) {
   const Response page = Get(service, "/");
   ASSERT_EQ(page.status, 200);
   EXPECT_EQ(page.content_type, "text/html; charset=utf-8");
@@ -191,8 +192,8 @@ TEST_F(HandlerTest, TheViewerPageAndEachOfItsFilesAreServedWithTheirTypes) {
     EXPECT_EQ(file.body, asset.body) << asset.name;
     EXPECT_EQ(file.content_type, asset.content_type) << asset.name;
   }
-  EXPECT_EQ(Get(service, "/web/viewer.js").content_type, "text/javascript; charset=utf-8");
-  EXPECT_EQ(Get(service, "/web/viewer.css").content_type, "text/css; charset=utf-8");
+  EXPECT_EQ(Get(service, "/web/inspector.js").content_type, "text/javascript; charset=utf-8");
+  EXPECT_EQ(Get(service, "/web/inspector.css").content_type, "text/css; charset=utf-8");
   EXPECT_TRUE(service.QueryCalls().empty()) << "the page's files ask nothing of the episode";
 }
 

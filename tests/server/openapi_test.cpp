@@ -2,6 +2,8 @@
 // documented path and operation, provokes each documented status and checks the body's fields.
 #include "server/openapi.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <functional>
 #include <set>
@@ -10,7 +12,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "server/command_sink.hpp"
+#include "ports/command_sink.hpp"
+#include "server/handler.hpp"
 #include "tests/server/fake_query_service.hpp"
 #include "tests/server/server_test_util.hpp"
 
@@ -154,6 +157,33 @@ TEST_F(OpenApiTest, IsAnOpenApi3DocumentOfEveryEndpoint) {
                                           "/v1/objects/{id}", "/v1/objects/{id}/track",
                                           "/v1/events", "/v1/relations", "/v1/render", "/v1/simulate", "/v1/commands", "/v1/live",
                                           "/v1/openapi.json", "/v1/frames"}));
+}
+
+TEST_F(OpenApiTest, TheEndpointTableIsTheDocument) {
+  // Every endpoint of the API's table, its method and its query parameters, as documented; the
+  // inspector page's files (outside /v1/) are not part of the API document.
+  std::set<std::string> tabled;
+  for (const Endpoint& endpoint : ApiEndpoints().endpoints()) {
+    if (!endpoint.path.starts_with("/v1/")) continue;
+    std::string method = endpoint.method;
+    std::transform(method.begin(), method.end(), method.begin(), [](unsigned char c) { return std::tolower(c); });
+    tabled.insert(method + " " + endpoint.path);
+    const nlohmann::json operation = document["paths"].value(endpoint.path, nlohmann::json::object()).value(method, nlohmann::json());
+    ASSERT_TRUE(operation.is_object()) << endpoint.method << " " << endpoint.path << " is not in the document";
+    std::set<std::string> documented;
+    for (const auto& parameter : operation.value("parameters", nlohmann::json::array())) {
+      if (Resolve(parameter)["in"] == "query") documented.insert(Resolve(parameter)["name"].get<std::string>());
+    }
+    const std::vector<std::string_view> params = ParamsOf(endpoint);
+    EXPECT_EQ(documented, std::set<std::string>(params.begin(), params.end())) << endpoint.method << " " << endpoint.path;
+  }
+  std::set<std::string> operations;
+  for (const auto& [path, item] : document["paths"].items()) {
+    for (const auto& [method, operation] : item.items()) {
+      if (method != "parameters") operations.insert(method + " " + path);
+    }
+  }
+  EXPECT_EQ(tabled, operations);
 }
 
 TEST_F(OpenApiTest, EveryRefResolves) {

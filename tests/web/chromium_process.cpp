@@ -1,4 +1,4 @@
-// SimRip tests — a headless Chromium for driving the viewer page.
+// SimRip tests — a headless Chromium for driving the inspector page.
 #include "tests/web/chromium_process.hpp"
 
 #include <csignal>

@@ -1,4 +1,4 @@
-// SimRip tests — a headless Chromium for driving the viewer page: launched on a URL with its own
+// SimRip tests — a headless Chromium for driving the inspector page: launched on a URL with its own
 // profile folder, its DevTools port read from that folder, and ended with its whole process
 // group when it goes, so a failing test never leaves a browser behind.
 #pragma once

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "world/codec.hpp"
-#include "world/scripted_scenario.hpp"
+#include "tabletop/scenario_registry.hpp"
 #include "world/world.hpp"
 
 namespace simrip::testing {
@@ -20,7 +20,7 @@ inline Run RunScenario(const std::string& name, std::uint64_t seed, Tick ticks,
                        const WorldModel& model = WorldModel{}) {
   Run run;
   World world(model);
-  auto script = MakeScenario(name, seed, model);
+  auto script = MakeScriptedScenario(name, seed, model);
   run.states.push_back(EncodeState(world.Save()));
   for (Tick tick = 1; tick <= ticks; ++tick) {
     run.inputs.push_back(script->InputFor(tick));

@@ -40,7 +40,7 @@ TEST(WorldRestoreTest, RestoreIntoAUsedWorldReplaysBitForBit) {
 TEST(WorldRestoreTest, RestoreAcrossRemovalsReplaysBitForBit) {
   testing::Run run;
   World world{WorldModel{}};
-  auto script = MakeScenario("bounce", 3, WorldModel{});
+  auto script = MakeScriptedScenario("bounce", 3, WorldModel{});
   run.states.push_back(EncodeState(world.Save()));
   for (Tick tick = 1; tick <= 300; ++tick) {
     TickInput input = script->InputFor(tick);

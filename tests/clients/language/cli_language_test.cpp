@@ -431,7 +431,7 @@ TEST_F(CliLanguageWeigh, TheGreenBallsWeightIsItsTrueMass) {
   EXPECT_EQ(scene_->names.OfId(weighing["command"]["object"]), "green ball") << weighing.dump();
   ASSERT_TRUE(weighing["outcome"].contains("weight")) << weighing.dump();
   const double weight = weighing["outcome"]["weight"]["value"].get<double>();
-  // The weighing procedure's own accuracy bound (tests/recorder/robot_commands_test.cpp).
+  // The weighing procedure's own accuracy bound (tests/tabletop/robot_commands_test.cpp).
   const double mass = scene_->demo.TrueMass("green ball");
   EXPECT_NEAR(weight, mass, 0.15 * mass) << weighing.dump();
   EXPECT_TRUE(Contains(reply.value("answer", ""), "kg")) << reply.dump();

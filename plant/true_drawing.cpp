@@ -1,0 +1,67 @@
+#include "plant/true_drawing.hpp"
+
+#include "robot/kinematics.hpp"
+#include "render/palette.hpp"
+
+namespace simrip {
+namespace {
+
+render::Primitive ObjectPrimitive(const PlantObjectSpec& spec, const ObjectTruth& truth) {
+  const render::Rgb colour = spec.colour.rgb;
+  if (spec.shape == PlantShape::kBall) return {render::Sphere{truth.position, spec.size.x() / 2.0}, colour};
+  render::Box box;
+  box.X_WP = Eigen::Translation3d(truth.position) * truth.orientation;
+  box.size = spec.size;
+  return {box, colour};
+}
+
+void AddArm(const Plant& plant, const PlantTruth& truth, render::Drawing& drawing) {
+  const ArmModel& arm = plant.config().arm;
+  const ArmFrames frames = ForwardKinematics(arm, truth.joint_angles());
+  for (int i = 0; i < kArmJoints; ++i) {
+    render::Cylinder link;
+    link.X_WP = frames.X_WL[i];
+    link.X_WP.translation() = frames.link_centre_W[i];
+    link.radius = arm.links[i].radius;
+    link.length = arm.links[i].length;
+    drawing.primitives.push_back({link, render::kArmColour});
+  }
+  const Eigen::Isometry3d X_WH = truth.head_pose();
+  drawing.primitives.push_back({render::Box{X_WH, arm.head_size}, render::kHeadColour});
+  const double spacing = arm.FingerCentreSpacing(truth.gripper_opening());
+  for (const double side : {1.0, -1.0}) {
+    render::Box finger;
+    finger.X_WP = X_WH * Eigen::Translation3d(0.0, side * spacing / 2.0, arm.GraspOffset());
+    finger.size = arm.gripper.finger_size;
+    drawing.primitives.push_back({finger, render::kArmColour});
+  }
+}
+
+//! The person across the table: a head, and a hand whose fingers hang from the palm's back edge.
+void AddUser(const UserSpec& user, const PlantTruth& truth, render::Drawing& drawing) {
+  drawing.primitives.push_back({render::Sphere{truth.user_head(), user.head_radius}, render::kSkinColour});
+  const Eigen::Isometry3d X_W_hand = truth.user_hand();
+  drawing.primitives.push_back({render::Box{X_W_hand, user.palm_size}, render::kSkinColour});
+  const Eigen::Vector3d fingers_offset(-(user.palm_size.x() + user.fingers_size.x()) / 2.0, 0.0,
+                                       user.palm_size.z() / 2.0 - user.fingers_size.z() / 2.0);
+  drawing.primitives.push_back({render::Box{X_W_hand * Eigen::Translation3d(fingers_offset), user.fingers_size}, render::kSkinColour});
+}
+
+}  // namespace
+
+render::Drawing TrueDrawing(const Plant& plant) {
+  const PlantTruth truth(plant);
+  render::Drawing drawing;
+  drawing.primitives.push_back(render::MakeTable(plant.config().table_size, render::kTableColour));
+  drawing.floor = render::Floor{plant.config().floor_z, render::kFloorColour};
+  drawing.background = render::kBackgroundColour;
+  drawing.light = render::Light{Eigen::Vector3d(0.3, 0.4, 1.0), 0.35};
+  for (PlantObjectIndex i = 0; i < truth.object_count(); ++i) {
+    drawing.primitives.push_back(ObjectPrimitive(truth.object_spec(i), truth.object(i)));
+  }
+  AddArm(plant, truth, drawing);
+  AddUser(plant.config().user, truth, drawing);
+  return drawing;
+}
+
+}  // namespace simrip

@@ -1,0 +1,66 @@
+// SimRip — the renderer's drawing: coloured primitives, an optional floor, background and light.
+// Plain values only, so the ground-truth tabletop and the mental model can both describe
+// what they hold without the renderer knowing either.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <variant>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+namespace simrip::render {
+
+using Rgb = std::array<std::uint8_t, 3>;  //!< red, green, blue: the order of world's Color::rgb
+
+//! A ball; P names the primitive, so p_WP is its centre in W.
+struct Sphere {
+  Eigen::Vector3d p_WP = Eigen::Vector3d::Zero();
+  double radius = 0.0;
+};
+
+//! A cuboid centred on its frame P, edges along P's axes.
+struct Box {
+  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  //!< full edge lengths along P's x, y, z
+};
+
+//! A capped cylinder centred on its frame P, its axis along P's z (as ODE's and the arm's links).
+struct Cylinder {
+  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
+  double radius = 0.0;
+  double length = 0.0;  //!< full length along P's z
+};
+
+//! One solid of one colour. Zero-sized shapes are legal and never seen.
+struct Primitive {
+  std::variant<Sphere, Box, Cylinder> shape;
+  Rgb color{};
+};
+
+//! The horizontal plane z = this height in W, infinite, seen only from above.
+struct Floor {
+  double z = -0.75;
+  Rgb color{};
+};
+
+//! A directional light: pixel = colour * (ambient + (1 - ambient) * max(0, n · toward_light)).
+struct Light {
+  Eigen::Vector3d toward_light_W = Eigen::Vector3d::UnitZ();  //!< any non-zero length
+  double ambient = 0.3;                                       //!< in [0, 1]
+};
+
+//! What to draw; a pixel's object index is its primitive's position in `primitives`.
+struct Drawing {
+  std::vector<Primitive> primitives;
+  std::optional<Floor> floor;
+  Rgb background{};  //!< pixels that see neither a primitive nor the floor
+  Light light;
+};
+
+//! The table as a box whose top face is the plane z = 0, centred on W's origin (W: docs/ARCHITECTURE.md, section 5).
+Primitive MakeTable(const Eigen::Vector3d& size, Rgb color);
+
+}  // namespace simrip::render

@@ -1,0 +1,190 @@
+// SimRip — the robot's mailbox: one client command at a time, from the posting thread through
+// the plant's side to the model's.
+#include "tabletop/robot_commands.hpp"
+
+#include <string>
+#include <utility>
+
+namespace simrip {
+namespace {
+
+//! m between the held object and the one it is put next to.
+constexpr double kBesideGap = 0.03;
+
+//! Skills' pace for each manner. At 1.6 every procedure still settles and succeeds, and weighing
+//! at that pace (its strokes included) reads the masses as well as at 1.
+double PaceOf(Manner manner) {
+  switch (manner) {
+    case Manner::kSlow: return 0.5;
+    case Manner::kNormal: return 1.0;
+    case Manner::kFast: return 1.6;
+  }
+  return 1.0;
+}
+
+Eigen::Vector3d ToEigen(const Vec3& v) { return {v[0], v[1], v[2]}; }
+
+//! The point a command aims at: its point, else its object's centre.
+Eigen::Vector3d AimOf(const RobotCommand& command) {
+  return ToEigen(command.point ? *command.point : command.object->centre);
+}
+
+//! Where put brings the held object's centre.
+Eigen::Vector3d PlaceOf(const RobotCommand& command, const HeldObject& held) {
+  const double half = held.size[2] / 2.0;
+  if (command.placement == Placement::kPlace) return ToEigen(*command.point) + Eigen::Vector3d(0, 0, half);
+  const CommandTarget& other = *command.reference;
+  if (command.placement == Placement::kOn) {
+    return {other.centre[0], other.centre[1], other.centre[2] + other.size[2] / 2.0 + half};
+  }
+  // Beside it along y, on the side nearer the table's middle, where the arm reaches best.
+  const double side = other.centre[1] > 0.0 ? -1.0 : 1.0;
+  const double offset = other.size[1] / 2.0 + held.size[1] / 2.0 + kBesideGap;
+  return {other.centre[0], other.centre[1] + side * offset, half};
+}
+
+std::string Id(ObjectId id) { return FormatObjectId(id); }
+
+}  // namespace
+
+std::unique_ptr<Procedure> MakeProcedure(Skills& skills, const RobotCommand& command,
+                                         const std::optional<HeldObject>& held) {
+  const double pace = PaceOf(command.manner);
+  switch (command.action) {
+    case CommandAction::kTouch: {
+      const CommandTarget& object = *command.object;
+      return skills.Touch(ToEigen(object.centre) + Eigen::Vector3d(0, 0, object.size[2] / 2.0), pace);
+    }
+    case CommandAction::kLookAt: return skills.LookAt(AimOf(command), pace);
+    case CommandAction::kPointAt: return skills.PointAt(AimOf(command), pace);
+    case CommandAction::kGrasp: return skills.Grasp(ToEigen(command.object->centre), ToEigen(command.object->size), pace);
+    case CommandAction::kWeigh: return skills.Weigh(ToEigen(command.object->centre), ToEigen(command.object->size), pace);
+    case CommandAction::kLift: return skills.Lift(command.height, pace);
+    case CommandAction::kPut: return skills.Put(PlaceOf(command, held.value_or(HeldObject{})), pace);
+    case CommandAction::kRelease: return skills.Release(pace);
+  }
+  return nullptr;
+}
+
+std::expected<CommandOutcome, CommandRefusal> RobotCommands::Run(const RobotCommand& command) {
+  std::unique_lock lock(mutex_);
+  if (closed_) return std::unexpected(CommandRefusal{409, "robot_stopped", "the robot has stopped: the recording ended"});
+  if (in_hand_) {
+    return std::unexpected(CommandRefusal{409, "robot_busy",
+                                          "the robot is carrying out another command; retry when it has answered"});
+  }
+  in_hand_ = true;
+  waiting_ = command;
+  answered_.wait(lock, [this] { return answer_.has_value(); });
+  Answer answer = std::move(*answer_);
+  answer_.reset();
+  in_hand_ = false;
+  return answer;
+}
+
+void RobotCommands::Reply(Answer answer) {
+  {
+    std::lock_guard lock(mutex_);
+    if (!in_hand_ || answer_) return;  // Close answered already
+    answer_ = std::move(answer);
+  }
+  answered_.notify_all();
+}
+
+std::optional<CommandRefusal> RobotCommands::Check(const RobotCommand& command) const {
+  const bool holds_nothing_needed = command.action == CommandAction::kGrasp || command.action == CommandAction::kWeigh;
+  if (holds_nothing_needed && held_) {
+    return CommandRefusal{409, "robot_holding",
+                          "the robot holds " + Id(held_->id) + "; put or release it first"};
+  }
+  const bool acts_on_held = command.action == CommandAction::kLift || command.action == CommandAction::kPut ||
+                            command.action == CommandAction::kRelease;
+  if (!acts_on_held) return std::nullopt;
+  if (!held_ && command.action != CommandAction::kRelease) {
+    return CommandRefusal{409, "not_holding", "the robot holds nothing; grasp an object first"};
+  }
+  if (command.object && (!held_ || held_->id != command.object->id)) {
+    return CommandRefusal{409, "not_holding",
+                          "the robot does not hold " + Id(command.object->id) +
+                              (held_ ? "; it holds " + Id(held_->id) : std::string("; it holds nothing"))};
+  }
+  return std::nullopt;
+}
+
+void RobotCommands::Drain(TabletopScenario& scenario) {
+  std::optional<RobotCommand> command;
+  {
+    std::lock_guard lock(mutex_);
+    if (closed_) return;
+    command = std::exchange(waiting_, std::nullopt);
+  }
+  if (!command) return;
+  if (auto refused = Check(*command)) return Reply(std::unexpected(*refused));
+  const double t_start = scenario.seconds();
+  const std::optional<HeldObject> held = held_;
+  const bool started = scenario.TryRun(
+      [command = *command, held](Skills& skills) { return MakeProcedure(skills, command, held); },
+      [this, &scenario, command = *command, t_start](const RobotRecord& record) {
+        OnDone(scenario, command, t_start, record);
+      });
+  if (!started) {
+    Reply(std::unexpected(CommandRefusal{409, "robot_busy",
+                                         "the robot is running its scenario's own procedures; retry when it is idle"}));
+  }
+}
+
+void RobotCommands::OnDone(TabletopScenario& scenario, const RobotCommand& command, double t_start,
+                           const RobotRecord& record) {
+  FinishedCommand finished;
+  CommandOutcome& outcome = finished.outcome;
+  outcome.succeeded = record.outcome.ok();
+  outcome.reason = record.outcome.reason;
+  outcome.t_start = t_start;
+  outcome.t_end = static_cast<double>(record.end_step + 1) * kControlPeriodSeconds;
+  if (command.object) {
+    outcome.object = command.object->id;
+  } else if (held_) {
+    outcome.object = held_->id;
+  }
+  const ObjectId object = outcome.object;
+  if (outcome.succeeded && command.action == CommandAction::kTouch) {
+    finished.acts.push_back({RobotActKind::kTouched, object, 0.0});
+  }
+  if (outcome.succeeded && command.action == CommandAction::kWeigh) {
+    outcome.weight = Weighing{record.outcome.value, record.outcome.spread};
+    finished.acts.push_back({RobotActKind::kWeighed, object, record.outcome.value});
+  }
+  // What the gripper holds decides grasped and released, whatever the procedure: a lift that
+  // dropped the object released it too.
+  const bool holding = scenario.robot_holding();
+  if (!held_ && holding && command.object) {
+    held_ = HeldObject{command.object->id, command.object->size};
+    finished.acts.push_back({RobotActKind::kGrasped, held_->id, 0.0});
+  } else if (held_ && !holding) {
+    finished.acts.push_back({RobotActKind::kReleased, held_->id, 0.0});
+    held_.reset();
+  }
+  finished_ = std::move(finished);
+}
+
+std::optional<FinishedCommand> RobotCommands::TakeFinished() { return std::exchange(finished_, std::nullopt); }
+
+void RobotCommands::Deliver(const FinishedCommand& finished, Tick tick) {
+  CommandOutcome outcome = finished.outcome;
+  outcome.tick = tick;
+  Reply(outcome);
+}
+
+void RobotCommands::Close() {
+  {
+    std::lock_guard lock(mutex_);
+    closed_ = true;
+    waiting_.reset();
+    if (in_hand_ && !answer_) {
+      answer_ = std::unexpected(CommandRefusal{409, "robot_stopped", "the robot stopped before it finished: the recording ended"});
+    }
+  }
+  answered_.notify_all();
+}
+
+}  // namespace simrip

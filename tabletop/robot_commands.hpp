@@ -1,0 +1,72 @@
+// SimRip — the robot's mailbox for clients' commands (POST /v1/commands in `simrip demo`).
+// A client thread posts a command and waits; the plant's side picks it up before a tick's
+// steps, runs it as a procedure when the script leaves the robot idle, and hands what the
+// robot did (acts) to the model's side with that tick; the model's side answers the client
+// once that tick's input carries it, so the episode holds every act a client was told of.
+#pragma once
+
+#include <condition_variable>
+#include <expected>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <vector>
+
+#include "control/procedures.hpp"
+#include "plant/scenarios/tabletop_scenario.hpp"
+#include "ports/command_sink.hpp"
+#include "world/tick_input.hpp"
+
+namespace simrip {
+
+//! A client's command the robot finished, on its way to the model.
+struct FinishedCommand {
+  CommandOutcome outcome;       //!< all but `tick`, which the model's side fills in
+  std::vector<RobotAct> acts;   //!< what it did to objects, for the tick's input
+};
+
+//! An object in the gripper, as a command grasped it.
+struct HeldObject {
+  ObjectId id = 0;
+  Vec3 size{};
+};
+
+//! The procedure that carries `command` out; put places from `held`'s size.
+std::unique_ptr<Procedure> MakeProcedure(Skills& skills, const RobotCommand& command,
+                                         const std::optional<HeldObject>& held);
+
+class RobotCommands final : public CommandSink {
+ public:
+  //! Any thread: one command at a time; a second while one is in hand is refused (robot_busy).
+  std::expected<CommandOutcome, CommandRefusal> Run(const RobotCommand& command) override;
+
+  //! The plant's side, before a tick's steps: starts the waiting command, or refuses it.
+  void Drain(TabletopScenario& scenario);
+  //! The plant's side, after the tick's steps: the command that finished during them, if any.
+  std::optional<FinishedCommand> TakeFinished();
+  //! The model's side: `finished` drives `tick`; its client hears the outcome.
+  void Deliver(const FinishedCommand& finished, Tick tick);
+  //! The robot stops for good: the command in hand and every later one are refused.
+  void Close();
+
+ private:
+  using Answer = std::expected<CommandOutcome, CommandRefusal>;
+
+  void Reply(Answer answer);
+  //! Why the robot, as the plant's side knows it, cannot start `command`; nullopt if it can.
+  std::optional<CommandRefusal> Check(const RobotCommand& command) const;
+  void OnDone(TabletopScenario& scenario, const RobotCommand& command, double t_start, const RobotRecord& record);
+
+  std::mutex mutex_;
+  std::condition_variable answered_;
+  bool in_hand_ = false;                 //!< a client waits on a command
+  std::optional<RobotCommand> waiting_;  //!< posted, not yet picked up by the plant's side
+  std::optional<Answer> answer_;
+  bool closed_ = false;
+
+  // The plant's side only.
+  std::optional<HeldObject> held_;
+  std::optional<FinishedCommand> finished_;
+};
+
+}  // namespace simrip

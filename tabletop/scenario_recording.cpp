@@ -1,0 +1,64 @@
+#include "tabletop/scenario_recording.hpp"
+
+#include <chrono>
+#include <stdexcept>
+#include <thread>
+
+#include "plant/scenarios/scene_file.hpp"
+#include "tabletop/scenario_registry.hpp"
+#include "plant/truth_log.hpp"
+#include "recorder/episode_meta.hpp"
+#include "tabletop/scenario_registry.hpp"
+
+namespace simrip {
+namespace {
+
+//! The tabletop the plan runs, as scene JSON; empty for a scripted scenario.
+std::string SceneJsonOf(const RecordingPlan& plan) {
+  if (plan.scene) return SceneToJson(*plan.scene);
+  const std::optional<Scene> built_in = BuiltInScene(plan.scenario, plan.seed);
+  return built_in ? SceneToJson(*built_in) : std::string();
+}
+
+}  // namespace
+
+EpisodeMeta MetaFor(const RecordingPlan& plan) {
+  EpisodeMeta meta = NewEpisodeMeta(plan.scenario, plan.seed, plan.model, plan.options);
+  meta.scene = SceneJsonOf(plan);
+  meta.scene_file = plan.scene_file;
+  return meta;
+}
+
+std::expected<Tick, StoreError> RecordScenario(const RecordingPlan& plan, const std::filesystem::path& out,
+                                               const std::atomic<bool>& stop,
+                                               const std::function<void(Tick)>& on_commit) {
+  const CatalogEntry* entry = plan.scene ? nullptr : FindScenario(plan.scenario);
+  if (!plan.scene && entry == nullptr) throw std::invalid_argument("unknown scenario " + plan.scenario);
+  const bool tabletop = plan.scene || entry->tabletop;
+  const std::filesystem::path truth = tabletop ? TruthPathFor(out) : std::filesystem::path();
+  if (!truth.empty() && std::filesystem::exists(truth)) {
+    return std::unexpected(StoreError{StoreError::Code::kExists,
+                                      truth.string() + ": already exists; refusing to overwrite ground truth, choose a new path"});
+  }
+  auto writer = EpisodeWriter::Create(out, MetaFor(plan));
+  if (!writer) return std::unexpected(writer.error());
+  auto script = plan.scene ? MakeSceneSource(*plan.scene, plan.seed, plan.model, truth, plan.commands)
+                           : MakeInputSource(plan.scenario, plan.seed, plan.model, truth, plan.commands);
+  Recorder recorder(plan.model, **writer, plan.options);
+  const auto start = std::chrono::steady_clock::now();
+  Tick reported = 0;
+  for (Tick tick = 1; (plan.ticks == 0 || tick <= plan.ticks) && !stop.load(); ++tick) {
+    // Each deadline from the start's whole ticks, so rounding never accumulates over an episode.
+    if (plan.real_time) {
+      const std::chrono::duration<double, std::nano> due = tick * plan.model.dt / plan.pace;
+      std::this_thread::sleep_until(start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(due));
+    }
+    if (auto stepped = recorder.Step(script->InputFor(tick, recorder.world())); !stepped) return std::unexpected(stepped.error());
+    if (on_commit && recorder.committed_tick() != reported) on_commit(reported = recorder.committed_tick());
+  }
+  if (auto finished = recorder.Finish(); !finished) return std::unexpected(finished.error());
+  if (on_commit) on_commit(recorder.committed_tick());
+  return recorder.committed_tick();
+}
+
+}  // namespace simrip

@@ -1,0 +1,47 @@
+// SimRip — recording a built-in scenario into a new episode file, headless or at real time.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <expected>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "recorder/recorder.hpp"
+#include "plant/scenarios/scene.hpp"
+#include "tabletop/robot_commands.hpp"
+#include "scripted/scripted_scenario.hpp"
+
+namespace simrip {
+
+struct RecordingPlan {
+  std::string scenario = "reference";  //!< a built-in scenario's name, or the scene's
+  //! A tabletop of the user's own (--scene), run instead of a built-in; `scenario` is its name.
+  std::optional<Scene> scene;
+  std::string scene_file;  //!< the name of the file the scene came from, for the metadata
+  std::uint64_t seed = 1;
+  Tick ticks = 0;          //!< how many ticks to record; 0 means until `stop` is set
+  bool real_time = false;  //!< pace ticks to the wall clock (the demo) or run flat out
+  double pace = 1.0;       //!< episode seconds per wall second when real_time
+  WorldModel model;
+  RecorderOptions options;
+  //! A tabletop scenario's robot takes clients' commands from here (simrip demo); may be null.
+  RobotCommands* commands = nullptr;
+};
+
+//! The metadata a new episode of `plan` starts with: id (made unique by a random suffix),
+//! scenario, seed, version, wall clock, and the tabletop as scene JSON when there is one.
+EpisodeMeta MetaFor(const RecordingPlan& plan);
+
+//! Records `plan` into the new file `out` until its ticks are done or `stop` is set, then
+//! finishes the episode. `on_commit` hears each committed tick (progress, readiness).
+//! Without a scene, the scenario must be in the catalogue (tabletop/scenario_registry.hpp); a
+//! tabletop (a scene or a tabletop scenario) also writes its ground truth beside `out`
+//! (plant/truth_log.hpp).
+std::expected<Tick, StoreError> RecordScenario(const RecordingPlan& plan, const std::filesystem::path& out,
+                                               const std::atomic<bool>& stop,
+                                               const std::function<void(Tick)>& on_commit = {});
+
+}  // namespace simrip

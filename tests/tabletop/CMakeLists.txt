@@ -1,0 +1,7 @@
+# SimRip — tests of the tabletop side of recording: the plant fed through perception into the
+# recorder, and clients' commands carried out by the robot, checked against the plant's truth.
+set(SIMRIP_TEST_LIBS simrip_tabletop simrip_query SQLite::SQLite3)
+simrip_test(simrip_tabletop_tests
+  tabletop_recording_test.cpp
+  robot_commands_test.cpp
+)

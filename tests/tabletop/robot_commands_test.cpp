@@ -1,0 +1,519 @@
+// SimRip — clients' commands carried out by the plant's robot mid-recording: the targets come
+// from the mental model, the result is checked against the plant's truth, what the robot did
+// lands in the episode (events, the weight), and a replay of the stored episode reproduces it.
+#include "tabletop/robot_commands.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <future>
+#include <map>
+#include <optional>
+
+#include <gtest/gtest.h>
+
+#include "tabletop/scenario_registry.hpp"
+#include "plant/truth_log.hpp"
+#include "query/episode_queries.hpp"
+#include "query/state_reconstructor.hpp"
+#include "tabletop/tabletop_source.hpp"
+#include "tests/recorded_episode.hpp"
+#include "world/world.hpp"
+
+namespace simrip {
+namespace {
+
+using Answer = std::expected<CommandOutcome, CommandRefusal>;
+
+Eigen::Vector3d ToEigen(const Vec3& v) { return {v[0], v[1], v[2]}; }
+
+//! The weigh scenario (two look-alike 5 cm blocks, 0.1 and 0.2 kg) recorded with its plant in
+//! step, so the truth beside each tick is that tick's; clients post commands from threads.
+class RobotCommandsTest : public ::testing::Test {
+ protected:
+  static constexpr std::uint64_t kSeed = 5;
+  static constexpr Tick kMaxTicks = 9000;  //!< a bound on the recording, never reached when all goes well
+
+  RobotCommandsTest()
+      : source_(MakeTabletopScenario("weigh", kSeed), kSeed, model_, {}, TabletopOptions{{}, false}, &commands_) {
+    RecordingPlan plan;
+    plan.scenario = "weigh";
+    plan.seed = kSeed;
+    writer_ = std::move(EpisodeWriter::Create(path_.path(), MetaFor(plan)).value());
+    recorder_ = std::make_unique<Recorder>(model_, *writer_, RecorderOptions{});
+    states_.push_back(EncodeState(recorder_->world().Save()));
+  }
+
+  //! One tick: the plant's steps, then the model's; `each` sees the plant in step after it.
+  void Step() {
+    const Tick tick = recorder_->world().tick() + 1;
+    ASSERT_LE(tick, kMaxTicks);
+    ASSERT_TRUE(recorder_->Step(source_.InputFor(tick, recorder_->world())).has_value());
+    states_.push_back(EncodeState(recorder_->world().Save()));
+  }
+
+  //! Steps until `until` holds.
+  template <typename Until>
+  void StepUntil(Until until) {
+    while (!until() && !HasFatalFailure()) Step();
+  }
+
+  //! Posts `command` from a client thread and records until the robot answers.
+  template <typename During>
+  Answer RunAndRecord(const RobotCommand& command, During during) {
+    std::future<Answer> answer = std::async(std::launch::async, [&] { return commands_.Run(command); });
+    StepUntil([&] {
+      during();
+      return answer.wait_for(std::chrono::milliseconds(0)) == std::future_status::ready;
+    });
+    if (HasFatalFailure()) commands_.Close();  // so a failed recording does not leave the client waiting
+    return answer.get();
+  }
+
+  //! The model's belief about the object nearest `near`, as the endpoint would resolve it.
+  CommandTarget Believed(const Eigen::Vector3d& near) const {
+    const WorldState belief = recorder_->world().Save();
+    const ObjectState* best = nullptr;
+    for (const ObjectState& object : belief.objects) {
+      if (best == nullptr || (ToEigen(object.body.position) - near).norm() < (ToEigen(best->body.position) - near).norm()) {
+        best = &object;
+      }
+    }
+    EXPECT_NE(best, nullptr);
+    if (best == nullptr) return {};
+    const ObjectProperties& p = best->properties;
+    const Vec3 size = p.shape == Shape::kBall ? Vec3{2 * p.radius, 2 * p.radius, 2 * p.radius} : p.size;
+    return {best->id, best->body.position, size};
+  }
+
+  //! The true object nearest `near`.
+  int TrueNearest(const Eigen::Vector3d& near) const {
+    const PlantTruth truth(source_.scenario().plant());
+    int best = 0;
+    for (int i = 1; i < truth.object_count(); ++i) {
+      if ((truth.object(i).position - near).norm() < (truth.object(best).position - near).norm()) best = i;
+    }
+    return best;
+  }
+
+  void Finish() {
+    ASSERT_TRUE(recorder_->Finish().has_value());
+    writer_.reset();
+  }
+
+  testing::TempEpisodePath path_{"robot-commands"};
+  const WorldModel model_{};
+  RobotCommands commands_;
+  TabletopSource source_;
+  std::unique_ptr<EpisodeWriter> writer_;
+  std::unique_ptr<Recorder> recorder_;
+  std::vector<Bytes> states_;  //!< states_[t]: the live model at tick t
+};
+
+TEST_F(RobotCommandsTest, TouchAndWeighAsTheModelBelievesLandInTheEpisodeAndReplayExactly) {
+  RobotCommand look;
+  look.action = CommandAction::kLookAt;
+  look.point = Vec3{0.0, 0.0, 0.0};
+  // The scenario's script weighs both blocks first: the robot is not the client's meanwhile.
+  StepUntil([&] { return recorder_->world().tick() >= 20; });
+  const Answer early = RunAndRecord(look, [] {});
+  ASSERT_FALSE(early.has_value());
+  EXPECT_EQ(early.error().code, "robot_busy");
+  EXPECT_EQ(early.error().status, 409);
+  StepUntil([&] { return !source_.scenario().robot_busy(); });
+  const Tick script_done = recorder_->world().tick();
+
+  // Putting down needs something in the gripper: refused before the robot moves.
+  RobotCommand put;
+  put.action = CommandAction::kPut;
+  put.point = Vec3{0.0, 0.0, 0.0};
+  const Answer nothing = RunAndRecord(put, [] {});
+  ASSERT_FALSE(nothing.has_value());
+  EXPECT_EQ(nothing.error().code, "not_holding");
+
+  // touch: the fingertips come down onto the true top of the block the model believes there.
+  RobotCommand touch;
+  touch.action = CommandAction::kTouch;
+  touch.object = Believed({-0.15, 0.12, 0.025});
+  const int touched_truth = TrueNearest(ToEigen(touch.object->centre));
+  const ArmModel& arm = source_.scenario().plant().config().arm;
+  double closest = 1e9;
+  const Answer touched = RunAndRecord(touch, [&] {
+    const PlantTruth truth(source_.scenario().plant());
+    const Eigen::Vector3d tips = truth.grasp_point() + truth.head_pose().linear().col(2) * (arm.gripper.finger_size.z() / 2.0);
+    const Eigen::Vector3d top = truth.object(touched_truth).position +
+                                Eigen::Vector3d(0, 0, truth.object_spec(touched_truth).size.z() / 2.0);
+    closest = std::min(closest, (tips - top).norm());
+  });
+  ASSERT_TRUE(touched.has_value()) << touched.error().message;
+  ASSERT_TRUE(touched->succeeded) << touched->reason;
+  std::printf("touch: fingertips came within %.4f m of the true top, in %.2f s\n", closest,
+              touched->t_end - touched->t_start);
+  EXPECT_LT(closest, 0.02);
+  EXPECT_EQ(touched->object, touch.object->id);
+  EXPECT_GT(touched->t_end, touched->t_start);
+  EXPECT_GT(touched->t_start, script_done * model_.dt_seconds() - 0.1);
+
+  // weigh the other block; a second client meanwhile finds the robot busy.
+  RobotCommand weigh;
+  weigh.action = CommandAction::kWeigh;
+  weigh.object = Believed({-0.15, -0.12, 0.025});
+  ASSERT_NE(weigh.object->id, touch.object->id);
+  const int weighed_truth = TrueNearest(ToEigen(weigh.object->centre));
+  std::optional<Answer> second;
+  const Answer weighed = RunAndRecord(weigh, [&] {
+    if (second || !source_.scenario().robot_busy()) return;
+    second = commands_.Run(touch);  // answers at once: one command at a time
+  });
+  ASSERT_TRUE(second.has_value());
+  ASSERT_FALSE(second->has_value());
+  EXPECT_EQ(second->error().code, "robot_busy");
+  ASSERT_TRUE(weighed.has_value()) << weighed.error().message;
+  ASSERT_TRUE(weighed->succeeded) << weighed->reason;
+  ASSERT_TRUE(weighed->weight.has_value());
+  const double mass = PlantTruth(source_.scenario().plant()).object_spec(weighed_truth).mass;
+  std::printf("weigh: read %.4f ± %.4f kg, true %.3f kg, in %.2f s\n", weighed->weight->value, weighed->weight->spread,
+              mass, weighed->t_end - weighed->t_start);
+  EXPECT_NEAR(weighed->weight->value, mass, 0.15 * mass);
+
+  // The model holds the reading from the tick the answer names.
+  const WorldState at_answer = DecodeState(states_.at(weighed->tick)).value();
+  ASSERT_NE(at_answer.Find(weigh.object->id), nullptr);
+  EXPECT_EQ(at_answer.Find(weigh.object->id)->weight, weighed->weight->value);
+  EXPECT_FALSE(DecodeState(states_.at(weighed->tick - 1)).value().Find(weigh.object->id)->weight.has_value());
+  StepUntil([&] { return recorder_->world().tick() % 100 == 0; });
+  Finish();
+
+  auto queries = EpisodeQueries::Open(path_.path()).value();
+  const ObjectAtTime object = queries->ObjectAt(weigh.object->id, TimeSpec::Latest()).value();
+  EXPECT_EQ(object.tick % 10, 0) << "the latest tick is on the track grid, where track rows answer";
+  EXPECT_EQ(object.object.weight, weighed->weight->value);
+  EXPECT_FALSE(queries->ObjectAt(touch.object->id, TimeSpec::Latest()).value().object.weight.has_value());
+  // Before the weighing the model knew no weight: the past stays as it was.
+  const Tick before = (weighed->tick - 1) / 10 * 10;
+  EXPECT_FALSE(queries->ObjectAt(weigh.object->id, TimeSpec::At(before * model_.dt_seconds())).value().object.weight);
+  const WorldView world = queries->WorldAt(TimeSpec::Latest()).value();
+  const auto in_world = std::find_if(world.objects.begin(), world.objects.end(),
+                                     [&](const ObjectView& o) { return o.id == weigh.object->id; });
+  ASSERT_NE(in_world, world.objects.end());
+  EXPECT_EQ(in_world->weight, weighed->weight->value);
+  const auto events_of = [&](EventType type) {
+    return queries->Events(TimeSpec::At(0.0), TimeSpec::Latest(), type, std::nullopt).value();
+  };
+  const auto weighings = events_of(EventType::kWeighed);
+  ASSERT_EQ(weighings.size(), 1u);
+  EXPECT_EQ(weighings[0].event.object, weigh.object->id);
+  EXPECT_EQ(weighings[0].event.tick, weighed->tick);
+  const auto touches = events_of(EventType::kTouched);
+  ASSERT_EQ(touches.size(), 1u);
+  EXPECT_EQ(touches[0].event.object, touch.object->id);
+  EXPECT_EQ(touches[0].event.tick, touched->tick);
+  EXPECT_TRUE(events_of(EventType::kGrasped).empty()) << "weigh puts the block back: nothing stays held";
+
+  // A replay of the stored inputs gives the live states back, bit for bit, acts included.
+  StateReconstructor replay(std::move(EpisodeReader::Open(path_.path()).value()), model_);
+  for (Tick tick : {touched->tick - 1, touched->tick, weighed->tick - 1, weighed->tick, weighed->tick + 1,
+                    static_cast<Tick>(states_.size()) - 1}) {
+    ASSERT_EQ(EncodeState(replay.StateAt(tick)), states_.at(tick)) << "tick " << tick;
+  }
+}
+
+TEST_F(RobotCommandsTest, WhatTheRobotHoldsIsInTheModelFromItsGraspUntilItsRelease) {
+  StepUntil([&] { return !source_.scenario().robot_busy(); });
+  RobotCommand grasp;
+  grasp.action = CommandAction::kGrasp;
+  grasp.object = Believed({-0.15, 0.12, 0.025});
+  const int grasped_truth = TrueNearest(ToEigen(grasp.object->centre));
+  const double rest_z = PlantTruth(source_.scenario().plant()).object(grasped_truth).position.z();
+  const Answer grasped = RunAndRecord(grasp, [] {});
+  ASSERT_TRUE(grasped.has_value()) << grasped.error().message;
+  ASSERT_TRUE(grasped->succeeded) << grasped->reason;
+  RobotCommand lift;
+  lift.action = CommandAction::kLift;
+  const Answer lifted = RunAndRecord(lift, [] {});
+  ASSERT_TRUE(lifted.has_value()) << lifted.error().message;
+  ASSERT_TRUE(lifted->succeeded) << lifted->reason;
+  // The plant's truth: the block really is up in the gripper.
+  EXPECT_GT(PlantTruth(source_.scenario().plant()).object(grasped_truth).position.z(), rest_z + 0.05);
+  RobotCommand release;
+  release.action = CommandAction::kRelease;
+  const Answer released = RunAndRecord(release, [] {});
+  ASSERT_TRUE(released.has_value()) << released.error().message;
+  ASSERT_TRUE(released->succeeded) << released->reason;
+  StepUntil([&] { return recorder_->world().tick() % 100 == 0; });
+  Finish();
+
+  // "What was the robot holding at t", asked of the stored episode at the ticks the answers name.
+  auto queries = EpisodeQueries::Open(path_.path()).value();
+  const auto holding = [&](Tick tick) { return queries->WorldAt(TimeSpec::At(tick * model_.dt_seconds())).value().robot->holding; };
+  EXPECT_FALSE(holding(grasped->tick - 1).has_value());
+  EXPECT_EQ(holding(grasped->tick), grasp.object->id);
+  EXPECT_EQ(holding(lifted->tick), grasp.object->id);
+  EXPECT_EQ(holding(released->tick - 1), grasp.object->id);
+  EXPECT_FALSE(holding(released->tick).has_value());
+  const auto grasps = queries->Events(TimeSpec::At(0.0), TimeSpec::Latest(), EventType::kGrasped, grasp.object->id).value();
+  ASSERT_EQ(grasps.size(), 1u);
+  EXPECT_EQ(grasps[0].event.tick, grasped->tick);
+}
+
+TEST_F(RobotCommandsTest, ASlowTouchTakesLongerAndAFastOneShorterAndSlowAndFastWeighingsReadTheMass) {
+  StepUntil([&] { return !source_.scenario().robot_busy(); });
+  const auto run = [&](const RobotCommand& command) {
+    const Answer answer = RunAndRecord(command, [] {});
+    EXPECT_TRUE(answer.has_value()) << answer.error().message;
+    if (!answer) return CommandOutcome{};
+    EXPECT_TRUE(answer->succeeded) << ActionName(command.action) << " " << MannerName(command.manner) << ": "
+                                   << answer->reason;
+    return *answer;
+  };
+  // Each touch starts from the same gaze, so the manner alone sets its duration.
+  std::map<Manner, double> touch_seconds;
+  RobotCommand look;
+  look.action = CommandAction::kLookAt;
+  look.point = Vec3{0.0, 0.0, 0.0};
+  for (const Manner manner : {Manner::kNormal, Manner::kSlow, Manner::kFast}) {
+    run(look);
+    RobotCommand touch;
+    touch.action = CommandAction::kTouch;
+    touch.manner = manner;
+    touch.object = Believed({-0.15, 0.12, 0.025});
+    const CommandOutcome touched = run(touch);
+    touch_seconds[manner] = touched.t_end - touched.t_start;
+    std::printf("touch %s: %.3f s\n", std::string(MannerName(manner)).c_str(), touch_seconds[manner]);
+  }
+  EXPECT_GT(touch_seconds[Manner::kSlow], touch_seconds[Manner::kNormal]);
+  EXPECT_LT(touch_seconds[Manner::kFast], touch_seconds[Manner::kNormal]);
+
+  // A slow weighing of one block, then a fast one of the other: each reads its mass as well
+  // as a normal one does (a weighed block is set down a little off, so it is not weighed twice).
+  run(look);
+  for (const auto& [manner, near] : {std::pair(Manner::kSlow, Eigen::Vector3d(-0.15, -0.12, 0.025)),
+                                     std::pair(Manner::kFast, Eigen::Vector3d(-0.15, 0.12, 0.025))}) {
+    RobotCommand weigh;
+    weigh.action = CommandAction::kWeigh;
+    weigh.manner = manner;
+    weigh.object = Believed(near);
+    const double mass = PlantTruth(source_.scenario().plant()).object_spec(TrueNearest(ToEigen(weigh.object->centre))).mass;
+    const CommandOutcome weighed = run(weigh);
+    ASSERT_TRUE(weighed.weight.has_value()) << MannerName(manner);
+    std::printf("weigh %s: read %.4f ± %.4f kg, true %.3f kg, in %.3f s\n", std::string(MannerName(manner)).c_str(),
+                weighed.weight->value, weighed.weight->spread, mass, weighed.t_end - weighed.t_start);
+    EXPECT_NEAR(weighed.weight->value, mass, 0.15 * mass) << MannerName(manner);
+  }
+
+  // The manner changes only the plant's motion: the stored inputs still replay the live model.
+  StepUntil([&] { return recorder_->world().tick() % 100 == 0; });
+  Finish();
+  StateReconstructor replay(std::move(EpisodeReader::Open(path_.path()).value()), model_);
+  const Tick last = static_cast<Tick>(states_.size()) - 1;
+  ASSERT_EQ(EncodeState(replay.StateAt(last)), states_.at(last));
+}
+
+TEST(RobotCommandsRecordingTest, ARecordingWithThePlantRunningAheadCarriesOutACommandPostedMidway) {
+  // As `simrip demo` does it: the catalogue's source, the plant on its own thread, the target
+  // resolved through the queries over the growing file.
+  testing::TempEpisodePath path("robot-commands-ahead");
+  RobotCommands commands;
+  RecordingPlan plan;
+  plan.scenario = "crowd";
+  plan.seed = 2;
+  plan.ticks = 4000;
+  plan.options.commit_period = 10;
+  plan.commands = &commands;
+  const std::atomic<bool> never{false};
+  std::promise<void> started;
+  std::future<std::expected<Tick, StoreError>> recording = std::async(std::launch::async, [&] {
+    bool announced = false;
+    return RecordScenario(plan, path.path(), never, [&](Tick) {
+      if (!std::exchange(announced, true)) started.set_value();
+    });
+  });
+  started.get_future().wait();
+  auto queries = EpisodeQueries::Open(path.path()).value();
+  std::optional<ObjectView> block;
+  while (!block && recording.wait_for(std::chrono::milliseconds(20)) != std::future_status::ready) {
+    const WorldView world = queries->WorldAt(TimeSpec::Latest()).value();
+    for (const ObjectView& object : world.objects) {
+      const double reach = std::hypot(object.position[0] + 0.15, object.position[1]);
+      if (object.properties.shape == Shape::kBlock && reach < 0.15) block = object;
+    }
+  }
+  ASSERT_TRUE(block.has_value()) << "no block within reach was perceived";
+  RobotCommand touch;
+  touch.action = CommandAction::kTouch;
+  touch.object = CommandTarget{block->id, block->position, block->properties.size};
+  const Answer touched = commands.Run(touch);
+  ASSERT_TRUE(touched.has_value()) << touched.error().message;
+  EXPECT_TRUE(touched->succeeded) << touched->reason;
+  ASSERT_TRUE(recording.get().has_value());
+  std::filesystem::remove(TruthPathFor(path.path()));
+  const auto events = queries->Events(TimeSpec::At(0.0), TimeSpec::Latest(), EventType::kTouched, block->id).value();
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].event.tick, touched->tick);
+  EXPECT_EQ(commands.Run(touch).error().code, "robot_stopped");
+}
+
+//! The grounding scene, `seed`, fed to a bare world (no store) from the script's end pose on,
+//! with the plant's truth at hand; commands are run from a client thread while it steps.
+class GroundingTable {
+ public:
+  explicit GroundingTable(std::uint64_t seed)
+      : source_(MakeTabletopScenario("grounding", seed), seed, model_, {}, TabletopOptions{{}, false}, &commands_),
+        world_(model_) {
+    while (source_.scenario().robot_busy() || world_.tick() < 1000) Step();
+    truth_.emplace(source_.scenario().plant());
+  }
+  ~GroundingTable() { commands_.Close(); }
+
+  void Step() {
+    const Tick tick = world_.tick() + 1;
+    world_.Step(source_.InputFor(tick, world_), events_);
+  }
+  void StepFor(Tick ticks) {
+    const Tick until = world_.tick() + ticks;
+    while (world_.tick() < until) Step();
+  }
+
+  //! Posts `command` and steps until the robot answers (or, after `limit` ticks, stops it).
+  Answer Run(const RobotCommand& command, Tick limit) {
+    const Tick from = world_.tick();
+    std::future<Answer> answer = std::async(std::launch::async, [&] { return commands_.Run(command); });
+    while (answer.wait_for(std::chrono::milliseconds(0)) != std::future_status::ready) {
+      if (world_.tick() > from + limit) {
+        commands_.Close();
+        break;
+      }
+      Step();
+    }
+    return answer.get();
+  }
+
+  //! The truth's index of the object named `name`; -1 when there is none.
+  int TrueIndex(const std::string& name) const {
+    for (int i = 0; i < truth_->object_count(); ++i) {
+      if (truth_->object_spec(i).name == name) return i;
+    }
+    return -1;
+  }
+
+  //! What the model believes is the object nearest `where`.
+  ObjectState BelievedNearest(const Eigen::Vector3d& where) const {
+    const WorldState belief = world_.Save();
+    const auto distance = [&](const ObjectState& o) { return (ToEigen(o.body.position) - where).norm(); };
+    return *std::min_element(belief.objects.begin(), belief.objects.end(),
+                             [&](const ObjectState& a, const ObjectState& b) { return distance(a) < distance(b); });
+  }
+
+  //! A touch of a ball as the model believes it.
+  static RobotCommand TouchOf(const ObjectState& ball) {
+    RobotCommand touch;
+    touch.action = CommandAction::kTouch;
+    const double d = 2.0 * ball.properties.radius;
+    touch.object = CommandTarget{ball.id, ball.body.position, {d, d, d}};
+    return touch;
+  }
+
+  const PlantTruth& truth() const { return *truth_; }
+  const World& world() const { return world_; }
+  const std::vector<Event>& events() const { return events_; }
+
+ private:
+  const WorldModel model_;
+  RobotCommands commands_;
+  TabletopSource source_;
+  World world_;
+  std::vector<Event> events_;
+  std::optional<PlantTruth> truth_;
+};
+
+TEST(RobotCommandsGhostTest, ATouchThenALookFromLowAndNearMakeNoObjectsTheTableDoesNotHold) {
+  // grounding, seed 3: touching the blue ball and looking back at the table leaves the head low
+  // and near, from where the far blue block's outline has a blunt corner. Its shape flickered
+  // to round every other frame, and each flicker made a 6 cm "blue ball" on top of the block,
+  // which ODE pushed off it, out of view: a stream of ghosts while the head stood still.
+  GroundingTable table(3);
+  const int ball = table.TrueIndex("blue ball");
+  ASSERT_GE(ball, 0);
+  const WorldState before = table.world().Save();
+  ASSERT_EQ(before.objects.size(), 6u);
+  const ObjectState believed = table.BelievedNearest(table.truth().object(ball).position);
+  ASSERT_EQ(believed.properties.shape, Shape::kBall);
+  const Answer touched = table.Run(GroundingTable::TouchOf(believed), 5000);
+  ASSERT_TRUE(touched.has_value()) << touched.error().message;
+  ASSERT_TRUE(touched->succeeded) << touched->reason;
+  RobotCommand look;
+  look.action = CommandAction::kLookAt;
+  look.point = Vec3{-0.12, -0.02, 0.0};
+  const Answer looked = table.Run(look, 5000);
+  ASSERT_TRUE(looked.has_value()) << looked.error().message;
+  ASSERT_TRUE(looked->succeeded) << looked->reason;
+  table.StepFor(1000);  // 10 s of a still head
+
+  const WorldState after = table.world().Save();
+  EXPECT_EQ(after.next_id, before.next_id) << "the model made objects the table does not hold";
+  for (const ObjectState& object : after.objects) {
+    EXPECT_EQ(object.status, ObjectStatus::kVisible) << "o" << object.id;
+    double nearest = 1e9;
+    for (int i = 0; i < table.truth().object_count(); ++i) {
+      nearest = std::min(nearest, (ToEigen(object.body.position) - table.truth().object(i).position).head<2>().norm());
+    }
+    EXPECT_LT(nearest, 0.02) << "o" << object.id << " is where no true object is";
+  }
+}
+
+//! grounding, `seed`, from the script's end pose: touching the blue ball, the green ball, then
+//! the blue ball again, each as the model believes it. A fingertip that struck or pressed a ball
+//! off its top rolled it away (by 5 cm, the second touch of seed 3), and the model, not seeing it
+//! go, later took it for a new ball. Each touch must reach its ball with a finger, as the
+//! plant's truth tells, and leave it within 5 mm of where it lay.
+void TouchTheBallsAndCheckTheyStay(std::uint64_t seed) {
+  GroundingTable table(seed);
+  const std::int64_t steps_per_tick = WorldModel{}.dt / kControlPeriod;
+  const auto touch = [&](const std::string& name) {
+    SCOPED_TRACE("seed " + std::to_string(seed) + ", " + name);
+    const int ball = table.TrueIndex(name);
+    ASSERT_GE(ball, 0);
+    const Eigen::Vector3d was = table.truth().object(ball).position;
+    const ObjectState believed = table.BelievedNearest(was);
+    ASSERT_EQ(believed.properties.shape, Shape::kBall);
+    const Tick from = table.world().tick();
+    const std::size_t events_before = table.events().size();
+    const Answer touched = table.Run(GroundingTable::TouchOf(believed), 3000);
+    ASSERT_TRUE(touched.has_value()) << touched.error().message;
+    ASSERT_TRUE(touched->succeeded) << touched->reason;
+    table.StepFor(100);  // 1 s for anything set rolling to show it
+    EXPECT_LT((table.truth().object(ball).position - was).head<2>().norm(), 0.005);
+    const auto& contacts = table.truth().contacts();
+    EXPECT_TRUE(std::any_of(contacts.begin(), contacts.end(), [&](const PlantContact& contact) {
+      return contact.object == ball && contact.part == ContactPart::kFinger && contact.last_step > from * steps_per_tick;
+    })) << "no finger touched the ball";
+    const auto& events = table.events();
+    EXPECT_TRUE(std::any_of(events.begin() + static_cast<std::ptrdiff_t>(events_before), events.end(), [&](const Event& e) {
+      return e.type == EventType::kTouched && e.object == believed.id;
+    })) << "the model has no touched event";
+  };
+  touch("blue ball");
+  touch("green ball");
+  touch("blue ball");
+}
+
+TEST(RobotCommandsTouchTest, TouchingARestingBallLeavesItWhereItLay) {
+  TouchTheBallsAndCheckTheyStay(3);
+  TouchTheBallsAndCheckTheyStay(0);
+}
+
+TEST(RobotCommandsMailboxTest, AWaitingClientHearsThatTheRobotStoppedWhenTheRecordingEnds) {
+  RobotCommands commands;
+  RobotCommand look;
+  look.action = CommandAction::kLookAt;
+  look.point = Vec3{0.0, 0.0, 0.0};
+  std::future<Answer> answer = std::async(std::launch::async, [&] { return commands.Run(look); });
+  commands.Close();
+  const Answer stopped = answer.get();
+  ASSERT_FALSE(stopped.has_value());
+  EXPECT_EQ(stopped.error().code, "robot_stopped");
+  EXPECT_EQ(commands.Run(look).error().code, "robot_stopped");
+}
+
+}  // namespace
+}  // namespace simrip
