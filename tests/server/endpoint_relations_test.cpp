@@ -5,7 +5,6 @@
 // the user's head at (0.6, 0, 0.4), facing the table centre, so the user's left is -y; the
 // robot's head at (-0.4, 0, 0.5) gazing straight up with the top of its image toward -y, so
 // its forward is -y and its left +x.
-#include "server/endpoint_relations.hpp"
 #include "server/handler.hpp"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,4 @@
 // SimRip — tests of GET /v1/render over the fake episode: o1 a blue ball, o2 a red block out of view.
-#include "server/endpoint_render.hpp"
 #include "server/handler.hpp"
 
 #include <cmath>
@@ -15,7 +14,7 @@ namespace simrip::testing {
 namespace {
 
 Response Render(const QueryService& service, const std::string& query) {
-  return RenderEndpoint(service, QueryParams::Parse(query).value());
+  return Handle(Request{"GET", "/v1/render?" + query, ""}, service);
 }
 
 cv::Mat Decode(const Response& response) {

@@ -1,6 +1,5 @@
 // SimRip — tests of POST /v1/simulate over the fake episode: at t=2 o1 is a blue ball at
 // (0.2, 0.2) rolling along +x, o2 a red block at (-0.1, -0.2), out of view.
-#include "server/endpoint_simulate.hpp"
 #include "server/handler.hpp"
 
 #include <algorithm>
