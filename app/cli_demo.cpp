@@ -28,6 +28,7 @@ struct DemoArgs {
   std::uint64_t seed = 1;
   std::optional<double> seconds;
   double pace = 1.0;  //!< episode seconds per wall-clock second
+  bool lock_step = false;  //!< time passes only while the robot acts or a client waits
 };
 
 void PrintTour(const std::string& url, const std::string& db, bool robot) {
@@ -85,14 +86,19 @@ int Demo(const DemoArgs& args) {
   }
   plan->real_time = true;
   plan->pace = args.pace;
+  plan->lock_step = args.lock_step;
   plan->options.commit_period = 10;  // answers lag the live world by at most 0.1 s
   const std::filesystem::path db =
       args.db.empty() ? std::filesystem::temp_directory_path() / ("simrip-demo-" + std::to_string(::getpid()) + ".db")
                       : std::filesystem::path(args.db);
 
   // A tabletop's robot takes clients' commands; it outlives both the recording and the server.
-  RobotCommands robot;
+  RobotCommands robot(args.lock_step);
   const bool tabletop = plan->scene || FindScenario(args.scenario)->tabletop;
+  if (args.lock_step && !tabletop) {
+    std::cerr << "simrip demo: --lock-step needs a tabletop: " << args.scenario << " has no robot to command\n";
+    return kExitUsage;
+  }
   if (tabletop) plan->commands = &robot;
 
   std::promise<void> first_commit;
@@ -155,11 +161,17 @@ void AddDemoCommand(CLI::App& app, CommandRun& run) {
       ->excludes(scenario);
   command->add_option("--seed", args->seed, "scenario seed")->check(CLI::NonNegativeNumber)->capture_default_str();
   command->add_option("--seconds", args->seconds, "stop recording after this long (keeps serving); default: never");
+  CLI::Option* pace =
+      command
+          ->add_option("--pace", args->pace,
+                       "episode seconds per wall-clock second: 4 runs the tabletop four times faster than real time")
+          ->check(CLI::Range(0.1, 50.0))
+          ->capture_default_str();
   command
-      ->add_option("--pace", args->pace,
-                   "episode seconds per wall-clock second: 4 runs the tabletop four times faster than real time")
-      ->check(CLI::Range(0.1, 50.0))
-      ->capture_default_str();
+      ->add_flag("--lock-step", args->lock_step,
+                 "time passes only while the scene's script plays or a command runs (wait lets it pass), "
+                 "never with the wall clock: the same commands give the same episode")
+      ->excludes(pace);
   command->callback([&run, args] { run = [args] { return Demo(*args); }; });
 }
 

@@ -310,6 +310,17 @@ std::unique_ptr<Procedure> Skills::Release(double pace) {
   return std::make_unique<Procedure>(controller_, "release", std::move(phases));
 }
 
+std::unique_ptr<Procedure> Skills::Pause(double seconds) {
+  Phase hold{"hold", [this] {
+               controller_.Hold();
+               return std::string();
+             },
+             [seconds](const Proprioception&, double t) {
+               return t + kControlPeriodSeconds >= seconds ? PhaseResult::Next() : PhaseResult::Continue();
+             }};
+  return std::make_unique<Procedure>(controller_, "pause", std::vector<Phase>{hold});
+}
+
 std::unique_ptr<Procedure> Skills::Weigh(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace) {
   std::vector<Phase> phases = GraspPhases(centre, size, pace);
   phases.push_back(Move(

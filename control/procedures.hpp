@@ -64,6 +64,8 @@ class Skills {
   std::unique_ptr<Procedure> Put(const Eigen::Vector3d& place, double pace = 1.0);
   //! Opens the fingers and backs away upward.
   std::unique_ptr<Procedure> Release(double pace = 1.0);
+  //! Holds the arm where it is for `seconds` ("pause"): the gripper as it is, time passing.
+  std::unique_ptr<Procedure> Pause(double seconds);
   //! Grasps, lifts, moves up and down reading joint torques, puts the object back. The
   //! outcome's value is the load the self-model does not explain, in kg, with its spread.
   std::unique_ptr<Procedure> Weigh(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace = 1.0);

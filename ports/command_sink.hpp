@@ -14,12 +14,13 @@
 
 namespace simrip {
 
-//! The procedures a client may ask for (control/procedures.hpp's Skills).
-enum class CommandAction { kTouch, kLookAt, kGrasp, kLift, kPut, kWeigh, kPointAt, kRelease };
+//! The procedures a client may ask for (control/procedures.hpp's Skills), waiting (the arm
+//! holds still while time passes) and stopping the procedure that runs.
+enum class CommandAction { kTouch, kLookAt, kGrasp, kLift, kPut, kWeigh, kPointAt, kRelease, kWait, kStop };
 
-//! "touch", "look_at", "grasp", "lift", "put", "weigh", "point_at", "release".
-inline constexpr std::array<std::string_view, 8> kCommandActionNames = {
-    "touch", "look_at", "grasp", "lift", "put", "weigh", "point_at", "release"};
+//! "touch", "look_at", "grasp", "lift", "put", "weigh", "point_at", "release", "wait", "stop".
+inline constexpr std::array<std::string_view, 10> kCommandActionNames = {
+    "touch", "look_at", "grasp", "lift", "put", "weigh", "point_at", "release", "wait", "stop"};
 
 inline std::string_view ActionName(CommandAction action) {
   return kCommandActionNames[static_cast<std::size_t>(action)];
@@ -70,6 +71,7 @@ struct RobotCommand {
   Placement placement = Placement::kPlace;     //!< put only
   std::optional<CommandTarget> reference;      //!< put kOn / kNextTo: the other object
   double height = 0.1;                         //!< lift: m to raise the grasp point
+  double seconds = 0.0;                        //!< wait: how long the arm holds still
   Manner manner = Manner::kNormal;             //!< every action: how fast the arm moves
 };
 
@@ -102,8 +104,12 @@ struct CommandRefusal {
 class CommandSink {
  public:
   virtual ~CommandSink() = default;
-  //! Blocks until the robot has carried `command` out; refuses at once when it is busy.
+  //! Blocks until the robot has carried `command` out; refuses at once when it is busy. A stop
+  //! is taken while another command runs: that one ends failed, "stopped", where it is.
   virtual std::expected<CommandOutcome, CommandRefusal> Run(const RobotCommand& command) = 0;
+  //! Whether time passes only while the robot acts or a client waits (simrip demo --lock-step),
+  //! not with the wall clock.
+  virtual bool lock_step() const { return false; }
 };
 
 }  // namespace simrip

@@ -12,6 +12,11 @@ class InputSource {
   //! The input that drives the step into `tick` (1, 2, 3, ... in order); `belief` is the live
   //! mental model as the previous step left it.
   virtual TickInput InputFor(Tick tick, const World& belief) = 0;
+  //! Whether nothing moves until something from outside arrives: the next tick would only let
+  //! time pass (lock-step recording waits instead).
+  virtual bool Idle() const { return false; }
+  //! Makes what the source itself writes durable (a tabletop's truth) before time stands still.
+  virtual void Flush() {}
 };
 
 }  // namespace simrip

@@ -66,6 +66,13 @@ void Recorder::WriteTrack(const WorldState& state) {
   }
 }
 
+std::expected<void, StoreError> Recorder::Flush() {
+  if (world_.tick() == committed_) return {};
+  if (auto done = writer_.Commit(world_.tick()); !done) return done;
+  committed_ = world_.tick();
+  return {};
+}
+
 std::expected<void, StoreError> Recorder::Finish() {
   if (auto done = writer_.Finish(world_.tick()); !done) return done;
   committed_ = world_.tick();

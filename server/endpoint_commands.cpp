@@ -18,6 +18,8 @@ using nlohmann::json;
 
 //! The highest lift the endpoint passes on: beyond it the arm leaves its workspace anyway.
 constexpr double kMaxLift = 0.3;
+//! The longest wait one command asks for: ten minutes of episode time.
+constexpr double kMaxWait = 600.0;
 
 //! The fields each action takes besides "action".
 std::span<const std::string_view> FieldsOf(CommandAction action) {
@@ -25,6 +27,7 @@ std::span<const std::string_view> FieldsOf(CommandAction action) {
   static constexpr std::string_view kAim[] = {"object", "point"};
   static constexpr std::string_view kLift[] = {"object", "height"};
   static constexpr std::string_view kPut[] = {"object", "place", "on", "next_to"};
+  static constexpr std::string_view kWait[] = {"seconds"};
   switch (action) {
     case CommandAction::kTouch:
     case CommandAction::kGrasp:
@@ -34,6 +37,8 @@ std::span<const std::string_view> FieldsOf(CommandAction action) {
     case CommandAction::kPointAt: return kAim;
     case CommandAction::kLift: return kLift;
     case CommandAction::kPut: return kPut;
+    case CommandAction::kWait: return kWait;
+    case CommandAction::kStop: return {};
   }
   return {};
 }
@@ -74,6 +79,15 @@ Parsed<CommandTarget> ResolveObject(const json& body, std::string_view field, co
   const ObjectProperties& p = object.properties;
   target.size = p.shape == Shape::kBall ? Vec3{2 * p.radius, 2 * p.radius, 2 * p.radius} : p.size;
   return target;
+}
+
+//! A number within (0, `most`]; `what` says so in the refusal ("metres in (0, 0.3]").
+Parsed<double> ParsePositive(const json& body, std::string_view field, double most, std::string_view what) {
+  const json& value = body[std::string(field)];
+  if (!value.is_number() || !(value.get<double>() > 0.0) || value.get<double>() > most) {
+    return std::unexpected(BadRequest(std::string(field) + " must be a number of " + std::string(what)));
+  }
+  return value.get<double>();
 }
 
 Parsed<RobotCommand> ParseCommand(const json& body, const QueryService& service) {
@@ -122,12 +136,18 @@ Parsed<RobotCommand> ParseCommand(const json& body, const QueryService& service)
     if (!parsed) return std::unexpected(parsed.error());
     point = *parsed;
   }
+  if (*action == CommandAction::kWait && !has("seconds")) {
+    return std::unexpected(BadRequest("seconds is required for wait: how long time passes, in (0, 600]"));
+  }
   if (has("height")) {
-    const json& height = body["height"];
-    if (!height.is_number() || !(height.get<double>() > 0.0) || height.get<double>() > kMaxLift) {
-      return std::unexpected(BadRequest("height must be a number of metres in (0, 0.3]"));
-    }
-    command.height = height.get<double>();
+    const Parsed<double> height = ParsePositive(body, "height", kMaxLift, "metres in (0, 0.3]");
+    if (!height) return std::unexpected(height.error());
+    command.height = *height;
+  }
+  if (has("seconds")) {
+    const Parsed<double> seconds = ParsePositive(body, "seconds", kMaxWait, "seconds in (0, 600]");
+    if (!seconds) return std::unexpected(seconds.error());
+    command.seconds = *seconds;
   }
   if (has("object")) {
     auto object = ResolveObject(body, "object", service);

@@ -16,6 +16,7 @@ Response HealthEndpoint(const QueryService& service, const EpisodeCatalog& catal
     nlohmann::json health = HealthJson(status);
     health["episodes"] = catalog.size();
     if (options.frames != nullptr) health["ingest"] = IngestJson(options.frames->Tally());
+    if (options.commands != nullptr) health["clock"] = options.commands->lock_step() ? "lock_step" : "real_time";
     return health;
   });
 }

@@ -30,13 +30,19 @@ PlantTick PlantFeed::Produce() {
     out.frame = camera_.Capture(scenario_.plant(), scenario_.step_count());
     out.at_frame = scenario_.sensors();
   }
-  if (commands_) commands_->Drain(scenario_);
+  if (commands_) commands_->Drain(scenario_, tick);
   for (std::int64_t i = 0; i < steps_per_tick_; ++i) scenario_.Step();
   out.sensed = scenario_.sensors();
   if (commands_) out.command = commands_->TakeFinished();
   if (truth_ && tick % kTruthPeriod == 0) truth_->WriteState(scenario_.plant(), tick);
   if (truth_ && tick % kTruthCommit == 0) truth_->Commit();
   return out;
+}
+
+void PlantFeed::Settle() {
+  if (truth_ == nullptr) return;
+  if (produced_ % kTruthPeriod != 0) truth_->WriteState(scenario_.plant(), produced_);
+  truth_->Commit();
 }
 
 void PlantFeed::RunAhead() {

@@ -41,6 +41,9 @@ class PlantFeed {
 
   //! The next tick's (1, 2, 3, ... in order). Rethrows what the plant's side threw.
   PlantTick Next();
+  //! With the plant in step, before time stands still: the truth at the last tick produced,
+  //! committed, so a reader finds the state the robot stopped in.
+  void Settle();
 
  private:
   static constexpr std::size_t kAhead = 20;  //!< two camera frames: enough to overlap, bounded memory

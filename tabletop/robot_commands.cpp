@@ -2,6 +2,7 @@
 // the plant's side to the model's.
 #include "tabletop/robot_commands.hpp"
 
+#include <chrono>
 #include <string>
 #include <utility>
 
@@ -62,6 +63,8 @@ std::unique_ptr<Procedure> MakeProcedure(Skills& skills, const RobotCommand& com
     case CommandAction::kLift: return skills.Lift(command.height, pace);
     case CommandAction::kPut: return skills.Put(PlaceOf(command, held.value_or(HeldObject{})), pace);
     case CommandAction::kRelease: return skills.Release(pace);
+    case CommandAction::kWait: return skills.Pause(command.seconds);
+    case CommandAction::kStop: break;  // never a procedure: RobotCommands carries it out
   }
   return nullptr;
 }
@@ -69,17 +72,69 @@ std::unique_ptr<Procedure> MakeProcedure(Skills& skills, const RobotCommand& com
 std::expected<CommandOutcome, CommandRefusal> RobotCommands::Run(const RobotCommand& command) {
   std::unique_lock lock(mutex_);
   if (closed_) return std::unexpected(CommandRefusal{409, "robot_stopped", "the robot has stopped: the recording ended"});
+  if (command.action == CommandAction::kStop) return RunStop(lock);
   if (in_hand_) {
     return std::unexpected(CommandRefusal{409, "robot_busy",
                                           "the robot is carrying out another command; retry when it has answered"});
   }
   in_hand_ = true;
   waiting_ = command;
+  posted_.notify_all();
   answered_.wait(lock, [this] { return answer_.has_value(); });
   Answer answer = std::move(*answer_);
   answer_.reset();
   in_hand_ = false;
   return answer;
+}
+
+std::expected<CommandOutcome, CommandRefusal> RobotCommands::RunStop(std::unique_lock<std::mutex>& lock) {
+  if (stop_requested_) return std::unexpected(CommandRefusal{409, "robot_busy", "another stop is under way"});
+  stop_requested_ = true;
+  posted_.notify_all();
+  answered_.wait(lock, [this] { return stop_answer_.has_value(); });
+  Answer answer = std::move(*stop_answer_);
+  stop_answer_.reset();
+  stop_requested_ = false;
+  return answer;
+}
+
+bool RobotCommands::Pending() const {
+  std::lock_guard lock(mutex_);
+  return waiting_.has_value() || (stop_requested_ && !stop_answer_);
+}
+
+bool RobotCommands::Idle() const {
+  std::lock_guard lock(mutex_);
+  return idle_;
+}
+
+bool RobotCommands::InHand() const {
+  std::lock_guard lock(mutex_);
+  return in_hand_ && !answer_;
+}
+
+bool RobotCommands::AwaitPosted(const std::atomic<bool>& stop) {
+  std::unique_lock lock(mutex_);
+  idle_ = true;
+  // A short timeout: `stop` is set by a signal handler, which cannot notify.
+  while (!waiting_ && !(stop_requested_ && !stop_answer_) && !closed_ && !stop.load()) {
+    posted_.wait_for(lock, std::chrono::milliseconds(50));
+  }
+  idle_ = false;
+  return !closed_ && !stop.load();
+}
+
+void RobotCommands::CarryOutStop(TabletopScenario& scenario, Tick tick) {
+  // The command in hand ends failed, and its client hears so with the tick it finished in.
+  scenario.StopRobot("stopped: a stop command halted it");
+  CommandOutcome outcome;
+  outcome.t_start = outcome.t_end = scenario.seconds();
+  outcome.tick = tick;
+  {
+    std::lock_guard lock(mutex_);
+    stop_answer_ = outcome;
+  }
+  answered_.notify_all();
 }
 
 void RobotCommands::Reply(Answer answer) {
@@ -111,13 +166,18 @@ std::optional<CommandRefusal> RobotCommands::Check(const RobotCommand& command) 
   return std::nullopt;
 }
 
-void RobotCommands::Drain(TabletopScenario& scenario) {
+void RobotCommands::Drain(TabletopScenario& scenario, Tick tick) {
   std::optional<RobotCommand> command;
+  bool stop = false;
   {
     std::lock_guard lock(mutex_);
     if (closed_) return;
-    command = std::exchange(waiting_, std::nullopt);
+    // In lock-step a command starts only once the scene's script has played out, at the same
+    // tick whenever it was posted; a stop halts at once.
+    if (!lock_step_ || !scenario.script_running()) command = std::exchange(waiting_, std::nullopt);
+    stop = stop_requested_ && !stop_answer_;
   }
+  if (stop) CarryOutStop(scenario, tick);
   if (!command) return;
   if (auto refused = Check(*command)) return Reply(std::unexpected(*refused));
   const double t_start = scenario.seconds();
@@ -180,11 +240,13 @@ void RobotCommands::Close() {
     std::lock_guard lock(mutex_);
     closed_ = true;
     waiting_.reset();
-    if (in_hand_ && !answer_) {
-      answer_ = std::unexpected(CommandRefusal{409, "robot_stopped", "the robot stopped before it finished: the recording ended"});
-    }
+    const Answer ended = std::unexpected(
+        CommandRefusal{409, "robot_stopped", "the robot stopped before it finished: the recording ended"});
+    if (in_hand_ && !answer_) answer_ = ended;
+    if (stop_requested_ && !stop_answer_) stop_answer_ = ended;
   }
   answered_.notify_all();
+  posted_.notify_all();
 }
 
 }  // namespace simrip

@@ -3,8 +3,11 @@
 // steps, runs it as a procedure when the script leaves the robot idle, and hands what the
 // robot did (acts) to the model's side with that tick; the model's side answers the client
 // once that tick's input carries it, so the episode holds every act a client was told of.
+// A stop is taken beside the command in hand and answered as soon as the plant's side has
+// halted the robot. In lock-step the recording waits here while nothing runs.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <expected>
 #include <memory>
@@ -37,11 +40,26 @@ std::unique_ptr<Procedure> MakeProcedure(Skills& skills, const RobotCommand& com
 
 class RobotCommands final : public CommandSink {
  public:
-  //! Any thread: one command at a time; a second while one is in hand is refused (robot_busy).
-  std::expected<CommandOutcome, CommandRefusal> Run(const RobotCommand& command) override;
+  //! `lock_step`: the recording advances only while the robot acts (RecordingPlan::lock_step).
+  explicit RobotCommands(bool lock_step = false) : lock_step_(lock_step) {}
 
-  //! The plant's side, before a tick's steps: starts the waiting command, or refuses it.
-  void Drain(TabletopScenario& scenario);
+  //! Any thread: one command at a time; a second while one is in hand is refused (robot_busy),
+  //! but for a stop, which halts the one in hand.
+  std::expected<CommandOutcome, CommandRefusal> Run(const RobotCommand& command) override;
+  bool lock_step() const override { return lock_step_; }
+
+  //! The plant's side, before the steps of `tick`: carries out a stop, then starts the waiting
+  //! command or refuses it; in lock-step the command waits while the scene's script plays.
+  void Drain(TabletopScenario& scenario, Tick tick);
+  //! Whether a command or a stop waits for the plant's side.
+  bool Pending() const;
+  //! Whether a client's command (not a stop) is posted and not yet answered.
+  bool InHand() const;
+  //! Whether a lock-step recording is waiting in AwaitPosted: time stands still until a command.
+  bool Idle() const;
+  //! The recording's side in lock-step: blocks until a command or a stop is posted (true), or
+  //! the robot is closed or `stop` is set (false).
+  bool AwaitPosted(const std::atomic<bool>& stop);
   //! The plant's side, after the tick's steps: the command that finished during them, if any.
   std::optional<FinishedCommand> TakeFinished();
   //! The model's side: `finished` drives `tick`; its client hears the outcome.
@@ -53,16 +71,24 @@ class RobotCommands final : public CommandSink {
   using Answer = std::expected<CommandOutcome, CommandRefusal>;
 
   void Reply(Answer answer);
+  std::expected<CommandOutcome, CommandRefusal> RunStop(std::unique_lock<std::mutex>& lock);
+  //! Halts what the robot does and answers the stop's client.
+  void CarryOutStop(TabletopScenario& scenario, Tick tick);
   //! Why the robot, as the plant's side knows it, cannot start `command`; nullopt if it can.
   std::optional<CommandRefusal> Check(const RobotCommand& command) const;
   void OnDone(TabletopScenario& scenario, const RobotCommand& command, double t_start, const RobotRecord& record);
 
-  std::mutex mutex_;
+  const bool lock_step_;
+  mutable std::mutex mutex_;
   std::condition_variable answered_;
+  std::condition_variable posted_;
   bool in_hand_ = false;                 //!< a client waits on a command
   std::optional<RobotCommand> waiting_;  //!< posted, not yet picked up by the plant's side
   std::optional<Answer> answer_;
   bool closed_ = false;
+  bool stop_requested_ = false;             //!< a stop's client waits for the plant's side
+  bool idle_ = false;                       //!< the recording waits in AwaitPosted
+  std::optional<Answer> stop_answer_;
 
   // The plant's side only.
   std::optional<HeldObject> held_;

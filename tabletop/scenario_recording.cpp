@@ -5,7 +5,6 @@
 #include <thread>
 
 #include "plant/scenarios/scene_file.hpp"
-#include "tabletop/scenario_registry.hpp"
 #include "plant/truth_log.hpp"
 #include "recorder/episode_meta.hpp"
 #include "tabletop/scenario_registry.hpp"
@@ -18,6 +17,15 @@ std::string SceneJsonOf(const RecordingPlan& plan) {
   if (plan.scene) return SceneToJson(*plan.scene);
   const std::optional<Scene> built_in = BuiltInScene(plan.scenario, plan.seed);
   return built_in ? SceneToJson(*built_in) : std::string();
+}
+
+//! Lock-step: waits while `source` is idle for a client's command; false when there can be none
+//! (no robot, or it closed) or `stop` came first.
+bool AwaitWork(const InputSource& source, RobotCommands* commands, const std::atomic<bool>& stop) {
+  while (source.Idle()) {
+    if (commands == nullptr || !commands->AwaitPosted(stop)) return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -42,14 +50,20 @@ std::expected<Tick, StoreError> RecordScenario(const RecordingPlan& plan, const 
   }
   auto writer = EpisodeWriter::Create(out, MetaFor(plan));
   if (!writer) return std::unexpected(writer.error());
-  auto script = plan.scene ? MakeSceneSource(*plan.scene, plan.seed, plan.model, truth, plan.commands)
-                           : MakeInputSource(plan.scenario, plan.seed, plan.model, truth, plan.commands);
+  auto script = plan.scene ? MakeSceneSource(*plan.scene, plan.seed, plan.model, truth, plan.commands, plan.lock_step)
+                           : MakeInputSource(plan.scenario, plan.seed, plan.model, truth, plan.commands, plan.lock_step);
   Recorder recorder(plan.model, **writer, plan.options);
   const auto start = std::chrono::steady_clock::now();
   Tick reported = 0;
   for (Tick tick = 1; (plan.ticks == 0 || tick <= plan.ticks) && !stop.load(); ++tick) {
+    if (plan.lock_step && script->Idle()) {
+      script->Flush();
+      if (auto flushed = recorder.Flush(); !flushed) return std::unexpected(flushed.error());
+      if (on_commit) on_commit(reported = recorder.committed_tick());
+      if (!AwaitWork(*script, plan.commands, stop)) break;
+    }
     // Each deadline from the start's whole ticks, so rounding never accumulates over an episode.
-    if (plan.real_time) {
+    if (plan.real_time && !plan.lock_step) {
       const std::chrono::duration<double, std::nano> due = tick * plan.model.dt / plan.pace;
       std::this_thread::sleep_until(start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(due));
     }

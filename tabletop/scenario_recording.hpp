@@ -24,6 +24,10 @@ struct RecordingPlan {
   std::uint64_t seed = 1;
   Tick ticks = 0;          //!< how many ticks to record; 0 means until `stop` is set
   bool real_time = false;  //!< pace ticks to the wall clock (the demo) or run flat out
+  //! Let time pass only while the tabletop has something to play (its script, a command) and
+  //! wait for `commands` otherwise, ignoring the wall clock: the same scene, seed and commands
+  //! give the same episode however loaded the machine is. Needs a tabletop and `commands`.
+  bool lock_step = false;
   double pace = 1.0;       //!< episode seconds per wall second when real_time
   WorldModel model;
   RecorderOptions options;

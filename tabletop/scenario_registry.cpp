@@ -27,6 +27,12 @@ std::vector<ScenarioInfo> InfosOfKind(bool tabletop) {
   return infos;
 }
 
+TabletopOptions OptionsFor(bool in_step) {
+  TabletopOptions options;
+  options.plant_runs_ahead = !in_step;
+  return options;
+}
+
 //! Feeds the model a scripted scenario's inputs: it reads nothing of the belief.
 class ScriptSource final : public InputSource {
  public:
@@ -126,17 +132,18 @@ std::unique_ptr<TabletopScenario> MakeTabletopScenario(std::string_view name, st
 
 std::unique_ptr<InputSource> MakeInputSource(const std::string& name, std::uint64_t seed,
                                              const WorldModel& model, const std::filesystem::path& truth_path,
-                                             RobotCommands* commands) {
+                                             RobotCommands* commands, bool in_step) {
   if (auto scripted = MakeScriptedScenario(name, seed, model)) return std::make_unique<ScriptSource>(std::move(scripted));
   if (auto tabletop = MakeTabletopScenario(name, seed)) {
-    return std::make_unique<TabletopSource>(std::move(tabletop), seed, model, truth_path, TabletopOptions{}, commands);
+    return std::make_unique<TabletopSource>(std::move(tabletop), seed, model, truth_path, OptionsFor(in_step), commands);
   }
   throw std::invalid_argument("unknown scenario " + name);
 }
 
 std::unique_ptr<InputSource> MakeSceneSource(const Scene& scene, std::uint64_t seed, const WorldModel& model,
-                                             const std::filesystem::path& truth_path, RobotCommands* commands) {
-  return std::make_unique<TabletopSource>(MakeSceneScenario(scene, seed), seed, model, truth_path, TabletopOptions{},
+                                             const std::filesystem::path& truth_path, RobotCommands* commands,
+                                             bool in_step) {
+  return std::make_unique<TabletopSource>(MakeSceneScenario(scene, seed), seed, model, truth_path, OptionsFor(in_step),
                                           commands);
 }
 

@@ -57,15 +57,16 @@ std::unique_ptr<TabletopScenario> MakeTabletopScenario(std::string_view name, st
 
 //! The input source for `name` (which must be in the catalogue). A tabletop scenario writes
 //! its ground truth to `truth_path` unless that is empty, and its robot takes `commands`
-//! (may be null; scripted scenarios have no robot to command).
+//! (may be null; scripted scenarios have no robot to command). `in_step` keeps a tabletop's
+//! plant in step with the model instead of running ahead (lock-step recording).
 std::unique_ptr<InputSource> MakeInputSource(const std::string& name, std::uint64_t seed,
                                              const WorldModel& model, const std::filesystem::path& truth_path,
-                                             RobotCommands* commands = nullptr);
+                                             RobotCommands* commands = nullptr, bool in_step = false);
 
 //! The input source for a tabletop of the user's own, as MakeInputSource's for a tabletop
 //! scenario: the plant runs `scene`, and `seed` drives its sensor noise.
 std::unique_ptr<InputSource> MakeSceneSource(const Scene& scene, std::uint64_t seed, const WorldModel& model,
                                              const std::filesystem::path& truth_path,
-                                             RobotCommands* commands = nullptr);
+                                             RobotCommands* commands = nullptr, bool in_step = false);
 
 }  // namespace simrip

@@ -17,6 +17,12 @@ RobotReading ReadingOf(const Proprioception& sensed, double max_gripper_opening)
   return reading;
 }
 
+bool TabletopSource::Idle() const {
+  return !scenario_->script_running() && (commands_ == nullptr || !commands_->Pending());
+}
+
+void TabletopSource::Flush() { feed_->Settle(); }
+
 TabletopSource::TabletopSource(std::unique_ptr<TabletopScenario> scenario, std::uint64_t seed,
                                const WorldModel& model, const std::filesystem::path& truth_path,
                                const TabletopOptions& options, RobotCommands* commands)

@@ -38,6 +38,11 @@ class TabletopSource final : public InputSource {
   //! What the robot did for a client's command reaches the model as the acts of the tick it
   //! finished in, and the client hears the outcome once that input is handed out.
   TickInput InputFor(Tick tick, const World& belief) override;
+  //! The scene's script has played out and no client's command runs or waits. Meaningful
+  //! only with the plant in step (not running ahead).
+  bool Idle() const override;
+  //! Writes and commits the truth at the tick time stands still at (the plant in step).
+  void Flush() override;
 
   //! The plant, in step with the last tick handed out unless it runs ahead.
   const TabletopScenario& scenario() const { return *scenario_; }

@@ -1,15 +1,9 @@
 # One test executable per folder; each test file mirrors a source file.
-# simrip_test(NAME [RUN_SERIAL] SOURCES...): RUN_SERIAL keeps ctest from running the binary's
-# tests beside any other.
+# simrip_test(NAME SOURCES...), linking ${SIMRIP_TEST_LIBS}.
 function(simrip_test name)
-  cmake_parse_arguments(ARG "RUN_SERIAL" "" "" ${ARGN})
-  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+  add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main ${SIMRIP_TEST_LIBS})
-  if(ARG_RUN_SERIAL)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
-  else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
-  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 add_subdirectory(structure)

@@ -82,7 +82,7 @@ void TabletopScenario::Perform(const SceneAction& action) {
       user_.Perform(action, ObjectFor(action), plant_.user());
       return;
     case Kind::kRobotWait:
-      QueueRobotPause(action.seconds);
+      QueueRobot([seconds = action.seconds](Skills& skills) { return skills.Pause(seconds); });
       return;
     case Kind::kLookAt:
       QueueRobot([point = action.point](Skills& skills) { return skills.LookAt(point); });
@@ -98,19 +98,6 @@ void TabletopScenario::Perform(const SceneAction& action) {
 
 void TabletopScenario::QueueRobot(std::function<std::unique_ptr<Procedure>(Skills&)> make) {
   queue_.push_back(std::move(make));
-}
-
-void TabletopScenario::QueueRobotPause(double seconds) {
-  QueueRobot([this, seconds](Skills&) {
-    Phase hold{"hold", [this] {
-                 controller_.Hold();
-                 return std::string();
-               },
-               [seconds](const Proprioception&, double t) {
-                 return t + kControlPeriodSeconds >= seconds ? PhaseResult::Next() : PhaseResult::Continue();
-               }};
-    return std::make_unique<Procedure>(controller_, "pause", std::vector<Phase>{hold});
-  });
 }
 
 bool TabletopScenario::TryRun(std::function<std::unique_ptr<Procedure>(Skills&)> make,
@@ -142,6 +129,21 @@ void TabletopScenario::Step() {
   }
   plant_.Step(command);
   ++steps_;
+}
+
+bool TabletopScenario::script_running() const {
+  return next_later_ < later_.size() || !plant_.user().idle() || robot_busy();
+}
+
+bool TabletopScenario::StopRobot(const std::string& reason) {
+  if (!robot_busy()) return false;
+  queue_.clear();
+  controller_.Hold();
+  if (!procedure_) return true;
+  log_.push_back({procedure_->name(), ProcedureOutcome{ProcedureStatus::kFailed, reason, 0.0, 0.0}, steps_});
+  procedure_.reset();
+  if (auto done = std::exchange(on_done_, nullptr)) done(log_.back());
+  return true;
 }
 
 void TabletopScenario::RunUntil(double seconds) {

@@ -53,6 +53,13 @@ class TabletopScenario {
   const std::vector<RobotRecord>& robot_log() const { return log_; }
   //! True while a procedure runs or waits in the robot's queue.
   bool robot_busy() const { return procedure_ != nullptr || !queue_.empty(); }
+  //! True while the scene's script has anything left to play: an action still due, the user's
+  //! hand or seat moving, or a robot procedure running or queued (a client's included).
+  bool script_running() const;
+  //! Stops the robot where it is (a client's stop): the running procedure ends failed with
+  //! `reason` (its `done` hears it), queued ones are dropped, the arm holds its pose and the
+  //! gripper stays as it is. False when no procedure ran or waited.
+  bool StopRobot(const std::string& reason);
   //! True while the gripper holds something, as far as the robot knows.
   bool robot_holding() const { return skills_.holding().has_value(); }
 
@@ -67,8 +74,6 @@ class TabletopScenario {
   void Perform(const SceneAction& action);
   //! Queues a robot procedure, built when the one before it ends (so it starts from there).
   void QueueRobot(std::function<std::unique_ptr<Procedure>(Skills&)> make);
-  //! Queues a pause: the controller holds its pose for `seconds`.
-  void QueueRobotPause(double seconds);
 
   Scene scene_;
   Plant plant_;

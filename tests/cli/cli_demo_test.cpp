@@ -2,6 +2,7 @@
 #include <cmath>
 #include <future>
 #include <set>
+#include <thread>
 
 #include "plant/truth_log.hpp"
 #include "tests/cli/cli_support.hpp"
@@ -200,6 +201,12 @@ std::string TruthScalar(const std::filesystem::path& path, const std::string& sq
   return value;
 }
 
+//! Removes a demo's truth file, which the episode's temporary path does not cover.
+struct RemoveTruth {
+  std::filesystem::path path;
+  ~RemoveTruth() { std::filesystem::remove(path); }
+};
+
 //! POSTs `body` to /v1/commands; a procedure may take seconds of real time.
 std::expected<testing::HttpReply, std::string> PostCommand(std::uint16_t port, const std::string& body) {
   const std::string raw = "POST /v1/commands HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\n"
@@ -209,10 +216,7 @@ std::expected<testing::HttpReply, std::string> PostCommand(std::uint16_t port, c
 
 TEST(CliDemoCommandsTest, TheTabletopRobotTouchesAndWeighsWhatTheModelBelievesAndRefusesWhatItCannot) {
   TempEpisodePath db("cli-demo-commands");
-  struct RemoveTruth {
-    std::filesystem::path path;
-    ~RemoveTruth() { std::filesystem::remove(path); }
-  } truth{TruthPathFor(db.path())};
+  const RemoveTruth truth{TruthPathFor(db.path())};
   ChildProcess demo(Simrip({"demo", "--port", "0", "--db", db.path(), "--scenario", "crowd", "--seconds", "60"}));
   const std::optional<std::string> first = demo.ReadLine(kStartTimeout);
   ASSERT_TRUE(first.has_value()) << demo.Wait(kExitTimeout).err;
@@ -320,6 +324,37 @@ TEST(CliDemoCommandsTest, TheTabletopRobotTouchesAndWeighsWhatTheModelBelievesAn
             50);
 }
 
+TEST(CliDemoLockStepTest, TimeStandsStillUntilAClientLetsItPassAndPerceptionSeesMeanwhile) {
+  TempEpisodePath db("cli-demo-lock-step");
+  const RemoveTruth truth{TruthPathFor(db.path())};
+  ChildProcess demo(Simrip({"demo", "--port", "0", "--db", db.path(), "--scenario", "crowd", "--lock-step"}));
+  const std::optional<std::string> first = demo.ReadLine(kStartTimeout);
+  ASSERT_TRUE(first.has_value()) << demo.Wait(kExitTimeout).err;
+  const std::uint16_t port = ListeningPort(*first).value_or(0);
+  ASSERT_NE(port, 0) << *first;
+  const auto health = [&] { return JsonOf(testing::HttpGet(port, "/v1/health").value()); };
+  EXPECT_EQ(health()["clock"], "lock_step");
+  // crowd has no script: nothing moves, so no time passes and the camera has seen nothing yet.
+  const json still = health();
+  std::this_thread::sleep_for(milliseconds(300));
+  EXPECT_EQ(health()["t_latest"], still["t_latest"]);
+  const auto waited = PostCommand(port, R"({"action":"wait","seconds":2})");
+  ASSERT_TRUE(waited.has_value());
+  ASSERT_EQ(waited->status, 200) << waited->body;
+  const json outcome = JsonOf(*waited);
+  EXPECT_NEAR(outcome["t_end"].get<double>() - outcome["t_start"].get<double>(), 2.0, 0.011);
+  // The tick it ended in is committed, and time stands still again after it.
+  const double t_end = outcome["tick"].get<double>() * 0.01;
+  EXPECT_TRUE(PollUntil(milliseconds(5000), [&] { return std::abs(health()["t_latest"].get<double>() - t_end) < 1e-9; }));
+  std::this_thread::sleep_for(milliseconds(300));
+  EXPECT_NEAR(health()["t_latest"].get<double>(), t_end, 1e-9);
+  const auto objects = testing::HttpGet(port, "/v1/objects?t=latest");
+  ASSERT_TRUE(objects.has_value());
+  EXPECT_GE(JsonOf(*objects)["objects"].size(), 10u) << "two seconds of frames show the crowd";
+  demo.Signal(SIGINT);
+  EXPECT_EQ(demo.Wait(kExitTimeout).code, 0);
+}
+
 TEST(CliDemoRefusesTest, AnExistingDbFileIsLeftAlone) {
   TempEpisodePath existing("cli-demo-existing");
   ASSERT_NO_FATAL_FAILURE(RecordInProcess(existing.path(), "bounce", 100));
@@ -347,6 +382,20 @@ TEST(CliDemoRefusesTest, APaceOutsideItsRangeOrNotANumberIsBadUsage) {
         Simrip({"demo", "--port", "0", "--db", db.path(), "--scenario", "bounce", "--seconds", "1", "--pace", pace}));
     EXPECT_EQ(done.code, 2) << "--pace " << pace;
     EXPECT_NE(done.err.find("--pace"), std::string::npos) << "--pace " << pace << ": " << done.err;
+    EXPECT_EQ(done.out.find("listening"), std::string::npos) << done.out;
+    EXPECT_FALSE(std::filesystem::exists(db.path()));
+  }
+}
+
+TEST(CliDemoRefusesTest, LockStepNeedsATabletopAndExcludesAPace) {
+  TempEpisodePath db("cli-demo-lock-step");
+  for (const std::vector<std::string>& extra : {std::vector<std::string>{"--scenario", "bounce"},
+                                                std::vector<std::string>{"--scenario", "crowd", "--pace", "2"}}) {
+    std::vector<std::string> args{"demo", "--port", "0", "--db", db.path(), "--lock-step"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const ChildExit done = testing::Run(Simrip(args));
+    EXPECT_EQ(done.code, 2) << extra.back();
+    EXPECT_NE(done.err.find(extra.back() == "2" ? "--pace" : "tabletop"), std::string::npos) << done.err;
     EXPECT_EQ(done.out.find("listening"), std::string::npos) << done.out;
     EXPECT_FALSE(std::filesystem::exists(db.path()));
   }

@@ -25,7 +25,9 @@ class FakeRobot final : public CommandSink {
     commands.push_back(command);
     return answer;
   }
+  bool lock_step() const override { return lock_step_; }
   std::vector<RobotCommand> commands;
+  bool lock_step_ = false;
   std::expected<CommandOutcome, CommandRefusal> answer = CommandOutcome{};
 };
 
@@ -103,6 +105,32 @@ TEST_F(CommandsEndpointTest, EveryActionTakesAMannerWhichReachesTheRobotAndIsEch
     EXPECT_EQ(Body(response)["manner"], MannerName(manner)) << request;
   }
   EXPECT_EQ(robot_.commands.size(), std::size(cases));
+}
+
+TEST_F(CommandsEndpointTest, WaitTakesItsSecondsAndStopNothingElse) {
+  ASSERT_EQ(Post(R"({"action":"wait","seconds":2.5})").status, 200);
+  EXPECT_EQ(robot_.commands.back().action, CommandAction::kWait);
+  EXPECT_EQ(robot_.commands.back().seconds, 2.5);
+  ASSERT_EQ(Post(R"({"action":"stop"})").status, 200);
+  EXPECT_EQ(robot_.commands.back().action, CommandAction::kStop);
+  EXPECT_FALSE(robot_.commands.back().object);
+  ExpectError(Post(R"({"action":"wait"})"), 400, "bad_request", "seconds is required");
+  for (const char* seconds : {"0", "-1", "601", "\"2\"", "null"}) {
+    ExpectError(Post(std::string(R"({"action":"wait","seconds":)") + seconds + "}"), 400, "bad_request",
+                "seconds must be a number of seconds in (0, 600]");
+  }
+  ExpectError(Post(R"({"action":"stop","object":"o1"})"), 400, "bad_request", "field 'object' is not taken by stop");
+  ExpectError(Post(R"({"action":"touch","object":"o1","seconds":1})"), 400, "bad_request", "field 'seconds'");
+  EXPECT_EQ(robot_.commands.size(), 2u);
+}
+
+TEST_F(CommandsEndpointTest, HealthSaysWhetherTheRobotsClockIsLockStep) {
+  HandlerOptions options;
+  options.commands = &robot_;
+  EXPECT_EQ(Body(Handle(Request{"GET", "/v1/health", ""}, service_, options))["clock"], "real_time");
+  robot_.lock_step_ = true;
+  EXPECT_EQ(Body(Handle(Request{"GET", "/v1/health", ""}, service_, options))["clock"], "lock_step");
+  EXPECT_FALSE(Body(Handle(Request{"GET", "/v1/health", ""}, service_)).contains("clock"));
 }
 
 TEST_F(CommandsEndpointTest, AWeighingAnswersItsReadingAndWhetherThatIsHeavy) {

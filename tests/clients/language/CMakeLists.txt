@@ -11,11 +11,10 @@ simrip_test(simrip_language_unit_tests
 )
 
 # Against real demos: the client over HTTP, the plant's truth checked after the robot acts.
-# Serial: a demo paces its tabletop by the wall clock, so the tick a command lands on depends
-# on the machine's load. Beside other suites the headline sometimes failed (the model lost a
-# block after weighing it: docs/BENCHMARKS.md, issue 6), a robot fault not yet mended.
+# Each demo runs in lock-step (simrip demo --lock-step): time passes only while the robot acts
+# or the client waits, so the tick a command lands on does not depend on the machine's load.
 set(SIMRIP_TEST_LIBS simrip_language SQLite::SQLite3)
-simrip_test(simrip_language_tests RUN_SERIAL
+simrip_test(simrip_language_tests
   ${PROJECT_SOURCE_DIR}/tests/cli/child_process.cpp
   ${PROJECT_SOURCE_DIR}/tests/cli/http_client.cpp
   tabletop_demo.cpp

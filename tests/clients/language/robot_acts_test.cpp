@@ -33,8 +33,9 @@ std::int64_t EndTick(SceneUnderTest& scene, const Reply& reply) {
   for (const json& step : reply.json.value("done", json::array())) {
     end = std::max(end, step["outcome"].value("tick", std::int64_t{0}));
   }
-  // The truth commits once per episode second: wait for the next sample after the end.
+  // The next truth sample after the end: time passes in lock-step only when let.
   const std::int64_t sample = (end / 10 + 1) * 10;
+  scene.demo.LetTimePass(0.1);
   scene.demo.WaitForTruth(sample);
   return sample;
 }

@@ -1,6 +1,7 @@
 // SimRip tests — running the demo for the language tests and reading its truth file.
 #include "tests/clients/language/tabletop_demo.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <csignal>
 #include <regex>
@@ -57,10 +58,10 @@ class TruthQuery {
 
 }  // namespace
 
-TabletopDemo::TabletopDemo(const std::vector<std::string>& scenario_args, double settled, double pace) {
+TabletopDemo::TabletopDemo(const std::vector<std::string>& scenario_args, double settled) {
   const std::string db = (folder_ / "episode.db").string();
   truth_path_ = (folder_ / "episode.truth.db").string();
-  std::vector<std::string> argv{SIMRIP_EXECUTABLE, "demo", "--port", "0", "--db", db, "--pace", std::to_string(pace)};
+  std::vector<std::string> argv{SIMRIP_EXECUTABLE, "demo", "--port", "0", "--db", db, "--lock-step"};
   argv.insert(argv.end(), scenario_args.begin(), scenario_args.end());
   demo_ = std::make_unique<testing::ChildProcess>(argv);
   static const std::regex kListening(R"(listening on (http://127\.0\.0\.1:([0-9]+)))");
@@ -74,16 +75,29 @@ TabletopDemo::TabletopDemo(const std::vector<std::string>& scenario_args, double
       break;
     }
   }
+  // A wait posted while the script plays starts when it is over, so this ends at the same tick
+  // whenever it is sent.
   const auto deadline = std::chrono::steady_clock::now() + kSettleTimeout;
   while (std::chrono::steady_clock::now() < deadline) {
     auto reply = testing::HttpGet(port_, "/v1/health");
-    if (reply && reply->status == 200 && nlohmann::json::parse(reply->body).value("t_latest", 0.0) >= settled) {
+    const double t = reply && reply->status == 200 ? nlohmann::json::parse(reply->body).value("t_latest", 0.0) : 0.0;
+    if (t >= settled) {
       WaitForTruth(static_cast<std::int64_t>(std::llround(settled * 100)));
       return;
     }
-    std::this_thread::sleep_for(milliseconds(50));
+    LetTimePass(std::max(0.01, std::ceil((settled - t) * 100.0) / 100.0));
   }
   throw std::runtime_error("the demo's episode did not reach t=" + std::to_string(settled));
+}
+
+void TabletopDemo::LetTimePass(double seconds) const {
+  const std::string body = nlohmann::json{{"action", "wait"}, {"seconds", seconds}}.dump();
+  const std::string request = "POST /v1/commands HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\n"
+                              "Content-Length: " + std::to_string(body.size()) + "\r\nConnection: close\r\n\r\n" + body;
+  const auto reply = testing::HttpExchange(port_, request, kSettleTimeout);
+  if (!reply || reply->status != 200) {
+    throw std::runtime_error("the demo did not let time pass: " + (reply ? reply->body : reply.error()));
+  }
 }
 
 TabletopDemo::~TabletopDemo() {

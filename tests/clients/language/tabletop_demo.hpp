@@ -20,13 +20,16 @@ using TruePoint = std::array<double, 3>;
 
 class TabletopDemo {
  public:
-  //! Starts `simrip demo` with `scenario_args` (e.g. --scenario grounding --seed 3) paced
-  //! `pace` times faster than real time, and waits until the episode reaches `settled` s,
-  //! when the scene's script is over. Throws std::runtime_error when it does not start.
-  TabletopDemo(const std::vector<std::string>& scenario_args, double settled, double pace = 10.0);
+  //! Starts `simrip demo --lock-step` with `scenario_args` (e.g. --scenario grounding --seed 3)
+  //! and lets time pass until the episode reaches `settled` s, past the scene's script: the
+  //! robot then acts in lock-step, never paced by the clock. Throws std::runtime_error when it
+  //! does not start.
+  TabletopDemo(const std::vector<std::string>& scenario_args, double settled);
   ~TabletopDemo();
 
   const std::string& url() const { return url_; }
+  //! Lets `seconds` of episode time pass (a wait command), returning once they have.
+  void LetTimePass(double seconds) const;
   std::uint16_t port() const { return port_; }
 
   //! The truth file's latest committed tick (it commits once per episode second).
