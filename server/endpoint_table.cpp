@@ -22,12 +22,12 @@ std::vector<std::string> DecodedSegments(std::string_view path) {
 }
 
 //! The declared path's segments, each "{name}" or a fixed text.
-std::vector<std::string_view> PatternSegments(std::string_view path) {
-  std::vector<std::string_view> out;
+std::vector<std::string> PatternSegments(std::string_view path) {
+  std::vector<std::string> out;
   path.remove_prefix(1);
   while (true) {
     const std::size_t slash = path.find('/');
-    out.push_back(path.substr(0, slash));
+    out.emplace_back(path.substr(0, slash));
     if (slash == std::string_view::npos) return out;
     path.remove_prefix(slash + 1);
   }
@@ -35,9 +35,8 @@ std::vector<std::string_view> PatternSegments(std::string_view path) {
 
 bool IsCapture(std::string_view segment) { return segment.starts_with('{'); }
 
-//! Whether `decoded` fits `pattern`, with the captured segment in `segment`.
-bool Fits(std::string_view pattern, const std::vector<std::string>& decoded, std::string& segment) {
-  const std::vector<std::string_view> fixed = PatternSegments(pattern);
+//! Whether `decoded` fits the pattern `fixed`, with the captured segment in `segment`.
+bool Fits(const std::vector<std::string>& fixed, const std::vector<std::string>& decoded, std::string& segment) {
   if (fixed.size() != decoded.size()) return false;
   for (std::size_t i = 0; i < decoded.size(); ++i) {
     if (IsCapture(fixed[i])) {
@@ -60,15 +59,16 @@ void EndpointTable::Add(Endpoint endpoint) {
   for (const Endpoint& known : endpoints_) {
     if (known.path == endpoint.path) throw std::invalid_argument(endpoint.path + " is declared twice");
   }
+  patterns_.push_back(PatternSegments(endpoint.path));
   endpoints_.push_back(std::move(endpoint));
 }
 
 std::optional<EndpointMatch> EndpointTable::Match(std::string_view path) const {
   if (path.empty() || path.front() != '/') return std::nullopt;
   const std::vector<std::string> decoded = DecodedSegments(path);
-  for (const Endpoint& endpoint : endpoints_) {
+  for (std::size_t i = 0; i < endpoints_.size(); ++i) {
     std::string segment;
-    if (Fits(endpoint.path, decoded, segment)) return EndpointMatch{&endpoint, std::move(segment)};
+    if (Fits(patterns_[i], decoded, segment)) return EndpointMatch{&endpoints_[i], std::move(segment)};
   }
   return std::nullopt;
 }

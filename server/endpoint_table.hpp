@@ -69,6 +69,8 @@ class EndpointTable {
 
  private:
   std::vector<Endpoint> endpoints_;
+  //! Each endpoint's path split into segments once, at Add, for matching.
+  std::vector<std::vector<std::string>> patterns_;
 };
 
 //! The names an endpoint takes, `episode` included when it answers about one episode.
