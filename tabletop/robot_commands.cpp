@@ -80,10 +80,15 @@ std::expected<CommandOutcome, CommandRefusal> RobotCommands::Run(const RobotComm
   in_hand_ = true;
   waiting_ = command;
   posted_.notify_all();
-  answered_.wait(lock, [this] { return answer_.has_value(); });
-  Answer answer = std::move(*answer_);
-  answer_.reset();
+  Answer answer = TakeAnswer(lock, answer_);
   in_hand_ = false;
+  return answer;
+}
+
+RobotCommands::Answer RobotCommands::TakeAnswer(std::unique_lock<std::mutex>& lock, std::optional<Answer>& slot) {
+  answered_.wait(lock, [&slot] { return slot.has_value(); });
+  Answer answer = std::move(*slot);
+  slot.reset();
   return answer;
 }
 
@@ -91,16 +96,14 @@ std::expected<CommandOutcome, CommandRefusal> RobotCommands::RunStop(std::unique
   if (stop_requested_) return std::unexpected(CommandRefusal{409, "robot_busy", "another stop is under way"});
   stop_requested_ = true;
   posted_.notify_all();
-  answered_.wait(lock, [this] { return stop_answer_.has_value(); });
-  Answer answer = std::move(*stop_answer_);
-  stop_answer_.reset();
+  Answer answer = TakeAnswer(lock, stop_answer_);
   stop_requested_ = false;
   return answer;
 }
 
 bool RobotCommands::Pending() const {
   std::lock_guard lock(mutex_);
-  return waiting_.has_value() || (stop_requested_ && !stop_answer_);
+  return waiting_.has_value() || StopWaits();
 }
 
 bool RobotCommands::Idle() const {
@@ -117,7 +120,7 @@ bool RobotCommands::AwaitPosted(const std::atomic<bool>& stop) {
   std::unique_lock lock(mutex_);
   idle_ = true;
   // A short timeout: `stop` is set by a signal handler, which cannot notify.
-  while (!waiting_ && !(stop_requested_ && !stop_answer_) && !closed_ && !stop.load()) {
+  while (!waiting_ && !StopWaits() && !closed_ && !stop.load()) {
     posted_.wait_for(lock, std::chrono::milliseconds(50));
   }
   idle_ = false;
@@ -175,7 +178,7 @@ void RobotCommands::Drain(TabletopScenario& scenario, Tick tick) {
     // In lock-step a command starts only once the scene's script has played out, at the same
     // tick whenever it was posted; a stop halts at once.
     if (!lock_step_ || !scenario.script_running()) command = std::exchange(waiting_, std::nullopt);
-    stop = stop_requested_ && !stop_answer_;
+    stop = StopWaits();
   }
   if (stop) CarryOutStop(scenario, tick);
   if (!command) return;
@@ -243,7 +246,7 @@ void RobotCommands::Close() {
     const Answer ended = std::unexpected(
         CommandRefusal{409, "robot_stopped", "the robot stopped before it finished: the recording ended"});
     if (in_hand_ && !answer_) answer_ = ended;
-    if (stop_requested_ && !stop_answer_) stop_answer_ = ended;
+    if (StopWaits()) stop_answer_ = ended;
   }
   answered_.notify_all();
   posted_.notify_all();

@@ -72,6 +72,10 @@ class RobotCommands final : public CommandSink {
 
   void Reply(Answer answer);
   std::expected<CommandOutcome, CommandRefusal> RunStop(std::unique_lock<std::mutex>& lock);
+  //! Waits, holding `lock`, until `slot` holds an answer, and takes it.
+  Answer TakeAnswer(std::unique_lock<std::mutex>& lock, std::optional<Answer>& slot);
+  //! With the mutex held: a stop is posted and not yet carried out.
+  bool StopWaits() const { return stop_requested_ && !stop_answer_; }
   //! Halts what the robot does and answers the stop's client.
   void CarryOutStop(TabletopScenario& scenario, Tick tick);
   //! Why the robot, as the plant's side knows it, cannot start `command`; nullopt if it can.
