@@ -1,9 +1,11 @@
-// SimRip — `simrip record`: a scripted scenario, headless and as fast as it runs, into a file.
+// SimRip — `simrip record`: a scripted scenario, a scene file or a replay of an episode's
+// command log, headless and as fast as it runs, into a file.
 #include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <optional>
 
+#include "tabletop/episode_replay.hpp"
 #include "tabletop/scenario_recording.hpp"
 #include "app/cli_commands.hpp"
 #include "app/cli_options.hpp"
@@ -15,6 +17,7 @@ namespace {
 struct RecordArgs {
   std::string scenario;
   std::string scene;
+  std::string replay;
   std::string out;
   std::optional<double> seconds;
   std::uint64_t seed = 1;
@@ -22,12 +25,14 @@ struct RecordArgs {
 
 int Record(const RecordArgs& args) {
   InstallStopSignal();
-  if (args.scenario.empty() == args.scene.empty()) {
-    std::cerr << "simrip record: give either --scenario NAME or --scene FILE\n";
+  const int sources = !args.scenario.empty() + !args.scene.empty() + !args.replay.empty();
+  if (sources != 1) {
+    std::cerr << "simrip record: give one of --scenario NAME, --scene FILE or --replay EPISODE\n";
     return kExitUsage;
   }
-  const auto plan = args.scene.empty() ? PlanFor(args.scenario, args.seed, args.seconds, false)
-                                       : PlanForScene(args.scene, args.seed, args.seconds, false);
+  const auto plan = !args.replay.empty() ? ReplayPlanFor(args.replay)
+                    : args.scene.empty() ? PlanFor(args.scenario, args.seed, args.seconds, false)
+                                         : PlanForScene(args.scene, args.seed, args.seconds, false);
   if (!plan) {
     std::cerr << "simrip record: " << plan.error() << "\n";
     return kExitUsage;
@@ -54,10 +59,14 @@ void AddRecordCommand(CLI::App& app, CommandRun& run) {
   CLI::Option* scenario = command->add_option("--scenario", args->scenario, "built-in scenario (see `simrip scenarios`)");
   command->add_option("--scene", args->scene, "a tabletop of your own: a scene file (docs/SCENES.md)")
       ->excludes(scenario);
+  CLI::Option* replay = command->add_option(
+      "--replay", args->replay,
+      "an episode to record again: its scenario or scene, seed and length, with its command log replayed tick for tick");
   command->add_option("--out", args->out, "the new episode file (must not exist)")->required();
-  command->add_option("--seconds", args->seconds, "episode length; default: the scenario's own");
+  command->add_option("--seconds", args->seconds, "episode length; default: the scenario's own")->excludes(replay);
   command->add_option("--seed", args->seed, "scenario seed: the same seed gives the same episode")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::NonNegativeNumber)
+      ->excludes(replay);
   command->callback([&run, args] { run = [args] { return Record(*args); }; });
 }
 

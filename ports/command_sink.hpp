@@ -53,6 +53,7 @@ struct CommandTarget {
   ObjectId id = 0;
   Vec3 centre{};  //!< m in W
   Vec3 size{};    //!< full extents in W; a ball's diameter on each axis
+  bool operator==(const CommandTarget&) const = default;
 };
 
 //! Where put sets the held object down.
@@ -73,6 +74,7 @@ struct RobotCommand {
   double height = 0.1;                         //!< lift: m to raise the grasp point
   double seconds = 0.0;                        //!< wait: how long the arm holds still
   Manner manner = Manner::kNormal;             //!< every action: how fast the arm moves
+  bool operator==(const RobotCommand&) const = default;
 };
 
 //! A weighing procedure's reading.

@@ -2,6 +2,9 @@
 // perception, which matches what it sees to the mental model's belief (closed loop).
 #pragma once
 
+#include <vector>
+
+#include "schema/episode_rows.hpp"
 #include "world/world.hpp"
 
 namespace simrip {
@@ -15,6 +18,8 @@ class InputSource {
   //! Whether nothing moves until something from outside arrives: the next tick would only let
   //! time pass (lock-step recording waits instead).
   virtual bool Idle() const { return false; }
+  //! The robot's command log (rows begun or ended) for the ticks handed out since the last call.
+  virtual std::vector<CommandRow> TakeCommandLog() { return {}; }
   //! Makes what the source itself writes durable (a tabletop's truth) before time stands still.
   virtual void Flush() {}
 };

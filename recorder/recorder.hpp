@@ -25,6 +25,8 @@ class Recorder {
 
   //! Steps the world with `input` and stores the tick; commits when a commit is due.
   std::expected<void, StoreError> Step(const TickInput& input);
+  //! Logs a command of the robot's with the tick about to be stepped, or its end.
+  void LogCommand(const CommandRow& row) { writer_.AddCommand(row); }
   //! Commits what is pending now rather than at the next commit tick (time standing still).
   std::expected<void, StoreError> Flush();
   //! Commits what is pending and marks the episode finished.

@@ -4,6 +4,7 @@
 set(SIMRIP_SCHEMA_MIGRATIONS
   sql/001_initial.sql
   sql/002_scene.sql
+  sql/003_commands.sql
 )
 
 # Embed each migration's text as a raw string literal in a generated source, so the library

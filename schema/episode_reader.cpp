@@ -27,6 +27,12 @@ SELECT episode_id, scenario, seed, started_at, dt_ns, latest_tick, finished,
 // The first schema version with episode.scene and episode.scene_file.
 constexpr std::int64_t kSceneVersion = 2;
 
+// The first schema version with the command log.
+constexpr std::int64_t kCommandsVersion = 3;
+
+constexpr const char* kSelectCommands =
+    "SELECT seq, tick, action, command, end_tick, outcome FROM commands ORDER BY seq";
+
 constexpr const char* kSelectProgress = "SELECT latest_tick, finished FROM episode";
 
 constexpr const char* kKeyframeAtOrBefore =
@@ -124,8 +130,8 @@ StoreError EmptyEpisodeTable(const std::filesystem::path& path) {
 }  // namespace
 
 struct EpisodeReader::Impl {
-  explicit Impl(const std::filesystem::path& file, Database opened)
-      : path(file), db(std::move(opened)) {}
+  Impl(const std::filesystem::path& file, Database opened, std::int64_t schema_version)
+      : path(file), db(std::move(opened)), version(schema_version) {}
 
   //! Runs `work`, turning an SQLite failure into StoreFailure naming the file.
   template <typename Work>
@@ -200,6 +206,7 @@ struct EpisodeReader::Impl {
 
   std::filesystem::path path;
   Database db;
+  std::int64_t version;  //!< the file's schema version
   Statement select_progress{db, kSelectProgress};
   Statement keyframe_at_or_before{db, kKeyframeAtOrBefore};
   Statement select_chunks{db, kSelectChunks};
@@ -246,7 +253,7 @@ std::expected<std::unique_ptr<EpisodeReader>, StoreError> EpisodeReader::Open(
       meta.scene = row.Text(9);
       meta.scene_file = row.Text(10);
     }
-    auto impl = std::make_unique<Impl>(path, std::move(file->db));
+    auto impl = std::make_unique<Impl>(path, std::move(file->db), file->version);
     impl->meta = std::move(meta);
     impl->Progress();
     return std::unique_ptr<EpisodeReader>(new EpisodeReader(std::move(impl)));
@@ -369,6 +376,21 @@ std::vector<Event> EpisodeReader::Events(Tick from, Tick to, std::optional<Event
                              static_cast<ObjectId>(row.Int(3))});
     }
     return events;
+  });
+}
+
+std::vector<CommandRow> EpisodeReader::Commands() {
+  if (impl_->version < kCommandsVersion) return {};
+  return impl_->Read("read the command log", [&] {
+    std::vector<CommandRow> commands;
+    Statement select(impl_->db, kSelectCommands, Statement::kOnce);
+    auto row = select.Query();
+    while (row.Next()) {
+      CommandRow command{row.Int(0), row.Int(1), row.Text(2), row.Text(3), std::nullopt, row.Text(5)};
+      if (!row.IsNull(4)) command.end_tick = row.Int(4);
+      commands.push_back(std::move(command));
+    }
+    return commands;
   });
 }
 

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,18 @@ struct TrackRow {
   ObjectStatus status = ObjectStatus::kVisible;
   Tick last_seen = 0;  //!< the tick vision last saw the object (stored as tick - last_seen)
   bool operator==(const TrackRow&) const = default;
+};
+
+//! One command of the robot's log (sql/003_commands.sql). The command and its outcome are JSON
+//! text to the store, which neither reads nor checks them.
+struct CommandRow {
+  std::int64_t seq = 0;  //!< 1, 2, 3, ... in the order taken up
+  Tick tick = 0;         //!< the tick it took effect in
+  std::string action;
+  std::string command;
+  std::optional<Tick> end_tick;  //!< with `outcome`, once it has ended
+  std::string outcome;           //!< empty while it runs
+  bool operator==(const CommandRow&) const = default;
 };
 
 inline std::int64_t ToMicro(double metres) { return std::llround(metres * 1e6); }

@@ -56,6 +56,8 @@ class EpisodeWriter {
   void AddKeyframe(Tick tick, const Bytes& state);  //!< the encoded WorldState at `tick`; replaces
   void AddTrack(const TrackRow& row);               //!< replaces a row with the same id and tick
   void AddEvent(const Event& event);
+  //! Logs a command, or its end: a row with the same seq is replaced.
+  void AddCommand(const CommandRow& command);
   //! Everything added so far becomes durable; `through` (never decreasing) becomes the latest
   //! committed tick.
   std::expected<void, StoreError> Commit(Tick through);
@@ -104,6 +106,8 @@ class EpisodeReader {
   std::vector<Event> Events(Tick from, Tick to, std::optional<EventType> type = std::nullopt,
                             std::optional<ObjectId> object = std::nullopt,
                             std::optional<std::int64_t> limit = std::nullopt);
+  //! The command log in the order taken up; empty in a file older than the log (version 2).
+  std::vector<CommandRow> Commands();
 
  private:
   struct Impl;

@@ -50,6 +50,9 @@ VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10))";
 constexpr const char* kInsertEvent =
     "INSERT INTO events (tick, type, object_id, other_id) VALUES (?1, ?2, ?3, ?4)";
 
+constexpr const char* kPutCommand =
+    "INSERT OR REPLACE INTO commands (seq, tick, action, command, end_tick, outcome) VALUES (?1, ?2, ?3, ?4, ?5, ?6)";
+
 constexpr const char* kSetLatest = "UPDATE episode SET latest_tick = ?1, finished = ?2";
 
 // 0 means "no object" in an Event; the table says so with NULL.
@@ -153,6 +156,7 @@ struct EpisodeWriter::Impl {
   Statement put_chunk{db, kPutChunk};
   Statement put_track{db, kPutTrack};
   Statement insert_event{db, kInsertEvent};
+  Statement put_command{db, kPutCommand};
   Statement set_latest{db, kSetLatest};
 
   std::optional<StoreError> failure;  //!< the first failure; every later Commit returns it
@@ -268,6 +272,14 @@ void EpisodeWriter::AddEvent(const Event& event) {
   impl_->Try("write an event", [&] {
     impl_->insert_event.Run(event.tick, EventTypeName(event.type), NullIfZero(event.object),
                             NullIfZero(event.other));
+  });
+}
+
+void EpisodeWriter::AddCommand(const CommandRow& command) {
+  impl_->RequireOpen("AddCommand");
+  impl_->Try("write the command log", [&] {
+    impl_->put_command.Run(command.seq, command.tick, command.action, command.command, command.end_tick,
+                           NullIfEmpty(command.outcome));
   });
 }
 

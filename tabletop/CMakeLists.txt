@@ -7,6 +7,8 @@ add_library(simrip_tabletop
   robot_commands.cpp
   scenario_registry.cpp
   scenario_recording.cpp
+  command_log.cpp
+  episode_replay.cpp
 )
 target_include_directories(simrip_tabletop PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(simrip_tabletop PUBLIC simrip_recorder simrip_scenarios simrip_scripted simrip_ports)
+target_link_libraries(simrip_tabletop PUBLIC simrip_recorder simrip_scenarios simrip_scripted simrip_ports nlohmann_json::nlohmann_json)

@@ -33,7 +33,10 @@ PlantTick PlantFeed::Produce() {
   if (commands_) commands_->Drain(scenario_, tick);
   for (std::int64_t i = 0; i < steps_per_tick_; ++i) scenario_.Step();
   out.sensed = scenario_.sensors();
-  if (commands_) out.command = commands_->TakeFinished();
+  if (commands_) {
+    out.command = commands_->TakeFinished();
+    out.log = commands_->TakeLog();
+  }
   if (truth_ && tick % kTruthPeriod == 0) truth_->WriteState(scenario_.plant(), tick);
   if (truth_ && tick % kTruthCommit == 0) truth_->Commit();
   return out;

@@ -12,6 +12,7 @@
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <vector>
 
 #include "plant/head_camera.hpp"
 #include "plant/scenarios/tabletop_scenario.hpp"
@@ -27,6 +28,7 @@ struct PlantTick {
   Proprioception at_frame;           //!< the sensors when that frame was taken
   Proprioception sensed;             //!< the sensors after stepping into the tick
   std::optional<FinishedCommand> command;  //!< a client's command that finished during the tick
+  std::vector<CommandRow> log;             //!< the command log's rows that began or ended in it
 };
 
 class PlantFeed {

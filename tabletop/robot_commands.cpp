@@ -133,9 +133,15 @@ void RobotCommands::CarryOutStop(TabletopScenario& scenario, Tick tick) {
   CommandOutcome outcome;
   outcome.t_start = outcome.t_end = scenario.seconds();
   outcome.tick = tick;
+  RobotCommand stop;
+  stop.action = CommandAction::kStop;
+  CommandRow row = NewRow(stop, tick);
+  row.end_tick = tick;
+  row.outcome = OutcomeToJson(outcome);
+  log_.push_back(std::move(row));
   {
     std::lock_guard lock(mutex_);
-    stop_answer_ = outcome;
+    if (stop_requested_) stop_answer_ = outcome;  // a replay's stop has no client
   }
   answered_.notify_all();
 }
@@ -169,7 +175,12 @@ std::optional<CommandRefusal> RobotCommands::Check(const RobotCommand& command) 
   return std::nullopt;
 }
 
+void RobotCommands::Replay(std::vector<ScheduledCommand> schedule) {
+  schedule_.assign(std::make_move_iterator(schedule.begin()), std::make_move_iterator(schedule.end()));
+}
+
 void RobotCommands::Drain(TabletopScenario& scenario, Tick tick) {
+  tick_ = tick;
   std::optional<RobotCommand> command;
   bool stop = false;
   {
@@ -180,20 +191,52 @@ void RobotCommands::Drain(TabletopScenario& scenario, Tick tick) {
     if (!lock_step_ || !scenario.script_running()) command = std::exchange(waiting_, std::nullopt);
     stop = StopWaits();
   }
+  TakeScheduled(tick, command, stop);
   if (stop) CarryOutStop(scenario, tick);
-  if (!command) return;
-  if (auto refused = Check(*command)) return Reply(std::unexpected(*refused));
+  if (command) Start(scenario, *command, tick);
+}
+
+void RobotCommands::TakeScheduled(Tick tick, std::optional<RobotCommand>& command, bool& stop) {
+  while (!schedule_.empty() && schedule_.front().tick <= tick) {
+    RobotCommand due = std::move(schedule_.front().command);
+    schedule_.pop_front();
+    if (due.action == CommandAction::kStop) {
+      stop = true;
+    } else {
+      command = std::move(due);
+    }
+  }
+}
+
+CommandRow RobotCommands::NewRow(const RobotCommand& command, Tick tick) {
+  CommandRow row;
+  row.seq = next_seq_++;
+  row.tick = tick;
+  row.action = ActionName(command.action);
+  row.command = CommandToJson(command);
+  return row;
+}
+
+void RobotCommands::Start(TabletopScenario& scenario, const RobotCommand& command, Tick tick) {
+  CommandRow row = NewRow(command, tick);
+  if (auto refused = Check(command)) return Refuse(std::move(row), *refused);
   const double t_start = scenario.seconds();
   const std::optional<HeldObject> held = held_;
+  running_ = std::move(row);
   const bool started = scenario.TryRun(
-      [command = *command, held](Skills& skills) { return MakeProcedure(skills, command, held); },
-      [this, &scenario, command = *command, t_start](const RobotRecord& record) {
-        OnDone(scenario, command, t_start, record);
-      });
+      [command, held](Skills& skills) { return MakeProcedure(skills, command, held); },
+      [this, &scenario, command, t_start](const RobotRecord& record) { OnDone(scenario, command, t_start, record); });
   if (!started) {
-    Reply(std::unexpected(CommandRefusal{409, "robot_busy",
-                                         "the robot is running its scenario's own procedures; retry when it is idle"}));
+    Refuse(*std::exchange(running_, std::nullopt),
+           CommandRefusal{409, "robot_busy", "the robot is running its scenario's own procedures; retry when it is idle"});
   }
+}
+
+void RobotCommands::Refuse(CommandRow row, const CommandRefusal& refusal) {
+  row.end_tick = row.tick;
+  row.outcome = RefusalToJson(refusal);
+  log_.push_back(std::move(row));
+  Reply(std::unexpected(refusal));
 }
 
 void RobotCommands::OnDone(TabletopScenario& scenario, const RobotCommand& command, double t_start,
@@ -226,6 +269,11 @@ void RobotCommands::OnDone(TabletopScenario& scenario, const RobotCommand& comma
   } else if (held_ && !holding) {
     finished.acts.push_back({RobotActKind::kReleased, held_->id, 0.0});
     held_.reset();
+  }
+  if (running_) {
+    running_->end_tick = tick_;
+    running_->outcome = OutcomeToJson(outcome);
+    log_.push_back(*std::exchange(running_, std::nullopt));
   }
   finished_ = std::move(finished);
 }

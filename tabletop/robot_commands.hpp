@@ -4,11 +4,13 @@
 // robot did (acts) to the model's side with that tick; the model's side answers the client
 // once that tick's input carries it, so the episode holds every act a client was told of.
 // A stop is taken beside the command in hand and answered as soon as the plant's side has
-// halted the robot. In lock-step the recording waits here while nothing runs.
+// halted the robot. In lock-step the recording waits here while nothing runs. Every command
+// taken up is logged with the tick it took effect in; a log read back replays the same way.
 #pragma once
 
 #include <atomic>
 #include <condition_variable>
+#include <deque>
 #include <expected>
 #include <memory>
 #include <mutex>
@@ -18,6 +20,8 @@
 #include "control/procedures.hpp"
 #include "plant/scenarios/tabletop_scenario.hpp"
 #include "ports/command_sink.hpp"
+#include "schema/episode_rows.hpp"
+#include "tabletop/command_log.hpp"
 #include "world/tick_input.hpp"
 
 namespace simrip {
@@ -51,6 +55,9 @@ class RobotCommands final : public CommandSink {
   //! The plant's side, before the steps of `tick`: carries out a stop, then starts the waiting
   //! command or refuses it; in lock-step the command waits while the scene's script plays.
   void Drain(TabletopScenario& scenario, Tick tick);
+  //! Before the recording starts: a log's commands, each taken up at its tick as a client's
+  //! was when it was recorded (simrip record --replay).
+  void Replay(std::vector<ScheduledCommand> schedule);
   //! Whether a command or a stop waits for the plant's side.
   bool Pending() const;
   //! Whether a client's command (not a stop) is posted and not yet answered.
@@ -62,6 +69,8 @@ class RobotCommands final : public CommandSink {
   bool AwaitPosted(const std::atomic<bool>& stop);
   //! The plant's side, after the tick's steps: the command that finished during them, if any.
   std::optional<FinishedCommand> TakeFinished();
+  //! The plant's side, after the tick's steps: the log's rows that began or ended in them.
+  std::vector<CommandRow> TakeLog() { return std::exchange(log_, {}); }
   //! The model's side: `finished` drives `tick`; its client hears the outcome.
   void Deliver(const FinishedCommand& finished, Tick tick);
   //! The robot stops for good: the command in hand and every later one are refused.
@@ -76,8 +85,16 @@ class RobotCommands final : public CommandSink {
   Answer TakeAnswer(std::unique_lock<std::mutex>& lock, std::optional<Answer>& slot);
   //! With the mutex held: a stop is posted and not yet carried out.
   bool StopWaits() const { return stop_requested_ && !stop_answer_; }
-  //! Halts what the robot does and answers the stop's client.
+  //! Halts what the robot does and answers the stop's client, if a client asked.
   void CarryOutStop(TabletopScenario& scenario, Tick tick);
+  //! Replay: the schedule's command or stop due at `tick`, as if a client had posted it.
+  void TakeScheduled(Tick tick, std::optional<RobotCommand>& command, bool& stop);
+  //! Checks `command`, logs it and starts it as a procedure, or refuses it.
+  void Start(TabletopScenario& scenario, const RobotCommand& command, Tick tick);
+  //! The log's row for `command`, taken up at `tick`, with the next seq.
+  CommandRow NewRow(const RobotCommand& command, Tick tick);
+  //! Logs `row`'s command as refused where it was taken up, and tells its client.
+  void Refuse(CommandRow row, const CommandRefusal& refusal);
   //! Why the robot, as the plant's side knows it, cannot start `command`; nullopt if it can.
   std::optional<CommandRefusal> Check(const RobotCommand& command) const;
   void OnDone(TabletopScenario& scenario, const RobotCommand& command, double t_start, const RobotRecord& record);
@@ -97,6 +114,11 @@ class RobotCommands final : public CommandSink {
   // The plant's side only.
   std::optional<HeldObject> held_;
   std::optional<FinishedCommand> finished_;
+  std::deque<ScheduledCommand> schedule_;  //!< replay: the log's commands not yet due
+  Tick tick_ = 0;                          //!< the tick whose steps run now
+  std::int64_t next_seq_ = 1;
+  std::optional<CommandRow> running_;      //!< the log's row of the procedure that runs
+  std::vector<CommandRow> log_;            //!< rows since the last TakeLog
 };
 
 }  // namespace simrip

@@ -50,8 +50,11 @@ std::expected<Tick, StoreError> RecordScenario(const RecordingPlan& plan, const 
   }
   auto writer = EpisodeWriter::Create(out, MetaFor(plan));
   if (!writer) return std::unexpected(writer.error());
-  auto script = plan.scene ? MakeSceneSource(*plan.scene, plan.seed, plan.model, truth, plan.commands, plan.lock_step)
-                           : MakeInputSource(plan.scenario, plan.seed, plan.model, truth, plan.commands, plan.lock_step);
+  RobotCommands replayed;
+  RobotCommands* commands = plan.commands != nullptr ? plan.commands : &replayed;
+  commands->Replay(plan.replay);
+  auto script = plan.scene ? MakeSceneSource(*plan.scene, plan.seed, plan.model, truth, commands, plan.lock_step)
+                           : MakeInputSource(plan.scenario, plan.seed, plan.model, truth, commands, plan.lock_step);
   Recorder recorder(plan.model, **writer, plan.options);
   const auto start = std::chrono::steady_clock::now();
   Tick reported = 0;
@@ -67,7 +70,9 @@ std::expected<Tick, StoreError> RecordScenario(const RecordingPlan& plan, const 
       const std::chrono::duration<double, std::nano> due = tick * plan.model.dt / plan.pace;
       std::this_thread::sleep_until(start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(due));
     }
-    if (auto stepped = recorder.Step(script->InputFor(tick, recorder.world())); !stepped) return std::unexpected(stepped.error());
+    const TickInput input = script->InputFor(tick, recorder.world());
+    for (const CommandRow& row : script->TakeCommandLog()) recorder.LogCommand(row);
+    if (auto stepped = recorder.Step(input); !stepped) return std::unexpected(stepped.error());
     if (on_commit && recorder.committed_tick() != reported) on_commit(reported = recorder.committed_tick());
   }
   if (auto finished = recorder.Finish(); !finished) return std::unexpected(finished.error());

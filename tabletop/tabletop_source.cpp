@@ -54,6 +54,7 @@ TickInput TabletopSource::InputFor(Tick tick, const World& belief) {
   // The frame was taken before the plant stepped into `tick`: at the instant the belief describes.
   if (plant.frame) perception_.OnFrame(plant.frame->image, plant.at_frame.joint_angles, belief.Save(), tick, input);
   input.robot = ReadingOf(plant.sensed, max_gripper_opening_);
+  log_.insert(log_.end(), plant.log.begin(), plant.log.end());
   if (plant.command) {
     input.acts = plant.command->acts;
     commands_->Deliver(*plant.command, tick);

@@ -38,6 +38,8 @@ class TabletopSource final : public InputSource {
   //! What the robot did for a client's command reaches the model as the acts of the tick it
   //! finished in, and the client hears the outcome once that input is handed out.
   TickInput InputFor(Tick tick, const World& belief) override;
+  //! The command log's rows of the ticks handed out since the last call.
+  std::vector<CommandRow> TakeCommandLog() override { return std::exchange(log_, {}); }
   //! The scene's script has played out and no client's command runs or waits. Meaningful
   //! only with the plant in step (not running ahead).
   bool Idle() const override;
@@ -55,6 +57,7 @@ class TabletopSource final : public InputSource {
   double max_gripper_opening_;
   std::unique_ptr<TruthLog> truth_;
   RobotCommands* commands_;
+  std::vector<CommandRow> log_;
   std::unique_ptr<PlantFeed> feed_;  //!< last: it may run the members above on its own thread
 };
 

@@ -217,7 +217,8 @@ std::expected<testing::HttpReply, std::string> PostCommand(std::uint16_t port, c
 TEST(CliDemoCommandsTest, TheTabletopRobotTouchesAndWeighsWhatTheModelBelievesAndRefusesWhatItCannot) {
   TempEpisodePath db("cli-demo-commands");
   const RemoveTruth truth{TruthPathFor(db.path())};
-  ChildProcess demo(Simrip({"demo", "--port", "0", "--db", db.path(), "--scenario", "crowd", "--seconds", "60"}));
+  // In lock-step: time passes only while the robot acts, so nothing here hangs on the wall clock.
+  ChildProcess demo(Simrip({"demo", "--port", "0", "--db", db.path(), "--scenario", "crowd", "--lock-step"}));
   const std::optional<std::string> first = demo.ReadLine(kStartTimeout);
   ASSERT_TRUE(first.has_value()) << demo.Wait(kExitTimeout).err;
   const std::uint16_t port = ListeningPort(*first).value_or(0);
@@ -228,8 +229,13 @@ TEST(CliDemoCommandsTest, TheTabletopRobotTouchesAndWeighsWhatTheModelBelievesAn
     if (line->find("/v1/commands") != std::string::npos) break;
   }
   EXPECT_NE(tour.find("/v1/commands"), std::string::npos) << "the tour shows a command: " << tour;
+  const auto t_latest = [&] { return JsonOf(testing::HttpGet(port, "/v1/health").value())["t_latest"].get<double>(); };
 
-  // A block of the crowd the model believes within easy reach, once perception has it.
+  // A second's wait lets the camera see the crowd; then a block the model believes within
+  // easy reach, once that second is committed.
+  const auto looked = PostCommand(port, R"({"action":"wait","seconds":1})");
+  ASSERT_TRUE(looked.has_value()) << looked.error();
+  ASSERT_EQ(looked->status, 200) << looked->body;
   json target;
   ASSERT_TRUE(PollUntil(milliseconds(20000), [&] {
     const auto reply = testing::HttpGet(port, "/v1/objects?t=latest");
@@ -252,22 +258,26 @@ TEST(CliDemoCommandsTest, TheTabletopRobotTouchesAndWeighsWhatTheModelBelievesAn
   ASSERT_TRUE(malformed.has_value());
   EXPECT_EQ(malformed->status, 400);
 
-  // touch; once the arm is seen moving the command is in hand, and a second one is refused.
-  const auto joints = [&] { return JsonOf(testing::HttpGet(port, "/v1/world?t=latest").value())["robot"]["joints"]; };
-  const json resting = joints();
-  auto touch = std::async(std::launch::async, [&] { return PostCommand(port, R"({"action":"touch","object":")" + id + R"("})"); });
-  ASSERT_TRUE(PollUntil(milliseconds(20000), [&] {
-    const json now = joints();
-    for (std::size_t i = 0; i < now.size(); ++i) {
-      if (std::abs(now[i].get<double>() - resting[i].get<double>()) > 0.02) return true;
-    }
-    return false;
-  })) << "the arm never moved";
+  // A long wait: once time passes it is in hand, a second command is refused, and a stop
+  // halts it where it is.
+  const double idle = t_latest();
+  auto waiting = std::async(std::launch::async, [&] { return PostCommand(port, R"({"action":"wait","seconds":300})"); });
+  ASSERT_TRUE(PollUntil(milliseconds(20000), [&] { return t_latest() > idle; })) << "the wait never ran";
   const auto busy = PostCommand(port, R"({"action":"look_at","point":[0,0,0]})");
   ASSERT_TRUE(busy.has_value());
   EXPECT_EQ(busy->status, 409) << busy->body;
   EXPECT_EQ(JsonOf(*busy)["error"]["code"], "robot_busy");
-  const auto touched = touch.get();
+  const auto stopped = PostCommand(port, R"({"action":"stop"})");
+  ASSERT_TRUE(stopped.has_value());
+  EXPECT_EQ(stopped->status, 200) << stopped->body;
+  const auto halted = waiting.get();
+  ASSERT_TRUE(halted.has_value());
+  ASSERT_EQ(halted->status, 200) << halted->body;
+  EXPECT_EQ(JsonOf(*halted)["outcome"], "failed");
+  EXPECT_NE(JsonOf(*halted)["reason"].get<std::string>().find("stopped"), std::string::npos) << halted->body;
+  EXPECT_LT(JsonOf(*halted)["t_end"].get<double>(), 300.0);
+
+  const auto touched = PostCommand(port, R"({"action":"touch","object":")" + id + R"("})");
   ASSERT_TRUE(touched.has_value()) << touched.error();
   ASSERT_EQ(touched->status, 200) << touched->body;
   const json outcome = JsonOf(*touched);
@@ -302,6 +312,11 @@ TEST(CliDemoCommandsTest, TheTabletopRobotTouchesAndWeighsWhatTheModelBelievesAn
 
   demo.Signal(SIGINT);
   EXPECT_EQ(demo.Wait(kExitTimeout).code, 0);
+
+  // The episode's log has what the robot took up, not what the server refused before it.
+  std::vector<std::string> logged;
+  for (const CommandRow& row : OpenReader(db.path())->Commands()) logged.push_back(row.action);
+  EXPECT_EQ(logged, (std::vector<std::string>{"wait", "wait", "stop", "touch", "weigh"}));
 
   // The plant's truth agrees: during the touch the robot touched the believed block, the
   // true object nearest where the model put it, and nothing else.

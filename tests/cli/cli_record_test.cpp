@@ -243,6 +243,34 @@ TEST(CliRecordSceneTest, ABadSceneFileIsBadUsageNamingTheFieldAndNothingIsWritte
   ExpectOneLineNaming(demo.err, "objects[0].color");
 }
 
+TEST(CliRecordSceneTest, ReplayRecordsTheEpisodeAgainFromItsSceneSeedAndCommandLog) {
+  TempFolder folder("cli-replay");
+  WriteFile(folder.path() / "tokens.json", kTwoTokens);
+  const std::filesystem::path out = folder.path() / "tokens.db";
+  ASSERT_EQ(testing::Run(Simrip({"record", "--scene", (folder.path() / "tokens.json").string(), "--seed", "5",
+                                 "--out", out.string()})).code, 0);
+  const std::filesystem::path again = folder.path() / "again.db";
+  const ChildExit done = testing::Run(Simrip({"record", "--replay", out.string(), "--out", again.string()}));
+  ASSERT_EQ(done.code, 0) << done.err;
+  const auto original = OpenReader(out);
+  const auto replayed = OpenReader(again);
+  EXPECT_EQ(replayed->meta().seed, 5u);
+  EXPECT_EQ(replayed->meta().scene, original->meta().scene);
+  EXPECT_EQ(replayed->meta().scene_file, "tokens.json");
+  ASSERT_EQ(replayed->LatestTick(), original->LatestTick());
+  EXPECT_EQ(replayed->Inputs(1, 100), original->Inputs(1, 100));
+  EXPECT_EQ(replayed->Events(0, 100), original->Events(0, 100));
+
+  const ChildExit seeded = testing::Run(
+      Simrip({"record", "--replay", out.string(), "--seed", "2", "--out", (folder.path() / "x.db").string()}));
+  EXPECT_EQ(seeded.code, 2) << "the replay's seed is the episode's own";
+  const ChildExit missing = testing::Run(
+      Simrip({"record", "--replay", (folder.path() / "none.db").string(), "--out", (folder.path() / "y.db").string()}));
+  EXPECT_EQ(missing.code, 2);
+  ExpectOneLineNaming(missing.err, "none.db");
+  EXPECT_FALSE(std::filesystem::exists(folder.path() / "y.db"));
+}
+
 TEST(CliRecordSceneTest, SceneAndScenarioTogetherOrNeitherAreBadUsage) {
   TempFolder folder("cli-scene-usage");
   WriteFile(folder.path() / "s.json", kTwoTokens);

@@ -105,6 +105,7 @@ TEST(EpisodeReaderTest, OpensAVersion1FileAsHavingNoScene) {
   EXPECT_TRUE(reader->meta().scene_file.empty());
   EXPECT_EQ(reader->LatestTick(), 40);
   EXPECT_EQ(reader->Objects().size(), 1u);
+  EXPECT_TRUE(reader->Commands().empty()) << "a file older than the command log has none";
 
   const auto summary = SummarizeEpisode(path);
   ASSERT_TRUE(summary.has_value()) << summary.error().message;

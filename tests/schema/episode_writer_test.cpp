@@ -168,6 +168,29 @@ TEST(EpisodeWriterTest, SceneAndSceneFileRoundTrip) {
   EXPECT_EQ(Query(path, "SELECT scene_file FROM episode"), "my_table.json");
 }
 
+TEST(EpisodeWriterTest, CommandLogRowsAreReplacedByTheirEndAndCommittedWithTheirTick) {
+  testing::TempFolder dir;
+  const auto path = dir / "episode.sqlite";
+  auto writer = MustCreate(path);
+  CommandRow touch{1, 12, "touch", R"({"action":"touch"})", std::nullopt, ""};
+  const CommandRow running = touch;
+  writer->AddCommand(touch);
+  ASSERT_TRUE(writer->Commit(20).has_value());
+  EXPECT_EQ(MustOpen(path)->Commands(), std::vector<CommandRow>{touch}) << "a running command: no end yet";
+
+  touch.end_tick = 150;
+  touch.outcome = R"({"succeeded":true,"reason":""})";
+  const CommandRow refused{2, 150, "grasp", R"({"action":"grasp"})", 150, R"({"succeeded":false,"reason":"held"})"};
+  writer->AddCommand(touch);
+  writer->AddCommand(refused);
+  EXPECT_EQ(MustOpen(path)->Commands(), std::vector<CommandRow>{running}) << "uncommitted rows are not seen";
+  ASSERT_TRUE(writer->Finish(150).has_value());
+  EXPECT_EQ(MustOpen(path)->Commands(), (std::vector<CommandRow>{touch, refused}));
+  // The analysts' view: seconds from the episode's dt (10 ms in the sample) and the outcome's fields.
+  EXPECT_EQ(Query(path, "SELECT t || ' ' || end_t || ' ' || succeeded FROM commands_t WHERE seq = 1"), "0.12 1.5 1");
+  EXPECT_EQ(Query(path, "SELECT reason FROM commands_t WHERE seq = 2"), "held");
+}
+
 TEST(EpisodeWriterTest, NoSceneIsStoredAsNull) {
   testing::TempFolder dir;
   const auto path = dir / "episode.sqlite";

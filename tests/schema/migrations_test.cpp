@@ -40,10 +40,11 @@ TEST(MigrationsTest, NewFileGetsEveryTableViewAndItsIdentity) {
   EXPECT_EQ(std::stoi(db.Pragma("application_id")), kApplicationId);
   const std::set<std::string> tables = {"episode", "objects",      "keyframes",
                                         "input_chunks", "events",  "track",
-                                        "status_names"};
+                                        "status_names", "commands"};
   EXPECT_EQ(SchemaNames(db, "table"), tables);
   const std::set<std::string> views = {"episode_t", "objects_t",     "track_m",
-                                       "events_t",  "keyframes_t", "input_chunks_t"};
+                                       "events_t",  "keyframes_t", "input_chunks_t",
+                                       "commands_t"};
   EXPECT_EQ(SchemaNames(db, "view"), views);
   // Running again finds nothing to do and changes nothing.
   ASSERT_TRUE(Migrate(db, ":memory:").has_value());

@@ -5,4 +5,5 @@ simrip_test(simrip_tabletop_tests
   tabletop_recording_test.cpp
   robot_commands_test.cpp
   lock_step_test.cpp
+  command_replay_test.cpp
 )

@@ -1,0 +1,34 @@
+// SimRip — the robot's command log: each command it took up, as the episode's `commands` table
+// keeps it (JSON, its objects resolved to where the model held them), and the log read back
+// as a schedule, so a replay starts every command at the very tick it first took effect in.
+#pragma once
+
+#include <expected>
+#include <string>
+#include <vector>
+
+#include "ports/command_sink.hpp"
+#include "schema/episode_rows.hpp"
+
+namespace simrip {
+
+//! A logged command due at `tick`, for a replay.
+struct ScheduledCommand {
+  Tick tick = 0;
+  RobotCommand command;
+  bool operator==(const ScheduledCommand&) const = default;
+};
+
+//! The command as the log's JSON text; CommandFromJson reads it back exactly.
+std::string CommandToJson(const RobotCommand& command);
+std::expected<RobotCommand, std::string> CommandFromJson(const std::string& text);
+
+//! A log row's outcome: how the command ended, or why the robot refused it.
+std::string OutcomeToJson(const CommandOutcome& outcome);
+std::string RefusalToJson(const CommandRefusal& refusal);
+
+//! The log as a schedule in the order taken up; an error names the first row that is damaged
+//! (unreadable JSON, ticks out of order).
+std::expected<std::vector<ScheduledCommand>, std::string> ScheduleFromLog(const std::vector<CommandRow>& log);
+
+}  // namespace simrip
