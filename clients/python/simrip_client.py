@@ -384,16 +384,20 @@ class SimRipClient:
         on: str | None = None,
         next_to: str | None = None,
         height: float | None = None,
+        seconds: float | None = None,
         manner: str | None = None,
         episode: str | None = None,
     ) -> dict[str, Any]:
         """The robot acts on an object of the mental model and answers when it is done.
 
-        ``action`` is touch, look_at, grasp, lift, put, weigh, point_at or release.
+        ``action`` is touch, look_at, grasp, lift, put, weigh, point_at, release, wait or stop.
         ``object_id`` is the object acted on (touch, grasp, weigh; look_at and point_at unless
         ``point``), or for lift, put and release the one in hand; put takes one of ``place``
         (``[x, y, z]``), ``on`` or ``next_to`` (object ids); lift takes ``height`` in metres,
-        (0, 0.3]; every action takes ``manner``, slow, normal (the server's default) or fast.
+        (0, 0.3]; wait takes ``seconds``, (0, 600], and lets that much time pass with the arm
+        still (in ``simrip demo --lock-step`` the way to let time pass); stop halts the command
+        in hand, which then answers failed, "stopped"; every action takes ``manner``, slow,
+        normal (the server's default) or fast.
         The client's token, if any, is sent. Returns ``{"action", "manner", "object",
         "outcome": "succeeded" | "failed", "reason" (when failed), "weight" (weigh),
         "t_start", "t_end", "tick"}``. Raises SimRipError 400 bad_request, 401 unauthorized,
@@ -409,6 +413,7 @@ class SimRipClient:
                 "on": on,
                 "next_to": next_to,
                 "height": height,
+                "seconds": seconds,
                 "manner": manner,
             }
         )

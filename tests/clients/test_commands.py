@@ -1,7 +1,12 @@
-"""POST /v1/commands through the client on a live `simrip demo`."""
+"""POST /v1/commands through the client on a live `simrip demo --lock-step`.
+
+In lock-step time passes only while the scene's script plays or the robot carries a command
+out, so every answer here is the same on an idle machine and a loaded one.
+"""
 
 from __future__ import annotations
 
+import time
 from pathlib import Path
 
 from simrip_client import SimRipError
@@ -10,14 +15,14 @@ from client_cases import ServerCase
 
 
 class CommandTests(ServerCase):
-    """POST /v1/commands on a live `simrip demo`."""
+    """Commands on a lock-step demo that records until it is stopped."""
 
     @classmethod
     def start_server(cls, folder: Path) -> Server:
-        return Server("demo", "--seconds", "3", "--db", str(folder / "demo.db"))
+        return Server("demo", "--lock-step", "--db", str(folder / "demo.db"))
 
     def first_object(self) -> str:
-        """An object the live model holds, once it has seen one."""
+        """An object the live model holds, once the scene's script has shown it one."""
 
         def probe() -> str | None:
             present = [
@@ -27,32 +32,34 @@ class CommandTests(ServerCase):
 
         return poll(probe, 60, "the demo's model to see an object")
 
-    def wait_until_recording_ends(self) -> None:
-        """Poll health until the demo has stopped recording."""
-        poll(
-            lambda: True if not self.client.health()["recording"] else None,
-            60,
-            "the demo to stop recording",
-        )
+    def test_the_health_says_time_is_lock_step(self) -> None:
+        self.assertEqual(self.client.health()["clock"], "lock_step")
 
-    def test_touch_is_carried_out_or_refused_as_documented(self) -> None:
+    def test_touch_is_carried_out_and_its_tick_is_committed(self) -> None:
         object_id = self.first_object()
-        try:
-            outcome = self.client.command("touch", object_id)
-        except SimRipError as error:
-            self.assertEqual(error.status, 409, error)
-            self.assertIn(error.code, {"robot_busy", "robot_stopped"})
-            return
+        outcome = self.client.command("touch", object_id)
         self.assertEqual((outcome["action"], outcome["object"]), ("touch", object_id))
         self.assertIn(outcome["outcome"], {"succeeded", "failed"})
-        self.assertLessEqual(outcome["t_start"], outcome["t_end"])
+        self.assertLess(outcome["t_start"], outcome["t_end"])
+        poll(
+            lambda: True if self.client.health()["t_latest"] >= outcome["tick"] * 0.01 - 1e-9 else None,
+            30,
+            "the touch's tick to be committed",
+        )
 
-    def test_commands_after_the_recording_ended_are_robot_stopped(self) -> None:
-        object_id = self.first_object()
-        self.wait_until_recording_ends()
-        with self.assertRaises(SimRipError) as caught:
-            self.client.command("weigh", object_id)
-        self.assertEqual((caught.exception.status, caught.exception.code), (409, "robot_stopped"))
+    def test_a_wait_lets_exactly_its_time_pass_and_then_time_stands_still(self) -> None:
+        self.first_object()
+        outcome = self.client.command("wait", seconds=0.5)
+        self.assertEqual(outcome["outcome"], "succeeded")
+        self.assertAlmostEqual(outcome["t_end"] - outcome["t_start"], 0.5, delta=0.011)
+        end = outcome["tick"] * 0.01
+        poll(lambda: True if abs(self.client.health()["t_latest"] - end) < 1e-9 else None, 30, "the wait's end")
+        time.sleep(0.3)
+        self.assertAlmostEqual(self.client.health()["t_latest"], end, delta=1e-9)
+
+    def test_a_stop_with_nothing_to_stop_succeeds(self) -> None:
+        self.first_object()
+        self.assertEqual(self.client.command("stop")["outcome"], "succeeded")
 
     def test_malformed_commands_are_bad_requests(self) -> None:
         object_id = self.first_object()
@@ -62,6 +69,8 @@ class CommandTests(ServerCase):
             ("put", {"object_id": object_id}),
             ("lift", {"object_id": object_id, "height": 0.5}),
             ("point_at", {"object_id": object_id, "point": (0, 0, 0)}),
+            ("wait", {"seconds": 0}),
+            ("wait", {"seconds": 601}),
         ]:
             with self.subTest(action=action, **kwargs), self.assertRaises(SimRipError) as caught:
                 self.client.command(action, **kwargs)
@@ -78,3 +87,20 @@ class CommandTests(ServerCase):
         health = self.client.health()
         self.assertEqual(health["episodes"], 1)
         self.assertGreater(health["t_latest"], 0)
+
+
+class RecordingEndTests(ServerCase):
+    """Commands on a lock-step demo whose recording stops after two seconds of episode."""
+
+    @classmethod
+    def start_server(cls, folder: Path) -> Server:
+        return Server("demo", "--lock-step", "--seconds", "2", "--db", str(folder / "demo.db"))
+
+    def test_a_command_the_recording_ends_during_and_every_later_one_are_robot_stopped(self) -> None:
+        with self.assertRaises(SimRipError) as caught:
+            self.client.command("wait", seconds=30)
+        self.assertEqual((caught.exception.status, caught.exception.code), (409, "robot_stopped"))
+        poll(lambda: True if not self.client.health()["recording"] else None, 60, "the demo to stop recording")
+        with self.assertRaises(SimRipError) as caught:
+            self.client.command("wait", seconds=1)
+        self.assertEqual((caught.exception.status, caught.exception.code), (409, "robot_stopped"))
