@@ -5,6 +5,7 @@ add_library(simrip_perception
   colour_names.cpp
   vision.cpp
   hand_motion.cpp
+  cover.cpp
   objecter_3d.cpp
   perception.cpp
 )

@@ -51,6 +51,12 @@ Eigen::Vector3d LabOfRgb(const std::array<std::uint8_t, 3>& rgb) {
   return Eigen::Vector3d(lab[0], lab[1], lab[2]);
 }
 
+Eigen::Vector2d ChromaAtLightness(const Eigen::Vector3d& lab, double lightness) {
+  // L* = L · 100 / 255 in OpenCV's 8-bit Lab.
+  const double scale = (lightness * 100.0 / 255.0 + 16.0) / (lab[0] * 100.0 / 255.0 + 16.0);
+  return scale * Eigen::Vector2d(lab[1] - 128.0, lab[2] - 128.0);
+}
+
 Color NameColour(const Eigen::Vector3d& lab) {
   Color colour;
   colour.rgb = RgbOf(lab);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
 
 #include "perception/colour_names.hpp"
 #include "perception/hand_motion.hpp"
@@ -80,7 +81,8 @@ double Objecter3D::Cost(const ObjectState& object, const Eigen::Vector3d& lab, c
   double position_sd = measured ? config_.track_sd : config_.reidentify_sd;
   // The visible part's centroid lies up to a radius from the object's centre.
   if (percept.partly_hidden) position_sd += BoundingRadius(object.properties);
-  const double colour = std::hypot(percept.lab[1] - lab[1], percept.lab[2] - lab[2]) / config_.colour_sd;
+  const Eigen::Vector2d chroma(percept.lab[1] - 128.0, percept.lab[2] - 128.0);
+  const double colour = (chroma - ChromaAtLightness(lab, percept.lab[0])).norm() / config_.colour_sd;
   const double position = (percept.p_W - predicted).head<2>().norm() / position_sd;
   double cost = position * position + colour * colour;
   if (!percept.partly_hidden) {
@@ -139,7 +141,8 @@ void Objecter3D::Seen(const ObjectState& object, const ObjectPercept& percept, c
   out.push_back(seen);
 }
 
-void Objecter3D::Missed(const ObjectState& object, const render::Camera& camera, std::vector<Observation>& out) {
+void Objecter3D::Missed(const ObjectState& object, const render::Camera& camera, const FrameCover& cover,
+                        bool evidence, std::vector<Observation>& out) {
   Track& track = tracks_[object.id];
   track.last_measured = -1;
   Observation unseen = UnseenAs(object.id, ObjectStatus::kOccluded);
@@ -156,7 +159,9 @@ void Objecter3D::Missed(const ObjectState& object, const render::Camera& camera,
     }
     return;
   }
-  if (++track.missed_in_sight >= config_.disappear_after) {
+  // Hidden, or looked for from a camera still moving or learning its view: not missing.
+  const bool counts = evidence && !cover.Covered(object.id);
+  if (counts && ++track.missed_in_sight >= config_.disappear_after) {
     out.push_back(About(ObservationKind::kRemove, object.id));
     tracks_.erase(object.id);
   } else if (object.status != ObjectStatus::kOccluded) {
@@ -226,8 +231,50 @@ bool Objecter3D::Instantiable(const ObjectPercept& percept) const {
          std::fabs(percept.p_W.y()) <= model_.table_size[1] / 2.0;
 }
 
+void Objecter3D::Instantiate(const std::vector<ObjectPercept>& percepts, const std::vector<int>& object_of,
+                             const std::vector<const ObjectState*>& alive, const std::vector<bool>& matched,
+                             const FrameCover& cover, ObjectId next_id, Tick tick, std::vector<Observation>& out) {
+  std::set<ObjectId> missed;
+  for (std::size_t j = 0; j < alive.size(); ++j) {
+    if (!matched[j]) missed.insert(alive[j]->id);
+  }
+  for (std::size_t i = 0; i < percepts.size(); ++i) {
+    if (object_of[i] >= 0 || !Instantiable(percepts[i])) continue;
+    // Two objects resting on the table cannot be closer, centre to centre, than the larger's
+    // inner radius. A percept there is an object the model has, seen in another guise (a
+    // block whose outline read round in this frame: another shape, and a size read for that
+    // shape), not a new one: made, it would stand inside that object, and the world would push
+    // it off, out of view, to be made again from the next such frame.
+    const ObjectProperties properties = PropertiesOf(percepts[i]);
+    const bool inside_known = std::any_of(alive.begin(), alive.end(), [&](const ObjectState* object) {
+      const double reach = std::max(FootprintInnerRadius(object->properties), FootprintInnerRadius(properties));
+      return (percepts[i].p_W - ToEigen(object->body.position)).head<2>().norm() < reach;
+    });
+    if (inside_known) continue;
+    // Nor is one whose centroid lies, in the image, on an object missed in this frame: that
+    // object merged with a neighbour it touches in the image into one region, which matched
+    // neither (its centroid's ray may meet the table far from both).
+    const auto under = cover.ObjectsAt(percepts[i].p_W);
+    if (std::any_of(under.begin(), under.end(), [&](ObjectId id) { return missed.contains(id); })) continue;
+    Eigen::Vector3d p_W = percepts[i].p_W;
+    p_W.z() = RestingHeight(properties);
+    Observation appear = About(ObservationKind::kAppear, 0);
+    appear.properties = properties;
+    appear.position = ToVec3(p_W);
+    Track& track = tracks_[next_id++];
+    track.last_p_W = p_W;
+    track.last_measured = tick;
+    out.push_back(appear);
+  }
+}
+
 std::vector<Observation> Objecter3D::Update(const FramePercepts& frame, const WorldState& belief, Tick tick) {
   FollowHand(frame, tick);
+  if (frame.head_moving || frame.background_learned) {
+    unsettled_frames_ = config_.settle_frames;
+  } else if (unsettled_frames_ > 0) {
+    --unsettled_frames_;
+  }
   std::vector<const ObjectState*> alive;
   for (const ObjectState& object : belief.objects) {
     if (object.status != ObjectStatus::kGone) alive.push_back(&object);
@@ -251,37 +298,15 @@ std::vector<Observation> Objecter3D::Update(const FramePercepts& frame, const Wo
     }
   }
 
+  const FrameCover cover(frame.camera, model_, belief, hand_box_, config_.cover_margin_px);
   std::vector<Observation> out;
   for (std::size_t j = 0; j < alive.size(); ++j) {
-    if (!matched[j]) Missed(*alive[j], frame.camera, out);
+    if (!matched[j]) Missed(*alive[j], frame.camera, cover, unsettled_frames_ == 0, out);
   }
   for (std::size_t i = 0; i < percepts.size(); ++i) {
     if (object_of[i] >= 0) Seen(*alive[object_of[i]], percepts[i], frame.camera, tick, out);
   }
-  ObjectId next_id = belief.next_id;
-  for (std::size_t i = 0; i < percepts.size(); ++i) {
-    if (object_of[i] >= 0 || !Instantiable(percepts[i])) continue;
-    // Two objects resting on the table cannot be closer, centre to centre, than the larger's
-    // inner radius. A percept there is an object the model has, seen in another guise (a
-    // block whose outline read round in this frame: another shape, and a size read for that
-    // shape), not a new one: made, it would stand inside that object, and the world would push
-    // it off, out of view, to be made again from the next such frame.
-    const ObjectProperties properties = PropertiesOf(percepts[i]);
-    const bool inside_known = std::any_of(alive.begin(), alive.end(), [&](const ObjectState* object) {
-      const double reach = std::max(FootprintInnerRadius(object->properties), FootprintInnerRadius(properties));
-      return (percepts[i].p_W - ToEigen(object->body.position)).head<2>().norm() < reach;
-    });
-    if (inside_known) continue;
-    Observation appear = About(ObservationKind::kAppear, 0);
-    appear.properties = properties;
-    Eigen::Vector3d p_W = percepts[i].p_W;
-    p_W.z() = RestingHeight(appear.properties);
-    appear.position = ToVec3(p_W);
-    Track& track = tracks_[next_id++];
-    track.last_p_W = p_W;
-    track.last_measured = tick;
-    out.push_back(appear);
-  }
+  Instantiate(percepts, object_of, alive, matched, cover, belief.next_id, tick, out);
   return out;
 }
 

@@ -1,16 +1,20 @@
 // SimRip — the 3-D Objecter: decides, frame by frame, what the percepts mean for the mental
 // model's objects. A percept near an object's predicted position, of its colour, size and
 // shape, is that object seen again; one matching nothing, confirmed by the 2-D Objecter,
-// lying on the table and not inside an object the model has, is a new object; an object not
-// seen is out of view when the camera's pose puts it outside the image, occluded when it
-// should be in sight, and gone after being missed in sight for `disappear_after` frames. Its
-// decisions are observations, logged with the tick they drive, so a replayed episode makes the
-// very same decisions.
+// lying on the table and neither inside an object the model has nor on the image of one it
+// missed, is a new object; an object not seen is out of view when the camera's pose puts it
+// outside the image, and occluded when it should be in sight. Occlusion is never evidence of
+// absence: an object is gone only after `disappear_after` frames in which it was missed though
+// in plain view (nothing the model has overlapping it in the image: another object, the robot's
+// self-image, the user's head or hand) from a camera that had settled. Its decisions are
+// observations, logged with the tick they drive, so a replayed episode makes the very same
+// decisions.
 #pragma once
 
 #include <map>
 #include <vector>
 
+#include "perception/cover.hpp"
 #include "perception/hand_motion.hpp"
 #include "perception/percepts.hpp"
 #include "world/tick_input.hpp"
@@ -29,8 +33,11 @@ struct Objecter3DConfig {
   //! part), whose prediction may have drifted for seconds (a ball rolling out of view and
   //! stopping against another, one pulled under the user's hand): 8 cm.
   double reidentify_sd = 0.08;
-  //! Difference of the mean colour's a and b (8-bit Lab) at one spread. Lightness is left out:
-  //! shading and partial views move it by tens of units. Token colours lie ≥ 25 units apart.
+  //! Difference of the mean colour's a and b (8-bit Lab) at one spread, the object's chroma
+  //! first scaled to the percept's lightness (ChromaAtLightness). Lightness itself is left out:
+  //! shading and partial views move it by tens of units, and a face turned from the light (the
+  //! side a low head sees) keeps its hue but loses chroma with it, 20 units or more for a
+  //! token. Token colours lie ≥ 25 units apart.
   double colour_sd = 5.0;
   //! Log ratio of sizes at one spread: 0.15 is a 16% difference, which partial occlusion
   //! may cause; the tokens' sizes (4–8 cm) differ by more.
@@ -43,10 +50,21 @@ struct Objecter3DConfig {
   double shape_penalty = 4.0;
   //! No pair is made above this total: 16 is four spreads along any one term.
   double gate = 16.0;
-  //! Frames in a row an object must be missed while predicted in sight before it is judged
-  //! gone: 60 frames, 6 s at 10 Hz, the 2-D Objecter's own limit, which outlasts the longest
-  //! cover in the built-in scenarios (the palm over the ball in `drag`, ≈ 5 s).
+  //! Frames an object must be missed in plain view before it is judged gone: predicted in
+  //! sight, nothing the model has overlapping it in the image (FrameCover), and the camera
+  //! settled (`settle_frames`). Frames in which it is covered, or the view is not settled,
+  //! neither count nor reset the count; a sighting or leaving the view resets it. 60 frames,
+  //! 6 s at 10 Hz, the 2-D Objecter's own limit: covers are not counted at all, so this is the
+  //! margin for misses the model cannot explain (a region merged with a shadow or with
+  //! something it never saw), not for them.
   int disappear_after = 60;
+  //! A miss counts toward `disappear_after` only once this many frames have passed since one
+  //! taken while the head moved or that learned the background afresh: 5 frames, 0.5 s, for
+  //! the new view's foreground to settle and the 2-D Objecter to take its regions up again.
+  int settle_frames = 5;
+  //! Silhouettes closer than this in the image touch, pixels: touching regions merge into one
+  //! (8-connected), and the capsules are only as exact as a pixel or two.
+  double cover_margin_px = 3.0;
   //! An object is predicted in sight only when its whole silhouette lies this far inside the
   //! image, pixels: one cut by the border is partly seen, and its region is set aside.
   double view_margin_px = 2.0;
@@ -99,8 +117,15 @@ class Objecter3D {
   bool PredictedInSight(const render::Camera& camera, const ObjectState& object) const;
   void Seen(const ObjectState& object, const ObjectPercept& percept, const render::Camera& camera, Tick tick,
             std::vector<Observation>& out);
-  void Missed(const ObjectState& object, const render::Camera& camera, std::vector<Observation>& out);
+  //! `evidence`: the view has settled, so a miss in plain view counts.
+  void Missed(const ObjectState& object, const render::Camera& camera, const FrameCover& cover, bool evidence,
+              std::vector<Observation>& out);
   bool Instantiable(const ObjectPercept& percept) const;
+  //! The percepts matching no object that are new objects, as appear observations; `matched`
+  //! marks the objects of `alive` some percept matched.
+  void Instantiate(const std::vector<ObjectPercept>& percepts, const std::vector<int>& object_of,
+                   const std::vector<const ObjectState*>& alive, const std::vector<bool>& matched,
+                   const FrameCover& cover, ObjectId next_id, Tick tick, std::vector<Observation>& out);
   //! Whether the object's centre lies, in the image, within the user's hand.
   bool UnderHand(const render::Camera& camera, const ObjectState& object) const;
   //! Moves the observation's object with the hand that holds it (by the hand's shift since the
@@ -116,6 +141,7 @@ class Objecter3D {
   std::optional<cv::Rect> hand_box_;          //!< this frame's
   std::optional<Eigen::Vector3d> hand_shift_; //!< since the last frame, in the table plane
   double hand_elapsed_ = 0.0;                 //!< seconds between those frames
+  int unsettled_frames_ = 0;                  //!< frames left before misses count again
 };
 
 //! What a percept says an object is: its shape, size and colour (mass unknown: 0.1 kg).

@@ -19,7 +19,8 @@ void Perception::OnFrame(const cv::Mat& bgr, const JointVector& sensed, const Wo
                          TickInput& input) {
   const Eigen::Isometry3d X_WC = ForwardKinematics(arm_, sensed).X_WC;
   const bool moving = HeadMoved(X_WC);
-  const FramePercepts percepts = vision_.See(bgr, X_WC);
+  FramePercepts percepts = vision_.See(bgr, X_WC);
+  percepts.head_moving = moving;
   last_X_WC_ = X_WC;
   ++counts_.frames;
   if (moving) ++counts_.frames_head_moving;

@@ -49,6 +49,11 @@ struct FramePercepts {
   std::vector<ObjectPercept> objects;
   std::optional<Eigen::Vector3d> user_head_W;
   std::optional<HandPercept> hand;
+  //! The camera moved since the last frame (Perception's judgement from the sensed angles).
+  bool head_moving = false;
+  //! The background colours were learned afresh from this frame: the view is new, and what is
+  //! foreground in it not yet sure.
+  bool background_learned = false;
 };
 
 }  // namespace simrip

@@ -105,12 +105,12 @@ FramePercepts Vision::See(const cv::Mat& bgr, const Eigen::Isometry3d& X_WC) {
   }
   lab_ = sensing::ToLab(bgr);
   ++counts_.frames;
-  if (NewView(X_WC)) {
+  FramePercepts percepts;
+  percepts.background_learned = NewView(X_WC);
+  if (percepts.background_learned) {
     background_.Learn(lab_);
     learned_from_ = X_WC;
   }
-
-  FramePercepts percepts;
   percepts.camera = {intrinsics_, X_WC};
   skin_ = sensing::SkinMask(lab_, config_.user_head);
   FindUser(bgr, X_WC, percepts);

@@ -5,5 +5,7 @@ simrip_test(simrip_perception_tests
   colour_names_test.cpp
   vision_test.cpp
   objecter_3d_test.cpp
+  cover_test.cpp
   tabletop_accuracy_test.cpp
+  robot_motion_test.cpp
 )

@@ -1,5 +1,5 @@
 // SimRip — colour words for the vision's mean colours: the token colours by name under the
-// renderer's whole shading range, and greys by lightness.
+// renderer's whole shading range, greys by lightness, and the chroma a shaded face keeps.
 #include "perception/colour_names.hpp"
 
 #include <gtest/gtest.h>
@@ -20,6 +20,21 @@ TEST(ColourNamesTest, NamesTheTokenColoursHoweverTheyAreLit) {
   for (const auto& [name, rgb] : tokens) {
     for (const double intensity : {0.35, 0.6, 1.0}) {
       EXPECT_EQ(NameColour(LabOfRgb(Shaded(rgb, intensity))).name, name) << name << " at " << intensity;
+    }
+  }
+}
+
+TEST(ColourNamesTest, ShadingScalesTheChromaWithTheLightness) {
+  for (const auto& rgb : {std::array<std::uint8_t, 3>{200, 30, 30}, {40, 60, 220}, {30, 170, 50}}) {
+    const Eigen::Vector3d lit = LabOfRgb(rgb);
+    // Down to the renderer's ambient light, the darkest face a token shows.
+    for (const double intensity : {0.35, 0.5, 0.7}) {
+      const Eigen::Vector3d dim = LabOfRgb(Shaded(rgb, intensity));
+      const Eigen::Vector2d chroma(dim[1] - 128.0, dim[2] - 128.0);
+      const double scaled = (ChromaAtLightness(lit, dim[0]) - chroma).norm();
+      const double unscaled = (Eigen::Vector2d(lit[1] - 128.0, lit[2] - 128.0) - chroma).norm();
+      EXPECT_LT(scaled, 10.0) << int(rgb[0]) << " at " << intensity;
+      EXPECT_LT(scaled, unscaled / 4.0) << int(rgb[0]) << " at " << intensity;
     }
   }
 }

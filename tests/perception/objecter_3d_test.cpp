@@ -1,6 +1,8 @@
 // SimRip — the 3-D Objecter's decisions on hand-made percepts, closed around a real mental
 // model: new objects, sightings, velocities, out of view against occluded, disappearance after
-// the documented number of frames, and re-identification of an object coming back into view.
+// the documented number of frames in plain view from a settled camera and never while the arm,
+// another object or a moving camera explains the miss, and re-identification of an object
+// coming back into view.
 #include "perception/objecter_3d.hpp"
 
 #include <algorithm>
@@ -8,6 +10,8 @@
 #include <gtest/gtest.h>
 
 #include "perception/colour_names.hpp"
+#include "robot/kinematics.hpp"
+#include "world/self_image.hpp"
 #include "world/world.hpp"
 
 namespace simrip {
@@ -40,15 +44,21 @@ struct Loop {
   World world{model};
   Objecter3D objecter{model};
   render::Camera camera = TableCamera();
+  std::optional<RobotReading> robot;  //!< the proprioception each frame's tick hands the world
+  bool head_moving = false;
+  bool background_learned = false;
   std::vector<Event> events;
 
   std::vector<Observation> Frame(std::vector<ObjectPercept> percepts) {
     FramePercepts frame;
     frame.camera = camera;
     frame.objects = std::move(percepts);
+    frame.head_moving = head_moving;
+    frame.background_learned = background_learned;
     const Tick tick = world.tick() + 1;
     TickInput input;
     input.observations = objecter.Update(frame, world.Save(), tick);
+    input.robot = robot;
     world.Step(input, events);
     for (int i = 0; i < 9; ++i) world.Step({}, events);
     return input.observations;
@@ -154,6 +164,126 @@ TEST(Objecter3DTest, AnObjectMissedInSightForTheDocumentedFramesDisappears) {
   EXPECT_EQ(loop.Object(1).status, ObjectStatus::kGone);
   ASSERT_FALSE(loop.events.empty());
   EXPECT_EQ(loop.events.back().type, EventType::kDisappeared);
+}
+
+bool AnyRemoved(const std::vector<Observation>& observations) {
+  return std::any_of(observations.begin(), observations.end(),
+                     [](const Observation& o) { return o.kind == ObservationKind::kRemove; });
+}
+
+RobotReading ReadingOf(const JointVector& q) {
+  RobotReading reading;
+  for (int i = 0; i < kJointCount; ++i) reading.joints[i] = static_cast<float>(q[i]);
+  return reading;
+}
+
+TEST(Objecter3DTest, AnObjectTheArmCoversStaysOccludedAndIsSeenAgainUnderItsId) {
+  Loop loop;
+  // The arm leaning over the table; the ball rests where TableCamera sees it behind the
+  // middle of the third link.
+  JointVector leaning = JointVector::Zero();
+  leaning[1] = 1.0;
+  const Eigen::Vector3d eye = loop.camera.X_WC.translation();
+  const Eigen::Vector3d link = ForwardKinematics(SelfImageArm(loop.model), leaning).link_centre_W[2];
+  const Eigen::Vector3d p_W = eye + (0.025 - eye.z()) / (link.z() - eye.z()) * (link - eye);
+  loop.robot = ReadingOf(JointVector::Zero());  // standing up, out of the view
+  loop.Frame({Percept(p_W, kRed)});
+  loop.robot = ReadingOf(leaning);
+  for (int i = 0; i < 2 * loop.objecter.config().disappear_after; ++i) {
+    EXPECT_FALSE(AnyRemoved(loop.Frame({}))) << "frame " << i;
+  }
+  EXPECT_EQ(loop.Object(1).status, ObjectStatus::kOccluded);
+  loop.robot = ReadingOf(JointVector::Zero());
+  for (const Observation& o : loop.Frame({Percept(p_W, kRed)})) EXPECT_NE(o.kind, ObservationKind::kAppear);
+  EXPECT_EQ(loop.Object(1).status, ObjectStatus::kVisible);
+  EXPECT_EQ(loop.world.Save().next_id, 2u);
+}
+
+TEST(Objecter3DTest, AnObjectBehindANearerOneStaysOccludedAndIsSeenAgainUnderItsId) {
+  Loop loop;
+  const Eigen::Vector3d near(-0.1, 0.0, 0.025), far(0.1, 0.0, 0.025);
+  loop.Frame({Percept(near, kRed), Percept(far, kBlue)});
+  // Low along the row: the red ball stands in front of the blue one.
+  const render::Camera above = loop.camera;
+  loop.camera = {above.intrinsics, *render::LookAt({-0.45, 0.0, 0.1}, {0.2, 0.0, 0.0})};
+  for (int i = 0; i < 2 * loop.objecter.config().disappear_after; ++i) {
+    EXPECT_FALSE(AnyRemoved(loop.Frame({Percept(near, kRed)}))) << "frame " << i;
+  }
+  EXPECT_EQ(loop.Object(2).status, ObjectStatus::kOccluded);
+  loop.camera = above;
+  for (const Observation& o : loop.Frame({Percept(near, kRed), Percept(far, kBlue)})) {
+    EXPECT_NE(o.kind, ObservationKind::kAppear);
+  }
+  EXPECT_EQ(loop.Object(2).status, ObjectStatus::kVisible);
+  EXPECT_EQ(loop.world.Save().next_id, 3u);
+}
+
+TEST(Objecter3DTest, FramesFromAMovingOrRelearningCameraAreNoEvidenceOfAbsence) {
+  Loop loop;
+  loop.Frame({Percept({0.0, 0.0, 0.025}, kRed)});
+  // The head pans slowly: the ball stays in sight, unseen, frame after frame.
+  loop.head_moving = true;
+  const int after = loop.objecter.config().disappear_after, settle = loop.objecter.config().settle_frames;
+  for (int i = 0; i < 2 * after; ++i) {
+    loop.camera.X_WC.rotate(Eigen::AngleAxisd(0.0005, Eigen::Vector3d::UnitY()));
+    EXPECT_FALSE(AnyRemoved(loop.Frame({}))) << "moving frame " << i;
+  }
+  loop.head_moving = false;
+  loop.background_learned = true;
+  EXPECT_FALSE(AnyRemoved(loop.Frame({})));
+  loop.background_learned = false;
+  // Settled `settle_frames` after the last new view, the misses count: gone `disappear_after`
+  // frames later, not sooner. The fix hides nothing truly removed.
+  for (int i = 1; i < settle - 1 + after; ++i) EXPECT_FALSE(AnyRemoved(loop.Frame({}))) << "still frame " << i;
+  EXPECT_TRUE(AnyRemoved(loop.Frame({})));
+  EXPECT_EQ(loop.Object(1).status, ObjectStatus::kGone);
+}
+
+//! Where the ray through pixel (u, v) meets the plane z = height.
+Eigen::Vector3d OnPlane(const render::Camera& camera, const Eigen::Vector2d& uv, double height) {
+  const Eigen::Vector3d ray = camera.X_WC.linear() * render::PixelRay(camera.intrinsics, uv.x(), uv.y());
+  const Eigen::Vector3d eye = camera.X_WC.translation();
+  return eye + (height - eye.z()) / ray.z() * ray;
+}
+
+TEST(Objecter3DTest, ARegionOfTwoObjectsTouchingInTheImageIsNoNewObject) {
+  Loop loop;
+  // Low along the table, a blue ball farther off shows 50 pixels up and left of the red one:
+  // their images run into one another.
+  const render::Camera low{loop.camera.intrinsics, *render::LookAt({-0.45, 0.0, 0.15}, {0.2, 0.0, 0.0})};
+  const Eigen::Vector3d red(-0.1, 0.0, 0.0225);
+  const Eigen::Vector2d red_uv = *render::Project(low, red);
+  const Eigen::Vector3d blue = OnPlane(low, red_uv + Eigen::Vector2d(-30.0, -40.0), 0.0225);
+  loop.Frame({Percept(red, kRed, 0.045), Percept(blue, kBlue, 0.045)});
+  loop.camera = low;
+  // The vision reads one region, of their mean colour, matching neither; its centroid's ray
+  // meets the table between them, inside neither there.
+  ObjectPercept merged = Percept(OnPlane(low, red_uv + Eigen::Vector2d(-15.0, -20.0), 0.0225), kRed, 0.045);
+  ASSERT_GT((merged.p_W - red).head<2>().norm(), 0.04);
+  ASSERT_GT((merged.p_W - blue).head<2>().norm(), 0.04);
+  merged.lab = (LabOfRgb(kRed) + LabOfRgb(kBlue)) / 2.0;
+  merged.color = NameColour(merged.lab);
+  for (int i = 0; i < 2 * loop.objecter.config().disappear_after; ++i) {
+    for (const Observation& o : loop.Frame({merged})) {
+      EXPECT_NE(o.kind, ObservationKind::kAppear) << "frame " << i;
+      EXPECT_NE(o.kind, ObservationKind::kRemove) << "frame " << i;
+    }
+  }
+  EXPECT_EQ(loop.world.Save().next_id, 3u);
+  EXPECT_EQ(loop.Object(1).status, ObjectStatus::kOccluded);
+  EXPECT_EQ(loop.Object(2).status, ObjectStatus::kOccluded);
+}
+
+TEST(Objecter3DTest, AFaceTurnedFromTheLightIsTheSameObject) {
+  // Seen low from the side, a token shows the faces away from the light: half as light, and
+  // with its chroma shrunk toward grey (issue 16's blue block: Lab 74,170,58 became 37,153,85).
+  Loop loop;
+  loop.Frame({Percept({0.0, 0.0, 0.025}, kBlue)});
+  const std::array<std::uint8_t, 3> dim{20, 30, 110};
+  const auto observations = loop.Frame({Percept({0.0, 0.0, 0.025}, dim)});
+  ASSERT_EQ(observations.size(), 1u);
+  EXPECT_EQ(observations[0].kind, ObservationKind::kUpdate);
+  EXPECT_EQ(loop.Object(1).status, ObjectStatus::kVisible);
 }
 
 TEST(Objecter3DTest, OutOfViewFramesDoNotCountTowardDisappearance) {
