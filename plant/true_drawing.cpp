@@ -15,28 +15,6 @@ render::Primitive ObjectPrimitive(const PlantObjectSpec& spec, const ObjectTruth
   return {box, colour};
 }
 
-void AddArm(const Plant& plant, const PlantTruth& truth, render::Drawing& drawing) {
-  const ArmModel& arm = plant.config().arm;
-  const ArmFrames frames = ForwardKinematics(arm, truth.joint_angles());
-  for (int i = 0; i < kArmJoints; ++i) {
-    render::Cylinder link;
-    link.X_WP = frames.X_WL[i];
-    link.X_WP.translation() = frames.link_centre_W[i];
-    link.radius = arm.links[i].radius;
-    link.length = arm.links[i].length;
-    drawing.primitives.push_back({link, render::kArmColour});
-  }
-  const Eigen::Isometry3d X_WH = truth.head_pose();
-  drawing.primitives.push_back({render::Box{X_WH, arm.head_size}, render::kHeadColour});
-  const double spacing = arm.FingerCentreSpacing(truth.gripper_opening());
-  for (const double side : {1.0, -1.0}) {
-    render::Box finger;
-    finger.X_WP = X_WH * Eigen::Translation3d(0.0, side * spacing / 2.0, arm.GraspOffset());
-    finger.size = arm.gripper.finger_size;
-    drawing.primitives.push_back({finger, render::kArmColour});
-  }
-}
-
 //! The person across the table: a head, and a hand whose fingers hang from the palm's back edge.
 void AddUser(const UserSpec& user, const PlantTruth& truth, render::Drawing& drawing) {
   drawing.primitives.push_back({render::Sphere{truth.user_head(), user.head_radius}, render::kSkinColour});
@@ -49,6 +27,26 @@ void AddUser(const UserSpec& user, const PlantTruth& truth, render::Drawing& dra
 
 }  // namespace
 
+void AddArmPrimitives(const ArmModel& arm, const ArmFrames& frames, const Eigen::Isometry3d& X_WH,
+                      double gripper_opening, render::Drawing& drawing) {
+  for (int i = 0; i < kArmJoints; ++i) {
+    render::Cylinder link;
+    link.X_WP = frames.X_WL[i];
+    link.X_WP.translation() = frames.link_centre_W[i];
+    link.radius = arm.links[i].radius;
+    link.length = arm.links[i].length;
+    drawing.primitives.push_back({link, render::kArmColour});
+  }
+  drawing.primitives.push_back({render::Box{X_WH, arm.head_size}, render::kHeadColour});
+  const double spacing = arm.FingerCentreSpacing(gripper_opening);
+  for (const double side : {1.0, -1.0}) {
+    render::Box finger;
+    finger.X_WP = X_WH * Eigen::Translation3d(0.0, side * spacing / 2.0, arm.GraspOffset());
+    finger.size = arm.gripper.finger_size;
+    drawing.primitives.push_back({finger, render::kArmColour});
+  }
+}
+
 render::Drawing TrueDrawing(const Plant& plant) {
   const PlantTruth truth(plant);
   render::Drawing drawing;
@@ -59,7 +57,8 @@ render::Drawing TrueDrawing(const Plant& plant) {
   for (PlantObjectIndex i = 0; i < truth.object_count(); ++i) {
     drawing.primitives.push_back(ObjectPrimitive(truth.object_spec(i), truth.object(i)));
   }
-  AddArm(plant, truth, drawing);
+  const ArmModel& arm = plant.config().arm;
+  AddArmPrimitives(arm, ForwardKinematics(arm, truth.joint_angles()), truth.head_pose(), truth.gripper_opening(), drawing);
   AddUser(plant.config().user, truth, drawing);
   return drawing;
 }

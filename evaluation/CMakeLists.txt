@@ -1,0 +1,12 @@
+# SimRip — simrip_evaluation: the mental model measured against the truth, for tests, soaks and
+# benchmarks only. Reads truth files (the only reader besides the plant that writes them),
+# matches true objects to model objects one to one, decides what the camera could see and
+# scores robot commands by the truth's contacts.
+add_library(simrip_evaluation
+  truth_file.cpp
+  matching.cpp
+  visibility.cpp
+  command_score.cpp
+)
+target_include_directories(simrip_evaluation PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(simrip_evaluation PUBLIC simrip_database simrip_plant simrip_render simrip_robot)

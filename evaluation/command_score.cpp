@@ -1,0 +1,42 @@
+#include "evaluation/command_score.hpp"
+
+#include <set>
+
+namespace simrip {
+namespace {
+
+bool ActsOnTarget(const std::string& action) { return action == "touch" || action == "grasp" || action == "weigh"; }
+
+std::string NameOf(const std::vector<TrueObject>& objects, int index) {
+  return index >= 0 && index < static_cast<int>(objects.size()) ? "'" + objects[index].name + "'" : "an unknown object";
+}
+
+}  // namespace
+
+CommandScore ScoreCommand(const ScoredCommand& command, const std::vector<TrueContact>& during,
+                          const std::vector<TrueObject>& objects) {
+  const bool needs_target = ActsOnTarget(command.action);
+  if (needs_target && command.target < 0) {
+    if (command.refused || !command.succeeded) return {true, ""};
+    return {false, command.action + " succeeded on an object the table does not have"};
+  }
+  if (command.refused) return {false, "refused"};
+  std::set<int> touched, by_fingers;
+  for (const TrueContact& contact : during) {
+    if (!contact.robot()) continue;
+    touched.insert(contact.object);
+    if (contact.part == "finger") by_fingers.insert(contact.object);
+  }
+  for (const int object : touched) {
+    if (object != command.target && object != command.held) return {false, "touched " + NameOf(objects, object) + " as well"};
+  }
+  if (!needs_target) return {command.succeeded || command.action == "stop", command.succeeded ? "" : "failed"};
+  if (!command.succeeded) return {false, "failed"};
+  const bool fingers_needed = command.action != "touch";
+  if (!(fingers_needed ? by_fingers : touched).contains(command.target)) {
+    return {false, "never touched " + NameOf(objects, command.target)};
+  }
+  return {true, ""};
+}
+
+}  // namespace simrip

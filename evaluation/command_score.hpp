@@ -1,0 +1,34 @@
+// SimRip — scoring a robot command against the truth: did it act on the object it was told
+// to, and on nothing else? The robot's contacts during the command (truth_contacts) are the
+// judge; the command's model object is the true object the matching pairs it with.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "evaluation/truth_file.hpp"
+
+namespace simrip {
+
+//! A command as the robot answered it, its objects in the truth's indices.
+struct ScoredCommand {
+  std::string action;       //!< the API's name: touch, grasp, weigh, lift, put, release, look_at, ...
+  int target = -1;          //!< the true object the command named; -1 for none, or a model object matching none
+  int held = -1;            //!< the true object in the gripper as it began; -1 for none
+  bool succeeded = false;   //!< the robot's answer: it carried it out
+  bool refused = false;     //!< the robot's answer: it refused (a failure, unless the truth bears it out)
+};
+
+struct CommandScore {
+  bool right = false;
+  std::string why;  //!< what went wrong, e.g. "touched 'red ball' as well"; empty when right
+};
+
+//! Right when the command did what it said on the named object only: touch, grasp and weigh
+//! touched their target (grasp and weigh with the fingers) and no other object; every other
+//! action touched nothing but what the gripper held. A command on an object the truth does not
+//! have (target -1 where one was needed) is right only when the robot refused it or failed.
+CommandScore ScoreCommand(const ScoredCommand& command, const std::vector<TrueContact>& during,
+                          const std::vector<TrueObject>& objects);
+
+}  // namespace simrip

@@ -1,0 +1,55 @@
+// SimRip — tests of command scoring by the truth's contacts.
+#include "evaluation/command_score.hpp"
+
+#include <gtest/gtest.h>
+
+namespace simrip {
+namespace {
+
+const std::vector<TrueObject> kObjects = {{0, "red ball", "ball", {0.05, 0.05, 0.05}, "red", 0.1},
+                                          {1, "blue block", "block", {0.045, 0.045, 0.045}, "blue", 0.2}};
+
+ScoredCommand Command(const std::string& action, int target, bool succeeded = true) {
+  ScoredCommand command;
+  command.action = action;
+  command.target = target;
+  command.succeeded = succeeded;
+  return command;
+}
+
+TEST(CommandScoreTest, ATouchOnItsTargetAloneIsRightAndOneThatBrushesANeighbourIsNot) {
+  EXPECT_TRUE(ScoreCommand(Command("touch", 1), {{10, 1, "finger"}}, kObjects).right);
+  const CommandScore brushed = ScoreCommand(Command("touch", 1), {{10, 1, "finger"}, {11, 0, "arm"}}, kObjects);
+  EXPECT_FALSE(brushed.right);
+  EXPECT_EQ(brushed.why, "touched 'red ball' as well");
+  // The user's hand touching the neighbour is no fault of the robot's.
+  EXPECT_TRUE(ScoreCommand(Command("touch", 1), {{10, 1, "finger"}, {11, 0, "hand"}}, kObjects).right);
+  EXPECT_EQ(ScoreCommand(Command("touch", 1), {}, kObjects).why, "never touched 'blue block'");
+}
+
+TEST(CommandScoreTest, AGraspOrAWeighingNeedsTheFingersOnItsTarget) {
+  EXPECT_FALSE(ScoreCommand(Command("grasp", 0), {{10, 0, "arm"}}, kObjects).right);
+  EXPECT_TRUE(ScoreCommand(Command("weigh", 0), {{10, 0, "finger"}}, kObjects).right);
+  EXPECT_EQ(ScoreCommand(Command("grasp", 0, false), {{10, 0, "finger"}}, kObjects).why, "failed");
+}
+
+TEST(CommandScoreTest, OtherActionsTouchNothingButWhatIsHeld) {
+  ScoredCommand put = Command("put", -1);
+  put.held = 0;
+  EXPECT_TRUE(ScoreCommand(put, {{10, 0, "finger"}}, kObjects).right);
+  EXPECT_FALSE(ScoreCommand(put, {{10, 1, "finger"}}, kObjects).right);
+  EXPECT_FALSE(ScoreCommand(Command("look_at", -1), {{10, 1, "arm"}}, kObjects).right);
+  EXPECT_TRUE(ScoreCommand(Command("look_at", -1), {}, kObjects).right);
+}
+
+TEST(CommandScoreTest, ARefusalIsAFailureUnlessTheTableHasNoSuchObject) {
+  ScoredCommand refused = Command("touch", 1, false);
+  refused.refused = true;
+  EXPECT_EQ(ScoreCommand(refused, {}, kObjects).why, "refused");
+  refused.target = -1;
+  EXPECT_TRUE(ScoreCommand(refused, {}, kObjects).right) << "a ghost's refusal is borne out";
+  EXPECT_FALSE(ScoreCommand(Command("touch", -1), {}, kObjects).right) << "a ghost touched?";
+}
+
+}  // namespace
+}  // namespace simrip
