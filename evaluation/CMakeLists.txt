@@ -9,4 +9,4 @@ add_library(simrip_evaluation
   command_score.cpp
 )
 target_include_directories(simrip_evaluation PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(simrip_evaluation PUBLIC simrip_database simrip_plant simrip_render simrip_robot)
+target_link_libraries(simrip_evaluation PUBLIC simrip_database simrip_plant simrip_render simrip_robot simrip_sensing)

@@ -1,5 +1,6 @@
 // SimRip — matching the truth's objects to the model's, one to one: the assignment with the
-// most pairs within a distance, and of those the least total distance (the Hungarian method),
+// most pairs within a distance, and of those the least total distance (the Hungarian method of
+// sensing/assignment.hpp),
 // so a model object can stand for one true object at most and a duplicate shows as unmatched.
 #pragma once
 
@@ -27,9 +28,5 @@ struct Matching {
 //! apart: as many pairs as any such matching has, at the least total distance.
 Matching MatchOneToOne(const std::vector<Eigen::Vector3d>& truth, const std::vector<Eigen::Vector3d>& model,
                        double max_distance = kMatchDistance);
-
-//! The assignment of rows to columns of the square `cost` matrix with the least total cost:
-//! result[row] is the row's column.
-std::vector<int> MinimumCostAssignment(const std::vector<std::vector<double>>& cost);
 
 }  // namespace simrip

@@ -1,51 +1,11 @@
-// SimRip — tests of one-to-one matching: the least-cost assignment against brute force on
-// seeded random instances, and the matching's promises (most pairs within 3 cm, duplicates
-// and ghosts left over, nothing farther than 3 cm paired).
+// SimRip — tests of one-to-one matching: the most pairs within 3 cm, at the least distance,
+// duplicates and ghosts left over, nothing farther than 3 cm paired.
 #include "evaluation/matching.hpp"
-
-#include <algorithm>
-#include <numeric>
-#include <random>
 
 #include <gtest/gtest.h>
 
 namespace simrip {
 namespace {
-
-double TotalCost(const std::vector<std::vector<double>>& cost, const std::vector<int>& assignment) {
-  double total = 0.0;
-  for (std::size_t row = 0; row < cost.size(); ++row) total += cost[row][assignment[row]];
-  return total;
-}
-
-double BruteForceBest(const std::vector<std::vector<double>>& cost) {
-  std::vector<int> order(cost.size());
-  std::iota(order.begin(), order.end(), 0);
-  double best = 1e300;
-  do {
-    best = std::min(best, TotalCost(cost, order));
-  } while (std::next_permutation(order.begin(), order.end()));
-  return best;
-}
-
-TEST(MatchingTest, TheAssignmentIsAPermutationOfLeastCostOnRandomMatrices) {
-  std::mt19937 random(16);
-  std::uniform_real_distribution<double> value(0.0, 10.0);
-  for (int trial = 0; trial < 300; ++trial) {
-    const int n = 1 + trial % 7;
-    std::vector<std::vector<double>> cost(n, std::vector<double>(n));
-    for (auto& row : cost) {
-      for (double& c : row) c = trial % 3 == 0 ? std::floor(value(random)) : value(random);  // ties too
-    }
-    const std::vector<int> assignment = MinimumCostAssignment(cost);
-    std::vector<int> columns = assignment;
-    std::sort(columns.begin(), columns.end());
-    std::vector<int> all(n);
-    std::iota(all.begin(), all.end(), 0);
-    ASSERT_EQ(columns, all) << "trial " << trial << ": not a permutation";
-    EXPECT_NEAR(TotalCost(cost, assignment), BruteForceBest(cost), 1e-9) << "trial " << trial;
-  }
-}
 
 TEST(MatchingTest, OneToOnePairsWhatAGreedyMatchWouldMiss) {
   // Model object 0 is nearest true object 0, but only it can stand for true object 1 as well:
@@ -78,7 +38,6 @@ TEST(MatchingTest, EmptySidesMatchNothing) {
   EXPECT_TRUE(none.pairs.empty());
   EXPECT_EQ(none.unmatched_model, std::vector<int>{0});
   EXPECT_EQ(MatchOneToOne({{0.0, 0.0, 0.0}}, {}).unmatched_true, std::vector<int>{0});
-  EXPECT_TRUE(MinimumCostAssignment({}).empty());
 }
 
 }  // namespace
