@@ -1,0 +1,11 @@
+# SimRip — simrip_soak: the seeded soak of the robot acting on random tabletops in lock-step,
+# every command measured against the truth. For the test suite's small soak and bench/'s full one.
+add_library(simrip_soak
+  random_tabletop.cpp
+  command_mix.cpp
+  soak_session.cpp
+  soak_run.cpp
+  soak_report.cpp
+)
+target_include_directories(simrip_soak PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(simrip_soak PUBLIC simrip_evaluation simrip_tabletop simrip_server)

@@ -1,0 +1,84 @@
+#include "soak/command_mix.hpp"
+
+#include <algorithm>
+
+namespace simrip {
+namespace {
+
+using nlohmann::json;
+
+//! Where a put may set an object down: the area RandomTabletop lays tokens in.
+constexpr double kXMin = -0.26, kXMax = -0.02, kYMax = 0.21;
+constexpr double kFreeGap = 0.1;  //!< m from every other object's centre
+
+struct Choice {
+  const char* action;
+  double weight;
+};
+
+const char* Pick(std::mt19937_64& random, const std::vector<Choice>& choices) {
+  double total = 0.0;
+  for (const Choice& choice : choices) total += choice.weight;
+  double draw = std::uniform_real_distribution<double>(0.0, total)(random);
+  for (const Choice& choice : choices) {
+    if ((draw -= choice.weight) <= 0.0) return choice.action;
+  }
+  return choices.back().action;
+}
+
+//! A point of the area at least kFreeGap from every object; the freest of 200 draws otherwise.
+Eigen::Vector3d FreePlace(std::mt19937_64& random, const std::vector<ModelObject>& objects) {
+  std::uniform_real_distribution<double> x(kXMin, kXMax), y(-kYMax, kYMax);
+  Eigen::Vector3d best = Eigen::Vector3d::Zero();
+  double best_room = -1.0;
+  for (int draw = 0; draw < 200 && best_room < kFreeGap; ++draw) {
+    const Eigen::Vector3d place(x(random), y(random), 0.0);
+    double room = 1e9;
+    for (const ModelObject& object : objects) room = std::min(room, (object.position - place).head<2>().norm());
+    if (room > best_room) {
+      best_room = room;
+      best = place;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+std::vector<ModelObject> ModelObjects(const json& answer) {
+  std::vector<ModelObject> objects;
+  for (const json& object : answer.at("objects")) {
+    if (object.at("status") == "gone") continue;
+    const json& position = object.at("position");
+    const json& size = object.at("size");
+    const double footprint = size.contains("radius") ? 2.0 * size["radius"].get<double>()
+                                                      : std::max(size["x"].get<double>(), size["y"].get<double>());
+    const Eigen::Vector3d centre(position[0].get<double>(), position[1].get<double>(), position[2].get<double>());
+    objects.push_back({object.at("id").get<std::string>(), centre, footprint, object.at("status").get<std::string>()});
+  }
+  return objects;
+}
+
+PlannedCommand NextCommand(std::mt19937_64& random, const std::vector<ModelObject>& objects, const std::string& held) {
+  std::vector<ModelObject> others;
+  for (const ModelObject& object : objects) {
+    if (object.id != held) others.push_back(object);
+  }
+  const auto any_other = [&] { return others[std::uniform_int_distribution<std::size_t>(0, others.size() - 1)(random)].id; };
+  const std::string action = held.empty() || others.empty()
+      ? Pick(random, {{"touch", 3}, {"grasp", 3}, {"weigh", 2}, {"look_at", 2}, {"stop", 1}})
+      : Pick(random, {{"lift", 2}, {"put", 3}, {"put_next_to", 2}, {"release", 1}, {"look_at", 1}});
+  if (held.empty() && others.empty()) return {"look_at", "", {{"action", "look_at"}, {"point", {-0.14, 0.0, 0.0}}}};
+  if (action == "lift") return {"lift", "", {{"action", "lift"}, {"height", 0.1}}};
+  if (action == "release") return {"release", "", {{"action", "release"}}};
+  if (action == "stop") return {"stop", "", {{"action", "wait"}, {"seconds", 30}}};
+  if (action == "put") {
+    const Eigen::Vector3d place = FreePlace(random, objects);
+    return {"put", "", {{"action", "put"}, {"place", {place.x(), place.y(), 0.0}}}};
+  }
+  const std::string target = any_other();
+  if (action == "put_next_to") return {"put", target, {{"action", "put"}, {"next_to", target}}};
+  return {action, target, {{"action", action}, {"object", target}}};
+}
+
+}  // namespace simrip

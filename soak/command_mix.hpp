@@ -1,0 +1,36 @@
+// SimRip — the soak's commands: a seeded random mix of what a client asks of the robot (touch,
+// grasp, lift, put at a free place or next to another object, weigh, look_at, release, stop),
+// aimed at the objects the model holds, as /v1/commands bodies.
+#pragma once
+
+#include <random>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+namespace simrip {
+
+//! An object as GET /v1/objects shows it.
+struct ModelObject {
+  std::string id;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  double footprint = 0.0;  //!< m: the larger of its x and y sizes
+  std::string status;
+};
+
+//! The model's objects not judged gone, from a GET /v1/objects answer.
+std::vector<ModelObject> ModelObjects(const nlohmann::json& answer);
+
+struct PlannedCommand {
+  std::string action;   //!< the API's name; "stop" halts a long wait sent before it
+  std::string target;   //!< the model object named (touch, grasp, weigh, look_at; put next_to's other), or ""
+  nlohmann::json body;  //!< what is posted
+};
+
+//! The next command: from those that make sense while the robot holds `held` (a model id, or
+//! "" for nothing), each with its weight; free places lie in the area the tokens were laid in.
+PlannedCommand NextCommand(std::mt19937_64& random, const std::vector<ModelObject>& objects, const std::string& held);
+
+}  // namespace simrip

@@ -1,0 +1,54 @@
+#include "soak/random_tabletop.hpp"
+
+#include <array>
+#include <random>
+#include <string>
+
+#include "plant/scenarios/layout.hpp"
+
+namespace simrip {
+namespace {
+
+constexpr std::array<const char*, 5> kColours = {"red", "green", "blue", "yellow", "purple"};
+
+//! The radius of the circle a token's footprint fits in.
+double FootprintRadius(const SceneObject& object) { return object.size.head<2>().norm() / 2.0; }
+
+bool Apart(const Scene& scene, const SceneObject& candidate, double gap) {
+  for (const SceneObject& other : scene.objects) {
+    const double room = FootprintRadius(other) + FootprintRadius(candidate) + gap;
+    if ((other.position - candidate.position).norm() < room) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+Scene RandomTabletop(std::uint64_t seed, const TabletopSpread& spread) {
+  std::mt19937_64 random = LayoutRandom(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Scene scene;
+  scene.name = "soak-" + std::to_string(seed);
+  scene.description = "a random tabletop of the soak";
+  scene.seconds = 1.0;
+  scene.look_at = {(spread.x_min + spread.x_max) / 2.0, 0.0, 0.0};
+  const int wanted = spread.min_tokens + static_cast<int>(random() % (spread.max_tokens - spread.min_tokens + 1));
+  // Rejection sampling: a token that finds no room in its tries is left out, so a crowded
+  // draw gives fewer tokens rather than overlapping ones.
+  for (int token = 0, tries = 0; token < wanted && tries < 2000; ++tries) {
+    const std::string colour = kColours[random() % kColours.size()];
+    const bool ball = random() % 2 == 0;
+    const double size = 0.03 + 0.03 * unit(random);
+    const double mass = 0.02 + 0.48 * unit(random);
+    const double x = spread.x_min + (spread.x_max - spread.x_min) * unit(random);
+    const double y = spread.y_max * (2.0 * unit(random) - 1.0);
+    const std::string name = colour + (ball ? " ball " : " block ") + std::to_string(token + 1);
+    SceneObject object = ball ? TokenBall(name, colour, size, mass, x, y) : TokenBlock(name, colour, size, mass, x, y);
+    if (!Apart(scene, object, spread.gap)) continue;
+    scene.objects.push_back(std::move(object));
+    ++token;
+  }
+  return scene;
+}
+
+}  // namespace simrip

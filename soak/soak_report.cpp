@@ -1,0 +1,77 @@
+#include "soak/soak_report.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace simrip {
+namespace {
+
+double Quantile(std::vector<double> values, double q) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  return values[static_cast<std::size_t>(q * static_cast<double>(values.size() - 1) + 0.5)];
+}
+
+std::string Line(const char* format, double a, double b = 0.0) {
+  char text[256];
+  std::snprintf(text, sizeof text, format, a, b);
+  return text;
+}
+
+}  // namespace
+
+SoakSummary Summarize(const std::vector<SoakRun>& runs) {
+  SoakSummary summary;
+  std::vector<double> belief, held;
+  double episode = 0.0, wall = 0.0;
+  for (const SoakRun& run : runs) {
+    ++summary.runs;
+    belief.insert(belief.end(), run.belief_errors.begin(), run.belief_errors.end());
+    held.insert(held.end(), run.held_errors.begin(), run.held_errors.end());
+    for (std::size_t i = 0; i < run.commands.size(); ++i) {
+      const CommandRecord& c = run.commands[i];
+      ++summary.commands;
+      summary.on_table += c.on_table;
+      summary.matched += c.matched;
+      summary.ghosts += c.ghosts;
+      summary.switches += c.switches;
+      summary.wrongly_gone += c.wrongly_gone;
+      episode += c.episode_seconds;
+      wall += c.wall_seconds;
+      if (c.right) {
+        ++summary.right;
+      } else {
+        summary.wrong.push_back("seed " + std::to_string(run.seed) + " #" + std::to_string(i + 1) + " " + c.body + " -> " +
+                                c.answer + (c.reason.empty() ? "" : " (" + c.reason + ")") + ": " + c.why);
+      }
+    }
+  }
+  summary.belief_median = Quantile(belief, 0.5);
+  summary.belief_p95 = Quantile(belief, 0.95);
+  summary.held_max = held.empty() ? 0.0 : *std::max_element(held.begin(), held.end());
+  if (summary.commands > 0) {
+    summary.episode_seconds_per_command = episode / summary.commands;
+    summary.wall_seconds_per_command = wall / summary.commands;
+  }
+  return summary;
+}
+
+std::string FormatSummary(const SoakSummary& s) {
+  const double matched = s.on_table > 0 ? 100.0 * s.matched / s.on_table : 100.0;
+  const double right = s.commands > 0 ? 100.0 * s.right / s.commands : 100.0;
+  std::string text = "| measure | value |\n|---|---|\n";
+  text += Line("| runs x commands | %.0f x %.0f |\n", s.runs, s.runs > 0 ? static_cast<double>(s.commands) / s.runs : 0.0);
+  text += Line("| true objects on the table matched one to one within 3 cm, at every command's end | %.1f%% |\n", matched);
+  text += Line("| model objects matching no true object (summed over command ends) | %.0f |\n", s.ghosts);
+  text += Line("| identity switches | %.0f |\n", s.switches);
+  text += Line("| objects judged gone while still on the table | %.0f |\n", s.wrongly_gone);
+  text += Line("| commands right by the truth (named object only) | %.1f%% |\n", right);
+  text += Line("| belief error, every object in view: median / p95 | %.1f / %.1f cm |\n", s.belief_median * 100, s.belief_p95 * 100);
+  text += Line("| held object, model vs truth, worst | %.1f cm |\n", s.held_max * 100);
+  text += Line("| per command: episode time (= wall time at real-time pace) / lock-step wall time | %.2f s / %.2f s |\n",
+               s.episode_seconds_per_command, s.wall_seconds_per_command);
+  for (const std::string& line : s.wrong) text += "- " + line + "\n";
+  return text;
+}
+
+}  // namespace simrip

@@ -1,0 +1,32 @@
+// SimRip — the soak's measures over its runs, as the table counts them, and as text.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "soak/soak_run.hpp"
+
+namespace simrip {
+
+struct SoakSummary {
+  int runs = 0;
+  int commands = 0;
+  int on_table = 0;       //!< true objects on the table, summed over every command's end
+  int matched = 0;        //!< of those, matched one to one within 3 cm
+  int ghosts = 0;         //!< model objects matching no true object, summed likewise
+  int switches = 0;
+  int wrongly_gone = 0;
+  int right = 0;          //!< commands right by the truth
+  double belief_median = 0.0, belief_p95 = 0.0;  //!< m
+  double held_max = 0.0;                          //!< m
+  double episode_seconds_per_command = 0.0;      //!< the procedure's own time: wall time at real-time pace
+  double wall_seconds_per_command = 0.0;         //!< in lock-step, flat out
+  std::vector<std::string> wrong;  //!< one line per command that was not right
+};
+
+SoakSummary Summarize(const std::vector<SoakRun>& runs);
+
+//! The measures as a Markdown table, then the commands that were not right.
+std::string FormatSummary(const SoakSummary& summary);
+
+}  // namespace simrip

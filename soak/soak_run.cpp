@@ -1,0 +1,194 @@
+#include "soak/soak_run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <random>
+#include <stdexcept>
+#include <thread>
+
+#include "evaluation/command_score.hpp"
+#include "evaluation/matching.hpp"
+#include "evaluation/truth_file.hpp"
+#include "evaluation/visibility.hpp"
+#include "plant/head_camera.hpp"
+#include "plant/truth_log.hpp"
+#include "soak/command_mix.hpp"
+#include "soak/random_tabletop.hpp"
+#include "soak/soak_session.hpp"
+
+namespace simrip {
+namespace {
+
+using nlohmann::json;
+
+constexpr double kTicksPerSecond = 100.0;  //!< the model's 10 ms tick
+
+TruthScene PlantScene() {
+  const PlantConfig config;
+  const HeadCamera camera({}, config.arm, 1);
+  return {config.arm, config.table_size, config.floor_z, camera.intrinsics()};
+}
+
+bool OnTable(const TruePose& pose, const TruthScene& scene) {
+  const Eigen::Vector3d& p = pose.position;
+  return p.z() > -0.005 && std::abs(p.x()) <= scene.table_size.x() / 2.0 && std::abs(p.y()) <= scene.table_size.y() / 2.0;
+}
+
+std::int64_t TickOf(double seconds) { return std::llround(seconds * kTicksPerSecond); }
+
+//! The model and the truth side by side at the latest committed tick.
+struct Picture {
+  std::int64_t tick = 0;
+  std::vector<ModelObject> model;
+  std::string held;  //!< the model's: what the robot holds, or ""
+  std::vector<TruePose> poses;
+  std::vector<int> pixels;  //!< each true object's in the head camera's image
+  Matching matching;        //!< true objects to `model`
+};
+
+Picture TakePicture(SoakSession& session, TruthFile& truth, const TruthScene& scene) {
+  Picture picture;
+  picture.tick = TickOf(session.Get("/v1/health")["t_latest"].get<double>());
+  picture.model = ModelObjects(session.Get("/v1/objects?t=latest"));
+  const json robot = session.Get("/v1/world?t=latest")["robot"];
+  if (robot.is_object() && robot["holding"].is_string()) picture.held = robot["holding"];
+  picture.poses = truth.PosesAt(picture.tick);
+  const auto arm = truth.RobotAt(picture.tick);
+  if (!arm) throw std::runtime_error("the truth has no robot at tick " + std::to_string(picture.tick));
+  picture.pixels = VisiblePixels(scene, truth.objects(), picture.poses, *arm);
+  std::vector<Eigen::Vector3d> true_positions, model_positions;
+  for (const TruePose& pose : picture.poses) true_positions.push_back(pose.position);
+  for (const ModelObject& object : picture.model) model_positions.push_back(object.position);
+  picture.matching = MatchOneToOne(true_positions, model_positions);
+  return picture;
+}
+
+//! The true object the model object `id` stands for in `picture`, or -1.
+int TrueOf(const Picture& picture, const std::string& id) {
+  for (std::size_t m = 0; m < picture.model.size(); ++m) {
+    if (picture.model[m].id == id) return picture.matching.TrueOf(static_cast<int>(m));
+  }
+  return -1;
+}
+
+//! A long wait, halted by a stop once the robot has it in hand: the stop's answer, and the
+//! wait's in `halted`.
+Response WaitThenStop(SoakSession& session, const json& wait, Response& halted) {
+  auto waiting = std::async(std::launch::async, [&session, &wait] { return session.Command(wait); });
+  while (!session.robot().InHand() || session.robot().Pending()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  Response stopped = session.Command({{"action", "stop"}});
+  halted = waiting.get();
+  return stopped;
+}
+
+CommandRecord Carry(SoakSession& session, const PlannedCommand& planned) {
+  CommandRecord record;
+  record.action = planned.action;
+  record.body = planned.body.dump() + (planned.action == "stop" ? " then stop" : "");
+  const auto start = std::chrono::steady_clock::now();
+  Response halted;
+  const Response response = planned.action == "stop" ? WaitThenStop(session, planned.body, halted) : session.Command(planned.body);
+  record.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  record.status = response.status;
+  const json answer = json::parse(response.body);
+  if (response.status != 200) {
+    record.answer = answer["error"]["code"];
+    record.reason = answer["error"]["message"];
+    return record;
+  }
+  const json& outcome = planned.action == "stop" ? json::parse(halted.body) : answer;
+  record.answer = outcome.value("outcome", "");
+  record.reason = outcome.value("reason", "");
+  record.episode_seconds = outcome.value("t_end", 0.0) - outcome.value("t_start", 0.0);
+  return record;
+}
+
+//! The true object in the fingers at `tick`, or -1: the truth's, not the model's, so a model
+//! that lost track of what it holds does not make the carry look like a collision.
+int HeldInTruth(TruthFile& truth, std::int64_t tick) {
+  for (const TrueContact& contact : truth.Contacts(tick - 1, tick)) {
+    if (contact.part == "finger") return contact.object;
+  }
+  return -1;
+}
+
+//! Scores the command by the truth's contacts between `before` and `after`.
+void Score(CommandRecord& record, const PlannedCommand& planned, const Picture& before, const Picture& after,
+           TruthFile& truth) {
+  ScoredCommand scored;
+  scored.action = planned.action == "stop" ? "wait" : planned.action;
+  scored.target = planned.action == "put" ? -1 : TrueOf(before, planned.target);
+  scored.held = HeldInTruth(truth, before.tick);
+  scored.refused = record.status != 200;
+  // A stop's wait ends "stopped", as it should: the stop succeeded when the wait was halted.
+  scored.succeeded = record.status == 200 && (record.answer == "succeeded" || planned.action == "stop");
+  const CommandScore score = ScoreCommand(scored, truth.Contacts(before.tick + 1, after.tick), truth.objects());
+  record.right = score.right;
+  record.why = score.why;
+}
+
+//! The model against the truth after a command: one-to-one matches, ghosts, identities, deletions.
+void Measure(CommandRecord& record, const Picture& after, const TruthScene& scene,
+             std::map<std::string, int>& true_of_model, SoakRun& run) {
+  record.ghosts = static_cast<int>(after.matching.unmatched_model.size());
+  std::map<int, std::string> model_of_true;
+  for (const auto& [t, m] : after.matching.pairs) model_of_true[t] = after.model[m].id;
+  for (std::size_t t = 0; t < after.poses.size(); ++t) {
+    if (!OnTable(after.poses[t], scene)) continue;
+    ++record.on_table;
+    const auto matched = model_of_true.find(static_cast<int>(t));
+    if (matched != model_of_true.end()) {
+      ++record.matched;
+      const Eigen::Vector3d& believed = after.model[after.matching.ModelOf(static_cast<int>(t))].position;
+      if (after.pixels[t] >= kSeenPixels) run.belief_errors.push_back((believed - after.poses[t].position).norm());
+    }
+  }
+  std::map<std::string, bool> present;
+  for (const ModelObject& object : after.model) present[object.id] = true;
+  for (auto& [id, t] : true_of_model) {
+    if (!present.contains(id) && OnTable(after.poses[t], scene)) ++record.wrongly_gone;
+  }
+  for (const auto& [t, id] : model_of_true) {
+    const auto known = true_of_model.find(id);
+    if (known != true_of_model.end() && known->second != t) ++record.switches;
+    true_of_model[id] = t;
+  }
+  std::erase_if(true_of_model, [&](const auto& entry) { return !present.contains(entry.first); });
+  const int held = TrueOf(after, after.held);
+  if (!after.held.empty()) {
+    for (const ModelObject& object : after.model) {
+      if (object.id == after.held && held >= 0) run.held_errors.push_back((object.position - after.poses[held].position).norm());
+    }
+  }
+}
+
+}  // namespace
+
+SoakRun RunSoak(std::uint64_t seed, int commands, const std::filesystem::path& folder) {
+  const Scene scene = RandomTabletop(seed);
+  const std::filesystem::path episode = folder / (scene.name + ".db");
+  SoakSession session(scene, seed, episode);
+  auto truth = TruthFile::Open(TruthPathFor(episode));
+  if (!truth) throw std::runtime_error(truth.error());
+  const TruthScene view = PlantScene();
+  SoakRun run;
+  run.seed = seed;
+  run.tokens = static_cast<int>(scene.objects.size());
+  std::mt19937_64 random(seed + 0x50A4);
+  std::map<std::string, int> true_of_model;
+  Picture before = TakePicture(session, *truth, view);
+  for (int i = 0; i < commands; ++i) {
+    const PlannedCommand planned = NextCommand(random, before.model, before.held);
+    CommandRecord record = Carry(session, planned);
+    Picture after = TakePicture(session, *truth, view);
+    Score(record, planned, before, after, *truth);
+    Measure(record, after, view, true_of_model, run);
+    run.commands.push_back(std::move(record));
+    before = std::move(after);
+  }
+  session.Finish();
+  return run;
+}
+
+}  // namespace simrip

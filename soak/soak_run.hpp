@@ -1,0 +1,43 @@
+// SimRip — one soak run: a random tabletop recorded in lock-step, a seeded stream of commands
+// sent to its robot over /v1/commands, and after each one the model measured against the
+// truth with the evaluation library (matching, what the camera could see, the command's score).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace simrip {
+
+//! One command and what the truth made of it and of the model after it.
+struct CommandRecord {
+  std::string action;
+  std::string body;       //!< as posted
+  int status = 0;         //!< the HTTP answer's
+  std::string answer;     //!< "succeeded", "failed", or the refusal's code
+  std::string reason;     //!< the robot's, when it failed or refused
+  bool right = false;     //!< by the truth's contacts (evaluation/command_score.hpp)
+  std::string why;        //!< what was wrong, when not right
+  int on_table = 0;       //!< true objects on the table after it
+  int matched = 0;        //!< of those, matched one to one to a model object within 3 cm
+  int ghosts = 0;         //!< model objects matching no true object
+  int switches = 0;       //!< model ids now matched to another true object than before
+  int wrongly_gone = 0;   //!< true objects on the table whose model object was judged gone
+  double episode_seconds = 0.0;  //!< the command's own time in the episode (its procedure)
+  double wall_seconds = 0.0;     //!< lock-step wall time, answer and settling included
+};
+
+struct SoakRun {
+  std::uint64_t seed = 0;
+  int tokens = 0;
+  std::vector<CommandRecord> commands;
+  std::vector<double> belief_errors;  //!< m, every matched object the camera could see, after each command
+  std::vector<double> held_errors;    //!< m, the held object's model position against the truth, after each command that left it held
+};
+
+//! Runs `commands` commands on the random tabletop of `seed`, its episode and truth in `folder`.
+//! Throws std::runtime_error when the recording fails or hangs.
+SoakRun RunSoak(std::uint64_t seed, int commands, const std::filesystem::path& folder);
+
+}  // namespace simrip

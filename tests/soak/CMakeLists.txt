@@ -1,0 +1,6 @@
+# SimRip — the small soak: three seeded random tabletops, twenty commands each, in lock-step.
+set(SIMRIP_TEST_LIBS simrip_soak SQLite::SQLite3)
+simrip_test(simrip_soak_tests
+  random_tabletop_test.cpp
+  soak_test.cpp
+)
