@@ -8,6 +8,7 @@ add_library(simrip_world
   self_image.cpp
   ordered_pairs.cpp
   contact_pass.cpp
+  held_object.cpp
   world.cpp
 )
 target_include_directories(simrip_world PUBLIC ${PROJECT_SOURCE_DIR})

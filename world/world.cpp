@@ -8,6 +8,7 @@
 #include "world/body_state.hpp"
 #include "world/contact_pass.hpp"
 #include "robot/kinematics.hpp"
+#include "world/held_object.hpp"
 #include "world/ode_runtime.hpp"
 #include "world/self_image.hpp"
 
@@ -19,6 +20,8 @@ struct TrackedObject {
   dBodyID body = nullptr;  //!< null once gone
   dGeomID geom = nullptr;
 };
+
+Eigen::Vector3d ToEigen(const dReal* v) { return {v[0], v[1], v[2]}; }
 
 double Norm(const dReal* v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 
@@ -66,6 +69,16 @@ struct World::Impl {
 
   WorldState scalars;                  //!< everything but the objects, which live below
   std::vector<TrackedObject> objects;  //!< creation order
+  //! What the gripper let go of during the current step, to be set down; empty between steps.
+  std::optional<ObjectId> let_go;
+
+  //! The held object, or the one let go this step, where the gripper has carried it.
+  struct Carry {
+    TrackedObject* object = nullptr;
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+    bool let_go = false;
+  };
 
   explicit Impl(const WorldModel& m) : model(m), arm(SelfImageArm(m)) {
     EnsureOdeReady();
@@ -188,6 +201,11 @@ struct World::Impl {
     TrackedObject* object = Find(o.object);
     if (object == nullptr || object->body == nullptr) return;  // sensing spoke of no live object
     ObjectState& s = object->state;
+    // The gripper, not vision, says where a held object is; nor can a hand carry it.
+    if (scalars.held == s.id) {
+      ApplyToHeld(*object, o, tick, events);
+      return;
+    }
     if (o.by_hand && (o.position || o.velocity) && !s.carried) {
       s.carried = true;
       events.push_back({tick, EventType::kMovedByUser, s.id, 0});
@@ -220,6 +238,24 @@ struct World::Impl {
     }
   }
 
+  //! A sighting of the held object keeps it seen; a miss leaves it occluded, in the fingers,
+  //! never out of view or gone.
+  void ApplyToHeld(TrackedObject& object, const Observation& o, Tick tick, std::vector<Event>& events) {
+    ObjectState& s = object.state;
+    if (o.kind == ObservationKind::kUpdate) {
+      s.status = ObjectStatus::kVisible;  // never out of view while held, so no entered_view
+      s.last_seen = tick;
+    } else if (o.kind == ObservationKind::kUnseen) {
+      Occlude(s, tick, events);
+    }
+  }
+
+  void Occlude(ObjectState& s, Tick tick, std::vector<Event>& events) {
+    if (s.status == ObjectStatus::kOccluded) return;
+    s.status = ObjectStatus::kOccluded;
+    events.push_back({tick, EventType::kOccluded, s.id, 0});
+  }
+
   //! Notes what a robot procedure did to an object. An act on an object the model has lost
   //! or never had is ignored, as an observation of one is.
   void Apply(const RobotAct& act, Tick tick, std::vector<Event>& events) {
@@ -230,11 +266,11 @@ struct World::Impl {
       case RobotActKind::kTouched: type = EventType::kTouched; break;
       case RobotActKind::kGrasped:
         type = EventType::kGrasped;
-        scalars.held = act.object;
+        if (scalars.held != act.object) Grasp(*object, tick, events);
         break;
       case RobotActKind::kReleased:
         type = EventType::kReleased;
-        if (scalars.held == act.object) scalars.held.reset();
+        if (scalars.held == act.object) LetGo();
         break;
       case RobotActKind::kWeighed:
         type = EventType::kWeighed;
@@ -242,6 +278,76 @@ struct World::Impl {
         break;
     }
     events.push_back({tick, type, act.object, 0});
+  }
+
+  //! The held object moves with the gripper, kinematic: neither gravity nor the solver moves it.
+  void Grasp(TrackedObject& object, Tick tick, std::vector<Event>& events) {
+    // Another held object is let go where it is: the gripper cannot hold two.
+    if (TrackedObject* other = scalars.held ? Find(*scalars.held) : nullptr; other != nullptr && other->body) {
+      SetDown(*other, ToEigen(dBodyGetPosition(other->body)));
+    }
+    scalars.held = object.state.id;
+    SetHeld(object.body, true);
+    dBodyEnable(object.body);
+    dBodySetAngularVel(object.body, 0, 0, 0);
+    object.state.rest_ticks = 0;
+    if (object.state.status == ObjectStatus::kOutOfView) Occlude(object.state, tick, events);
+  }
+
+  void LetGo() {
+    let_go = scalars.held;
+    scalars.held.reset();
+  }
+
+  //! A held object is kinematic: the gripper moves it, not gravity or the solver.
+  static void SetHeld(dBodyID body, bool held) {
+    if ((dBodyIsKinematic(body) != 0) == held) return;
+    held ? dBodySetKinematic(body) : dBodySetDynamic(body);
+  }
+
+  //! Poses the held object (or the one let go) where the gripper took it, moving at the
+  //! gripper's velocity for the solver's contacts.
+  Carry CarryHeld(const RobotReading& before, const RobotReading& now) {
+    const std::optional<ObjectId> id = scalars.held ? scalars.held : let_go;
+    TrackedObject* object = id ? Find(*id) : nullptr;
+    if (object == nullptr || object->body == nullptr) return {};
+    const Eigen::Vector3d from = ToEigen(dBodyGetPosition(object->body));
+    const GraspFrame then = GraspFrameOf(arm, before);
+    const GraspFrame grip = GraspFrameOf(arm, now);
+    const Eigen::Vector3d to = CarriedCentre(arm, then, grip, from);
+    // The gripper's motion only: bringing a grasped object into the fingers is no velocity.
+    const Eigen::Vector3d v = (to - CarriedCentre(arm, then, then, from)) / model.dt_seconds();
+    dBodySetPosition(object->body, to.x(), to.y(), to.z());
+    dBodySetLinearVel(object->body, v.x(), v.y(), v.z());
+    return {object, to, v, !scalars.held};
+  }
+
+  //! After the solver: the held object stays exactly where the gripper has it, at its speed
+  //! (the step moved it on, and damped it); the one let go is set down.
+  void FinishCarry(const Carry& carry) {
+    if (carry.object == nullptr) return;
+    dBodyID body = carry.object->body;
+    if (!carry.let_go) {
+      dBodySetPosition(body, carry.centre.x(), carry.centre.y(), carry.centre.z());
+      dBodySetLinearVel(body, carry.velocity.x(), carry.velocity.y(), carry.velocity.z());
+      dBodySetAngularVel(body, 0, 0, 0);
+      return;
+    }
+    SetDown(*carry.object, carry.centre);
+  }
+
+  //! Puts an object let go with its centre at `centre` to rest on what lies below, still.
+  void SetDown(TrackedObject& object, const Eigen::Vector3d& centre) {
+    std::vector<dGeomID> others;
+    for (const TrackedObject& other : objects) {
+      if (other.geom != nullptr && &other != &object) others.push_back(other.geom);
+    }
+    const double z = RestingCentreZ(model, others, object.state.properties, centre);
+    SetHeld(object.body, false);
+    dBodySetPosition(object.body, centre.x(), centre.y(), z);
+    dBodySetLinearVel(object.body, 0, 0, 0);
+    dBodySetAngularVel(object.body, 0, 0, 0);
+    object.state.rest_ticks = 0;
   }
 
   //! Sets the position and velocity an observation gives; one that gives neither leaves a
@@ -260,7 +366,7 @@ struct World::Impl {
       if (object.body == nullptr) continue;
       const double speed = Norm(dBodyGetLinearVel(object.body));
       ObjectState& s = object.state;
-      SleepIfResting(object.body, speed, s);
+      if (!dBodyIsKinematic(object.body)) SleepIfResting(object.body, speed, s);
       if (!s.moving && speed > model.moving_start_speed) {
         s.moving = true;
         events.push_back({tick, EventType::kStartedMoving, s.id, 0});
@@ -288,12 +394,14 @@ struct World::Impl {
     const Tick tick = scalars.tick + 1;
     const RobotReading before = scalars.robot.value_or(RobotReading{});
     if (input.robot) scalars.robot = input.robot;
-    PoseSelfImage(before, scalars.robot.value_or(RobotReading{}));
+    const RobotReading now = scalars.robot.value_or(RobotReading{});
+    PoseSelfImage(before, now);
     const std::optional<Vec3> user_before = scalars.user_head;
     if (input.user_head) scalars.user_head = input.user_head;
     if (scalars.user_head) PoseUser(user_before, *scalars.user_head, tick, events);
     for (const Observation& o : input.observations) Apply(o, tick, events);
     for (const RobotAct& act : input.acts) Apply(act, tick, events);
+    const Carry carry = CarryHeld(before, now);
 
     ContactPass contacts(world, space, contact_group, model);
     contacts.Run();
@@ -311,6 +419,8 @@ struct World::Impl {
       scalars.rng_seed = dRandGetSeed();
     }
     dJointGroupEmpty(contact_group);
+    FinishCarry(carry);
+    let_go.reset();
     NoticeMotion(tick, events);
     scalars.tick = tick;
   }
@@ -364,6 +474,9 @@ struct World::Impl {
     }
     scalars = state;
     scalars.objects.clear();
+    for (TrackedObject& object : objects) {
+      if (object.body != nullptr) SetHeld(object.body, scalars.held == object.state.id);
+    }
     if (!scalars.user_head) dGeomDisable(user_geom);
   }
 };

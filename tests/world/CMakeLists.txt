@@ -5,4 +5,5 @@ simrip_test(simrip_world_tests
   self_image_test.cpp
   world_test.cpp
   world_restore_test.cpp
+  held_object_test.cpp
 )
