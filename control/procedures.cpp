@@ -10,6 +10,7 @@
 #include "robot/dynamics.hpp"
 #include "robot/inverse_kinematics.hpp"
 #include "robot/kinematics.hpp"
+#include "robot/vantage.hpp"
 
 namespace simrip {
 namespace {
@@ -114,24 +115,68 @@ Phase Skills::Open() {
           }};
 }
 
-std::unique_ptr<Procedure> Skills::LookAt(const Eigen::Vector3d& point, double pace) {
-  const double turn_time = 1.0 / pace;
-  Phase turn;
-  turn.name = "turn";
-  turn.start = [this, point, turn_time]() -> std::string {
-    const IkResult r = SolveLookAt(controller_.model(), point, controller_.joint_target());
+Phase Skills::LookPhase(const Eigen::Vector3d& point, double pace) {
+  struct Plan {
+    Vantage vantage;
+    bool rising = false;
+    double turn_start = 0.0;  //!< phase seconds when the turn began
+    double duration = 0.0;
+  };
+  auto plan = std::make_shared<Plan>();
+  // Solves from where the arm is meant to be now and starts the move to the vantage.
+  auto turn = [this, point, plan, pace]() -> std::string {
+    const ArmModel& m = controller_.model();
+    const JointVector& from = controller_.joint_target();
+    if (point.z() < options_.look_from_above_below) {
+      plan->vantage = SolveVantage(m, point, from, options_.vantage);
+    } else {
+      const IkResult r = SolveLookAt(m, point, from);
+      plan->vantage = {r, ForwardKinematics(m, r.q).X_WC.translation(), false};
+    }
+    const IkResult& r = plan->vantage.ik;
     if (!r.ok()) return Format("cannot face the point (best gaze %.3f rad off)", r.angle_error);
-    controller_.MoveJoints(r.q, turn_time);
+    const Eigen::Vector3d eye = ForwardKinematics(m, from).X_WC.translation();
+    plan->duration = std::max(1.0, (plan->vantage.eye - eye).norm() / options_.speed) / pace;
+    plan->rising = !plan->rising && !JointPathClear(m, from, r.q, options_.look_clearance);
+    if (!plan->rising) controller_.MoveJoints(r.q, plan->duration);
     return {};
   };
-  turn.tick = [this, point, turn_time](const Proprioception& sensed, double t) {
+  Phase rise = Move(
+      "rise",
+      [this] {
+        const ArmFrames f = ForwardKinematics(controller_.model(), controller_.joint_target());
+        const Eigen::Vector3d up(f.grasp_W.x(), f.grasp_W.y(), std::max(f.grasp_W.z(), options_.look_rise));
+        return ReachTarget{up, f.approach(), {}, 0.0};
+      },
+      pace);
+  Phase look;
+  look.name = "look";
+  look.start = [turn, plan, start = rise.start]() -> std::string {
+    plan->rising = false;
+    const std::string failure = turn();
+    return failure.empty() && plan->rising ? start() : failure;
+  };
+  look.tick = [this, point, plan, turn, tick = rise.tick](const Proprioception& sensed, double t) {
+    if (plan->rising) {
+      const PhaseResult risen = tick(sensed, t);
+      if (risen.kind != PhaseResult::kNext) return risen;
+      plan->turn_start = t;
+      const std::string failure = turn();  // from where the rise left the arm, rising no more
+      return failure.empty() ? PhaseResult::Continue() : PhaseResult::Fail(failure);
+    }
     const ArmFrames f = ForwardKinematics(controller_.model(), sensed.joint_angles);
     const double off = std::acos(std::clamp(f.gaze().dot((point - f.X_WH.translation()).normalized()), -1.0, 1.0));
     if (controller_.motion_done() && off < 0.03) return PhaseResult::Next();
-    if (t > turn_time + options_.settle_timeout) return PhaseResult::Fail(Format("gaze %.3f rad off", off));
+    if (t - plan->turn_start > plan->duration + options_.settle_timeout) {
+      return PhaseResult::Fail(Format("gaze %.3f rad off", off));
+    }
     return PhaseResult::Continue();
   };
-  return std::make_unique<Procedure>(controller_, "look_at", std::vector<Phase>{turn});
+  return look;
+}
+
+std::unique_ptr<Procedure> Skills::LookAt(const Eigen::Vector3d& point, double pace) {
+  return std::make_unique<Procedure>(controller_, "look_at", std::vector<Phase>{LookPhase(point, pace)});
 }
 
 Phase Skills::FeelDown(const Eigen::Vector3d& from, const Eigen::Vector3d& bottom, double tip, double pace,

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "control/procedure.hpp"
+#include "robot/vantage.hpp"
 
 namespace simrip {
 
@@ -35,6 +36,12 @@ struct SkillOptions {
   int weigh_strokes = 4;
   double weigh_settle = 0.25;     //!< s after each stroke before sampling
   double weigh_window = 0.4;      //!< s of torque samples per stroke
+  //! m: look_at points lower than this (on the table) are looked at from a vantage above them
+  //! (robot/vantage.hpp); higher ones, a face, by turning the head where it is.
+  double look_from_above_below = 0.15;
+  double look_clearance = 0.05;   //!< m: the way to a vantage keeps the arm this high (or as high as it starts)
+  double look_rise = 0.25;        //!< m the grasp point first rises to when the way would dip lower
+  VantageOptions vantage;         //!< where a look at a table point looks from
 };
 
 //! What the gripper is holding, as far as the robot knows.
@@ -50,7 +57,8 @@ class Skills {
  public:
   explicit Skills(ArmController& controller, const SkillOptions& options = {});
 
-  //! Turns the head so the camera's optical axis passes through `point`.
+  //! Points the camera's optical axis through `point`: from a vantage above a point on the
+  //! table, so it and its neighbours are seen from above; else (a far or high point) by turning.
   std::unique_ptr<Procedure> LookAt(const Eigen::Vector3d& point, double pace = 1.0);
   //! Brings the closed fingertips down onto `point` (e.g. an object's top) from above.
   std::unique_ptr<Procedure> Touch(const Eigen::Vector3d& point, double pace = 1.0);
@@ -85,6 +93,9 @@ class Skills {
   //! set; fails when nothing was felt.
   Phase FeelDown(const Eigen::Vector3d& from, const Eigen::Vector3d& bottom, double tip, double pace,
                  std::shared_ptr<Eigen::Vector3d> contact);
+  //! The look: the move to the vantage (or the turn), after a rise straight up when the
+  //! straight joint path there would dip toward the table.
+  Phase LookPhase(const Eigen::Vector3d& point, double pace);
   Phase Squeeze();
   Phase Open();
   std::vector<Phase> GraspPhases(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace);

@@ -80,16 +80,29 @@ Task GazeTask(const ArmModel& model, const Eigen::Vector3d& point, const JointVe
   return t;
 }
 
+//! The camera's origin onto `eye`, its optical axis along `look` (unit); the roll about the
+//! axis is free, as in GazeTask.
+Task ViewTask(const ArmModel& model, const Eigen::Vector3d& eye, const Eigen::Vector3d& look, const JointVector& q) {
+  const ArmFrames f = ForwardKinematics(model, q);
+  Task t;
+  const Eigen::Vector3d camera = f.X_WC.translation();
+  const Eigen::Vector3d gaze = f.gaze();
+  const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - gaze * gaze.transpose();
+  t.J = PointJacobian(f, camera);
+  t.J.bottomRows<3>() = P * t.J.bottomRows<3>();
+  t.error.head<3>() = eye - camera;
+  t.error.tail<3>() = P * AlignmentRotation(gaze, look);
+  t.position_error = t.error.head<3>().norm();
+  t.angle_error = std::acos(std::clamp(gaze.dot(look), -1.0, 1.0));
+  return t;
+}
+
 bool Converged(const Task& t, const IkOptions& o) {
   return t.position_error <= o.position_tolerance && t.angle_error <= o.angle_tolerance;
 }
 
 bool AboveTable(const ArmModel& model, const JointVector& q, double min_height) {
-  const ArmFrames f = ForwardKinematics(model, q);
-  for (int i = 1; i < kArmJoints; ++i) {
-    if (f.X_WL[i].translation().z() < min_height) return false;
-  }
-  return f.X_WH.translation().z() >= min_height && f.grasp_W.z() >= min_height;
+  return LowestPoint(model, q) >= min_height;
 }
 
 double Cost(const Task& t, const IkOptions& o) { return t.position_error + o.angle_weight * t.angle_error; }
@@ -175,6 +188,13 @@ IkResult Solve(const ArmModel& model, const TaskFn& task, const std::vector<Join
 
 }  // namespace
 
+double LowestPoint(const ArmModel& model, const JointVector& q) {
+  const ArmFrames f = ForwardKinematics(model, q);
+  double lowest = std::min(f.X_WH.translation().z(), f.grasp_W.z());
+  for (int i = 1; i < kArmJoints; ++i) lowest = std::min(lowest, f.X_WL[i].translation().z());
+  return lowest;
+}
+
 std::string_view IkStatusName(IkStatus status) {
   switch (status) {
     case IkStatus::kSolved: return "solved";
@@ -203,6 +223,19 @@ IkResult SolveReach(const ArmModel& model, const ReachTarget& target, const Join
 IkResult SolveLookAt(const ArmModel& model, const Eigen::Vector3d& point_W, const JointVector& seed,
                      const IkOptions& options) {
   return Solve(model, [&](const JointVector& q) { return GazeTask(model, point_W, q); }, {seed}, options);
+}
+
+IkResult SolveView(const ArmModel& model, const Eigen::Vector3d& eye_W, const Eigen::Vector3d& point_W,
+                   const JointVector& seed, const IkOptions& options) {
+  const Eigen::Vector3d look = (point_W - eye_W).normalized();
+  // Planar guesses with the last link level and pointing away from the base, the gaze in the
+  // arm's plane: the head's centre behind the camera, the grasp point out along the link.
+  Eigen::Vector3d out = eye_W - model.base;
+  out = (out - out.dot(look) * look).normalized();
+  const Eigen::Vector3d head = eye_W - model.camera.X_HC.translation().x() * look;
+  const ReachTarget level{head + model.GraspOffset() * out, out, {}, 0.0};
+  const std::vector<JointVector> seeds{seed, PlanarGuess(model, level, true), PlanarGuess(model, level, false)};
+  return Solve(model, [&](const JointVector& q) { return ViewTask(model, eye_W, look, q); }, seeds, options);
 }
 
 IkResult TrackReach(const ArmModel& model, const ReachTarget& target, const JointVector& seed, int iterations,

@@ -51,6 +51,15 @@ IkResult SolveReach(const ArmModel& model, const ReachTarget& target, const Join
 IkResult SolveLookAt(const ArmModel& model, const Eigen::Vector3d& point_W, const JointVector& seed,
                      const IkOptions& options = {});
 
+//! Moves the head so the camera's origin is at `eye_W` and its optical axis passes through
+//! `point_W` (the roll about the axis is free): position and gaze solved together.
+IkResult SolveView(const ArmModel& model, const Eigen::Vector3d& eye_W, const Eigen::Vector3d& point_W,
+                   const JointVector& seed, const IkOptions& options = {});
+
+//! The height above the table top of the lowest of the joints past the base, the head's
+//! centre and the grasp point: what IkOptions::min_height bounds.
+double LowestPoint(const ArmModel& model, const JointVector& q);
+
 //! A few damped least-squares iterations from `seed`, no restarts: cheap enough for every
 //! control tick, where the previous target is an excellent start.
 IkResult TrackReach(const ArmModel& model, const ReachTarget& target, const JointVector& seed, int iterations,

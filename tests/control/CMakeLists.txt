@@ -3,4 +3,5 @@ simrip_test(simrip_control_tests
   min_jerk_test.cpp
   arm_controller_test.cpp
   procedures_test.cpp
+  look_at_test.cpp
 )

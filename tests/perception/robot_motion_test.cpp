@@ -1,8 +1,9 @@
 // SimRip — objects survive the robot's own motion (issue 16): ten tokens in two rows, the robot
-// touches the right end of the front row and then looks at the left end of the back row from
-// where the touch left its head, low and along the rows, so tokens hide one another. The
-// plant runs in step with the model and clients' commands; no token that never moved may be
-// judged gone, and none may get a second id. Truth is read here only.
+// touches the right end of the front row and then looks at the left end of the back row. From
+// where the touch left its head, low and along the rows, a turn alone would see tokens hide one
+// another; the look rises to see them from above. The plant runs in step with the model and
+// clients' commands; no token that never moved may be judged gone, and none may get a second
+// id. Truth is read here only.
 #include <algorithm>
 #include <cstdio>
 #include <future>
@@ -106,7 +107,7 @@ RobotCommand Command(CommandAction action) {
   return command;
 }
 
-TEST(RobotMotionTest, TokensHiddenByAGrazingLookAfterATouchAreOccludedNotGone) {
+TEST(RobotMotionTest, ALookAcrossTheRowsAfterATouchRisesToSeeThemFromAboveAndLosesNothing) {
   const Scene scene = TwoRows();
   Table table(scene);
   table.Run(3.0);
@@ -122,20 +123,17 @@ TEST(RobotMotionTest, TokensHiddenByAGrazingLookAfterATouchAreOccludedNotGone) {
   RobotCommand look = Command(CommandAction::kLookAt);
   look.point = Vec3{0.0, 0.24, 0.0225};
   EXPECT_TRUE(table.Do(look).succeeded);
-  // As reported: the head stays low and on the robot's right, looking along the rows.
+  // As reported, a turn alone left the head low on the robot's right, looking along the rows,
+  // where tokens hid one another; the look rises over its target instead.
   const Eigen::Vector3d eye = table.CameraPosition();
-  EXPECT_LT(eye.z(), 0.3);
-  EXPECT_LT(eye.y(), -0.3);
+  EXPECT_GE(eye.z(), 0.3);
+  EXPECT_GT(eye.y(), 0.0) << "over the target's side of the table";
   table.Run(12.0);
 
   int gone = 0;
   for (const Event& event : table.events()) gone += event.type == EventType::kDisappeared;
   std::printf("after the touch and the look: %zu objects, %d judged gone\n", table.belief().objects.size(), gone);
   EXPECT_EQ(gone, 0);
-  const auto& objects = table.belief().objects;
-  EXPECT_TRUE(std::any_of(objects.begin(), objects.end(),
-                          [](const ObjectState& o) { return o.status == ObjectStatus::kOccluded; }))
-      << "tokens should hide one another from there";
   for (const SceneObject& token : scene.objects) {
     const ObjectState* object = table.ModelOf(token.name);
     ASSERT_NE(object, nullptr);

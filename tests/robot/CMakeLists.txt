@@ -4,4 +4,5 @@ simrip_test(simrip_robot_tests
   kinematics_test.cpp
   dynamics_test.cpp
   inverse_kinematics_test.cpp
+  vantage_test.cpp
 )

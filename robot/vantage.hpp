@@ -1,0 +1,53 @@
+// SimRip — where the head camera looks at a table point from: high above it with the optical
+// axis near vertical, so the point and its neighbours are seen from above, not along the
+// table where tokens hide one another.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "robot/inverse_kinematics.hpp"
+
+namespace simrip {
+
+struct VantageOptions {
+  //! Camera heights above the table top tried, in order, within 0.30–0.45 m: the highest the
+  //! arm reaches, as a higher camera sees more. Looking straight down from 0.45 m the 1-rad
+  //! camera sees about 0.49 × 0.37 m of the table (from 0.30 m, 0.33 × 0.25 m): a token and
+  //! its neighbours 0.12 m away. Higher is out of reach over most of the table.
+  std::vector<double> heights{0.45, 0.40, 0.35, 0.30};
+  //! Tilts of the optical axis off vertical tried, in order (radians), the camera leaning back
+  //! toward the base, which brings far points within reach. At most 0.7 rad (40°).
+  std::vector<double> tilts{0.0, 0.25, 0.5, 0.7};
+  //! A turn of the head alone is look enough when it leaves the camera at least the lowest
+  //! height above and its axis at most this far off vertical (45°): a survey from high up sees
+  //! more of the table than a vantage straight above one point, and nothing hides along rows.
+  double turn_off_vertical = 0.785;
+  //! Each vantage is one IK question among many: fewer restarts than a reach.
+  IkOptions ik{.restarts = 3, .min_height = 0.03};
+};
+
+struct Vantage {
+  IkResult ik;              //!< solved, or the best gaze found
+  Eigen::Vector3d eye;      //!< the camera position the IK aimed for
+  bool from_above = false;  //!< one of the vantages was reached; else the gaze only turned
+};
+
+//! The head turned from `seed` to face `point_W`, when that already sees it from above (the
+//! camera high enough, its axis steep enough); else the first vantage over `point_W` (heights
+//! within tilts, in the options' order) the arm can take from `seed`. If none, the look
+//! available: the gaze turned through the point from the configuration that came nearest to a
+//! vantage, else from `seed`.
+Vantage SolveVantage(const ArmModel& model, const Eigen::Vector3d& point_W, const JointVector& seed,
+                     const VantageOptions& options = {});
+
+//! The camera position at `height` whose axis, `tilt` off vertical and leaning back toward
+//! the base, passes through `point_W`.
+Eigen::Vector3d VantageEye(const ArmModel& model, const Eigen::Vector3d& point_W, double height, double tilt);
+
+//! True when no configuration on the straight joint-space line from `from` to `to` (the
+//! path MoveJoints follows) has its LowestPoint below min(clearance, the ends' lowest).
+bool JointPathClear(const ArmModel& model, const JointVector& from, const JointVector& to, double clearance);
+
+}  // namespace simrip

@@ -1,0 +1,149 @@
+// SimRip — look_at against the plant (issue 16, "looks that see"): a table point is seen from
+// above, the camera high and its axis near vertical, whatever pose a touch left the arm in,
+// and the arm never dips toward the table on the way. Judged on the plant's truth.
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "control/procedures.hpp"
+#include "plant/head_camera.hpp"
+#include "render/camera.hpp"
+#include "robot/vantage.hpp"
+#include "tests/control/plant_loop.hpp"
+
+namespace simrip {
+namespace {
+
+using testing::ReadyConfig;
+using testing::RunProcedure;
+
+//! What a look left the camera seeing, and how low the arm came on the way.
+struct Look {
+  ProcedureOutcome outcome;
+  double off_vertical = 0.0;  //!< radians between the optical axis and straight down
+  double camera_height = 0.0;
+  bool in_image = false;      //!< the target projects inside the head camera's image
+  double lowest = 0.0;        //!< the arm's LowestPoint over the look, in truth
+  double start_lowest = 0.0;  //!< the same where the look began
+};
+
+Look RunLook(Plant& plant, Skills& skills, const Eigen::Vector3d& point) {
+  const ArmModel& arm = plant.config().arm;
+  const PlantTruth truth(plant);
+  Look look;
+  look.start_lowest = look.lowest = LowestPoint(arm, truth.joint_angles());
+  auto procedure = skills.LookAt(point);
+  for (int i = 0; i < 2000 && !procedure->done(); ++i) {
+    plant.Step(procedure->Tick(plant.sensors()));
+    look.lowest = std::min(look.lowest, LowestPoint(arm, truth.joint_angles()));
+  }
+  look.outcome = procedure->outcome().value_or(ProcedureOutcome{ProcedureStatus::kFailed, "timed out"});
+  const render::Camera camera{render::IntrinsicsFromHorizontalFov(HeadCameraConfig{}.width, HeadCameraConfig{}.height,
+                                                                  arm.camera.horizontal_fov),
+                              truth.camera_pose()};
+  look.off_vertical = std::acos(std::clamp(-camera.X_WC.linear().col(2).z(), -1.0, 1.0));
+  look.camera_height = camera.X_WC.translation().z();
+  const auto uv = render::Project(camera, point);
+  look.in_image = uv && uv->x() >= 0 && uv->y() >= 0 && uv->x() < camera.intrinsics.width &&
+                  uv->y() < camera.intrinsics.height;
+  return look;
+}
+
+//! Everything the issue asks of a look at a table point within reach; prints what fell short.
+bool SeesFromAbove(const Eigen::Vector3d& point, const Look& look, double clearance) {
+  const bool good = look.outcome.ok() && look.in_image && look.off_vertical <= M_PI / 4 && look.camera_height >= 0.3 &&
+                    look.lowest >= std::min(clearance, look.start_lowest) - 0.01;
+  if (!good) {
+    std::printf("look at (%.3f, %.3f, %.3f): %s%s, %.1f deg off vertical, camera %.3f m high, %s, lowest %.3f m "
+                "(from %.3f m)\n",
+                point.x(), point.y(), point.z(), look.outcome.ok() ? "succeeded" : "failed: ",
+                look.outcome.reason.c_str(), look.off_vertical * 180 / M_PI, look.camera_height,
+                look.in_image ? "in the image" : "NOT in the image", look.lowest, look.start_lowest);
+  }
+  return good;
+}
+
+PlantObjectSpec Token(const Eigen::Vector3d& at) {
+  return {"token", PlantShape::kBlock, Eigen::Vector3d::Constant(0.045), 0.08, {"blue", {40, 60, 220}},
+          at + Eigen::Vector3d(0, 0, 0.0225)};
+}
+
+TEST(LookAtTest, AfterATouchAtOneEndOfTheTableTheOtherEndIsSeenFromAbove) {
+  struct Case {
+    Eigen::Vector3d touched, looked_at;
+  };
+  // The brief's case, then the issue's: the front row's right end, then the back row's left.
+  for (const Case& c : {Case{{-0.1, -0.2, 0.0}, {-0.3, 0.2, 0.0225}}, Case{{-0.2, -0.24, 0.0}, {0.0, 0.24, 0.0225}}}) {
+    Plant plant(ReadyConfig());
+    plant.AddObject(Token(c.touched));
+    ArmController controller(plant.config().arm, plant.sensors());
+    Skills skills(controller);
+    auto touch = skills.Touch(c.touched + Eigen::Vector3d(0, 0, 0.045));
+    const ProcedureOutcome touched = RunProcedure(plant, *touch);
+    ASSERT_TRUE(touched.ok()) << touched.reason;
+    const double head_after_touch = PlantTruth(plant).camera_pose().translation().z();
+    const Look look = RunLook(plant, skills, c.looked_at);
+    std::printf("touch left the camera %.3f m high; the look: %.1f deg off vertical, camera %.3f m high\n",
+                head_after_touch, look.off_vertical * 180 / M_PI, look.camera_height);
+    EXPECT_TRUE(SeesFromAbove(c.looked_at, look, SkillOptions{}.look_clearance));
+  }
+}
+
+TEST(LookAtTest, EveryTablePointWithinReachIsSeenFromAbove) {
+  Plant plant(ReadyConfig());
+  ArmController controller(plant.config().arm, plant.sensors());
+  Skills skills(controller);
+  std::mt19937_64 rng(16);
+  std::uniform_real_distribution<double> x(-0.35, 0.0), y(-0.3, 0.3);
+  std::uniform_real_distribution<double> touch_x(-0.3, -0.1), touch_y(-0.2, 0.2);  // where a straight-down touch reaches
+  int seen = 0;
+  const int looks = 20;
+  const double tip = plant.config().arm.gripper.finger_size.z() / 2.0;
+  for (int i = 0; i < looks; ++i) {
+    // Each look starts low, the fingertips just over another point, as a touch leaves them
+    // (reached by way of the ready pose, where touches start).
+    const Eigen::Vector3d touched(touch_x(rng), touch_y(rng), 0.06);
+    controller.MoveJoints(testing::ReadyPose(), 2.0);
+    testing::RunController(plant, controller, 2.5);
+    ASSERT_TRUE(controller.MoveTo({touched, Eigen::Vector3d(0, 0, -1), {}, tip}, 2.0).ok()) << touched.transpose();
+    testing::RunController(plant, controller, 2.5);
+    const Eigen::Vector3d point(x(rng), y(rng), 0.0225);
+    seen += SeesFromAbove(point, RunLook(plant, skills, point), SkillOptions{}.look_clearance);
+  }
+  std::printf("%d of %d looks saw the point from above\n", seen, looks);
+  EXPECT_EQ(seen, looks);
+}
+
+TEST(LookAtTest, AWayToTheVantageThatWouldDipIsTakenByRisingFirst) {
+  // Leaning far out, the forearm rolled over and the grasp point 6 cm above the table: the
+  // straight joint path to the vantage over this point swings the head into the table.
+  PlantConfig config = ReadyConfig();
+  config.initial_angles << 0.643, 1.395, 0.985, 1.641, 0.733, 0.607, 1.351;
+  const Eigen::Vector3d point(-0.005, 0.186, 0.0225);
+  const ArmModel& arm = config.arm;
+  SkillOptions options;
+  options.vantage.turn_off_vertical = 0.0;  // never a turn alone: the way is to a vantage
+  ASSERT_FALSE(JointPathClear(arm, config.initial_angles, SolveVantage(arm, point, config.initial_angles, options.vantage).ik.q,
+                              options.look_clearance));
+  Plant plant(config);
+  ArmController controller(arm, plant.sensors());
+  Skills skills(controller, options);
+  EXPECT_TRUE(SeesFromAbove(point, RunLook(plant, skills, point), SkillOptions{}.look_clearance));
+}
+
+TEST(LookAtTest, AFaceAcrossTheTableIsLookedAtByTurningTheHead) {
+  Plant plant(ReadyConfig());
+  ArmController controller(plant.config().arm, plant.sensors());
+  Skills skills(controller);
+  const Eigen::Vector3d face(0.75, 0.1, 0.45);
+  const IkResult turned = SolveLookAt(plant.config().arm, face, controller.joint_target());
+  const Look look = RunLook(plant, skills, face);
+  ASSERT_TRUE(look.outcome.ok()) << look.outcome.reason;
+  EXPECT_TRUE(look.in_image);
+  EXPECT_LT((controller.joint_target() - turned.q).norm(), 1e-9) << "the head should only turn";
+}
+
+}  // namespace
+}  // namespace simrip
