@@ -44,7 +44,7 @@ RobotCommand ReadCommand(const json& value) {
 
 }  // namespace
 
-std::string CommandToJson(const RobotCommand& command) {
+std::string CommandToJson(const RobotCommand& command, bool scripted) {
   json value = {{"action", ActionName(command.action)},
                 {"manner", MannerName(command.manner)},
                 {"placement", kPlacementNames[static_cast<std::size_t>(command.placement)]},
@@ -53,6 +53,7 @@ std::string CommandToJson(const RobotCommand& command) {
   if (command.object) value["object"] = TargetJson(*command.object);
   if (command.point) value["point"] = *command.point;
   if (command.reference) value["reference"] = TargetJson(*command.reference);
+  if (scripted) value["by"] = "script";
   return value.dump();
 }
 
@@ -64,6 +65,11 @@ std::expected<RobotCommand, std::string> CommandFromJson(const std::string& text
   } catch (const std::exception& error) {  // json's own (missing key, wrong type) and ours
     return std::unexpected(std::string(error.what()));
   }
+}
+
+bool ScriptedInJson(const std::string& text) {
+  const json value = json::parse(text, nullptr, false);
+  return value.is_object() && value.value("by", "") == "script";
 }
 
 std::string OutcomeToJson(const CommandOutcome& outcome) {
@@ -87,7 +93,7 @@ std::expected<std::vector<ScheduledCommand>, std::string> ScheduleFromLog(const 
     if (!schedule.empty() && row.tick < schedule.back().tick) return std::unexpected(where + ": out of tick order");
     auto command = CommandFromJson(row.command);
     if (!command) return std::unexpected(where + ": " + command.error());
-    schedule.push_back({row.tick, std::move(*command)});
+    schedule.push_back({row.tick, std::move(*command), ScriptedInJson(row.command)});
   }
   return schedule;
 }

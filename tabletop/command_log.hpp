@@ -16,12 +16,16 @@ namespace simrip {
 struct ScheduledCommand {
   Tick tick = 0;
   RobotCommand command;
+  bool scripted = false;  //!< the scene's own robot action, not a client's
   bool operator==(const ScheduledCommand&) const = default;
 };
 
-//! The command as the log's JSON text; CommandFromJson reads it back exactly.
-std::string CommandToJson(const RobotCommand& command);
+//! The command as the log's JSON text, with "by": "script" for the scene's own robot action;
+//! CommandFromJson reads it back exactly.
+std::string CommandToJson(const RobotCommand& command, bool scripted = false);
 std::expected<RobotCommand, std::string> CommandFromJson(const std::string& text);
+//! Whether the log's JSON text is of the scene's own robot action.
+bool ScriptedInJson(const std::string& text);
 
 //! A log row's outcome: how the command ended, or why the robot refused it.
 std::string OutcomeToJson(const CommandOutcome& outcome);

@@ -41,6 +41,8 @@ class PlantFeed {
   PlantFeed(const PlantFeed&) = delete;
   PlantFeed& operator=(const PlantFeed&) = delete;
 
+  static constexpr std::size_t kAhead = 20;  //!< ticks the plant may run ahead: two camera frames, bounded memory
+
   //! The next tick's (1, 2, 3, ... in order). Rethrows what the plant's side threw.
   PlantTick Next();
   //! With the plant in step, before time stands still: the truth at the last tick produced,
@@ -48,8 +50,6 @@ class PlantFeed {
   void Settle();
 
  private:
-  static constexpr std::size_t kAhead = 20;  //!< two camera frames: enough to overlap, bounded memory
-
   PlantTick Produce();
   void RunAhead();
 

@@ -9,6 +9,9 @@
 namespace simrip {
 namespace {
 
+const CommandRefusal kScriptBusy{409, "robot_busy",
+                                 "the robot is running its scenario's own procedures; retry when it is idle"};
+
 //! m between the held object and the one it is put next to.
 constexpr double kBesideGap = 0.03;
 
@@ -135,7 +138,7 @@ void RobotCommands::CarryOutStop(TabletopScenario& scenario, Tick tick) {
   outcome.tick = tick;
   RobotCommand stop;
   stop.action = CommandAction::kStop;
-  CommandRow row = NewRow(stop, tick);
+  CommandRow row = NewRow(stop, tick, false);
   row.end_tick = tick;
   row.outcome = OutcomeToJson(outcome);
   log_.push_back(std::move(row));
@@ -176,7 +179,14 @@ std::optional<CommandRefusal> RobotCommands::Check(const RobotCommand& command) 
 }
 
 void RobotCommands::Replay(std::vector<ScheduledCommand> schedule) {
+  std::lock_guard lock(mutex_);
   schedule_.assign(std::make_move_iterator(schedule.begin()), std::make_move_iterator(schedule.end()));
+  replaying_ = true;
+}
+
+void RobotCommands::PostScripted(Tick tick, const RobotCommand& command) {
+  std::lock_guard lock(mutex_);
+  schedule_.push_back({tick, command, true});
 }
 
 void RobotCommands::Drain(TabletopScenario& scenario, Tick tick) {
@@ -186,62 +196,83 @@ void RobotCommands::Drain(TabletopScenario& scenario, Tick tick) {
   {
     std::lock_guard lock(mutex_);
     if (closed_) return;
-    // In lock-step a command starts only once the scene's script has played out, at the same
-    // tick whenever it was posted; a stop halts at once.
-    if (!lock_step_ || !scenario.script_running()) command = std::exchange(waiting_, std::nullopt);
+    // In lock-step a command starts only once the scene's script (the user's and the robot's)
+    // has played out, at the same tick whenever it was posted; a stop halts at once.
+    const bool script = scenario.script_running() || script_playing_;
+    if (!lock_step_ || !script) command = std::exchange(waiting_, std::nullopt);
     stop = StopWaits();
+    TakeScheduled(tick, command, stop);
   }
-  TakeScheduled(tick, command, stop);
   if (stop) CarryOutStop(scenario, tick);
-  if (command) Start(scenario, *command, tick);
+  if (command) {
+    Start(scenario, *command, tick, false);
+  } else if (!script_queue_.empty() && !scenario.robot_busy()) {
+    // The scene's robot actions start one after another, each as soon as the robot is free.
+    const RobotCommand next = std::move(script_queue_.front());
+    script_queue_.pop_front();
+    Start(scenario, next, tick, true);
+  }
 }
 
 void RobotCommands::TakeScheduled(Tick tick, std::optional<RobotCommand>& command, bool& stop) {
   while (!schedule_.empty() && schedule_.front().tick <= tick) {
-    RobotCommand due = std::move(schedule_.front().command);
+    ScheduledCommand due = std::move(schedule_.front());
     schedule_.pop_front();
-    if (due.action == CommandAction::kStop) {
+    if (due.command.action == CommandAction::kStop) {
       stop = true;
+    } else if (due.scripted) {
+      script_queue_.push_back(std::move(due.command));
     } else {
-      command = std::move(due);
+      command = std::move(due.command);
     }
   }
 }
 
-CommandRow RobotCommands::NewRow(const RobotCommand& command, Tick tick) {
+CommandRow RobotCommands::NewRow(const RobotCommand& command, Tick tick, bool scripted) {
   CommandRow row;
   row.seq = next_seq_++;
   row.tick = tick;
   row.action = ActionName(command.action);
-  row.command = CommandToJson(command);
+  row.command = CommandToJson(command, scripted);
   return row;
 }
 
-void RobotCommands::Start(TabletopScenario& scenario, const RobotCommand& command, Tick tick) {
-  CommandRow row = NewRow(command, tick);
-  if (auto refused = Check(command)) return Refuse(std::move(row), *refused);
+void RobotCommands::Start(TabletopScenario& scenario, const RobotCommand& command, Tick tick, bool scripted) {
+  CommandRow row = NewRow(command, tick, scripted);
+  if (!scripted && script_playing_) {
+    return Refuse(std::move(row), kScriptBusy, false);  // the scene's script has the robot first
+  }
+  if (auto refused = Check(command)) return Refuse(std::move(row), *refused, scripted);
   const double t_start = scenario.seconds();
   const std::optional<HeldObject> held = held_;
+  log_.push_back(row);  // logged as it starts; its end replaces the row
   running_ = std::move(row);
+  running_scripted_ = scripted;
   const bool started = scenario.TryRun(
       [command, held](Skills& skills) { return MakeProcedure(skills, command, held); },
       [this, &scenario, command, t_start](const RobotRecord& record) { OnDone(scenario, command, t_start, record); });
   if (!started) {
-    Refuse(*std::exchange(running_, std::nullopt),
-           CommandRefusal{409, "robot_busy", "the robot is running its scenario's own procedures; retry when it is idle"});
+    log_.pop_back();
+    Refuse(*std::exchange(running_, std::nullopt), kScriptBusy, scripted);
   }
 }
 
-void RobotCommands::Refuse(CommandRow row, const CommandRefusal& refusal) {
+void RobotCommands::Refuse(CommandRow row, const CommandRefusal& refusal, bool scripted) {
   row.end_tick = row.tick;
   row.outcome = RefusalToJson(refusal);
   log_.push_back(std::move(row));
-  Reply(std::unexpected(refusal));
+  if (!scripted) return Reply(std::unexpected(refusal));
+  FinishedCommand finished;
+  finished.outcome.succeeded = false;
+  finished.outcome.reason = refusal.message;
+  finished.scripted = true;
+  finished_ = std::move(finished);
 }
 
 void RobotCommands::OnDone(TabletopScenario& scenario, const RobotCommand& command, double t_start,
                            const RobotRecord& record) {
   FinishedCommand finished;
+  finished.scripted = std::exchange(running_scripted_, false);
   CommandOutcome& outcome = finished.outcome;
   outcome.succeeded = record.outcome.ok();
   outcome.reason = record.outcome.reason;
@@ -281,6 +312,7 @@ void RobotCommands::OnDone(TabletopScenario& scenario, const RobotCommand& comma
 std::optional<FinishedCommand> RobotCommands::TakeFinished() { return std::exchange(finished_, std::nullopt); }
 
 void RobotCommands::Deliver(const FinishedCommand& finished, Tick tick) {
+  if (finished.scripted) return;  // no client waits on the scene's own action
   CommandOutcome outcome = finished.outcome;
   outcome.tick = tick;
   Reply(outcome);

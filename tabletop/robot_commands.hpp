@@ -30,6 +30,7 @@ namespace simrip {
 struct FinishedCommand {
   CommandOutcome outcome;       //!< all but `tick`, which the model's side fills in
   std::vector<RobotAct> acts;   //!< what it did to objects, for the tick's input
+  bool scripted = false;        //!< the scene's robot action (no client waits on it), refused ones too
 };
 
 //! An object in the gripper, as a command grasped it.
@@ -58,6 +59,15 @@ class RobotCommands final : public CommandSink {
   //! Before the recording starts: a log's commands, each taken up at its tick as a client's
   //! was when it was recorded (simrip record --replay).
   void Replay(std::vector<ScheduledCommand> schedule);
+  //! The model's side: the scene's robot action `command`, joining the script's queue at `tick`
+  //! (which the plant has not produced yet); it starts once the robot is free, as a client's
+  //! command would, and its end comes back marked scripted.
+  void PostScripted(Tick tick, const RobotCommand& command);
+  //! The model's side: whether the scene's robot script still plays; in lock-step clients'
+  //! commands wait for it as for the user's script.
+  void SetScriptPlaying(bool playing) { script_playing_ = playing; }
+  //! Whether a command log is being replayed: the scene's robot script is in it already.
+  bool replaying() const { return replaying_; }
   //! Whether a command or a stop waits for the plant's side.
   bool Pending() const;
   //! Whether a client's command (not a stop) is posted and not yet answered.
@@ -87,14 +97,16 @@ class RobotCommands final : public CommandSink {
   bool StopWaits() const { return stop_requested_ && !stop_answer_; }
   //! Halts what the robot does and answers the stop's client, if a client asked.
   void CarryOutStop(TabletopScenario& scenario, Tick tick);
-  //! Replay: the schedule's command or stop due at `tick`, as if a client had posted it.
+  //! The schedule's commands and stops due at `tick` (a replay's, the scene's robot actions):
+  //! a client's as if posted now, the scene's into the script's queue.
   void TakeScheduled(Tick tick, std::optional<RobotCommand>& command, bool& stop);
   //! Checks `command`, logs it and starts it as a procedure, or refuses it.
-  void Start(TabletopScenario& scenario, const RobotCommand& command, Tick tick);
+  void Start(TabletopScenario& scenario, const RobotCommand& command, Tick tick, bool scripted);
   //! The log's row for `command`, taken up at `tick`, with the next seq.
-  CommandRow NewRow(const RobotCommand& command, Tick tick);
-  //! Logs `row`'s command as refused where it was taken up, and tells its client.
-  void Refuse(CommandRow row, const CommandRefusal& refusal);
+  CommandRow NewRow(const RobotCommand& command, Tick tick, bool scripted);
+  //! Logs `row`'s command as refused where it was taken up, and tells its client (or, for the
+  //! scene's robot action, the model's side, which waits for its end).
+  void Refuse(CommandRow row, const CommandRefusal& refusal, bool scripted);
   //! Why the robot, as the plant's side knows it, cannot start `command`; nullopt if it can.
   std::optional<CommandRefusal> Check(const RobotCommand& command) const;
   void OnDone(TabletopScenario& scenario, const RobotCommand& command, double t_start, const RobotRecord& record);
@@ -108,16 +120,20 @@ class RobotCommands final : public CommandSink {
   std::optional<Answer> answer_;
   bool closed_ = false;
   bool stop_requested_ = false;             //!< a stop's client waits for the plant's side
+  std::deque<ScheduledCommand> schedule_;   //!< a replay's commands, the scene's robot actions: not yet due
+  std::atomic<bool> script_playing_{false};
+  bool replaying_ = false;
   bool idle_ = false;                       //!< the recording waits in AwaitPosted
   std::optional<Answer> stop_answer_;
 
   // The plant's side only.
   std::optional<HeldObject> held_;
   std::optional<FinishedCommand> finished_;
-  std::deque<ScheduledCommand> schedule_;  //!< replay: the log's commands not yet due
   Tick tick_ = 0;                          //!< the tick whose steps run now
   std::int64_t next_seq_ = 1;
   std::optional<CommandRow> running_;      //!< the log's row of the procedure that runs
+  bool running_scripted_ = false;          //!< that procedure is the scene's robot action
+  std::deque<RobotCommand> script_queue_;  //!< the scene's robot actions due, waiting for the robot
   std::vector<CommandRow> log_;            //!< rows since the last TakeLog
 };
 

@@ -52,7 +52,7 @@ std::expected<Tick, StoreError> RecordScenario(const RecordingPlan& plan, const 
   if (!writer) return std::unexpected(writer.error());
   RobotCommands replayed;
   RobotCommands* commands = plan.commands != nullptr ? plan.commands : &replayed;
-  commands->Replay(plan.replay);
+  if (plan.replay) commands->Replay(*plan.replay);
   auto script = plan.scene ? MakeSceneSource(*plan.scene, plan.seed, plan.model, truth, commands, plan.lock_step)
                            : MakeInputSource(plan.scenario, plan.seed, plan.model, truth, commands, plan.lock_step);
   Recorder recorder(plan.model, **writer, plan.options);

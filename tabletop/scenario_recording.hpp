@@ -34,8 +34,9 @@ struct RecordingPlan {
   //! A tabletop scenario's robot takes clients' commands from here (simrip demo); may be null.
   RobotCommands* commands = nullptr;
   //! A command log to replay (simrip record --replay): each command is taken up at its tick,
-  //! by a robot of the recording's own when `commands` is null.
-  std::vector<ScheduledCommand> replay;
+  //! by a robot of the recording's own when `commands` is null. The scene's robot actions are
+  //! in the log, so a replay does not play them again.
+  std::optional<std::vector<ScheduledCommand>> replay;
 };
 
 //! The metadata a new episode of `plan` starts with: id (made unique by a random suffix),

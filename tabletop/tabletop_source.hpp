@@ -3,6 +3,7 @@
 // proprioception, so the self-image follows the real arm, and every head-camera frame (10 Hz)
 // goes through perception, which turns it into observations against the model's belief.
 // The world learns of objects and the user only that way. The truth goes to its own file.
+// The scene's robot actions go through the robot's command path, aimed at the belief.
 #pragma once
 
 #include <filesystem>
@@ -29,7 +30,8 @@ class TabletopSource final : public InputSource {
  public:
   //! `truth_path` empty: no truth file. The model's tick must be a whole number of 5 ms steps.
   //! `commands` (may be null): clients' commands for the robot (simrip demo); it must outlive
-  //! the source, which closes it when it goes.
+  //! the source, which closes it when it goes. Without it the source keeps a robot of its own,
+  //! for the scene's robot actions.
   TabletopSource(std::unique_ptr<TabletopScenario> scenario, std::uint64_t seed, const WorldModel& model,
                  const std::filesystem::path& truth_path, const TabletopOptions& options = {},
                  RobotCommands* commands = nullptr);
@@ -56,10 +58,25 @@ class TabletopSource final : public InputSource {
   Perception perception_;
   double max_gripper_opening_;
   std::unique_ptr<TruthLog> truth_;
+  //! The scene's robot actions due by `tick`: their commands join the robot's script queue
+  //! kScriptLead ticks on, a tick the plant has not produced yet however far ahead it runs.
+  void FollowRobotScript(Tick tick, const World& belief);
+
+  std::unique_ptr<RobotCommands> own_commands_;
   RobotCommands* commands_;
+  std::vector<SceneAction> robot_script_;  //!< the scene's robot actions, in the order due
+  std::size_t next_robot_ = 0;
+  int script_in_flight_ = 0;  //!< robot actions posted and not yet ended
+  double dt_seconds_;
   std::vector<CommandRow> log_;
   std::unique_ptr<PlantFeed> feed_;  //!< last: it may run the members above on its own thread
 };
+
+//! The command that carries the scene's robot action out, aimed at the belief: a weigh's object
+//! resolves to the model object nearest (on the table's plane) where the scene placed it.
+//! Nullopt when the model has no object within 10 cm of there (the source then waits for one,
+//! up to 5 s after the action fell due, before dropping the action).
+std::optional<RobotCommand> ScriptedCommand(const SceneAction& action, const Scene& scene, const WorldState& belief);
 
 //! What the world is told of a proprioception sample: float, as the sensor reports.
 RobotReading ReadingOf(const Proprioception& sensed, double max_gripper_opening);

@@ -100,6 +100,22 @@ void TabletopScenario::QueueRobot(std::function<std::unique_ptr<Procedure>(Skill
   queue_.push_back(std::move(make));
 }
 
+std::vector<SceneAction> TabletopScenario::TakeRobotScript() {
+  if (steps_ != 0) throw std::logic_error("TabletopScenario::TakeRobotScript after the first step");
+  std::vector<SceneAction> robot;
+  for (const SceneAction& action : scene_.actions) {
+    if (action.at == 0.0 && !IsUserAction(action.kind)) robot.push_back(action);
+  }
+  queue_.clear();  // the actions at 0 queued by the constructor
+  std::erase_if(later_, [&](const std::pair<std::int64_t, std::size_t>& due) {
+    const SceneAction& action = scene_.actions[due.second];
+    if (IsUserAction(action.kind)) return false;
+    robot.push_back(action);
+    return true;
+  });
+  return robot;
+}
+
 bool TabletopScenario::TryRun(std::function<std::unique_ptr<Procedure>(Skills&)> make,
                               std::function<void(const RobotRecord&)> done) {
   if (robot_busy()) return false;

@@ -63,6 +63,12 @@ class TabletopScenario {
   //! True while the gripper holds something, as far as the robot knows.
   bool robot_holding() const { return skills_.holding().has_value(); }
 
+  //! Takes the script's robot actions (look_at, wait, weigh) out of the plant before the first
+  //! step, in the order they fall due, so that whoever drives the robot (the tabletop source,
+  //! through the robot's command path) carries them out; the plant then plays only the user's.
+  //! Throws std::logic_error once a step has run.
+  std::vector<SceneAction> TakeRobotScript();
+  const Scene& scene() const { return scene_; }
   //! Runs a procedure from outside the script (a client's command) when the robot is idle:
   //! built now, it starts on the next step; `done` hears how it ended, during the step it
   //! finishes in. Answers false, doing nothing, while the script's own procedures run or wait.

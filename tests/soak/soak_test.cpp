@@ -27,7 +27,9 @@ TEST_P(SoakTest, TwentyRandomCommandsKeepTheModelTrueAndTheEpisodeReplays) {
   for (const CommandRecord& command : run.commands) {
     // Bodies come from the model's own objects and the robot's state: never malformed.
     EXPECT_TRUE(command.status == 200 || command.status == 409) << command.body << " -> " << command.status;
-    if (command.status == 200) EXPECT_TRUE(command.answer == "succeeded" || command.answer == "failed") << command.answer;
+    if (command.status == 200) {
+      EXPECT_TRUE(command.answer == "succeeded" || command.answer == "failed") << command.answer;
+    }
     EXPECT_EQ(command.wrongly_gone, 0) << command.body << ": an object on the table was judged gone";
   }
   EXPECT_GT(summary.on_table, 0);
@@ -37,7 +39,8 @@ TEST_P(SoakTest, TwentyRandomCommandsKeepTheModelTrueAndTheEpisodeReplays) {
   const auto episode = folder.path() / ("soak-" + std::to_string(GetParam()) + ".db");
   const auto plan = ReplayPlanFor(episode);
   ASSERT_TRUE(plan.has_value()) << plan.error();
-  EXPECT_GE(plan->replay.size(), static_cast<std::size_t>(kCommands) - 5) << "every command the robot took up is logged";
+  ASSERT_TRUE(plan->replay.has_value());
+  EXPECT_GE(plan->replay->size(), static_cast<std::size_t>(kCommands) - 5) << "every command the robot took up is logged";
   std::atomic<bool> never{false};
   const auto replayed = folder.path() / "replayed.db";
   ASSERT_TRUE(RecordScenario(*plan, replayed, never).has_value());

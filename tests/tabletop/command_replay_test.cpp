@@ -36,7 +36,7 @@ void DriveTheRobot(LockStepRecording& recording, bool lock_step) {
   if (lock_step) {
     recording.AwaitIdle();
   } else {
-    recording.AwaitTick(1100);  // past the scene's script, whose procedures would refuse ours
+    recording.AwaitTick(1300);  // past the scene's script, whose procedures would refuse ours
   }
   RobotCommands& robot = recording.robot();
   RobotCommand look = Action(CommandAction::kLookAt);
@@ -66,12 +66,23 @@ TEST_P(CommandReplayTest, TheLogHoldsEveryCommandWithItsTickAndItsReplayIsTheSam
     LockStepRecording recording(original, GetParam());
     DriveTheRobot(recording, GetParam());
   }
-  const std::vector<CommandRow> log = LogOf(original);
+  // The scene's own robot actions (grounding's waits and looks) came first, by the same path.
+  std::vector<CommandRow> log;
+  int scripted = 0;
+  for (const CommandRow& row : LogOf(original)) {
+    if (ScriptedInJson(row.command)) {
+      EXPECT_EQ(log.size(), 0u) << "a scene action after a client's command";
+      ++scripted;
+    } else {
+      log.push_back(row);
+    }
+  }
+  EXPECT_EQ(scripted, 5);
   ASSERT_EQ(log.size(), 5u);
   const std::vector<std::string> actions = {log[0].action, log[1].action, log[2].action, log[3].action, log[4].action};
   EXPECT_EQ(actions, (std::vector<std::string>{"look_at", "put", "wait", "stop", "touch"}));
   for (std::size_t i = 0; i < log.size(); ++i) {
-    EXPECT_EQ(log[i].seq, static_cast<std::int64_t>(i + 1));
+    EXPECT_EQ(log[i].seq, static_cast<std::int64_t>(scripted + i + 1));
     ASSERT_TRUE(log[i].end_tick.has_value()) << log[i].action;
     EXPECT_GE(*log[i].end_tick, log[i].tick);
     if (i > 0) {
@@ -86,7 +97,8 @@ TEST_P(CommandReplayTest, TheLogHoldsEveryCommandWithItsTickAndItsReplayIsTheSam
 
   const auto plan = ReplayPlanFor(original);
   ASSERT_TRUE(plan.has_value()) << plan.error();
-  EXPECT_EQ(plan->replay.size(), 5u);
+  ASSERT_TRUE(plan->replay.has_value());
+  EXPECT_EQ(plan->replay->size(), 10u);
   const auto replayed = folder.path() / "replayed.db";
   std::atomic<bool> never{false};
   ASSERT_TRUE(RecordScenario(*plan, replayed, never).has_value());

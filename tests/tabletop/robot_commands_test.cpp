@@ -120,7 +120,7 @@ TEST_F(RobotCommandsTest, TouchAndWeighAsTheModelBelievesLandInTheEpisodeAndRepl
   ASSERT_FALSE(early.has_value());
   EXPECT_EQ(early.error().code, "robot_busy");
   EXPECT_EQ(early.error().status, 409);
-  StepUntil([&] { return !source_.scenario().robot_busy(); });
+  StepUntil([&] { return source_.Idle(); });
   const Tick script_done = recorder_->world().tick();
 
   // Putting down needs something in the gripper: refused before the robot moves.
@@ -176,11 +176,14 @@ TEST_F(RobotCommandsTest, TouchAndWeighAsTheModelBelievesLandInTheEpisodeAndRepl
               mass, weighed->t_end - weighed->t_start);
   EXPECT_NEAR(weighed->weight->value, mass, 0.15 * mass);
 
-  // The model holds the reading from the tick the answer names.
+  // The model holds the reading from the tick the answer names; before it, the scene's own
+  // weighing of that block (its script weighs both, through the same command path).
   const WorldState at_answer = DecodeState(states_.at(weighed->tick)).value();
   ASSERT_NE(at_answer.Find(weigh.object->id), nullptr);
   EXPECT_EQ(at_answer.Find(weigh.object->id)->weight, weighed->weight->value);
-  EXPECT_FALSE(DecodeState(states_.at(weighed->tick - 1)).value().Find(weigh.object->id)->weight.has_value());
+  const auto scripted_weight = DecodeState(states_.at(weighed->tick - 1)).value().Find(weigh.object->id)->weight;
+  ASSERT_TRUE(scripted_weight.has_value()) << "the scene's weighing reached the model";
+  EXPECT_NE(*scripted_weight, weighed->weight->value);
   StepUntil([&] { return recorder_->world().tick() % 100 == 0; });
   Finish();
 
@@ -188,10 +191,12 @@ TEST_F(RobotCommandsTest, TouchAndWeighAsTheModelBelievesLandInTheEpisodeAndRepl
   const ObjectAtTime object = queries->ObjectAt(weigh.object->id, TimeSpec::Latest()).value();
   EXPECT_EQ(object.tick % 10, 0) << "the latest tick is on the track grid, where track rows answer";
   EXPECT_EQ(object.object.weight, weighed->weight->value);
-  EXPECT_FALSE(queries->ObjectAt(touch.object->id, TimeSpec::Latest()).value().object.weight.has_value());
-  // Before the weighing the model knew no weight: the past stays as it was.
+  EXPECT_TRUE(queries->ObjectAt(touch.object->id, TimeSpec::Latest()).value().object.weight.has_value())
+      << "the touched block keeps the scene's reading";
+  // Before the client's weighing the model knew the scene's reading: the past stays as it was.
   const Tick before = (weighed->tick - 1) / 10 * 10;
-  EXPECT_FALSE(queries->ObjectAt(weigh.object->id, TimeSpec::At(before * model_.dt_seconds())).value().object.weight);
+  EXPECT_EQ(queries->ObjectAt(weigh.object->id, TimeSpec::At(before * model_.dt_seconds())).value().object.weight,
+            scripted_weight);
   const WorldView world = queries->WorldAt(TimeSpec::Latest()).value();
   const auto in_world = std::find_if(world.objects.begin(), world.objects.end(),
                                      [&](const ObjectView& o) { return o.id == weigh.object->id; });
@@ -201,9 +206,12 @@ TEST_F(RobotCommandsTest, TouchAndWeighAsTheModelBelievesLandInTheEpisodeAndRepl
     return queries->Events(TimeSpec::At(0.0), TimeSpec::Latest(), type, std::nullopt).value();
   };
   const auto weighings = events_of(EventType::kWeighed);
-  ASSERT_EQ(weighings.size(), 1u);
-  EXPECT_EQ(weighings[0].event.object, weigh.object->id);
-  EXPECT_EQ(weighings[0].event.tick, weighed->tick);
+  // The scene's two weighings, one per block, all before the script was done, then the client's.
+  ASSERT_EQ(weighings.size(), 3u);
+  EXPECT_NE(weighings[0].event.object, weighings[1].event.object);
+  EXPECT_LE(weighings[1].event.tick, script_done);
+  EXPECT_EQ(weighings[2].event.object, weigh.object->id);
+  EXPECT_EQ(weighings[2].event.tick, weighed->tick);
   const auto touches = events_of(EventType::kTouched);
   ASSERT_EQ(touches.size(), 1u);
   EXPECT_EQ(touches[0].event.object, touch.object->id);
@@ -219,7 +227,7 @@ TEST_F(RobotCommandsTest, TouchAndWeighAsTheModelBelievesLandInTheEpisodeAndRepl
 }
 
 TEST_F(RobotCommandsTest, WhatTheRobotHoldsIsInTheModelFromItsGraspUntilItsRelease) {
-  StepUntil([&] { return !source_.scenario().robot_busy(); });
+  StepUntil([&] { return source_.Idle(); });
   RobotCommand grasp;
   grasp.action = CommandAction::kGrasp;
   grasp.object = Believed({-0.15, 0.12, 0.025});
@@ -257,7 +265,7 @@ TEST_F(RobotCommandsTest, WhatTheRobotHoldsIsInTheModelFromItsGraspUntilItsRelea
 }
 
 TEST_F(RobotCommandsTest, ASlowTouchTakesLongerAndAFastOneShorterAndSlowAndFastWeighingsReadTheMass) {
-  StepUntil([&] { return !source_.scenario().robot_busy(); });
+  StepUntil([&] { return source_.Idle(); });
   const auto run = [&](const RobotCommand& command) {
     const Answer answer = RunAndRecord(command, [] {});
     EXPECT_TRUE(answer.has_value()) << answer.error().message;
@@ -360,7 +368,7 @@ class GroundingTable {
   explicit GroundingTable(std::uint64_t seed)
       : source_(MakeTabletopScenario("grounding", seed), seed, model_, {}, TabletopOptions{{}, false}, &commands_),
         world_(model_) {
-    while (source_.scenario().robot_busy() || world_.tick() < 1000) Step();
+    while (!source_.Idle() || world_.tick() < 1000) Step();
     truth_.emplace(source_.scenario().plant());
   }
   ~GroundingTable() { commands_.Close(); }

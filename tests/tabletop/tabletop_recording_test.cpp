@@ -2,6 +2,8 @@
 // only proprioception, and the truth lands in its own file beside the episode.
 #include <gtest/gtest.h>
 
+#include "schema/episode_store.hpp"
+#include "tabletop/command_log.hpp"
 #include "tabletop/scenario_registry.hpp"
 #include "plant/truth_log.hpp"
 #include "query/episode_queries.hpp"
@@ -30,12 +32,18 @@ class TabletopRecordingTest : public ::testing::Test {
 TEST_F(TabletopRecordingTest, TheSelfImageFollowsTheRealArmThroughProprioceptionAlone) {
   ASSERT_EQ(Record("look_around", 400).value(), 400);
   auto queries = EpisodeQueries::Open(path_.path()).value();
-  // The same scenario and seed, run beside it: what the robot sensed at each 10 ms tick.
+  // The same scenario and seed, run beside it, its robot taking up the episode's logged
+  // commands (the scene's looks among them) at their ticks: what the robot sensed each tick.
   auto twin = MakeTabletopScenario("look_around", 3);
+  twin->TakeRobotScript();
+  RobotCommands robot;
+  robot.Replay(ScheduleFromLog(EpisodeReader::Open(path_.path()).value()->Commands()).value());
   const double max_opening = twin->plant().config().arm.gripper.max_opening;
   for (Tick tick = 1; tick <= 400; ++tick) {
+    robot.Drain(*twin, tick);
     twin->Step();
     twin->Step();
+    robot.TakeFinished();
     if (tick % 50 != 0) continue;
     const WorldView world = queries->WorldAt(TimeSpec::At(tick * 0.01)).value();
     ASSERT_TRUE(world.robot.has_value());

@@ -39,7 +39,7 @@ TEST_F(GroundingWords, ColourShapeAndTheirAbsence) {
       {"touch the red ball", Status::kNothingDone, {}, "There is no red ball"},
       {"touch the black ball", Status::kNothingDone, {}, "never seen anything black"},
       {"touch the yellow block", Status::kNothingDone, {}, "never seen anything yellow"},
-      {"touch a blue block", Status::kPlanned, {kHeavy}},
+      UtteranceCase::OneOf("touch a blue block", Status::kPlanned, {kHeavy, kLight, kOther}),
   });
 }
 
@@ -71,9 +71,9 @@ TEST_F(GroundingWords, TheTenseLooksBack) {
       {"touch the red block that was on my left", Status::kPlanned, {kRed}},
       {"touch the ball that was on my left", Status::kPlanned, {kBall}},
       {"touch the blue block that was on my left", Status::kClarify, {}, "Which blue block"},
-      {"touch the heavy blue block that was on my left", Status::kPlanned, {kHeavy, kLight}, "weigh"},
+      {"touch the heavy blue block that was on my left", Status::kPlanned, {kHeavy, kLight}, "weigh", true},
       {"touch the heavy blue block that is on my left", Status::kPlanned, {kOther}, "weigh"},
-      {"touch the light blue block that was on my left", Status::kPlanned, {kHeavy, kLight}, "weigh"},
+      {"touch the light blue block that was on my left", Status::kPlanned, {kHeavy, kLight}, "weigh", true},
       {"touch the block that was on my left at the start", Status::kClarify, {}},
       {"touch the red block that was on my left at the start", Status::kPlanned, {kRed}},
       {"touch the ball that was on my right at the start", Status::kNothingDone, {}},

@@ -75,8 +75,10 @@ TabletopDemo::TabletopDemo(const std::vector<std::string>& scenario_args, double
       break;
     }
   }
-  // A wait posted while the script plays starts when it is over, so this ends at the same tick
-  // whenever it is sent.
+  // A wait posted while the script plays starts when it is over: this first one ends at the
+  // same tick whenever it is sent, so the time read after it, and the waits that follow, are
+  // the same on every run.
+  LetTimePass(0.01);
   const auto deadline = std::chrono::steady_clock::now() + kSettleTimeout;
   while (std::chrono::steady_clock::now() < deadline) {
     auto reply = testing::HttpGet(port_, "/v1/health");

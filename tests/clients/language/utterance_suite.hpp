@@ -36,6 +36,12 @@ struct UtteranceCase {
                 bool any_order = false, std::function<void(SceneUnderTest&, const Reply&)> truth = {})
       : utterance(std::move(utterance)), status(status), about(std::move(about)), says(std::move(says)),
         any_order(any_order), truth(std::move(truth)) {}
+  //! A command on any one of `candidates` ("touch a blue block": whichever the model names first).
+  static UtteranceCase OneOf(std::string utterance, Status status, std::vector<std::string> candidates) {
+    UtteranceCase c(std::move(utterance), status, std::move(candidates));
+    c.one_of = true;
+    return c;
+  }
   std::string utterance;
   Status status;
   //! The true names the reply is about, in order: for commands the objects the plan acts on
@@ -43,6 +49,7 @@ struct UtteranceCase {
   std::vector<std::string> about;
   std::string says;  //!< a part of the English answer ("" for no check)
   bool any_order = false;  //!< `about` as a set ("all the balls")
+  bool one_of = false;     //!< the reply is about exactly one of `about`
   //! A further check, against the plant's truth after the robot acted.
   std::function<void(SceneUnderTest&, const Reply&)> truth;
 };
@@ -68,7 +75,12 @@ inline void RunCases(SceneUnderTest& scene, language::Conversation& conversation
       std::sort(about.begin(), about.end());
       std::sort(expected.begin(), expected.end());
     }
-    EXPECT_EQ(about, expected) << reply.english << "\n" << reply.json.dump();
+    if (c.one_of) {
+      EXPECT_EQ(about.size(), 1u) << reply.english;
+      EXPECT_TRUE(about.size() == 1 && std::ranges::find(expected, about[0]) != expected.end()) << reply.english;
+    } else {
+      EXPECT_EQ(about, expected) << reply.english << "\n" << reply.json.dump();
+    }
     if (!c.says.empty()) {
       EXPECT_NE(reply.english.find(c.says), std::string::npos) << reply.english;
     }
