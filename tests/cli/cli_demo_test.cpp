@@ -214,15 +214,24 @@ std::expected<testing::HttpReply, std::string> PostCommand(std::uint16_t port, c
   return testing::HttpExchange(port, raw, milliseconds(60000));
 }
 
+//! `simrip demo` on the crowd tabletop in lock-step, recording into `db`.
+std::vector<std::string> LockStepCrowd(const TempEpisodePath& db) {
+  return Simrip({"demo", "--port", "0", "--db", db.path(), "--scenario", "crowd", "--lock-step"});
+}
+
+//! The port a starting demo says it listens on; 0 when it printed no such line.
+std::uint16_t PortOf(ChildProcess& demo) {
+  const std::optional<std::string> first = demo.ReadLine(kStartTimeout);
+  return first ? ListeningPort(*first).value_or(0) : 0;
+}
+
 TEST(CliDemoCommandsTest, TheTabletopRobotTouchesAndWeighsWhatTheModelBelievesAndRefusesWhatItCannot) {
   TempEpisodePath db("cli-demo-commands");
   const RemoveTruth truth{TruthPathFor(db.path())};
   // In lock-step: time passes only while the robot acts, so nothing here hangs on the wall clock.
-  ChildProcess demo(Simrip({"demo", "--port", "0", "--db", db.path(), "--scenario", "crowd", "--lock-step"}));
-  const std::optional<std::string> first = demo.ReadLine(kStartTimeout);
-  ASSERT_TRUE(first.has_value()) << demo.Wait(kExitTimeout).err;
-  const std::uint16_t port = ListeningPort(*first).value_or(0);
-  ASSERT_NE(port, 0) << *first;
+  ChildProcess demo(LockStepCrowd(db));
+  const std::uint16_t port = PortOf(demo);
+  ASSERT_NE(port, 0) << demo.Wait(kExitTimeout).err;
   std::string tour;
   for (std::optional<std::string> line; (line = demo.ReadLine(milliseconds(2000)));) {
     tour += *line + "\n";
@@ -342,11 +351,9 @@ TEST(CliDemoCommandsTest, TheTabletopRobotTouchesAndWeighsWhatTheModelBelievesAn
 TEST(CliDemoLockStepTest, TimeStandsStillUntilAClientLetsItPassAndPerceptionSeesMeanwhile) {
   TempEpisodePath db("cli-demo-lock-step");
   const RemoveTruth truth{TruthPathFor(db.path())};
-  ChildProcess demo(Simrip({"demo", "--port", "0", "--db", db.path(), "--scenario", "crowd", "--lock-step"}));
-  const std::optional<std::string> first = demo.ReadLine(kStartTimeout);
-  ASSERT_TRUE(first.has_value()) << demo.Wait(kExitTimeout).err;
-  const std::uint16_t port = ListeningPort(*first).value_or(0);
-  ASSERT_NE(port, 0) << *first;
+  ChildProcess demo(LockStepCrowd(db));
+  const std::uint16_t port = PortOf(demo);
+  ASSERT_NE(port, 0) << demo.Wait(kExitTimeout).err;
   const auto health = [&] { return JsonOf(testing::HttpGet(port, "/v1/health").value()); };
   EXPECT_EQ(health()["clock"], "lock_step");
   // crowd has no script: nothing moves, so no time passes and the camera has seen nothing yet.
