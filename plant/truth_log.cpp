@@ -16,6 +16,10 @@ namespace simrip {
 namespace {
 
 constexpr const char* kSchema = R"sql(
+CREATE TABLE truth_scene (  -- the tabletop as scene-file JSON: its true layout, re-runnable as a scene file
+  singleton INTEGER PRIMARY KEY CHECK (singleton = 1),
+  scene TEXT NOT NULL
+);
 CREATE TABLE truth_objects (
   object INTEGER PRIMARY KEY,  -- the plant's index, in the order objects were laid out
   name TEXT NOT NULL, shape TEXT NOT NULL,
@@ -113,6 +117,23 @@ TruthLog::~TruthLog() {
     impl_->commit.Run();
   } catch (const SqliteError&) {
     // Truth is for tests; a failure here must not take the recording down with it.
+  }
+}
+
+void TruthLog::WriteScene(const std::string& scene_json) {
+  Statement(impl_->db, "INSERT OR REPLACE INTO truth_scene VALUES (1, ?1)", Statement::kOnce).Run(scene_json);
+}
+
+std::optional<std::string> SceneInTruth(const std::filesystem::path& path) {
+  if (!std::filesystem::exists(path)) return std::nullopt;
+  try {
+    Database db(path, SQLITE_OPEN_READONLY);
+    Statement select(db, "SELECT scene FROM truth_scene", Statement::kOnce);
+    auto row = select.Query();
+    if (!row.Next()) return std::nullopt;
+    return row.Text(0);
+  } catch (const SqliteError&) {
+    return std::nullopt;  // not a truth file, or one older than its scene
   }
 }
 

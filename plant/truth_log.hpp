@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
+#include <string>
 
 #include "plant/plant.hpp"
 
@@ -15,12 +17,19 @@ namespace simrip {
 //! The truth file that goes with an episode file: "table.db" -> "table.truth.db".
 std::filesystem::path TruthPathFor(const std::filesystem::path& episode);
 
+//! The scene JSON a truth file keeps; nullopt when `path` is missing, is not a truth file or
+//! keeps no scene (one written before the scene moved here).
+std::optional<std::string> SceneInTruth(const std::filesystem::path& path);
+
 class TruthLog {
  public:
   //! Creates `path` (which must not exist; throws std::runtime_error naming the file otherwise).
   explicit TruthLog(const std::filesystem::path& path);
   ~TruthLog();  //!< commits what was written
 
+  //! The tabletop as scene-file JSON (names, masses, positions: what the robot must not read),
+  //! once, before the first state.
+  void WriteScene(const std::string& scene_json);
   //! The true objects, once, after the scene is laid out.
   void WriteObjects(const Plant& plant);
   //! The true state at an episode tick (the mental model's 10 ms ticks), and every tick since

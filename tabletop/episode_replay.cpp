@@ -1,6 +1,7 @@
 #include "tabletop/episode_replay.hpp"
 
 #include "plant/scenarios/scene_file.hpp"
+#include "plant/truth_log.hpp"
 #include "schema/episode_store.hpp"
 #include "tabletop/command_log.hpp"
 #include "tabletop/scenario_registry.hpp"
@@ -9,13 +10,20 @@
 namespace simrip {
 namespace {
 
-//! What the episode ran: a scene file's tabletop is re-run from the scene the file keeps, a
-//! built-in scenario by its name (its scene is made from the seed).
-std::expected<void, std::string> SetTabletop(const EpisodeMeta& meta, RecordingPlan& plan) {
+//! What the episode ran: a built-in scenario by its name (its scene is made from the seed), a
+//! scene file's tabletop from the scene its truth file keeps (or, in an episode older than
+//! that, the episode's own scene column).
+std::expected<void, std::string> SetTabletop(const std::filesystem::path& episode, const EpisodeMeta& meta,
+                                             RecordingPlan& plan) {
   plan.scenario = meta.scenario;
   if (meta.scene_file.empty() && FindScenario(meta.scenario) != nullptr) return {};
-  if (meta.scene.empty()) return std::unexpected("scenario '" + meta.scenario + "' is not built in and the file keeps no scene");
-  auto scene = ParseScene(meta.scene, meta.scenario);
+  const std::filesystem::path truth = TruthPathFor(episode);
+  const std::string json = SceneInTruth(truth).value_or(meta.scene);
+  if (json.empty()) {
+    return std::unexpected("scenario '" + meta.scenario + "' is not built in, and its scene is kept in the truth file " +
+                           truth.string() + ", which is missing or keeps none");
+  }
+  auto scene = ParseScene(json, meta.scenario);
   if (!scene) return std::unexpected("its scene does not read back: " + scene.error().message());
   plan.scene = std::move(*scene);
   plan.scene_file = meta.scene_file;
@@ -31,7 +39,7 @@ std::expected<RecordingPlan, std::string> ReplayPlanFor(const std::filesystem::p
   const std::string where = episode.string() + ": ";
   RecordingPlan plan;
   plan.seed = meta.seed;
-  if (auto set = SetTabletop(meta, plan); !set) return std::unexpected(where + set.error());
+  if (auto set = SetTabletop(episode, meta, plan); !set) return std::unexpected(where + set.error());
   auto model = DecodeModel(meta.model);
   if (!model) return std::unexpected(where + "its model does not decode: " + model.error());
   plan.model = *model;

@@ -4,20 +4,12 @@
 #include <stdexcept>
 #include <thread>
 
-#include "plant/scenarios/scene_file.hpp"
 #include "plant/truth_log.hpp"
 #include "recorder/episode_meta.hpp"
 #include "tabletop/scenario_registry.hpp"
 
 namespace simrip {
 namespace {
-
-//! The tabletop the plan runs, as scene JSON; empty for a scripted scenario.
-std::string SceneJsonOf(const RecordingPlan& plan) {
-  if (plan.scene) return SceneToJson(*plan.scene);
-  const std::optional<Scene> built_in = BuiltInScene(plan.scenario, plan.seed);
-  return built_in ? SceneToJson(*built_in) : std::string();
-}
 
 //! Lock-step: waits while `source` is idle for a client's command; false when there can be none
 //! (no robot, or it closed) or `stop` came first.
@@ -32,8 +24,7 @@ bool AwaitWork(const InputSource& source, RobotCommands* commands, const std::at
 
 EpisodeMeta MetaFor(const RecordingPlan& plan) {
   EpisodeMeta meta = NewEpisodeMeta(plan.scenario, plan.seed, plan.model, plan.options);
-  meta.scene = SceneJsonOf(plan);
-  meta.scene_file = plan.scene_file;
+  meta.scene_file = plan.scene_file;  // the layout itself is truth: the truth file keeps it
   return meta;
 }
 

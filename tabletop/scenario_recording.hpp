@@ -40,7 +40,8 @@ struct RecordingPlan {
 };
 
 //! The metadata a new episode of `plan` starts with: id (made unique by a random suffix),
-//! scenario, seed, version, wall clock, and the tabletop as scene JSON when there is one.
+//! scenario, seed, version, wall clock and the scene file's name; never the tabletop's true
+//! layout, which the truth file keeps (plant/truth_log.hpp).
 EpisodeMeta MetaFor(const RecordingPlan& plan);
 
 //! Records `plan` into the new file `out` until its ticks are done or `stop` is set, then

@@ -4,6 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "plant/scenarios/scene_file.hpp"
 #include "robot/body_io.hpp"
 
 namespace simrip {
@@ -93,6 +94,7 @@ TabletopSource::TabletopSource(std::unique_ptr<TabletopScenario> scenario, std::
   }
   if (!truth_path.empty()) {
     truth_ = std::make_unique<TruthLog>(truth_path);
+    truth_->WriteScene(SceneToJson(scenario_->scene()));
     truth_->WriteObjects(scenario_->plant());
     truth_->WriteState(scenario_->plant(), 0);
   }

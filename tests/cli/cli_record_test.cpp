@@ -2,6 +2,7 @@
 #include "tests/cli/cli_support.hpp"
 
 #include "plant/scenarios/scene_file.hpp"
+#include "plant/truth_log.hpp"
 #include "tabletop/scenario_registry.hpp"
 
 namespace simrip {
@@ -203,7 +204,10 @@ constexpr const char* kTwoTokens = R"({
   ]
 })";
 
-TEST(CliRecordSceneTest, ASceneFileIsRecordedAndTheEpisodeCarriesItsScene) {
+//! The scene JSON the truth file beside `episode` keeps ("" when none).
+std::string TrueScene(const std::filesystem::path& episode) { return SceneInTruth(TruthPathFor(episode)).value_or(""); }
+
+TEST(CliRecordSceneTest, ASceneFileIsRecordedAndItsTrueLayoutIsKeptInTheTruthFileNotTheEpisode) {
   TempFolder folder("cli-scene");
   const std::filesystem::path scene = folder.path() / "tokens.json";
   WriteFile(scene, kTwoTokens);
@@ -214,16 +218,17 @@ TEST(CliRecordSceneTest, ASceneFileIsRecordedAndTheEpisodeCarriesItsScene) {
   const auto reader = OpenReader(out);
   EXPECT_EQ(reader->meta().scenario, "two_tokens");
   EXPECT_EQ(reader->meta().scene_file, "tokens.json");
-  const json stored = json::parse(reader->meta().scene);
+  // The episode holds only what the robot knew: names, masses and positions are the truth's.
+  EXPECT_EQ(reader->meta().scene, "");
+  const json stored = json::parse(TrueScene(out));
   ASSERT_EQ(stored["objects"].size(), 2u);
   EXPECT_EQ(stored["objects"][1]["mass"], 0.2);
-  EXPECT_TRUE(std::filesystem::exists(folder.path() / "tokens.truth.db")) << "a tabletop keeps its truth beside";
-  // The stored scene is itself a scene file: recording it again gives the same tabletop.
-  WriteFile(folder.path() / "again.json", reader->meta().scene);
+  // The kept scene is itself a scene file: recording it again gives the same tabletop.
+  WriteFile(folder.path() / "again.json", TrueScene(out));
   const ChildExit again = testing::Run(
       Simrip({"record", "--scene", (folder.path() / "again.json").string(), "--out", (folder.path() / "again.db").string()}));
   ASSERT_EQ(again.code, 0) << again.err;
-  EXPECT_EQ(OpenReader(folder.path() / "again.db")->meta().scene, reader->meta().scene);
+  EXPECT_EQ(TrueScene(folder.path() / "again.db"), TrueScene(out));
 }
 
 TEST(CliRecordSceneTest, ABadSceneFileIsBadUsageNamingTheFieldAndNothingIsWritten) {
@@ -255,7 +260,7 @@ TEST(CliRecordSceneTest, ReplayRecordsTheEpisodeAgainFromItsSceneSeedAndCommandL
   const auto original = OpenReader(out);
   const auto replayed = OpenReader(again);
   EXPECT_EQ(replayed->meta().seed, 5u);
-  EXPECT_EQ(replayed->meta().scene, original->meta().scene);
+  EXPECT_EQ(TrueScene(again), TrueScene(out));
   EXPECT_EQ(replayed->meta().scene_file, "tokens.json");
   ASSERT_EQ(replayed->LatestTick(), original->LatestTick());
   EXPECT_EQ(replayed->Inputs(1, 100), original->Inputs(1, 100));
@@ -268,6 +273,12 @@ TEST(CliRecordSceneTest, ReplayRecordsTheEpisodeAgainFromItsSceneSeedAndCommandL
       Simrip({"record", "--replay", (folder.path() / "none.db").string(), "--out", (folder.path() / "y.db").string()}));
   EXPECT_EQ(missing.code, 2);
   ExpectOneLineNaming(missing.err, "none.db");
+  // A scene file's layout is in the truth file only: without it there is nothing to re-run.
+  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(TruthPathFor(out).string() + suffix);
+  const ChildExit no_truth = testing::Run(
+      Simrip({"record", "--replay", out.string(), "--out", (folder.path() / "z.db").string()}));
+  EXPECT_EQ(no_truth.code, 2);
+  ExpectOneLineNaming(no_truth.err, "tokens.truth.db");
   EXPECT_FALSE(std::filesystem::exists(folder.path() / "y.db"));
 }
 
@@ -302,7 +313,8 @@ TEST(CliRecordSceneTest, ABuiltInScenePrintedAndRecordedFromTheFileGivesTheBuilt
             0);
   // One way to describe a tabletop: the file runs exactly the built-in's episode.
   EXPECT_TRUE(ContentOf(from_file, 100) == ContentOf(built_in, 100));
-  EXPECT_EQ(OpenReader(from_file)->meta().scene, OpenReader(built_in)->meta().scene);
+  EXPECT_EQ(TrueScene(from_file), TrueScene(built_in));
+  EXPECT_NE(TrueScene(built_in), "");
   EXPECT_EQ(OpenReader(built_in)->meta().scene_file, "");
 
   const ChildExit scripted = testing::Run(Simrip({"scenarios", "--scene", "bounce"}));
