@@ -26,6 +26,13 @@ Placement PlacementOf(const std::string& name) {
   throw std::invalid_argument("unknown placement '" + name + "'");
 }
 
+//! The refusal an outcome's JSON records, if it is one.
+std::optional<CommandRefusal> RefusalInJson(const std::string& outcome) {
+  const json value = json::parse(outcome, nullptr, false);
+  if (!value.is_object() || !value.contains("refused")) return std::nullopt;
+  return CommandRefusal{409, value.value("refused", ""), value.value("reason", "")};
+}
+
 RobotCommand ReadCommand(const json& value) {
   RobotCommand command;
   const auto action = ParseAction(value.at("action").get<std::string>());
@@ -93,7 +100,7 @@ std::expected<std::vector<ScheduledCommand>, std::string> ScheduleFromLog(const 
     if (!schedule.empty() && row.tick < schedule.back().tick) return std::unexpected(where + ": out of tick order");
     auto command = CommandFromJson(row.command);
     if (!command) return std::unexpected(where + ": " + command.error());
-    schedule.push_back({row.tick, std::move(*command), ScriptedInJson(row.command)});
+    schedule.push_back({row.tick, std::move(*command), ScriptedInJson(row.command), RefusalInJson(row.outcome)});
   }
   return schedule;
 }

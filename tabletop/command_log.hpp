@@ -4,6 +4,7 @@
 #pragma once
 
 #include <expected>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,9 @@ struct ScheduledCommand {
   Tick tick = 0;
   RobotCommand command;
   bool scripted = false;  //!< the scene's own robot action, not a client's
+  //! How the robot refused it where it was taken up, if it did: a replay refuses it the same
+  //! way, whatever the robot's state (the scene's script may have been what stood in its way).
+  std::optional<CommandRefusal> refusal;
   bool operator==(const ScheduledCommand&) const = default;
 };
 

@@ -186,13 +186,14 @@ void RobotCommands::Replay(std::vector<ScheduledCommand> schedule) {
 
 void RobotCommands::PostScripted(Tick tick, const RobotCommand& command) {
   std::lock_guard lock(mutex_);
-  schedule_.push_back({tick, command, true});
+  schedule_.push_back({tick, command, true, std::nullopt});
 }
 
 void RobotCommands::Drain(TabletopScenario& scenario, Tick tick) {
   tick_ = tick;
   std::optional<RobotCommand> command;
   bool stop = false;
+  std::vector<ScheduledCommand> due;
   {
     std::lock_guard lock(mutex_);
     if (closed_) return;
@@ -201,9 +202,13 @@ void RobotCommands::Drain(TabletopScenario& scenario, Tick tick) {
     const bool script = scenario.script_running() || script_playing_;
     if (!lock_step_ || !script) command = std::exchange(waiting_, std::nullopt);
     stop = StopWaits();
-    TakeScheduled(tick, command, stop);
+    while (!schedule_.empty() && schedule_.front().tick <= tick) {
+      due.push_back(std::move(schedule_.front()));
+      schedule_.pop_front();
+    }
   }
   if (stop) CarryOutStop(scenario, tick);
+  for (ScheduledCommand& entry : due) TakeScheduled(scenario, entry, tick, command);
   if (command) {
     Start(scenario, *command, tick, false);
   } else if (!script_queue_.empty() && !scenario.robot_busy()) {
@@ -214,17 +219,16 @@ void RobotCommands::Drain(TabletopScenario& scenario, Tick tick) {
   }
 }
 
-void RobotCommands::TakeScheduled(Tick tick, std::optional<RobotCommand>& command, bool& stop) {
-  while (!schedule_.empty() && schedule_.front().tick <= tick) {
-    ScheduledCommand due = std::move(schedule_.front());
-    schedule_.pop_front();
-    if (due.command.action == CommandAction::kStop) {
-      stop = true;
-    } else if (due.scripted) {
-      script_queue_.push_back(std::move(due.command));
-    } else {
-      command = std::move(due.command);
-    }
+void RobotCommands::TakeScheduled(TabletopScenario& scenario, ScheduledCommand& due, Tick tick,
+                                  std::optional<RobotCommand>& command) {
+  if (due.refusal) {
+    Refuse(NewRow(due.command, tick, due.scripted), *due.refusal, due.scripted);
+  } else if (due.command.action == CommandAction::kStop) {
+    CarryOutStop(scenario, tick);
+  } else if (due.scripted) {
+    script_queue_.push_back(std::move(due.command));
+  } else {
+    command = std::move(due.command);
   }
 }
 

@@ -97,9 +97,10 @@ class RobotCommands final : public CommandSink {
   bool StopWaits() const { return stop_requested_ && !stop_answer_; }
   //! Halts what the robot does and answers the stop's client, if a client asked.
   void CarryOutStop(TabletopScenario& scenario, Tick tick);
-  //! The schedule's commands and stops due at `tick` (a replay's, the scene's robot actions):
-  //! a client's as if posted now, the scene's into the script's queue.
-  void TakeScheduled(Tick tick, std::optional<RobotCommand>& command, bool& stop);
+  //! A command of the schedule due at `tick` (a replay's, the scene's robot action): a stop
+  //! halts the robot, a logged refusal is refused again, a client's becomes `command` as if
+  //! posted now, the scene's joins the script's queue.
+  void TakeScheduled(TabletopScenario& scenario, ScheduledCommand& due, Tick tick, std::optional<RobotCommand>& command);
   //! Checks `command`, logs it and starts it as a procedure, or refuses it.
   void Start(TabletopScenario& scenario, const RobotCommand& command, Tick tick, bool scripted);
   //! The log's row for `command`, taken up at `tick`, with the next seq.

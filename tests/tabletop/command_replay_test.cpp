@@ -2,6 +2,7 @@
 // is in the episode with the tick it took effect in, and `simrip record --replay` re-runs the
 // scene, seed and log into the very same episode, however the original's ticks fell on the
 // wall clock (a stop posted while a command ran, flat out or in lock-step).
+#include <algorithm>
 #include <fstream>
 #include <future>
 
@@ -109,6 +110,32 @@ TEST_P(CommandReplayTest, TheLogHoldsEveryCommandWithItsTickAndItsReplayIsTheSam
 
 INSTANTIATE_TEST_SUITE_P(BothModes, CommandReplayTest, ::testing::Values(true, false),
                          [](const auto& info) { return info.param ? "LockStep" : "FlatOut"; });
+
+TEST(CommandReplayTest, ACommandRefusedWhileTheScenesScriptHadTheRobotIsRefusedAgainInTheReplay) {
+  testing::TempFolder folder("replay");
+  const auto original = folder.path() / "original.db";
+  {
+    LockStepRecording recording(original, false);
+    recording.AwaitTick(200);  // grounding's robot is in its script's first look
+    RobotCommand look = Action(CommandAction::kLookAt);
+    look.point = Vec3{-0.12, 0.08, 0.0};
+    const Answer refused = recording.robot().Run(look);
+    ASSERT_FALSE(refused.has_value());
+    EXPECT_EQ(refused.error().code, "robot_busy");
+    recording.AwaitTick(1300);
+    recording.Stop();
+  }
+  const std::vector<CommandRow> log = LogOf(original);
+  ASSERT_TRUE(std::any_of(log.begin(), log.end(), [](const CommandRow& row) {
+    return !ScriptedInJson(row.command) && row.outcome.find("robot_busy") != std::string::npos;
+  })) << "the refusal is logged";
+  const auto plan = ReplayPlanFor(original);
+  ASSERT_TRUE(plan.has_value()) << plan.error();
+  const auto replayed = folder.path() / "replayed.db";
+  std::atomic<bool> never{false};
+  ASSERT_TRUE(RecordScenario(*plan, replayed, never).has_value());
+  EXPECT_TRUE(Rows(original) == Rows(replayed)) << "the replay ran what the original refused";
+}
 
 TEST(CommandLogTest, CommandsReadBackExactlyAndADamagedLogNamesItsRow) {
   RobotCommand put = Action(CommandAction::kPut);
