@@ -1,6 +1,7 @@
 add_library(simrip_plant
   plant.cpp
   plant_contacts.cpp
+  grip_weld.cpp
   user_body.cpp
   user_script.cpp
   true_drawing.cpp

@@ -8,6 +8,7 @@
 
 #include <ode/ode.h>
 
+#include "plant/grip_weld.hpp"
 #include "plant/plant_contacts.hpp"
 #include "plant/user_body.hpp"
 #include "robot/kinematics.hpp"
@@ -51,6 +52,7 @@ struct Plant::Impl {
   std::vector<PlantObjectSpec> specs;
   std::vector<dBodyID> objects;
   std::unique_ptr<PlantContacts> contacts;
+  std::unique_ptr<GripWeld> grip;
   unsigned long rng_seed = 0;  //!< ODE's global generator state, owned by this world
   std::mt19937_64 noise;
   Proprioception sensed;
@@ -72,6 +74,7 @@ struct Plant::Impl {
     dWorldSetCFM(world, 1e-9);
     space = dHashSpaceCreate(nullptr);
     contacts = std::make_unique<PlantContacts>(world, space, config);
+    grip = std::make_unique<GripWeld>(world, config.finger_friction);
     dGeomID table = dCreateBox(space, config.table_size.x(), config.table_size.y(), config.table_size.z());
     dGeomSetPosition(table, 0, 0, -config.table_size.z() / 2.0);
     TagGeom(table, PlantKey::kTable);
@@ -83,6 +86,7 @@ struct Plant::Impl {
   }
 
   ~Impl() {
+    grip.reset();
     contacts.reset();
     dSpaceDestroy(space);
     dWorldDestroy(world);
@@ -207,9 +211,8 @@ struct Plant::Impl {
       applied.torque[i] = std::clamp(command.torque[i], -limit, limit);
       dJointAddHingeTorque(hinges[i], applied.torque[i]);
     }
-    const double grip = config.arm.gripper.max_force;
-    applied.gripper_force = std::clamp(command.gripper_force, -grip, grip);
-    for (dJointID slider : sliders) dJointAddSliderForce(slider, applied.gripper_force);
+    applied.gripper_force = std::clamp(command.gripper_force, -config.arm.gripper.max_force, config.arm.gripper.max_force);
+    DriveFingers(applied.gripper_force);
     user_body->Drive(user.Next(user_body->hand_pose().translation()));
     contacts->Collide();
     {
@@ -218,10 +221,30 @@ struct Plant::Impl {
       dWorldStep(world, kControlPeriodSeconds);
       rng_seed = dRandGetSeed();
     }
-    finger_forces = contacts->FingerForcesAndClear();
+    const std::vector<FingerLoad> loads = contacts->FingerLoadsAndClear();
+    finger_forces = {0.0, 0.0};
+    for (const FingerLoad& load : loads) finger_forces[load.finger] += load.force;
+    grip->Update(loads, applied.gripper_force, arm[kArmJoints], objects);
+    contacts->SetWelded(grip->held());
     ++sensed.tick;
     LogTouches();
     Sense(applied);
+  }
+
+  //! The parallel gripper: a speed-bounded drive of at most `force` per finger (+ closes), and
+  //! the link that holds both fingers equally far in (without it, a held object floats between
+  //! two equal pushes and slides in the fingers whenever the hand accelerates).
+  void DriveFingers(double force) {
+    const GripperSpec& g = config.arm.gripper;
+    const std::array<double, 2> in{dJointGetSliderPosition(sliders[0]), dJointGetSliderPosition(sliders[1])};
+    const std::array<double, 2> rate{dJointGetSliderPositionRate(sliders[0]), dJointGetSliderPositionRate(sliders[1])};
+    for (int side = 0; side < 2; ++side) {
+      const int other = 1 - side;
+      dJointSetSliderParam(sliders[side], dParamVel, force >= 0.0 ? g.speed : -g.speed);
+      dJointSetSliderParam(sliders[side], dParamFMax, std::abs(force));
+      dJointAddSliderForce(sliders[side],
+                           g.link_stiffness * (in[other] - in[side]) + g.link_damping * (rate[other] - rate[side]));
+    }
   }
 
   //! Extends the spells that go on into this step and starts the others.

@@ -48,6 +48,7 @@ void PlantContacts::Collide(const GeomPair& candidate) {
     if (std::find(touches_.begin(), touches_.end(), touch) == touches_.end()) touches_.push_back(touch);
   }
   const bool finger_on_object = PlantKey::IsFinger(candidate.key_a) && PlantKey::IsObject(candidate.key_b);
+  const bool welded = finger_on_object && welded_ == candidate.key_b - PlantKey::kFirstObject;
   // Rubber finger pads and the user's skin grip alike.
   const bool any_finger = PlantKey::IsFinger(candidate.key_a) || PlantKey::IsFinger(candidate.key_b) ||
                           PlantKey::IsUserHand(candidate.key_a) || PlantKey::IsUserHand(candidate.key_b);
@@ -56,7 +57,7 @@ void PlantContacts::Collide(const GeomPair& candidate) {
     dContact& c = contacts[i];
     c.surface.mode = dContactSoftERP | dContactSoftCFM | dContactApprox1;
     if (rolls) c.surface.mode |= dContactRolling;
-    c.surface.mu = any_finger ? config_.finger_friction : config_.friction;
+    c.surface.mu = welded ? 0.0 : any_finger ? config_.finger_friction : config_.friction;
     c.surface.rho = config_.rolling_friction;
     c.surface.soft_erp = config_.soft_erp;
     c.surface.soft_cfm = config_.soft_cfm;
@@ -66,21 +67,27 @@ void PlantContacts::Collide(const GeomPair& candidate) {
       dJointFeedback& feedback = feedback_.emplace_back();
       dJointSetFeedback(joint, &feedback);
       const int finger = static_cast<int>(candidate.key_a - PlantKey::kFirstFinger);
-      finger_contacts_.push_back({finger, &feedback, Eigen::Vector3d(c.geom.normal[0], c.geom.normal[1], c.geom.normal[2])});
+      const auto object = static_cast<PlantObjectIndex>(candidate.key_b - PlantKey::kFirstObject);
+      finger_contacts_.push_back(
+          {finger, object, &feedback, Eigen::Vector3d(c.geom.normal[0], c.geom.normal[1], c.geom.normal[2])});
     }
   }
 }
 
-std::array<double, 2> PlantContacts::FingerForcesAndClear() {
-  std::array<double, 2> force{0.0, 0.0};
+std::vector<FingerLoad> PlantContacts::FingerLoadsAndClear() {
+  std::vector<FingerLoad> loads;
   for (const FingerContact& contact : finger_contacts_) {
     const Eigen::Vector3d f(contact.feedback->f1[0], contact.feedback->f1[1], contact.feedback->f1[2]);
-    force[contact.finger] += std::abs(f.dot(contact.normal));
+    auto load = std::find_if(loads.begin(), loads.end(), [&](const FingerLoad& l) {
+      return l.finger == contact.finger && l.object == contact.object;
+    });
+    if (load == loads.end()) load = loads.insert(loads.end(), FingerLoad{contact.finger, contact.object, 0.0});
+    load->force += std::abs(f.dot(contact.normal));
   }
   finger_contacts_.clear();
   feedback_.clear();
   dJointGroupEmpty(group_);
-  return force;
+  return loads;
 }
 
 }  // namespace simrip

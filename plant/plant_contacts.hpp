@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <deque>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -39,6 +40,13 @@ struct ObjectTouch {
   bool operator==(const ObjectTouch&) const = default;
 };
 
+//! A finger's normal force on one object over one step.
+struct FingerLoad {
+  int finger;  //!< 0: the +y finger, 1: the −y one
+  PlantObjectIndex object;
+  double force;  //!< N
+};
+
 class PlantContacts {
  public:
   PlantContacts(dWorldID world, dSpaceID space, const PlantConfig& config);
@@ -46,8 +54,12 @@ class PlantContacts {
 
   //! Finds this step's contacts and adds their joints.
   void Collide();
-  //! After the step: each finger's summed normal force on objects. Then drops the contacts.
-  std::array<double, 2> FingerForcesAndClear();
+  //! After the step: each finger's summed normal force on each object it touches, in the
+  //! order first touched. Then drops the contacts.
+  std::vector<FingerLoad> FingerLoadsAndClear();
+  //! The object the hand holds welded (plant/grip_weld.hpp), if any: its pads' contacts carry
+  //! only the squeeze, so the weld alone bears the load.
+  void SetWelded(std::optional<PlantObjectIndex> object) { welded_ = object; }
   //! The objects the robot or the user's hand touches in this step's contacts, each pair once,
   //! in key order. Only observed: nothing here changes the contacts' joints.
   const std::vector<ObjectTouch>& touches() const { return touches_; }
@@ -55,6 +67,7 @@ class PlantContacts {
  private:
   struct FingerContact {
     int finger;
+    PlantObjectIndex object;
     dJointFeedback* feedback;
     Eigen::Vector3d normal;
   };
@@ -67,6 +80,7 @@ class PlantContacts {
   std::deque<dJointFeedback> feedback_;  //!< stable addresses while ODE writes into them
   std::vector<FingerContact> finger_contacts_;
   std::vector<ObjectTouch> touches_;
+  std::optional<PlantObjectIndex> welded_;
 };
 
 }  // namespace simrip

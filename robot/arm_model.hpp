@@ -33,13 +33,19 @@ struct CameraMount {
   double horizontal_fov = 1.0;  //!< radians
 };
 
-//! Two box fingers on the head's +z face, sliding along H's y toward each other.
+//! Two box fingers on the head's +z face, sliding along H's y toward each other. They are
+//! driven as one parallel gripper: each finger's drive moves it at a bounded speed with at
+//! most the commanded force, and a stiff link keeps the two equally far in, so what they hold
+//! stays centred between them.
 struct GripperSpec {
   Eigen::Vector3d finger_size{0.03, 0.01, 0.06};  //!< x (width), y (thickness), z (length)
   double finger_mass = 0.02;  //!< kg each
   double max_opening = 0.10;  //!< gap between the fingers' inner faces, fully open
   double min_opening = 0.0;   //!< fully closed: the inner faces meet
   double max_force = 15.0;    //!< newtons per finger
+  double speed = 0.15;        //!< m/s each finger travels when free
+  double link_stiffness = 400.0;  //!< N/m per metre one finger is further in than the other
+  double link_damping = 2.0;      //!< N s/m on their difference in speed
 };
 
 struct ArmModel {

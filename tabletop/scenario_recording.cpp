@@ -66,6 +66,9 @@ std::expected<Tick, StoreError> RecordScenario(const RecordingPlan& plan, const 
     if (auto stepped = recorder.Step(input); !stepped) return std::unexpected(stepped.error());
     if (on_commit && recorder.committed_tick() != reported) on_commit(reported = recorder.committed_tick());
   }
+  // The plant stops and its truth file closes before the episode says it is finished, so a
+  // finished episode's truth is complete and nothing of the recording runs on after it.
+  script.reset();
   if (auto finished = recorder.Finish(); !finished) return std::unexpected(finished.error());
   if (on_commit) on_commit(recorder.committed_tick());
   return recorder.committed_tick();

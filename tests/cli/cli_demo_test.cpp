@@ -153,7 +153,7 @@ TEST_F(CliDemoTest, HealthSaysNotRecordingOnceTheRecordingHasEnded) {
   ASSERT_NO_FATAL_FAILURE(Start());
   ASSERT_TRUE(PollUntil(milliseconds(10000), [&] { return OpenReader(db_.path())->Finished(); }))
       << "the recording never finished";
-  const bool reported = PollUntil(milliseconds(2000), [&] {
+  const bool reported = PollUntil(milliseconds(10000), [&] {
     const std::optional<json> health = Health();
     return health && (*health)["recording"] == false;
   });

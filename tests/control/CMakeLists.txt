@@ -4,4 +4,5 @@ simrip_test(simrip_control_tests
   arm_controller_test.cpp
   procedures_test.cpp
   look_at_test.cpp
+  grip_test.cpp
 )

@@ -4,6 +4,7 @@ simrip_test(simrip_plant_tests
   head_camera_test.cpp
   user_test.cpp
   truth_log_test.cpp
+  grip_weld_test.cpp
 )
 set(SIMRIP_TEST_LIBS simrip_scenarios simrip_tabletop)
 simrip_test(simrip_scenario_tests

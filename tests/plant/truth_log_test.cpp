@@ -120,7 +120,8 @@ TEST(TruthLogTest, RecordsEveryTickTheFingersHoldAnObjectAndNothingForAnObjectNo
     held.insert(tick);
   }
   EXPECT_EQ(held.size(), rows.size());
-  for (std::int64_t tick = 15; tick <= 45; ++tick) EXPECT_TRUE(held.contains(tick)) << "tick " << tick;
+  // Each finger travels 2.5 cm at 0.15 m/s: about 17 ticks after tick 5 they meet the block.
+  for (std::int64_t tick = 25; tick <= 45; ++tick) EXPECT_TRUE(held.contains(tick)) << "tick " << tick;
   EXPECT_FALSE(held.contains(1)) << "touched before the fingers closed";
   EXPECT_FALSE(held.contains(kTicks)) << "still touching after the fingers opened";
 }
