@@ -175,6 +175,32 @@ Phase Skills::LookPhase(const Eigen::Vector3d& point, double pace) {
   return look;
 }
 
+std::vector<Phase> Skills::LookBack(std::function<Eigen::Vector3d()> where, double pace) {
+  auto look = std::make_shared<Phase>();
+  auto skipped = std::make_shared<bool>(false);
+  Phase back{"look back",
+             [this, where, pace, look, skipped] {
+               *look = LookPhase(where(), pace);
+               *skipped = !look->start().empty();
+               return std::string();
+             },
+             [look, skipped](const Proprioception& sensed, double t) {
+               if (*skipped) return PhaseResult::Next();
+               const PhaseResult r = look->tick(sensed, t);
+               return r.kind == PhaseResult::kFail ? PhaseResult::Next() : r;
+             }};
+  Phase dwell{"take in",
+              [this] {
+                controller_.Hold();
+                return std::string();
+              },
+              [this](const Proprioception&, double t) {
+                return t + kControlPeriodSeconds >= options_.look_back_dwell ? PhaseResult::Next()
+                                                                             : PhaseResult::Continue();
+              }};
+  return {back, dwell};
+}
+
 std::unique_ptr<Procedure> Skills::LookAt(const Eigen::Vector3d& point, double pace) {
   return std::make_unique<Procedure>(controller_, "look_at", std::vector<Phase>{LookPhase(point, pace)});
 }
@@ -245,6 +271,7 @@ std::unique_ptr<Procedure> Skills::Touch(const Eigen::Vector3d& point, double pa
       Move("back off",
            [=, this] { return ReachTarget{*contact + Eigen::Vector3d(0, 0, options_.touch_back_off), kDown, {}, tip}; },
            pace)};
+  for (Phase& phase : LookBack([point] { return point; }, pace)) phases.push_back(std::move(phase));
   return std::make_unique<Procedure>(controller_, "touch", std::move(phases));
 }
 
@@ -345,13 +372,20 @@ std::vector<Phase> Skills::PutPhases(const Eigen::Vector3d& place, double pace) 
 }
 
 std::unique_ptr<Procedure> Skills::Put(const Eigen::Vector3d& place, double pace) {
-  return std::make_unique<Procedure>(controller_, "put", PutPhases(place, pace));
+  std::vector<Phase> phases = PutPhases(place, pace);
+  for (Phase& phase : LookBack([place] { return place; }, pace)) phases.push_back(std::move(phase));
+  return std::make_unique<Procedure>(controller_, "put", std::move(phases));
 }
 
 std::unique_ptr<Procedure> Skills::Release(double pace) {
   std::vector<Phase> phases{
       Open(),
       Move("back off", [this] { return ReachTarget{TargetPoint() + Eigen::Vector3d(0, 0, 0.05), kDown, {}}; }, pace)};
+  const auto below = [this] {
+    const Eigen::Vector3d at = TargetPoint();
+    return Eigen::Vector3d(at.x(), at.y(), 0.0);
+  };
+  for (Phase& phase : LookBack(below, pace)) phases.push_back(std::move(phase));
   return std::make_unique<Procedure>(controller_, "release", std::move(phases));
 }
 
@@ -401,6 +435,7 @@ std::unique_ptr<Procedure> Skills::Weigh(const Eigen::Vector3d& centre, const Ei
                       return r;
                     }});
   for (Phase& phase : PutPhases(centre, pace)) phases.push_back(std::move(phase));
+  for (Phase& phase : LookBack([centre] { return centre; }, pace)) phases.push_back(std::move(phase));
   return std::make_unique<Procedure>(controller_, "weigh", std::move(phases));
 }
 

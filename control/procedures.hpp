@@ -42,6 +42,9 @@ struct SkillOptions {
   double look_clearance = 0.05;   //!< m: the way to a vantage keeps the arm this high (or as high as it starts)
   double look_rise = 0.25;        //!< m the grasp point first rises to when the way would dip lower
   VantageOptions vantage;         //!< where a look at a table point looks from
+  //! s the head stays still after the look that ends touch, put, weigh and release: frames
+  //! from a settled camera are what perception trusts to find objects there, or miss them.
+  double look_back_dwell = 0.4;
 };
 
 //! What the gripper is holding, as far as the robot knows.
@@ -60,7 +63,8 @@ class Skills {
   //! Points the camera's optical axis through `point`: from a vantage above a point on the
   //! table, so it and its neighbours are seen from above; else (a far or high point) by turning.
   std::unique_ptr<Procedure> LookAt(const Eigen::Vector3d& point, double pace = 1.0);
-  //! Brings the closed fingertips down onto `point` (e.g. an object's top) from above.
+  //! Brings the closed fingertips down onto `point` (e.g. an object's top) from above, then
+  //! looks at it (each of touch, put, weigh and release ends with that look, see LookBack).
   std::unique_ptr<Procedure> Touch(const Eigen::Vector3d& point, double pace = 1.0);
   //! Points the closed gripper at `point` from a distance.
   std::unique_ptr<Procedure> PointAt(const Eigen::Vector3d& point, double pace = 1.0);
@@ -68,13 +72,13 @@ class Skills {
   std::unique_ptr<Procedure> Grasp(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace = 1.0);
   //! Raises the grasp point by `height`; fails if the held object slips out.
   std::unique_ptr<Procedure> Lift(double height, double pace = 1.0);
-  //! Carries the held object so its centre comes to `place`, sets it down and lets go.
+  //! Carries the held object so its centre comes to `place`, sets it down, lets go and looks.
   std::unique_ptr<Procedure> Put(const Eigen::Vector3d& place, double pace = 1.0);
-  //! Opens the fingers and backs away upward.
+  //! Opens the fingers, backs away upward and looks at the table below.
   std::unique_ptr<Procedure> Release(double pace = 1.0);
   //! Holds the arm where it is for `seconds` ("pause"): the gripper as it is, time passing.
   std::unique_ptr<Procedure> Pause(double seconds);
-  //! Grasps, lifts, moves up and down reading joint torques, puts the object back. The
+  //! Grasps, lifts, moves up and down reading joint torques, puts the object back, looks. The
   //! outcome's value is the load the self-model does not explain, in kg, with its spread.
   std::unique_ptr<Procedure> Weigh(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace = 1.0);
 
@@ -96,6 +100,11 @@ class Skills {
   //! The look: the move to the vantage (or the turn), after a rise straight up when the
   //! straight joint path there would dip toward the table.
   Phase LookPhase(const Eigen::Vector3d& point, double pace);
+  //! A careful robot's last step: a look at where it acted (`where`, asked when the phase
+  //! begins), then the head held still while the camera takes in the view, so the next
+  //! command starts from a current picture. A look that cannot be made is left out: the act
+  //! itself is done.
+  std::vector<Phase> LookBack(std::function<Eigen::Vector3d()> where, double pace);
   Phase Squeeze();
   Phase Open();
   std::vector<Phase> GraspPhases(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace);

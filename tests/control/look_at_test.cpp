@@ -29,6 +29,20 @@ struct Look {
   double start_lowest = 0.0;  //!< the same where the look began
 };
 
+//! Where the camera is now and whether `point` is in its image, into `look`.
+void MeasureView(const Plant& plant, const Eigen::Vector3d& point, Look& look) {
+  const ArmModel& arm = plant.config().arm;
+  const PlantTruth truth(plant);
+  const render::Camera camera{render::IntrinsicsFromHorizontalFov(HeadCameraConfig{}.width, HeadCameraConfig{}.height,
+                                                                  arm.camera.horizontal_fov),
+                              truth.camera_pose()};
+  look.off_vertical = std::acos(std::clamp(-camera.X_WC.linear().col(2).z(), -1.0, 1.0));
+  look.camera_height = camera.X_WC.translation().z();
+  const auto uv = render::Project(camera, point);
+  look.in_image = uv && uv->x() >= 0 && uv->y() >= 0 && uv->x() < camera.intrinsics.width &&
+                  uv->y() < camera.intrinsics.height;
+}
+
 Look RunLook(Plant& plant, Skills& skills, const Eigen::Vector3d& point) {
   const ArmModel& arm = plant.config().arm;
   const PlantTruth truth(plant);
@@ -40,14 +54,7 @@ Look RunLook(Plant& plant, Skills& skills, const Eigen::Vector3d& point) {
     look.lowest = std::min(look.lowest, LowestPoint(arm, truth.joint_angles()));
   }
   look.outcome = procedure->outcome().value_or(ProcedureOutcome{ProcedureStatus::kFailed, "timed out"});
-  const render::Camera camera{render::IntrinsicsFromHorizontalFov(HeadCameraConfig{}.width, HeadCameraConfig{}.height,
-                                                                  arm.camera.horizontal_fov),
-                              truth.camera_pose()};
-  look.off_vertical = std::acos(std::clamp(-camera.X_WC.linear().col(2).z(), -1.0, 1.0));
-  look.camera_height = camera.X_WC.translation().z();
-  const auto uv = render::Project(camera, point);
-  look.in_image = uv && uv->x() >= 0 && uv->y() >= 0 && uv->x() < camera.intrinsics.width &&
-                  uv->y() < camera.intrinsics.height;
+  MeasureView(plant, point, look);
   return look;
 }
 
@@ -68,6 +75,40 @@ bool SeesFromAbove(const Eigen::Vector3d& point, const Look& look, double cleara
 PlantObjectSpec Token(const Eigen::Vector3d& at) {
   return {"token", PlantShape::kBlock, Eigen::Vector3d::Constant(0.045), 0.08, {"blue", {40, 60, 220}},
           at + Eigen::Vector3d(0, 0, 0.0225)};
+}
+
+TEST(LookAtTest, TouchWeighPutAndReleaseEndSeeingWhereTheyActedFromAbove) {
+  Plant plant(ReadyConfig());
+  const Eigen::Vector3d at(-0.2, 0.1, 0.0);
+  plant.AddObject(Token(at));
+  ArmController controller(plant.config().arm, plant.sensors());
+  Skills skills(controller);
+  const Eigen::Vector3d size = Eigen::Vector3d::Constant(0.045);
+  const auto seen_from_above = [&](const char* act, const Eigen::Vector3d& point) {
+    Look look;
+    MeasureView(plant, point, look);
+    EXPECT_TRUE(look.in_image) << act;
+    EXPECT_LE(look.off_vertical, M_PI / 4) << act;
+    EXPECT_GE(look.camera_height, 0.3) << act;
+  };
+  const Eigen::Vector3d centre = at + Eigen::Vector3d(0, 0, 0.0225);
+  auto touch = skills.Touch(at + Eigen::Vector3d(0, 0, 0.045));
+  ASSERT_TRUE(RunProcedure(plant, *touch).ok());
+  seen_from_above("touch", at + Eigen::Vector3d(0, 0, 0.045));
+  auto weigh = skills.Weigh(centre, size);
+  ASSERT_TRUE(RunProcedure(plant, *weigh, 30.0).ok());
+  seen_from_above("weigh", centre);
+  const Eigen::Vector3d place(-0.1, -0.1, 0.0225);
+  auto grasp = skills.Grasp(centre, size);
+  ASSERT_TRUE(RunProcedure(plant, *grasp).ok());
+  auto put = skills.Put(place);
+  ASSERT_TRUE(RunProcedure(plant, *put).ok());
+  seen_from_above("put", place);
+  auto regrasp = skills.Grasp(place, size);
+  ASSERT_TRUE(RunProcedure(plant, *regrasp).ok());
+  auto release = skills.Release();
+  ASSERT_TRUE(RunProcedure(plant, *release).ok());
+  seen_from_above("release", Eigen::Vector3d(place.x(), place.y(), 0.0));
 }
 
 TEST(LookAtTest, AfterATouchAtOneEndOfTheTableTheOtherEndIsSeenFromAbove) {

@@ -26,12 +26,19 @@ TEST(ProceduresTest, TouchBringsTheFingertipsOntoTheObjectsTop) {
   Skills skills(controller);
   const Eigen::Vector3d top = centre + Eigen::Vector3d(0, 0, 0.025);
   auto touch = skills.Touch(top);
-  const ProcedureOutcome outcome = RunProcedure(plant, *touch);
-  ASSERT_TRUE(outcome.ok()) << outcome.reason;
   const PlantTruth truth(plant);
-  const Eigen::Vector3d tips = truth.grasp_point() + truth.head_pose().linear().col(2) * 0.03;
-  std::printf("touch error %.4f m\n", (tips - top).norm());
-  EXPECT_LT((tips - top).norm(), 0.01);
+  double closest = 1.0;  // the fingertips' nearest approach to the top; the touch ends looking at it
+  for (int i = 0; i < 4000 && !touch->done(); ++i) {
+    plant.Step(touch->Tick(plant.sensors()));
+    const Eigen::Vector3d tips = truth.grasp_point() + truth.head_pose().linear().col(2) * 0.03;
+    closest = std::min(closest, (tips - top).norm());
+  }
+  ASSERT_TRUE(touch->done());
+  ASSERT_TRUE(touch->outcome()->ok()) << touch->outcome()->reason;
+  std::printf("touch error %.4f m\n", closest);
+  EXPECT_LT(closest, 0.01);
+  ASSERT_FALSE(truth.contacts().empty());
+  EXPECT_EQ(truth.contacts().front().part, ContactPart::kFinger);
 }
 
 TEST(ProceduresTest, LookAtAndPointAtAimTheCameraAndTheGripper) {

@@ -5,6 +5,7 @@
 // clients' commands; no token that never moved may be judged gone, and none may get a second
 // id. Truth is read here only.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <future>
 #include <set>
@@ -82,6 +83,8 @@ class Table {
   Eigen::Vector3d TruePosition(const std::string& name) const { return truth_.object(Index(name)).position; }
   const WorldState& belief() const { return belief_; }
   Eigen::Vector3d CameraPosition() const { return truth_.camera_pose().translation(); }
+  //! Radians between the camera's optical axis and straight down.
+  double CameraOffVertical() const { return std::acos(std::clamp(-truth_.camera_pose().linear().col(2).z(), -1.0, 1.0)); }
   const std::vector<Event>& events() const { return events_; }
 
  private:
@@ -124,10 +127,10 @@ TEST(RobotMotionTest, ALookAcrossTheRowsAfterATouchRisesToSeeThemFromAboveAndLos
   look.point = Vec3{0.0, 0.24, 0.0225};
   EXPECT_TRUE(table.Do(look).succeeded);
   // As reported, a turn alone left the head low on the robot's right, looking along the rows,
-  // where tokens hid one another; the look rises over its target instead.
-  const Eigen::Vector3d eye = table.CameraPosition();
-  EXPECT_GE(eye.z(), 0.3);
-  EXPECT_GT(eye.y(), 0.0) << "over the target's side of the table";
+  // where tokens hid one another; now the touch ends looking from above, and the look sees
+  // its target from high up, its axis near vertical.
+  EXPECT_GE(table.CameraPosition().z(), 0.3);
+  EXPECT_LE(table.CameraOffVertical(), M_PI / 4);
   table.Run(12.0);
 
   int gone = 0;

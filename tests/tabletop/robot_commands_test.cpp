@@ -32,7 +32,7 @@ Eigen::Vector3d ToEigen(const Vec3& v) { return {v[0], v[1], v[2]}; }
 class RobotCommandsTest : public ::testing::Test {
  protected:
   static constexpr std::uint64_t kSeed = 5;
-  static constexpr Tick kMaxTicks = 9000;  //!< a bound on the recording, never reached when all goes well
+  static constexpr Tick kMaxTicks = 12000;  //!< a bound on the recording, never reached when all goes well
 
   RobotCommandsTest()
       : source_(MakeTabletopScenario("weigh", kSeed), kSeed, model_, {}, TabletopOptions{{}, false}, &commands_) {
