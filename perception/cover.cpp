@@ -96,7 +96,7 @@ FrameCover::FrameCover(const render::Camera& camera, const WorldModel& model, co
     if (object.status == ObjectStatus::kGone) continue;
     const Eigen::Vector3d p_C = X_CW * ToEigen(object.body.position);
     if (auto disc = Project(camera.intrinsics, p_C, p_C, BoundingRadius(object.properties))) {
-      objects_.push_back({object.id, *disc, p_C.z()});
+      objects_.push_back({object.id, *disc});
     }
   }
   if (belief.robot) AddSelfImage(model, *belief.robot);
@@ -132,7 +132,7 @@ void FrameCover::AddSelfImage(const WorldModel& model, const RobotReading& readi
   }
 }
 
-bool FrameCover::Covered(ObjectId id, const std::set<ObjectId>& seen) const {
+bool FrameCover::Covered(ObjectId id) const {
   const auto self = std::find_if(objects_.begin(), objects_.end(), [&](const ObjectCapsule& o) { return o.id == id; });
   if (self == objects_.end()) return false;
   const ImageCapsule& disc = self->capsule;
@@ -140,9 +140,7 @@ bool FrameCover::Covered(ObjectId id, const std::set<ObjectId>& seen) const {
     return SegmentToSegment(disc, other) < disc.radius + other.radius + margin_px_;
   };
   for (const ObjectCapsule& other : objects_) {
-    // One found in this frame did not merge with it; so only one in front can hide it.
-    const bool may_hide = !seen.contains(other.id) || other.depth < self->depth;
-    if (other.id != id && may_hide && touches(other.capsule)) return true;
+    if (other.id != id && touches(other.capsule)) return true;
   }
   if (std::any_of(others_.begin(), others_.end(), touches)) return true;
   return hand_box_ && PointToRect(disc.a, *hand_box_) < disc.radius + margin_px_;

@@ -8,7 +8,6 @@
 #pragma once
 
 #include <optional>
-#include <set>
 #include <vector>
 
 #include <Eigen/Core>
@@ -34,11 +33,8 @@ class FrameCover {
              const std::optional<cv::Rect>& hand_box, double margin_px);
 
   //! Whether anything but the object itself overlaps its silhouette in the image. False for an
-  //! object behind the camera or one the model does not have. An object in `seen` (found in
-  //! this frame in a region of its own, so not merged with anything) covers it only from in
-  //! front: else a stale belief beside the object it was, found again a few centimetres away,
-  //! would count as covered in every frame and never go.
-  bool Covered(ObjectId id, const std::set<ObjectId>& seen = {}) const;
+  //! object behind the camera or one the model does not have.
+  bool Covered(ObjectId id) const;
   //! The objects whose silhouettes hold the image point of p_W, in the model's order.
   std::vector<ObjectId> ObjectsAt(const Eigen::Vector3d& p_W) const;
 
@@ -46,7 +42,6 @@ class FrameCover {
   struct ObjectCapsule {
     ObjectId id;
     ImageCapsule capsule;
-    double depth = 0.0;  //!< m of its centre along the optical axis
   };
 
   void AddSelfImage(const WorldModel& model, const RobotReading& reading);

@@ -142,7 +142,7 @@ void Objecter3D::Seen(const ObjectState& object, const ObjectPercept& percept, c
 }
 
 void Objecter3D::Missed(const ObjectState& object, const render::Camera& camera, const FrameCover& cover,
-                        const std::set<ObjectId>& seen, bool evidence, std::vector<Observation>& out) {
+                        bool evidence, std::vector<Observation>& out) {
   Track& track = tracks_[object.id];
   track.last_measured = -1;
   Observation unseen = UnseenAs(object.id, ObjectStatus::kOccluded);
@@ -160,7 +160,7 @@ void Objecter3D::Missed(const ObjectState& object, const render::Camera& camera,
     return;
   }
   // Hidden, or looked for from a camera still moving or learning its view: not missing.
-  const bool counts = evidence && !cover.Covered(object.id, seen);
+  const bool counts = evidence && !cover.Covered(object.id);
   if (counts && ++track.missed_in_sight >= config_.disappear_after) {
     out.push_back(About(ObservationKind::kRemove, object.id));
     tracks_.erase(object.id);
@@ -299,13 +299,9 @@ std::vector<Observation> Objecter3D::Update(const FramePercepts& frame, const Wo
   }
 
   const FrameCover cover(frame.camera, model_, belief, hand_box_, config_.cover_margin_px);
-  std::set<ObjectId> seen;
-  for (std::size_t j = 0; j < alive.size(); ++j) {
-    if (matched[j]) seen.insert(alive[j]->id);
-  }
   std::vector<Observation> out;
   for (std::size_t j = 0; j < alive.size(); ++j) {
-    if (!matched[j]) Missed(*alive[j], frame.camera, cover, seen, unsettled_frames_ == 0, out);
+    if (!matched[j]) Missed(*alive[j], frame.camera, cover, unsettled_frames_ == 0, out);
   }
   for (std::size_t i = 0; i < percepts.size(); ++i) {
     if (object_of[i] >= 0) Seen(*alive[object_of[i]], percepts[i], frame.camera, tick, out);

@@ -117,10 +117,9 @@ class Objecter3D {
   bool PredictedInSight(const render::Camera& camera, const ObjectState& object) const;
   void Seen(const ObjectState& object, const ObjectPercept& percept, const render::Camera& camera, Tick tick,
             std::vector<Observation>& out);
-  //! `evidence`: the view has settled, so a miss in plain view counts; `seen`: the objects
-  //! found in this frame (FrameCover::Covered).
-  void Missed(const ObjectState& object, const render::Camera& camera, const FrameCover& cover,
-              const std::set<ObjectId>& seen, bool evidence, std::vector<Observation>& out);
+  //! `evidence`: the view has settled, so a miss in plain view counts.
+  void Missed(const ObjectState& object, const render::Camera& camera, const FrameCover& cover, bool evidence,
+              std::vector<Observation>& out);
   bool Instantiable(const ObjectPercept& percept) const;
   //! The percepts matching no object that are new objects, as appear observations; `matched`
   //! marks the objects of `alive` some percept matched.

@@ -71,24 +71,6 @@ TEST(FrameCoverTest, AnObjectBehindAnotherAndTheOneInFrontAreBothCovered) {
   EXPECT_FALSE(FrameCover(low, WorldModel{}, belief, std::nullopt, 3.0).Covered(1)) << "gone objects hide nothing";
 }
 
-TEST(FrameCoverTest, AnObjectFoundInTheFrameCoversOnlyWhatIsBehindIt) {
-  // The same row: found in this frame in a region of its own, the near ball merged with
-  // nothing, so the far one, unfound, had no neighbour's region to hide in, only the near
-  // ball's body in front of it. A stale belief beside an object found again is not covered.
-  const render::Camera low{TableCamera().intrinsics, *render::LookAt({-0.45, 0.0, 0.1}, {0.2, 0.0, 0.0})};
-  WorldState belief;
-  belief.objects = {Ball(1, {-0.1, 0.0, 0.025}), Ball(2, {0.1, 0.0, 0.025})};
-  const FrameCover cover(low, WorldModel{}, belief, std::nullopt, 3.0);
-  EXPECT_TRUE(cover.Covered(2, {1})) << "the found ball stands in front of it";
-  EXPECT_FALSE(cover.Covered(1, {2})) << "the found ball is behind it";
-  EXPECT_TRUE(cover.Covered(1)) << "unfound, the far ball may have merged with it";
-  // From above, a ghost 3 cm beside its twin found again, the twin no nearer the camera.
-  belief.objects = {Ball(1, {0.03, 0.0, 0.025}), Ball(2, {0.0, 0.0, 0.025})};
-  const FrameCover above(TableCamera(), WorldModel{}, belief, std::nullopt, 3.0);
-  EXPECT_FALSE(above.Covered(2, {1}));
-  EXPECT_TRUE(above.Covered(2));
-}
-
 TEST(FrameCoverTest, TheSelfImageBetweenTheCameraAndAnObjectCoversIt) {
   const WorldModel model;
   const render::Camera camera = TableCamera();
