@@ -17,7 +17,7 @@ constexpr double kHoldingShare = 0.5;
 double GripWeld::Pinch(const std::vector<FingerLoad>& loads, PlantObjectIndex object) {
   std::array<double, 2> force{0.0, 0.0};
   for (const FingerLoad& load : loads) {
-    if (load.object == object) force[load.finger] += load.force;
+    if (load.object == object) force[load.finger] += load.squeeze;
   }
   return std::min(force[0], force[1]);
 }

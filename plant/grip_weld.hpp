@@ -33,7 +33,8 @@ class GripWeld {
   std::optional<PlantObjectIndex> held() const { return held_; }
 
  private:
-  //! The weaker finger's pressure on `object`; 0 when either finger does not touch it.
+  //! The weaker finger's squeeze on `object` through its pad; 0 when either finger does not
+  //! press it from the side (fingertips pressing down on a top hold nothing).
   static double Pinch(const std::vector<FingerLoad>& loads, PlantObjectIndex object);
   bool Overloaded(double pinch) const;
 

@@ -9,6 +9,8 @@ namespace simrip {
 namespace {
 
 constexpr int kMaxContactsPerPair = 4;
+//! A contact whose normal is within about 45 degrees of the pinch axis presses on the pad.
+constexpr double kPadCosine = 0.7;
 
 //! The part of a pair that touches its object, if the pair is the robot or the user's hand on
 //! an object. Objects have the largest keys, so an object paired with anything else is b.
@@ -68,8 +70,10 @@ void PlantContacts::Collide(const GeomPair& candidate) {
       dJointSetFeedback(joint, &feedback);
       const int finger = static_cast<int>(candidate.key_a - PlantKey::kFirstFinger);
       const auto object = static_cast<PlantObjectIndex>(candidate.key_b - PlantKey::kFirstObject);
-      finger_contacts_.push_back(
-          {finger, object, &feedback, Eigen::Vector3d(c.geom.normal[0], c.geom.normal[1], c.geom.normal[2])});
+      const Eigen::Vector3d normal(c.geom.normal[0], c.geom.normal[1], c.geom.normal[2]);
+      const dReal* r = dGeomGetRotation(candidate.a);
+      const Eigen::Vector3d pinch_axis(r[1], r[5], r[9]);  // the finger's y: toward the other
+      finger_contacts_.push_back({finger, object, &feedback, normal, std::abs(normal.dot(pinch_axis)) > kPadCosine});
     }
   }
 }
@@ -81,8 +85,10 @@ std::vector<FingerLoad> PlantContacts::FingerLoadsAndClear() {
     auto load = std::find_if(loads.begin(), loads.end(), [&](const FingerLoad& l) {
       return l.finger == contact.finger && l.object == contact.object;
     });
-    if (load == loads.end()) load = loads.insert(loads.end(), FingerLoad{contact.finger, contact.object, 0.0});
-    load->force += std::abs(f.dot(contact.normal));
+    if (load == loads.end()) load = loads.insert(loads.end(), FingerLoad{contact.finger, contact.object, 0.0, 0.0});
+    const double pressed = std::abs(f.dot(contact.normal));
+    load->force += pressed;
+    if (contact.through_pad) load->squeeze += pressed;
   }
   finger_contacts_.clear();
   feedback_.clear();

@@ -44,7 +44,8 @@ struct ObjectTouch {
 struct FingerLoad {
   int finger;  //!< 0: the +y finger, 1: the −y one
   PlantObjectIndex object;
-  double force;  //!< N
+  double force;    //!< N
+  double squeeze;  //!< N of it through the pad, along the pinch axis (not the fingertip)
 };
 
 class PlantContacts {
@@ -70,6 +71,7 @@ class PlantContacts {
     PlantObjectIndex object;
     dJointFeedback* feedback;
     Eigen::Vector3d normal;
+    bool through_pad;  //!< the normal runs along the pinch axis
   };
   void Collide(const GeomPair& candidate);
 

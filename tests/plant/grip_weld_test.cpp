@@ -40,7 +40,7 @@ class GripWeldTest : public ::testing::Test {
   }
   double BlockZ() const { return dBodyGetPosition(block_)[2]; }
 
-  static std::vector<FingerLoad> Pinched(double each) { return {{0, 0, each}, {1, 0, each}}; }
+  static std::vector<FingerLoad> Pinched(double each) { return {{0, 0, each, each}, {1, 0, each, each}}; }
 
   dWorldID world_ = nullptr;
   dBodyID hand_ = nullptr;
@@ -58,8 +58,10 @@ TEST_F(GripWeldTest, BothFingersPressingHoldTheBlockWhereItIs) {
 }
 
 TEST_F(GripWeldTest, OneFingerALightTouchOrAnOpeningHandHoldNothing) {
-  Step({{0, 0, 8.0}}, 10.0);
+  Step({{0, 0, 8.0, 8.0}}, 10.0);
   EXPECT_FALSE(weld_->held()) << "one finger alone";
+  Step({{0, 0, 8.0, 0.0}, {1, 0, 8.0, 0.0}}, 10.0);
+  EXPECT_FALSE(weld_->held()) << "fingertips pressing down on its top";
   Step(Pinched(4.0), 10.0);
   EXPECT_FALSE(weld_->held()) << "still closing: under half the commanded force";
   Step(Pinched(6.0), -3.0);
@@ -82,7 +84,7 @@ TEST_F(GripWeldTest, ALoadBeyondThePadsFrictionLetsTheBlockGo) {
 TEST_F(GripWeldTest, AFingerThatStopsPressingOrFingersThatOpenLetGo) {
   Step(Pinched(6.0), 10.0);
   ASSERT_TRUE(weld_->held());
-  Step({{0, 0, 6.0}, {1, 0, 1.0}}, 10.0);
+  Step({{0, 0, 6.0, 6.0}, {1, 0, 1.0, 1.0}}, 10.0);
   EXPECT_FALSE(weld_->held()) << "one finger slipped off";
   Step(Pinched(6.0), 10.0);
   ASSERT_TRUE(weld_->held());
