@@ -35,6 +35,7 @@ PlantTick PlantFeed::Produce() {
   out.sensed = scenario_.sensors();
   if (commands_) {
     out.command = commands_->TakeFinished();
+    out.releases = commands_->TakeReleases(scenario_);
     out.log = commands_->TakeLog();
   }
   if (truth_ && tick % kTruthPeriod == 0) truth_->WriteState(scenario_.plant(), tick);

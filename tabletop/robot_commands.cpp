@@ -251,6 +251,7 @@ void RobotCommands::Start(TabletopScenario& scenario, const RobotCommand& comman
   const std::optional<HeldObject> held = held_;
   log_.push_back(row);  // logged as it starts; its end replaces the row
   running_ = std::move(row);
+  running_object_ = command.object ? command.object->id : held ? held->id : 0;
   running_scripted_ = scripted;
   const bool started = scenario.TryRun(
       [command, held](Skills& skills) { return MakeProcedure(skills, command, held); },
@@ -282,11 +283,7 @@ void RobotCommands::OnDone(TabletopScenario& scenario, const RobotCommand& comma
   outcome.reason = record.outcome.reason;
   outcome.t_start = t_start;
   outcome.t_end = static_cast<double>(record.end_step + 1) * kControlPeriodSeconds;
-  if (command.object) {
-    outcome.object = command.object->id;
-  } else if (held_) {
-    outcome.object = held_->id;
-  }
+  outcome.object = running_object_;
   const ObjectId object = outcome.object;
   if (outcome.succeeded && command.action == CommandAction::kTouch) {
     finished.acts.push_back({RobotActKind::kTouched, object, 0.0});
@@ -314,6 +311,13 @@ void RobotCommands::OnDone(TabletopScenario& scenario, const RobotCommand& comma
 }
 
 std::optional<FinishedCommand> RobotCommands::TakeFinished() { return std::exchange(finished_, std::nullopt); }
+
+std::vector<RobotAct> RobotCommands::TakeReleases(const TabletopScenario& scenario) {
+  if (!held_ || scenario.robot_holding()) return {};
+  const ObjectId released = held_->id;
+  held_.reset();
+  return {{RobotActKind::kReleased, released, 0.0}};
+}
 
 void RobotCommands::Deliver(const FinishedCommand& finished, Tick tick) {
   if (finished.scripted) return;  // no client waits on the scene's own action

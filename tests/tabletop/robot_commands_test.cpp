@@ -248,6 +248,15 @@ TEST_F(RobotCommandsTest, WhatTheRobotHoldsIsInTheModelFromItsGraspUntilItsRelea
   const Answer released = RunAndRecord(release, [] {});
   ASSERT_TRUE(released.has_value()) << released.error().message;
   ASSERT_TRUE(released->succeeded) << released->reason;
+  // Let go where the fingers opened, before the look that ends the release took the hand away:
+  // the model has the block where the plant does.
+  const WorldState belief = recorder_->world().Save();
+  const auto believed = std::find_if(belief.objects.begin(), belief.objects.end(),
+                                     [&](const ObjectState& o) { return o.id == grasp.object->id; });
+  ASSERT_NE(believed, belief.objects.end());
+  const Eigen::Vector3d truly = PlantTruth(source_.scenario().plant()).object(grasped_truth).position;
+  EXPECT_LT((ToEigen(believed->body.position) - truly).norm(), 0.02) << "believed " << ToEigen(believed->body.position).transpose()
+                                                                       << ", truly " << truly.transpose();
   StepUntil([&] { return recorder_->world().tick() % 100 == 0; });
   Finish();
 
@@ -257,8 +266,13 @@ TEST_F(RobotCommandsTest, WhatTheRobotHoldsIsInTheModelFromItsGraspUntilItsRelea
   EXPECT_FALSE(holding(grasped->tick - 1).has_value());
   EXPECT_EQ(holding(grasped->tick), grasp.object->id);
   EXPECT_EQ(holding(lifted->tick), grasp.object->id);
-  EXPECT_EQ(holding(released->tick - 1), grasp.object->id);
-  EXPECT_FALSE(holding(released->tick).has_value());
+  const auto releases =
+      queries->Events(TimeSpec::At(0.0), TimeSpec::Latest(), EventType::kReleased, grasp.object->id).value();
+  ASSERT_EQ(releases.size(), 1u);
+  const Tick let_go = releases[0].event.tick;
+  EXPECT_LT(let_go, released->tick) << "the fingers open before the release's closing look";
+  EXPECT_EQ(holding(let_go - 1), grasp.object->id);
+  EXPECT_FALSE(holding(let_go).has_value());
   const auto grasps = queries->Events(TimeSpec::At(0.0), TimeSpec::Latest(), EventType::kGrasped, grasp.object->id).value();
   ASSERT_EQ(grasps.size(), 1u);
   EXPECT_EQ(grasps[0].event.tick, grasped->tick);
