@@ -44,7 +44,9 @@ struct Phase {
 
 class Procedure {
  public:
-  Procedure(ArmController& controller, std::string name, std::vector<Phase> phases);
+  //! `closing` runs after `phases`, whether they succeeded or failed (a look at where the robot
+  //! acted); it cannot change the outcome, which is set once it is over.
+  Procedure(ArmController& controller, std::string name, std::vector<Phase> phases, std::vector<Phase> closing = {});
 
   //! One 5 ms tick. After the outcome is set, the controller simply holds.
   ActuatorCommand Tick(const Proprioception& sensed);
@@ -58,10 +60,14 @@ class Procedure {
  private:
   void Begin();
   void Fail(const std::string& why);
+  //! The phases have ended in `result`: the closing phases run next, or the procedure is done.
+  void Conclude(ProcedureOutcome result);
 
   ArmController& controller_;
   std::string name_;
   std::vector<Phase> phases_;
+  std::vector<Phase> closing_;
+  std::optional<ProcedureOutcome> result_;  //!< while the closing phases run
   std::size_t current_ = 0;
   bool begun_ = false;
   double phase_time_ = 0.0;

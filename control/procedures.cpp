@@ -271,8 +271,7 @@ std::unique_ptr<Procedure> Skills::Touch(const Eigen::Vector3d& point, double pa
       Move("back off",
            [=, this] { return ReachTarget{*contact + Eigen::Vector3d(0, 0, options_.touch_back_off), kDown, {}, tip}; },
            pace)};
-  for (Phase& phase : LookBack([point] { return point; }, pace)) phases.push_back(std::move(phase));
-  return std::make_unique<Procedure>(controller_, "touch", std::move(phases));
+  return std::make_unique<Procedure>(controller_, "touch", std::move(phases), LookBack([point] { return point; }, pace));
 }
 
 std::unique_ptr<Procedure> Skills::PointAt(const Eigen::Vector3d& point, double pace) {
@@ -372,9 +371,7 @@ std::vector<Phase> Skills::PutPhases(const Eigen::Vector3d& place, double pace) 
 }
 
 std::unique_ptr<Procedure> Skills::Put(const Eigen::Vector3d& place, double pace) {
-  std::vector<Phase> phases = PutPhases(place, pace);
-  for (Phase& phase : LookBack([place] { return place; }, pace)) phases.push_back(std::move(phase));
-  return std::make_unique<Procedure>(controller_, "put", std::move(phases));
+  return std::make_unique<Procedure>(controller_, "put", PutPhases(place, pace), LookBack([place] { return place; }, pace));
 }
 
 std::unique_ptr<Procedure> Skills::Release(double pace) {
@@ -385,8 +382,7 @@ std::unique_ptr<Procedure> Skills::Release(double pace) {
     const Eigen::Vector3d at = TargetPoint();
     return Eigen::Vector3d(at.x(), at.y(), 0.0);
   };
-  for (Phase& phase : LookBack(below, pace)) phases.push_back(std::move(phase));
-  return std::make_unique<Procedure>(controller_, "release", std::move(phases));
+  return std::make_unique<Procedure>(controller_, "release", std::move(phases), LookBack(below, pace));
 }
 
 std::unique_ptr<Procedure> Skills::Pause(double seconds) {
@@ -435,8 +431,7 @@ std::unique_ptr<Procedure> Skills::Weigh(const Eigen::Vector3d& centre, const Ei
                       return r;
                     }});
   for (Phase& phase : PutPhases(centre, pace)) phases.push_back(std::move(phase));
-  for (Phase& phase : LookBack([centre] { return centre; }, pace)) phases.push_back(std::move(phase));
-  return std::make_unique<Procedure>(controller_, "weigh", std::move(phases));
+  return std::make_unique<Procedure>(controller_, "weigh", std::move(phases), LookBack([centre] { return centre; }, pace));
 }
 
 }  // namespace simrip

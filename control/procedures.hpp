@@ -100,10 +100,10 @@ class Skills {
   //! The look: the move to the vantage (or the turn), after a rise straight up when the
   //! straight joint path there would dip toward the table.
   Phase LookPhase(const Eigen::Vector3d& point, double pace);
-  //! A careful robot's last step: a look at where it acted (`where`, asked when the phase
-  //! begins), then the head held still while the camera takes in the view, so the next
-  //! command starts from a current picture. A look that cannot be made is left out: the act
-  //! itself is done.
+  //! A careful robot's last step, whether the act succeeded or failed: a look at where it
+  //! acted (`where`, asked when the look begins), then the head held still while the camera
+  //! takes in the view, so the next command starts from a current picture. A look that cannot
+  //! be made is left out: the act itself is over.
   std::vector<Phase> LookBack(std::function<Eigen::Vector3d()> where, double pace);
   Phase Squeeze();
   Phase Open();

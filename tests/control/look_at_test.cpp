@@ -111,6 +111,23 @@ TEST(LookAtTest, TouchWeighPutAndReleaseEndSeeingWhereTheyActedFromAbove) {
   seen_from_above("release", Eigen::Vector3d(place.x(), place.y(), 0.0));
 }
 
+TEST(LookAtTest, ATouchThatFeltNothingStillEndsLookingWhereItReached) {
+  // The believed token is not there: the touch fails, and the robot looks where it was believed.
+  Plant plant(ReadyConfig());
+  ArmController controller(plant.config().arm, plant.sensors());
+  Skills skills(controller);
+  const Eigen::Vector3d top(-0.2, 0.1, 0.045);
+  auto touch = skills.Touch(top);
+  const ProcedureOutcome outcome = RunProcedure(plant, *touch);
+  EXPECT_FALSE(outcome.ok());
+  EXPECT_NE(outcome.reason.find("felt nothing"), std::string::npos) << outcome.reason;
+  Look look;
+  MeasureView(plant, top, look);
+  EXPECT_TRUE(look.in_image);
+  EXPECT_LE(look.off_vertical, M_PI / 4);
+  EXPECT_GE(look.camera_height, 0.3);
+}
+
 TEST(LookAtTest, AfterATouchAtOneEndOfTheTableTheOtherEndIsSeenFromAbove) {
   struct Case {
     Eigen::Vector3d touched, looked_at;
