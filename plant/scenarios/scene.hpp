@@ -46,6 +46,10 @@ struct SceneAction {
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
   double seat = 0.0;
   double speed = 0.0;  //!< m/s of the hand
+  //! A user action that does not hold the clock: in lock-step, time runs only for the robot's
+  //! commands and a client's waits, and this action plays when they bring it to `at`, so the
+  //! user acts while the robot is busy. Makes no difference at real-time pace.
+  bool amid_commands = false;
   bool operator==(const SceneAction&) const = default;
 };
 

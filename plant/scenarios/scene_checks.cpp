@@ -197,13 +197,17 @@ void CheckObjectNamed(const Scene& scene, const std::string& name, const std::st
   Fail(path, Cat({"no object is named ", Quoted(name), "; the scene's objects are ", names.empty() ? "none" : names}));
 }
 
-void CheckTarget(const Eigen::Vector3d& to, const std::string& path) {
+//! A drag ends on the table; a push may end up to kPushOffReach past its edge, pushing the object off.
+void CheckTarget(const Eigen::Vector3d& to, Kind kind, const std::string& path) {
   CheckFinite(to, path);
   if (to.z() != 0.0) Fail(path, "must lie on the table top (z = 0)");
-  if (std::abs(to.x()) > kTableHalfX || std::abs(to.y()) > kTableHalfY) {
-    Fail(path, Cat({"[", Num(to.x()), ", ", Num(to.y()), "] is off the table; give |x| ≤ ", Num(kTableHalfX),
-                    ", |y| ≤ ", Num(kTableHalfY)}));
-  }
+  const bool push = kind == Kind::kPush;
+  const double beyond = push ? kPushOffReach : 0.0;
+  if (std::abs(to.x()) <= kTableHalfX + beyond && std::abs(to.y()) <= kTableHalfY + beyond) return;
+  const std::string at = Cat({"[", Num(to.x()), ", ", Num(to.y()), "]"});
+  const std::string limits = Cat({"|x| ≤ ", Num(kTableHalfX + beyond), ", |y| ≤ ", Num(kTableHalfY + beyond)});
+  if (push) Fail(path, Cat({at, " is too far off the table; a push ends at most ", Num(kPushOffReach), " m past its edge: give ", limits}));
+  Fail(path, Cat({at, " is off the table; give ", limits}));
 }
 
 //! The hand moves an object reliably only straight along x or y: on a slanted line the contact's
@@ -245,7 +249,7 @@ void CheckActionFields(const Scene& scene, const SceneAction& action, const std:
     case Kind::kPush:
     case Kind::kDrag:
       CheckObjectNamed(scene, action.object, Field(path, "object"));
-      CheckTarget(action.point, Field(path, "to"));
+      CheckTarget(action.point, action.kind, Field(path, "to"));
       CheckHandSpeed(action.speed, Field(path, "speed"));
       CheckAlongAnAxis(scene, action, Field(path, "to"));
       return;

@@ -31,6 +31,7 @@ inline constexpr double kMaxSize = 0.2;
 inline constexpr double kMaxMass = 5.0;
 inline constexpr double kMaxLaunchSpeed = 5.0;
 inline constexpr double kMaxHandSpeed = 2.0;
+inline constexpr double kPushOffReach = 0.15;  //!< m past the table's edge a push may end: off the table
 inline constexpr double kMinHandMove = 0.01;     //!< m a push or drag must move its object
 inline constexpr double kMaxSlantDegrees = 5.0;  //!< how far off an axis a push or drag may run
 inline constexpr double kMaxActionSeconds = 1000.0;
@@ -54,9 +55,9 @@ inline constexpr std::string_view kScriptFields[] = {"user", "robot"};
 inline constexpr std::string_view kObjectFields[] = {"name", "shape", "size", "color", "colour", "mass", "position",
                                               "velocity"};
 inline constexpr std::string_view kWaitFields[] = {"action", "at", "seconds"};
-inline constexpr std::string_view kMoveObjectFields[] = {"action", "at", "object", "to", "speed"};
-inline constexpr std::string_view kHoverFields[] = {"action", "at", "point", "seconds"};
-inline constexpr std::string_view kMoveSeatFields[] = {"action", "at", "seat", "seconds"};
+inline constexpr std::string_view kMoveObjectFields[] = {"action", "at", "object", "to", "speed", "amid_commands"};
+inline constexpr std::string_view kHoverFields[] = {"action", "at", "point", "seconds", "amid_commands"};
+inline constexpr std::string_view kMoveSeatFields[] = {"action", "at", "seat", "seconds", "amid_commands"};
 inline constexpr std::string_view kLookAtFields[] = {"action", "at", "point"};
 inline constexpr std::string_view kWeighFields[] = {"action", "at", "object"};
 

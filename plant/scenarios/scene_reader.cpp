@@ -276,6 +276,10 @@ SceneAction ReadAction(const Json& value, const std::string& path, std::span<con
   action.at = previous_at;
   if (const Json* at = Find(value, "at")) action.at = ReadNumber(*at, Field(path, "at"));
   ReadActionFields(value, path, action);
+  if (const Json* amid = Find(value, "amid_commands")) {
+    if (!amid->is_boolean()) Fail(Field(path, "amid_commands"), Cat({"must be true or false; got ", Described(*amid)}));
+    action.amid_commands = amid->get<bool>();
+  }
   return action;
 }
 

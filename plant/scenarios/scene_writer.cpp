@@ -67,6 +67,7 @@ Json ActionJson(const SceneAction& action, double previous_at) {
       json["object"] = action.object;
       break;
   }
+  if (action.amid_commands) json["amid_commands"] = true;
   return json;
 }
 

@@ -23,6 +23,9 @@ PlantObjectSpec RestingOnTable(const SceneObject& object) {
   return spec;
 }
 
+//! m a pushed or dragged object's centre may sit off its resting height and still count as lying on the table.
+constexpr double kRestingSlack = 0.01;
+
 bool NamesObject(SceneAction::Kind kind) {
   return kind == SceneAction::Kind::kPush || kind == SceneAction::Kind::kDrag || kind == SceneAction::Kind::kWeigh;
 }
@@ -74,12 +77,16 @@ const SceneObject* TabletopScenario::ObjectFor(const SceneAction& action) const 
 void TabletopScenario::Perform(const SceneAction& action) {
   using Kind = SceneAction::Kind;
   switch (action.kind) {
-    case Kind::kUserWait:
     case Kind::kPush:
-    case Kind::kDrag:
+    case Kind::kDrag: {
+      const std::optional<SceneObject> lying = WhereItLies(*ObjectFor(action));
+      if (lying) user_.Perform(action, &*lying, plant_.user());
+      return;
+    }
+    case Kind::kUserWait:
     case Kind::kHover:
     case Kind::kMoveSeat:
-      user_.Perform(action, ObjectFor(action), plant_.user());
+      user_.Perform(action, nullptr, plant_.user());
       return;
     case Kind::kRobotWait:
       QueueRobot([seconds = action.seconds](Skills& skills) { return skills.Pause(seconds); });
@@ -94,6 +101,17 @@ void TabletopScenario::Perform(const SceneAction& action) {
       return;
     }
   }
+}
+
+std::optional<SceneObject> TabletopScenario::WhereItLies(const SceneObject& object) const {
+  const auto index = static_cast<PlantObjectIndex>(&object - scene_.objects.data());
+  const Eigen::Vector3d at = PlantTruth(plant_).object(index).position;
+  const Eigen::Vector3d& table = plant_.config().table_size;
+  const bool on_top = std::abs(at.x()) <= table.x() / 2.0 && std::abs(at.y()) <= table.y() / 2.0;
+  if (!on_top || std::abs(at.z() - object.size.z() / 2.0) > kRestingSlack) return std::nullopt;
+  SceneObject lying = object;
+  lying.position = at.head<2>();
+  return lying;
 }
 
 void TabletopScenario::QueueRobot(std::function<std::unique_ptr<Procedure>(Skills&)> make) {
@@ -148,7 +166,11 @@ void TabletopScenario::Step() {
 }
 
 bool TabletopScenario::script_running() const {
-  return next_later_ < later_.size() || !plant_.user().idle() || robot_busy();
+  const auto holds_the_clock = [this](const std::pair<std::int64_t, std::size_t>& due) {
+    return !scene_.actions[due.second].amid_commands;
+  };
+  const bool due = std::any_of(later_.begin() + static_cast<std::ptrdiff_t>(next_later_), later_.end(), holds_the_clock);
+  return due || !plant_.user().idle() || robot_busy();
 }
 
 bool TabletopScenario::StopRobot(const std::string& reason) {

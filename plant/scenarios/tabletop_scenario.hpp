@@ -8,6 +8,7 @@
 #include <deque>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -32,7 +33,8 @@ class TabletopScenario {
   //! The scene at step 0: the robot watching scene.look_at (held there with gravity
   //! compensation), the user at scene.seat, the objects resting where the scene puts them, and
   //! the actions at 0 begun. An action at `at` > 0 starts on step llround(at / 5 ms), before
-  //! anything moves; pushes, drags and weighs aim at their object where the scene laid it out.
+  //! anything moves; pushes and drags aim at their object where it lies when they fall due,
+  //! weighs where the scene laid it out.
   //! `seed` fixes the sensor noise. Throws std::invalid_argument for an action naming an object
   //! the scene lacks, std::runtime_error when the robot cannot face look_at.
   TabletopScenario(const Scene& scene, std::uint64_t seed);
@@ -53,8 +55,9 @@ class TabletopScenario {
   const std::vector<RobotRecord>& robot_log() const { return log_; }
   //! True while a procedure runs or waits in the robot's queue.
   bool robot_busy() const { return procedure_ != nullptr || !queue_.empty(); }
-  //! True while the scene's script has anything left to play: an action still due, the user's
-  //! hand or seat moving, or a robot procedure running or queued (a client's included).
+  //! True while the scene's script has anything left to play: an action still due (but one
+  //! amid the commands, which waits for time to pass), the user's hand or seat moving, or a
+  //! robot procedure running or queued (a client's included).
   bool script_running() const;
   //! Stops the robot where it is (a client's stop): the running procedure ends failed with
   //! `reason` (its `done` hears it), queued ones are dropped, the arm holds its pose and the
@@ -77,6 +80,9 @@ class TabletopScenario {
  private:
   static PlantConfig ConfigFor(const Scene& scene, std::uint64_t seed);
   const SceneObject* ObjectFor(const SceneAction& action) const;
+  //! `object` moved to where it lies now, or nullopt when it is not lying on the table (held
+  //! up, fallen off): the user leaves it alone then.
+  std::optional<SceneObject> WhereItLies(const SceneObject& object) const;
   void Perform(const SceneAction& action);
   //! Queues a robot procedure, built when the one before it ends (so it starts from there).
   void QueueRobot(std::function<std::unique_ptr<Procedure>(Skills&)> make);

@@ -36,7 +36,7 @@ TEST(SceneFileTest, ParsesEveryFieldOfAFullScene) {
         {"action": "wait", "seconds": 1.5},
         {"action": "push", "object": "rolling", "to": [0.05, 0.3], "at": 2},
         {"action": "drag", "object": "heavy blue", "to": [0.2, 0.12], "speed": 0.1, "at": 4},
-        {"action": "hover", "point": [0, 0.3, 0.2], "seconds": 2, "at": 9},
+        {"action": "hover", "point": [0, 0.3, 0.2], "seconds": 2, "at": 9, "amid_commands": true},
         {"action": "move_seat", "seat": -0.4, "seconds": 3, "at": 12}
       ],
       "robot": [
@@ -93,6 +93,8 @@ TEST(SceneFileTest, ParsesEveryFieldOfAFullScene) {
   EXPECT_EQ(a[3].point, Eigen::Vector3d(0.0, 0.3, 0.2));
   EXPECT_EQ(a[3].seconds, 2.0);
   EXPECT_EQ(a[3].at, 9.0);
+  EXPECT_TRUE(a[3].amid_commands);
+  EXPECT_FALSE(a[2].amid_commands) << "unless the file says so, an action holds the clock";
   EXPECT_EQ(a[4].kind, Kind::kMoveSeat);
   EXPECT_EQ(a[4].seat, -0.4);
   EXPECT_EQ(a[4].seconds, 3.0);
@@ -384,6 +386,14 @@ const std::vector<BadFile>& BadFiles() {
        "script.robot[0].object", "no object is named 'A'"},
       {"drag_to_off_table", WithScript(R"("user": [{"action": "drag", "object": "a", "to": [0.5, 0]}])"),
        "script.user[0].to", "[0.5, 0] is off the table"},
+      {"push_too_far_off_table", WithScript(R"("user": [{"action": "push", "object": "a", "to": [0, 0.76]}])"),
+       "script.user[0].to", "[0, 0.76] is too far off the table; a push ends at most 0.15 m past its edge: give |x| ≤ 0.6, |y| ≤ 0.75"},
+      {"amid_commands_not_boolean",
+       WithScript(R"("user": [{"action": "push", "object": "a", "to": [0, 0.7], "amid_commands": 1}])"),
+       "script.user[0].amid_commands", "must be true or false; got the number 1"},
+      {"amid_commands_on_a_wait",
+       WithScript(R"("user": [{"action": "wait", "seconds": 1, "amid_commands": true}])"),
+       "script.user[0].amid_commands", "unknown field 'amid_commands'"},
       {"at_negative", WithScript(R"("user": [{"action": "wait", "seconds": 1, "at": -1}])"), "script.user[0].at",
        "-1 is negative"},
       {"at_past_the_end", WithScript(R"("robot": [{"action": "weigh", "object": "a", "at": 21}])"),

@@ -294,6 +294,37 @@ TEST(SceneScenarioTest, AnActionsAtDelaysItAndNothingMovesBefore) {
   EXPECT_LT((TableXY(*b, 0) - Eigen::Vector2d(0.15, 0.1)).norm(), 0.02) << "and the drag is done";
 }
 
+TEST(SceneScenarioTest, APushAmidCommandsWaitsForTimeToPassAndCanPushOffTheEdge) {
+  SceneAction push = Push("blue block", {-0.1, 0.7}, 0.35, 1.0);
+  push.amid_commands = true;
+  SceneAction again = Push("blue block", {-0.1, 0.2}, 0.35, 6.0);
+  again.amid_commands = true;
+  const auto s = MakeSceneScenario(OneObject(Block("blue block", -0.1, 0.45), {push, again}), kSeed);
+  EXPECT_FALSE(s->script_running()) << "what waits for the commands' time does not hold the clock";
+  s->RunUntil(1.1);
+  EXPECT_TRUE(s->script_running()) << "once due, the hand's motion does";
+  s->RunUntil(6.0);
+  const Eigen::Vector3d fell = PlantTruth(s->plant()).object(0).position;
+  std::printf("pushed off: the block at (%.3f, %.3f, %.3f)\n", fell.x(), fell.y(), fell.z());
+  EXPECT_LT(fell.z(), -0.1) << "off the table and falling";
+  s->Step();
+  EXPECT_TRUE(s->plant().user().idle()) << "the user leaves alone what is no longer on the table";
+}
+
+TEST(SceneScenarioTest, ADragAimsAtItsObjectWhereItLiesWhenItFallsDue) {
+  // The push takes the block 0.15 m along y; the drag, due later, pulls it from there along x.
+  const Eigen::Vector2d pushed(-0.1, 0.15), to(0.15, 0.15);
+  const Scene scene = OneObject(Block("token", -0.1, 0.0), {Push("token", pushed, 0.2), Drag("token", to, 0.15, 5.0)});
+  const auto s = MakeSceneScenario(scene, kSeed);
+  s->RunUntil(5.0);
+  const double moved = (TableXY(*s, 0) - scene.objects[0].position).norm();
+  s->RunUntil(12.0);
+  const double miss = (TableXY(*s, 0) - to).norm();
+  std::printf("pushed %.3f m, then dragged to %.4f m from the target\n", moved, miss);
+  ASSERT_GT(moved, 0.1) << "the block must have left where the scene laid it out";
+  EXPECT_LT(miss, 0.02);
+}
+
 TEST(SceneScenarioTest, AnActionNamingNoObjectIsRefused) {
   const Scene scene = OneObject(Ball("red ball", -0.1, 0.1), {Weigh("blue block")});
   EXPECT_THROW(MakeSceneScenario(scene, kSeed), std::invalid_argument);
