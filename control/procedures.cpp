@@ -189,20 +189,22 @@ std::vector<Phase> Skills::LookBack(std::function<Eigen::Vector3d()> where, doub
                const PhaseResult r = look->tick(sensed, t);
                return r.kind == PhaseResult::kFail ? PhaseResult::Next() : r;
              }};
-  Phase dwell{"take in",
-              [this] {
-                controller_.Hold();
-                return std::string();
-              },
-              [this](const Proprioception&, double t) {
-                return t + kControlPeriodSeconds >= options_.look_back_dwell ? PhaseResult::Next()
-                                                                             : PhaseResult::Continue();
-              }};
-  return {back, dwell};
+  return {back, TakeIn()};
+}
+
+Phase Skills::TakeIn() {
+  return {"take in",
+          [this] {
+            controller_.Hold();
+            return std::string();
+          },
+          [this](const Proprioception&, double t) {
+            return t + kControlPeriodSeconds >= options_.look_dwell ? PhaseResult::Next() : PhaseResult::Continue();
+          }};
 }
 
 std::unique_ptr<Procedure> Skills::LookAt(const Eigen::Vector3d& point, double pace) {
-  return std::make_unique<Procedure>(controller_, "look_at", std::vector<Phase>{LookPhase(point, pace)});
+  return std::make_unique<Procedure>(controller_, "look_at", std::vector<Phase>{LookPhase(point, pace), TakeIn()});
 }
 
 Phase Skills::FeelDown(const Eigen::Vector3d& from, const Eigen::Vector3d& bottom, double tip, double pace,

@@ -42,9 +42,10 @@ struct SkillOptions {
   double look_clearance = 0.05;   //!< m: the way to a vantage keeps the arm this high (or as high as it starts)
   double look_rise = 0.25;        //!< m the grasp point first rises to when the way would dip lower
   VantageOptions vantage;         //!< where a look at a table point looks from
-  //! s the head stays still after the look that ends touch, put, weigh and release: frames
-  //! from a settled camera are what perception trusts to find objects there, or miss them.
-  double look_back_dwell = 0.4;
+  //! s the head stays still after a look (look_at's, and the one that ends touch, put, weigh
+  //! and release): frames from a settled camera are what perception trusts to find objects
+  //! there, or to judge them gone (0.5 s to settle, 0.6 s of misses: Objecter3DConfig).
+  double look_dwell = 1.2;
 };
 
 //! What the gripper is holding, as far as the robot knows.
@@ -62,6 +63,7 @@ class Skills {
 
   //! Points the camera's optical axis through `point`: from a vantage above a point on the
   //! table, so it and its neighbours are seen from above; else (a far or high point) by turning.
+  //! Then holds the head still while the camera takes in the view (TakeIn).
   std::unique_ptr<Procedure> LookAt(const Eigen::Vector3d& point, double pace = 1.0);
   //! Brings the closed fingertips down onto `point` (e.g. an object's top) from above, then
   //! looks at it (each of touch, put, weigh and release ends with that look, see LookBack).
@@ -105,6 +107,8 @@ class Skills {
   //! takes in the view, so the next command starts from a current picture. A look that cannot
   //! be made is left out: the act itself is over.
   std::vector<Phase> LookBack(std::function<Eigen::Vector3d()> where, double pace);
+  //! The head held still for SkillOptions::look_dwell after a look.
+  Phase TakeIn();
   Phase Squeeze();
   Phase Open();
   std::vector<Phase> GraspPhases(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace);

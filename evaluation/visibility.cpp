@@ -20,6 +20,18 @@ render::Primitive ObjectPrimitive(const TrueObject& object, const TruePose& pose
 
 }  // namespace
 
+Eigen::Isometry3d TrueCameraPose(const TruthScene& scene, const TrueRobot& robot) {
+  return ForwardKinematics(scene.arm, robot.joints).X_WC;
+}
+
+bool InImage(const TruthScene& scene, const Eigen::Isometry3d& X_WC, const Eigen::Vector3d& point, double margin) {
+  const std::optional<Eigen::Vector2d> pixel = render::Project(render::Camera{scene.intrinsics, X_WC}, point);
+  if (!pixel) return false;
+  const double width = scene.intrinsics.width, height = scene.intrinsics.height;
+  return pixel->x() >= margin * width && pixel->x() <= (1.0 - margin) * width && pixel->y() >= margin * height &&
+         pixel->y() <= (1.0 - margin) * height;
+}
+
 std::vector<int> VisiblePixels(const TruthScene& scene, const std::vector<TrueObject>& objects,
                                const std::vector<TruePose>& poses, const TrueRobot& robot) {
   render::Drawing drawing;

@@ -22,6 +22,13 @@ struct TruthScene {
 //! far end of the table covers some 400, one cut to a sliver by a neighbour or the border 30.
 inline constexpr int kSeenPixels = 30;
 
+//! X_WC: the head camera where the truth's joints put it.
+Eigen::Isometry3d TrueCameraPose(const TruthScene& scene, const TrueRobot& robot);
+
+//! Whether `point` (in W) is in front of the camera at X_WC and inside its image, `margin`
+//! (a fraction of the width and of the height) cut off each side.
+bool InImage(const TruthScene& scene, const Eigen::Isometry3d& X_WC, const Eigen::Vector3d& point, double margin);
+
 //! Each object's pixels in the head camera's image at the truth's state, in `objects` order.
 std::vector<int> VisiblePixels(const TruthScene& scene, const std::vector<TrueObject>& objects,
                                const std::vector<TruePose>& poses, const TrueRobot& robot);

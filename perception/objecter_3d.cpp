@@ -169,6 +169,15 @@ void Objecter3D::Missed(const ObjectState& object, const render::Camera& camera,
   }
 }
 
+bool Objecter3D::PlaceEmpty(const ObjectState& object, const std::vector<ObjectPercept>& percepts) {
+  const ObjectProperties& p = object.properties;
+  const double reach = p.shape == Shape::kBall ? p.radius : 0.5 * std::hypot(p.size[0], p.size[1]);
+  const Eigen::Vector2d at(object.body.position[0], object.body.position[1]);
+  return std::none_of(percepts.begin(), percepts.end(), [&](const ObjectPercept& percept) {
+    return (percept.p_W.head<2>() - at).norm() < reach + percept.size / 2.0;
+  });
+}
+
 bool Objecter3D::UnderHand(const render::Camera& camera, const ObjectState& object) const {
   if (!hand_box_) return false;
   const auto uv = render::Project(camera, ToEigen(object.body.position));
@@ -301,7 +310,7 @@ std::vector<Observation> Objecter3D::Update(const FramePercepts& frame, const Wo
   const FrameCover cover(frame.camera, model_, belief, hand_box_, config_.cover_margin_px);
   std::vector<Observation> out;
   for (std::size_t j = 0; j < alive.size(); ++j) {
-    if (!matched[j]) Missed(*alive[j], frame.camera, cover, unsettled_frames_ == 0, out);
+    if (!matched[j]) Missed(*alive[j], frame.camera, cover, unsettled_frames_ == 0 && PlaceEmpty(*alive[j], percepts), out);
   }
   for (std::size_t i = 0; i < percepts.size(); ++i) {
     if (object_of[i] >= 0) Seen(*alive[object_of[i]], percepts[i], frame.camera, tick, out);

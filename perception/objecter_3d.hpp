@@ -6,7 +6,8 @@
 // outside the image, and occluded when it should be in sight. Occlusion is never evidence of
 // absence: an object is gone only after `disappear_after` frames in which it was missed though
 // in plain view (nothing the model has overlapping it in the image: another object, the robot's
-// self-image, the user's head or hand) from a camera that had settled. Its decisions are
+// self-image, the user's head or hand), with no region of the frame where it should be, from a
+// camera that had settled. Its decisions are
 // observations, logged with the tick they drive, so a replayed episode makes the very same
 // decisions.
 #pragma once
@@ -52,12 +53,11 @@ struct Objecter3DConfig {
   double gate = 16.0;
   //! Frames an object must be missed in plain view before it is judged gone: predicted in
   //! sight, nothing the model has overlapping it in the image (FrameCover), and the camera
-  //! settled (`settle_frames`). Frames in which it is covered, or the view is not settled,
-  //! neither count nor reset the count; a sighting or leaving the view resets it. 60 frames,
-  //! 6 s at 10 Hz, the 2-D Objecter's own limit: covers are not counted at all, so this is the
-  //! margin for misses the model cannot explain (a region merged with a shadow or with
-  //! something it never saw), not for them.
-  int disappear_after = 60;
+  //! settled (`settle_frames`), and no region of the frame where it should be (PlaceEmpty).
+  //! Frames in which it is covered, the view is not settled or something is there neither count
+  //! nor reset the count; a sighting or leaving the view resets it. 6 frames, 0.6 s at 10 Hz:
+  //! a look of a second decides, and the robot's looks last that long (SkillOptions).
+  int disappear_after = 6;
   //! A miss counts toward `disappear_after` only once this many frames have passed since one
   //! taken while the head moved or that learned the background afresh: 5 frames, 0.5 s, for
   //! the new view's foreground to settle and the 2-D Objecter to take its regions up again.
@@ -117,7 +117,8 @@ class Objecter3D {
   bool PredictedInSight(const render::Camera& camera, const ObjectState& object) const;
   void Seen(const ObjectState& object, const ObjectPercept& percept, const render::Camera& camera, Tick tick,
             std::vector<Observation>& out);
-  //! `evidence`: the view has settled, so a miss in plain view counts.
+  //! `evidence`: the view has settled and nothing lies where the object should be, so a miss in
+  //! plain view counts.
   void Missed(const ObjectState& object, const render::Camera& camera, const FrameCover& cover, bool evidence,
               std::vector<Observation>& out);
   bool Instantiable(const ObjectPercept& percept) const;
@@ -126,6 +127,10 @@ class Objecter3D {
   void Instantiate(const std::vector<ObjectPercept>& percepts, const std::vector<int>& object_of,
                    const std::vector<const ObjectState*>& alive, const std::vector<bool>& matched,
                    const FrameCover& cover, ObjectId next_id, Tick tick, std::vector<Observation>& out);
+  //! Whether no region of the frame lies where `object` should be (their footprints on the table
+  //! overlapping): one there, matched to another object or not yet confirmed, may be this object
+  //! mis-seen (merged with a neighbour, cut by a shadow), so its absence is not shown.
+  static bool PlaceEmpty(const ObjectState& object, const std::vector<ObjectPercept>& percepts);
   //! Whether the object's centre lies, in the image, within the user's hand.
   bool UnderHand(const render::Camera& camera, const ObjectState& object) const;
   //! Moves the observation's object with the hand that holds it (by the hand's shift since the

@@ -6,6 +6,7 @@ add_library(simrip_soak
   soak_session.cpp
   soak_run.cpp
   soak_report.cpp
+  pushed_off.cpp
 )
 target_include_directories(simrip_soak PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(simrip_soak PUBLIC simrip_evaluation simrip_tabletop simrip_server)

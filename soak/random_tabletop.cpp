@@ -1,10 +1,14 @@
 #include "soak/random_tabletop.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <random>
 #include <string>
 
 #include "plant/scenarios/layout.hpp"
+#include "plant/scenarios/scene_actions.hpp"
+#include "plant/scenarios/scene_format.hpp"
 
 namespace simrip {
 namespace {
@@ -20,6 +24,18 @@ bool Apart(const Scene& scene, const SceneObject& candidate, double gap) {
     if ((other.position - candidate.position).norm() < room) return false;
   }
   return true;
+}
+
+//! The user pushes the token with the largest |y| straight off that side of the table, `when`
+//! (0..1) of the way through the spread's push window.
+SceneAction PushOffTheSide(const Scene& scene, const TabletopSpread& spread, double when) {
+  const auto outermost = std::ranges::max_element(scene.objects, {}, [](const SceneObject& o) { return std::abs(o.position.y()); });
+  const double side = outermost->position.y() < 0.0 ? -1.0 : 1.0;
+  const double past_the_edge = scene_format::kTableHalfY + scene_format::kPushOffReach / 2.0;
+  SceneAction push = Push(outermost->name, {outermost->position.x(), side * past_the_edge}, scene_format::kDefaultPushSpeed,
+                          spread.push_from + (spread.push_until - spread.push_from) * when);
+  push.amid_commands = true;
+  return push;
 }
 
 }  // namespace
@@ -47,6 +63,10 @@ Scene RandomTabletop(std::uint64_t seed, const TabletopSpread& spread) {
     if (!Apart(scene, object, spread.gap)) continue;
     scene.objects.push_back(std::move(object));
     ++token;
+  }
+  if (seed % 2 == 1 && !scene.objects.empty()) {
+    scene.actions.push_back(PushOffTheSide(scene, spread, unit(random)));
+    scene.seconds = scene.actions.back().at + 10.0;  // a scene's actions lie within its length
   }
   return scene;
 }

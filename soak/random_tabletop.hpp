@@ -15,9 +15,13 @@ struct TabletopSpread {
   //! The area the tokens' centres lie in, W metres: the arm's reach for a top grasp today.
   double x_min = -0.26, x_max = -0.02, y_max = 0.21;
   double gap = 0.05;  //!< between two tokens' footprints, at least: room for the fingers
+  //! s of episode time within which the user's push off the table falls (odd seeds only).
+  double push_from = 15.0, push_until = 45.0;
 };
 
-//! A scene named "soak-<seed>" with no script: the robot watches the middle of the area.
+//! A scene named "soak-<seed>": the robot watches the middle of the area. On an odd seed the
+//! user, amid the robot's commands at a seeded time, pushes the token nearest a side edge off
+//! the table there (where it lies then; left alone if the robot holds it up).
 Scene RandomTabletop(std::uint64_t seed, const TabletopSpread& spread = {});
 
 }  // namespace simrip

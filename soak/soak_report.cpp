@@ -1,6 +1,7 @@
 #include "soak/soak_report.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace simrip {
@@ -18,6 +19,22 @@ std::string Line(const char* format, double a, double b = 0.0) {
   return text;
 }
 
+std::string Seconds(std::int64_t tick) { return tick < 0 ? "never" : Line("t=%.2f s", static_cast<double>(tick) / 100.0); }
+
+//! Whether the model judged `off` gone by kNoticeSeconds after the robot's look there (or before it).
+bool Noticed(const PushedOff& off) {
+  return off.gone_tick >= 0 && off.look_tick >= 0 && off.gone_tick - off.look_tick <= std::llround(kNoticeSeconds * 100.0);
+}
+
+std::string NoticeLine(const SoakRun& run, const PushedOff& off) {
+  return "seed " + std::to_string(run.seed) + ": true object " + std::to_string(off.object) + " off the table at " +
+         Seconds(off.off_tick) + (off.model_id.empty() ? ", the model had no object for it"
+                                                       : ", model object " + off.model_id + "; the robot looked there at " +
+                                                             Seconds(off.look_tick) + ", judged gone at " +
+                                                             Seconds(off.gone_tick)) +
+         (Noticed(off) ? "" : " (late or never)");
+}
+
 }  // namespace
 
 SoakSummary Summarize(const std::vector<SoakRun>& runs) {
@@ -28,6 +45,11 @@ SoakSummary Summarize(const std::vector<SoakRun>& runs) {
     ++summary.runs;
     belief.insert(belief.end(), run.belief_errors.begin(), run.belief_errors.end());
     held.insert(held.end(), run.held_errors.begin(), run.held_errors.end());
+    for (const PushedOff& off : run.pushed_off) {
+      ++summary.pushed_off;
+      if (Noticed(off)) ++summary.noticed;
+      summary.notices.push_back(NoticeLine(run, off));
+    }
     for (std::size_t i = 0; i < run.commands.size(); ++i) {
       const CommandRecord& c = run.commands[i];
       ++summary.commands;
@@ -70,6 +92,9 @@ std::string FormatSummary(const SoakSummary& s) {
   text += Line("| held object, model vs truth, worst | %.1f cm |\n", s.held_max * 100);
   text += Line("| per command: episode time (= wall time at real-time pace) / lock-step wall time | %.2f s / %.2f s |\n",
                s.episode_seconds_per_command, s.wall_seconds_per_command);
+  text += Line("| tokens that left the table, judged gone within 2 s of the robot's next look there | %.0f of %.0f |\n",
+               s.noticed, s.pushed_off);
+  for (const std::string& line : s.notices) text += "- " + line + "\n";
   for (const std::string& line : s.wrong) text += "- " + line + "\n";
   return text;
 }

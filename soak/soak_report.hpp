@@ -22,6 +22,9 @@ struct SoakSummary {
   double episode_seconds_per_command = 0.0;      //!< the procedure's own time: wall time at real-time pace
   double wall_seconds_per_command = 0.0;         //!< in lock-step, flat out
   std::vector<std::string> wrong;  //!< one line per command that was not right
+  int pushed_off = 0;              //!< tokens that left the table
+  int noticed = 0;                 //!< of those, judged gone within kNoticeSeconds of the robot's next look there
+  std::vector<std::string> notices;  //!< one line per token that left the table
 };
 
 SoakSummary Summarize(const std::vector<SoakRun>& runs);

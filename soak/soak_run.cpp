@@ -163,6 +163,41 @@ void Measure(CommandRecord& record, const Picture& after, const TruthScene& scen
   }
 }
 
+//! Tokens that were on the table in `before` and are not in `after`, with the model object that
+//! stood for each just before.
+void NoteLeavingTheTable(const Picture& before, const Picture& after, const TruthScene& scene, TruthFile& truth,
+                         SoakRun& run) {
+  for (std::size_t t = 0; t < after.poses.size(); ++t) {
+    if (!OnTable(before.poses[t], scene) || OnTable(after.poses[t], scene)) continue;
+    PushedOff off;
+    off.object = static_cast<int>(t);
+    off.off_tick = after.tick;
+    for (std::int64_t tick = before.tick; tick <= after.tick; tick += 10) {
+      if (OnTable(truth.PosesAt(tick)[t], scene)) continue;
+      off.off_tick = tick;
+      break;
+    }
+    const int m = before.matching.ModelOf(off.object);
+    if (m >= 0) {
+      off.model_id = before.model[m].id;
+      off.believed = before.model[m].position;
+    }
+    run.pushed_off.push_back(std::move(off));
+  }
+}
+
+//! When the robot next looked where each token that left the table was believed, and when the
+//! model judged it gone.
+void TimeTheNotices(SoakSession& session, TruthFile& truth, const TruthScene& scene, std::int64_t last_tick,
+                    SoakRun& run) {
+  for (PushedOff& off : run.pushed_off) {
+    if (off.model_id.empty()) continue;
+    off.look_tick = FirstLookAt(truth, scene, off.believed, off.off_tick, last_tick);
+    const json events = session.Get("/v1/events?type=disappeared&object=" + off.model_id)["events"];
+    if (!events.empty()) off.gone_tick = events.front()["tick"].get<std::int64_t>();
+  }
+}
+
 }  // namespace
 
 SoakRun RunSoak(std::uint64_t seed, int commands, const std::filesystem::path& folder) {
@@ -184,9 +219,11 @@ SoakRun RunSoak(std::uint64_t seed, int commands, const std::filesystem::path& f
     Picture after = TakePicture(session, *truth, view);
     Score(record, planned, before, after, *truth);
     Measure(record, after, view, true_of_model, run);
+    NoteLeavingTheTable(before, after, view, *truth, run);
     run.commands.push_back(std::move(record));
     before = std::move(after);
   }
+  TimeTheNotices(session, *truth, view, before.tick, run);
   session.Finish();
   return run;
 }

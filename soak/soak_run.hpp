@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "soak/pushed_off.hpp"
+
 namespace simrip {
 
 //! One command and what the truth made of it and of the model after it.
@@ -34,6 +36,7 @@ struct SoakRun {
   std::vector<CommandRecord> commands;
   std::vector<double> belief_errors;  //!< m, every matched object the camera could see, after each command
   std::vector<double> held_errors;    //!< m, the held object's model position against the truth, after each command that left it held
+  std::vector<PushedOff> pushed_off;  //!< tokens that left the table (the user's push), and when the model noticed
 };
 
 //! Runs `commands` commands on the random tabletop of `seed`, its episode and truth in `folder`.

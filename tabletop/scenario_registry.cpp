@@ -64,7 +64,7 @@ const std::vector<CatalogEntry>& ScenarioCatalog() {
         &RollOutScene));
     catalog.push_back(Tabletop(
         {"look_around", "the robot turns its head left, right and back, so objects leave and re-enter its view",
-         11.0},
+         15.0},
         &LookAroundScene));
     catalog.push_back(Tabletop(
         {"occlusion", "the user's hand hovers between the camera and a block for a while, then withdraws", 6.0},
@@ -85,7 +85,7 @@ const std::vector<CatalogEntry>& ScenarioCatalog() {
         {"grounding",
          "three look-alike blue blocks, one light, among distractors; the robot glances at the user, who then moves "
          "to the other end of the far side",
-         12.0},
+         14.0},
         &GroundingScene));
     return catalog;
   }();

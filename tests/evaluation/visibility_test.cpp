@@ -26,12 +26,18 @@ Eigen::Vector3d OnTheAxis(const TruthScene& scene, const TrueRobot& robot, doubl
   return eye + axis * ((z - eye.z()) / axis.z());
 }
 
+//! The robot with its camera turned to a point on the table in front of it.
+TrueRobot LookingAtTheTable(const TruthScene& scene) {
+  const IkResult look = SolveLookAt(scene.arm, {-0.15, 0.0, 0.0}, JointVector::Zero());
+  EXPECT_TRUE(look.ok());
+  TrueRobot robot;
+  robot.joints = look.q;
+  return robot;
+}
+
 TEST(VisibilityTest, ATokenOnTheAxisIsSeenAndOneBehindATallerBlockOrOutOfViewIsNot) {
   const TruthScene scene = DefaultScene();
-  TrueRobot robot;
-  const IkResult look = SolveLookAt(scene.arm, {-0.15, 0.0, 0.0}, JointVector::Zero());
-  ASSERT_TRUE(look.ok());
-  robot.joints = look.q;
+  const TrueRobot robot = LookingAtTheTable(scene);
   const Eigen::Vector3d ahead = OnTheAxis(scene, robot, 0.0225);
   ASSERT_LT(ahead.head<2>().norm(), 0.6) << "the resting camera looks at the table";
   std::vector<TrueObject> objects = {{0, "token", "ball", Eigen::Vector3d::Constant(0.045), "red", 0.1}};
@@ -49,6 +55,23 @@ TEST(VisibilityTest, ATokenOnTheAxisIsSeenAndOneBehindATallerBlockOrOutOfViewIsN
 
   poses[0].position = {0.0, 3.0, 0.0225};  // far off the table's side
   EXPECT_EQ(VisiblePixels(scene, objects, poses, robot)[0], 0);
+}
+
+TEST(VisibilityTest, APointIsInTheImageOnTheAxisAndNotBehindTheCameraOrPastTheMargin) {
+  const TruthScene scene = DefaultScene();
+  const TrueRobot robot = LookingAtTheTable(scene);
+  const Eigen::Isometry3d X_WC = TrueCameraPose(scene, robot);
+  EXPECT_TRUE(X_WC.isApprox(ForwardKinematics(scene.arm, robot.joints).X_WC));
+  const Eigen::Vector3d ahead = OnTheAxis(scene, robot, 0.0);
+  EXPECT_TRUE(InImage(scene, X_WC, ahead, 0.1));
+  const Eigen::Vector3d behind = X_WC.translation() - (ahead - X_WC.translation());
+  EXPECT_FALSE(InImage(scene, X_WC, behind, 0.0)) << "behind the camera";
+  // A point 45% of the image's width right of the centre, at the axis's depth: in the whole
+  // image, not in its inner 80%.
+  const double depth = (X_WC.inverse() * ahead).z();
+  const Eigen::Vector3d right = X_WC * Eigen::Vector3d(0.45 * scene.intrinsics.width * depth / scene.intrinsics.fx, 0.0, depth);
+  EXPECT_TRUE(InImage(scene, X_WC, right, 0.0));
+  EXPECT_FALSE(InImage(scene, X_WC, right, 0.1));
 }
 
 }  // namespace

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "plant/scenarios/scene_file.hpp"
 
 namespace simrip {
@@ -30,6 +33,28 @@ TEST(RandomTabletopTest, EachSeedGivesOneValidTableOfTokensApartWithinTheReach) 
     layouts.insert(SceneToJson(scene));
   }
   EXPECT_EQ(layouts.size(), 40u) << "every seed its own table";
+}
+
+TEST(RandomTabletopTest, OnOddSeedsTheUserPushesTheOutermostTokenOffItsSideAmidTheCommands) {
+  const TabletopSpread spread;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    const Scene scene = RandomTabletop(seed);
+    if (seed % 2 == 0) {
+      EXPECT_TRUE(scene.actions.empty()) << "seed " << seed;
+      continue;
+    }
+    ASSERT_EQ(scene.actions.size(), 1u) << "seed " << seed;
+    const SceneAction& push = scene.actions[0];
+    EXPECT_EQ(push.kind, SceneAction::Kind::kPush);
+    EXPECT_TRUE(push.amid_commands) << "it must not hold the clock before the robot's first command";
+    EXPECT_GE(push.at, spread.push_from);
+    EXPECT_LE(push.at, spread.push_until);
+    const auto pushed = std::ranges::find(scene.objects, push.object, &SceneObject::name);
+    ASSERT_NE(pushed, scene.objects.end());
+    for (const SceneObject& other : scene.objects) EXPECT_LE(std::abs(other.position.y()), std::abs(pushed->position.y()));
+    EXPECT_GT(std::abs(push.point.y()), 0.6) << "past the table's side edge";
+    EXPECT_GT(push.point.y() * pushed->position.y(), 0.0) << "off the side it is nearest";
+  }
 }
 
 }  // namespace

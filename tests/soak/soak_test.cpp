@@ -1,7 +1,8 @@
 // SimRip — the small soak: three seeded random tabletops, twenty random commands each over
 // /v1/commands in lock-step, every one measured against the truth with the evaluation library.
 // It holds the model to what it achieves today (nothing on the table judged gone, the belief
-// within 2 cm of the truth for everything in view, the held object within 2 cm), every answer
+// within 2 cm of the truth for everything in view, the held object within 2 cm, a token the
+// user pushed off the table judged gone within 2 s of the robot's look there), every answer
 // well formed, and the whole soak episode replayed from its command log tick for tick; the
 // measures it does not reach yet (docs/BENCHMARKS.md) are printed, not asserted.
 #include <gtest/gtest.h>
@@ -35,6 +36,14 @@ TEST_P(SoakTest, TwentyRandomCommandsKeepTheModelTrueAndTheEpisodeReplays) {
   EXPECT_GT(summary.on_table, 0);
   EXPECT_LE(summary.belief_p95, 0.02) << "belief error p95 of what the camera sees";
   EXPECT_LE(summary.held_max, 0.02) << "the held object in the model against the truth";
+  // Odd seeds' users push a token off the table amid the commands: it falls, and the model,
+  // once the robot has looked where it was, judges it gone within 2 s.
+  if (GetParam() % 2 == 1) EXPECT_GE(run.pushed_off.size(), 1u) << "the user's push happened";
+  for (const PushedOff& off : run.pushed_off) {
+    if (off.model_id.empty() || off.look_tick < 0) continue;
+    EXPECT_GE(off.gone_tick, 0) << off.model_id << " never judged gone";
+    EXPECT_LE(off.gone_tick - off.look_tick, 200) << off.model_id << " judged gone more than 2 s after the look";
+  }
 
   const auto episode = folder.path() / ("soak-" + std::to_string(GetParam()) + ".db");
   const auto plan = ReplayPlanFor(episode);

@@ -37,7 +37,7 @@ void DriveTheRobot(LockStepRecording& recording, bool lock_step) {
   if (lock_step) {
     recording.AwaitIdle();
   } else {
-    recording.AwaitTick(1300);  // past the scene's script, whose procedures would refuse ours
+    recording.AwaitTick(1500);  // past the scene's script, whose procedures would refuse ours
   }
   RobotCommands& robot = recording.robot();
   RobotCommand look = Action(CommandAction::kLookAt);
@@ -122,7 +122,7 @@ TEST(CommandReplayTest, ACommandRefusedWhileTheScenesScriptHadTheRobotIsRefusedA
     const Answer refused = recording.robot().Run(look);
     ASSERT_FALSE(refused.has_value());
     EXPECT_EQ(refused.error().code, "robot_busy");
-    recording.AwaitTick(1300);
+    recording.AwaitTick(1500);
     recording.Stop();
   }
   const std::vector<CommandRow> log = LogOf(original);

@@ -100,7 +100,7 @@ TEST_P(StopTest, AStopHaltsTheCommandInHandWhereItIsAndAnswersAtOnce) {
   if (GetParam()) {
     recording.AwaitIdle();
   } else {
-    recording.AwaitTick(1300);
+    recording.AwaitTick(1500);
   }
   RobotCommands& robot = recording.robot();
   auto waiting = std::async(std::launch::async, [&robot] { return robot.Run(Wait(500.0)); });
