@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   app.add_option("--seeds", seeds, "how many tabletops")->check(CLI::PositiveNumber);
   app.add_option("--commands", commands, "commands per tabletop")->check(CLI::PositiveNumber);
   app.add_option("--first-seed", first_seed, "the first tabletop's seed; the others follow it");
-  app.add_option("--folder", folder, "where the episodes and truth files go (must exist)")->required();
+  app.add_option("--folder", folder, "where the episodes and truth files go (must exist)")->required()->check(CLI::ExistingDirectory);
   app.add_flag("--details", details, "print every command and the model's state after it to stderr");
   CLI11_PARSE(app, argc, argv);
   std::vector<simrip::SoakRun> runs;

@@ -81,15 +81,48 @@ double Objecter3D::Cost(const ObjectState& object, const Eigen::Vector3d& lab, c
   double position_sd = measured ? config_.track_sd : config_.reidentify_sd;
   // The visible part's centroid lies up to a radius from the object's centre.
   if (percept.partly_hidden) position_sd += BoundingRadius(object.properties);
+  const double position = (percept.p_W - predicted).head<2>().norm() / position_sd;
+  return position * position + AppearanceCost(object, lab, percept);
+}
+
+double Objecter3D::AppearanceCost(const ObjectState& object, const Eigen::Vector3d& lab,
+                                  const ObjectPercept& percept) const {
   const Eigen::Vector2d chroma(percept.lab[1] - 128.0, percept.lab[2] - 128.0);
   const double colour = (chroma - ChromaAtLightness(lab, percept.lab[0])).norm() / config_.colour_sd;
-  const double position = (percept.p_W - predicted).head<2>().norm() / position_sd;
-  double cost = position * position + colour * colour;
+  double cost = colour * colour;
   if (!percept.partly_hidden) {
     const double size = std::log(percept.size / SizeOf(object.properties)) / config_.log_size_sd;
     cost += size * size + (percept.shape == object.properties.shape ? 0.0 : config_.shape_penalty);
   }
   return cost;
+}
+
+void Objecter3D::Reidentify(const FramePercepts& frame, const WorldState& belief,
+                            const std::vector<const ObjectState*>& alive, const std::vector<Eigen::Vector3d>& lab_of,
+                            std::vector<int>& object_of, std::vector<bool>& matched) {
+  for (std::size_t i = 0; i < frame.objects.size(); ++i) {
+    const ObjectPercept& percept = frame.objects[i];
+    if (object_of[i] >= 0 || !Instantiable(percept)) continue;
+    int best = -1;
+    double best_cost = config_.knock_appearance_gate;
+    for (std::size_t j = 0; j < alive.size(); ++j) {
+      const ObjectState& object = *alive[j];
+      if (matched[j] || belief.held == object.id) continue;
+      const double moved = (percept.p_W - ToEigen(object.body.position)).head<2>().norm();
+      // Lost: the camera should see it where the model has it, and nothing is there.
+      const bool lost = PredictedInSight(frame.camera, object) && PlaceEmpty(object, frame.objects);
+      if (moved > config_.knock_radius || !lost) continue;
+      const double cost = AppearanceCost(object, lab_of[j], percept);
+      if (cost < best_cost) {
+        best_cost = cost;
+        best = static_cast<int>(j);
+      }
+    }
+    if (best < 0) continue;
+    object_of[i] = best;
+    matched[best] = true;
+    tracks_[alive[best]->id].last_measured = -1;  // a jump, not a velocity
+  }
 }
 
 bool Objecter3D::PredictedInSight(const render::Camera& camera, const ObjectState& object) const {
@@ -307,6 +340,7 @@ std::vector<Observation> Objecter3D::Update(const FramePercepts& frame, const Wo
     }
   }
 
+  Reidentify(frame, belief, alive, lab_of, object_of, matched);
   const FrameCover cover(frame.camera, model_, belief, hand_box_, config_.cover_margin_px);
   std::vector<Observation> out;
   for (std::size_t j = 0; j < alive.size(); ++j) {

@@ -83,6 +83,12 @@ struct Objecter3DConfig {
   //! objects, a shadow) are not instantiated.
   double min_size = 0.02;
   double max_size = 0.15;
+  //! How far an object knocked away may land and still be re-identified, metres: an arm's
+  //! brush sends a token 10–15 cm.
+  double knock_radius = 0.25;
+  //! The most a knocked object may differ in looks (AppearanceCost) from the percept taken
+  //! for it: three spreads in all, a shape misread included.
+  double knock_appearance_gate = 9.0;
 };
 
 class Objecter3D {
@@ -114,6 +120,14 @@ class Objecter3D {
 
   //! The cost of `percept` being `object`, whose colour is `lab` (8-bit Lab).
   double Cost(const ObjectState& object, const Eigen::Vector3d& lab, const ObjectPercept& percept, Tick tick) const;
+  //! Cost's terms but the position's: colour, size and shape.
+  double AppearanceCost(const ObjectState& object, const Eigen::Vector3d& lab, const ObjectPercept& percept) const;
+  //! Pairs each percept that matched nothing, and would make a new object, with an object
+  //! knocked away: unmatched, not held, lost (in sight where the model has it, nothing there),
+  //! within `knock_radius` and looking alike; the nearest in looks wins. Such an object moved
+  //! faster than tracking follows (a brush of the arm, a flick); it keeps its id.
+  void Reidentify(const FramePercepts& frame, const WorldState& belief, const std::vector<const ObjectState*>& alive,
+                  const std::vector<Eigen::Vector3d>& lab_of, std::vector<int>& object_of, std::vector<bool>& matched);
   bool PredictedInSight(const render::Camera& camera, const ObjectState& object) const;
   void Seen(const ObjectState& object, const ObjectPercept& percept, const render::Camera& camera, Tick tick,
             std::vector<Observation>& out);

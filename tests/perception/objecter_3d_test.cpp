@@ -1,8 +1,8 @@
 // SimRip — the 3-D Objecter's decisions on hand-made percepts, closed around a real mental
 // model: new objects, sightings, velocities, out of view against occluded, disappearance after
 // the documented number of frames in plain view from a settled camera and never while the arm,
-// another object or a moving camera explains the miss, and re-identification of an object
-// coming back into view.
+// another object, a region where it should be or a moving camera explains the miss, and
+// re-identification of an object coming back into view or knocked away.
 #include "perception/objecter_3d.hpp"
 
 #include <algorithm>
@@ -272,6 +272,48 @@ TEST(Objecter3DTest, ARegionOfTwoObjectsTouchingInTheImageIsNoNewObject) {
   EXPECT_EQ(loop.world.Save().next_id, 3u);
   EXPECT_EQ(loop.Object(1).status, ObjectStatus::kOccluded);
   EXPECT_EQ(loop.Object(2).status, ObjectStatus::kOccluded);
+}
+
+TEST(Objecter3DTest, AnObjectKnockedAwayInOneFrameKeepsItsIdAndDoesNotFly) {
+  Loop loop;
+  const Eigen::Vector3d from(0.0, 0.0, 0.025), to(0.12, 0.08, 0.025);
+  loop.Frame({Percept(from, kRed), Percept({-0.15, -0.15, 0.025}, kBlue)});
+  loop.Frame({Percept(from, kRed), Percept({-0.15, -0.15, 0.025}, kBlue)});
+  // The arm's brush sends the ball 14 cm between two frames: far past the tracking gate.
+  const auto knocked = loop.Frame({Percept(to, kRed), Percept({-0.15, -0.15, 0.025}, kBlue)});
+  for (const Observation& o : knocked) EXPECT_NE(o.kind, ObservationKind::kAppear);
+  EXPECT_EQ(loop.world.Save().next_id, 3u) << "no new object";
+  EXPECT_NEAR(loop.Object(1).body.position[0], to.x(), 0.005);
+  EXPECT_NEAR(loop.Object(1).body.position[1], to.y(), 0.005);
+  EXPECT_LT(Eigen::Vector3d(loop.Object(1).body.linear_velocity[0], loop.Object(1).body.linear_velocity[1], 0.0).norm(), 0.05)
+      << "a jump is not a velocity";
+  EXPECT_EQ(loop.Object(1).status, ObjectStatus::kVisible);
+}
+
+TEST(Objecter3DTest, ANewObjectUnlikeAnyLostOneOrFarFromItIsNew) {
+  Loop loop;
+  loop.Frame({Percept({0.0, 0.0, 0.025}, kRed)});
+  loop.Frame({Percept({0.0, 0.0, 0.025}, kRed)});
+  // The red ball is gone from its place; a blue one shows nearby, a red one 30 cm off.
+  const auto seen = loop.Frame({Percept({0.1, 0.0, 0.025}, kBlue), Percept({0.0, 0.3, 0.025}, kRed)});
+  EXPECT_EQ(std::count_if(seen.begin(), seen.end(), [](const Observation& o) { return o.kind == ObservationKind::kAppear; }),
+            2);
+  EXPECT_NEAR(loop.Object(1).body.position[0], 0.0, 1e-3) << "the red ball was not moved to either";
+}
+
+TEST(Objecter3DTest, ARegionWhereTheObjectShouldBeKeepsItsMissesFromCounting) {
+  Loop loop;
+  loop.Frame({Percept({0.0, 0.0, 0.025}, kRed)});
+  // Something is seen where the ball should be, matching it nowhere near (another colour, not
+  // yet confirmed): the ball may be in it, mis-seen, so it is not judged gone.
+  ObjectPercept there = Percept({0.01, 0.0, 0.025}, kBlue, 0.08, Shape::kBlock);
+  there.confirmed = false;
+  for (int i = 0; i < 3 * loop.objecter.config().disappear_after; ++i) {
+    EXPECT_FALSE(AnyRemoved(loop.Frame({there}))) << "frame " << i;
+  }
+  EXPECT_EQ(loop.Object(1).status, ObjectStatus::kOccluded);
+  for (int i = 0; i < loop.objecter.config().disappear_after; ++i) loop.Frame({});
+  EXPECT_EQ(loop.Object(1).status, ObjectStatus::kGone) << "once the place is empty, the misses count";
 }
 
 TEST(Objecter3DTest, AFaceTurnedFromTheLightIsTheSameObject) {
