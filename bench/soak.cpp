@@ -30,7 +30,8 @@ int main(int argc, char** argv) {
       const simrip::CommandRecord& r = runs.back().commands[c];
       std::cerr << "  #" << c + 1 << " " << r.body << " -> " << r.answer << (r.right ? "" : " WRONG: " + r.why)
                 << " | on table " << r.on_table << ", matched " << r.matched << ", ghosts " << r.ghosts
-                << ", switches " << r.switches << ", wrongly gone " << r.wrongly_gone << "\n";
+                << ", switches " << r.switches << ", wrongly gone " << r.wrongly_gone
+                << ", renewed " << r.renewed << "\n";
     }
   }
   std::cout << simrip::FormatSummary(simrip::Summarize(runs));

@@ -16,6 +16,8 @@ namespace simrip {
 namespace {
 
 const Eigen::Vector3d kDown(0.0, 0.0, -1.0);
+//! m below a move's goal height within which the tool need not rise first.
+constexpr double kRiseSlack = 0.01;
 
 //! printf-style, for failure reasons (GCC 12 has no <format>).
 std::string Format(const char* format, ...) {
@@ -76,6 +78,26 @@ Phase Skills::Move(std::string name, std::function<ReachTarget()> goal_fn, doubl
     return PhaseResult::Continue();
   };
   return phase;
+}
+
+Phase Skills::RiseFor(std::function<ReachTarget()> goal_fn, double pace) {
+  auto rise = std::make_shared<Phase>();
+  auto skipped = std::make_shared<bool>(false);
+  return {"rise",
+          [this, goal_fn, pace, rise, skipped] {
+            const ReachTarget goal = goal_fn();
+            const ArmFrames f = ForwardKinematics(controller_.model(), controller_.joint_target());
+            const Eigen::Vector3d from = f.grasp_W + goal.tool_offset * f.approach();
+            *skipped = from.z() >= goal.position.z() - kRiseSlack;
+            if (*skipped) return std::string();
+            ReachTarget up = goal;
+            up.position = {from.x(), from.y(), goal.position.z()};
+            *rise = Move("rise", [up] { return up; }, pace);
+            return rise->start();
+          },
+          [rise, skipped](const Proprioception& sensed, double t) {
+            return *skipped ? PhaseResult::Next() : rise->tick(sensed, t);
+          }};
 }
 
 Phase Skills::Lower(std::function<ReachTarget()> goal, double pace) {
@@ -265,9 +287,9 @@ std::unique_ptr<Procedure> Skills::Touch(const Eigen::Vector3d& point, double pa
   const Eigen::Vector3d above = point + Eigen::Vector3d(0, 0, options_.touch_probe_above);
   const Eigen::Vector3d bottom = point - Eigen::Vector3d(0, 0, options_.touch_probe_below);
   auto contact = std::make_shared<Eigen::Vector3d>(point);
+  const auto hover = [=, this] { return ReachTarget{point + Eigen::Vector3d(0, 0, options_.hover), kDown, {}, tip}; };
   std::vector<Phase> phases{
-      close,
-      Move("hover", [=, this] { return ReachTarget{point + Eigen::Vector3d(0, 0, options_.hover), kDown, {}, tip}; }, pace),
+      close, RiseFor(hover, pace), Move("hover", hover, pace),
       Move("approach", [=] { return ReachTarget{above, kDown, {}, tip}; }, pace),
       FeelDown(above, bottom, tip, pace, contact),
       Move("back off",
@@ -322,8 +344,9 @@ std::vector<Phase> Skills::GraspPhases(const Eigen::Vector3d& centre, const Eige
                    return std::string();
                  },
                  [](const Proprioception&, double) { return PhaseResult::Next(); }};
+  const auto hover = [=, this] { return ReachTarget{at + Eigen::Vector3d(0, 0, options_.hover), kDown, across}; };
   return {check, Open(),
-          Move("hover", [=, this] { return ReachTarget{at + Eigen::Vector3d(0, 0, options_.hover), kDown, across}; }, pace),
+          RiseFor(hover, pace), Move("hover", hover, pace),
           Move("descend", [=] { return ReachTarget{at, kDown, across}; }, pace), Squeeze(), remember};
 }
 
@@ -356,20 +379,12 @@ std::vector<Phase> Skills::PutPhases(const Eigen::Vector3d& place, double pace) 
   Phase check{"check holding",
               [this]() -> std::string { return holding_ ? std::string() : std::string("holding nothing"); },
               [](const Proprioception&, double) { return PhaseResult::Next(); }};
-  return {check,
-          Move(
-              "carry",
-              [=, this] {
-                return ReachTarget{grasp_at() + Eigen::Vector3d(0, 0, options_.hover), kDown, Eigen::Vector3d::UnitY()};
-              },
-              pace),
+  const auto above = [=, this] {
+    return ReachTarget{grasp_at() + Eigen::Vector3d(0, 0, options_.hover), kDown, Eigen::Vector3d::UnitY()};
+  };
+  return {check, RiseFor(above, pace), Move("carry", above, pace),
           Lower([=] { return ReachTarget{grasp_at(), kDown, Eigen::Vector3d::UnitY()}; }, pace), Open(),
-          Move(
-              "retreat",
-              [=, this] {
-                return ReachTarget{grasp_at() + Eigen::Vector3d(0, 0, options_.hover), kDown, Eigen::Vector3d::UnitY()};
-              },
-              pace)};
+          Move("retreat", above, pace)};
 }
 
 std::unique_ptr<Procedure> Skills::Put(const Eigen::Vector3d& place, double pace) {

@@ -91,6 +91,9 @@ class Skills {
   //! `held_short` says so of the point's offset from the goal, short of it.
   Phase Move(std::string name, std::function<ReachTarget()> goal, double pace,
              std::function<bool(const Eigen::Vector3d&)> held_short = {});
+  //! Straight up to the height of `goal` (asked when the phase begins), when the tool is lower:
+  //! so the move to `goal` that follows runs above the table's tokens, not through them.
+  Phase RiseFor(std::function<ReachTarget()> goal, double pace);
   //! A move lowering the held object onto its place: it also ends when the object lands
   //! early (it slipped down in the fingers while carried), the arm held up above the goal.
   Phase Lower(std::function<ReachTarget()> goal, double pace);

@@ -58,6 +58,7 @@ SoakSummary Summarize(const std::vector<SoakRun>& runs) {
       summary.ghosts += c.ghosts;
       summary.switches += c.switches;
       summary.wrongly_gone += c.wrongly_gone;
+      summary.renewed += c.renewed;
       episode += c.episode_seconds;
       wall += c.wall_seconds;
       if (c.right) {
@@ -86,7 +87,8 @@ std::string FormatSummary(const SoakSummary& s) {
   text += Line("| true objects on the table matched one to one within 3 cm, at every command's end | %.1f%% |\n", matched);
   text += Line("| model objects matching no true object (summed over command ends) | %.0f |\n", s.ghosts);
   text += Line("| identity switches | %.0f |\n", s.switches);
-  text += Line("| objects judged gone while still on the table | %.0f |\n", s.wrongly_gone);
+  text += Line("| objects judged gone while still on the table, the model left with none for them | %.0f |\n", s.wrongly_gone);
+  text += Line("| objects judged gone while still on the table, a newer model object already standing for them | %.0f |\n", s.renewed);
   text += Line("| commands right by the truth (named object only) | %.1f%% |\n", right);
   text += Line("| belief error, every object in view: median / p95 | %.1f / %.1f cm |\n", s.belief_median * 100, s.belief_p95 * 100);
   text += Line("| held object, model vs truth, worst | %.1f cm |\n", s.held_max * 100);

@@ -16,6 +16,7 @@ struct SoakSummary {
   int ghosts = 0;         //!< model objects matching no true object, summed likewise
   int switches = 0;
   int wrongly_gone = 0;
+  int renewed = 0;
   int right = 0;          //!< commands right by the truth
   double belief_median = 0.0, belief_p95 = 0.0;  //!< m
   double held_max = 0.0;                          //!< m

@@ -147,7 +147,8 @@ void Measure(CommandRecord& record, const Picture& after, const TruthScene& scen
   std::map<std::string, bool> present;
   for (const ModelObject& object : after.model) present[object.id] = true;
   for (auto& [id, t] : true_of_model) {
-    if (!present.contains(id) && OnTable(after.poses[t], scene)) ++record.wrongly_gone;
+    if (present.contains(id) || !OnTable(after.poses[t], scene)) continue;
+    ++(model_of_true.contains(t) ? record.renewed : record.wrongly_gone);
   }
   for (const auto& [t, id] : model_of_true) {
     const auto known = true_of_model.find(id);

@@ -25,7 +25,8 @@ struct CommandRecord {
   int matched = 0;        //!< of those, matched one to one to a model object within 3 cm
   int ghosts = 0;         //!< model objects matching no true object
   int switches = 0;       //!< model ids now matched to another true object than before
-  int wrongly_gone = 0;   //!< true objects on the table whose model object was judged gone
+  int wrongly_gone = 0;   //!< true objects on the table whose model object was judged gone, leaving none for them
+  int renewed = 0;        //!< true objects on the table whose model object was judged gone, a newer one already matching them
   double episode_seconds = 0.0;  //!< the command's own time in the episode (its procedure)
   double wall_seconds = 0.0;     //!< lock-step wall time, answer and settling included
 };

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
 #include "tests/control/plant_loop.hpp"
 
 namespace simrip {
@@ -96,6 +99,36 @@ TEST(ProceduresTest, GraspLiftPutAndReleaseMoveTheObject) {
   std::printf("put error %.4f m\n", error);
   EXPECT_LT(error, 0.02);
   EXPECT_FALSE(skills.holding().has_value());
+}
+
+TEST(ProceduresTest, APutStraightAfterAGraspRisesFirstAndBrushesNoTokenOnTheWay) {
+  // Seeded: a block, a place 16-22 cm away across the area the arm grasps in, and a token of
+  // 3-6 cm midway between them. The put carries the block there without a lift before it.
+  std::mt19937_64 random(17);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 4; ++trial) {
+    Plant plant(ReadyConfig());
+    const Eigen::Vector3d from(-0.24 + 0.04 * unit(random), -0.12 + 0.06 * unit(random), 0.025);
+    const double turn = 0.6 * (unit(random) - 0.5), reach = 0.16 + 0.06 * unit(random);
+    const Eigen::Vector3d place = from + reach * Eigen::Vector3d(std::sin(turn), std::cos(turn), 0.0);
+    const double height = 0.03 + 0.03 * unit(random);
+    const Eigen::Vector3d middle = (from + place) / 2.0 + Eigen::Vector3d(0, 0, height / 2.0 - 0.025);
+    const PlantObjectIndex block = plant.AddObject(Block(from, 0.1));
+    const PlantObjectIndex token = plant.AddObject(
+        {"red block", PlantShape::kBlock, Eigen::Vector3d::Constant(height), 0.1, {"red", {200, 30, 30}}, middle});
+    ArmController controller(plant.config().arm, plant.sensors());
+    Skills skills(controller);
+    const PlantTruth truth(plant);
+    ASSERT_TRUE(RunProcedure(plant, *skills.Grasp(from, kBlockSize)).ok()) << "trial " << trial;
+    const ProcedureOutcome put = RunProcedure(plant, *skills.Put(place));
+    EXPECT_TRUE(put.ok()) << "trial " << trial << ": " << put.reason;
+    for (const PlantContact& contact : truth.contacts()) {
+      EXPECT_NE(contact.object, token) << "trial " << trial << ": the " << ContactPartName(contact.part)
+                                       << " struck the token on the way, step " << contact.first_step;
+    }
+    EXPECT_LT((truth.object(token).position - middle).norm(), 0.002) << "trial " << trial;
+    EXPECT_LT((truth.object(block).position - place).norm(), 0.02) << "trial " << trial;
+  }
 }
 
 //! Grasps a block and puts it down where it is believed to sink `too_low` below its true
