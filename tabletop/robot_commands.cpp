@@ -12,8 +12,10 @@ namespace {
 const CommandRefusal kScriptBusy{409, "robot_busy",
                                  "the robot is running its scenario's own procedures; retry when it is idle"};
 
-//! m between the held object and the one it is put next to.
-constexpr double kBesideGap = 0.03;
+//! m between the footprints of the held object and the one it is put next to.
+constexpr double kBesideGap = 0.02;
+//! x of the middle of the area the arm grasps from above (docs/SCENES.md: -0.26 to -0.02).
+constexpr double kBesideMiddleX = -0.14;
 
 //! Skills' pace for each manner. At 1.6 every procedure still settles and succeeds, and weighing
 //! at that pace (its strokes included) reads the masses as well as at 1.
@@ -41,10 +43,11 @@ Eigen::Vector3d PlaceOf(const RobotCommand& command, const HeldObject& held) {
   if (command.placement == Placement::kOn) {
     return {other.centre[0], other.centre[1], other.centre[2] + other.size[2] / 2.0 + half};
   }
-  // Beside it along y, on the side nearer the table's middle, where the arm reaches best.
-  const double side = other.centre[1] > 0.0 ? -1.0 : 1.0;
-  const double offset = other.size[1] / 2.0 + held.size[1] / 2.0 + kBesideGap;
-  return {other.centre[0], other.centre[1] + side * offset, half};
+  // Beside it along x, on the side toward the middle of the area the arm grasps in: the
+  // fingers pinch along y, so along x nothing of the hand comes between the two.
+  const double side = other.centre[0] < kBesideMiddleX ? 1.0 : -1.0;
+  const double offset = other.size[0] / 2.0 + held.size[0] / 2.0 + kBesideGap;
+  return {other.centre[0] + side * offset, other.centre[1], half};
 }
 
 std::string Id(ObjectId id) { return FormatObjectId(id); }

@@ -278,6 +278,39 @@ TEST_F(RobotCommandsTest, WhatTheRobotHoldsIsInTheModelFromItsGraspUntilItsRelea
   EXPECT_EQ(grasps[0].event.tick, grasped->tick);
 }
 
+TEST_F(RobotCommandsTest, PutNextToSetsTheObjectDownBesideTheOtherWithoutTouchingIt) {
+  StepUntil([&] { return source_.Idle(); });
+  RobotCommand grasp;
+  grasp.action = CommandAction::kGrasp;
+  grasp.object = Believed({-0.15, 0.12, 0.025});
+  const int held = TrueNearest(ToEigen(grasp.object->centre));
+  const Answer grasped = RunAndRecord(grasp, [] {});
+  ASSERT_TRUE(grasped.has_value() && grasped->succeeded);
+  RobotCommand put;
+  put.action = CommandAction::kPut;
+  put.placement = Placement::kNextTo;
+  put.reference = Believed({-0.15, -0.12, 0.025});
+  const int other = TrueNearest(ToEigen(put.reference->centre));
+  ASSERT_NE(other, held);
+  const std::int64_t from_step = source_.scenario().step_count();
+  const Answer placed = RunAndRecord(put, [] {});
+  ASSERT_TRUE(placed.has_value()) << placed.error().message;
+  ASSERT_TRUE(placed->succeeded) << placed->reason;
+  const PlantTruth truth(source_.scenario().plant());
+  for (const PlantContact& contact : truth.contacts()) {
+    if (contact.last_step < from_step || contact.part == ContactPart::kHand) continue;
+    EXPECT_EQ(contact.object, held) << "the " << ContactPartName(contact.part) << " touched the other block";
+  }
+  // The weigh scenario's blocks are 5 cm cubes: footprints 1 to 3 cm apart, side by side.
+  const Eigen::Vector3d a = truth.object(held).position, b = truth.object(other).position;
+  const double gap = std::max(std::abs(a.x() - b.x()), std::abs(a.y() - b.y())) - 0.05;
+  std::printf("put next to: footprints %.4f m apart, %.4f m off the row\n", gap, std::min(std::abs(a.x() - b.x()), std::abs(a.y() - b.y())));
+  EXPECT_GE(gap, 0.01);
+  EXPECT_LE(gap, 0.03);
+  EXPECT_LT(std::min(std::abs(a.x() - b.x()), std::abs(a.y() - b.y())), 0.01);
+  EXPECT_LT(a.z(), 0.03) << "resting on the table";
+}
+
 TEST_F(RobotCommandsTest, ASlowTouchTakesLongerAndAFastOneShorterAndSlowAndFastWeighingsReadTheMass) {
   StepUntil([&] { return source_.Idle(); });
   const auto run = [&](const RobotCommand& command) {
