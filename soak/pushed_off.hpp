@@ -17,7 +17,7 @@ struct PushedOff {
   int object = -1;              //!< the truth's index
   std::int64_t off_tick = 0;    //!< the first truth sample with it off the table
   std::string model_id;         //!< the model object that stood for it just before; empty for none
-  Eigen::Vector3d believed = Eigen::Vector3d::Zero();  //!< where the model believed it then
+  Eigen::Vector3d believed = Eigen::Vector3d::Zero();  //!< where the model last had it, on the table or off
   std::int64_t look_tick = -1;  //!< the robot's first look there after off_tick; -1 for none
   std::int64_t gone_tick = -1;  //!< when the model judged model_id gone; -1 for never
 };

@@ -165,7 +165,7 @@ void Measure(CommandRecord& record, const Picture& after, const TruthScene& scen
 }
 
 //! Tokens that were on the table in `before` and are not in `after`, with the model object that
-//! stood for each just before.
+//! stood for each just before and where the model had it last.
 void NoteLeavingTheTable(const Picture& before, const Picture& after, const TruthScene& scene, TruthFile& truth,
                          SoakRun& run) {
   for (std::size_t t = 0; t < after.poses.size(); ++t) {
@@ -182,6 +182,10 @@ void NoteLeavingTheTable(const Picture& before, const Picture& after, const Trut
     if (m >= 0) {
       off.model_id = before.model[m].id;
       off.believed = before.model[m].position;
+      // Where the model last had it: the hand that pushed it may have carried it in the model.
+      for (const ModelObject& object : after.model) {
+        if (object.id == off.model_id) off.believed = object.position;
+      }
     }
     run.pushed_off.push_back(std::move(off));
   }
