@@ -317,9 +317,17 @@ std::vector<Observation> Objecter3D::Update(const FramePercepts& frame, const Wo
   } else if (unsettled_frames_ > 0) {
     --unsettled_frames_;
   }
+  std::vector<Observation> out;
   std::vector<const ObjectState*> alive;
   for (const ObjectState& object : belief.objects) {
-    if (object.status != ObjectStatus::kGone) alive.push_back(&object);
+    if (object.status == ObjectStatus::kGone) continue;
+    // The model's own physics carried it off the table's edge: it has left the tabletop.
+    if (object.body.position[2] < -config_.fallen_depth) {
+      out.push_back(About(ObservationKind::kRemove, object.id));
+      tracks_.erase(object.id);
+      continue;
+    }
+    alive.push_back(&object);
   }
   const auto& percepts = frame.objects;
   std::vector<Eigen::Vector3d> lab_of;  // each object's colour in Lab, once per frame, not per pair
@@ -342,7 +350,6 @@ std::vector<Observation> Objecter3D::Update(const FramePercepts& frame, const Wo
 
   Reidentify(frame, belief, alive, lab_of, object_of, matched);
   const FrameCover cover(frame.camera, model_, belief, hand_box_, config_.cover_margin_px);
-  std::vector<Observation> out;
   for (std::size_t j = 0; j < alive.size(); ++j) {
     if (!matched[j]) Missed(*alive[j], frame.camera, cover, unsettled_frames_ == 0 && PlaceEmpty(*alive[j], percepts), out);
   }

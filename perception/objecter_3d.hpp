@@ -7,7 +7,7 @@
 // absence: an object is gone only after `disappear_after` frames in which it was missed though
 // in plain view (nothing the model has overlapping it in the image: another object, the robot's
 // self-image, the user's head or hand), with no region of the frame where it should be, from a
-// camera that had settled. Its decisions are
+// camera that had settled; or when the model's own physics carried it off the table's edge. Its decisions are
 // observations, logged with the tick they drive, so a replayed episode makes the very same
 // decisions.
 #pragma once
@@ -89,6 +89,10 @@ struct Objecter3DConfig {
   //! The most a knocked object may differ in looks (AppearanceCost) from the percept taken
   //! for it: three spreads in all, a shape misread included.
   double knock_appearance_gate = 9.0;
+  //! An object the model has this far below the table's top fell off it (a push the model
+  //! followed past the edge), metres: it is gone from the tabletop, seen or not. The floor,
+  //! hidden under the table's edge from the head, cannot show it.
+  double fallen_depth = 0.1;
 };
 
 class Objecter3D {

@@ -316,6 +316,25 @@ TEST(Objecter3DTest, ARegionWhereTheObjectShouldBeKeepsItsMissesFromCounting) {
   EXPECT_EQ(loop.Object(1).status, ObjectStatus::kGone) << "once the place is empty, the misses count";
 }
 
+TEST(Objecter3DTest, AnObjectTheModelHasFallenOffTheTableIsGoneAtTheNextFrame) {
+  Loop loop;
+  // A ball near the side edge, rolling off it in the model's own physics, out of view.
+  loop.Frame({Percept({0.0, 0.56, 0.025}, kRed)});
+  ASSERT_EQ(loop.Object(1).status, ObjectStatus::kVisible);
+  WorldState state = loop.world.Save();
+  state.objects[0].body.linear_velocity = {0.0, 0.8, 0.0};
+  loop.world.Restore(state);
+  std::vector<Observation> last;
+  for (int i = 0; i < 20 && loop.Object(1).status != ObjectStatus::kGone; ++i) {
+    ASSERT_GT(loop.Object(1).body.position[2], -0.75 + 0.02) << "judged gone before it reached the floor";
+    last = loop.Frame({});
+  }
+  EXPECT_EQ(loop.Object(1).status, ObjectStatus::kGone);
+  ASSERT_EQ(last.size(), 1u);
+  EXPECT_EQ(last[0].kind, ObservationKind::kRemove);
+  EXPECT_LT(loop.Object(1).body.position[2], -loop.objecter.config().fallen_depth) << "only once it fell";
+}
+
 TEST(Objecter3DTest, AFaceTurnedFromTheLightIsTheSameObject) {
   // Seen low from the side, a token shows the faces away from the light: half as light, and
   // with its chroma shrunk toward grey (issue 16's blue block: Lab 74,170,58 became 37,153,85).
