@@ -214,16 +214,18 @@ std::vector<Phase> Skills::LookBack(std::function<Eigen::Vector3d()> where, doub
   return {back, TakeIn()};
 }
 
-Phase Skills::TakeIn() {
-  return {"take in",
+Phase Skills::HoldStill(std::string name, double seconds) {
+  return {std::move(name),
           [this] {
             controller_.Hold();
             return std::string();
           },
-          [this](const Proprioception&, double t) {
-            return t + kControlPeriodSeconds >= options_.look_dwell ? PhaseResult::Next() : PhaseResult::Continue();
+          [seconds](const Proprioception&, double t) {
+            return t + kControlPeriodSeconds >= seconds ? PhaseResult::Next() : PhaseResult::Continue();
           }};
 }
+
+Phase Skills::TakeIn() { return HoldStill("take in", options_.look_dwell); }
 
 std::unique_ptr<Procedure> Skills::LookAt(const Eigen::Vector3d& point, double pace) {
   return std::make_unique<Procedure>(controller_, "look_at", std::vector<Phase>{LookPhase(point, pace), TakeIn()});
@@ -403,14 +405,7 @@ std::unique_ptr<Procedure> Skills::Release(double pace) {
 }
 
 std::unique_ptr<Procedure> Skills::Pause(double seconds) {
-  Phase hold{"hold", [this] {
-               controller_.Hold();
-               return std::string();
-             },
-             [seconds](const Proprioception&, double t) {
-               return t + kControlPeriodSeconds >= seconds ? PhaseResult::Next() : PhaseResult::Continue();
-             }};
-  return std::make_unique<Procedure>(controller_, "pause", std::vector<Phase>{hold});
+  return std::make_unique<Procedure>(controller_, "pause", std::vector<Phase>{HoldStill("hold", seconds)});
 }
 
 std::unique_ptr<Procedure> Skills::Weigh(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace) {

@@ -110,6 +110,8 @@ class Skills {
   //! takes in the view, so the next command starts from a current picture. A look that cannot
   //! be made is left out: the act itself is over.
   std::vector<Phase> LookBack(std::function<Eigen::Vector3d()> where, double pace);
+  //! The arm held where it is for `seconds`, the gripper as it is.
+  Phase HoldStill(std::string name, double seconds);
   //! The head held still for SkillOptions::look_dwell after a look.
   Phase TakeIn();
   Phase Squeeze();
