@@ -17,10 +17,11 @@ ActuatorCommand ArmController::Tick(const Proprioception& sensed) {
   const JointVector rate = (sensed.joint_angles - q_) / dt;
   v_ = gains_.velocity_filter * rate + (1.0 - gains_.velocity_filter) * v_;
   q_ = sensed.joint_angles;
+  if (learning_payload_) UpdatePayload(sensed);
 
   ActuatorCommand command;
   command.gripper_force = gripper_force_;
-  const auto M = MassMatrix(model_, q_);
+  const auto M = MassMatrix(model_, q_, payload_);
   const JointVector gravity = GravityTorques(model_, q_, payload_);
   if (mode_ == ControlMode::kTraining) {
     command.torque = gravity - gains_.training_damping * (M * v_);
@@ -35,6 +36,24 @@ ActuatorCommand ArmController::Tick(const Proprioception& sensed) {
     command.torque[i] = std::clamp(command.torque[i], -limit, limit);
   }
   return command;
+}
+
+void ArmController::LearnPayload(bool on) {
+  learning_payload_ = on;
+  if (!on) payload_ = 0.0;
+}
+
+void ArmController::UpdatePayload(const Proprioception& sensed) {
+  // rad/s: an arm at its target moving slower than this (its noise floor is about 0.03) adds
+  // little torque of its own inertia.
+  constexpr double kStill = 0.1;
+  if (mode_ == ControlMode::kTraining || !motion_done() || v_.norm() > kStill) return;
+  // What the arm's own gravity leaves over, projected on a unit load's torques, is the load's
+  // mass (as weighing reads it); a load still resting on the table reads as none.
+  const JointVector unit = UnitLoadTorques(model_, q_);
+  const JointVector left = sensed.joint_torques - GravityTorques(model_, q_);
+  const double kg = std::max(0.0, unit.dot(left) / unit.squaredNorm());
+  payload_ += gains_.payload_filter * (kg - payload_);
 }
 
 void ArmController::AdvanceTarget() {

@@ -20,6 +20,9 @@ struct ControllerGains {
   //! Weight of the newest finite difference in the velocity estimate (exponential filter):
   //! angle noise differentiated at 200 Hz would otherwise dominate the damping term.
   double velocity_filter = 0.3;
+  //! Weight of each still tick's reading in the learnt payload (exponential filter): a time
+  //! constant of about 0.25 s, long against the torque sensors' noise.
+  double payload_filter = 0.02;
   double training_damping = 4.0;  //!< rad/s: M(q)·this·q̇ in training mode, so a pushed arm comes to rest
   int ik_iterations = 4;          //!< per tick, warm-started from the previous joint target
 };
@@ -48,8 +51,11 @@ class ArmController {
 
   //! N per finger: + squeezes, − holds the fingers open.
   void SetGripperForce(double force) { gripper_force_ = force; }
-  //! A held load (kg) at the grasp point, added to gravity compensation.
-  void SetPayload(double kg) { payload_ = kg; }
+  //! While on, the controller learns the load held at the grasp point from its joint torques
+  //! whenever the arm is still, and adds it to gravity compensation: a load it did not know
+  //! would sag the wrist by tenths of a radian under PD. Off forgets it.
+  void LearnPayload(bool on);
+  double payload() const { return payload_; }
 
   bool motion_done() const { return elapsed_ >= duration_; }
   ControlMode mode() const { return mode_; }
@@ -62,6 +68,7 @@ class ArmController {
 
  private:
   void AdvanceTarget();
+  void UpdatePayload(const Proprioception& sensed);
 
   ArmModel model_;
   ControllerGains gains_;
@@ -76,6 +83,7 @@ class ArmController {
   double elapsed_ = 0.0;
   double duration_ = 0.0;
   double gripper_force_ = -3.0;
+  bool learning_payload_ = false;
   double payload_ = 0.0;
 };
 

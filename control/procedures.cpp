@@ -51,6 +51,11 @@ Eigen::Vector3d Skills::TargetPoint() const {
   return ForwardKinematics(controller_.model(), controller_.joint_target()).grasp_W;
 }
 
+void Skills::SetHolding(std::optional<Holding> holding) {
+  holding_ = std::move(holding);
+  controller_.LearnPayload(holding_.has_value());
+}
+
 Phase Skills::Move(std::string name, std::function<ReachTarget()> goal_fn, double pace,
                    std::function<bool(const Eigen::Vector3d&)> held_short) {
   auto goal = std::make_shared<ReachTarget>();
@@ -129,7 +134,7 @@ Phase Skills::Open() {
           },
           [this](const Proprioception& sensed, double t) {
             if (sensed.gripper_opening > controller_.model().gripper.max_opening - 0.003) {
-              holding_.reset();
+              SetHolding(std::nullopt);
               return PhaseResult::Next();
             }
             if (t > 1.0) return PhaseResult::Fail(Format("fingers stuck at %.3f m", sensed.gripper_opening));
@@ -342,7 +347,7 @@ std::vector<Phase> Skills::GraspPhases(const Eigen::Vector3d& centre, const Eige
               [](const Proprioception&, double) { return PhaseResult::Next(); }};
   Phase remember{"hold",
                  [this, size, grasp_z, centre] {
-                   holding_ = Holding{size, grasp_z - centre.z()};
+                   SetHolding(Holding{size, grasp_z - centre.z(), centre});
                    return std::string();
                  },
                  [](const Proprioception&, double) { return PhaseResult::Next(); }};
@@ -360,13 +365,16 @@ std::unique_ptr<Procedure> Skills::Lift(double height, double pace) {
   Phase up = Move(
       "lift",
       [this, height] {
-        ReachTarget goal{TargetPoint() + Eigen::Vector3d(0, 0, height), kDown, Eigen::Vector3d::UnitY()};
-        return goal;
+        // The grasp point's height above what hangs lowest: the held object's bottom, or the fingertips.
+        const double above_bottom = holding_ ? holding_->grasp_height + holding_->size.z() / 2.0
+                                             : controller_.model().gripper.finger_size.z() / 2.0;
+        const Eigen::Vector3d over = holding_ ? holding_->picked_at : TargetPoint();
+        return ReachTarget{{over.x(), over.y(), height + above_bottom}, kDown, Eigen::Vector3d::UnitY()};
       },
       pace);
   Phase check{"check grip", nullptr, [this](const Proprioception& sensed, double) {
                 if (holding_ && sensed.gripper_pressure < options_.min_pressure) {
-                  holding_.reset();
+                  SetHolding(std::nullopt);
                   return PhaseResult::Fail("dropped the object");
                 }
                 return PhaseResult::Next();

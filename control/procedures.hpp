@@ -52,6 +52,7 @@ struct SkillOptions {
 struct Holding {
   Eigen::Vector3d size;       //!< believed object size
   double grasp_height = 0.0;  //!< the grasp point's height above the object's centre
+  Eigen::Vector3d picked_at = Eigen::Vector3d::Zero();  //!< the object's centre where it was grasped
 };
 
 //! Each procedure takes a `pace`: its arm moves go at pace × SkillOptions' speed, each taking
@@ -72,7 +73,11 @@ class Skills {
   std::unique_ptr<Procedure> PointAt(const Eigen::Vector3d& point, double pace = 1.0);
   //! Opens, comes down over the object from above, squeezes; fails if it closes on nothing.
   std::unique_ptr<Procedure> Grasp(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace = 1.0);
-  //! Raises the grasp point by `height`; fails if the held object slips out.
+  //! Holds the held object `height` above the table top (its bottom), over where it was
+  //! picked up, fingers down: a lift straight after a grasp raises it by that much, a second
+  //! lift leaves it there, and a lift after a look brings it back from the vantage. Holding
+  //! nothing, the fingertips go to that height under or over where the hand is. Fails if the
+  //! held object slips out.
   std::unique_ptr<Procedure> Lift(double height, double pace = 1.0);
   //! Carries the held object so its centre comes to `place`, sets it down, lets go and looks.
   std::unique_ptr<Procedure> Put(const Eigen::Vector3d& place, double pace = 1.0);
@@ -120,6 +125,8 @@ class Skills {
   std::vector<Phase> PutPhases(const Eigen::Vector3d& place, double pace);
   double MoveTime(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double pace) const;
   Eigen::Vector3d TargetPoint() const;  //!< where the controller's target point is now
+  //! What the gripper now holds; while it holds anything the controller learns its weight.
+  void SetHolding(std::optional<Holding> holding);
 
   ArmController& controller_;
   SkillOptions options_;

@@ -35,7 +35,8 @@ JointVector UnitLoadTorques(const ArmModel& model, const JointVector& q) {
   return PointJacobian(f, f.grasp_W).topRows<3>().transpose() * Eigen::Vector3d(0.0, 0.0, model.gravity);
 }
 
-Eigen::Matrix<double, kArmJoints, kArmJoints> MassMatrix(const ArmModel& model, const JointVector& q) {
+Eigen::Matrix<double, kArmJoints, kArmJoints> MassMatrix(const ArmModel& model, const JointVector& q,
+                                                         double payload_kg) {
   const ArmFrames f = ForwardKinematics(model, q);
   Eigen::Matrix<double, kArmJoints, kArmJoints> M = Eigen::Matrix<double, kArmJoints, kArmJoints>::Zero();
   auto add = [&](double mass, const Eigen::Matrix3d& inertia_body, const Eigen::Matrix3d& R_WB,
@@ -56,6 +57,7 @@ Eigen::Matrix<double, kArmJoints, kArmJoints> MassMatrix(const ArmModel& model, 
   const Eigen::Vector3d box(s.y() * s.y() + s.z() * s.z(), s.x() * s.x() + s.z() * s.z(),
                             s.x() * s.x() + s.y() * s.y());
   add(m, (m / 12.0 * box).asDiagonal(), f.X_WH.linear(), f.X_WH * HeadCentreOfMass(model), kArmJoints - 1);
+  if (payload_kg != 0.0) add(payload_kg, Eigen::Matrix3d::Zero(), f.X_WH.linear(), f.grasp_W, kArmJoints - 1);
   return M;
 }
 

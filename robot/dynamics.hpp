@@ -14,7 +14,8 @@ namespace simrip {
 JointVector GravityTorques(const ArmModel& model, const JointVector& q, double payload_kg = 0.0);
 
 //! M(q): kinetic energy = ½ q̇ᵀ M q̇. Used to scale PD gains to the inertia each joint moves.
-Eigen::Matrix<double, kArmJoints, kArmJoints> MassMatrix(const ArmModel& model, const JointVector& q);
+Eigen::Matrix<double, kArmJoints, kArmJoints> MassMatrix(const ArmModel& model, const JointVector& q,
+                                                         double payload_kg = 0.0);
 
 //! Per-joint torque caused by a unit point load (1 kg) at the grasp point: τ_load ≈ m · this.
 JointVector UnitLoadTorques(const ArmModel& model, const JointVector& q);

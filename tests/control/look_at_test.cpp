@@ -203,5 +203,32 @@ TEST(LookAtTest, AFaceAcrossTheTableIsLookedAtByTurningTheHead) {
   EXPECT_LT((controller.joint_target() - turned.q).norm(), 1e-9) << "the head should only turn";
 }
 
+TEST(LookAtTest, AHeavyHeldTokenDoesNotSagTheLook) {
+  // The controller is never told a held token's weight: it learns it from its joint torques.
+  // Unlearnt, a 0.4 kg ball sagged the wrist 0.3 rad and the look never came within 0.03 rad.
+  std::mt19937_64 rng(1616);
+  std::uniform_real_distribution<double> x(-0.3, -0.05), y(-0.2, 0.2), kg(0.3, 0.5);
+  for (int i = 0; i < 4; ++i) {
+    Plant plant(ReadyConfig());
+    const bool ball = i % 2 == 0;
+    const double size = ball ? 0.037 : 0.045;
+    const Eigen::Vector3d centre(x(rng), y(rng), size / 2.0);
+    const double mass = kg(rng);
+    plant.AddObject({"token", ball ? PlantShape::kBall : PlantShape::kBlock, Eigen::Vector3d::Constant(size), mass,
+                     {"yellow", {220, 200, 40}}, centre});
+    ArmController controller(plant.config().arm, plant.sensors());
+    Skills skills(controller);
+    auto grasp = skills.Grasp(centre, Eigen::Vector3d::Constant(size));
+    ASSERT_TRUE(RunProcedure(plant, *grasp).ok());
+    auto lift = skills.Lift(0.1);
+    ASSERT_TRUE(RunProcedure(plant, *lift).ok());
+    const Eigen::Vector3d point(x(rng), y(rng), 0.0225);
+    const Look look = RunLook(plant, skills, point);
+    EXPECT_TRUE(look.outcome.ok()) << mass << " kg " << (ball ? "ball" : "block") << ": " << look.outcome.reason;
+    EXPECT_TRUE(look.in_image);
+    EXPECT_NEAR(controller.payload(), mass, 0.05 * mass);
+  }
+}
+
 }  // namespace
 }  // namespace simrip

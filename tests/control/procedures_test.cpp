@@ -101,6 +101,35 @@ TEST(ProceduresTest, GraspLiftPutAndReleaseMoveTheObject) {
   EXPECT_FALSE(skills.holding().has_value());
 }
 
+TEST(ProceduresTest, ALiftHoldsTheObjectItsHeightAboveTheTableOverWhereItWasPickedUp) {
+  Plant plant(ReadyConfig());
+  const Eigen::Vector3d centre(-0.18, 0.12, 0.025);
+  const PlantObjectIndex block = plant.AddObject(Block(centre, 0.3));
+  ArmController controller(plant.config().arm, plant.sensors());
+  Skills skills(controller);
+  const PlantTruth truth(plant);
+  const auto bottom = [&] { return truth.object(block).position.z() - kBlockSize.z() / 2.0; };
+  auto grasp = skills.Grasp(centre, kBlockSize);
+  ASSERT_TRUE(RunProcedure(plant, *grasp).ok());
+  auto lift = skills.Lift(0.1);
+  ASSERT_TRUE(RunProcedure(plant, *lift).ok());
+  EXPECT_NEAR(bottom(), 0.1, 0.01);
+  auto again = skills.Lift(0.1);
+  ASSERT_TRUE(RunProcedure(plant, *again).ok());
+  EXPECT_NEAR(bottom(), 0.1, 0.01) << "a second lift leaves it where it is";
+  // A look from a vantage leaves the block high, out over the table, the fingers pointing
+  // anywhere; a lift brings it back over its place at its height, fingers down.
+  auto look = skills.LookAt({-0.1, -0.15, 0.0});
+  ASSERT_TRUE(RunProcedure(plant, *look).ok());
+  ASSERT_GT(bottom(), 0.2);
+  auto after_look = skills.Lift(0.15);
+  const ProcedureOutcome lifted = RunProcedure(plant, *after_look);
+  ASSERT_TRUE(lifted.ok()) << lifted.reason;
+  EXPECT_NEAR(bottom(), 0.15, 0.01);
+  EXPECT_LT((truth.object(block).position - centre).head<2>().norm(), 0.015);
+  EXPECT_LT(ForwardKinematics(plant.config().arm, truth.joint_angles()).approach().z(), -0.99);
+}
+
 TEST(ProceduresTest, APutStraightAfterAGraspRisesFirstAndBrushesNoTokenOnTheWay) {
   // Seeded: a block, a place 16-22 cm away across the area the arm grasps in, and a token of
   // 3-6 cm midway between them. The put carries the block there without a lift before it.
