@@ -38,9 +38,9 @@ ActuatorCommand ArmController::Tick(const Proprioception& sensed) {
   return command;
 }
 
-void ArmController::LearnPayload(bool on) {
+void ArmController::LearnPayload(bool on, double beyond_grasp) {
   learning_payload_ = on;
-  if (!on) payload_ = 0.0;
+  payload_ = {on ? payload_.kg : 0.0, beyond_grasp};
 }
 
 void ArmController::UpdatePayload(const Proprioception& sensed) {
@@ -50,10 +50,10 @@ void ArmController::UpdatePayload(const Proprioception& sensed) {
   if (mode_ == ControlMode::kTraining || !motion_done() || v_.norm() > kStill) return;
   // What the arm's own gravity leaves over, projected on a unit load's torques, is the load's
   // mass (as weighing reads it); a load still resting on the table reads as none.
-  const JointVector unit = UnitLoadTorques(model_, q_);
+  const JointVector unit = UnitLoadTorques(model_, q_, payload_.beyond_grasp);
   const JointVector left = sensed.joint_torques - GravityTorques(model_, q_);
   const double kg = std::max(0.0, unit.dot(left) / unit.squaredNorm());
-  payload_ += gains_.payload_filter * (kg - payload_);
+  payload_.kg += gains_.payload_filter * (kg - payload_.kg);
 }
 
 void ArmController::AdvanceTarget() {
@@ -76,6 +76,7 @@ IkResult ArmController::MoveTo(const ReachTarget& goal, double duration) {
   ReachTarget start = goal;
   start.position = f.grasp_W + goal.tool_offset * f.approach();
   if (goal.approach) start.approach = f.approach();
+  if (goal.closing_axis) start.closing_axis = f.closing_axis();
   const CartesianPath path(start, goal, duration);
   Follow([path](double t) { return path.At(t); }, duration);
   return check;

@@ -8,6 +8,7 @@
 
 #include "robot/arm_model.hpp"
 #include "robot/body_io.hpp"
+#include "robot/dynamics.hpp"
 #include "robot/inverse_kinematics.hpp"
 
 namespace simrip {
@@ -51,11 +52,12 @@ class ArmController {
 
   //! N per finger: + squeezes, − holds the fingers open.
   void SetGripperForce(double force) { gripper_force_ = force; }
-  //! While on, the controller learns the load held at the grasp point from its joint torques
-  //! whenever the arm is still, and adds it to gravity compensation: a load it did not know
-  //! would sag the wrist by tenths of a radian under PD. Off forgets it.
-  void LearnPayload(bool on);
-  double payload() const { return payload_; }
+  //! While on, the controller learns the mass of a load held `beyond_grasp` past the grasp
+  //! point from its joint torques whenever the arm is still, and carries it in gravity
+  //! compensation and the PD's inertia: a load it did not know would sag the wrist by tenths of
+  //! a radian. Off forgets it.
+  void LearnPayload(bool on, double beyond_grasp = 0.0);
+  const Payload& payload() const { return payload_; }
 
   bool motion_done() const { return elapsed_ >= duration_; }
   ControlMode mode() const { return mode_; }
@@ -84,7 +86,7 @@ class ArmController {
   double duration_ = 0.0;
   double gripper_force_ = -3.0;
   bool learning_payload_ = false;
-  double payload_ = 0.0;
+  Payload payload_;
 };
 
 }  // namespace simrip

@@ -53,7 +53,7 @@ Eigen::Vector3d Skills::TargetPoint() const {
 
 void Skills::SetHolding(std::optional<Holding> holding) {
   holding_ = std::move(holding);
-  controller_.LearnPayload(holding_.has_value());
+  controller_.LearnPayload(holding_.has_value(), holding_ ? holding_->grasp_height : 0.0);
 }
 
 Phase Skills::Move(std::string name, std::function<ReachTarget()> goal_fn, double pace,

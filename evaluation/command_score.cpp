@@ -20,7 +20,8 @@ CommandScore ScoreCommand(const ScoredCommand& command, const std::vector<TrueCo
     if (command.refused || !command.succeeded) return {true, ""};
     return {false, command.action + " succeeded on an object the table does not have"};
   }
-  if (command.refused) return {false, "refused"};
+  const bool borne_out = needs_target && !command.within_reach;  // the truth's own "cannot"
+  if (command.refused) return {borne_out, borne_out ? "" : "refused"};
   std::set<int> touched, by_fingers;
   for (const TrueContact& contact : during) {
     if (!contact.robot()) continue;
@@ -31,7 +32,7 @@ CommandScore ScoreCommand(const ScoredCommand& command, const std::vector<TrueCo
     if (object != command.target && object != command.held) return {false, "touched " + NameOf(objects, object) + " as well"};
   }
   if (!needs_target) return {command.succeeded || command.action == "stop", command.succeeded ? "" : "failed"};
-  if (!command.succeeded) return {false, "failed"};
+  if (!command.succeeded) return {borne_out, borne_out ? "" : "failed"};
   const bool fingers_needed = command.action != "touch";
   if (!(fingers_needed ? by_fingers : touched).contains(command.target)) {
     return {false, "never touched " + NameOf(objects, command.target)};

@@ -17,6 +17,8 @@ struct ScoredCommand {
   int held = -1;            //!< the true object in the gripper as it began; -1 for none
   bool succeeded = false;   //!< the robot's answer: it carried it out
   bool refused = false;     //!< the robot's answer: it refused (a failure, unless the truth bears it out)
+  //! The truth's judge (evaluation/reach.hpp): the arm can act on the target where it truly is.
+  bool within_reach = true;
 };
 
 struct CommandScore {
@@ -27,7 +29,8 @@ struct CommandScore {
 //! Right when the command did what it said on the named object only: touch, grasp and weigh
 //! touched their target (grasp and weigh with the fingers) and no other object; every other
 //! action touched nothing but what the gripper held. A command on an object the truth does not
-//! have (target -1 where one was needed) is right only when the robot refused it or failed.
+//! have (target -1 where one was needed), or on one out of reach, is right only when the robot
+//! refused it or failed, touching nothing else.
 CommandScore ScoreCommand(const ScoredCommand& command, const std::vector<TrueContact>& during,
                           const std::vector<TrueObject>& objects);
 

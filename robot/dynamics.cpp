@@ -15,9 +15,12 @@ Eigen::Vector3d HeadCentreOfMass(const ArmModel& model) {
   return Eigen::Vector3d(0.0, 0.0, fingers * z / HeadAndFingersMass(model));
 }
 
+//! Where a load `beyond_grasp` past the grasp point hangs.
+Eigen::Vector3d LoadPoint(const ArmFrames& f, double beyond_grasp) { return f.grasp_W + beyond_grasp * f.approach(); }
+
 }  // namespace
 
-JointVector GravityTorques(const ArmModel& model, const JointVector& q, double payload_kg) {
+JointVector GravityTorques(const ArmModel& model, const JointVector& q, const Payload& payload) {
   const ArmFrames f = ForwardKinematics(model, q);
   const Eigen::Vector3d up(0.0, 0.0, model.gravity);
   JointVector tau = JointVector::Zero();
@@ -26,17 +29,19 @@ JointVector GravityTorques(const ArmModel& model, const JointVector& q, double p
   }
   const Eigen::Vector3d head_com = f.X_WH * HeadCentreOfMass(model);
   tau += PointJacobian(f, head_com).topRows<3>().transpose() * (HeadAndFingersMass(model) * up);
-  if (payload_kg != 0.0) tau += PointJacobian(f, f.grasp_W).topRows<3>().transpose() * (payload_kg * up);
+  if (payload.kg != 0.0) {
+    tau += PointJacobian(f, LoadPoint(f, payload.beyond_grasp)).topRows<3>().transpose() * (payload.kg * up);
+  }
   return tau;
 }
 
-JointVector UnitLoadTorques(const ArmModel& model, const JointVector& q) {
+JointVector UnitLoadTorques(const ArmModel& model, const JointVector& q, double beyond_grasp) {
   const ArmFrames f = ForwardKinematics(model, q);
-  return PointJacobian(f, f.grasp_W).topRows<3>().transpose() * Eigen::Vector3d(0.0, 0.0, model.gravity);
+  return PointJacobian(f, LoadPoint(f, beyond_grasp)).topRows<3>().transpose() * Eigen::Vector3d(0.0, 0.0, model.gravity);
 }
 
 Eigen::Matrix<double, kArmJoints, kArmJoints> MassMatrix(const ArmModel& model, const JointVector& q,
-                                                         double payload_kg) {
+                                                         const Payload& payload) {
   const ArmFrames f = ForwardKinematics(model, q);
   Eigen::Matrix<double, kArmJoints, kArmJoints> M = Eigen::Matrix<double, kArmJoints, kArmJoints>::Zero();
   auto add = [&](double mass, const Eigen::Matrix3d& inertia_body, const Eigen::Matrix3d& R_WB,
@@ -57,7 +62,9 @@ Eigen::Matrix<double, kArmJoints, kArmJoints> MassMatrix(const ArmModel& model, 
   const Eigen::Vector3d box(s.y() * s.y() + s.z() * s.z(), s.x() * s.x() + s.z() * s.z(),
                             s.x() * s.x() + s.y() * s.y());
   add(m, (m / 12.0 * box).asDiagonal(), f.X_WH.linear(), f.X_WH * HeadCentreOfMass(model), kArmJoints - 1);
-  if (payload_kg != 0.0) add(payload_kg, Eigen::Matrix3d::Zero(), f.X_WH.linear(), f.grasp_W, kArmJoints - 1);
+  if (payload.kg != 0.0) {
+    add(payload.kg, Eigen::Matrix3d::Zero(), f.X_WH.linear(), LoadPoint(f, payload.beyond_grasp), kArmJoints - 1);
+  }
   return M;
 }
 

@@ -107,6 +107,15 @@ bool AboveTable(const ArmModel& model, const JointVector& q, double min_height) 
 
 double Cost(const Task& t, const IkOptions& o) { return t.position_error + o.angle_weight * t.angle_error; }
 
+//! A step toward the rolls at zero (an unrolled arm bends in one plane, as a person's
+//! reaching arm does), projected where the task's Jacobian `J` does not see it.
+template <typename Solver>
+JointVector NullSpacePull(const Matrix67& J, const Solver& solver, const JointVector& q, double step) {
+  JointVector pull = JointVector::Zero();
+  for (int i = 2; i < kArmJoints; i += 2) pull[i] = std::clamp(-q[i], -step, step);
+  return pull - J.transpose() * solver.solve(J * pull);
+}
+
 //! Damped least squares from `q`; returns the configuration reached and its task.
 std::pair<JointVector, Task> Descend(const ArmModel& model, const TaskFn& task, JointVector q, int iterations,
                                      const IkOptions& o) {
@@ -118,7 +127,9 @@ std::pair<JointVector, Task> Descend(const ArmModel& model, const TaskFn& task, 
     e.tail<3>() *= o.angle_weight;
     const Eigen::Matrix<double, 6, 6> A =
         J * J.transpose() + o.damping * o.damping * Eigen::Matrix<double, 6, 6>::Identity();
-    JointVector dq = J.transpose() * A.ldlt().solve(e);
+    const auto solver = A.ldlt();
+    JointVector dq = J.transpose() * solver.solve(e);
+    dq += NullSpacePull(J, solver, q, o.posture_step);
     const double biggest = dq.cwiseAbs().maxCoeff();
     if (biggest > 0.3) dq *= 0.3 / biggest;  // long steps overshoot where the arm is curved
     q = model.Clamp(q + dq);
@@ -169,9 +180,12 @@ IkResult Solve(const ArmModel& model, const TaskFn& task, const std::vector<Join
     JointVector q0 = model.Clamp(seeds[std::min<std::size_t>(start, seeds.size() - 1)]);
     if (start >= static_cast<int>(seeds.size())) {
       for (int i = 0; i < kArmJoints; ++i) {
-        // Restarts near the middle of each range, where arms rarely fold under the table.
-        std::uniform_real_distribution<double> u(0.6 * model.joints[i].min_angle, 0.6 * model.joints[i].max_angle);
-        q0[i] = u(rng);
+        // Restarts near the middle of each range, where arms rarely fold under the table, the
+        // shoulder leaning forward and the rolls moderate, so the arm does not flip over its base.
+        const JointSpec& joint = model.joints[i];
+        const double low = i == 1 ? 0.0 : (i % 2 == 0 && i > 0 ? 0.3 : 0.6) * joint.min_angle;
+        const double high = (i % 2 == 0 && i > 0 ? 0.3 : 0.6) * joint.max_angle;
+        q0[i] = std::uniform_real_distribution<double>(low, high)(rng);
       }
     }
     auto [q, t] = Descend(model, task, q0, o.max_iterations, o);

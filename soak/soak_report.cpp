@@ -61,6 +61,7 @@ SoakSummary Summarize(const std::vector<SoakRun>& runs) {
       summary.renewed += c.renewed;
       episode += c.episode_seconds;
       wall += c.wall_seconds;
+      summary.out_of_reach += c.out_of_reach;
       if (c.right) {
         ++summary.right;
       } else {
@@ -90,6 +91,8 @@ std::string FormatSummary(const SoakSummary& s) {
   text += Line("| objects judged gone while still on the table, the model left with none for them | %.0f |\n", s.wrongly_gone);
   text += Line("| objects judged gone while still on the table, a newer model object already standing for them | %.0f |\n", s.renewed);
   text += Line("| commands right by the truth (named object only) | %.1f%% |\n", right);
+  text += Line("| of all commands, on an object out of the arm's reach (right when failed or refused) | %.0f |\n",
+               s.out_of_reach);
   text += Line("| belief error, every object in view: median / p95 | %.1f / %.1f cm |\n", s.belief_median * 100, s.belief_p95 * 100);
   text += Line("| held object, model vs truth, worst | %.1f cm |\n", s.held_max * 100);
   text += Line("| per command: episode time (= wall time at real-time pace) / lock-step wall time | %.2f s / %.2f s |\n",

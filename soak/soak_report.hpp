@@ -18,6 +18,7 @@ struct SoakSummary {
   int wrongly_gone = 0;
   int renewed = 0;
   int right = 0;          //!< commands right by the truth
+  int out_of_reach = 0;   //!< commands on a target beyond the arm, where it truly was
   double belief_median = 0.0, belief_p95 = 0.0;  //!< m
   double held_max = 0.0;                          //!< m
   double episode_seconds_per_command = 0.0;      //!< the procedure's own time: wall time at real-time pace

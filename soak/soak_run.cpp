@@ -9,6 +9,7 @@
 
 #include "evaluation/command_score.hpp"
 #include "evaluation/matching.hpp"
+#include "evaluation/reach.hpp"
 #include "evaluation/truth_file.hpp"
 #include "evaluation/visibility.hpp"
 #include "plant/head_camera.hpp"
@@ -115,10 +116,16 @@ int HeldInTruth(TruthFile& truth, std::int64_t tick) {
 
 //! Scores the command by the truth's contacts between `before` and `after`.
 void Score(CommandRecord& record, const PlannedCommand& planned, const Picture& before, const Picture& after,
-           TruthFile& truth) {
+           TruthFile& truth, const ArmModel& arm) {
   ScoredCommand scored;
   scored.action = planned.action == "stop" ? "wait" : planned.action;
   scored.target = planned.action == "put" ? -1 : TrueOf(before, planned.target);
+  if (scored.target >= 0 && (scored.action == "touch" || scored.action == "grasp" || scored.action == "weigh")) {
+    const ReachAct act = scored.action == "touch" ? ReachAct::kTouch : ReachAct::kTopGrasp;
+    scored.within_reach = ReachableFromAbove(arm, before.poses[scored.target].position,
+                                             truth.objects()[scored.target].size, act);
+    record.out_of_reach = !scored.within_reach;
+  }
   scored.held = HeldInTruth(truth, before.tick);
   scored.refused = record.status != 200;
   // A stop's wait ends "stopped", as it should: the stop succeeded when the wait was halted.
@@ -222,7 +229,7 @@ SoakRun RunSoak(std::uint64_t seed, int commands, const std::filesystem::path& f
     const PlannedCommand planned = NextCommand(random, before.model, before.held);
     CommandRecord record = Carry(session, planned);
     Picture after = TakePicture(session, *truth, view);
-    Score(record, planned, before, after, *truth);
+    Score(record, planned, before, after, *truth, view.arm);
     Measure(record, after, view, true_of_model, run);
     NoteLeavingTheTable(before, after, view, *truth, run);
     run.commands.push_back(std::move(record));

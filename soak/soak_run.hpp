@@ -21,6 +21,7 @@ struct CommandRecord {
   std::string reason;     //!< the robot's, when it failed or refused
   bool right = false;     //!< by the truth's contacts (evaluation/command_score.hpp)
   std::string why;        //!< what was wrong, when not right
+  bool out_of_reach = false;  //!< its target, where it truly was, beyond the arm (evaluation/reach.hpp)
   int on_table = 0;       //!< true objects on the table after it
   int matched = 0;        //!< of those, matched one to one to a model object within 3 cm
   int ghosts = 0;         //!< model objects matching no true object

@@ -226,7 +226,7 @@ TEST(LookAtTest, AHeavyHeldTokenDoesNotSagTheLook) {
     const Look look = RunLook(plant, skills, point);
     EXPECT_TRUE(look.outcome.ok()) << mass << " kg " << (ball ? "ball" : "block") << ": " << look.outcome.reason;
     EXPECT_TRUE(look.in_image);
-    EXPECT_NEAR(controller.payload(), mass, 0.05 * mass);
+    EXPECT_NEAR(controller.payload().kg, mass, 0.05 * mass);
   }
 }
 

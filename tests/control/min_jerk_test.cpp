@@ -29,5 +29,24 @@ TEST(MinJerkTest, PathTurnsTheApproachAlongWithThePoint) {
   EXPECT_TRUE(path.At(1.0).approach->isApprox(Eigen::Vector3d(1, 0, 0)));
 }
 
+TEST(MinJerkTest, PathTurnsTheFingersRollAlongTheWayNotAtItsStart) {
+  // A look leaves the fingers closing along x; the put's carry wants them along y. Asked of
+  // the first tick, that quarter turn flung a held block off the table.
+  const Eigen::Vector3d down(0, 0, -1);
+  const ReachTarget a{{0, 0, 0}, down, Eigen::Vector3d(1, 0, 0)};
+  const ReachTarget b{{0.2, 0, 0}, down, Eigen::Vector3d(0, 1, 0)};
+  const CartesianPath path(a, b, 1.0);
+  EXPECT_TRUE(path.At(0.0).closing_axis->isApprox(Eigen::Vector3d(1, 0, 0)));
+  EXPECT_NEAR(path.At(0.5).closing_axis->dot(Eigen::Vector3d(1, 1, 0).normalized()), 1.0, 1e-9);
+  EXPECT_TRUE(path.At(1.0).closing_axis->isApprox(Eigen::Vector3d(0, 1, 0)));
+  for (double t = 0.0; t <= 1.0; t += 0.1) {
+    EXPECT_NEAR(path.At(t).approach->dot(down), 1.0, 1e-9) << "the approach stays as both ends have it";
+  }
+  // The fingers are symmetric: closing along −y is the same grip, and no turn at all.
+  const ReachTarget flipped{{0.2, 0, 0}, down, Eigen::Vector3d(0, -1, 0)};
+  const ReachTarget along_y{{0, 0, 0}, down, Eigen::Vector3d(0, 1, 0)};
+  EXPECT_TRUE(CartesianPath(along_y, flipped, 1.0).At(0.5).closing_axis->isApprox(Eigen::Vector3d(0, 1, 0)));
+}
+
 }  // namespace
 }  // namespace simrip

@@ -51,5 +51,16 @@ TEST(CommandScoreTest, ARefusalIsAFailureUnlessTheTableHasNoSuchObject) {
   EXPECT_FALSE(ScoreCommand(Command("touch", -1), {}, kObjects).right) << "a ghost touched?";
 }
 
+TEST(CommandScoreTest, AFailureOnAnObjectOutOfReachIsBorneOutUnlessItStruckAnother) {
+  ScoredCommand far = Command("grasp", 0, false);
+  far.within_reach = false;
+  EXPECT_TRUE(ScoreCommand(far, {}, kObjects).right);
+  EXPECT_EQ(ScoreCommand(far, {{10, 1, "arm"}}, kObjects).why, "touched 'blue block' as well");
+  far.refused = true;
+  EXPECT_TRUE(ScoreCommand(far, {}, kObjects).right);
+  ScoredCommand near = Command("grasp", 0, false);
+  EXPECT_EQ(ScoreCommand(near, {}, kObjects).why, "failed") << "within reach, a failure is the robot's";
+}
+
 }  // namespace
 }  // namespace simrip

@@ -48,9 +48,30 @@ TEST(DynamicsTest, PayloadAddsItsUnitLoadTorques) {
   const ArmModel arm = ArmModel::Ripley();
   JointVector q;
   q << 0.3, 1.0, -0.2, 0.9, 0.1, 0.8, 0.0;
-  const JointVector diff = GravityTorques(arm, q, 0.25) - GravityTorques(arm, q);
+  const JointVector diff = GravityTorques(arm, q, {0.25}) - GravityTorques(arm, q);
   EXPECT_LT((diff - 0.25 * UnitLoadTorques(arm, q)).norm(), 1e-12);
   EXPECT_GT(std::abs(diff[1]), 0.25 * arm.gravity * 0.3);  // a lever of well over 0.3 m at the shoulder
+  // Hung 2 cm further out along the approach, the same load turns the wrist's pitch harder.
+  const JointVector beyond = GravityTorques(arm, q, {0.25, 0.02}) - GravityTorques(arm, q);
+  EXPECT_LT((beyond - 0.25 * UnitLoadTorques(arm, q, 0.02)).norm(), 1e-12);
+  EXPECT_GT((beyond - diff).norm(), 1e-3);
+}
+
+TEST(DynamicsTest, APayloadAddsItsPointMassesKineticEnergy) {
+  const ArmModel arm = ArmModel::Ripley();
+  JointVector q, rates;
+  q << -0.2, 0.7, 0.3, 1.1, -0.1, 0.6, 0.4;
+  rates << 0.3, -0.2, 0.5, 0.1, -0.4, 0.2, 0.6;
+  const Payload load{0.4, 0.015};
+  const double added = 0.5 * rates.dot((MassMatrix(arm, q, load) - MassMatrix(arm, q)) * rates);
+  // The load point's velocity, by finite differences of where it is.
+  const double h = 1e-7;
+  const auto where = [&](const JointVector& x) {
+    const ArmFrames f = ForwardKinematics(arm, x);
+    return Eigen::Vector3d(f.grasp_W + load.beyond_grasp * f.approach());
+  };
+  const Eigen::Vector3d velocity = (where(q + h * rates) - where(q)) / h;
+  EXPECT_NEAR(added, 0.5 * load.kg * velocity.squaredNorm(), 1e-6);
 }
 
 TEST(DynamicsTest, MassMatrixIsSymmetricPositiveDefiniteAndMatchesTheStraightArm) {

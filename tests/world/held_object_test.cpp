@@ -31,6 +31,11 @@ Eigen::Vector3d GraspPoint(const RobotReading& reading) {
   return ForwardKinematics(SelfImageArm(WorldModel{}), SensedAngles(reading)).grasp_W;
 }
 
+//! The head's rotation: a held object's offset from the grasp point turns with it.
+Eigen::Matrix3d HeadRotation(const RobotReading& reading) {
+  return ForwardKinematics(SelfImageArm(WorldModel{}), SensedAngles(reading)).X_WH.linear();
+}
+
 RobotReading Between(const RobotReading& a, const RobotReading& b, double s) {
   RobotReading r = b;
   for (int i = 0; i < kJointCount; ++i) r.joints[i] = static_cast<float>(a.joints[i] + s * (b.joints[i] - a.joints[i]));
@@ -71,13 +76,14 @@ class HeldObjectTest : public ::testing::Test {
   ObjectState Block() const { return *world_.Save().Find(1); }
 
   //! Carries the block from `from` to `to` in `ticks` ticks; returns the largest distance
-  //! between the block and the gripper's grasp point (less `offset`) on the way.
-  double Carry(const RobotReading& from, const RobotReading& to, int ticks, const Eigen::Vector3d& offset) {
+  //! between the block and the gripper's grasp point plus `offset_H` (in the head's frame,
+  //! turned with it) on the way.
+  double Carry(const RobotReading& from, const RobotReading& to, int ticks, const Eigen::Vector3d& offset_H) {
     double worst = 0.0;
     for (int t = 1; t <= ticks; ++t) {
       const RobotReading r = Between(from, to, static_cast<double>(t) / ticks);
       Reading(r);
-      worst = std::max(worst, (ToEigen(Block().body.position) - GraspPoint(r) - offset).norm());
+      worst = std::max(worst, (ToEigen(Block().body.position) - GraspPoint(r) - HeadRotation(r) * offset_H).norm());
     }
     return worst;
   }
@@ -92,7 +98,7 @@ TEST_F(HeldObjectTest, AHeldObjectMovesWithTheGraspPoint) {
   const Eigen::Vector3d offset = ToEigen(Block().body.position) - GraspPoint(at_table_);
   EXPECT_LT(offset.norm(), 0.005) << "grasped where it lay";
   const RobotReading up = ReachingTo({-0.10, -0.05, 0.20}, kClosedOnBlock);
-  EXPECT_LT(Carry(at_table_, up, 100, offset), 1e-6);
+  EXPECT_LT(Carry(at_table_, up, 100, HeadRotation(at_table_).transpose() * offset), 1e-6);
   // Its velocity is the carried point's: the grasp point's, turned with the gripper.
   const RobotReading on = ReachingTo({-0.12, 0.05, 0.20}, kClosedOnBlock);
   const Eigen::Vector3d was = ToEigen(Block().body.position);
@@ -103,7 +109,8 @@ TEST_F(HeldObjectTest, AHeldObjectMovesWithTheGraspPoint) {
   const Eigen::Vector3d gripper_v = (GraspPoint(on) - GraspPoint(up)) / dt;
   EXPECT_LT((v - gripper_v).norm(), 0.01 * gripper_v.norm());
   for (int i = 0; i < 100; ++i) Step({});  // held still in the air: no gravity, no sleep
-  EXPECT_LT((ToEigen(Block().body.position) - GraspPoint(on) - offset).norm(), 1e-6);
+  const Eigen::Vector3d turned = HeadRotation(on) * HeadRotation(at_table_).transpose() * offset;
+  EXPECT_LT((ToEigen(Block().body.position) - GraspPoint(on) - turned).norm(), 1e-6);
   EXPECT_EQ(Block().status, ObjectStatus::kVisible);
 }
 

@@ -267,8 +267,9 @@ TEST_F(CliLanguageChat, ItIsWhatTheLastLineWasAbout) {
 
 TEST_F(CliLanguageChat, ADescriptionOnTheNextLineAnswersTheQuestion) {
   // Both the heavy and the light blue block were on the user's left before the seat change;
-  // of the two, the light one lies nearest the robot.
-  const ChildExit run = PlanningChat("touch the blue block that was on my left\nthe one closest to you\n");
+  // from the user's new seat the light one is on the left of the two, as the question offers.
+  // (Not "closest to you": the robot's head, which that measures from, swings with every look.)
+  const ChildExit run = PlanningChat("touch the blue block that was on my left\nthe one on my left\n");
   EXPECT_EQ(run.code, 0) << Describe(run);
   const std::vector<json> replies = JsonLines(run);
   ASSERT_EQ(replies.size(), 2u) << Describe(run);
