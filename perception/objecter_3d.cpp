@@ -170,6 +170,7 @@ void Objecter3D::Seen(const ObjectState& object, const ObjectPercept& percept, c
     }
   }
   track.last_p_W = p_W;
+  track.sighted = p_W;
   track.last_measured = tick;
   out.push_back(seen);
 }
@@ -194,6 +195,15 @@ void Objecter3D::Missed(const ObjectState& object, const render::Camera& camera,
   }
   // Hidden, or looked for from a camera still moving or learning its view: not missing.
   const bool counts = evidence && !cover.Covered(object.id);
+  const Eigen::Vector3d believed = ToEigen(object.body.position);
+  if (counts && track.sighted && (believed - *track.sighted).head<2>().norm() > config_.drift_back) {
+    // Moved by the model's physics alone and not there: back to where it was seen, to be
+    // looked for there.
+    unseen.position = ToVec3({track.sighted->x(), track.sighted->y(), believed.z()});
+    unseen.velocity = Vec3{0.0, 0.0, 0.0};
+    out.push_back(unseen);
+    return;
+  }
   if (counts && ++track.missed_in_sight >= config_.disappear_after) {
     out.push_back(About(ObservationKind::kRemove, object.id));
     tracks_.erase(object.id);
@@ -305,6 +315,7 @@ void Objecter3D::Instantiate(const std::vector<ObjectPercept>& percepts, const s
     appear.position = ToVec3(p_W);
     Track& track = tracks_[next_id++];
     track.last_p_W = p_W;
+    track.sighted = p_W;
     track.last_measured = tick;
     out.push_back(appear);
   }
@@ -328,6 +339,8 @@ std::vector<Observation> Objecter3D::Update(const FramePercepts& frame, const Wo
       continue;
     }
     alive.push_back(&object);
+    // Where the hand carries it is where it is known to be, set down included.
+    if (belief.held == object.id) tracks_[object.id].sighted = ToEigen(object.body.position);
   }
   const auto& percepts = frame.objects;
   std::vector<Eigen::Vector3d> lab_of;  // each object's colour in Lab, once per frame, not per pair

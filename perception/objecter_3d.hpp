@@ -93,6 +93,10 @@ struct Objecter3DConfig {
   //! followed past the edge), metres: it is gone from the tabletop, seen or not. The floor,
   //! hidden under the table's edge from the head, cannot show it.
   double fallen_depth = 0.1;
+  //! How far the model's own physics may carry an unseen object from where it was last seen
+  //! (or set down) before a miss there sends it back, metres: such a move is the model's guess
+  //! (a neighbour corrected into it, a brush of the self-image), weaker than the sighting.
+  double drift_back = 0.02;
 };
 
 class Objecter3D {
@@ -119,6 +123,8 @@ class Objecter3D {
     Tick last_measured = -1;   //!< tick of that measurement
     int missed_in_sight = 0;   //!< frames in a row predicted in sight and not seen
     Grip grip;
+    //! Where it was last seen, or last held by the robot's hand: the model's evidence of its place.
+    std::optional<Eigen::Vector3d> sighted;
   };
 
 

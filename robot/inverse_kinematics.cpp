@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <Eigen/Cholesky>
+#include <Eigen/SVD>
 
 #include "robot/kinematics.hpp"
 
@@ -108,12 +109,22 @@ bool AboveTable(const ArmModel& model, const JointVector& q, double min_height) 
 double Cost(const Task& t, const IkOptions& o) { return t.position_error + o.angle_weight * t.angle_error; }
 
 //! A step toward the rolls at zero (an unrolled arm bends in one plane, as a person's
-//! reaching arm does), projected where the task's Jacobian `J` does not see it.
-template <typename Solver>
-JointVector NullSpacePull(const Matrix67& J, const Solver& solver, const JointVector& q, double step) {
+//! reaching arm does) and away from an elbow bent downward (toward the table, its links under
+//! the head camera, where the vision took them for grey tokens), projected onto the null space
+//! of the task's Jacobian `J` exactly (a damped projection would leak into the task and hold
+//! the tool off its target).
+JointVector NullSpacePull(const Matrix67& J, const JointVector& q, double step) {
   JointVector pull = JointVector::Zero();
   for (int i = 2; i < kArmJoints; i += 2) pull[i] = std::clamp(-q[i], -step, step);
-  return pull - J.transpose() * solver.solve(J * pull);
+  pull[3] = std::clamp(-q[3], 0.0, step);
+  const Eigen::JacobiSVD<Matrix67> svd(J, Eigen::ComputeFullV);
+  const auto& sigma = svd.singularValues();
+  for (int i = 0; i < sigma.size(); ++i) {
+    if (sigma[i] <= 1e-9 * sigma[0]) break;  // the rows the task does not constrain are zero
+    const JointVector v = svd.matrixV().col(i);
+    pull -= v.dot(pull) * v;
+  }
+  return pull;
 }
 
 //! Damped least squares from `q`; returns the configuration reached and its task.
@@ -127,9 +138,8 @@ std::pair<JointVector, Task> Descend(const ArmModel& model, const TaskFn& task, 
     e.tail<3>() *= o.angle_weight;
     const Eigen::Matrix<double, 6, 6> A =
         J * J.transpose() + o.damping * o.damping * Eigen::Matrix<double, 6, 6>::Identity();
-    const auto solver = A.ldlt();
-    JointVector dq = J.transpose() * solver.solve(e);
-    dq += NullSpacePull(J, solver, q, o.posture_step);
+    JointVector dq = J.transpose() * A.ldlt().solve(e);
+    if (o.posture_step > 0.0) dq += NullSpacePull(J, q, o.posture_step);
     const double biggest = dq.cwiseAbs().maxCoeff();
     if (biggest > 0.3) dq *= 0.3 / biggest;  // long steps overshoot where the arm is curved
     q = model.Clamp(q + dq);

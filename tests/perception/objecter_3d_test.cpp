@@ -6,6 +6,7 @@
 #include "perception/objecter_3d.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include <gtest/gtest.h>
 
@@ -333,6 +334,24 @@ TEST(Objecter3DTest, AnObjectTheModelHasFallenOffTheTableIsGoneAtTheNextFrame) {
   ASSERT_EQ(last.size(), 1u);
   EXPECT_EQ(last[0].kind, ObservationKind::kRemove);
   EXPECT_LT(loop.Object(1).body.position[2], -loop.objecter.config().fallen_depth) << "only once it fell";
+}
+
+TEST(Objecter3DTest, AnObjectOnlyTheModelsPhysicsMovedIsLookedForWhereItWasSeen) {
+  // A neighbour's correction, or a brush of the self-image, shoves a ball 5 cm in the model
+  // while the camera does not see it; the true ball never moved. Missed at the new place, it
+  // goes back to where it was seen, and only misses there count.
+  Loop loop;
+  const Eigen::Vector3d seen(0.0, 0.1, 0.025);
+  loop.Frame({Percept(seen, kRed)});
+  WorldState state = loop.world.Save();
+  state.objects[0].body.position = {0.05, 0.1, 0.025};
+  loop.world.Restore(state);
+  EXPECT_FALSE(AnyRemoved(loop.Frame({})));
+  const Vec3& now = loop.Object(1).body.position;
+  EXPECT_LT(std::hypot(now[0] - seen.x(), now[1] - seen.y()), 0.002) << "back where it was seen";
+  const int frames = loop.objecter.config().disappear_after;
+  for (int i = 1; i < frames; ++i) EXPECT_FALSE(AnyRemoved(loop.Frame({}))) << "frame " << i;
+  EXPECT_TRUE(AnyRemoved(loop.Frame({}))) << "missed where it was seen, it is gone";
 }
 
 TEST(Objecter3DTest, AFaceTurnedFromTheLightIsTheSameObject) {

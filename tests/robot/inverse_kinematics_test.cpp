@@ -1,6 +1,7 @@
 // SimRip — inverse kinematics: round trips through forward kinematics, and refusals.
 #include "robot/inverse_kinematics.hpp"
 
+#include <cstdio>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -78,6 +79,41 @@ TEST(InverseKinematicsTest, FullOrientationWithClosingAxis) {
   ASSERT_TRUE(r.ok());
   const ArmFrames f = ForwardKinematics(arm, r.q);
   EXPECT_GT(std::abs(f.closing_axis().x()), 0.999);
+}
+
+TEST(InverseKinematicsTest, TrackingAlongManyMovesKeepsTheArmUnrolledAndItsElbowUp) {
+  // The controller tracks each move's path from the last joint target, move after move. The
+  // task leaves the arm a freedom it does not fix; without a preference the arm wandered along
+  // it into rolled, flipped poses pinned at its limits.
+  const ArmModel arm = ArmModel::Ripley();
+  std::mt19937_64 rng(2024);
+  std::uniform_real_distribution<double> x(-0.25, -0.02), y(-0.2, 0.2), z(0.05, 0.25);
+  for (const double step : {0.0, IkOptions{}.posture_step}) {
+    IkOptions options;
+    options.posture_step = step;
+    // From the robot's ready pose: over the table's near part, fingers down, closing along y.
+    JointVector q =
+        SolveReach(arm, {{-0.15, 0.0, 0.2}, Eigen::Vector3d(0, 0, -1), Eigen::Vector3d::UnitY()}, JointVector::Zero()).q;
+    double worst_roll = 0.0, lowest_elbow = 1e9;
+    int missed = 0;  // moves that ended more than a millimetre off their point
+    for (int move = 0; move < 40; ++move) {
+      const Eigen::Vector3d from = ForwardKinematics(arm, q).grasp_W, to(x(rng), y(rng), z(rng));
+      for (int tick = 1; tick <= 200; ++tick) {  // a second's path, 5 ms ticks, 4 iterations each
+        const ReachTarget target{from + (to - from) * tick / 200.0, Eigen::Vector3d(0, 0, -1), {}};
+        q = TrackReach(arm, target, q, 4, options).q;
+      }
+      for (int i = 2; i < kArmJoints; i += 2) worst_roll = std::max(worst_roll, std::abs(q[i]));
+      lowest_elbow = std::min(lowest_elbow, q[3]);
+      missed += (ForwardKinematics(arm, q).grasp_W - to).norm() > 1e-3;
+    }
+    std::printf("posture step %.2f: worst roll %.2f rad, lowest elbow %.2f rad, %d of 40 moves missed\n", step,
+                worst_roll, lowest_elbow, missed);
+    if (step > 0.0) {
+      EXPECT_EQ(missed, 0);
+      EXPECT_LT(worst_roll, 0.3);
+      EXPECT_GE(lowest_elbow, -0.05);
+    }
+  }
 }
 
 TEST(InverseKinematicsTest, RejectsTargetsOutOfReach) {
