@@ -85,24 +85,35 @@ Phase Skills::Move(std::string name, std::function<ReachTarget()> goal_fn, doubl
   return phase;
 }
 
-Phase Skills::RiseFor(std::function<ReachTarget()> goal_fn, double pace) {
-  auto rise = std::make_shared<Phase>();
+Phase Skills::MoveIfNeeded(std::string name, std::function<std::optional<ReachTarget>()> goal_fn, double pace) {
+  auto move = std::make_shared<Phase>();
   auto skipped = std::make_shared<bool>(false);
-  return {"rise",
-          [this, goal_fn, pace, rise, skipped] {
-            const ReachTarget goal = goal_fn();
-            const ArmFrames f = ForwardKinematics(controller_.model(), controller_.joint_target());
-            const Eigen::Vector3d from = f.grasp_W + goal.tool_offset * f.approach();
-            *skipped = from.z() >= goal.position.z() - kRiseSlack;
+  return {name,
+          [this, name, goal_fn, pace, move, skipped] {
+            const std::optional<ReachTarget> goal = goal_fn();
+            *skipped = !goal;
             if (*skipped) return std::string();
-            ReachTarget up = goal;
-            up.position = {from.x(), from.y(), goal.position.z()};
-            *rise = Move("rise", [up] { return up; }, pace);
-            return rise->start();
+            *move = Move(name, [to = *goal] { return to; }, pace);
+            return move->start();
           },
-          [rise, skipped](const Proprioception& sensed, double t) {
-            return *skipped ? PhaseResult::Next() : rise->tick(sensed, t);
+          [move, skipped](const Proprioception& sensed, double t) {
+            return *skipped ? PhaseResult::Next() : move->tick(sensed, t);
           }};
+}
+
+Phase Skills::RiseFor(std::function<ReachTarget()> goal_fn, double pace) {
+  return MoveIfNeeded(
+      "rise",
+      [this, goal_fn]() -> std::optional<ReachTarget> {
+        const ReachTarget goal = goal_fn();
+        const ArmFrames f = ForwardKinematics(controller_.model(), controller_.joint_target());
+        const Eigen::Vector3d from = f.grasp_W + goal.tool_offset * f.approach();
+        if (from.z() >= goal.position.z() - kRiseSlack) return std::nullopt;
+        ReachTarget up = goal;
+        up.position = {from.x(), from.y(), goal.position.z()};
+        return up;
+      },
+      pace);
 }
 
 Phase Skills::Lower(std::function<ReachTarget()> goal, double pace) {
@@ -402,9 +413,14 @@ std::unique_ptr<Procedure> Skills::Put(const Eigen::Vector3d& place, double pace
 }
 
 std::unique_ptr<Procedure> Skills::Release(double pace) {
-  std::vector<Phase> phases{
-      Open(),
-      Move("back off", [this] { return ReachTarget{TargetPoint() + Eigen::Vector3d(0, 0, 0.05), kDown, {}}; }, pace)};
+  // Backing off clears the fingers from what they let go; a hand already a hover's height up
+  // (after a look, say) is clear, and often could not rise further.
+  const auto back_off = [this]() -> std::optional<ReachTarget> {
+    const Eigen::Vector3d at = TargetPoint();
+    if (at.z() - controller_.model().gripper.finger_size.z() / 2.0 >= options_.hover) return std::nullopt;
+    return ReachTarget{at + Eigen::Vector3d(0, 0, 0.05), kDown, {}};
+  };
+  std::vector<Phase> phases{Open(), MoveIfNeeded("back off", back_off, pace)};
   const auto below = [this] {
     const Eigen::Vector3d at = TargetPoint();
     return Eigen::Vector3d(at.x(), at.y(), 0.0);

@@ -81,7 +81,8 @@ class Skills {
   std::unique_ptr<Procedure> Lift(double height, double pace = 1.0);
   //! Carries the held object so its centre comes to `place`, sets it down, lets go and looks.
   std::unique_ptr<Procedure> Put(const Eigen::Vector3d& place, double pace = 1.0);
-  //! Opens the fingers, backs away upward and looks at the table below.
+  //! Opens the fingers, backs away upward unless the hand is already a hover's height above
+  //! the table, and looks at the table below.
   std::unique_ptr<Procedure> Release(double pace = 1.0);
   //! Holds the arm where it is for `seconds` ("pause"): the gripper as it is, time passing.
   std::unique_ptr<Procedure> Pause(double seconds);
@@ -107,6 +108,8 @@ class Skills {
   //! set; fails when nothing was felt.
   Phase FeelDown(const Eigen::Vector3d& from, const Eigen::Vector3d& bottom, double tip, double pace,
                  std::shared_ptr<Eigen::Vector3d> contact);
+  //! A Move to the target `goal` gives when the phase begins; none, and the phase is skipped.
+  Phase MoveIfNeeded(std::string name, std::function<std::optional<ReachTarget>()> goal, double pace);
   //! The look: the move to the vantage (or the turn), after a rise straight up when the
   //! straight joint path there would dip toward the table.
   Phase LookPhase(const Eigen::Vector3d& point, double pace);

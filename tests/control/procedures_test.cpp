@@ -101,16 +101,22 @@ TEST(ProceduresTest, GraspLiftPutAndReleaseMoveTheObject) {
   EXPECT_FALSE(skills.holding().has_value());
 }
 
-TEST(ProceduresTest, ALiftHoldsTheObjectItsHeightAboveTheTableOverWhereItWasPickedUp) {
-  Plant plant(ReadyConfig());
-  const Eigen::Vector3d centre(-0.18, 0.12, 0.025);
-  const PlantObjectIndex block = plant.AddObject(Block(centre, 0.3));
-  ArmController controller(plant.config().arm, plant.sensors());
-  Skills skills(controller);
-  const PlantTruth truth(plant);
+//! A 0.3 kg block at `centre`, grasped from the ready pose.
+class GraspedBlockTest : public ::testing::Test {
+ protected:
+  static constexpr double kMass = 0.3;
+  const Eigen::Vector3d centre{-0.18, 0.12, 0.025};
+  void SetUp() override { ASSERT_TRUE(RunProcedure(plant, *skills.Grasp(centre, kBlockSize)).ok()); }
+
+  Plant plant{ReadyConfig()};
+  const PlantObjectIndex block = plant.AddObject(Block(centre, kMass));
+  ArmController controller{plant.config().arm, plant.sensors()};
+  Skills skills{controller};
+  const PlantTruth truth{plant};
+};
+
+TEST_F(GraspedBlockTest, ALiftHoldsTheObjectItsHeightAboveTheTableOverWhereItWasPickedUp) {
   const auto bottom = [&] { return truth.object(block).position.z() - kBlockSize.z() / 2.0; };
-  auto grasp = skills.Grasp(centre, kBlockSize);
-  ASSERT_TRUE(RunProcedure(plant, *grasp).ok());
   auto lift = skills.Lift(0.1);
   ASSERT_TRUE(RunProcedure(plant, *lift).ok());
   EXPECT_NEAR(bottom(), 0.1, 0.01);
@@ -128,6 +134,20 @@ TEST(ProceduresTest, ALiftHoldsTheObjectItsHeightAboveTheTableOverWhereItWasPick
   EXPECT_NEAR(bottom(), 0.15, 0.01);
   EXPECT_LT((truth.object(block).position - centre).head<2>().norm(), 0.015);
   EXPECT_LT(ForwardKinematics(plant.config().arm, truth.joint_angles()).approach().z(), -0.99);
+}
+
+TEST_F(GraspedBlockTest, AReleaseHighUpLetsGoWithoutTryingToRiseFurther) {
+  // After a look the hand is at a vantage, 0.4 m up and near the edge of the reach: backing
+  // off 5 cm higher had no solution, and every such release failed though the fingers opened.
+  auto look = skills.LookAt({-0.1, -0.15, 0.0});
+  ASSERT_TRUE(RunProcedure(plant, *look).ok());
+  ASSERT_GT(truth.object(block).position.z(), 0.2);
+  auto release = skills.Release();
+  const ProcedureOutcome released = RunProcedure(plant, *release);
+  EXPECT_TRUE(released.ok()) << released.reason;
+  EXPECT_FALSE(skills.holding().has_value());
+  for (int i = 0; i < 200; ++i) plant.Step(controller.Tick(plant.sensors()));
+  EXPECT_LT(truth.object(block).position.z(), 0.06) << "let go, it fell to the table";
 }
 
 TEST(ProceduresTest, APutStraightAfterAGraspRisesFirstAndBrushesNoTokenOnTheWay) {
