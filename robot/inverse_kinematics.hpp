@@ -42,9 +42,10 @@ struct IkOptions {
   double angle_tolerance = 2e-3;
   double angle_weight = 0.2;   //!< metres per radian: trades orientation against position error
   double min_height = 0.005;   //!< every joint and the grasp point stay this far above the table top
-  //! rad per iteration at most that each roll joint is drawn toward zero within the task's null
-  //! space: seven joints leave a freedom the task does not fix, and without a preference the
-  //! arm wanders along it, move after move, into contorted poses at its limits.
+  //! rad per iteration at most that each roll joint is drawn toward zero, and an elbow bent
+  //! down toward straight, within the task's null space: seven joints leave a freedom the task
+  //! does not fix, and without a preference the arm wanders along it, move after move, into
+  //! contorted poses at its limits.
   double posture_step = 0.01;
 };
 
