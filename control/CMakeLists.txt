@@ -2,6 +2,7 @@ add_library(simrip_control
   min_jerk.cpp
   arm_controller.cpp
   gesture.cpp
+  grip_room.cpp
   procedure.cpp
   procedures.cpp
 )

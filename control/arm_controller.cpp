@@ -21,6 +21,7 @@ ActuatorCommand ArmController::Tick(const Proprioception& sensed) {
 
   ActuatorCommand command;
   command.gripper_force = gripper_force_;
+  command.gripper_open_to = gripper_open_to_;
   const auto M = MassMatrix(model_, q_, payload_);
   const JointVector gravity = GravityTorques(model_, q_, payload_);
   if (mode_ == ControlMode::kTraining) {

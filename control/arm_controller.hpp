@@ -3,7 +3,9 @@
 // the joints. In training mode only gravity is compensated, so a person can pose the arm.
 #pragma once
 
+#include <cmath>
 #include <functional>
+#include <limits>
 #include <optional>
 
 #include "robot/arm_model.hpp"
@@ -52,6 +54,12 @@ class ArmController {
 
   //! N per finger: + squeezes, − holds the fingers open.
   void SetGripperForce(double force) { gripper_force_ = force; }
+  //! Opens (or closes in) the fingers to `gap` m between their inner faces, at most `force` N
+  //! per finger, and holds them there.
+  void OpenGripperTo(double gap, double force) {
+    gripper_force_ = -std::abs(force);
+    gripper_open_to_ = gap;
+  }
   //! While on, the controller learns the mass of a load held `beyond_grasp` past the grasp
   //! point from its joint torques whenever the arm is still, and carries it in gravity
   //! compensation and the PD's inertia: a load it did not know would sag the wrist by tenths of
@@ -85,6 +93,7 @@ class ArmController {
   double elapsed_ = 0.0;
   double duration_ = 0.0;
   double gripper_force_ = -3.0;
+  double gripper_open_to_ = std::numeric_limits<double>::infinity();
   bool learning_payload_ = false;
   Payload payload_;
 };

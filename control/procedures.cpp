@@ -51,6 +51,16 @@ Eigen::Vector3d Skills::TargetPoint() const {
   return ForwardKinematics(controller_.model(), controller_.joint_target()).grasp_W;
 }
 
+Eigen::Vector3d Skills::ClosingAxis() const {
+  return holding_ && holding_->spread.axis == 0 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+}
+
+FingerSpread Skills::ReleaseSpread() const {
+  if (!holding_) return {1, controller_.model().gripper.max_opening};
+  const int axis = holding_->spread.axis;
+  return {axis, std::min(holding_->spread.opening, holding_->size[axis] + 2.0 * options_.grip.min_margin)};
+}
+
 void Skills::SetHolding(std::optional<Holding> holding) {
   holding_ = std::move(holding);
   controller_.LearnPayload(holding_.has_value(), holding_ ? holding_->grasp_height : 0.0);
@@ -137,14 +147,16 @@ Phase Skills::Squeeze() {
           }};
 }
 
-Phase Skills::Open() {
+Phase Skills::Open(std::function<double()> gap_fn) {
+  auto gap = std::make_shared<double>(0.0);
   return {"open",
-          [this] {
-            controller_.SetGripperForce(-options_.open_force);
+          [this, gap, gap_fn] {
+            *gap = std::min(gap_fn(), controller_.model().gripper.max_opening);
+            controller_.OpenGripperTo(*gap, options_.open_force);
             return std::string();
           },
-          [this](const Proprioception& sensed, double t) {
-            if (sensed.gripper_opening > controller_.model().gripper.max_opening - 0.003) {
+          [this, gap](const Proprioception& sensed, double t) {
+            if (sensed.gripper_opening > *gap - 0.003) {
               SetHolding(std::nullopt);
               return PhaseResult::Next();
             }
@@ -342,34 +354,37 @@ std::unique_ptr<Procedure> Skills::PointAt(const Eigen::Vector3d& point, double 
   return std::make_unique<Procedure>(controller_, "point_at", std::vector<Phase>{aim});
 }
 
-std::vector<Phase> Skills::GraspPhases(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace) {
+std::vector<Phase> Skills::GraspPhases(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace,
+                                       std::span<const Footprint> around) {
   const ArmModel& m = controller_.model();
   // Low objects are held above their centre so the fingertips clear the table.
   const double grasp_z = std::max(centre.z(), m.gripper.finger_size.z() / 2.0 + options_.fingertip_clearance);
   const Eigen::Vector3d at(centre.x(), centre.y(), grasp_z);
-  const Eigen::Vector3d across = Eigen::Vector3d::UnitY();  // fingers close on the faces ⟂ W's y
+  const std::optional<FingerSpread> spread =
+      ChooseGrasp(m.gripper, Footprint{centre.head<2>(), size.head<2>()}, around, options_.grip);
+  const Eigen::Vector3d across = spread && spread->axis == 0 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   Phase check{"check size",
-              [this, size, &m]() -> std::string {
-                if (size.y() > m.gripper.max_opening - 0.01) {
-                  return Format("%.3f m is too wide for the fingers", size.y());
-                }
+              [size, spread]() -> std::string {
+                if (!spread) return Format("%.3f by %.3f m is too wide for the fingers", size.x(), size.y());
                 return {};
               },
               [](const Proprioception&, double) { return PhaseResult::Next(); }};
   Phase remember{"hold",
-                 [this, size, grasp_z, centre] {
-                   SetHolding(Holding{size, grasp_z - centre.z(), centre});
+                 [this, size, grasp_z, centre, spread] {
+                   SetHolding(Holding{size, grasp_z - centre.z(), centre, *spread});
                    return std::string();
                  },
                  [](const Proprioception&, double) { return PhaseResult::Next(); }};
   const auto hover = [=, this] { return ReachTarget{at + Eigen::Vector3d(0, 0, options_.hover), kDown, across}; };
-  return {check, Open(),
+  const double opening = spread ? spread->opening : 0.0;
+  return {check, Open([opening] { return opening; }),
           RiseFor(hover, pace), Move("hover", hover, pace),
           Move("descend", [=] { return ReachTarget{at, kDown, across}; }, pace), Squeeze(), remember};
 }
 
-std::unique_ptr<Procedure> Skills::Grasp(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace) {
-  return std::make_unique<Procedure>(controller_, "grasp", GraspPhases(centre, size, pace));
+std::unique_ptr<Procedure> Skills::Grasp(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace,
+                                         std::span<const Footprint> around) {
+  return std::make_unique<Procedure>(controller_, "grasp", GraspPhases(centre, size, pace, around));
 }
 
 std::unique_ptr<Procedure> Skills::Lift(double height, double pace) {
@@ -380,7 +395,7 @@ std::unique_ptr<Procedure> Skills::Lift(double height, double pace) {
         const double above_bottom = holding_ ? holding_->grasp_height + holding_->size.z() / 2.0
                                              : controller_.model().gripper.finger_size.z() / 2.0;
         const Eigen::Vector3d over = holding_ ? holding_->picked_at : TargetPoint();
-        return ReachTarget{{over.x(), over.y(), height + above_bottom}, kDown, Eigen::Vector3d::UnitY()};
+        return ReachTarget{{over.x(), over.y(), height + above_bottom}, kDown, ClosingAxis()};
       },
       pace);
   Phase check{"check grip", nullptr, [this](const Proprioception& sensed, double) {
@@ -400,16 +415,28 @@ std::vector<Phase> Skills::PutPhases(const Eigen::Vector3d& place, double pace) 
   Phase check{"check holding",
               [this]() -> std::string { return holding_ ? std::string() : std::string("holding nothing"); },
               [](const Proprioception&, double) { return PhaseResult::Next(); }};
+  // The fingers keep the roll they grasped with; the retreat keeps it after they let go.
+  auto across = std::make_shared<Eigen::Vector3d>(Eigen::Vector3d::UnitY());
   const auto above = [=, this] {
-    return ReachTarget{grasp_at() + Eigen::Vector3d(0, 0, options_.hover), kDown, Eigen::Vector3d::UnitY()};
+    if (holding_) *across = ClosingAxis();
+    return ReachTarget{grasp_at() + Eigen::Vector3d(0, 0, options_.hover), kDown, *across};
   };
   return {check, RiseFor(above, pace), Move("carry", above, pace),
-          Lower([=] { return ReachTarget{grasp_at(), kDown, Eigen::Vector3d::UnitY()}; }, pace), Open(),
-          Move("retreat", above, pace)};
+          Lower([=, this] { return ReachTarget{grasp_at(), kDown, ClosingAxis()}; }, pace),
+          Open([this] { return ReleaseSpread().opening; }), Move("retreat", above, pace)};
 }
 
 std::unique_ptr<Procedure> Skills::Put(const Eigen::Vector3d& place, double pace) {
   return std::make_unique<Procedure>(controller_, "put", PutPhases(place, pace), LookBack([place] { return place; }, pace));
+}
+
+std::unique_ptr<Procedure> Skills::PutBeside(const Footprint& other, double gap, std::span<const Eigen::Vector2d> sides,
+                                             std::span<const Footprint> around, double pace) {
+  if (!holding_) return Put(Eigen::Vector3d(other.centre.x(), other.centre.y(), 0.0), pace);  // fails: holding nothing
+  const Eigen::Vector2d spot =
+      BesideSpot(controller_.model().gripper, other, holding_->size.head<2>(), ReleaseSpread(), gap, sides, around,
+                 options_.grip);
+  return Put(Eigen::Vector3d(spot.x(), spot.y(), holding_->size.z() / 2.0), pace);
 }
 
 std::unique_ptr<Procedure> Skills::Release(double pace) {
@@ -420,7 +447,7 @@ std::unique_ptr<Procedure> Skills::Release(double pace) {
     if (at.z() - controller_.model().gripper.finger_size.z() / 2.0 >= options_.hover) return std::nullopt;
     return ReachTarget{at + Eigen::Vector3d(0, 0, 0.05), kDown, {}};
   };
-  std::vector<Phase> phases{Open(), MoveIfNeeded("back off", back_off, pace)};
+  std::vector<Phase> phases{Open([this] { return ReleaseSpread().opening; }), MoveIfNeeded("back off", back_off, pace)};
   const auto below = [this] {
     const Eigen::Vector3d at = TargetPoint();
     return Eigen::Vector3d(at.x(), at.y(), 0.0);
@@ -432,17 +459,18 @@ std::unique_ptr<Procedure> Skills::Pause(double seconds) {
   return std::make_unique<Procedure>(controller_, "pause", std::vector<Phase>{HoldStill("hold", seconds)});
 }
 
-std::unique_ptr<Procedure> Skills::Weigh(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace) {
-  std::vector<Phase> phases = GraspPhases(centre, size, pace);
+std::unique_ptr<Procedure> Skills::Weigh(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace,
+                                         std::span<const Footprint> around) {
+  std::vector<Phase> phases = GraspPhases(centre, size, pace, around);
   phases.push_back(Move(
-      "lift", [this] { return ReachTarget{TargetPoint() + Eigen::Vector3d(0, 0, 0.1), kDown, Eigen::Vector3d::UnitY()}; },
+      "lift", [this] { return ReachTarget{TargetPoint() + Eigen::Vector3d(0, 0, 0.1), kDown, ClosingAxis()}; },
       pace));
   auto samples = std::make_shared<WeighSamples>();
   for (int stroke = 0; stroke < options_.weigh_strokes; ++stroke) {
     const double dz = (stroke % 2 == 0 ? -1.0 : 1.0) * options_.weigh_stroke;
     phases.push_back(Move(
         "stroke",
-        [this, dz] { return ReachTarget{TargetPoint() + Eigen::Vector3d(0, 0, dz), kDown, Eigen::Vector3d::UnitY()}; },
+        [this, dz] { return ReachTarget{TargetPoint() + Eigen::Vector3d(0, 0, dz), kDown, ClosingAxis()}; },
         pace));
     // Held still, the sensed torques carry gravity on the arm and the load: what the model's
     // gravity torques leave over, projected on a unit load's torques, is the load's mass.

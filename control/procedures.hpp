@@ -4,11 +4,14 @@
 // their faces along W's axes.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 
 #include <Eigen/Core>
 
+#include "control/grip_room.hpp"
 #include "control/procedure.hpp"
 #include "robot/vantage.hpp"
 
@@ -42,6 +45,7 @@ struct SkillOptions {
   double look_clearance = 0.05;   //!< m: the way to a vantage keeps the arm this high (or as high as it starts)
   double look_rise = 0.25;        //!< m the grasp point first rises to when the way would dip lower
   VantageOptions vantage;         //!< where a look at a table point looks from
+  GripRoomOptions grip;           //!< how wide the fingers open among neighbours
   //! s the head stays still after a look (look_at's, and the one that ends touch, put, weigh
   //! and release): frames from a settled camera are what perception trusts to find objects
   //! there, or to judge them gone (0.5 s to settle, 0.6 s of misses: Objecter3DConfig).
@@ -53,6 +57,7 @@ struct Holding {
   Eigen::Vector3d size;       //!< believed object size
   double grasp_height = 0.0;  //!< the grasp point's height above the object's centre
   Eigen::Vector3d picked_at = Eigen::Vector3d::Zero();  //!< the object's centre where it was grasped
+  FingerSpread spread;        //!< the axis the fingers closed along, and how wide they opened
 };
 
 //! Each procedure takes a `pace`: its arm moves go at pace × SkillOptions' speed, each taking
@@ -72,7 +77,10 @@ class Skills {
   //! Points the closed gripper at `point` from a distance.
   std::unique_ptr<Procedure> PointAt(const Eigen::Vector3d& point, double pace = 1.0);
   //! Opens, comes down over the object from above, squeezes; fails if it closes on nothing.
-  std::unique_ptr<Procedure> Grasp(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace = 1.0);
+  //! The fingers close along W's y, or x where the believed neighbours `around` leave more
+  //! room that way, and open only as wide as those neighbours allow (ChooseGrasp).
+  std::unique_ptr<Procedure> Grasp(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace = 1.0,
+                                   std::span<const Footprint> around = {});
   //! Holds the held object `height` above the table top (its bottom), over where it was
   //! picked up, fingers down: a lift straight after a grasp raises it by that much, a second
   //! lift leaves it there, and a lift after a look brings it back from the vantage. Holding
@@ -81,6 +89,11 @@ class Skills {
   std::unique_ptr<Procedure> Lift(double height, double pace = 1.0);
   //! Carries the held object so its centre comes to `place`, sets it down, lets go and looks.
   std::unique_ptr<Procedure> Put(const Eigen::Vector3d& place, double pace = 1.0);
+  //! Put on the table beside `other`, the footprints `gap` apart: on the first of `sides` (unit
+  //! directions in W's xy) where the held object and its fingers leave room to `other` and to
+  //! the believed neighbours `around` (BesideSpot). Holding nothing, it fails as Put does.
+  std::unique_ptr<Procedure> PutBeside(const Footprint& other, double gap, std::span<const Eigen::Vector2d> sides,
+                                       std::span<const Footprint> around, double pace = 1.0);
   //! Opens the fingers, backs away upward unless the hand is already a hover's height above
   //! the table, and looks at the table below.
   std::unique_ptr<Procedure> Release(double pace = 1.0);
@@ -88,7 +101,8 @@ class Skills {
   std::unique_ptr<Procedure> Pause(double seconds);
   //! Grasps, lifts, moves up and down reading joint torques, puts the object back, looks. The
   //! outcome's value is the load the self-model does not explain, in kg, with its spread.
-  std::unique_ptr<Procedure> Weigh(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace = 1.0);
+  std::unique_ptr<Procedure> Weigh(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace = 1.0,
+                                   std::span<const Footprint> around = {});
 
   const std::optional<Holding>& holding() const { return holding_; }
 
@@ -123,11 +137,18 @@ class Skills {
   //! The head held still for SkillOptions::look_dwell after a look.
   Phase TakeIn();
   Phase Squeeze();
-  Phase Open();
-  std::vector<Phase> GraspPhases(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace);
+  //! Opens the fingers to the gap `gap` gives when the phase begins; the gripper then holds nothing.
+  Phase Open(std::function<double()> gap);
+  std::vector<Phase> GraspPhases(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace,
+                                 std::span<const Footprint> around);
   std::vector<Phase> PutPhases(const Eigen::Vector3d& place, double pace);
   double MoveTime(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double pace) const;
   Eigen::Vector3d TargetPoint() const;  //!< where the controller's target point is now
+  //! W's axis the fingers close along: the held object's grasp's, else W's y.
+  Eigen::Vector3d ClosingAxis() const;
+  //! The spread that lets the held object go: just wider than it along the closing axis
+  //! (fully open when holding nothing), so the fingers stay clear of its neighbours.
+  FingerSpread ReleaseSpread() const;
   //! What the gripper now holds; while it holds anything the controller learns its weight.
   void SetHolding(std::optional<Holding> holding);
 

@@ -19,6 +19,7 @@ namespace {
 
 constexpr int kArmBodies = kArmJoints + 1;  // seven links and the head
 constexpr double kStopMargin = 0.05;        //!< rad: the hard stops lie just past the model's limits
+constexpr double kFingerServoTime = 0.02;   //!< s: an opening finger closes its error at 1/this, up to its speed
 
 void SetPose(dBodyID body, const Eigen::Isometry3d& X) {
   dBodySetPosition(body, X.translation().x(), X.translation().y(), X.translation().z());
@@ -212,7 +213,8 @@ struct Plant::Impl {
       dJointAddHingeTorque(hinges[i], applied.torque[i]);
     }
     applied.gripper_force = std::clamp(command.gripper_force, -config.arm.gripper.max_force, config.arm.gripper.max_force);
-    DriveFingers(applied.gripper_force);
+    applied.gripper_open_to = command.gripper_open_to;
+    DriveFingers(applied.gripper_force, applied.gripper_open_to);
     user_body->Drive(user.Next(user_body->hand_pose().translation()));
     contacts->Collide();
     {
@@ -231,16 +233,20 @@ struct Plant::Impl {
     Sense(applied);
   }
 
-  //! The parallel gripper: a speed-bounded drive of at most `force` per finger (+ closes), and
-  //! the link that holds both fingers equally far in (without it, a held object floats between
-  //! two equal pushes and slides in the fingers whenever the hand accelerates).
-  void DriveFingers(double force) {
+  //! The parallel gripper: a speed-bounded drive of at most `force` per finger (+ closes; when
+  //! opening, a servo to the gap `open_to`), and the link that holds both fingers equally far in
+  //! (without it, a held object floats between two equal pushes and slides in the fingers
+  //! whenever the hand accelerates).
+  void DriveFingers(double force, double open_to) {
     const GripperSpec& g = config.arm.gripper;
     const std::array<double, 2> in{dJointGetSliderPosition(sliders[0]), dJointGetSliderPosition(sliders[1])};
     const std::array<double, 2> rate{dJointGetSliderPositionRate(sliders[0]), dJointGetSliderPositionRate(sliders[1])};
+    // Each finger's slider position for the gap (0 is fully open, + closes).
+    const double open_in = std::max(0.0, (g.max_opening - std::max(open_to, g.min_opening)) / 2.0);
     for (int side = 0; side < 2; ++side) {
       const int other = 1 - side;
-      dJointSetSliderParam(sliders[side], dParamVel, force >= 0.0 ? g.speed : -g.speed);
+      const double speed = force >= 0.0 ? g.speed : std::clamp((open_in - in[side]) / kFingerServoTime, -g.speed, g.speed);
+      dJointSetSliderParam(sliders[side], dParamVel, speed);
       dJointSetSliderParam(sliders[side], dParamFMax, std::abs(force));
       dJointAddSliderForce(sliders[side],
                            g.link_stiffness * (in[other] - in[side]) + g.link_damping * (rate[other] - rate[side]));

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <limits>
 
 #include "robot/arm_model.hpp"
 
@@ -16,6 +17,9 @@ inline constexpr double kControlPeriodSeconds = 0.005;
 struct ActuatorCommand {
   JointVector torque = JointVector::Zero();  //!< N·m about each joint's axis; clipped by the body
   double gripper_force = 0.0;                //!< N per finger: + closes, − opens
+  //! m: opening (gripper_force < 0), the fingers stop at this gap between their inner faces (a
+  //! servo with |gripper_force| at most), closing in to it from wider; beyond the widest, fully.
+  double gripper_open_to = std::numeric_limits<double>::infinity();
 };
 
 //! One sample of the body's sensors.

@@ -2,6 +2,7 @@
 // handing it to the robot and encoding the outcome.
 #include "server/endpoint_commands.hpp"
 
+#include <cmath>
 #include <span>
 #include <vector>
 
@@ -20,6 +21,9 @@ using nlohmann::json;
 constexpr double kMaxLift = 0.3;
 //! The longest wait one command asks for: ten minutes of episode time.
 constexpr double kMaxWait = 600.0;
+//! m from where the hand goes down within which other objects are passed on for the fingers'
+//! room: wider than an open hand's reach beside any token.
+constexpr double kNearbyRadius = 0.25;
 
 //! The fields each action takes besides "action".
 std::span<const std::string_view> FieldsOf(CommandAction action) {
@@ -56,6 +60,15 @@ Parsed<Vec3> ParsePoint(const json& body, std::string_view field) {
   return *point;
 }
 
+CommandTarget TargetOf(const ObjectView& object) {
+  CommandTarget target;
+  target.id = object.id;
+  target.centre = object.position;
+  const ObjectProperties& p = object.properties;
+  target.size = p.shape == Shape::kBall ? Vec3{2 * p.radius, 2 * p.radius, 2 * p.radius} : p.size;
+  return target;
+}
+
 //! The object named by `field`, as the model believes it now; a gone one is refused.
 Parsed<CommandTarget> ResolveObject(const json& body, std::string_view field, const QueryService& service) {
   const json& value = body[std::string(field)];
@@ -73,12 +86,27 @@ Parsed<CommandTarget> ResolveObject(const json& body, std::string_view field, co
                                              FormatSeconds(object.last_seen) +
                                              "); the robot acts only on objects it believes present, see /v1/objects"));
   }
-  CommandTarget target;
-  target.id = *id;
-  target.centre = object.position;
-  const ObjectProperties& p = object.properties;
-  target.size = p.shape == Shape::kBall ? Vec3{2 * p.radius, 2 * p.radius, 2 * p.radius} : p.size;
-  return target;
+  return TargetOf(object);
+}
+
+//! The objects present in the model within kNearbyRadius of `where` on the table, but for the
+//! command's own and the one in the hand.
+Parsed<std::vector<CommandTarget>> NearbyObjects(const RobotCommand& command, const Vec3& where,
+                                                 const QueryService& service) {
+  const QueryResult<WorldView> world = service.WorldAt(TimeSpec::Latest());
+  if (!world) return std::unexpected(ErrorResponse(world.error()));
+  const auto named = [&](ObjectId id) {
+    return (command.object && command.object->id == id) || (command.reference && command.reference->id == id) ||
+           (world->robot && world->robot->holding == id);
+  };
+  std::vector<CommandTarget> nearby;
+  for (const ObjectView& object : world->objects) {
+    const double dx = object.position[0] - where[0];
+    const double dy = object.position[1] - where[1];
+    if (object.status == ObjectStatus::kGone || named(object.id) || std::hypot(dx, dy) > kNearbyRadius) continue;
+    nearby.push_back(TargetOf(object));
+  }
+  return nearby;
 }
 
 //! A number within (0, `most`]; `what` says so in the refusal ("metres in (0, 0.3]").
@@ -160,6 +188,13 @@ Parsed<RobotCommand> ParseCommand(const json& body, const QueryService& service)
     auto reference = ResolveObject(body, has("on") ? "on" : "next_to", service);
     if (!reference) return std::unexpected(reference.error());
     command.reference = *reference;
+  }
+  const bool goes_down = *action == CommandAction::kGrasp || *action == CommandAction::kWeigh || *action == CommandAction::kPut;
+  if (goes_down) {
+    const Vec3 where = command.reference ? command.reference->centre : command.point ? *command.point : command.object->centre;
+    auto nearby = NearbyObjects(command, where, service);
+    if (!nearby) return std::unexpected(nearby.error());
+    command.nearby = std::move(*nearby);
   }
   return command;
 }

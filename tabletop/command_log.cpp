@@ -44,6 +44,9 @@ RobotCommand ReadCommand(const json& value) {
   if (value.contains("point")) command.point = value.at("point").get<Vec3>();
   command.placement = PlacementOf(value.at("placement").get<std::string>());
   if (value.contains("reference")) command.reference = TargetOf(value.at("reference"));
+  if (value.contains("nearby")) {
+    for (const json& other : value.at("nearby")) command.nearby.push_back(TargetOf(other));
+  }
   command.height = value.at("height").get<double>();
   command.seconds = value.at("seconds").get<double>();
   return command;
@@ -60,6 +63,10 @@ std::string CommandToJson(const RobotCommand& command, bool scripted) {
   if (command.object) value["object"] = TargetJson(*command.object);
   if (command.point) value["point"] = *command.point;
   if (command.reference) value["reference"] = TargetJson(*command.reference);
+  if (!command.nearby.empty()) {
+    json& nearby = value["nearby"] = json::array();
+    for (const CommandTarget& other : command.nearby) nearby.push_back(TargetJson(other));
+  }
   if (scripted) value["by"] = "script";
   return value.dump();
 }

@@ -2,6 +2,7 @@
 // the plant's side to the model's.
 #include "tabletop/robot_commands.hpp"
 
+#include <array>
 #include <chrono>
 #include <string>
 #include <utility>
@@ -35,19 +36,34 @@ Eigen::Vector3d AimOf(const RobotCommand& command) {
   return ToEigen(command.point ? *command.point : command.object->centre);
 }
 
-//! Where put brings the held object's centre.
-Eigen::Vector3d PlaceOf(const RobotCommand& command, const HeldObject& held) {
-  const double half = held.size[2] / 2.0;
-  if (command.placement == Placement::kPlace) return ToEigen(*command.point) + Eigen::Vector3d(0, 0, half);
+Footprint FootprintOf(const CommandTarget& target) {
+  return {{target.centre[0], target.centre[1]}, {target.size[0], target.size[1]}};
+}
+
+//! The command's nearby objects but the held one, as footprints.
+std::vector<Footprint> AroundOf(const RobotCommand& command, const std::optional<HeldObject>& held) {
+  std::vector<Footprint> around;
+  for (const CommandTarget& other : command.nearby) {
+    if (!held || other.id != held->id) around.push_back(FootprintOf(other));
+  }
+  return around;
+}
+
+//! Put's procedure: on the other's top, beside it, or at a place.
+std::unique_ptr<Procedure> PutProcedure(Skills& skills, const RobotCommand& command,
+                                        const std::optional<HeldObject>& held, double pace) {
+  const double half = held ? held->size[2] / 2.0 : 0.0;
+  if (command.placement == Placement::kPlace) return skills.Put(ToEigen(*command.point) + Eigen::Vector3d(0, 0, half), pace);
   const CommandTarget& other = *command.reference;
   if (command.placement == Placement::kOn) {
-    return {other.centre[0], other.centre[1], other.centre[2] + other.size[2] / 2.0 + half};
+    return skills.Put({other.centre[0], other.centre[1], other.centre[2] + other.size[2] / 2.0 + half}, pace);
   }
-  // Beside it along x, on the side toward the middle of the area the arm grasps in: the
-  // fingers pinch along y, so along x nothing of the hand comes between the two.
-  const double side = other.centre[0] < kBesideMiddleX ? 1.0 : -1.0;
-  const double offset = other.size[0] / 2.0 + held.size[0] / 2.0 + kBesideGap;
-  return {other.centre[0] + side * offset, other.centre[1], half};
+  // Beside it along x first, on the side toward the middle of the area the arm grasps in;
+  // along y only where x has no room.
+  const double toward_middle = other.centre[0] < kBesideMiddleX ? 1.0 : -1.0;
+  const std::array<Eigen::Vector2d, 4> sides = {Eigen::Vector2d(toward_middle, 0.0), Eigen::Vector2d(-toward_middle, 0.0),
+                                                Eigen::Vector2d(0.0, 1.0), Eigen::Vector2d(0.0, -1.0)};
+  return skills.PutBeside(FootprintOf(other), kBesideGap, sides, AroundOf(command, held), pace);
 }
 
 std::string Id(ObjectId id) { return FormatObjectId(id); }
@@ -64,10 +80,12 @@ std::unique_ptr<Procedure> MakeProcedure(Skills& skills, const RobotCommand& com
     }
     case CommandAction::kLookAt: return skills.LookAt(AimOf(command), pace);
     case CommandAction::kPointAt: return skills.PointAt(AimOf(command), pace);
-    case CommandAction::kGrasp: return skills.Grasp(ToEigen(command.object->centre), ToEigen(command.object->size), pace);
-    case CommandAction::kWeigh: return skills.Weigh(ToEigen(command.object->centre), ToEigen(command.object->size), pace);
+    case CommandAction::kGrasp:
+      return skills.Grasp(ToEigen(command.object->centre), ToEigen(command.object->size), pace, AroundOf(command, held));
+    case CommandAction::kWeigh:
+      return skills.Weigh(ToEigen(command.object->centre), ToEigen(command.object->size), pace, AroundOf(command, held));
     case CommandAction::kLift: return skills.Lift(command.height, pace);
-    case CommandAction::kPut: return skills.Put(PlaceOf(command, held.value_or(HeldObject{})), pace);
+    case CommandAction::kPut: return PutProcedure(skills, command, held, pace);
     case CommandAction::kRelease: return skills.Release(pace);
     case CommandAction::kWait: return skills.Pause(command.seconds);
     case CommandAction::kStop: break;  // never a procedure: RobotCommands carries it out

@@ -1,0 +1,95 @@
+// SimRip — room for the fingers: footprint gaps, the grasp's axis and opening, the spot beside.
+#include "control/grip_room.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace simrip {
+namespace {
+
+//! The steps in which a grasp's margin narrows from the widest to the least.
+constexpr double kMarginStep = 0.001;
+
+struct Candidate {
+  FingerSpread spread;
+  double room = -std::numeric_limits<double>::infinity();
+};
+
+//! The widest spread along `axis` that leaves the wanted room, else the narrowest.
+std::optional<Candidate> BestOnAxis(const GripperSpec& gripper, const Footprint& object, int axis,
+                                    std::span<const Footprint> others, const GripRoomOptions& options) {
+  const double width = object.size[axis];
+  if (width + 2.0 * options.min_margin > gripper.max_opening) return std::nullopt;
+  Candidate best;
+  for (double margin = options.margin; margin >= options.min_margin - 1e-9; margin -= kMarginStep) {
+    best.spread = {axis, std::min(width + 2.0 * margin, gripper.max_opening)};
+    best.room = RoomAround(gripper, object, best.spread, others);
+    if (best.room >= options.room) break;
+  }
+  return best;
+}
+
+}  // namespace
+
+double Gap(const Footprint& a, const Footprint& b) {
+  const Eigen::Vector2d apart = (a.centre - b.centre).cwiseAbs() - (a.size + b.size) / 2.0;
+  if (apart.x() <= 0.0 && apart.y() <= 0.0) return apart.maxCoeff();
+  return apart.cwiseMax(0.0).norm();
+}
+
+std::array<Footprint, 2> FingerFootprints(const GripperSpec& gripper, const Eigen::Vector2d& centre,
+                                          const FingerSpread& spread) {
+  Eigen::Vector2d size;
+  size[spread.axis] = gripper.finger_size.y();  // thickness along the closing axis
+  size[1 - spread.axis] = gripper.finger_size.x();
+  Eigen::Vector2d out = Eigen::Vector2d::Zero();
+  out[spread.axis] = (spread.opening + gripper.finger_size.y()) / 2.0;
+  return {Footprint{centre + out, size}, Footprint{centre - out, size}};
+}
+
+double RoomAround(const GripperSpec& gripper, const Footprint& object, const FingerSpread& spread,
+                  std::span<const Footprint> others) {
+  const std::array<Footprint, 2> fingers = FingerFootprints(gripper, object.centre, spread);
+  double room = std::numeric_limits<double>::infinity();
+  for (const Footprint& other : others) {
+    room = std::min({room, Gap(object, other), Gap(fingers[0], other), Gap(fingers[1], other)});
+  }
+  return room;
+}
+
+std::optional<FingerSpread> ChooseGrasp(const GripperSpec& gripper, const Footprint& object,
+                                        std::span<const Footprint> others, const GripRoomOptions& options) {
+  const std::optional<Candidate> along_y = BestOnAxis(gripper, object, 1, others, options);
+  if (along_y && along_y->room >= options.room) return along_y->spread;
+  const std::optional<Candidate> along_x = BestOnAxis(gripper, object, 0, others, options);
+  if (!along_x) return along_y ? std::optional(along_y->spread) : std::nullopt;
+  if (!along_y || along_x->room > along_y->room) return along_x->spread;
+  return along_y->spread;
+}
+
+Eigen::Vector2d BesideSpot(const GripperSpec& gripper, const Footprint& other, const Eigen::Vector2d& held,
+                           const FingerSpread& spread, double gap, std::span<const Eigen::Vector2d> sides,
+                           std::span<const Footprint> around, const GripRoomOptions& options) {
+  std::vector<Footprint> everything(around.begin(), around.end());
+  everything.push_back(other);
+  const double finger_out = (spread.opening - held[spread.axis]) / 2.0 + gripper.finger_size.y();
+  Eigen::Vector2d best = other.centre;
+  double best_room = -std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector2d& side : sides) {
+    const bool across_fingers = std::abs(side[spread.axis]) > 0.5;
+    const double clear = across_fingers ? std::max(gap, finger_out + options.room) : gap;
+    const Eigen::Vector2d reach = (other.size + held).cwiseProduct(side.cwiseAbs()) / 2.0;
+    const Eigen::Vector2d spot = other.centre + side * (reach.sum() + clear);
+    const double room = RoomAround(gripper, Footprint{spot, held}, spread, everything);
+    if (room >= options.room) return spot;
+    if (room > best_room) {
+      best = spot;
+      best_room = room;
+    }
+  }
+  return best;
+}
+
+}  // namespace simrip
