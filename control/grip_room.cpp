@@ -11,6 +11,10 @@ namespace {
 
 //! The steps in which a grasp's margin narrows from the widest to the least.
 constexpr double kMarginStep = 0.001;
+//! m of rounding a room may fall short of the wanted one and still count.
+constexpr double kRounding = 1e-9;
+
+bool Enough(double room, const GripRoomOptions& options) { return room >= options.room - kRounding; }
 
 struct Candidate {
   FingerSpread spread;
@@ -23,10 +27,10 @@ std::optional<Candidate> BestOnAxis(const GripperSpec& gripper, const Footprint&
   const double width = object.size[axis];
   if (width + 2.0 * options.min_margin > gripper.max_opening) return std::nullopt;
   Candidate best;
-  for (double margin = options.margin; margin >= options.min_margin - 1e-9; margin -= kMarginStep) {
+  for (double margin = options.margin; margin >= options.min_margin - kRounding; margin -= kMarginStep) {
     best.spread = {axis, std::min(width + 2.0 * margin, gripper.max_opening)};
     best.room = RoomAround(gripper, object, best.spread, others);
-    if (best.room >= options.room) break;
+    if (Enough(best.room, options)) break;
   }
   return best;
 }
@@ -62,7 +66,7 @@ double RoomAround(const GripperSpec& gripper, const Footprint& object, const Fin
 std::optional<FingerSpread> ChooseGrasp(const GripperSpec& gripper, const Footprint& object,
                                         std::span<const Footprint> others, const GripRoomOptions& options) {
   const std::optional<Candidate> along_y = BestOnAxis(gripper, object, 1, others, options);
-  if (along_y && along_y->room >= options.room) return along_y->spread;
+  if (along_y && Enough(along_y->room, options)) return along_y->spread;
   const std::optional<Candidate> along_x = BestOnAxis(gripper, object, 0, others, options);
   if (!along_x) return along_y ? std::optional(along_y->spread) : std::nullopt;
   if (!along_y || along_x->room > along_y->room) return along_x->spread;
@@ -83,7 +87,7 @@ Eigen::Vector2d BesideSpot(const GripperSpec& gripper, const Footprint& other, c
     const Eigen::Vector2d reach = (other.size + held).cwiseProduct(side.cwiseAbs()) / 2.0;
     const Eigen::Vector2d spot = other.centre + side * (reach.sum() + clear);
     const double room = RoomAround(gripper, Footprint{spot, held}, spread, everything);
-    if (room >= options.room) return spot;
+    if (Enough(room, options)) return spot;
     if (room > best_room) {
       best = spot;
       best_room = room;

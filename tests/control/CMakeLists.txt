@@ -5,4 +5,6 @@ simrip_test(simrip_control_tests
   procedures_test.cpp
   look_at_test.cpp
   grip_test.cpp
+  grip_room_test.cpp
+  crowded_table_test.cpp
 )

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "robot/dynamics.hpp"
 #include "tests/plant/hold_torques.hpp"
 #include "robot/kinematics.hpp"
@@ -114,6 +116,35 @@ TEST(PlantTest, FingersCloseOnAnObjectAndSensePressure) {
   }
   EXPECT_LT(empty.sensors().gripper_opening, 2e-3);
   EXPECT_EQ(empty.sensors().gripper_pressure, 0.0);
+}
+
+TEST(PlantTest, OpeningFingersStopAtTheGapAskedForAndCloseInToANarrowerOne) {
+  JointVector q;
+  q << 0.0, 1.16, 0.0, 0.76, 0.0, 1.22, 0.0;
+  Plant plant(Quiet(q));
+  const double widest = plant.config().arm.gripper.max_opening;
+  ActuatorCommand command;
+  command.gripper_force = -3.0;
+  const auto hold_for = [&](double seconds) {
+    for (int i = 0; i < static_cast<int>(seconds / kControlPeriodSeconds); ++i) {
+      command.torque = HoldTorques(plant, q);
+      plant.Step(command);
+    }
+  };
+  // From fully open in to 6 cm, out to 8.5 cm, and with no gap asked for, fully open again.
+  for (const double gap : {0.06, 0.085, std::numeric_limits<double>::infinity()}) {
+    command.gripper_open_to = gap;
+    hold_for(0.5);
+    EXPECT_NEAR(PlantTruth(plant).gripper_opening(), std::min(gap, widest), 1e-3) << "asked for " << gap;
+  }
+  // Closed on nothing, then opened to 5 cm: the fingers come back out to it.
+  command.gripper_force = 8.0;
+  hold_for(0.5);
+  ASSERT_LT(PlantTruth(plant).gripper_opening(), 0.002);
+  command.gripper_force = -3.0;
+  command.gripper_open_to = 0.05;
+  hold_for(0.5);
+  EXPECT_NEAR(PlantTruth(plant).gripper_opening(), 0.05, 1e-3);
 }
 
 //! The spells of `object` in the plant's contact log.

@@ -3,6 +3,7 @@
 #include "server/endpoint_commands.hpp"
 
 #include <iterator>
+#include <map>
 #include <string>
 #include <utility>
 
@@ -176,6 +177,61 @@ TEST_F(CommandsEndpointTest, PointsPlacesAndReferenceObjectsReachTheRobot) {
   EXPECT_EQ(robot_.commands[2].reference->id, 2u);
   EXPECT_EQ(robot_.commands[3].height, 0.05);
   EXPECT_EQ(robot_.commands[4].action, CommandAction::kRelease);
+}
+
+//! A table of the model's: o1 (a ball) with o4 6 cm away, o5 40 cm away, o6 gone beside o1,
+//! and o7 in the robot's hand above it.
+class CrowdedTable final : public FakeQueryService {
+ public:
+  QueryResult<WorldView> WorldAt(TimeSpec) const override {
+    WorldView world;
+    for (ObjectId id : {1u, 4u, 5u, 6u, 7u}) world.objects.push_back(View(id));
+    world.robot = RobotView{};
+    world.robot->holding = 7;
+    return world;
+  }
+  QueryResult<ObjectAtTime> ObjectAt(ObjectId id, TimeSpec) const override { return ObjectAtTime{1000, 10.0, View(id)}; }
+
+ private:
+  static ObjectView View(ObjectId id) {
+    ObjectView view;
+    view.id = id;
+    view.properties.shape = id == 1 ? Shape::kBall : Shape::kBlock;
+    view.properties.radius = 0.02;
+    view.properties.size = {0.04, 0.05, 0.03};
+    const std::map<ObjectId, Vec3> at = {{1, {-0.2, 0.1, 0.02}},  {4, {-0.2, 0.16, 0.015}}, {5, {-0.2, 0.5, 0.015}},
+                                         {6, {-0.15, 0.1, 0.015}}, {7, {-0.2, 0.12, 0.2}}};
+    view.position = at.at(id);
+    view.status = id == 6 ? ObjectStatus::kGone : ObjectStatus::kVisible;
+    return view;
+  }
+};
+
+TEST(CommandsEndpointNearbyTest, GraspsWeighingsAndPutsCarryTheObjectsBelievedNearWhereTheHandGoesDown) {
+  CrowdedTable service;
+  FakeRobot robot;
+  HandlerOptions options;
+  options.commands = &robot;
+  const auto post = [&](const std::string& body) { return CommandsEndpoint({"POST", "/v1/commands", body}, service, options); };
+  const auto ids = [](const RobotCommand& command) {
+    std::vector<ObjectId> found;
+    for (const CommandTarget& other : command.nearby) found.push_back(other.id);
+    return found;
+  };
+  ASSERT_EQ(post(R"({"action":"grasp","object":"o1"})").status, 200);
+  ASSERT_EQ(post(R"({"action":"weigh","object":"o4"})").status, 200);
+  ASSERT_EQ(post(R"({"action":"put","next_to":"o4"})").status, 200);
+  ASSERT_EQ(post(R"({"action":"put","place":[-0.2,0.5,0]})").status, 200);
+  ASSERT_EQ(post(R"({"action":"touch","object":"o1"})").status, 200);
+  ASSERT_EQ(robot.commands.size(), 5u);
+  // Neither the far one, the gone one, the held one nor the command's own.
+  EXPECT_EQ(ids(robot.commands[0]), (std::vector<ObjectId>{4}));
+  EXPECT_EQ(robot.commands[0].nearby[0].size, (Vec3{0.04, 0.05, 0.03}));
+  EXPECT_EQ(robot.commands[0].nearby[0].centre, (Vec3{-0.2, 0.16, 0.015}));
+  EXPECT_EQ(ids(robot.commands[1]), (std::vector<ObjectId>{1}));
+  EXPECT_EQ(ids(robot.commands[2]), (std::vector<ObjectId>{1}));
+  EXPECT_EQ(ids(robot.commands[3]), (std::vector<ObjectId>{5}));
+  EXPECT_TRUE(robot.commands[4].nearby.empty()) << "a touch comes down with closed fingers";
 }
 
 TEST_F(CommandsEndpointTest, MalformedBodiesAreRefusedNamingTheField) {

@@ -143,6 +143,7 @@ TEST(CommandLogTest, CommandsReadBackExactlyAndADamagedLogNamesItsRow) {
   put.reference = TargetAt(4, {0.1 / 3.0, -0.2, 0.0225}, {0.045, 0.045, 0.045});
   put.object = TargetAt(2, {1e-17, 0.3, 0.03}, {0.06, 0.06, 0.06});
   put.manner = Manner::kSlow;
+  put.nearby = {TargetAt(5, {-0.2, 0.1, 0.02}, {0.04, 0.04, 0.04}), TargetAt(9, {-0.25, 1.0 / 7.0, 0.03}, {0.06, 0.05, 0.06})};
   const auto back = CommandFromJson(CommandToJson(put));
   ASSERT_TRUE(back.has_value()) << back.error();
   EXPECT_TRUE(*back == put) << CommandToJson(*back);

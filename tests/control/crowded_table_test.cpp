@@ -1,0 +1,114 @@
+// SimRip — grasps and puts among close neighbours, against the plant: the fingers open only as
+// wide as the believed neighbours leave room for, turn to the axis with room, and a put
+// beside another object takes a side with room; the truth's contacts judge.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <vector>
+
+#include "control/procedures.hpp"
+#include "tests/control/plant_loop.hpp"
+
+namespace simrip {
+namespace {
+
+using testing::ReadyConfig;
+using testing::RunProcedure;
+
+PlantObjectSpec Token(bool ball, double size, const Eigen::Vector2d& at) {
+  return {ball ? "red ball" : "red block", ball ? PlantShape::kBall : PlantShape::kBlock, Eigen::Vector3d::Constant(size),
+          0.1, {"red", {200, 30, 30}}, Eigen::Vector3d(at.x(), at.y(), size / 2.0)};
+}
+
+//! How the model would believe a token: its footprint, off by up to `error` m.
+Footprint Believed(const PlantObjectSpec& spec, std::mt19937_64& random, double error) {
+  std::uniform_real_distribution<double> off(-error, error);
+  return {spec.position.head<2>() + Eigen::Vector2d(off(random), off(random)), spec.size.head<2>()};
+}
+
+//! Every contact the robot made with objects other than `target`, as a description.
+std::vector<std::string> StrikesBesides(const PlantTruth& truth, PlantObjectIndex target) {
+  std::vector<std::string> strikes;
+  for (const PlantContact& contact : truth.contacts()) {
+    if (contact.object != target && contact.part != ContactPart::kHand) {
+      strikes.push_back("object " + std::to_string(contact.object) + " by the " + std::string(ContactPartName(contact.part)) +
+                        " at step " + std::to_string(contact.first_step));
+    }
+  }
+  return strikes;
+}
+
+TEST(CrowdedTableTest, AGraspBetweenCloseNeighboursTouchesOnlyItsTarget) {
+  // Seeded: a 3.5-5.5 cm token with neighbours 6-12 mm from both its y faces (where fingers
+  // opened wide along y land) and a third 28-40 mm off one x face.
+  std::mt19937_64 random(23);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 4; ++trial) {
+    Plant plant(ReadyConfig(trial + 1));
+    const double size = 0.035 + 0.02 * unit(random);
+    const Eigen::Vector2d at(-0.22 + 0.1 * unit(random), -0.08 + 0.2 * unit(random));
+    const PlantObjectSpec target = Token(trial % 2 == 1, size, at);
+    const PlantObjectIndex index = plant.AddObject(target);
+    std::vector<PlantObjectSpec> neighbours;
+    for (const double side : {1.0, -1.0}) {
+      const double other = 0.03 + 0.02 * unit(random), gap = 0.006 + 0.006 * unit(random);
+      neighbours.push_back(Token(unit(random) < 0.5, other, at + Eigen::Vector2d(0.0, side * (size / 2 + gap + other / 2))));
+    }
+    const double third = 0.03 + 0.02 * unit(random), third_gap = 0.028 + 0.012 * unit(random);
+    neighbours.push_back(Token(unit(random) < 0.5, third, at + Eigen::Vector2d(size / 2 + third_gap + third / 2, 0.0)));
+    std::vector<Footprint> around;
+    for (const PlantObjectSpec& spec : neighbours) {
+      plant.AddObject(spec);
+      around.push_back(Believed(spec, random, 0.002));
+    }
+    ArmController controller(plant.config().arm, plant.sensors());
+    Skills skills(controller);
+    const PlantTruth truth(plant);
+    const Footprint believed = Believed(target, random, 0.002);
+    const Eigen::Vector3d centre(believed.centre.x(), believed.centre.y(), size / 2.0);
+    const ProcedureOutcome grasp = RunProcedure(plant, *skills.Grasp(centre, target.size, 1.0, around));
+    ASSERT_TRUE(grasp.ok()) << "trial " << trial << ": " << grasp.reason;
+    ASSERT_TRUE(RunProcedure(plant, *skills.Lift(0.08)).ok()) << "trial " << trial;
+    EXPECT_GT(truth.object(index).position.z(), size / 2.0 + 0.07) << "trial " << trial << ": it rose in the fingers";
+    EXPECT_EQ(skills.holding()->spread.axis, 0) << "trial " << trial << ": closed along x, where there is room";
+    for (const std::string& strike : StrikesBesides(truth, index)) ADD_FAILURE() << "trial " << trial << ": " << strike;
+  }
+}
+
+TEST(CrowdedTableTest, APutBesideAnotherTakesASideWithRoom) {
+  // Seeded: the held block goes beside a token whose side toward the middle is taken by a
+  // third; it lands on another side, 1-3 cm from the token, touching neither.
+  std::mt19937_64 random(29);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 3; ++trial) {
+    Plant plant(ReadyConfig(trial + 1));
+    const PlantObjectSpec held = Token(false, 0.04 + 0.01 * unit(random), {-0.2, -0.15});
+    const PlantObjectIndex held_index = plant.AddObject(held);
+    const double other_size = 0.03 + 0.02 * unit(random);
+    const Eigen::Vector2d other_at(-0.2 + 0.06 * unit(random), 0.02 + 0.1 * unit(random));
+    const PlantObjectSpec other = Token(unit(random) < 0.5, other_size, other_at);
+    const PlantObjectSpec blocker =
+        Token(unit(random) < 0.5, 0.04, other_at + Eigen::Vector2d(other_size / 2 + 0.015 + 0.02 + 0.01 * unit(random), 0.0));
+    plant.AddObject(other);
+    plant.AddObject(blocker);
+    ArmController controller(plant.config().arm, plant.sensors());
+    Skills skills(controller);
+    const PlantTruth truth(plant);
+    ASSERT_TRUE(RunProcedure(plant, *skills.Grasp(held.position, held.size)).ok()) << "trial " << trial;
+    const std::vector<Eigen::Vector2d> sides = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+    const std::vector<Footprint> around = {Believed(blocker, random, 0.002)};
+    const ProcedureOutcome put =
+        RunProcedure(plant, *skills.PutBeside(Believed(other, random, 0.002), 0.02, sides, around));
+    ASSERT_TRUE(put.ok()) << "trial " << trial << ": " << put.reason;
+    for (int i = 0; i < 100; ++i) plant.Step(controller.Tick(plant.sensors()));
+    const Eigen::Vector3d landed = truth.object(held_index).position;
+    EXPECT_LT(landed.x(), other_at.x()) << "trial " << trial << ": the +x side was taken";
+    const double gap = Gap({landed.head<2>(), held.size.head<2>()}, {other_at, other.size.head<2>()});
+    EXPECT_GT(gap, 0.01) << "trial " << trial;
+    EXPECT_LT(gap, 0.03) << "trial " << trial;
+    for (const std::string& strike : StrikesBesides(truth, held_index)) ADD_FAILURE() << "trial " << trial << ": " << strike;
+  }
+}
+
+}  // namespace
+}  // namespace simrip
