@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 #include <vector>
 
 namespace simrip {
@@ -64,33 +65,43 @@ double RoomAround(const GripperSpec& gripper, const Footprint& object, const Fin
 }
 
 std::optional<FingerSpread> ChooseGrasp(const GripperSpec& gripper, const Footprint& object,
-                                        std::span<const Footprint> others, const GripRoomOptions& options) {
+                                        std::span<const Footprint> others, const GripRoomOptions& options,
+                                        const AxisReachable& reachable) {
   const std::optional<Candidate> along_y = BestOnAxis(gripper, object, 1, others, options);
-  if (along_y && Enough(along_y->room, options)) return along_y->spread;
   const std::optional<Candidate> along_x = BestOnAxis(gripper, object, 0, others, options);
-  if (!along_x) return along_y ? std::optional(along_y->spread) : std::nullopt;
-  if (!along_y || along_x->room > along_y->room) return along_x->spread;
-  return along_y->spread;
+  std::vector<FingerSpread> order;  // the better for room first
+  const bool x_first = along_x && (!along_y || (!Enough(along_y->room, options) && along_x->room > along_y->room));
+  for (const std::optional<Candidate>* c : x_first ? std::array{&along_x, &along_y} : std::array{&along_y, &along_x}) {
+    if (c->has_value()) order.push_back((*c)->spread);
+  }
+  if (order.empty()) return std::nullopt;
+  for (const FingerSpread& spread : order) {
+    if (!reachable || reachable(spread.axis)) return spread;
+  }
+  return order.front();
 }
 
 Eigen::Vector2d BesideSpot(const GripperSpec& gripper, const Footprint& other, const Eigen::Vector2d& held,
                            const FingerSpread& spread, double gap, std::span<const Eigen::Vector2d> sides,
-                           std::span<const Footprint> around, const GripRoomOptions& options) {
+                           std::span<const Footprint> around, const GripRoomOptions& options,
+                           const SpotReachable& reachable) {
   std::vector<Footprint> everything(around.begin(), around.end());
   everything.push_back(other);
   const double finger_out = (spread.opening - held[spread.axis]) / 2.0 + gripper.finger_size.y();
+  // Best first: reachable, then with room, then with more room.
   Eigen::Vector2d best = other.centre;
-  double best_room = -std::numeric_limits<double>::infinity();
+  std::tuple<bool, bool, double> best_rank{false, false, -std::numeric_limits<double>::infinity()};
   for (const Eigen::Vector2d& side : sides) {
     const bool across_fingers = std::abs(side[spread.axis]) > 0.5;
     const double clear = across_fingers ? std::max(gap, finger_out + options.room) : gap;
     const Eigen::Vector2d reach = (other.size + held).cwiseProduct(side.cwiseAbs()) / 2.0;
     const Eigen::Vector2d spot = other.centre + side * (reach.sum() + clear);
     const double room = RoomAround(gripper, Footprint{spot, held}, spread, everything);
-    if (Enough(room, options)) return spot;
-    if (room > best_room) {
+    const std::tuple<bool, bool, double> rank{!reachable || reachable(spot), Enough(room, options), room};
+    if (std::get<0>(rank) && std::get<1>(rank)) return spot;
+    if (rank > best_rank) {
       best = spot;
-      best_room = room;
+      best_rank = rank;
     }
   }
   return best;

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <span>
 
@@ -46,20 +47,26 @@ struct GripRoomOptions {
   double room = 0.01;         //!< m wanted between the fingers and any neighbour
 };
 
+//! Whether the arm can take a grasp closing along an axis (0: W's x, 1: y), or reach a spot.
+using AxisReachable = std::function<bool(int axis)>;
+using SpotReachable = std::function<bool(const Eigen::Vector2d& spot)>;
+
 //! How to grasp `object` among `others`: along W's y when that leaves `room`, else along the
 //! axis that leaves more; on each axis the widest opening (between min_margin and margin each
-//! side) that leaves `room`, else the narrowest. Nullopt when the object is too wide for the
-//! fingers along both axes.
+//! side) that leaves `room`, else the narrowest. An axis `reachable` refuses is taken only
+//! when the other is too. Nullopt when the object is too wide for the fingers both ways.
 std::optional<FingerSpread> ChooseGrasp(const GripperSpec& gripper, const Footprint& object,
-                                        std::span<const Footprint> others, const GripRoomOptions& options = {});
+                                        std::span<const Footprint> others, const GripRoomOptions& options = {},
+                                        const AxisReachable& reachable = {});
 
 //! Where to set down the centre of a held object of footprint size `held` (fingers spread as
 //! `spread`) beside `other`, its footprint `gap` from the other's: the first side in `sides`
 //! (unit directions in W's xy) whose spot leaves `room` to everything in `around` and to
-//! `other`, else the spot that leaves most. A side along the closing axis moves out far enough
-//! for the finger between the two.
+//! `other`, else the spot that leaves most; spots `reachable` refuses come last. A side along
+//! the closing axis moves out far enough for the finger between the two.
 Eigen::Vector2d BesideSpot(const GripperSpec& gripper, const Footprint& other, const Eigen::Vector2d& held,
                            const FingerSpread& spread, double gap, std::span<const Eigen::Vector2d> sides,
-                           std::span<const Footprint> around, const GripRoomOptions& options = {});
+                           std::span<const Footprint> around, const GripRoomOptions& options = {},
+                           const SpotReachable& reachable = {});
 
 }  // namespace simrip

@@ -51,6 +51,10 @@ Eigen::Vector3d Skills::TargetPoint() const {
   return ForwardKinematics(controller_.model(), controller_.joint_target()).grasp_W;
 }
 
+bool Skills::Reachable(const ReachTarget& goal) const {
+  return SolveReach(controller_.model(), goal, controller_.joint_target()).ok();
+}
+
 Eigen::Vector3d Skills::ClosingAxis() const {
   return holding_ && holding_->spread.axis == 0 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
 }
@@ -360,9 +364,13 @@ std::vector<Phase> Skills::GraspPhases(const Eigen::Vector3d& centre, const Eige
   // Low objects are held above their centre so the fingertips clear the table.
   const double grasp_z = std::max(centre.z(), m.gripper.finger_size.z() / 2.0 + options_.fingertip_clearance);
   const Eigen::Vector3d at(centre.x(), centre.y(), grasp_z);
+  const Eigen::Vector3d up(0, 0, options_.hover);
+  const auto along = [](int axis) { return axis == 0 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY(); };
   const std::optional<FingerSpread> spread =
-      ChooseGrasp(m.gripper, Footprint{centre.head<2>(), size.head<2>()}, around, options_.grip);
-  const Eigen::Vector3d across = spread && spread->axis == 0 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+      ChooseGrasp(m.gripper, Footprint{centre.head<2>(), size.head<2>()}, around, options_.grip, [&](int axis) {
+        return Reachable({at + up, kDown, along(axis)}) && Reachable({at, kDown, along(axis)});
+      });
+  const Eigen::Vector3d across = along(spread ? spread->axis : 1);
   Phase check{"check size",
               [size, spread]() -> std::string {
                 if (!spread) return Format("%.3f by %.3f m is too wide for the fingers", size.x(), size.y());
@@ -375,7 +383,7 @@ std::vector<Phase> Skills::GraspPhases(const Eigen::Vector3d& centre, const Eige
                    return std::string();
                  },
                  [](const Proprioception&, double) { return PhaseResult::Next(); }};
-  const auto hover = [=, this] { return ReachTarget{at + Eigen::Vector3d(0, 0, options_.hover), kDown, across}; };
+  const auto hover = [=] { return ReachTarget{at + up, kDown, across}; };
   const double opening = spread ? spread->opening : 0.0;
   return {check, Open([opening] { return opening; }),
           RiseFor(hover, pace), Move("hover", hover, pace),
@@ -433,10 +441,16 @@ std::unique_ptr<Procedure> Skills::Put(const Eigen::Vector3d& place, double pace
 std::unique_ptr<Procedure> Skills::PutBeside(const Footprint& other, double gap, std::span<const Eigen::Vector2d> sides,
                                              std::span<const Footprint> around, double pace) {
   if (!holding_) return Put(Eigen::Vector3d(other.centre.x(), other.centre.y(), 0.0), pace);  // fails: holding nothing
-  const Eigen::Vector2d spot =
-      BesideSpot(controller_.model().gripper, other, holding_->size.head<2>(), ReleaseSpread(), gap, sides, around,
-                 options_.grip);
-  return Put(Eigen::Vector3d(spot.x(), spot.y(), holding_->size.z() / 2.0), pace);
+  const double centre_z = holding_->size.z() / 2.0;
+  const double grasp_z = centre_z + holding_->grasp_height;
+  const auto reachable = [&](const Eigen::Vector2d& spot) {
+    const Eigen::Vector3d at(spot.x(), spot.y(), grasp_z);
+    return Reachable({at + Eigen::Vector3d(0, 0, options_.hover), kDown, ClosingAxis()}) &&
+           Reachable({at, kDown, ClosingAxis()});
+  };
+  const Eigen::Vector2d spot = BesideSpot(controller_.model().gripper, other, holding_->size.head<2>(), ReleaseSpread(),
+                                          gap, sides, around, options_.grip, reachable);
+  return Put(Eigen::Vector3d(spot.x(), spot.y(), centre_z), pace);
 }
 
 std::unique_ptr<Procedure> Skills::Release(double pace) {

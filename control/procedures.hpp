@@ -144,6 +144,8 @@ class Skills {
   std::vector<Phase> PutPhases(const Eigen::Vector3d& place, double pace);
   double MoveTime(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double pace) const;
   Eigen::Vector3d TargetPoint() const;  //!< where the controller's target point is now
+  //! Whether the inverse kinematics finds `goal` from where the arm is meant to be now.
+  bool Reachable(const ReachTarget& goal) const;
   //! W's axis the fingers close along: the held object's grasp's, else W's y.
   Eigen::Vector3d ClosingAxis() const;
   //! The spread that lets the held object go: just wider than it along the closing axis

@@ -24,7 +24,14 @@ struct Task {
   Matrix67 J = Matrix67::Zero();
   double position_error = 0.0;
   double angle_error = 0.0;
+  //! Each joint's scale in the least-squares step (a larger one moves more readily).
+  JointVector step_scale = JointVector::Ones();
 };
+
+//! A reach that fixes the fingers' closing axis turns them with the hand's own roll (joint 6)
+//! before the arm's: with every joint alike the arm's rolls took a share of each turn and
+//! kept it, a twist the posture pull could not undo later.
+const JointVector kHandRollFirst = (JointVector() << 1, 1, 1, 1, 1, 1, 3).finished();
 
 using TaskFn = std::function<Task(const JointVector&)>;
 
@@ -40,6 +47,21 @@ Eigen::Vector3d AlignmentRotation(const Eigen::Vector3d& from, const Eigen::Vect
   return c / s * angle;
 }
 
+//! The fingers are symmetric: they may close along either sign of `axis`. The nearer sign,
+//! unless the two are about as far (the fingers turning a quarter round): then the one the
+//! hand's own roll reaches nearer its zero, which keeps it inside its limits, where taking the
+//! other had the arm twist its other rolls to make up what the hand's could not.
+Eigen::Vector3d NearerClosingSign(const ArmFrames& f, const JointVector& q, const Eigen::Vector3d& axis) {
+  constexpr double kAboutAsFar = 0.5;  // |cos| below this: 60 to 120 degrees off
+  const double along = f.closing_axis().dot(axis);
+  if (std::abs(along) >= kAboutAsFar) return along >= 0.0 ? axis : Eigen::Vector3d(-axis);
+  const Eigen::Vector3d& hand_roll = f.axis_W[kArmJoints - 1];
+  const auto roll_after = [&](const Eigen::Vector3d& want) {
+    return std::abs(q[kArmJoints - 1] + AlignmentRotation(f.closing_axis(), want).dot(hand_roll));
+  };
+  return roll_after(axis) <= roll_after(-axis) ? axis : Eigen::Vector3d(-axis);
+}
+
 Task ReachTask(const ArmModel& model, const ReachTarget& target, const JointVector& q) {
   const ArmFrames f = ForwardKinematics(model, q);
   Task t;
@@ -50,10 +72,8 @@ Task ReachTask(const ArmModel& model, const ReachTarget& target, const JointVect
   Eigen::Vector3d w = Eigen::Vector3d::Zero();
   if (target.approach) w += AlignmentRotation(f.approach(), *target.approach);
   if (target.closing_axis) {
-    // The fingers are symmetric: close along whichever sign of the axis is nearer.
-    const Eigen::Vector3d want = f.closing_axis().dot(*target.closing_axis) >= 0 ? *target.closing_axis
-                                                                                  : Eigen::Vector3d(-*target.closing_axis);
-    w += AlignmentRotation(f.closing_axis(), want);
+    w += AlignmentRotation(f.closing_axis(), NearerClosingSign(f, q, *target.closing_axis));
+    t.step_scale = kHandRollFirst;
   }
   if (target.approach && !target.closing_axis) {
     // Turning about the approach axis changes nothing asked for: leave that freedom free.
@@ -132,14 +152,14 @@ std::pair<JointVector, Task> Descend(const ArmModel& model, const TaskFn& task, 
                                      const IkOptions& o) {
   Task t = task(q);
   for (int it = 0; it < iterations && !Converged(t, o); ++it) {
-    Matrix67 J = t.J;
+    Matrix67 J = t.J * t.step_scale.asDiagonal();
     Vector6 e = t.error;
     J.bottomRows<3>() *= o.angle_weight;
     e.tail<3>() *= o.angle_weight;
     const Eigen::Matrix<double, 6, 6> A =
         J * J.transpose() + o.damping * o.damping * Eigen::Matrix<double, 6, 6>::Identity();
-    JointVector dq = J.transpose() * A.ldlt().solve(e);
-    if (o.posture_step > 0.0) dq += NullSpacePull(J, q, o.posture_step);
+    JointVector dq = t.step_scale.asDiagonal() * (J.transpose() * A.ldlt().solve(e));
+    if (o.posture_step > 0.0) dq += NullSpacePull(t.J, q, o.posture_step);
     const double biggest = dq.cwiseAbs().maxCoeff();
     if (biggest > 0.3) dq *= 0.3 / biggest;  // long steps overshoot where the arm is curved
     q = model.Clamp(q + dq);

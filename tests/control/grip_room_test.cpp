@@ -59,6 +59,12 @@ TEST(GripRoomTest, NeighboursCloseAlongYTurnTheFingersToX) {
   ASSERT_TRUE(spread.has_value());
   EXPECT_EQ(spread->axis, 0);
   EXPECT_GE(RoomAround(kGripper, target, *spread, rows), GripRoomOptions{}.room - 1e-9);
+  // Where the arm cannot turn its fingers to x, y it is, the best it can do.
+  const auto only_y = [](int axis) { return axis == 1; };
+  const std::optional<FingerSpread> turned_back = ChooseGrasp(kGripper, target, rows, {}, only_y);
+  ASSERT_TRUE(turned_back.has_value());
+  EXPECT_EQ(turned_back->axis, 1);
+  EXPECT_NEAR(turned_back->opening, 0.045 + 2 * GripRoomOptions{}.min_margin, 1e-9) << "as narrow as it may";
 }
 
 TEST(GripRoomTest, NeighboursOnEverySideNarrowTheOpening) {
@@ -137,6 +143,10 @@ TEST(GripRoomTest, BesideTakesTheFirstSideWithRoom) {
   EXPECT_GT(third.y(), 0.0);
   EXPECT_GE(RoomAround(kGripper, {third, held}, spread, std::vector<Footprint>{other}), GripRoomOptions{}.room - 1e-9);
   EXPECT_GE(RoomAround(kGripper, {third, held}, spread, both), GripRoomOptions{}.room - 1e-9);
+  // A spot out of the arm's reach is passed over for the next side with room.
+  const auto not_plus_x = [&](const Eigen::Vector2d& spot) { return spot.x() < other.centre.x(); };
+  const Eigen::Vector2d reachable = BesideSpot(kGripper, other, held, spread, gap, sides, {}, {}, not_plus_x);
+  EXPECT_NEAR(reachable.x(), second.x(), 1e-9);
 }
 
 }  // namespace

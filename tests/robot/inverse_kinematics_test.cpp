@@ -116,6 +116,38 @@ TEST(InverseKinematicsTest, TrackingAlongManyMovesKeepsTheArmUnrolledAndItsElbow
   }
 }
 
+TEST(InverseKinematicsTest, FingersClosingAlongXOrYTurnTheHandNotTheArm) {
+  // Seeded moves over the grasp area, each ending with the fingers closing along W's x or y as
+  // a grasp among neighbours asks: the hand's own roll turns them. Before, the arm's other
+  // rolls took a share of every turn and kept it, and a quarter turn back went the long way
+  // round, into poses pinned at a limit.
+  const ArmModel arm = ArmModel::Ripley();
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> x(-0.25, -0.02), y(-0.2, 0.2), z(0.04, 0.15);
+  JointVector q =
+      SolveReach(arm, {{-0.15, 0.0, 0.2}, Eigen::Vector3d(0, 0, -1), Eigen::Vector3d::UnitY()}, JointVector::Zero()).q;
+  double worst_roll = 0.0, nearest_limit = 1e9;
+  int missed = 0;
+  for (int move = 0; move < 40; ++move) {
+    const Eigen::Vector3d from = ForwardKinematics(arm, q).grasp_W, to(x(rng), y(rng), z(rng));
+    const Eigen::Vector3d across = move % 2 == 0 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+    for (int tick = 1; tick <= 200; ++tick) {
+      const ReachTarget target{from + (to - from) * tick / 200.0, Eigen::Vector3d(0, 0, -1), across};
+      q = TrackReach(arm, target, q, 4, IkOptions{}).q;
+    }
+    for (const int i : {2, 4}) worst_roll = std::max(worst_roll, std::abs(q[i]));
+    for (int i = 0; i < kArmJoints; ++i) {
+      nearest_limit = std::min({nearest_limit, q[i] - arm.joints[i].min_angle, arm.joints[i].max_angle - q[i]});
+    }
+    const ArmFrames f = ForwardKinematics(arm, q);
+    missed += (f.grasp_W - to).norm() > 1e-3 || std::abs(f.closing_axis().dot(across)) < 0.999;
+  }
+  std::printf("worst arm roll %.2f rad, nearest limit %.2f rad, %d of 40 moves missed\n", worst_roll, nearest_limit, missed);
+  EXPECT_EQ(missed, 0);
+  EXPECT_LT(worst_roll, 0.1);
+  EXPECT_GT(nearest_limit, 0.1);
+}
+
 TEST(InverseKinematicsTest, RejectsTargetsOutOfReach) {
   const ArmModel arm = ArmModel::Ripley();
   const IkResult far = SolveReach(arm, {{0.45, 0.6, 0.0}, std::nullopt, std::nullopt}, JointVector::Zero());
