@@ -35,7 +35,7 @@ PlantTick PlantFeed::Produce() {
   out.sensed = scenario_.sensors();
   if (commands_) {
     out.command = commands_->TakeFinished();
-    out.releases = commands_->TakeReleases(scenario_);
+    out.grip_changes = commands_->TakeGripChanges(scenario_);
     out.log = commands_->TakeLog();
   }
   if (truth_ && tick % kTruthPeriod == 0) truth_->WriteState(scenario_.plant(), tick);

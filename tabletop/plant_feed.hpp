@@ -27,7 +27,7 @@ struct PlantTick {
   std::optional<CameraFrame> frame;  //!< on camera ticks: the image before the plant stepped
   Proprioception at_frame;           //!< the sensors when that frame was taken
   Proprioception sensed;             //!< the sensors after stepping into the tick
-  std::vector<RobotAct> releases;          //!< a held object let go during the tick, mid-command
+  std::vector<RobotAct> grip_changes;      //!< an object grasped or let go during the tick, mid-command
   std::optional<FinishedCommand> command;  //!< a client's command that finished during the tick
   std::vector<CommandRow> log;             //!< the command log's rows that began or ended in it
 };

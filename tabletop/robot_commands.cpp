@@ -273,6 +273,9 @@ void RobotCommands::Start(TabletopScenario& scenario, const RobotCommand& comman
   log_.push_back(row);  // logged as it starts; its end replaces the row
   running_ = std::move(row);
   running_object_ = command.object ? command.object->id : held ? held->id : 0;
+  const bool grasps = command.action == CommandAction::kGrasp || command.action == CommandAction::kWeigh;
+  running_grasp_.reset();
+  if (grasps && command.object) running_grasp_ = HeldObject{command.object->id, command.object->size};
   running_scripted_ = scripted;
   const bool started = scenario.TryRun(
       [command, held](Skills& skills) { return MakeProcedure(skills, command, held); },
@@ -299,6 +302,7 @@ void RobotCommands::OnDone(TabletopScenario& scenario, const RobotCommand& comma
                            const RobotRecord& record) {
   FinishedCommand finished;
   finished.scripted = std::exchange(running_scripted_, false);
+  running_grasp_.reset();
   CommandOutcome& outcome = finished.outcome;
   outcome.succeeded = record.outcome.ok();
   outcome.reason = record.outcome.reason;
@@ -333,8 +337,13 @@ void RobotCommands::OnDone(TabletopScenario& scenario, const RobotCommand& comma
 
 std::optional<FinishedCommand> RobotCommands::TakeFinished() { return std::exchange(finished_, std::nullopt); }
 
-std::vector<RobotAct> RobotCommands::TakeReleases(const TabletopScenario& scenario) {
-  if (!held_ || scenario.robot_holding()) return {};
+std::vector<RobotAct> RobotCommands::TakeGripChanges(const TabletopScenario& scenario) {
+  const bool holding = scenario.robot_holding();
+  if (!held_ && holding && running_grasp_) {
+    held_ = *running_grasp_;
+    return {{RobotActKind::kGrasped, held_->id, 0.0}};
+  }
+  if (!held_ || holding) return {};
   const ObjectId released = held_->id;
   held_.reset();
   return {{RobotActKind::kReleased, released, 0.0}};

@@ -79,10 +79,12 @@ class RobotCommands final : public CommandSink {
   bool AwaitPosted(const std::atomic<bool>& stop);
   //! The plant's side, after the tick's steps: the command that finished during them, if any.
   std::optional<FinishedCommand> TakeFinished();
-  //! The plant's side, after the tick's steps: the held object released during them, while a
-  //! command still runs (a put or a release goes on to look), so the model lets go of it
-  //! where the fingers opened and not where the look takes the hand.
-  std::vector<RobotAct> TakeReleases(const TabletopScenario& scenario);
+  //! The plant's side, after the tick's steps: the object grasped or let go during them while
+  //! a command still runs. The model holds it from the moment the fingers close on it (a
+  //! weighing lifts it off its place long before it ends, and the table seen bare there had
+  //! it judged gone), and lets go of it where the fingers opened, not where the look that ends
+  //! a put or a release takes the hand.
+  std::vector<RobotAct> TakeGripChanges(const TabletopScenario& scenario);
   //! The plant's side, after the tick's steps: the log's rows that began or ended in them.
   std::vector<CommandRow> TakeLog() { return std::exchange(log_, {}); }
   //! The model's side: `finished` drives `tick`; its client hears the outcome.
@@ -138,6 +140,7 @@ class RobotCommands final : public CommandSink {
   std::int64_t next_seq_ = 1;
   std::optional<CommandRow> running_;      //!< the log's row of the procedure that runs
   ObjectId running_object_ = 0;            //!< what it acts on: its object, else the one held (0: none)
+  std::optional<HeldObject> running_grasp_;  //!< what it grasps (grasp, weigh), once the fingers close
   bool running_scripted_ = false;          //!< that procedure is the scene's robot action
   std::deque<RobotCommand> script_queue_;  //!< the scene's robot actions due, waiting for the robot
   std::vector<CommandRow> log_;            //!< rows since the last TakeLog

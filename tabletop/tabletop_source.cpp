@@ -117,7 +117,7 @@ TickInput TabletopSource::InputFor(Tick tick, const World& belief) {
   if (plant.frame) perception_.OnFrame(plant.frame->image, plant.at_frame.joint_angles, belief.Save(), tick, input);
   input.robot = ReadingOf(plant.sensed, max_gripper_opening_);
   log_.insert(log_.end(), plant.log.begin(), plant.log.end());
-  input.acts = plant.releases;
+  input.acts = plant.grip_changes;
   if (plant.command) {
     input.acts.insert(input.acts.end(), plant.command->acts.begin(), plant.command->acts.end());
     if (plant.command->scripted) --script_in_flight_;

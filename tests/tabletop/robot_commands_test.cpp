@@ -216,7 +216,19 @@ TEST_F(RobotCommandsTest, TouchAndWeighAsTheModelBelievesLandInTheEpisodeAndRepl
   ASSERT_EQ(touches.size(), 1u);
   EXPECT_EQ(touches[0].event.object, touch.object->id);
   EXPECT_EQ(touches[0].event.tick, touched->tick);
-  EXPECT_TRUE(events_of(EventType::kGrasped).empty()) << "weigh puts the block back: nothing stays held";
+  // Each weighing holds its block in the model from the fingers' closing (it leaves its place
+  // long before the reading) until they open to put it back.
+  const auto grasps = events_of(EventType::kGrasped);
+  const auto releases = events_of(EventType::kReleased);
+  ASSERT_EQ(grasps.size(), weighings.size());
+  ASSERT_EQ(releases.size(), weighings.size());
+  for (std::size_t i = 0; i < weighings.size(); ++i) {
+    EXPECT_EQ(grasps[i].event.object, weighings[i].event.object) << "weighing " << i;
+    EXPECT_EQ(releases[i].event.object, weighings[i].event.object) << "weighing " << i;
+    EXPECT_LT(grasps[i].event.tick, releases[i].event.tick) << "weighing " << i;
+    EXPECT_LE(releases[i].event.tick, weighings[i].event.tick) << "weighing " << i;
+  }
+  EXPECT_FALSE(world.robot && world.robot->holding.has_value()) << "weigh puts the block back: nothing stays held";
 
   // A replay of the stored inputs gives the live states back, bit for bit, acts included.
   StateReconstructor replay(std::move(EpisodeReader::Open(path_.path()).value()), model_);
@@ -266,14 +278,15 @@ TEST_F(RobotCommandsTest, WhatTheRobotHoldsIsInTheModelFromItsGraspUntilItsRelea
   EXPECT_FALSE(holding(grasped->tick - 1).has_value());
   EXPECT_EQ(holding(grasped->tick), grasp.object->id);
   EXPECT_EQ(holding(lifted->tick), grasp.object->id);
-  const auto releases =
-      queries->Events(TimeSpec::At(0.0), TimeSpec::Latest(), EventType::kReleased, grasp.object->id).value();
+  // Since the grasp: the scene's script weighed this block before, holding it a while too.
+  const TimeSpec since = TimeSpec::At(grasped->tick * model_.dt_seconds());
+  const auto releases = queries->Events(since, TimeSpec::Latest(), EventType::kReleased, grasp.object->id).value();
   ASSERT_EQ(releases.size(), 1u);
   const Tick let_go = releases[0].event.tick;
   EXPECT_LT(let_go, released->tick) << "the fingers open before the release's closing look";
   EXPECT_EQ(holding(let_go - 1), grasp.object->id);
   EXPECT_FALSE(holding(let_go).has_value());
-  const auto grasps = queries->Events(TimeSpec::At(0.0), TimeSpec::Latest(), EventType::kGrasped, grasp.object->id).value();
+  const auto grasps = queries->Events(since, TimeSpec::Latest(), EventType::kGrasped, grasp.object->id).value();
   ASSERT_EQ(grasps.size(), 1u);
   EXPECT_EQ(grasps[0].event.tick, grasped->tick);
 }
