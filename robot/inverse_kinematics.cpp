@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Cholesky>
@@ -195,6 +197,18 @@ JointVector PlanarGuess(const ArmModel& model, const ReachTarget& target, bool e
   return model.Clamp(q);
 }
 
+//! An arm with its elbow bent up and every joint off its limits: what a solve returns when it
+//! can. From an elbow bent down (a look's vantage left it so) the solution nearest the seed
+//! kept it bent down, and the reaches after it ended pinned at a limit, short of their point.
+bool Comfortable(const ArmModel& model, const JointVector& q) {
+  constexpr double kOffLimits = 0.05;  // rad
+  if (q[3] < -kOffLimits) return false;
+  for (int i = 0; i < kArmJoints; ++i) {
+    if (q[i] < model.joints[i].min_angle + kOffLimits || q[i] > model.joints[i].max_angle - kOffLimits) return false;
+  }
+  return true;
+}
+
 IkResult Finish(const JointVector& q, const Task& t, IkStatus status) {
   return {status, q, t.position_error, t.angle_error};
 }
@@ -206,6 +220,7 @@ IkResult Solve(const ArmModel& model, const TaskFn& task, const std::vector<Join
   Task best = task(best_q);
   double best_cost = Cost(best, o);
   const int starts = static_cast<int>(seeds.size()) + o.restarts;
+  std::optional<std::pair<JointVector, Task>> uncomfortable;  // solved, but only so
   for (int start = 0; start < starts; ++start) {
     JointVector q0 = model.Clamp(seeds[std::min<std::size_t>(start, seeds.size() - 1)]);
     if (start >= static_cast<int>(seeds.size())) {
@@ -220,13 +235,17 @@ IkResult Solve(const ArmModel& model, const TaskFn& task, const std::vector<Join
     }
     auto [q, t] = Descend(model, task, q0, o.max_iterations, o);
     const bool valid = AboveTable(model, q, o.min_height);
-    if (Converged(t, o) && valid) return Finish(q, t, IkStatus::kSolved);
+    if (Converged(t, o) && valid) {
+      if (Comfortable(model, q)) return Finish(q, t, IkStatus::kSolved);
+      if (!uncomfortable) uncomfortable = {q, t};
+    }
     if (valid && Cost(t, o) < best_cost) {
       best_q = q;
       best = t;
       best_cost = Cost(t, o);
     }
   }
+  if (uncomfortable) return Finish(uncomfortable->first, uncomfortable->second, IkStatus::kSolved);
   return Finish(best_q, best, IkStatus::kNoSolutionWithinLimits);
 }
 

@@ -148,6 +148,27 @@ TEST(InverseKinematicsTest, FingersClosingAlongXOrYTurnTheHandNotTheArm) {
   EXPECT_GT(nearest_limit, 0.1);
 }
 
+TEST(InverseKinematicsTest, FromAnElbowBentDownItFindsTheArmWithItsElbowUpAndOffItsLimits) {
+  // Seeded targets over the grasp area, fingers down, solved from an elbow bent down (a pose a
+  // look left in a soak): the solution nearest that seed bent the elbow further down and
+  // pinned the wrist at its limit, where the plant's arm fell short of the point.
+  const ArmModel arm = ArmModel::Ripley();
+  JointVector elbow_down;
+  elbow_down << -0.08, 0.57, 0.0, -0.28, 0.0, 1.04, 0.0;
+  std::mt19937_64 rng(37);
+  std::uniform_real_distribution<double> x(-0.2, -0.05), y(-0.15, 0.15), z(0.04, 0.15);
+  for (int trial = 0; trial < 20; ++trial) {
+    const ReachTarget target{{x(rng), y(rng), z(rng)}, Eigen::Vector3d(0, 0, -1), Eigen::Vector3d::UnitY()};
+    const IkResult r = SolveReach(arm, target, elbow_down);
+    ASSERT_TRUE(r.ok()) << "trial " << trial;
+    EXPECT_GE(r.q[3], -0.05) << "trial " << trial << ": the elbow bends up";
+    for (int i = 0; i < kArmJoints; ++i) {
+      EXPECT_GT(std::min(r.q[i] - arm.joints[i].min_angle, arm.joints[i].max_angle - r.q[i]), 0.05)
+          << "trial " << trial << ", joint " << i;
+    }
+  }
+}
+
 TEST(InverseKinematicsTest, RejectsTargetsOutOfReach) {
   const ArmModel arm = ArmModel::Ripley();
   const IkResult far = SolveReach(arm, {{0.45, 0.6, 0.0}, std::nullopt, std::nullopt}, JointVector::Zero());
