@@ -1,7 +1,53 @@
 // SimRip — running a procedure's phases in order.
 #include "control/procedure.hpp"
 
+#include <memory>
+
 namespace simrip {
+
+Phase Attempts(std::string name, std::vector<std::vector<Phase>> tries) {
+  struct Progress {
+    std::vector<std::vector<Phase>> tries;
+    std::size_t attempt = 0;
+    std::size_t phase = 0;
+    double began = 0.0;  //!< the outer phase's seconds when the inner one began
+  };
+  auto at = std::make_shared<Progress>(Progress{std::move(tries)});
+  const auto last_failure = [at](const std::string& phase, const std::string& why) {
+    return "try " + std::to_string(at->attempt + 1) + " of " + std::to_string(at->tries.size()) + ": " + phase + ": " + why;
+  };
+  // Starts the inner phase `at` points to, moving on to the next try while one fails to start.
+  auto begin = [at, last_failure](double now) -> std::string {
+    for (;;) {
+      const Phase& inner = at->tries[at->attempt][at->phase];
+      std::string failure = inner.start ? inner.start() : std::string();
+      at->began = now;
+      if (failure.empty()) return {};
+      if (at->attempt + 1 == at->tries.size()) return last_failure(inner.name, failure);
+      ++at->attempt;
+      at->phase = 0;
+    }
+  };
+  return {std::move(name),
+          [at, begin] {
+            at->attempt = at->phase = 0;
+            return begin(0.0);
+          },
+          [at, begin, last_failure](const Proprioception& sensed, double t) {
+            const Phase& inner = at->tries[at->attempt][at->phase];
+            PhaseResult r = inner.tick(sensed, t - at->began);
+            if (r.kind == PhaseResult::kContinue) return r;
+            if (r.kind == PhaseResult::kNext) {
+              if (++at->phase == at->tries[at->attempt].size()) return r;
+            } else {
+              if (at->attempt + 1 == at->tries.size()) return PhaseResult::Fail(last_failure(inner.name, r.reason));
+              ++at->attempt;
+              at->phase = 0;
+            }
+            const std::string failure = begin(t);
+            return failure.empty() ? PhaseResult::Continue() : PhaseResult::Fail(failure);
+          }};
+}
 
 Procedure::Procedure(ArmController& controller, std::string name, std::vector<Phase> phases, std::vector<Phase> closing)
     : controller_(controller), name_(std::move(name)), phases_(std::move(phases)), closing_(std::move(closing)) {}

@@ -42,6 +42,11 @@ struct Phase {
   std::function<PhaseResult(const Proprioception&, double)> tick;
 };
 
+//! One phase that runs `tries` in turn: the phases of the first, and if one of them fails, the
+//! phases of the next from its first, and so on. It succeeds with the first try whose phases
+//! all succeed, and fails with the last one's failure ("try 2 of 2: descend: ...").
+Phase Attempts(std::string name, std::vector<std::vector<Phase>> tries);
+
 class Procedure {
  public:
   //! `closing` runs after `phases`, whether they succeeded or failed (a look at where the robot

@@ -385,9 +385,18 @@ std::vector<Phase> Skills::GraspPhases(const Eigen::Vector3d& centre, const Eige
                  [](const Proprioception&, double) { return PhaseResult::Next(); }};
   const auto hover = [=] { return ReachTarget{at + up, kDown, across}; };
   const double opening = spread ? spread->opening : 0.0;
-  return {check, Open([opening] { return opening; }),
-          RiseFor(hover, pace), Move("hover", hover, pace),
-          Move("descend", [=] { return ReachTarget{at, kDown, across}; }, pace), Squeeze(), remember};
+  const auto down = [=] { return ReachTarget{at, kDown, across}; };
+  // A block turned on the table (the model takes its faces along W's axes) is wider across
+  // the fingers than believed, and they come down on its corners: once more, wide open.
+  std::vector<Phase> wide{Move("rise", hover, pace), Open([this] { return controller_.model().gripper.max_opening; }),
+                          Move("descend", down, pace)};
+  return {check,
+          Open([opening] { return opening; }),
+          RiseFor(hover, pace),
+          Move("hover", hover, pace),
+          Attempts("descend", {{Move("descend", down, pace)}, std::move(wide)}),
+          Squeeze(),
+          remember};
 }
 
 std::unique_ptr<Procedure> Skills::Grasp(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace,

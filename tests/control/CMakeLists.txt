@@ -7,4 +7,5 @@ simrip_test(simrip_control_tests
   grip_test.cpp
   grip_room_test.cpp
   crowded_table_test.cpp
+  attempts_test.cpp
 )

@@ -75,6 +75,36 @@ TEST(CrowdedTableTest, AGraspBetweenCloseNeighboursTouchesOnlyItsTarget) {
   }
 }
 
+TEST(CrowdedTableTest, ABlockTurnedOnTheTableIsGraspedWideOpenOnceTheFingersMeetItsCorners) {
+  // Seeded: a 5-5.5 cm block turned 25-40 degrees about the vertical, believed square to the
+  // table's axes, with the fingers opening no wider than a crowded table lets them: they come
+  // down on its corners, rise, open fully and come down around it.
+  std::mt19937_64 random(41);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 3; ++trial) {
+    Plant plant(ReadyConfig(trial + 1));
+    PlantObjectSpec block = Token(false, 0.05 + 0.005 * unit(random), {-0.2 + 0.08 * unit(random), -0.1 + 0.2 * unit(random)});
+    const double turn = (25.0 + 15.0 * unit(random)) * M_PI / 180.0;
+    block.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()));
+    const PlantObjectIndex index = plant.AddObject(block);
+    ArmController controller(plant.config().arm, plant.sensors());
+    SkillOptions crowded;
+    crowded.grip.margin = crowded.grip.min_margin;
+    Skills skills(controller, crowded);
+    const PlantTruth truth(plant);
+    auto grasp = skills.Grasp(block.position, block.size);
+    double widest = 0.0;
+    while (!grasp->done()) {
+      plant.Step(grasp->Tick(plant.sensors()));
+      widest = std::max(widest, truth.gripper_opening());
+    }
+    ASSERT_TRUE(grasp->outcome()->ok()) << "trial " << trial << ": " << grasp->outcome()->reason;
+    EXPECT_GT(widest, plant.config().arm.gripper.max_opening - 0.005) << "trial " << trial << ": it tried again wide open";
+    ASSERT_TRUE(RunProcedure(plant, *skills.Lift(0.08)).ok()) << "trial " << trial;
+    EXPECT_GT(truth.object(index).position.z(), block.size.z() / 2.0 + 0.07) << "trial " << trial;
+  }
+}
+
 TEST(CrowdedTableTest, APutBesideAnotherTakesASideWithRoom) {
   // Seeded: the held block goes beside a token whose side toward the middle is taken by a
   // third; it lands on another side, 1-3 cm from the token, touching neither.
