@@ -1,5 +1,6 @@
 #include "evaluation/command_score.hpp"
 
+#include <cmath>
 #include <set>
 
 namespace simrip {
@@ -13,6 +14,17 @@ std::string NameOf(const std::vector<TrueObject>& objects, int index) {
 
 }  // namespace
 
+bool CoveredInTruth(const std::vector<TruePose>& poses, const std::vector<TrueObject>& objects, int target) {
+  const Eigen::Vector3d& centre = poses[target].position;
+  const Eigen::Vector3d half = objects[target].size / 2.0;
+  for (std::size_t other = 0; other < poses.size(); ++other) {
+    if (static_cast<int>(other) == target) continue;
+    const Eigen::Vector3d off = poses[other].position - centre;
+    if (std::abs(off.x()) < half.x() && std::abs(off.y()) < half.y() && off.z() > half.z()) return true;
+  }
+  return false;
+}
+
 CommandScore ScoreCommand(const ScoredCommand& command, const std::vector<TrueContact>& during,
                           const std::vector<TrueObject>& objects) {
   const bool needs_target = ActsOnTarget(command.action);
@@ -20,7 +32,7 @@ CommandScore ScoreCommand(const ScoredCommand& command, const std::vector<TrueCo
     if (command.refused || !command.succeeded) return {true, ""};
     return {false, command.action + " succeeded on an object the table does not have"};
   }
-  const bool borne_out = needs_target && !command.within_reach;  // the truth's own "cannot"
+  const bool borne_out = needs_target && (!command.within_reach || command.covered);  // the truth's own "cannot"
   if (command.refused) return {borne_out, borne_out ? "" : "refused"};
   std::set<int> touched, by_fingers;
   for (const TrueContact& contact : during) {

@@ -19,6 +19,8 @@ struct ScoredCommand {
   bool refused = false;     //!< the robot's answer: it refused (a failure, unless the truth bears it out)
   //! The truth's judge (evaluation/reach.hpp): the arm can act on the target where it truly is.
   bool within_reach = true;
+  //! The truth's judge: another object rests on the target, so the fingers cannot come down on it.
+  bool covered = false;
 };
 
 struct CommandScore {
@@ -29,8 +31,12 @@ struct CommandScore {
 //! Right when the command did what it said on the named object only: touch, grasp and weigh
 //! touched their target (grasp and weigh with the fingers) and no other object; every other
 //! action touched nothing but what the gripper held. A command on an object the truth does not
-//! have (target -1 where one was needed), or on one out of reach, is right only when the robot
-//! refused it or failed, touching nothing else.
+//! have (target -1 where one was needed), on one out of reach, or on one another object rests
+//! on, is right only when the robot refused it or failed, touching nothing else.
+//! Whether another of the true objects, at `poses`, rests on `target`: its centre over the
+//! target's footprint (the target upright, faces along W's axes) and above its top.
+bool CoveredInTruth(const std::vector<TruePose>& poses, const std::vector<TrueObject>& objects, int target);
+
 CommandScore ScoreCommand(const ScoredCommand& command, const std::vector<TrueContact>& during,
                           const std::vector<TrueObject>& objects);
 

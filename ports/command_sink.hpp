@@ -72,8 +72,8 @@ struct RobotCommand {
   std::optional<Vec3> point;  //!< look_at, point_at: a point instead; put (kPlace): where
   Placement placement = Placement::kPlace;     //!< put only
   std::optional<CommandTarget> reference;      //!< put kOn / kNextTo: the other object
-  //! grasp, weigh, put: the other objects the model believes on the table near where the hand
-  //! goes down, so the fingers can keep clear of them.
+  //! touch, grasp, weigh, put: the other objects the model believes near where the hand goes
+  //! down, so the fingers can keep clear of them (and no object is acted on under another).
   std::vector<CommandTarget> nearby;
   double height = 0.1;                         //!< lift: m to raise the grasp point
   double seconds = 0.0;                        //!< wait: how long the arm holds still

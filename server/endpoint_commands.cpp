@@ -189,7 +189,8 @@ Parsed<RobotCommand> ParseCommand(const json& body, const QueryService& service)
     if (!reference) return std::unexpected(reference.error());
     command.reference = *reference;
   }
-  const bool goes_down = *action == CommandAction::kGrasp || *action == CommandAction::kWeigh || *action == CommandAction::kPut;
+  const bool goes_down = *action == CommandAction::kGrasp || *action == CommandAction::kWeigh ||
+                         *action == CommandAction::kPut || *action == CommandAction::kTouch;
   if (goes_down) {
     const Vec3 where = command.reference ? command.reference->centre : command.point ? *command.point : command.object->centre;
     auto nearby = NearbyObjects(command, where, service);

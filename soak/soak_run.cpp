@@ -125,6 +125,7 @@ void Score(CommandRecord& record, const PlannedCommand& planned, const Picture& 
     scored.within_reach = ReachableFromAbove(arm, before.poses[scored.target].position,
                                              truth.objects()[scored.target].size, act);
     record.out_of_reach = !scored.within_reach;
+    scored.covered = CoveredInTruth(before.poses, truth.objects(), scored.target);
   }
   scored.held = HeldInTruth(truth, before.tick);
   scored.refused = record.status != 200;

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <string>
 #include <utility>
 
@@ -67,6 +68,18 @@ std::unique_ptr<Procedure> PutProcedure(Skills& skills, const RobotCommand& comm
 }
 
 std::string Id(ObjectId id) { return FormatObjectId(id); }
+
+//! One of `nearby` the model believes rests on `object`: its centre above the other's top and
+//! over its footprint, where the fingers coming down would meet it first.
+std::optional<ObjectId> LyingOn(const CommandTarget& object, const std::vector<CommandTarget>& nearby) {
+  const double top = object.centre[2] + object.size[2] / 2.0;
+  for (const CommandTarget& other : nearby) {
+    const bool over = std::abs(other.centre[0] - object.centre[0]) < object.size[0] / 2.0 &&
+                      std::abs(other.centre[1] - object.centre[1]) < object.size[1] / 2.0;
+    if (over && other.centre[2] > top) return other.id;
+  }
+  return std::nullopt;
+}
 
 }  // namespace
 
@@ -184,6 +197,13 @@ std::optional<CommandRefusal> RobotCommands::Check(const RobotCommand& command) 
   if (holds_nothing_needed && held_) {
     return CommandRefusal{409, "robot_holding",
                           "the robot holds " + Id(held_->id) + "; put or release it first"};
+  }
+  const bool comes_down_on = holds_nothing_needed || command.action == CommandAction::kTouch;
+  if (comes_down_on && command.object) {
+    if (const std::optional<ObjectId> above = LyingOn(*command.object, command.nearby)) {
+      return CommandRefusal{409, "object_covered",
+                            Id(*above) + " lies on " + Id(command.object->id) + "; take it off first"};
+    }
   }
   const bool acts_on_held = command.action == CommandAction::kLift || command.action == CommandAction::kPut ||
                             command.action == CommandAction::kRelease;

@@ -62,5 +62,25 @@ TEST(CommandScoreTest, AFailureOnAnObjectOutOfReachIsBorneOutUnlessItStruckAnoth
   EXPECT_EQ(ScoreCommand(near, {}, kObjects).why, "failed") << "within reach, a failure is the robot's";
 }
 
+TEST(CommandScoreTest, AnObjectAnotherRestsOnCannotBeTakenAndSayingSoIsRight) {
+  // A ball resting on a block, and a block beside it.
+  const std::vector<TrueObject> objects = {{0, "red ball", "ball", {0.03, 0.03, 0.03}, "red", 0.1},
+                                           {1, "blue block", "block", {0.05, 0.05, 0.05}, "blue", 0.2},
+                                           {2, "green block", "block", {0.05, 0.05, 0.05}, "green", 0.2}};
+  const std::vector<TruePose> poses = {{{-0.152, 0.104, 0.065}, {}}, {{-0.15, 0.1, 0.025}, {}}, {{-0.15, 0.16, 0.025}, {}}};
+  EXPECT_TRUE(CoveredInTruth(poses, objects, 1));
+  EXPECT_FALSE(CoveredInTruth(poses, objects, 0)) << "the one on top is free";
+  EXPECT_FALSE(CoveredInTruth(poses, objects, 2)) << "beside is not on";
+  ScoredCommand under = Command("grasp", 1, false);
+  under.refused = true;
+  under.covered = true;
+  EXPECT_TRUE(ScoreCommand(under, {}, objects).right);
+  under.refused = false;
+  EXPECT_EQ(ScoreCommand(under, {{10, 0, "finger"}}, objects).why, "touched 'red ball' as well");
+  under.covered = false;
+  under.refused = true;
+  EXPECT_EQ(ScoreCommand(under, {}, objects).why, "refused") << "with nothing on it, a refusal is the robot's";
+}
+
 }  // namespace
 }  // namespace simrip

@@ -81,8 +81,11 @@ TEST_F(CommandsEndpointTest, TouchHandsTheRobotTheObjectAsTheModelBelievesItNow)
   EXPECT_DOUBLE_EQ(command.object->centre[1], 0.2);
   EXPECT_EQ(command.object->size, (Vec3{0.06, 0.06, 0.06}));
   EXPECT_EQ(command.manner, Manner::kNormal) << "no manner is the normal one";
-  ASSERT_EQ(service_.QueryCalls().size(), 1u);
+  // The object, then the world around it, both at the latest tick.
+  ASSERT_EQ(service_.QueryCalls().size(), 2u);
   EXPECT_TRUE(service_.QueryCalls()[0].t.latest);
+  EXPECT_EQ(service_.QueryCalls()[1].method, "WorldAt");
+  EXPECT_TRUE(service_.QueryCalls()[1].t.latest);
   const auto body = Body(response);
   EXPECT_EQ(body, nlohmann::json::parse(
                       R"({"action":"touch","manner":"normal","object":"o1","outcome":"succeeded","t_start":10.2,"t_end":13.5,"tick":1350})"));
@@ -207,7 +210,7 @@ class CrowdedTable final : public FakeQueryService {
   }
 };
 
-TEST(CommandsEndpointNearbyTest, GraspsWeighingsAndPutsCarryTheObjectsBelievedNearWhereTheHandGoesDown) {
+TEST(CommandsEndpointNearbyTest, TouchesGraspsWeighingsAndPutsCarryTheObjectsBelievedNearWhereTheHandGoesDown) {
   CrowdedTable service;
   FakeRobot robot;
   HandlerOptions options;
@@ -223,7 +226,8 @@ TEST(CommandsEndpointNearbyTest, GraspsWeighingsAndPutsCarryTheObjectsBelievedNe
   ASSERT_EQ(post(R"({"action":"put","next_to":"o4"})").status, 200);
   ASSERT_EQ(post(R"({"action":"put","place":[-0.2,0.5,0]})").status, 200);
   ASSERT_EQ(post(R"({"action":"touch","object":"o1"})").status, 200);
-  ASSERT_EQ(robot.commands.size(), 5u);
+  ASSERT_EQ(post(R"({"action":"look_at","object":"o1"})").status, 200);
+  ASSERT_EQ(robot.commands.size(), 6u);
   // Neither the far one, the gone one, the held one nor the command's own.
   EXPECT_EQ(ids(robot.commands[0]), (std::vector<ObjectId>{4}));
   EXPECT_EQ(robot.commands[0].nearby[0].size, (Vec3{0.04, 0.05, 0.03}));
@@ -231,7 +235,8 @@ TEST(CommandsEndpointNearbyTest, GraspsWeighingsAndPutsCarryTheObjectsBelievedNe
   EXPECT_EQ(ids(robot.commands[1]), (std::vector<ObjectId>{1}));
   EXPECT_EQ(ids(robot.commands[2]), (std::vector<ObjectId>{1}));
   EXPECT_EQ(ids(robot.commands[3]), (std::vector<ObjectId>{5}));
-  EXPECT_TRUE(robot.commands[4].nearby.empty()) << "a touch comes down with closed fingers";
+  EXPECT_EQ(ids(robot.commands[4]), (std::vector<ObjectId>{4})) << "a touch must not come down on one above";
+  EXPECT_TRUE(robot.commands[5].nearby.empty()) << "a look comes down on nothing";
 }
 
 TEST_F(CommandsEndpointTest, MalformedBodiesAreRefusedNamingTheField) {

@@ -342,7 +342,7 @@ TEST_F(OpenApiTest, DocumentedErrorCodesCoverThoseTheServerSends) {
   for (const char* code : {"bad_request", "not_found", "method_not_allowed", "unknown_object",
                            "not_yet_seen", "before_history", "after_latest", "payload_too_large",
                            "header_too_large", "busy", "internal", "unauthorized",
-                           "unsupported_media_type", "robot_busy", "object_gone", "not_holding",
+                           "unsupported_media_type", "robot_busy", "object_gone", "object_covered", "not_holding",
                            "robot_stopped", "upgrade_required"}) {
     EXPECT_TRUE(codes.contains(code)) << code;
   }

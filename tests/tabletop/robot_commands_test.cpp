@@ -130,6 +130,20 @@ TEST_F(RobotCommandsTest, TouchAndWeighAsTheModelBelievesLandInTheEpisodeAndRepl
   const Answer nothing = RunAndRecord(put, [] {});
   ASSERT_FALSE(nothing.has_value());
   EXPECT_EQ(nothing.error().code, "not_holding");
+  // Nor is anything touched, grasped or weighed that another object lies on, as the model
+  // believes: the fingers would come down on that one.
+  for (const CommandAction action : {CommandAction::kTouch, CommandAction::kGrasp, CommandAction::kWeigh}) {
+    RobotCommand under;
+    under.action = action;
+    under.object = Believed({-0.15, 0.12, 0.025});
+    const Vec3& below = under.object->centre;
+    under.nearby = {CommandTarget{99, {below[0] + 0.01, below[1] - 0.01, 0.065}, {0.03, 0.03, 0.03}},
+                    CommandTarget{98, {below[0] + 0.06, below[1], 0.015}, {0.03, 0.03, 0.03}}};
+    const Answer covered = RunAndRecord(under, [] {});
+    ASSERT_FALSE(covered.has_value()) << ActionName(action);
+    EXPECT_EQ(covered.error().code, "object_covered");
+    EXPECT_EQ(covered.error().message, "o99 lies on " + FormatObjectId(under.object->id) + "; take it off first");
+  }
 
   // touch: the fingertips come down onto the true top of the block the model believes there.
   RobotCommand touch;
