@@ -109,6 +109,19 @@ Parsed<std::vector<CommandTarget>> NearbyObjects(const RobotCommand& command, co
   return nearby;
 }
 
+//! `command` with the objects near where the hand goes down (touch, grasp, weigh, put).
+Parsed<RobotCommand> WithNearby(RobotCommand command, const QueryService& service) {
+  const CommandAction a = command.action;
+  const bool goes_down = a == CommandAction::kGrasp || a == CommandAction::kWeigh || a == CommandAction::kPut ||
+                         a == CommandAction::kTouch;
+  if (!goes_down) return command;
+  const Vec3 where = command.reference ? command.reference->centre : command.point ? *command.point : command.object->centre;
+  auto nearby = NearbyObjects(command, where, service);
+  if (!nearby) return std::unexpected(nearby.error());
+  command.nearby = std::move(*nearby);
+  return command;
+}
+
 //! A number within (0, `most`]; `what` says so in the refusal ("metres in (0, 0.3]").
 Parsed<double> ParsePositive(const json& body, std::string_view field, double most, std::string_view what) {
   const json& value = body[std::string(field)];
@@ -189,15 +202,7 @@ Parsed<RobotCommand> ParseCommand(const json& body, const QueryService& service)
     if (!reference) return std::unexpected(reference.error());
     command.reference = *reference;
   }
-  const bool goes_down = *action == CommandAction::kGrasp || *action == CommandAction::kWeigh ||
-                         *action == CommandAction::kPut || *action == CommandAction::kTouch;
-  if (goes_down) {
-    const Vec3 where = command.reference ? command.reference->centre : command.point ? *command.point : command.object->centre;
-    auto nearby = NearbyObjects(command, where, service);
-    if (!nearby) return std::unexpected(nearby.error());
-    command.nearby = std::move(*nearby);
-  }
-  return command;
+  return WithNearby(std::move(command), service);
 }
 
 json OutcomeJson(const RobotCommand& command, const CommandOutcome& outcome) {
