@@ -11,9 +11,9 @@ namespace simrip {
 enum class ReachAct { kTouch, kTopGrasp };
 
 //! Whether `arm` can bring its fingers down onto an object of `size` centred at `centre`
-//! from above, as the robot's touch (fingertips on the top) or top grasp (fingers across W's y)
-//! does: both the act's point and the hover point above it must have a pose within the joint
-//! limits, each searched from 64 restarts.
+//! from above, as the robot's touch (fingertips on the top) or top grasp (fingers across W's y
+//! or x) does: both the act's point and the hover point above it must have a pose within the
+//! joint limits, each searched from 64 restarts.
 bool ReachableFromAbove(const ArmModel& arm, const Eigen::Vector3d& centre, const Eigen::Vector3d& size, ReachAct act);
 
 }  // namespace simrip
