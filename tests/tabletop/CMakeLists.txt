@@ -4,6 +4,7 @@ set(SIMRIP_TEST_LIBS simrip_tabletop simrip_query SQLite::SQLite3)
 simrip_test(simrip_tabletop_tests
   tabletop_recording_test.cpp
   robot_commands_test.cpp
+  robot_commands_grounding_test.cpp
   lock_step_test.cpp
   command_replay_test.cpp
 )
