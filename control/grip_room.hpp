@@ -32,6 +32,11 @@ struct FingerSpread {
   double opening = 0.0;  //!< m between the fingers' inner faces
 };
 
+//! W's unit axis the fingers close along.
+inline Eigen::Vector3d ClosingDirection(const FingerSpread& spread) {
+  return spread.axis == 0 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+}
+
 //! Where the two open fingers stand around an object centred at `centre`.
 std::array<Footprint, 2> FingerFootprints(const GripperSpec& gripper, const Eigen::Vector2d& centre,
                                           const FingerSpread& spread);

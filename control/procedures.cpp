@@ -56,7 +56,7 @@ bool Skills::Reachable(const ReachTarget& goal) const {
 }
 
 Eigen::Vector3d Skills::ClosingAxis() const {
-  return holding_ && holding_->spread.axis == 0 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  return holding_ ? ClosingDirection(holding_->spread) : Eigen::Vector3d::UnitY();
 }
 
 FingerSpread Skills::ReleaseSpread() const {
@@ -365,12 +365,12 @@ std::vector<Phase> Skills::GraspPhases(const Eigen::Vector3d& centre, const Eige
   const double grasp_z = std::max(centre.z(), m.gripper.finger_size.z() / 2.0 + options_.fingertip_clearance);
   const Eigen::Vector3d at(centre.x(), centre.y(), grasp_z);
   const Eigen::Vector3d up(0, 0, options_.hover);
-  const auto along = [](int axis) { return axis == 0 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY(); };
   const std::optional<FingerSpread> spread =
       ChooseGrasp(m.gripper, Footprint{centre.head<2>(), size.head<2>()}, around, options_.grip, [&](int axis) {
-        return Reachable({at + up, kDown, along(axis)}) && Reachable({at, kDown, along(axis)});
+        const Eigen::Vector3d along = ClosingDirection({axis});
+        return Reachable({at + up, kDown, along}) && Reachable({at, kDown, along});
       });
-  const Eigen::Vector3d across = along(spread ? spread->axis : 1);
+  const Eigen::Vector3d across = ClosingDirection(spread.value_or(FingerSpread{}));
   Phase check{"check size",
               [size, spread]() -> std::string {
                 if (!spread) return Format("%.3f by %.3f m is too wide for the fingers", size.x(), size.y());
