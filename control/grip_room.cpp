@@ -70,9 +70,10 @@ std::optional<FingerSpread> ChooseGrasp(const GripperSpec& gripper, const Footpr
   const std::optional<Candidate> along_y = BestOnAxis(gripper, object, 1, others, options);
   const std::optional<Candidate> along_x = BestOnAxis(gripper, object, 0, others, options);
   std::vector<FingerSpread> order;  // the better for room first
-  const bool x_first = along_x && (!along_y || (!Enough(along_y->room, options) && along_x->room > along_y->room));
-  for (const std::optional<Candidate>* c : x_first ? std::array{&along_x, &along_y} : std::array{&along_y, &along_x}) {
-    if (c->has_value()) order.push_back((*c)->spread);
+  if (along_y) order.push_back(along_y->spread);
+  if (along_x) {
+    const bool x_first = !along_y || (!Enough(along_y->room, options) && along_x->room > along_y->room);
+    order.insert(x_first ? order.begin() : order.end(), along_x->spread);
   }
   if (order.empty()) return std::nullopt;
   for (const FingerSpread& spread : order) {
