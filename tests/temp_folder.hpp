@@ -34,7 +34,8 @@ class TempFolder {
   std::filesystem::path path_;
 };
 
-//! A fresh path in the temporary directory, removed (with WAL files) when it goes.
+//! A fresh path in the temporary directory, removed (with WAL files, and the truth file a
+//! tabletop run writes beside it) when it goes.
 class TempEpisodePath {
  public:
   explicit TempEpisodePath(const std::string& stem) {
@@ -48,8 +49,12 @@ class TempEpisodePath {
 
  private:
   void Remove() {
-    for (const char* suffix : {"", "-wal", "-shm", "-journal"}) {
-      std::filesystem::remove(path_.string() + suffix);
+    std::filesystem::path truth = path_;
+    truth.replace_extension(".truth.db");  // as plant/truth_log's TruthPathFor names it
+    for (const std::filesystem::path& file : {path_, truth}) {
+      for (const char* suffix : {"", "-wal", "-shm", "-journal"}) {
+        std::filesystem::remove(file.string() + suffix);
+      }
     }
   }
   std::filesystem::path path_;

@@ -201,12 +201,6 @@ std::string TruthScalar(const std::filesystem::path& path, const std::string& sq
   return value;
 }
 
-//! Removes a demo's truth file, which the episode's temporary path does not cover.
-struct RemoveTruth {
-  std::filesystem::path path;
-  ~RemoveTruth() { std::filesystem::remove(path); }
-};
-
 //! POSTs `body` to /v1/commands; a procedure may take seconds of real time.
 std::expected<testing::HttpReply, std::string> PostCommand(std::uint16_t port, const std::string& body) {
   const std::string raw = "POST /v1/commands HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\n"
@@ -227,7 +221,7 @@ std::uint16_t PortOf(ChildProcess& demo) {
 
 TEST(CliDemoCommandsTest, TheTabletopRobotTouchesAndWeighsWhatTheModelBelievesAndRefusesWhatItCannot) {
   TempEpisodePath db("cli-demo-commands");
-  const RemoveTruth truth{TruthPathFor(db.path())};
+  const std::filesystem::path truth = TruthPathFor(db.path());
   // In lock-step: time passes only while the robot acts, so nothing here hangs on the wall clock.
   ChildProcess demo(LockStepCrowd(db));
   const std::uint16_t port = PortOf(demo);
@@ -333,24 +327,24 @@ TEST(CliDemoCommandsTest, TheTabletopRobotTouchesAndWeighsWhatTheModelBelievesAn
   const auto touch_end = std::llround(outcome["t_end"].get<double>() * 100);
   const std::string sample = std::to_string(touch_start / 10 * 10);
   const std::string nearest = TruthScalar(
-      truth.path, "SELECT object FROM truth_poses WHERE tick = " + sample + " ORDER BY (x - " +
+      truth, "SELECT object FROM truth_poses WHERE tick = " + sample + " ORDER BY (x - " +
                       std::to_string(target["position"][0].get<double>()) + ") * (x - " +
                       std::to_string(target["position"][0].get<double>()) + ") + (y - " +
                       std::to_string(target["position"][1].get<double>()) + ") * (y - " +
                       std::to_string(target["position"][1].get<double>()) + ") LIMIT 1");
   const std::string during = " FROM truth_contacts WHERE part <> 'hand' AND tick BETWEEN " +
                              std::to_string(touch_start) + " AND " + std::to_string(touch_end);
-  EXPECT_EQ(TruthScalar(truth.path, "SELECT group_concat(DISTINCT object)" + during), nearest);
-  EXPECT_NE(TruthScalar(truth.path, "SELECT count(*)" + during), "0");
+  EXPECT_EQ(TruthScalar(truth, "SELECT group_concat(DISTINCT object)" + during), nearest);
+  EXPECT_NE(TruthScalar(truth, "SELECT count(*)" + during), "0");
   // The weighing held it in the fingers, for longer than the touch.
-  EXPECT_GT(std::stoi(TruthScalar(truth.path, "SELECT count(*) FROM truth_contacts WHERE part = 'finger' AND object = " +
+  EXPECT_GT(std::stoi(TruthScalar(truth, "SELECT count(*) FROM truth_contacts WHERE part = 'finger' AND object = " +
                                                   nearest + " AND tick > " + std::to_string(touch_end))),
             50);
 }
 
 TEST(CliDemoLockStepTest, TimeStandsStillUntilAClientLetsItPassAndPerceptionSeesMeanwhile) {
   TempEpisodePath db("cli-demo-lock-step");
-  const RemoveTruth truth{TruthPathFor(db.path())};
+  const std::filesystem::path truth = TruthPathFor(db.path());
   ChildProcess demo(LockStepCrowd(db));
   const std::uint16_t port = PortOf(demo);
   ASSERT_NE(port, 0) << demo.Wait(kExitTimeout).err;

@@ -38,7 +38,9 @@ TEST_P(SoakTest, TwentyRandomCommandsKeepTheModelTrueAndTheEpisodeReplays) {
   EXPECT_LE(summary.held_max, 0.02) << "the held object in the model against the truth";
   // Odd seeds' users push a token off the table amid the commands: it falls, and the model,
   // once the robot has looked where it was, judges it gone within 2 s.
-  if (GetParam() % 2 == 1) EXPECT_GE(run.pushed_off.size(), 1u) << "the user's push happened";
+  if (GetParam() % 2 == 1) {
+    EXPECT_GE(run.pushed_off.size(), 1u) << "the user's push happened";
+  }
   for (const PushedOff& off : run.pushed_off) {
     if (off.model_id.empty() || off.look_tick < 0) continue;
     EXPECT_GE(off.gone_tick, 0) << off.model_id << " never judged gone";
