@@ -62,7 +62,9 @@ Eigen::Vector3d Skills::ClosingAxis() const {
 FingerSpread Skills::ReleaseSpread() const {
   if (!holding_) return {1, controller_.model().gripper.max_opening};
   const int axis = holding_->spread.axis;
-  return {axis, std::min(holding_->spread.opening, holding_->size[axis] + 2.0 * options_.grip.min_margin)};
+  const double margin = 2.0 * options_.grip.min_margin;
+  const double past_object = std::min(holding_->spread.opening, holding_->size[axis] + margin);
+  return {axis, std::min(std::max(past_object, holding_->width + margin), controller_.model().gripper.max_opening)};
 }
 
 void Skills::SetHolding(std::optional<Holding> holding) {
@@ -377,12 +379,10 @@ std::vector<Phase> Skills::GraspPhases(const Eigen::Vector3d& centre, const Eige
                 return {};
               },
               [](const Proprioception&, double) { return PhaseResult::Next(); }};
-  Phase remember{"hold",
-                 [this, size, grasp_z, centre, spread] {
-                   SetHolding(Holding{size, grasp_z - centre.z(), centre, *spread});
-                   return std::string();
-                 },
-                 [](const Proprioception&, double) { return PhaseResult::Next(); }};
+  Phase remember{"hold", nullptr, [this, size, grasp_z, centre, spread](const Proprioception& sensed, double) {
+                   SetHolding(Holding{size, grasp_z - centre.z(), centre, *spread, sensed.gripper_opening});
+                   return PhaseResult::Next();
+                 }};
   const auto hover = [=] { return ReachTarget{at + up, kDown, across}; };
   const double opening = spread ? spread->opening : 0.0;
   const auto down = [=] { return ReachTarget{at, kDown, across}; };

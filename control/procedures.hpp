@@ -58,6 +58,8 @@ struct Holding {
   double grasp_height = 0.0;  //!< the grasp point's height above the object's centre
   Eigen::Vector3d picked_at = Eigen::Vector3d::Zero();  //!< the object's centre where it was grasped
   FingerSpread spread;        //!< the axis the fingers closed along, and how wide they opened
+  double width = 0.0;         //!< how far apart the fingers stopped on it: wider than `size`
+                              //!< when they hold a turned block by its corners
 };
 
 //! Each procedure takes a `pace`: its arm moves go at pace × SkillOptions' speed, each taking

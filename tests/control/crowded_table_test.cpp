@@ -78,7 +78,7 @@ TEST(CrowdedTableTest, AGraspBetweenCloseNeighboursTouchesOnlyItsTarget) {
 TEST(CrowdedTableTest, ABlockTurnedOnTheTableIsGraspedWideOpenOnceTheFingersMeetItsCorners) {
   // Seeded: a 5-5.5 cm block turned 25-40 degrees about the vertical, believed square to the
   // table's axes, with the fingers opening no wider than a crowded table lets them: they come
-  // down on its corners, rise, open fully and come down around it.
+  // down on its corners, rise, open fully and come down around it; a put lets go of it.
   std::mt19937_64 random(41);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int trial = 0; trial < 3; ++trial) {
@@ -102,6 +102,12 @@ TEST(CrowdedTableTest, ABlockTurnedOnTheTableIsGraspedWideOpenOnceTheFingersMeet
     EXPECT_GT(widest, plant.config().arm.gripper.max_opening - 0.005) << "trial " << trial << ": it tried again wide open";
     ASSERT_TRUE(RunProcedure(plant, *skills.Lift(0.08)).ok()) << "trial " << trial;
     EXPECT_GT(truth.object(index).position.z(), block.size.z() / 2.0 + 0.07) << "trial " << trial;
+    // Held by its corners, wider than believed: the put opens past them and leaves it there.
+    const Eigen::Vector3d place = block.position + Eigen::Vector3d(0.0, 0.08, 0.0);
+    const ProcedureOutcome put = RunProcedure(plant, *skills.Put(place));
+    ASSERT_TRUE(put.ok()) << "trial " << trial << ": " << put.reason;
+    EXPECT_LT((truth.object(index).position - place).head<2>().norm(), 0.02) << "trial " << trial;
+    EXPECT_LT(truth.object(index).position.z(), block.size.z() / 2.0 + 0.01) << "trial " << trial << ": it stayed down";
   }
 }
 
