@@ -45,14 +45,14 @@ void ArmController::LearnPayload(bool on, double beyond_grasp) {
 }
 
 void ArmController::UpdatePayload(const Proprioception& sensed) {
-  // rad/s: an arm at its target moving slower than this (its noise floor is about 0.03) adds
-  // little torque of its own inertia.
-  constexpr double kStill = 0.1;
-  if (mode_ == ControlMode::kTraining || !motion_done() || v_.norm() > kStill) return;
-  // What the arm's own gravity leaves over, projected on a unit load's torques, is the load's
-  // mass (as weighing reads it); a load still resting on the table reads as none.
+  if (mode_ == ControlMode::kTraining) return;
+  // What the arm's own gravity and the inertia of its planned motion leave over, projected on
+  // a unit load's torques, is the load's mass (as weighing reads it); a load still resting on
+  // the table reads as none. Learnt while moving too: a load unknown at a move's start would
+  // sag the wrist all the way.
   const JointVector unit = UnitLoadTorques(model_, q_, payload_.beyond_grasp);
-  const JointVector left = sensed.joint_torques - GravityTorques(model_, q_);
+  const JointVector inertia = MassMatrix(model_, q_, payload_) * a_target_;
+  const JointVector left = sensed.joint_torques - GravityTorques(model_, q_) - inertia;
   const double kg = std::max(0.0, unit.dot(left) / unit.squaredNorm());
   payload_.kg += gains_.payload_filter * (kg - payload_.kg);
 }
@@ -67,7 +67,9 @@ void ArmController::AdvanceTarget() {
   } else if (mode_ == ControlMode::kJoint) {
     q_target_ = joint_path_(elapsed_);
   }
+  const JointVector v_before = v_target_;
   v_target_ = (q_target_ - before) / dt;
+  a_target_ = (v_target_ - v_before) / dt;
 }
 
 IkResult ArmController::MoveTo(const ReachTarget& goal, double duration) {

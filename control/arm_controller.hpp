@@ -23,7 +23,7 @@ struct ControllerGains {
   //! Weight of the newest finite difference in the velocity estimate (exponential filter):
   //! angle noise differentiated at 200 Hz would otherwise dominate the damping term.
   double velocity_filter = 0.3;
-  //! Weight of each still tick's reading in the learnt payload (exponential filter): a time
+  //! Weight of each tick's reading in the learnt payload (exponential filter): a time
   //! constant of about 0.25 s, long against the torque sensors' noise.
   double payload_filter = 0.02;
   double training_damping = 4.0;  //!< rad/s: M(q)·this·q̇ in training mode, so a pushed arm comes to rest
@@ -61,7 +61,7 @@ class ArmController {
     gripper_open_to_ = gap;
   }
   //! While on, the controller learns the mass of a load held `beyond_grasp` past the grasp
-  //! point from its joint torques whenever the arm is still, and carries it in gravity
+  //! point from its joint torques, still or moving, and carries it in gravity
   //! compensation and the PD's inertia: a load it did not know would sag the wrist by tenths of
   //! a radian. Off forgets it.
   void LearnPayload(bool on, double beyond_grasp = 0.0);
@@ -86,6 +86,7 @@ class ArmController {
   JointVector v_ = JointVector::Zero();
   JointVector q_target_ = JointVector::Zero();
   JointVector v_target_ = JointVector::Zero();
+  JointVector a_target_ = JointVector::Zero();
   ControlMode mode_ = ControlMode::kHold;
   std::function<ReachTarget(double)> path_;
   std::function<JointVector(double)> joint_path_;

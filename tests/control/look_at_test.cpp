@@ -204,13 +204,15 @@ TEST(LookAtTest, AFaceAcrossTheTableIsLookedAtByTurningTheHead) {
 }
 
 TEST(LookAtTest, AHeavyHeldTokenDoesNotSagTheLook) {
-  // The controller is never told a held token's weight: it learns it from its joint torques.
-  // Unlearnt, a 0.4 kg ball sagged the wrist 0.3 rad and the look never came within 0.03 rad.
+  // The controller is never told a held token's weight: it learns it from its joint torques,
+  // moving as well as still. Unlearnt, a 0.4 kg ball sagged the wrist 0.3 rad and the look
+  // never came within 0.03 rad; learnt only while still, a look straight after the grasp
+  // (the token still resting on the table as the move began) sagged it 0.47 rad on the way.
   std::mt19937_64 rng(1616);
   std::uniform_real_distribution<double> x(-0.3, -0.05), y(-0.2, 0.2), kg(0.3, 0.5);
   for (int i = 0; i < 4; ++i) {
     Plant plant(ReadyConfig());
-    const bool ball = i % 2 == 0;
+    const bool ball = i % 2 == 0, lifted_first = i >= 2;
     const double size = ball ? 0.037 : 0.045;
     const Eigen::Vector3d centre(x(rng), y(rng), size / 2.0);
     const double mass = kg(rng);
@@ -218,15 +220,23 @@ TEST(LookAtTest, AHeavyHeldTokenDoesNotSagTheLook) {
                      {"yellow", {220, 200, 40}}, centre});
     ArmController controller(plant.config().arm, plant.sensors());
     Skills skills(controller);
-    auto grasp = skills.Grasp(centre, Eigen::Vector3d::Constant(size));
-    ASSERT_TRUE(RunProcedure(plant, *grasp).ok());
-    auto lift = skills.Lift(0.1);
-    ASSERT_TRUE(RunProcedure(plant, *lift).ok());
+    ASSERT_TRUE(RunProcedure(plant, *skills.Grasp(centre, Eigen::Vector3d::Constant(size))).ok());
+    if (lifted_first) ASSERT_TRUE(RunProcedure(plant, *skills.Lift(0.1)).ok());
+    const std::string trial = std::to_string(mass) + " kg " + (ball ? "ball" : "block") + (lifted_first ? " lifted" : "");
     const Eigen::Vector3d point(x(rng), y(rng), 0.0225);
-    const Look look = RunLook(plant, skills, point);
-    EXPECT_TRUE(look.outcome.ok()) << mass << " kg " << (ball ? "ball" : "block") << ": " << look.outcome.reason;
-    EXPECT_TRUE(look.in_image);
-    EXPECT_NEAR(controller.payload().kg, mass, 0.05 * mass);
+    auto procedure = skills.LookAt(point);
+    double worst_lag = 0.0;  // rad: the farthest any joint fell behind its target
+    for (int tick = 0; tick < 2000 && !procedure->done(); ++tick) {
+      plant.Step(procedure->Tick(plant.sensors()));
+      worst_lag = std::max(worst_lag, (controller.joint_target() - PlantTruth(plant).joint_angles()).cwiseAbs().maxCoeff());
+    }
+    ASSERT_TRUE(procedure->done()) << trial;
+    EXPECT_TRUE(procedure->outcome()->ok()) << trial << ": " << procedure->outcome()->reason;
+    EXPECT_LT(worst_lag, 0.1) << trial;
+    Look look;
+    MeasureView(plant, point, look);
+    EXPECT_TRUE(look.in_image) << trial;
+    EXPECT_NEAR(controller.payload().kg, mass, 0.05 * mass) << trial;
   }
 }
 
