@@ -221,7 +221,9 @@ TEST(LookAtTest, AHeavyHeldTokenDoesNotSagTheLook) {
     ArmController controller(plant.config().arm, plant.sensors());
     Skills skills(controller);
     ASSERT_TRUE(RunProcedure(plant, *skills.Grasp(centre, Eigen::Vector3d::Constant(size))).ok());
-    if (lifted_first) ASSERT_TRUE(RunProcedure(plant, *skills.Lift(0.1)).ok());
+    if (lifted_first) {
+      ASSERT_TRUE(RunProcedure(plant, *skills.Lift(0.1)).ok());
+    }
     const std::string trial = std::to_string(mass) + " kg " + (ball ? "ball" : "block") + (lifted_first ? " lifted" : "");
     const Eigen::Vector3d point(x(rng), y(rng), 0.0225);
     auto procedure = skills.LookAt(point);
