@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
     for (std::size_t c = 0; details && c < runs.back().commands.size(); ++c) {
       const simrip::CommandRecord& r = runs.back().commands[c];
       std::cerr << "  #" << c + 1 << " " << r.body << " -> " << r.answer << (r.right ? "" : " WRONG: " + r.why)
-                << " | on table " << r.on_table << ", matched " << r.matched << ", ghosts " << r.ghosts
+                << " | on table " << r.on_table << ", matched " << r.matched << ", ghosts " << r.ghosts << " (" << r.awaiting_look << " awaiting a look)"
                 << ", switches " << r.switches << ", wrongly gone " << r.wrongly_gone
                 << ", renewed " << r.renewed << "\n";
     }

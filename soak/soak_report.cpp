@@ -56,6 +56,7 @@ SoakSummary Summarize(const std::vector<SoakRun>& runs) {
       summary.on_table += c.on_table;
       summary.matched += c.matched;
       summary.ghosts += c.ghosts;
+      summary.awaiting_look += c.awaiting_look;
       summary.switches += c.switches;
       summary.wrongly_gone += c.wrongly_gone;
       summary.renewed += c.renewed;
@@ -87,6 +88,8 @@ std::string FormatSummary(const SoakSummary& s) {
   text += Line("| runs x commands | %.0f x %.0f |\n", s.runs, s.runs > 0 ? static_cast<double>(s.commands) / s.runs : 0.0);
   text += Line("| true objects on the table matched one to one within 3 cm, at every command's end | %.1f%% |\n", matched);
   text += Line("| model objects matching no true object (summed over command ends) | %.0f |\n", s.ghosts);
+  text += Line("| of those, for a token off the table before the robot looked there (+2 s), judged below | %.0f |\n",
+               s.awaiting_look);
   text += Line("| identity switches | %.0f |\n", s.switches);
   text += Line("| objects judged gone while still on the table, the model left with none for them | %.0f |\n", s.wrongly_gone);
   text += Line("| objects judged gone while still on the table, a newer model object already standing for them | %.0f |\n", s.renewed);

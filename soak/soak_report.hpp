@@ -14,6 +14,7 @@ struct SoakSummary {
   int on_table = 0;       //!< true objects on the table, summed over every command's end
   int matched = 0;        //!< of those, matched one to one within 3 cm
   int ghosts = 0;         //!< model objects matching no true object, summed likewise
+  int awaiting_look = 0;  //!< of those, for a token off the table the model could not yet have noticed
   int switches = 0;
   int wrongly_gone = 0;
   int renewed = 0;

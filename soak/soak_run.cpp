@@ -199,13 +199,23 @@ void NoteLeavingTheTable(const Picture& before, const Picture& after, const Trut
   }
 }
 
-//! When the robot next looked where each token that left the table was believed, and when the
-//! model judged it gone.
-void TimeTheNotices(SoakSession& session, TruthFile& truth, const TruthScene& scene, std::int64_t last_tick,
-                    SoakRun& run) {
+//! When the robot first looked, up to `after`, where each token that left the table was
+//! believed; and which of the ghosts in `after` stand for such a token the model could not yet
+//! have judged gone (the pushed-off measure judges those).
+void NoteLooksThere(const Picture& before, const Picture& after, const TruthScene& scene, TruthFile& truth,
+                    SoakRun& run, CommandRecord& record) {
   for (PushedOff& off : run.pushed_off) {
     if (off.model_id.empty()) continue;
-    off.look_tick = FirstLookAt(truth, scene, off.believed, off.off_tick, last_tick);
+    if (off.look_tick < 0) off.look_tick = FirstLookAt(truth, scene, off.believed, std::max(off.off_tick, before.tick), after.tick);
+    const bool awaiting = off.look_tick < 0 || after.tick - off.look_tick < TickOf(kNoticeSeconds);
+    for (const int m : after.matching.unmatched_model) record.awaiting_look += awaiting && after.model[m].id == off.model_id;
+  }
+}
+
+//! When the model judged each token that left the table gone.
+void TimeTheNotices(SoakSession& session, SoakRun& run) {
+  for (PushedOff& off : run.pushed_off) {
+    if (off.model_id.empty()) continue;
     const json events = session.Get("/v1/events?type=disappeared&object=" + off.model_id)["events"];
     if (!events.empty()) off.gone_tick = events.front()["tick"].get<std::int64_t>();
   }
@@ -233,10 +243,11 @@ SoakRun RunSoak(std::uint64_t seed, int commands, const std::filesystem::path& f
     Score(record, planned, before, after, *truth, view.arm);
     Measure(record, after, view, true_of_model, run);
     NoteLeavingTheTable(before, after, view, *truth, run);
+    NoteLooksThere(before, after, view, *truth, run, record);
     run.commands.push_back(std::move(record));
     before = std::move(after);
   }
-  TimeTheNotices(session, *truth, view, before.tick, run);
+  TimeTheNotices(session, run);
   session.Finish();
   return run;
 }

@@ -25,6 +25,9 @@ struct CommandRecord {
   int on_table = 0;       //!< true objects on the table after it
   int matched = 0;        //!< of those, matched one to one to a model object within 3 cm
   int ghosts = 0;         //!< model objects matching no true object
+  //! of those, standing for a token that left the table which the model could not yet have
+  //! noticed: the robot had not looked where it was, or had for less than kNoticeSeconds
+  int awaiting_look = 0;
   int switches = 0;       //!< model ids now matched to another true object than before
   int wrongly_gone = 0;   //!< true objects on the table whose model object was judged gone, leaving none for them
   int renewed = 0;        //!< true objects on the table whose model object was judged gone, a newer one already matching them

@@ -32,6 +32,9 @@ TEST_P(SoakTest, TwentyRandomCommandsKeepTheModelTrueAndTheEpisodeReplays) {
       EXPECT_TRUE(command.answer == "succeeded" || command.answer == "failed") << command.answer;
     }
     EXPECT_EQ(command.wrongly_gone, 0) << command.body << ": an object on the table was judged gone";
+    EXPECT_EQ(command.switches, 0) << command.body << ": a model id took another true object";
+    // The only ghost allowed stands for a token pushed off while the robot looked elsewhere.
+    EXPECT_EQ(command.ghosts, command.awaiting_look) << command.body << ": a duplicate or a ghost";
   }
   EXPECT_GT(summary.on_table, 0);
   EXPECT_LE(summary.belief_p95, 0.02) << "belief error p95 of what the camera sees";

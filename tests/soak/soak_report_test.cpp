@@ -1,0 +1,56 @@
+// SimRip tests — the soak's summary: measures summed over runs, ghosts split from those a
+// pushed-off token leaves before the robot could have noticed, and notices judged in time.
+#include <gtest/gtest.h>
+
+#include "soak/soak_report.hpp"
+
+namespace simrip {
+namespace {
+
+CommandRecord Command(int ghosts, int awaiting_look, bool right) {
+  CommandRecord record;
+  record.body = R"({"action":"touch","object":"o1"})";
+  record.on_table = 4;
+  record.matched = 4 - ghosts;
+  record.ghosts = ghosts;
+  record.awaiting_look = awaiting_look;
+  record.right = right;
+  return record;
+}
+
+PushedOff Off(std::int64_t look_tick, std::int64_t gone_tick) {
+  PushedOff off;
+  off.object = 2;
+  off.model_id = "o3";
+  off.look_tick = look_tick;
+  off.gone_tick = gone_tick;
+  return off;
+}
+
+TEST(SoakReportTest, GhostsAwaitingALookAreCountedApartAndNoticesWithinTwoSecondsOfTheLook) {
+  SoakRun first, second;
+  first.seed = 1;
+  first.commands = {Command(1, 1, true), Command(1, 0, false)};
+  first.pushed_off = {Off(500, 650)};   // judged gone 1.5 s after the look: in time
+  second.seed = 2;
+  second.commands = {Command(2, 1, true)};
+  second.pushed_off = {Off(500, 750), Off(-1, -1)};  // 2.5 s after the look; never looked there
+
+  const SoakSummary summary = Summarize({first, second});
+  EXPECT_EQ(summary.commands, 3);
+  EXPECT_EQ(summary.ghosts, 4);
+  EXPECT_EQ(summary.awaiting_look, 2);
+  EXPECT_EQ(summary.right, 2);
+  EXPECT_EQ(summary.pushed_off, 3);
+  EXPECT_EQ(summary.noticed, 1);
+
+  const std::string text = FormatSummary(summary);
+  EXPECT_NE(text.find("| model objects matching no true object (summed over command ends) | 4 |"), std::string::npos) << text;
+  EXPECT_NE(text.find("judged below | 2 |"), std::string::npos) << text;
+  EXPECT_NE(text.find("| 1 of 3 |"), std::string::npos) << text;
+  EXPECT_NE(text.find("seed 1 #2 " + first.commands[1].body), std::string::npos) << "the wrong command is listed: " << text;
+  EXPECT_NE(text.find("(late or never)"), std::string::npos) << text;
+}
+
+}  // namespace
+}  // namespace simrip
