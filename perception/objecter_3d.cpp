@@ -73,12 +73,16 @@ Objecter3D::Objecter3D(const WorldModel& model, const Objecter3DConfig& config) 
 double Objecter3D::Cost(const ObjectState& object, const Eigen::Vector3d& lab, const ObjectPercept& percept,
                         Tick tick) const {
   const Eigen::Vector3d predicted = ToEigen(object.body.position);
-  // The tight spread holds only while the object is being measured; one seen only in part,
-  // or not at all, may be far from where the model has it.
+  // The tight spread holds while the object is being measured, or rests where it was last
+  // seen: nothing the model knows of has moved it since (knocked away unseen, it is looked for
+  // once its place is seen empty: Reidentify). One that moved unseen, or was seen only in
+  // part, may be far from where the model has it.
   const auto track = tracks_.find(object.id);
   const bool measured = track != tracks_.end() && track->second.last_measured >= 0 &&
                         tick - track->second.last_measured <= kMaxVelocityGap;
-  double position_sd = measured ? config_.track_sd : config_.reidentify_sd;
+  const bool resting_where_seen = track != tracks_.end() && track->second.sighted &&
+                                  (predicted - *track->second.sighted).head<2>().norm() <= config_.still_distance;
+  double position_sd = measured || resting_where_seen ? config_.track_sd : config_.reidentify_sd;
   // The visible part's centroid lies up to a radius from the object's centre.
   if (percept.partly_hidden) position_sd += BoundingRadius(object.properties);
   const double position = (percept.p_W - predicted).head<2>().norm() / position_sd;

@@ -398,6 +398,30 @@ TEST(Objecter3DTest, AnObjectComingBackIsReidentifiedByAppearanceAndPlace) {
   EXPECT_EQ(loop.world.Save().next_id, 4u);
 }
 
+TEST(Objecter3DTest, AnObjectRestingOutOfViewWhereItWasSeenDoesNotTakeANeighboursSighting) {
+  // Two blue balls 9 cm apart, 4.1 and 3.3 cm; the camera turns so that only the larger is in
+  // view, and reads it 3.3 cm across. The smaller, resting unseen where it was last seen, kept
+  // a drifting object's wide spread and took the sighting (a soak's identity swap): now only
+  // the larger matches it, and the smaller stays where it was.
+  Loop loop;
+  const Eigen::Vector3d small_at(0.0, -0.25, 0.0165), large_at(0.0, -0.16, 0.0205);
+  loop.Frame({Percept(small_at, kBlue, 0.033), Percept(large_at, kBlue, 0.041)});
+  loop.Frame({Percept(small_at, kBlue, 0.033), Percept(large_at, kBlue, 0.041)});
+  loop.camera = {loop.camera.intrinsics, *render::LookAt({-0.45, 0.0, 0.6}, {0.05, 0.25, 0.0})};
+  loop.Frame({Percept(large_at, kBlue, 0.041)});
+  ASSERT_EQ(loop.Object(1).status, ObjectStatus::kOutOfView);
+  ASSERT_EQ(loop.Object(2).status, ObjectStatus::kVisible);
+  for (int i = 0; i < 3; ++i) {
+    for (const Observation& o : loop.Frame({Percept(large_at, kBlue, 0.033)})) {
+      EXPECT_NE(o.kind, ObservationKind::kAppear);
+      EXPECT_FALSE(o.object == 1 && o.position) << "the resting ball moved to its neighbour's place";
+    }
+    EXPECT_EQ(loop.Object(2).status, ObjectStatus::kVisible);
+    EXPECT_EQ(loop.Object(1).status, ObjectStatus::kOutOfView);
+    EXPECT_NEAR(loop.Object(1).body.position[1], small_at.y(), 0.003);
+  }
+}
+
 TEST(Objecter3DTest, NearbyObjectsKeepTheirIdsByColour) {
   Loop loop;
   loop.Frame({Percept({0.0, 0.0, 0.015}, kRed, 0.03), Percept({0.07, 0.05, 0.015}, kBlue, 0.03)});
