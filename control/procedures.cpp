@@ -175,6 +175,7 @@ Phase Skills::LookPhase(const Eigen::Vector3d& point, double pace) {
   struct Plan {
     Vantage vantage;
     bool rising = false;
+    double rise_to = 0.0;     //!< m: the grasp point's height the rise ends at
     double turn_start = 0.0;  //!< phase seconds when the turn began
     double duration = 0.0;
   };
@@ -193,15 +194,21 @@ Phase Skills::LookPhase(const Eigen::Vector3d& point, double pace) {
     if (!r.ok()) return Format("cannot face the point (best gaze %.3f rad off)", r.angle_error);
     const Eigen::Vector3d eye = ForwardKinematics(m, from).X_WC.translation();
     plan->duration = std::max(1.0, (plan->vantage.eye - eye).norm() / options_.speed) / pace;
-    plan->rising = !plan->rising && !JointPathClear(m, from, r.q, options_.look_clearance);
+    // From low among the tokens (after a grasp or a touch) the straight way sweeps the fingers
+    // and what they hold across the neighbours, however high it ends: rise first.
+    const bool low = LowestPoint(m, from) < options_.look_clearance;
+    const bool dips = !JointPathClear(m, from, r.q, options_.look_clearance);
+    plan->rising = !plan->rising && (low || dips);
+    // A hover's height clears the tokens; a way that dips needs the arm high above them.
+    plan->rise_to = dips ? options_.look_rise : ForwardKinematics(m, from).grasp_W.z() + options_.hover;
     if (!plan->rising) controller_.MoveJoints(r.q, plan->duration);
     return {};
   };
   Phase rise = Move(
       "rise",
-      [this] {
+      [this, plan] {
         const ArmFrames f = ForwardKinematics(controller_.model(), controller_.joint_target());
-        const Eigen::Vector3d up(f.grasp_W.x(), f.grasp_W.y(), std::max(f.grasp_W.z(), options_.look_rise));
+        const Eigen::Vector3d up(f.grasp_W.x(), f.grasp_W.y(), std::max(f.grasp_W.z(), plan->rise_to));
         return ReachTarget{up, f.approach(), {}, 0.0};
       },
       pace);

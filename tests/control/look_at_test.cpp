@@ -242,5 +242,37 @@ TEST(LookAtTest, AHeavyHeldTokenDoesNotSagTheLook) {
   }
 }
 
+TEST(LookAtTest, ALookFromTheTableRisesBeforeItSwingsOverTheTokens) {
+  // Seeded: a token grasped on the table (the hand among the tokens), a neighbour 10-14 cm
+  // from it toward the look's target 20-28 cm away. Moving straight to the vantage, the
+  // fingers and the held token swept low across the neighbour (a soak's look after a grasp).
+  std::mt19937_64 rng(1717);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 12; ++trial) {
+    Plant plant(ReadyConfig(trial + 1));
+    const Eigen::Vector3d held(-0.05 + 0.04 * unit(rng), -0.05 + 0.1 * unit(rng), 0.0275);
+    const double heading = (100.0 + 160.0 * unit(rng)) * M_PI / 180.0;  // toward the robot's side
+    const Eigen::Vector3d toward(std::cos(heading), std::sin(heading), 0.0);
+    const Eigen::Vector3d neighbour = held + (0.10 + 0.04 * unit(rng)) * toward;
+    const Eigen::Vector3d target = held + (0.20 + 0.08 * unit(rng)) * toward;
+    const PlantObjectIndex held_index = plant.AddObject(
+        {"held", PlantShape::kBlock, Eigen::Vector3d::Constant(0.055), 0.3, {"green", {30, 170, 50}}, held});
+    plant.AddObject({"neighbour", PlantShape::kBlock, Eigen::Vector3d::Constant(0.055), 0.2, {"purple", {140, 40, 170}},
+                     neighbour});
+    ArmController controller(plant.config().arm, plant.sensors());
+    Skills skills(controller);
+    const PlantTruth truth(plant);
+    ASSERT_TRUE(RunProcedure(plant, *skills.Grasp(held, Eigen::Vector3d::Constant(0.055))).ok()) << "trial " << trial;
+    const std::size_t before = truth.contacts().size();
+    const ProcedureOutcome look = RunProcedure(plant, *skills.LookAt(target));
+    EXPECT_TRUE(look.ok()) << "trial " << trial << ": " << look.reason;
+    for (std::size_t i = before; i < truth.contacts().size(); ++i) {
+      const PlantContact& contact = truth.contacts()[i];
+      EXPECT_EQ(contact.object, held_index) << "trial " << trial << ": the " << ContactPartName(contact.part)
+                                            << " struck the neighbour at step " << contact.first_step;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace simrip
