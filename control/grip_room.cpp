@@ -64,6 +64,21 @@ double RoomAround(const GripperSpec& gripper, const Footprint& object, const Fin
   return room;
 }
 
+double RetryOpening(const GripperSpec& gripper, const Footprint& object, const FingerSpread& spread,
+                    std::span<const Footprint> others, const GripRoomOptions& options) {
+  const auto clear = [&](double opening) {
+    for (const Footprint& finger : FingerFootprints(gripper, object.centre, {spread.axis, opening})) {
+      for (const Footprint& other : others) {
+        if (Gap(finger, other) < 0.0) return false;
+      }
+    }
+    return true;
+  };
+  double opening = std::min(gripper.max_opening, object.size.norm() + 2.0 * options.min_margin);
+  while (opening > spread.opening && !clear(opening)) opening -= kMarginStep;
+  return std::max(opening, spread.opening);
+}
+
 std::optional<FingerSpread> ChooseGrasp(const GripperSpec& gripper, const Footprint& object,
                                         std::span<const Footprint> others, const GripRoomOptions& options,
                                         const AxisReachable& reachable) {

@@ -64,6 +64,13 @@ std::optional<FingerSpread> ChooseGrasp(const GripperSpec& gripper, const Footpr
                                         std::span<const Footprint> others, const GripRoomOptions& options = {},
                                         const AxisReachable& reachable = {});
 
+//! The opening for a second try at a grasp whose fingers came down on `object` (a block turned
+//! on the table is wider across them than believed): its footprint's diagonal and min_margin
+//! each side, enough for any turn, narrowed while a finger would stand on one of `others`;
+//! never narrower than the first try's `spread`.
+double RetryOpening(const GripperSpec& gripper, const Footprint& object, const FingerSpread& spread,
+                    std::span<const Footprint> others, const GripRoomOptions& options = {});
+
 //! Where to set down the centre of a held object of footprint size `held` (fingers spread as
 //! `spread`) beside `other`, its footprint `gap` from the other's: the first side in `sides`
 //! (unit directions in W's xy) whose spot leaves `room` to everything in `around` and to

@@ -394,9 +394,11 @@ std::vector<Phase> Skills::GraspPhases(const Eigen::Vector3d& centre, const Eige
   const double opening = spread ? spread->opening : 0.0;
   const auto down = [=] { return ReachTarget{at, kDown, across}; };
   // A block turned on the table (the model takes its faces along W's axes) is wider across
-  // the fingers than believed, and they come down on its corners: once more, wide open.
-  std::vector<Phase> wide{Move("rise", hover, pace), Open([this] { return controller_.model().gripper.max_opening; }),
-                          Move("descend", down, pace)};
+  // the fingers than believed, and they come down on its corners: once more, wider.
+  const double retry = spread ? RetryOpening(m.gripper, Footprint{centre.head<2>(), size.head<2>()}, *spread,
+                                             around, options_.grip)
+                              : 0.0;
+  std::vector<Phase> wide{Move("rise", hover, pace), Open([retry] { return retry; }), Move("descend", down, pace)};
   return {check,
           Open([opening] { return opening; }),
           RiseFor(hover, pace),

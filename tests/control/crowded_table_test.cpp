@@ -75,10 +75,11 @@ TEST(CrowdedTableTest, AGraspBetweenCloseNeighboursTouchesOnlyItsTarget) {
   }
 }
 
-TEST(CrowdedTableTest, ABlockTurnedOnTheTableIsGraspedWideOpenOnceTheFingersMeetItsCorners) {
+TEST(CrowdedTableTest, ABlockTurnedOnTheTableIsGraspedOpenWiderOnceTheFingersMeetItsCorners) {
   // Seeded: a 5-5.5 cm block turned 25-40 degrees about the vertical, believed square to the
   // table's axes, with the fingers opening no wider than a crowded table lets them: they come
-  // down on its corners, rise, open fully and come down around it; a put lets go of it.
+  // down on its corners, rise, open past its diagonal and come down around it; a put lets go
+  // of it.
   std::mt19937_64 random(41);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int trial = 0; trial < 3; ++trial) {
@@ -99,7 +100,7 @@ TEST(CrowdedTableTest, ABlockTurnedOnTheTableIsGraspedWideOpenOnceTheFingersMeet
       widest = std::max(widest, truth.gripper_opening());
     }
     ASSERT_TRUE(grasp->outcome()->ok()) << "trial " << trial << ": " << grasp->outcome()->reason;
-    EXPECT_GT(widest, plant.config().arm.gripper.max_opening - 0.005) << "trial " << trial << ": it tried again wide open";
+    EXPECT_GT(widest, block.size.head<2>().norm() + 0.005) << "trial " << trial << ": it tried again, open past the diagonal";
     ASSERT_TRUE(RunProcedure(plant, *skills.Lift(0.08)).ok()) << "trial " << trial;
     EXPECT_GT(truth.object(index).position.z(), block.size.z() / 2.0 + 0.07) << "trial " << trial;
     // Held by its corners, wider than believed: the put opens past them and leaves it there.

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -86,6 +87,27 @@ TEST(GripRoomTest, AnObjectTooWideAlongBothAxesCannotBeGrasped) {
   const std::optional<FingerSpread> long_block = ChooseGrasp(kGripper, {{0, 0}, {0.04, 0.095}}, {});
   ASSERT_TRUE(long_block.has_value());
   EXPECT_EQ(long_block->axis, 0) << "too wide across y, it is taken across x";
+}
+
+TEST(GripRoomTest, ASecondTryOpensPastTheDiagonalButNeverOntoANeighbour) {
+  const GripRoomOptions options;
+  const Footprint block = Square(0.0, 0.0, 0.05);
+  const FingerSpread first{1, 0.05 + 2.0 * options.min_margin};
+  // Alone: the diagonal (7.1 cm) and the margin each side, enough for the block turned any way.
+  EXPECT_NEAR(RetryOpening(kGripper, block, first, {}, options), std::hypot(0.05, 0.05) + 2.0 * options.min_margin, 1e-9);
+  // A neighbour 8 mm past the first try's finger: the fingers open only until they touch it.
+  const double finger_out = first.opening / 2.0 + kGripper.finger_size.y();
+  const std::vector<Footprint> beside = {Square(0.0, finger_out + 0.008 + 0.02, 0.04)};
+  const double narrowed = RetryOpening(kGripper, block, first, beside, options);
+  EXPECT_NEAR(narrowed, first.opening + 2.0 * 0.008, 0.0015);
+  for (const Footprint& finger : FingerFootprints(kGripper, block.centre, {1, narrowed})) {
+    EXPECT_GE(Gap(finger, beside[0]), 0.0);
+  }
+  // A neighbour touching the block: never narrower than the first try.
+  const std::vector<Footprint> touching = {Square(0.0, 0.045, 0.04)};
+  EXPECT_EQ(RetryOpening(kGripper, block, first, touching, options), first.opening);
+  // A large footprint: no wider than the fingers open.
+  EXPECT_EQ(RetryOpening(kGripper, Square(0.0, 0.0, 0.08), {1, 0.092}, {}, options), kGripper.max_opening);
 }
 
 TEST(GripRoomTest, WhereverThereIsRoomTheChosenFingersKeepIt) {
