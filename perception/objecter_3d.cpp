@@ -103,7 +103,8 @@ double Objecter3D::AppearanceCost(const ObjectState& object, const Eigen::Vector
 
 void Objecter3D::Reidentify(const FramePercepts& frame, const WorldState& belief,
                             const std::vector<const ObjectState*>& alive, const std::vector<Eigen::Vector3d>& lab_of,
-                            std::vector<int>& object_of, std::vector<bool>& matched) {
+                            Tick tick, std::vector<int>& object_of, std::vector<bool>& matched) {
+  const auto window = static_cast<Tick>(std::llround(config_.hand_disturbed_seconds / model_.dt_seconds()));
   for (std::size_t i = 0; i < frame.objects.size(); ++i) {
     const ObjectPercept& percept = frame.objects[i];
     if (object_of[i] >= 0 || !Instantiable(percept)) continue;
@@ -115,7 +116,9 @@ void Objecter3D::Reidentify(const FramePercepts& frame, const WorldState& belief
       const double moved = (percept.p_W - ToEigen(object.body.position)).head<2>().norm();
       // Lost: the camera should see it where the model has it, and nothing is there.
       const bool lost = PredictedInSight(frame.camera, object) && PlaceEmpty(object, frame.objects);
-      if (moved > config_.knock_radius || !lost) continue;
+      const Tick under_hand = tracks_.contains(object.id) ? tracks_.at(object.id).under_hand : -1;
+      const bool shoved = under_hand >= 0 && tick - under_hand <= window;
+      if (!shoved && (moved > config_.knock_radius || !lost)) continue;
       const double cost = AppearanceCost(object, lab_of[j], percept);
       if (cost < best_cost) {
         best_cost = cost;
@@ -365,7 +368,10 @@ std::vector<Observation> Objecter3D::Update(const FramePercepts& frame, const Wo
     }
   }
 
-  Reidentify(frame, belief, alive, lab_of, object_of, matched);
+  for (const ObjectState* object : alive) {
+    if (UnderHand(frame.camera, *object)) tracks_[object->id].under_hand = tick;
+  }
+  Reidentify(frame, belief, alive, lab_of, tick, object_of, matched);
   const FrameCover cover(frame.camera, model_, belief, hand_box_, config_.cover_margin_px);
   for (std::size_t j = 0; j < alive.size(); ++j) {
     if (!matched[j]) Missed(*alive[j], frame.camera, cover, unsettled_frames_ == 0 && PlaceEmpty(*alive[j], percepts), out);

@@ -89,6 +89,10 @@ struct Objecter3DConfig {
   //! The most a knocked object may differ in looks (AppearanceCost) from the percept taken
   //! for it: three spreads in all, a shape misread included.
   double knock_appearance_gate = 9.0;
+  //! For this long after the user's hand covered an object, a newcomer that looks like it is
+  //! taken for it wherever on the table, seconds: the hand, or a token the hand shoved, may
+  //! have sent it farther than a knock, hidden under the hand as it went.
+  double hand_disturbed_seconds = 3.0;
   //! An object the model has this far below the table's top fell off it (a push the model
   //! followed past the edge), metres: it is gone from the tabletop, seen or not. The floor,
   //! hidden under the table's edge from the head, cannot show it.
@@ -125,6 +129,7 @@ class Objecter3D {
     Grip grip;
     //! Where it was last seen, or last held by the robot's hand: the model's evidence of its place.
     std::optional<Eigen::Vector3d> sighted;
+    Tick under_hand = -1;  //!< the last frame's tick at which the user's hand covered it
   };
 
 
@@ -133,11 +138,13 @@ class Objecter3D {
   //! Cost's terms but the position's: colour, size and shape.
   double AppearanceCost(const ObjectState& object, const Eigen::Vector3d& lab, const ObjectPercept& percept) const;
   //! Pairs each percept that matched nothing, and would make a new object, with an object
-  //! knocked away: unmatched, not held, lost (in sight where the model has it, nothing there),
-  //! within `knock_radius` and looking alike; the nearest in looks wins. Such an object moved
-  //! faster than tracking follows (a brush of the arm, a flick); it keeps its id.
+  //! knocked away: unmatched, not held, looking alike, and either lost (in sight where the
+  //! model has it, nothing there) within `knock_radius`, or under the user's hand within the
+  //! last `hand_disturbed_seconds`; the nearest in looks wins. Such an object moved faster
+  //! than tracking follows (a brush of the arm, a flick, a shove); it keeps its id.
   void Reidentify(const FramePercepts& frame, const WorldState& belief, const std::vector<const ObjectState*>& alive,
-                  const std::vector<Eigen::Vector3d>& lab_of, std::vector<int>& object_of, std::vector<bool>& matched);
+                  const std::vector<Eigen::Vector3d>& lab_of, Tick tick, std::vector<int>& object_of,
+                  std::vector<bool>& matched);
   bool PredictedInSight(const render::Camera& camera, const ObjectState& object) const;
   void Seen(const ObjectState& object, const ObjectPercept& percept, const render::Camera& camera, Tick tick,
             std::vector<Observation>& out);

@@ -48,6 +48,7 @@ struct Loop {
   std::optional<RobotReading> robot;  //!< the proprioception each frame's tick hands the world
   bool head_moving = false;
   bool background_learned = false;
+  std::optional<HandPercept> hand;  //!< the user's hand in each frame, if any
   std::vector<Event> events;
 
   std::vector<Observation> Frame(std::vector<ObjectPercept> percepts) {
@@ -56,6 +57,7 @@ struct Loop {
     frame.objects = std::move(percepts);
     frame.head_moving = head_moving;
     frame.background_learned = background_learned;
+    frame.hand = hand;
     const Tick tick = world.tick() + 1;
     TickInput input;
     input.observations = objecter.Update(frame, world.Save(), tick);
@@ -300,6 +302,27 @@ TEST(Objecter3DTest, ANewObjectUnlikeAnyLostOneOrFarFromItIsNew) {
   EXPECT_EQ(std::count_if(seen.begin(), seen.end(), [](const Observation& o) { return o.kind == ObservationKind::kAppear; }),
             2);
   EXPECT_NEAR(loop.Object(1).body.position[0], 0.0, 1e-3) << "the red ball was not moved to either";
+}
+
+TEST(Objecter3DTest, AnObjectTheUsersHandCoveredIsTheNewcomerThatLooksLikeItAnywhereOnTheTable) {
+  // The hand comes down on a red ball and a blue one beside it, shoves, and leaves: the red
+  // ball shows 36 cm off, farther than a knock lands, and the blue one is not seen. The red
+  // newcomer is the red ball; a percept unlike any object the hand covered is new.
+  Loop loop;
+  const Eigen::Vector3d red_at(0.0, -0.15, 0.025), blue_at(0.06, -0.15, 0.025);
+  loop.Frame({Percept(red_at, kRed), Percept(blue_at, kBlue)});
+  const Eigen::Vector2d uv = *render::Project(loop.camera, red_at);
+  loop.hand = HandPercept{red_at + Eigen::Vector3d(0.03, 0.0, 0.03), cv::Rect(int(uv.x()) - 60, int(uv.y()) - 60, 120, 120)};
+  loop.Frame({});
+  ASSERT_EQ(loop.Object(1).status, ObjectStatus::kOccluded);
+  loop.hand.reset();
+  const Eigen::Vector3d landed(0.1, 0.2, 0.025);
+  const auto seen = loop.Frame({Percept(landed, kRed), Percept({-0.1, 0.15, 0.025}, kRed, 0.05, Shape::kBlock)});
+  EXPECT_EQ(std::count_if(seen.begin(), seen.end(), [](const Observation& o) { return o.kind == ObservationKind::kAppear; }),
+            1) << "only the block is new";
+  EXPECT_NEAR(loop.Object(1).body.position[0], landed.x(), 1e-3);
+  EXPECT_NEAR(loop.Object(1).body.position[1], landed.y(), 1e-3);
+  EXPECT_NEAR(loop.Object(2).body.position[1], blue_at.y(), 1e-3) << "the blue ball stays where the model had it";
 }
 
 TEST(Objecter3DTest, ARegionWhereTheObjectShouldBeKeepsItsMissesFromCounting) {
