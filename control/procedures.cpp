@@ -192,15 +192,15 @@ Phase Skills::LookPhase(const Eigen::Vector3d& point, double pace) {
     }
     const IkResult& r = plan->vantage.ik;
     if (!r.ok()) return Format("cannot face the point (best gaze %.3f rad off)", r.angle_error);
-    const Eigen::Vector3d eye = ForwardKinematics(m, from).X_WC.translation();
-    plan->duration = std::max(1.0, (plan->vantage.eye - eye).norm() / options_.speed) / pace;
+    const ArmFrames start = ForwardKinematics(m, from);
+    plan->duration = std::max(1.0, (plan->vantage.eye - start.X_WC.translation()).norm() / options_.speed) / pace;
     // From low among the tokens (after a grasp or a touch) the straight way sweeps the fingers
     // and what they hold across the neighbours, however high it ends: rise first.
     const bool low = LowestPoint(m, from) < options_.look_clearance;
     const bool dips = !JointPathClear(m, from, r.q, options_.look_clearance);
     plan->rising = !plan->rising && (low || dips);
     // A hover's height clears the tokens; a way that dips needs the arm high above them.
-    plan->rise_to = dips ? options_.look_rise : ForwardKinematics(m, from).grasp_W.z() + options_.hover;
+    plan->rise_to = dips ? options_.look_rise : start.grasp_W.z() + options_.hover;
     if (!plan->rising) controller_.MoveJoints(r.q, plan->duration);
     return {};
   };
