@@ -246,7 +246,8 @@ IkResult Solve(const ArmModel& model, const TaskFn& task, const std::vector<Join
     }
   }
   if (uncomfortable) return Finish(uncomfortable->first, uncomfortable->second, IkStatus::kSolved);
-  return Finish(best_q, best, IkStatus::kNoSolutionWithinLimits);
+  const bool close_enough = best.position_error <= o.accept_position && best.angle_error <= o.accept_angle;
+  return Finish(best_q, best, close_enough ? IkStatus::kSolved : IkStatus::kNoSolutionWithinLimits);
 }
 
 }  // namespace

@@ -40,6 +40,11 @@ struct IkOptions {
   double damping = 0.02;       //!< λ of damped least squares, in metres
   double position_tolerance = 2e-4;
   double angle_tolerance = 2e-3;
+  //! The best configuration found counts as solved this close to the target (m, rad): at the
+  //! edge of the joint limits the descent stalls tenths of a millimetre short, finer than the
+  //! controller tracks or the camera sees.
+  double accept_position = 1e-3;
+  double accept_angle = 0.01;
   double angle_weight = 0.2;   //!< metres per radian: trades orientation against position error
   double min_height = 0.005;   //!< every joint and the grasp point stay this far above the table top
   //! rad per iteration at most that each roll joint is drawn toward zero, and an elbow bent

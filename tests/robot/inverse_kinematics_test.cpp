@@ -169,6 +169,25 @@ TEST(InverseKinematicsTest, FromAnElbowBentDownItFindsTheArmWithItsElbowUpAndOff
   }
 }
 
+TEST(InverseKinematicsTest, AtTheEdgeOfTheLimitsABestWithinAMillimetreCountsAsSolved) {
+  // A target from a seeded sweep over the table, near the joint limits: every start stalls
+  // short of it by under a millimetre, finer than the controller tracks. A soak's lift after a
+  // put failed so, "no solution within the joint limits (best misses by 0.000 m, 0.001 rad)".
+  const ArmModel arm = ArmModel::Ripley();
+  JointVector seed;
+  seed << 0.546772, 0.633378, 0.059508, 1.809559, -0.054766, 0.700351, -0.934071;
+  const ReachTarget target{{-0.0892, 0.2697, 0.2108}, Eigen::Vector3d(0, 0, -1), Eigen::Vector3d::UnitX()};
+  IkOptions strict;
+  strict.accept_position = strict.accept_angle = 0.0;
+  const IkResult stalled = SolveReach(arm, target, seed, strict);
+  ASSERT_FALSE(stalled.ok());
+  EXPECT_GT(stalled.position_error, strict.position_tolerance);
+  const IkResult r = SolveReach(arm, target, seed);
+  EXPECT_TRUE(r.ok());
+  EXPECT_LE(r.position_error, IkOptions{}.accept_position);
+  EXPECT_LE(r.angle_error, IkOptions{}.accept_angle);
+}
+
 TEST(InverseKinematicsTest, RejectsTargetsOutOfReach) {
   const ArmModel arm = ArmModel::Ripley();
   const IkResult far = SolveReach(arm, {{0.45, 0.6, 0.0}, std::nullopt, std::nullopt}, JointVector::Zero());
