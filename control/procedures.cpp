@@ -29,11 +29,6 @@ std::string Format(const char* format, ...) {
   return buffer;
 }
 
-std::string Describe(const IkResult& r) {
-  if (r.status == IkStatus::kOutOfReach) return Format("out of reach (%.3f m too far)", r.position_error);
-  return Format("no solution within the joint limits (best misses by %.3f m, %.3f rad)", r.position_error,
-                     r.angle_error);
-}
 
 struct WeighSamples {
   std::vector<double> kg;
@@ -83,7 +78,7 @@ Phase Skills::Move(std::string name, std::function<ReachTarget()> goal_fn, doubl
     const ArmFrames f = ForwardKinematics(controller_.model(), controller_.joint_target());
     *duration = MoveTime(f.grasp_W + goal->tool_offset * f.approach(), goal->position, pace);
     const IkResult r = controller_.MoveTo(*goal, *duration);
-    return r.ok() ? std::string() : Describe(r);
+    return r.ok() ? std::string() : DescribeFailure(r);
   };
   phase.tick = [this, goal, duration, held_short](const Proprioception& sensed, double t) {
     const ArmFrames f = ForwardKinematics(controller_.model(), sensed.joint_angles);
@@ -282,7 +277,7 @@ Phase Skills::FeelDown(const Eigen::Vector3d& from, const Eigen::Vector3d& botto
     const ArmFrames f = ForwardKinematics(controller_.model(), controller_.joint_target());
     const Eigen::Vector3d start = f.grasp_W + tip * f.approach();
     const IkResult r = SolveReach(controller_.model(), ReachTarget{bottom, kDown, {}, tip}, controller_.joint_target());
-    if (!r.ok()) return Describe(r);
+    if (!r.ok()) return DescribeFailure(r);
     // At a constant speed, so the speed at contact is the probe's whatever the belief's error.
     controller_.Follow(
         [start, bottom, probe_time, tip](double t) {
@@ -355,7 +350,7 @@ std::unique_ptr<Procedure> Skills::PointAt(const Eigen::Vector3d& point, double 
       last = controller_.MoveTo(*goal, MoveTime(TargetPoint(), goal->position, pace));
       if (last.ok()) return {};
     }
-    return Describe(last);
+    return DescribeFailure(last);
   };
   aim.tick = [this, point, goal, pace](const Proprioception& sensed, double t) {
     const ArmFrames f = ForwardKinematics(controller_.model(), sensed.joint_angles);

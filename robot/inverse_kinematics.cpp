@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <optional>
 #include <random>
@@ -149,18 +150,35 @@ JointVector NullSpacePull(const Matrix67& J, const JointVector& q, double step) 
   return pull;
 }
 
-//! Damped least squares from `q`; returns the configuration reached and its task.
+//! One damped least-squares step for the joints `free` leaves movable (the others' columns zeroed).
+JointVector DampedStep(const Task& t, const JointVector& free, const IkOptions& o) {
+  const JointVector scale = t.step_scale.cwiseProduct(free);
+  Matrix67 J = t.J * scale.asDiagonal();
+  Vector6 e = t.error;
+  J.bottomRows<3>() *= o.angle_weight;
+  e.tail<3>() *= o.angle_weight;
+  const Eigen::Matrix<double, 6, 6> A = J * J.transpose() + o.damping * o.damping * Eigen::Matrix<double, 6, 6>::Identity();
+  return scale.asDiagonal() * (J.transpose() * A.ldlt().solve(e));
+}
+
+//! Damped least squares from `q`; returns the configuration reached and its task. A joint the
+//! step would drive past its limit is held at the limit and the step taken again without it,
+//! so the other joints make up its share: clamping alone left the descent pushing into the
+//! limit, stalled a millimetre or more short of targets the arm can reach.
 std::pair<JointVector, Task> Descend(const ArmModel& model, const TaskFn& task, JointVector q, int iterations,
                                      const IkOptions& o) {
   Task t = task(q);
   for (int it = 0; it < iterations && !Converged(t, o); ++it) {
-    Matrix67 J = t.J * t.step_scale.asDiagonal();
-    Vector6 e = t.error;
-    J.bottomRows<3>() *= o.angle_weight;
-    e.tail<3>() *= o.angle_weight;
-    const Eigen::Matrix<double, 6, 6> A =
-        J * J.transpose() + o.damping * o.damping * Eigen::Matrix<double, 6, 6>::Identity();
-    JointVector dq = t.step_scale.asDiagonal() * (J.transpose() * A.ldlt().solve(e));
+    JointVector free = JointVector::Ones();
+    JointVector dq = DampedStep(t, free, o);
+    for (int i = 0; i < kArmJoints; ++i) {
+      const JointSpec& joint = model.joints[i];
+      if ((q[i] + dq[i] > joint.max_angle && q[i] >= joint.max_angle - 1e-9) ||
+          (q[i] + dq[i] < joint.min_angle && q[i] <= joint.min_angle + 1e-9)) {
+        free[i] = 0.0;
+      }
+    }
+    if (free.sum() < kArmJoints) dq = DampedStep(t, free, o);
     if (o.posture_step > 0.0) dq += NullSpacePull(t.J, q, o.posture_step);
     const double biggest = dq.cwiseAbs().maxCoeff();
     if (biggest > 0.3) dq *= 0.3 / biggest;  // long steps overshoot where the arm is curved
@@ -250,6 +268,46 @@ IkResult Solve(const ArmModel& model, const TaskFn& task, const std::vector<Join
   return Finish(best_q, best, close_enough ? IkStatus::kSolved : IkStatus::kNoSolutionWithinLimits);
 }
 
+//! The distance from the shoulder (joint 1) to the point the upper arm and forearm must span,
+//! and the least and most they span. Links 1-2 and 3-4 are each collinear, so that span
+//! depends on the elbow (joint 3) alone: d² = a² + b² + 2ab·cos q3. With an approach, links 5
+//! and 6, the head and the fingers hang along it from joint 5, which is the point spanned;
+//! without one, they may fold any way, and only the straight arm bounds the grasp point.
+struct Span {
+  double distance = 0.0;
+  double nearest = 0.0;
+  double farthest = 0.0;
+  double hand = 0.0;  //!< joint 5 to the tool point, when the approach is given; else 0
+};
+
+Span SpanFor(const ArmModel& model, const ReachTarget& target) {
+  const auto& l = model.links;
+  const double a = l[1].length + l[2].length, b = l[3].length + l[4].length;
+  const double hand = l[5].length + l[6].length + model.head_size.z() / 2.0 + model.GraspOffset();
+  const Eigen::Vector3d shoulder = model.base + Eigen::Vector3d(0.0, 0.0, l[0].length);
+  if (!target.approach) return {(target.position - shoulder).norm(), 0.0, a + b + hand, 0.0};
+  const Eigen::Vector3d wrist = target.position - (hand + target.tool_offset) * target.approach->normalized();
+  const double fold = std::max(-model.joints[3].min_angle, model.joints[3].max_angle);
+  const double nearest = std::sqrt(std::max(0.0, a * a + b * b + 2.0 * a * b * std::cos(std::min(fold, M_PI))));
+  return {(wrist - shoulder).norm(), nearest, a + b, hand + target.tool_offset};
+}
+
+//! kOutOfReach or kTooNear when no configuration can span `target`, else nothing. Within what
+//! the acceptance allows of a bound (accept_position, and the hand turned through accept_angle)
+//! the search goes on: its best may count as solved.
+std::optional<IkResult> Unspanned(const ArmModel& model, const ReachTarget& target, const JointVector& seed,
+                                  const IkOptions& o) {
+  const Span span = SpanFor(model, target);
+  const double slack = o.accept_position + span.hand * std::sin(o.accept_angle);
+  if (span.distance <= span.farthest + slack && span.distance >= span.nearest - slack) return std::nullopt;
+  IkResult result;
+  const bool far = span.distance > span.farthest;
+  result.status = far ? IkStatus::kOutOfReach : IkStatus::kTooNear;
+  result.q = model.Clamp(seed);
+  result.position_error = far ? span.distance - span.farthest : span.nearest - span.distance;
+  return result;
+}
+
 }  // namespace
 
 double LowestPoint(const ArmModel& model, const JointVector& q) {
@@ -263,6 +321,7 @@ std::string_view IkStatusName(IkStatus status) {
   switch (status) {
     case IkStatus::kSolved: return "solved";
     case IkStatus::kOutOfReach: return "out_of_reach";
+    case IkStatus::kTooNear: return "too_near";
     case IkStatus::kNoSolutionWithinLimits: return "no_solution_within_limits";
   }
   return "unknown";
@@ -270,18 +329,26 @@ std::string_view IkStatusName(IkStatus status) {
 
 IkResult SolveReach(const ArmModel& model, const ReachTarget& target, const JointVector& seed,
                     const IkOptions& options) {
-  const Eigen::Vector3d shoulder = model.base + Eigen::Vector3d(0.0, 0.0, model.links[0].length);
-  const double reach = model.StraightLength() - model.links[0].length - model.gripper.finger_size.z() / 2.0;
-  const double distance = (target.position - shoulder).norm();
-  if (distance > reach) {
-    IkResult result;
-    result.status = IkStatus::kOutOfReach;
-    result.q = model.Clamp(seed);
-    result.position_error = distance - reach;
-    return result;
-  }
+  const std::optional<IkResult> unspanned = Unspanned(model, target, seed, options);
+  if (unspanned) return *unspanned;
   const std::vector<JointVector> seeds{seed, PlanarGuess(model, target, true), PlanarGuess(model, target, false)};
   return Solve(model, [&](const JointVector& q) { return ReachTask(model, target, q); }, seeds, options);
+}
+
+std::string DescribeFailure(const IkResult& r) {
+  char text[160];
+  switch (r.status) {
+    case IkStatus::kSolved: return "";
+    case IkStatus::kOutOfReach: std::snprintf(text, sizeof text, "out of reach: %.3f m too far", r.position_error); break;
+    case IkStatus::kTooNear:
+      std::snprintf(text, sizeof text, "too near the shoulder: %.3f m nearer than the elbow folds", r.position_error);
+      break;
+    case IkStatus::kNoSolutionWithinLimits:
+      std::snprintf(text, sizeof text, "no solution within the joint limits (best misses by %.3f m, %.3f rad)",
+                    r.position_error, r.angle_error);
+      break;
+  }
+  return text;
 }
 
 IkResult SolveLookAt(const ArmModel& model, const Eigen::Vector3d& point_W, const JointVector& seed,

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include <Eigen/Core>
@@ -22,6 +23,9 @@ struct ReachTarget {
 enum class IkStatus {
   kSolved,
   kOutOfReach,              //!< farther from the shoulder than the straight arm reaches
+  //! nearer the shoulder than the arm folds: with the approach given, the wrist (joint 5)
+  //! would have to come closer to the shoulder than the elbow's limit lets it
+  kTooNear,
   kNoSolutionWithinLimits,  //!< within reach, but no configuration inside the limits fits
 };
 std::string_view IkStatusName(IkStatus status);
@@ -29,7 +33,8 @@ std::string_view IkStatusName(IkStatus status);
 struct IkResult {
   IkStatus status = IkStatus::kNoSolutionWithinLimits;
   JointVector q = JointVector::Zero();  //!< the solution, or the best configuration found
-  double position_error = 0.0;          //!< metres, at q
+  //! metres, at q; for kOutOfReach how much too far, for kTooNear how much too near
+  double position_error = 0.0;
   double angle_error = 0.0;             //!< radians between wanted and reached axes, at q
   bool ok() const { return status == IkStatus::kSolved; }
 };
@@ -54,8 +59,16 @@ struct IkOptions {
   double posture_step = 0.01;
 };
 
+//! The grasp point onto `target`: from `seed`, from the two planar guesses (elbow up and down)
+//! through the target, and from restarts. A target the arm cannot span is refused before any
+//! search: kOutOfReach or kTooNear, with how far it misses.
 IkResult SolveReach(const ArmModel& model, const ReachTarget& target, const JointVector& seed,
                     const IkOptions& options = {});
+
+//! Why a failed solve failed, in words: "out of reach: 0.120 m too far", "too near the
+//! shoulder: 0.050 m nearer than the elbow folds", "no solution within the joint limits
+//! (best misses by 0.004 m, 0.020 rad)".
+std::string DescribeFailure(const IkResult& result);
 
 //! Turns the head so its gaze (+x, the camera's optical axis) passes through `point_W`.
 IkResult SolveLookAt(const ArmModel& model, const Eigen::Vector3d& point_W, const JointVector& seed,

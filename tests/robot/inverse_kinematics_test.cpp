@@ -188,6 +188,59 @@ TEST(InverseKinematicsTest, AtTheEdgeOfTheLimitsABestWithinAMillimetreCountsAsSo
   EXPECT_LE(r.angle_error, IkOptions{}.accept_angle);
 }
 
+TEST(InverseKinematicsTest, EveryTopDownPoseThatExistsIsFound) {
+  // Seeded poses with the fingers straight down, each found by polishing a random
+  // configuration within the limits: a solution exists for each, and the solve from the
+  // upright arm must find one, never refusing it as out of reach or too near. A joint at its
+  // limit is held there while the others make up its share (before, 2 of 500 such targets
+  // with the closing axis fixed stalled short).
+  const ArmModel arm = ArmModel::Ripley();
+  std::mt19937_64 rng(1703);
+  IkOptions local;
+  local.restarts = 0;
+  int targets = 0;
+  while (targets < 150) {
+    JointVector q;
+    for (int i = 0; i < kArmJoints; ++i) {
+      q[i] = std::uniform_real_distribution<double>(arm.joints[i].min_angle, arm.joints[i].max_angle)(rng);
+    }
+    const Eigen::Vector3d point = ForwardKinematics(arm, q).grasp_W;
+    if (LowestPoint(arm, q) < 0.01 || point.z() < 0.02 || point.z() > 0.35) continue;
+    const ReachTarget target{point, Eigen::Vector3d(0, 0, -1), std::nullopt};
+    if (!SolveReach(arm, target, q, local).ok()) continue;  // no top-down pose near q
+    ++targets;
+    const IkResult r = SolveReach(arm, target, JointVector::Zero());
+    EXPECT_TRUE(r.ok()) << point.transpose() << ": " << DescribeFailure(r);
+    // The hand's roll turns the fingers to close along y wherever they point down.
+    const IkResult across = SolveReach(arm, {point, target.approach, Eigen::Vector3d::UnitY()}, JointVector::Zero());
+    EXPECT_TRUE(across.ok()) << point.transpose() << ": " << DescribeFailure(across);
+  }
+}
+
+TEST(InverseKinematicsTest, ATargetTheArmCannotSpanIsRefusedSayingHowFarOrHowNear) {
+  // From above, joint 5 hangs 0.21 m over the grasp point, and the upper arm and forearm span
+  // 0.47 m and 0.18 m: from sqrt(0.47² + 0.18² + 2·0.47·0.18·cos 2.4) = 0.3585 m (the elbow folded
+  // to its limit) to 0.65 m from the shoulder, 0.12 m over the base.
+  const ArmModel arm = ArmModel::Ripley();
+  const Eigen::Vector3d down(0, 0, -1);
+  const Eigen::Vector3d shoulder = arm.base + Eigen::Vector3d(0, 0, 0.12);
+  const auto wrist_distance = [&](const Eigen::Vector3d& p) { return (p + Eigen::Vector3d(0, 0, 0.21) - shoulder).norm(); };
+  const Eigen::Vector3d in_front(-0.45, 0.0, 0.035), beyond(0.15, 0.0, 0.035);
+  const IkResult near = SolveReach(arm, {in_front, down, std::nullopt}, JointVector::Zero());
+  EXPECT_EQ(near.status, IkStatus::kTooNear);
+  EXPECT_NEAR(near.position_error, 0.3585 - wrist_distance(in_front), 1e-4);
+  EXPECT_EQ(DescribeFailure(near).rfind("too near the shoulder: ", 0), 0u) << DescribeFailure(near);
+  const IkResult far = SolveReach(arm, {beyond, down, std::nullopt}, JointVector::Zero());
+  EXPECT_EQ(far.status, IkStatus::kOutOfReach);
+  EXPECT_NEAR(far.position_error, wrist_distance(beyond) - 0.65, 1e-9);
+  char expected[64];
+  std::snprintf(expected, sizeof expected, "out of reach: %.3f m too far", far.position_error);
+  EXPECT_EQ(DescribeFailure(far), expected);
+  // Without an approach the hand may fold back: the point in front of the base is reached.
+  EXPECT_TRUE(SolveReach(arm, {in_front + Eigen::Vector3d(0, 0, 0.2), std::nullopt, std::nullopt}, JointVector::Zero()).ok());
+  EXPECT_EQ(DescribeFailure(SolveReach(arm, {{-0.2, 0.0, 0.05}, down, std::nullopt}, JointVector::Zero())), "");
+}
+
 TEST(InverseKinematicsTest, RejectsTargetsOutOfReach) {
   const ArmModel arm = ArmModel::Ripley();
   const IkResult far = SolveReach(arm, {{0.45, 0.6, 0.0}, std::nullopt, std::nullopt}, JointVector::Zero());
