@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "plant/head_camera.hpp"
+#include "plant/plant_config.hpp"
 #include "plant/true_drawing.hpp"
 #include "render/palette.hpp"
 #include "render/render.hpp"
@@ -19,6 +21,12 @@ render::Primitive ObjectPrimitive(const TrueObject& object, const TruePose& pose
 }
 
 }  // namespace
+
+TruthScene PlantTruthScene() {
+  const PlantConfig config;
+  const HeadCamera camera({}, config.arm, 1);
+  return {config.arm, config.table_size, config.floor_z, camera.intrinsics()};
+}
 
 Eigen::Isometry3d TrueCameraPose(const TruthScene& scene, const TrueRobot& robot) {
   return ForwardKinematics(scene.arm, robot.joints).X_WC;

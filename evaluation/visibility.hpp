@@ -18,6 +18,9 @@ struct TruthScene {
   render::Intrinsics intrinsics;
 };
 
+//! The plant's own tabletop, as its default configuration builds it.
+TruthScene PlantTruthScene();
+
 //! Pixels of an object the camera must see for it to count as in view: a 4.5 cm token at the
 //! far end of the table covers some 400, one cut to a sliver by a neighbour or the border 30.
 inline constexpr int kSeenPixels = 30;

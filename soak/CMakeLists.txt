@@ -6,6 +6,8 @@ add_library(simrip_soak
   soak_session.cpp
   soak_run.cpp
   soak_report.cpp
+  reach_map.cpp
+  reach_report.cpp
   pushed_off.cpp
 )
 target_include_directories(simrip_soak PUBLIC ${PROJECT_SOURCE_DIR})

@@ -12,7 +12,6 @@
 #include "evaluation/reach.hpp"
 #include "evaluation/truth_file.hpp"
 #include "evaluation/visibility.hpp"
-#include "plant/head_camera.hpp"
 #include "plant/truth_log.hpp"
 #include "soak/command_mix.hpp"
 #include "soak/random_tabletop.hpp"
@@ -24,12 +23,6 @@ namespace {
 using nlohmann::json;
 
 constexpr double kTicksPerSecond = 100.0;  //!< the model's 10 ms tick
-
-TruthScene PlantScene() {
-  const PlantConfig config;
-  const HeadCamera camera({}, config.arm, 1);
-  return {config.arm, config.table_size, config.floor_z, camera.intrinsics()};
-}
 
 bool OnTable(const TruePose& pose, const TruthScene& scene) {
   const Eigen::Vector3d& p = pose.position;
@@ -229,7 +222,7 @@ SoakRun RunSoak(std::uint64_t seed, int commands, const std::filesystem::path& f
   SoakSession session(scene, seed, episode);
   auto truth = TruthFile::Open(TruthPathFor(episode));
   if (!truth) throw std::runtime_error(truth.error());
-  const TruthScene view = PlantScene();
+  const TruthScene view = PlantTruthScene();
   SoakRun run;
   run.seed = seed;
   run.tokens = static_cast<int>(scene.objects.size());

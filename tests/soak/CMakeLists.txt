@@ -2,6 +2,7 @@
 set(SIMRIP_TEST_LIBS simrip_soak SQLite::SQLite3)
 simrip_test(simrip_soak_tests
   random_tabletop_test.cpp
+  reach_map_test.cpp
   soak_report_test.cpp
   soak_test.cpp
 )
