@@ -29,7 +29,6 @@ std::string Format(const char* format, ...) {
   return buffer;
 }
 
-
 struct WeighSamples {
   std::vector<double> kg;
 };
