@@ -2,6 +2,19 @@
 
 namespace simrip {
 
+const SelfImageGeometry& RipleyGeometry() {
+  static const SelfImageGeometry geometry = [] {
+    const ArmModel arm = ArmModel::Ripley();
+    SelfImageGeometry g;
+    g.base = {arm.base.x(), arm.base.y(), arm.base.z()};
+    for (int i = 0; i < kArmJoints; ++i) g.link_lengths[i] = arm.links[i].length;
+    g.link_radius = arm.links.front().radius;
+    g.head_size = {arm.head_size.x(), arm.head_size.y(), arm.head_size.z()};
+    return g;
+  }();
+  return geometry;
+}
+
 ArmModel SelfImageArm(const WorldModel& model) {
   ArmModel arm = ArmModel::Ripley();
   arm.base = Eigen::Vector3d(model.robot_base[0], model.robot_base[1], model.robot_base[2]);

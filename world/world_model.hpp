@@ -11,6 +11,16 @@
 
 namespace simrip {
 
+//! Ripley's geometry (robot/arm_model.hpp) in the world model's terms: the defaults of the
+//! self-image, so it follows the arm it stands for (world/self_image.cpp).
+struct SelfImageGeometry {
+  Vec3 base;
+  std::array<double, kJointCount> link_lengths;
+  double link_radius;
+  Vec3 head_size;
+};
+const SelfImageGeometry& RipleyGeometry();
+
 struct WorldModel {
   std::chrono::nanoseconds dt{std::chrono::milliseconds(10)};  //!< one tick
   double gravity = -9.81;
@@ -36,10 +46,10 @@ struct WorldModel {
   int sleep_ticks = 20;        //!< this many ticks below both, then asleep
 
   // The robot's self-image: base pose, then one link per joint along its local +z.
-  Vec3 robot_base{-0.6, 0.0, 0.0};
-  std::array<double, kJointCount> link_lengths{0.12, 0.25, 0.22, 0.08, 0.10, 0.06, 0.04};
-  double link_radius = 0.03;
-  Vec3 head_size{0.10, 0.14, 0.08};
+  Vec3 robot_base = RipleyGeometry().base;
+  std::array<double, kJointCount> link_lengths = RipleyGeometry().link_lengths;
+  double link_radius = RipleyGeometry().link_radius;
+  Vec3 head_size = RipleyGeometry().head_size;
 
   double user_head_radius = 0.1;
 

@@ -1,26 +1,10 @@
-// SimRip — tests of Ripley's description against the mental model's self-image.
+// SimRip — tests of Ripley's description: limits, lengths.
 #include "robot/arm_model.hpp"
 
 #include <gtest/gtest.h>
 
-#include "world/world_model.hpp"
-
 namespace simrip {
 namespace {
-
-TEST(ArmModelTest, GeometryMatchesTheMentalModelsSelfImage) {
-  const ArmModel arm = ArmModel::Ripley();
-  const WorldModel world;
-  for (int i = 0; i < 3; ++i) {
-    EXPECT_DOUBLE_EQ(arm.base[i], world.robot_base[i]);
-    EXPECT_DOUBLE_EQ(arm.head_size[i], world.head_size[i]);
-  }
-  for (int i = 0; i < kArmJoints; ++i) {
-    EXPECT_DOUBLE_EQ(arm.links[i].length, world.link_lengths[i]);
-    EXPECT_DOUBLE_EQ(arm.links[i].radius, world.link_radius);
-    EXPECT_EQ(arm.joints[i].axis, i % 2 == 0 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitY());
-  }
-}
 
 TEST(ArmModelTest, ClampKeepsAnglesWithinTheirLimits) {
   const ArmModel arm = ArmModel::Ripley();

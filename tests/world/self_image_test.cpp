@@ -8,6 +8,20 @@
 namespace simrip {
 namespace {
 
+TEST(SelfImageTest, TheWorldModelsDefaultsAreRipleysGeometry) {
+  const ArmModel arm = ArmModel::Ripley();
+  const WorldModel world;
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_DOUBLE_EQ(arm.base[i], world.robot_base[i]);
+    EXPECT_DOUBLE_EQ(arm.head_size[i], world.head_size[i]);
+  }
+  for (int i = 0; i < kArmJoints; ++i) {
+    EXPECT_DOUBLE_EQ(arm.links[i].length, world.link_lengths[i]);
+    EXPECT_DOUBLE_EQ(arm.links[i].radius, world.link_radius);
+    EXPECT_EQ(arm.joints[i].axis, i % 2 == 0 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitY());
+  }
+}
+
 TEST(SelfImageTest, TheSelfImageIsRipleysGeometry) {
   const ArmModel image = SelfImageArm(WorldModel{});
   const ArmModel ripley = ArmModel::Ripley();
