@@ -6,11 +6,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include "robot/arm_model.hpp"
 #include "soak/reach_report.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"SimRip reach map: look, touch and grasp at every point of a grid, judged by the truth"};
-  double x_min = -0.40, x_max = 0.20, y_max = 0.45, step = 0.05;
+  double x_min = simrip::kWorkspaceXMin, x_max = simrip::kWorkspaceXMax, y_max = simrip::kWorkspaceHalfY, step = 0.05;
   std::string folder;
   bool details = false;
   app.add_option("--x-min", x_min, "the grid's nearest x (m, table frame)");

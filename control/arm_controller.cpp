@@ -30,7 +30,9 @@ ActuatorCommand ArmController::Tick(const Proprioception& sensed) {
   } else {
     AdvanceTarget();
     const double w = gains_.bandwidth;
-    command.torque = gravity + M * (w * w * (q_target_ - q_) + 2.0 * gains_.damping_ratio * w * (v_target_ - v_));
+    auto stiff = M;
+    stiff.diagonal().array() += gains_.actuator_inertia;
+    command.torque = gravity + stiff * (w * w * (q_target_ - q_) + 2.0 * gains_.damping_ratio * w * (v_target_ - v_));
   }
   for (int i = 0; i < kArmJoints; ++i) {
     const double limit = model_.joints[i].max_torque;

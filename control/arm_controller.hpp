@@ -20,6 +20,10 @@ struct ControllerGains {
   //! keeps ω·dt = 0.1, well inside what a 5 ms explicit loop holds stably.
   double bandwidth = 20.0;
   double damping_ratio = 1.0;
+  //! kg·m² added to each joint's own inertia in the PD gains, as an actuator's rotor would: the
+  //! head's roll alone has about 0.001, too little stiffness to hold a 0.5 kg ball held a few
+  //! millimetres off its axis (the gaze sagged 0.036 rad). Negligible at the heavy joints.
+  double actuator_inertia = 0.002;
   //! Weight of the newest finite difference in the velocity estimate (exponential filter):
   //! angle noise differentiated at 200 Hz would otherwise dominate the damping term.
   double velocity_filter = 0.3;

@@ -39,9 +39,7 @@ struct SkillOptions {
   int weigh_strokes = 4;
   double weigh_settle = 0.25;     //!< s after each stroke before sampling
   double weigh_window = 0.4;      //!< s of torque samples per stroke
-  //! m: look_at points lower than this (on the table) are looked at from a vantage above them
-  //! (robot/vantage.hpp); higher ones, a face, by turning the head where it is.
-  double look_from_above_below = 0.15;
+  double look_from_above_below = kLookFromAboveBelow;  //!< m (robot/vantage.hpp)
   double look_clearance = 0.05;   //!< m: the way to a vantage keeps the arm this high (or as high as it starts)
   double look_rise = 0.25;        //!< m the grasp point first rises to when the way would dip lower
   VantageOptions vantage;         //!< where a look at a table point looks from

@@ -1,6 +1,6 @@
 // SimRip — Ripley's body as data: joints, links, head, camera mount and gripper.
-// The geometry matches the mental model's self-image (world/world_model.hpp): base at
-// (-0.6, 0, 0), seven links along their local +z, joint axes z,y,z,y,z,y,z from the base's
+// The mental model's self-image (world/world_model.hpp) takes its geometry from here: base on
+// a post at (-0.55, 0, 0.10), seven links along their local +z, joint axes z,y,z,y,z,y,z from the base's
 // yaw, and a head box on the last link whose local +x is the gaze.
 #pragma once
 
@@ -11,6 +11,11 @@
 namespace simrip {
 
 inline constexpr int kArmJoints = 7;
+
+//! The workspace the arm is built for, W metres: the robot's half of the table and its middle,
+//! where the user's hand reaches too. The arm touches, grasps from above and puts anywhere in
+//! it, and the head camera looks at every point of it.
+inline constexpr double kWorkspaceXMin = -0.40, kWorkspaceXMax = 0.20, kWorkspaceHalfY = 0.45;
 using JointVector = Eigen::Matrix<double, kArmJoints, 1>;
 
 struct JointSpec {
@@ -49,7 +54,9 @@ struct GripperSpec {
 };
 
 struct ArmModel {
-  Eigen::Vector3d base{-0.6, 0.0, 0.0};  //!< the base joint's position in W; the arm stands along +z
+  //! The base joint's position in W, on a 10 cm post 0.10 m beside the table's edge; the arm
+  //! stands along +z.
+  Eigen::Vector3d base{-0.55, 0.0, 0.10};
   std::array<JointSpec, kArmJoints> joints;
   std::array<LinkSpec, kArmJoints> links;
   Eigen::Vector3d head_size{0.10, 0.14, 0.08};  //!< x gaze, y, z along the last link

@@ -218,9 +218,11 @@ JointVector PlanarGuess(const ArmModel& model, const ReachTarget& target, bool e
 //! An arm with its elbow bent up and every joint off its limits: what a solve returns when it
 //! can. From an elbow bent down (a look's vantage left it so) the solution nearest the seed
 //! kept it bent down, and the reaches after it ended pinned at a limit, short of their point.
+//! The base faces the table too: a look near the post from the upright arm had turned the base
+//! 2.7 rad round and leant the arm back over it.
 bool Comfortable(const ArmModel& model, const JointVector& q) {
   constexpr double kOffLimits = 0.05;  // rad
-  if (q[3] < -kOffLimits) return false;
+  if (q[3] < -kOffLimits || std::abs(q[0]) > M_PI / 2.0) return false;
   for (int i = 0; i < kArmJoints; ++i) {
     if (q[i] < model.joints[i].min_angle + kOffLimits || q[i] > model.joints[i].max_angle - kOffLimits) return false;
   }

@@ -9,10 +9,33 @@
 
 namespace simrip {
 
-Eigen::Vector3d VantageEye(const ArmModel& model, const Eigen::Vector3d& point_W, double height, double tilt) {
+namespace {
+
+//! Horizontal and of unit length, from the base toward `point_W`.
+Eigen::Vector3d OutFromBase(const ArmModel& model, const Eigen::Vector3d& point_W) {
   Eigen::Vector3d out = point_W - model.base;
   out.z() = 0.0;
-  out = out.norm() > 1e-9 ? out.normalized() : Eigen::Vector3d::UnitX();
+  return out.norm() > 1e-9 ? out.normalized() : Eigen::Vector3d::UnitX();
+}
+
+//! Whether the head turned to `q` already sees `point_W` from above, as `options` require.
+bool TurnSeesFromAbove(const ArmModel& model, const Eigen::Vector3d& point_W, const JointVector& q,
+                       const VantageOptions& options) {
+  const Eigen::Isometry3d X_WC = ForwardKinematics(model, q).X_WC;
+  const Eigen::Vector3d axis = X_WC.linear().col(2);
+  const double off_vertical = std::acos(std::clamp(-axis.z(), -1.0, 1.0));
+  const double height = X_WC.translation().z();
+  const double lowest = *std::min_element(options.heights.begin(), options.heights.end());
+  const Eigen::Vector3d out = OutFromBase(model, point_W);
+  const Eigen::Vector3d camera_out = OutFromBase(model, X_WC.translation());
+  return height >= lowest && height <= options.turn_highest && off_vertical <= options.turn_off_vertical &&
+         camera_out.dot(out) >= std::cos(options.turn_round_most) && axis.dot(out) >= -std::sin(options.turn_back_most);
+}
+
+}  // namespace
+
+Eigen::Vector3d VantageEye(const ArmModel& model, const Eigen::Vector3d& point_W, double height, double tilt) {
+  const Eigen::Vector3d out = OutFromBase(model, point_W);
   const double drop = height - point_W.z();
   return point_W + Eigen::Vector3d(0.0, 0.0, drop) - drop * std::tan(tilt) * out;
 }
@@ -20,11 +43,8 @@ Eigen::Vector3d VantageEye(const ArmModel& model, const Eigen::Vector3d& point_W
 Vantage SolveVantage(const ArmModel& model, const Eigen::Vector3d& point_W, const JointVector& seed,
                      const VantageOptions& options) {
   const IkResult turn = SolveLookAt(model, point_W, seed);
-  if (turn.ok()) {
-    const Eigen::Isometry3d X_WC = ForwardKinematics(model, turn.q).X_WC;
-    const double off_vertical = std::acos(std::clamp(-X_WC.linear().col(2).z(), -1.0, 1.0));
-    const double lowest = *std::min_element(options.heights.begin(), options.heights.end());
-    if (X_WC.translation().z() >= lowest && off_vertical <= options.turn_off_vertical) return {turn, X_WC.translation(), true};
+  if (turn.ok() && TurnSeesFromAbove(model, point_W, turn.q, options)) {
+    return {turn, ForwardKinematics(model, turn.q).X_WC.translation(), true};
   }
   JointVector nearest = seed;
   double nearest_error = std::numeric_limits<double>::infinity();

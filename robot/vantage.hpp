@@ -11,12 +11,16 @@
 
 namespace simrip {
 
+//! m over the table top: a point lower than this (a token) is looked at from a vantage above
+//! it; a higher one (a face) by turning the gaze to it.
+inline constexpr double kLookFromAboveBelow = 0.15;
+
 struct VantageOptions {
-  //! Camera heights above the table top tried, in order, within 0.30–0.45 m: the highest the
-  //! arm reaches, as a higher camera sees more. Looking straight down from 0.45 m the 1-rad
-  //! camera sees about 0.49 × 0.37 m of the table (from 0.30 m, 0.33 × 0.25 m): a token and
-  //! its neighbours 0.12 m away. Higher is out of reach over most of the table.
-  std::vector<double> heights{0.45, 0.40, 0.35, 0.30};
+  //! Camera heights above the table top tried, in order, within 0.30–0.55 m: the highest the
+  //! arm reaches, as a higher camera sees more. Looking straight down from 0.55 m the 1-rad
+  //! camera sees about 0.60 × 0.45 m of the table (from 0.30 m, 0.33 × 0.25 m); a 3 cm token
+  //! still spans 32 pixels at 640 × 480.
+  std::vector<double> heights{0.55, 0.50, 0.45, 0.40, 0.35, 0.30};
   //! Tilts of the optical axis off vertical tried, in order (radians), the camera leaning back
   //! toward the base, which brings far points within reach. At most 0.7 rad (40°).
   std::vector<double> tilts{0.0, 0.25, 0.5, 0.7};
@@ -24,6 +28,14 @@ struct VantageOptions {
   //! height above and its axis at most this far off vertical (45°): a survey from high up sees
   //! more of the table than a vantage straight above one point, and nothing hides along rows.
   double turn_off_vertical = 0.785;
+  //! ... at most this high (above it a 3 cm token spans under 30 pixels) ...
+  double turn_highest = 0.60;
+  //! ... with the camera near the arm's upright plane through the point (at most this far
+  //! round from it about the base, rad), looking away from the base (the axis's horizontal part
+  //! outward at least -sin of `turn_back_most`). A camera off to one side, or beyond the point
+  //! looking back, has the arm's own links across the tokens nearer it.
+  double turn_round_most = 0.26;
+  double turn_back_most = 0.17;
   //! Each vantage is one IK question among many: fewer restarts than a reach.
   IkOptions ik{.restarts = 3, .min_height = 0.03};
 };

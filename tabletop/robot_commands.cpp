@@ -16,8 +16,8 @@ const CommandRefusal kScriptBusy{409, "robot_busy",
 
 //! m between the footprints of the held object and the one it is put next to.
 constexpr double kBesideGap = 0.02;
-//! x of the middle of the area the arm grasps from above (docs/SCENES.md: -0.26 to -0.02).
-constexpr double kBesideMiddleX = -0.14;
+//! x of the middle of the workspace the arm grasps in from above.
+constexpr double kBesideMiddleX = (kWorkspaceXMin + kWorkspaceXMax) / 2.0;
 
 //! Skills' pace for each manner. At 1.6 every procedure still settles and succeeds, and weighing
 //! at that pace (its strokes included) reads the masses as well as at 1.

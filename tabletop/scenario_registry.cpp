@@ -64,7 +64,7 @@ const std::vector<CatalogEntry>& ScenarioCatalog() {
         &RollOutScene));
     catalog.push_back(Tabletop(
         {"look_around", "the robot turns its head left, right and back, so objects leave and re-enter its view",
-         15.0},
+         22.0},
         &LookAroundScene));
     catalog.push_back(Tabletop(
         {"occlusion", "the user's hand hovers between the camera and a block for a while, then withdraws", 6.0},

@@ -15,9 +15,9 @@ constexpr double kLiftHeight = 0.1;
 constexpr double kPlaceGap = 0.03;
 //! "put X away from Y" carries X this much further from Y.
 constexpr double kAwayDistance = 0.15;
-//! "give me X" carries X toward the user's head up to here: the arm reaches down onto the
-//! table only to about the table's middle line (x ≈ 0.01 m in W).
-constexpr double kReachX = 0.0;
+//! "give me X" carries X toward the user's head up to here: the arm puts down from above as
+//! far as x = 0.20 m in W, 0.25 m past the table's middle line; 2 cm short of it leaves room.
+constexpr double kReachX = 0.18;
 
 const ObjectRecord& Find(const PlanningScene& scene, const std::string& id) {
   for (const ObjectRecord& o : scene.objects) {

@@ -1,8 +1,9 @@
 // SimRip — "glance_and_drag": the robot watches the user first, so the model tracks their
-// head, then looks at a table of five tokens; 2.5 s in the user drags the red ball 0.35 m
-// toward their edge past the others. The scene for questions from the user's point of view
-// ("what is on my left") and the demo's default. The other tokens lie clear of the hand's
-// path: a block in it would be pushed along unseen under the palm.
+// head, then looks at a table of five tokens; 2.5 s in the user drags the red ball about
+// 0.25 m toward their edge past the others, to where the look still sees it. The scene for
+// questions from the user's point of view ("what is on my left") and the demo's default. The
+// other tokens lie clear of the hand's path: a block in it would be pushed along unseen under
+// the palm.
 #include "plant/scenarios/layout.hpp"
 #include "plant/scenarios/scenario_factories.hpp"
 #include "plant/scenarios/scene_actions.hpp"
@@ -21,9 +22,9 @@ Scene GlanceAndDragScene(std::uint64_t) {
   };
   scene.actions = {
       UserWait(2.5),
-      Drag("red ball", DragPointForHandAt(scene.objects.front(), 0.3), 0.15),
+      Drag("red ball", DragPointForHandAt(scene.objects.front(), 0.22), 0.15),
       RobotWait(0.5),
-      LookAt({0.05, 0.0, 0.0}),
+      LookAt({0.025, -0.05, 0.0}),  // the middle of the five
   };
   return scene;
 }

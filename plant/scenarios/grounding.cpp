@@ -14,8 +14,7 @@
 // along x (the fingers close across y, so a neighbour along x never meets them; the seed picks
 // which is nearer the robot), the red block and the ball to either side behind them (the seed
 // picks which side). The wedge along +x swaps the other way: C lies there, just past the
-// table's centre — beyond the reach of a grasp or touch from above (about x ≤ 0), which no
-// layout can avoid: C needs x ≥ 8 cm to stay 5 cm from both lines. The green ball lies toward
+// table's centre (C needs x ≥ 8 cm to stay 5 cm from both lines). The green ball lies toward
 // −y, on the user's left at both seats. Every object keeps ≥ 5 cm from both dividing lines, well
 // past the relations' 2 cm dead band and the model's ≈ 1 cm error. So the heavy blue block that
 // was on the user's left is A alone: B is as blue and was as far left but light, and C is

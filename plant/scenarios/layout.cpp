@@ -6,10 +6,13 @@
 #include <utility>
 
 #include "plant/scenarios/user_actions.hpp"
-#include "robot/inverse_kinematics.hpp"
+#include "robot/vantage.hpp"
 
 namespace simrip {
 namespace {
+
+constexpr double kWatchHeight = 0.64;  //!< m of the camera over the table top, watching
+constexpr double kWatchTilt = 0.25;    //!< rad of the camera's axis off vertical, watching
 
 SceneObject Token(std::string name, PlantShape shape, std::string_view colour, double size, double mass, double x,
                   double y) {
@@ -60,7 +63,14 @@ Eigen::Vector2d DragPointForHandAt(const SceneObject& ball, double hand_x) {
 }
 
 JointVector WatchPose(const ArmModel& arm, const Eigen::Vector3d& look_W) {
-  const IkResult r = SolveLookAt(arm, look_W, JointVector::Zero());
+  // A watch sees the table from high up, leaning back a little toward the base: from
+  // kWatchHeight a 1-rad camera takes in about 0.7 × 0.5 m around the point. Where the arm
+  // cannot take that view, and for a face, the gaze turns from the arm standing straight up.
+  IkResult r;
+  if (look_W.z() < kLookFromAboveBelow) {
+    r = SolveView(arm, VantageEye(arm, look_W, kWatchHeight, kWatchTilt), look_W, JointVector::Zero());
+  }
+  if (!r.ok()) r = SolveLookAt(arm, look_W, JointVector::Zero());
   if (!r.ok()) throw std::runtime_error("WatchPose: the arm cannot face the point");
   return r.q;
 }

@@ -29,9 +29,9 @@ double Jitter(std::mt19937_64& random, double amplitude);
 //! x = `hand_x` (the hand ends as far past the target as the hook is past the ball's centre).
 Eigen::Vector2d DragPointForHandAt(const SceneObject& ball, double hand_x);
 
-//! Joint angles with the camera's optical axis through `look_W`, solved from the arm standing
-//! straight up (so the head rises high over the table and sees much of it). Throws
-//! std::runtime_error if the arm cannot face the point.
+//! Joint angles with the camera's optical axis through `look_W`: for a point on the table, from
+//! high above it, so the camera sees much of the table; for a point higher up (a face) or one
+//! out of that view's reach, the gaze turned from the arm standing straight up. Throws std::runtime_error if the arm cannot face the point.
 JointVector WatchPose(const ArmModel& arm, const Eigen::Vector3d& look_W);
 
 }  // namespace simrip

@@ -69,6 +69,18 @@ void CheckLookAt(const Eigen::Vector3d& point, const std::string& path) {
   }
 }
 
+//! A weigh grasps its object from above where the scene places it, so the arm must reach
+//! down to it there.
+void CheckGraspableFromAbove(const Scene& scene, const std::string& name, const std::string& path) {
+  const SceneObject& object = *std::ranges::find(scene.objects, name, &SceneObject::name);
+  const Eigen::Vector3d centre(object.position.x(), object.position.y(), object.size.z() / 2.0);
+  const IkResult reach = SolveReach(ArmModel::Ripley(), {centre, Eigen::Vector3d(0, 0, -1), std::nullopt}, JointVector::Zero());
+  if (reach.ok()) return;
+  Fail(path, Cat({"the arm cannot grasp ", Quoted(name), " from above where it starts, at [", Num(object.position.x()), ", ",
+                  Num(object.position.y()), "] (", DescribeFailure(reach), "); place it within x ", Num(kWorkspaceXMin),
+                  "..", Num(kWorkspaceXMax), ", |y| ≤ ", Num(kWorkspaceHalfY)}));
+}
+
 void CheckSize(const SceneObject& object, const std::string& path) {
   CheckFinite(object.size, path);
   const bool ball = object.shape == PlantShape::kBall;
@@ -266,6 +278,7 @@ void CheckActionFields(const Scene& scene, const SceneAction& action, const std:
       return;
     case Kind::kWeigh:
       CheckObjectNamed(scene, action.object, Field(path, "object"));
+      CheckGraspableFromAbove(scene, action.object, Field(path, "object"));
       return;
   }
 }

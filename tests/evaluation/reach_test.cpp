@@ -20,10 +20,11 @@ TEST(ReachTest, TokensInTheMiddleOfTheReachAreReachableAndOnesBeyondOrUnderTheAr
     EXPECT_TRUE(ReachableFromAbove(arm, centre, kToken, ReachAct::kTouch)) << centre.transpose();
     EXPECT_TRUE(ReachableFromAbove(arm, centre, kToken, ReachAct::kTopGrasp)) << centre.transpose();
   }
-  // The arm is under 0.9 m long: a token 0.8 m from its base cannot be had from above; nor
-  // one 0.25 m in front of it, where the elbow would have to fold past its limit.
-  for (const Eigen::Vector3d& far : {Eigen::Vector3d(0.2, 0.0, 0.0225), Eigen::Vector3d(-0.6, 0.8, 0.0225),
-                                     Eigen::Vector3d(-0.35, 0.0, 0.0225)}) {
+  // Upper arm and forearm span 0.92 m at most, and from above the hand hangs 0.18 m under the
+  // wrist: a token 1.0 m from the post cannot be had from above; nor one 5 cm in front of it,
+  // where the elbow would have to fold past its limit.
+  for (const Eigen::Vector3d& far : {Eigen::Vector3d(0.45, 0.45, 0.0225), Eigen::Vector3d(-0.55, 1.0, 0.0225),
+                                     Eigen::Vector3d(-0.50, 0.0, 0.0225)}) {
     EXPECT_FALSE(ReachableFromAbove(arm, far, kToken, ReachAct::kTouch)) << far.transpose();
     EXPECT_FALSE(ReachableFromAbove(arm, far, kToken, ReachAct::kTopGrasp)) << far.transpose();
   }

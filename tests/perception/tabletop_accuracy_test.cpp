@@ -189,7 +189,7 @@ TEST(TabletopAccuracyTest, TheCoveredObjectKeepsItsId) {
 }
 
 TEST(TabletopAccuracyTest, ObjectsLeavingTheViewAndComingBackKeepTheirIds) {
-  const auto run = testing::RunCoupled("look_around", 1, 10.0);
+  const auto run = testing::RunCoupled("look_around", 1, 15.0);  // the scenario's length: its looks end by 14 s
   std::map<ObjectId, std::set<ObjectStatus>> statuses;
   for (const auto& sample : run.samples) {
     for (const ObjectState& object : sample.belief.objects) statuses[object.id].insert(object.status);
@@ -276,9 +276,10 @@ TEST(TabletopReplayTest, ThePlantRunningAheadOnItsOwnThreadGivesTheSameInputs) {
 
 TEST(TabletopReplayTest, AStoredTabletopEpisodeReplaysTheModelsDecisionsExactly) {
   testing::TempEpisodePath path("tabletop-replay");
-  const auto live = testing::RecordScenarioWithLiveStates(path.path(), "look_around", 2, 700);
+  // By 10 s the looks to the left and right have shown all three objects.
+  const auto live = testing::RecordScenarioWithLiveStates(path.path(), "look_around", 2, 1000);
   StateReconstructor replay(EpisodeReader::Open(path.path()).value(), WorldModel{});
-  for (Tick tick = 0; tick <= 700; tick += 7) {
+  for (Tick tick = 0; tick <= 1000; tick += 10) {
     ASSERT_EQ(EncodeState(replay.StateAt(tick)), live.states[tick]) << "tick " << tick;
   }
   const WorldState last = DecodeState(live.states.back()).value();

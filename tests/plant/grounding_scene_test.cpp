@@ -83,12 +83,9 @@ TEST(GroundingSceneTest, EverySeedLaysOutAValidSceneOfSixNamedObjects) {
     EXPECT_LE(light.mass, 0.1);
     for (std::size_t i = 0; i < scene->objects.size(); ++i) {
       const SceneObject& object = scene->objects[i];
-      // The arm grasps and touches from above only up to x ≈ 0 (docs/SCENES.md); the other heavy
-      // blue block must lie past the table's centre (see the banner of grounding.cpp).
-      if (&object != &other) {
-        EXPECT_TRUE(object.position.x() >= -0.25 && object.position.x() <= 0.0 && std::abs(object.position.y()) <= 0.2)
-            << object.name << " at " << object.position.transpose() << " is outside the weighing band";
-      }
+      EXPECT_TRUE(object.position.x() >= kWorkspaceXMin && object.position.x() <= kWorkspaceXMax &&
+                  std::abs(object.position.y()) <= kWorkspaceHalfY)
+          << object.name << " at " << object.position.transpose() << " is outside the arm's workspace";
       for (std::size_t j = i + 1; j < scene->objects.size(); ++j) {
         EXPECT_GE((object.position - scene->objects[j].position).norm(), 0.08)
             << object.name << " and " << scene->objects[j].name;

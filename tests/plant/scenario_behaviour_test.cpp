@@ -1,4 +1,6 @@
 // SimRip — each scenario shows its defining behaviour in the plant's truth.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include <set>
@@ -38,14 +40,16 @@ TEST(ScenarioBehaviourTest, GlanceAndDragFacesTheUserFirstThenTheTableWhileTheRe
   const PlantTruth truth(s->plant());
   const PlantObjectIndex ball = Find(s->plant(), "red ball");
   const Eigen::Vector3d start = truth.object(ball).position;
-  // At the start the camera's optical axis (the head's +x) points at the far side, where the user sits.
+  // At the start the camera's optical axis (the head's +x) points at the far side, where the
+  // user sits: through the scene's look point, at their head's height over the middle seat.
   const Eigen::Vector3d gaze_start = truth.head_pose().linear().col(0);
-  EXPECT_GT(gaze_start.x(), 0.8) << gaze_start.transpose();
+  const Eigen::Vector3d to_user = (Eigen::Vector3d(0.75, 0.0, 0.3) - truth.head_pose().translation()).normalized();
+  EXPECT_GT(gaze_start.dot(to_user), std::cos(0.01)) << gaze_start.transpose();
   s->RunUntil(DefaultSeconds("glance_and_drag"));
   const Eigen::Vector3d gaze_end = truth.head_pose().linear().col(0);
   EXPECT_LT(gaze_end.z(), -0.4) << "looks down at the table: " << gaze_end.transpose();
   const Eigen::Vector3d end = truth.object(ball).position;
-  EXPECT_GT(end.x() - start.x(), 0.25) << "dragged toward the user's edge";
+  EXPECT_GT(end.x() - start.x(), 0.2) << "dragged toward the user's edge";
   EXPECT_NEAR(end.y(), start.y(), 0.03);
   EXPECT_FALSE(s->robot_busy());
 }

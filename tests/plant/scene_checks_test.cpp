@@ -68,5 +68,17 @@ TEST(SceneFileTest, ValidateCountsEachActorsActionsApart) {
   ExpectError(ValidateScene(scene), "script.robot[1].object", "no object is named 'nothing'");
 }
 
+TEST(SceneFileTest, ValidateRefusesAWeighingTheArmCannotGraspFromAbove) {
+  Scene scene = OneBlockScene();
+  scene.objects.push_back(BlueBlock("far", 0.40, 0.40));
+  scene.actions = {Weigh("a"), Weigh("far")};
+  ExpectError(ValidateScene(scene), "script.robot[1].object", "cannot grasp 'far' from above where it starts, at [0.4, 0.4] (out of reach: ");
+  // Anywhere in the workspace is grasped, and on the table nothing is too near the post.
+  scene.objects = {BlueBlock("a", kWorkspaceXMax, kWorkspaceHalfY), BlueBlock("b", kWorkspaceXMin, -kWorkspaceHalfY),
+                   BlueBlock("c", -0.42, 0.0)};
+  scene.actions = {Weigh("a"), Weigh("b"), Weigh("c")};
+  EXPECT_FALSE(ValidateScene(scene));
+}
+
 }  // namespace
 }  // namespace simrip

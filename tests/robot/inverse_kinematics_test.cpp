@@ -1,6 +1,7 @@
 // SimRip — inverse kinematics: round trips through forward kinematics, and refusals.
 #include "robot/inverse_kinematics.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <random>
 
@@ -25,6 +26,25 @@ JointVector RandomReachable(const ArmModel& arm, std::mt19937_64& rng) {
   }
 }
 
+//! The span worked by hand from the links: shoulder (joint 1) to wrist (joint 5) is
+//! sqrt(a² + b² + 2ab·cos q3) for upper arm a (links 1-2) and forearm b (links 3-4); from
+//! above, joint 5 hangs over the grasp point by links 5-6, half the head and the grasp offset.
+struct TopDownSpan {
+  explicit TopDownSpan(const ArmModel& arm)
+      : shoulder(arm.base + Eigen::Vector3d(0, 0, arm.links[0].length)),
+        hand(arm.links[5].length + arm.links[6].length + arm.head_size.z() / 2.0 + arm.GraspOffset()) {
+    const double a = arm.links[1].length + arm.links[2].length, b = arm.links[3].length + arm.links[4].length;
+    nearest = std::sqrt(a * a + b * b + 2.0 * a * b * std::cos(arm.joints[3].max_angle));
+    farthest = a + b;
+  }
+  double WristDistance(const Eigen::Vector3d& grasp) const { return (grasp + Eigen::Vector3d(0, 0, hand) - shoulder).norm(); }
+
+  Eigen::Vector3d shoulder;
+  double hand = 0.0;
+  double nearest = 0.0;
+  double farthest = 0.0;
+};
+
 TEST(InverseKinematicsTest, RoundTripsRandomReachablePosesWithApproach) {
   const ArmModel arm = ArmModel::Ripley();
   std::mt19937_64 rng(11);
@@ -47,21 +67,23 @@ TEST(InverseKinematicsTest, RoundTripsRandomReachablePosesWithApproach) {
 }
 
 TEST(InverseKinematicsTest, ReachesTableTopPointsFromAboveWithinTheAnnulusTheLinksAllow) {
-  // From above, links 5, 6, the head and fingers hang straight down, so joint 5 sits 0.21 m
-  // over the grasp point, and links 1..4 (0.47 m collinear, then 0.18 m) must span shoulder to
-  // joint 5: a horizontal distance from the base of about 0.27 m to 0.64 m at z = 0.035.
+  // From above, links 5, 6, the head and fingers hang straight down, so joint 5 sits over the
+  // grasp point, and the upper arm and forearm must span shoulder to joint 5: between the elbow
+  // folded to its limit and straight. Points well inside that annulus are reached, and points
+  // well beyond it refused.
   const ArmModel arm = ArmModel::Ripley();
+  const TopDownSpan span(arm);
   int solved = 0, refused = 0;
-  for (double x = -0.45; x <= 0.2; x += 0.05) {
+  for (double x = -0.45; x <= 0.45; x += 0.05) {
     for (double y = -0.6; y <= 0.6; y += 0.1) {
       const Eigen::Vector3d point(x, y, 0.035);
-      const double horizontal = (point - arm.base).head<2>().norm();
+      const double distance = span.WristDistance(point);
       const IkResult r = SolveReach(arm, {point, Eigen::Vector3d(0, 0, -1), std::nullopt}, JointVector::Zero());
-      if (horizontal > 0.36 && horizontal < 0.6) {
+      if (distance > span.nearest + 0.03 && distance < span.farthest - 0.03) {
         EXPECT_TRUE(r.ok()) << x << "," << y << " " << IkStatusName(r.status) << " " << r.position_error;
         EXPECT_LT(r.position_error, 2e-4);
         solved += r.ok();
-      } else if (horizontal > 0.66) {
+      } else if (distance > span.farthest + 0.01) {
         EXPECT_FALSE(r.ok()) << x << "," << y;
         EXPECT_GT(r.position_error + r.angle_error, 1e-3);
         refused += !r.ok();
@@ -170,13 +192,14 @@ TEST(InverseKinematicsTest, FromAnElbowBentDownItFindsTheArmWithItsElbowUpAndOff
 }
 
 TEST(InverseKinematicsTest, AtTheEdgeOfTheLimitsABestWithinAMillimetreCountsAsSolved) {
-  // A target from a seeded sweep over the table, near the joint limits: every start stalls
-  // short of it by under a millimetre, finer than the controller tracks. A soak's lift after a
-  // put failed so, "no solution within the joint limits (best misses by 0.000 m, 0.001 rad)".
+  // A target from a seeded sweep over the workspace, high over its far corner near the joint
+  // limits: every start stalls short of it by under a millimetre, finer than the controller
+  // tracks. A soak's lift after a put failed so, "no solution within the joint limits (best
+  // misses by 0.000 m, 0.001 rad)".
   const ArmModel arm = ArmModel::Ripley();
   JointVector seed;
-  seed << 0.546772, 0.633378, 0.059508, 1.809559, -0.054766, 0.700351, -0.934071;
-  const ReachTarget target{{-0.0892, 0.2697, 0.2108}, Eigen::Vector3d(0, 0, -1), Eigen::Vector3d::UnitX()};
+  seed << 1.663980, 0.212761, 0.365075, 1.937572, -0.715590, -0.103877, -1.923728;
+  const ReachTarget target{{0.1971, 0.4429, 0.2863}, Eigen::Vector3d(0, 0, -1), Eigen::Vector3d::UnitY()};
   IkOptions strict;
   strict.accept_position = strict.accept_angle = 0.0;
   const IkResult stalled = SolveReach(arm, target, seed, strict);
@@ -218,32 +241,30 @@ TEST(InverseKinematicsTest, EveryTopDownPoseThatExistsIsFound) {
 }
 
 TEST(InverseKinematicsTest, ATargetTheArmCannotSpanIsRefusedSayingHowFarOrHowNear) {
-  // From above, joint 5 hangs 0.21 m over the grasp point, and the upper arm and forearm span
-  // 0.47 m and 0.18 m: from sqrt(0.47² + 0.18² + 2·0.47·0.18·cos 2.4) = 0.3585 m (the elbow folded
-  // to its limit) to 0.65 m from the shoulder, 0.12 m over the base.
   const ArmModel arm = ArmModel::Ripley();
+  const TopDownSpan span(arm);
   const Eigen::Vector3d down(0, 0, -1);
-  const Eigen::Vector3d shoulder = arm.base + Eigen::Vector3d(0, 0, 0.12);
-  const auto wrist_distance = [&](const Eigen::Vector3d& p) { return (p + Eigen::Vector3d(0, 0, 0.21) - shoulder).norm(); };
-  const Eigen::Vector3d in_front(-0.45, 0.0, 0.035), beyond(0.15, 0.0, 0.035);
+  const Eigen::Vector3d in_front(arm.base.x() + 0.05, 0.0, 0.035), beyond(0.45, 0.45, 0.035);
+  ASSERT_LT(span.WristDistance(in_front), span.nearest - 0.01);
+  ASSERT_GT(span.WristDistance(beyond), span.farthest + 0.01);
   const IkResult near = SolveReach(arm, {in_front, down, std::nullopt}, JointVector::Zero());
   EXPECT_EQ(near.status, IkStatus::kTooNear);
-  EXPECT_NEAR(near.position_error, 0.3585 - wrist_distance(in_front), 1e-4);
+  EXPECT_NEAR(near.position_error, span.nearest - span.WristDistance(in_front), 1e-9);
   EXPECT_EQ(DescribeFailure(near).rfind("too near the shoulder: ", 0), 0u) << DescribeFailure(near);
   const IkResult far = SolveReach(arm, {beyond, down, std::nullopt}, JointVector::Zero());
   EXPECT_EQ(far.status, IkStatus::kOutOfReach);
-  EXPECT_NEAR(far.position_error, wrist_distance(beyond) - 0.65, 1e-9);
+  EXPECT_NEAR(far.position_error, span.WristDistance(beyond) - span.farthest, 1e-9);
   char expected[64];
   std::snprintf(expected, sizeof expected, "out of reach: %.3f m too far", far.position_error);
   EXPECT_EQ(DescribeFailure(far), expected);
-  // Without an approach the hand may fold back: the point in front of the base is reached.
+  // Without an approach the hand may fold back: a point above the one in front is reached.
   EXPECT_TRUE(SolveReach(arm, {in_front + Eigen::Vector3d(0, 0, 0.2), std::nullopt, std::nullopt}, JointVector::Zero()).ok());
   EXPECT_EQ(DescribeFailure(SolveReach(arm, {{-0.2, 0.0, 0.05}, down, std::nullopt}, JointVector::Zero())), "");
 }
 
 TEST(InverseKinematicsTest, RejectsTargetsOutOfReach) {
   const ArmModel arm = ArmModel::Ripley();
-  const IkResult far = SolveReach(arm, {{0.45, 0.6, 0.0}, std::nullopt, std::nullopt}, JointVector::Zero());
+  const IkResult far = SolveReach(arm, {{0.6, 0.8, 0.0}, std::nullopt, std::nullopt}, JointVector::Zero());
   EXPECT_EQ(far.status, IkStatus::kOutOfReach);
   EXPECT_GT(far.position_error, 0.1);
   // Within the reach sphere but under the table top: no configuration keeps the arm above it.

@@ -52,6 +52,29 @@ TEST(VantageTest, TablePointsWithinReachAreSeenFromAbove) {
   EXPECT_EQ(seen, trials);
 }
 
+TEST(VantageTest, OverTheWholeWorkspaceTheCameraLooksOutwardFromNearTheArmsPlane) {
+  // From seeded seeds, seeded points: a turn that left the camera off to one side of the arm,
+  // or beyond the point looking back at the base, would have the arm's links in the view.
+  const ArmModel arm = ArmModel::Ripley();
+  const VantageOptions options;
+  std::mt19937_64 rng(29);
+  std::uniform_real_distribution<double> x(kWorkspaceXMin, kWorkspaceXMax), y(-kWorkspaceHalfY, kWorkspaceHalfY);
+  const auto out_from_base = [&](const Eigen::Vector3d& p) {
+    return Eigen::Vector3d(p.x() - arm.base.x(), p.y() - arm.base.y(), 0.0).normalized();
+  };
+  for (int trial = 0; trial < 40; ++trial) {
+    const JointVector seed = TouchPose(arm, x(rng), y(rng), 0.1);
+    const Eigen::Vector3d point(x(rng), y(rng), 0.0225);
+    const Vantage v = SolveVantage(arm, point, seed);
+    ASSERT_TRUE(v.from_above && v.ik.ok()) << point.transpose();
+    const ArmFrames f = ForwardKinematics(arm, v.ik.q);
+    const Eigen::Vector3d eye = f.X_WC.translation(), out = out_from_base(point);
+    EXPECT_LE(OffVertical(f), options.turn_off_vertical + 1e-6) << point.transpose();
+    EXPECT_GE(out_from_base(eye).dot(out), std::cos(options.turn_round_most) - 1e-6) << point.transpose();
+    EXPECT_GE(f.gaze().dot(out), -std::sin(options.turn_back_most) - 1e-6) << point.transpose();
+  }
+}
+
 TEST(VantageTest, TheSameQuestionGetsTheSameAnswer) {
   const ArmModel arm = ArmModel::Ripley();
   const JointVector seed = TouchPose(arm, -0.1, -0.2, 0.05);
@@ -62,7 +85,7 @@ TEST(VantageTest, TheSameQuestionGetsTheSameAnswer) {
 
 TEST(VantageTest, FarPointsAreLookedAtByTurningOnly) {
   const ArmModel arm = ArmModel::Ripley();
-  const Eigen::Vector3d point(0.6, -0.5, 0.0);
+  const Eigen::Vector3d point(1.0, -0.8, 0.0);  // 1.8 m from the base
   const Vantage v = SolveVantage(arm, point, TouchPose(arm, -0.15, 0.0, 0.2));
   EXPECT_FALSE(v.from_above);
   ASSERT_TRUE(v.ik.ok());

@@ -206,24 +206,21 @@ TEST_P(BackgroundColoursCrowdTest, LearnedWithTheTokensInViewItFindsThemAndNotTh
 
 INSTANTIATE_TEST_SUITE_P(Seeds, BackgroundColoursCrowdTest, ::testing::Values(7u, 11u, 23u));
 
-//! The camera's gaze azimuth in W, radians: + to the robot's left.
-double GazeYaw(const Plant& plant) {
-  const Eigen::Vector3d gaze_W = testing::TrueCamera(plant).linear().col(2);
-  return std::atan2(gaze_W.y(), gaze_W.x());
-}
+//! How far to the robot's left (+) or right (-) the camera is: W y, m. A look from above
+//! moves the camera over the point rather than turning its gaze.
+double CameraLeftward(const Plant& plant) { return testing::TrueCamera(plant).translation().y(); }
 
-//! The steps of look_around (seed 5) at which the head is turned farthest left and right.
+//! The steps of look_around (seed 5) at which the head is farthest left and right.
 std::pair<std::int64_t, std::int64_t> ExtremeLooks() {
   auto scenario = MakeTabletopScenario("look_around", 5);
-  const double yaw0 = GazeYaw(scenario->plant());
   double left = 0.0, right = 0.0;
   std::pair<std::int64_t, std::int64_t> steps{0, 0};
-  for (; scenario->seconds() < 8.0; scenario->Step()) {
-    const double turn = GazeYaw(scenario->plant()) - yaw0;
-    if (turn > left) left = turn, steps.first = scenario->step_count();
-    if (turn < right) right = turn, steps.second = scenario->step_count();
+  for (; scenario->seconds() < 10.0; scenario->Step()) {
+    const double at = CameraLeftward(scenario->plant());
+    if (at > left) left = at, steps.first = scenario->step_count();
+    if (at < right) right = at, steps.second = scenario->step_count();
   }
-  EXPECT_GT(left, 0.3) << "the look turns the head well away from the start";
+  EXPECT_GT(left, 0.3) << "the look moves the head well away from the start";
   EXPECT_LT(right, -0.3);
   return steps;
 }
@@ -253,7 +250,7 @@ TEST(BackgroundColoursTest, LearnedAtOneHeadPoseItHoldsAtOthers) {
   const Truth left_by_start = Check(from_start, plant, camera), left = Check(from_left, plant, camera);
   RunTo(*scenario, right_step);
   const Truth right_by_start = Check(from_start, plant, camera), right = Check(from_left, plant, camera);
-  scenario->RunUntil(12.0);  // back at the start pose
+  scenario->RunUntil(18.0);  // back over the start point
   const Truth back = Check(from_left, plant, camera);
   std::printf("look_around: %zu Gaussians learned at the start, %zu at the left look\n", from_start.gaussians().size(),
               from_left.gaussians().size());
@@ -273,7 +270,7 @@ TEST(BackgroundColoursTest, LearnedAtOneHeadPoseItHoldsAtOthers) {
     EXPECT_LE(t.false_positives, left.false_positives + 10) << what << " of " << t.surface_pixels;
     EXPECT_LT(t.false_positives, 20) << what;
   }
-  EXPECT_GT(right.floor_pixels, 50000) << "the right look shows the floor";
+  EXPECT_GT(right.floor_pixels, 20000) << "the right look shows the floor, a tenth of the frame";
 }
 
 TEST(BackgroundColoursTest, TheSameFramesGiveBitIdenticalModels) {

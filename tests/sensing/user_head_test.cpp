@@ -186,8 +186,12 @@ TEST(UserHeadTest, RejectsFramesOfTheWrongTypeOrSize) {
 
 // ---- Head-camera frames of the plant: the user as the plant renders it. ----
 
-//! A plant with the user's seat at `seat_y`, the arm turned (inverse kinematics) to look at
-//! `look_W`, and one camera frame of it.
+//! Where the camera looks from across the table at the user: high over the robot's edge, as a
+//! robot watching its partner holds it.
+const Eigen::Vector3d kUserWatchEye(-0.37, 0.0, 0.86);
+
+//! A plant with the user's seat at `seat_y`, the arm moved (inverse kinematics) to look at
+//! `look_W` from kUserWatchEye, and one camera frame of it.
 struct PlantView {
   PlantConfig config;
   std::unique_ptr<Plant> plant;
@@ -198,8 +202,8 @@ struct PlantView {
   PlantView(double seat_y, const Eigen::Vector3d& look_W, const Eigen::Vector3d& hand_rest, std::uint64_t seed) {
     config.user.seat_y = seat_y;
     config.user.hand_rest = hand_rest;
-    const IkResult ik = SolveLookAt(config.arm, look_W, JointVector::Zero());
-    if (!ik.ok()) throw std::runtime_error("the arm cannot look there");
+    const IkResult ik = SolveView(config.arm, kUserWatchEye, look_W, JointVector::Zero());
+    if (!ik.ok()) throw std::runtime_error("the arm cannot look there from the watching eye");
     config.initial_angles = ik.q;
     config.seed = seed;
     plant = std::make_unique<Plant>(config);
@@ -244,13 +248,19 @@ TEST_P(PlantUserHeadTest, TheHeadIsFoundWithinACentimetreOfTruth) {
   RecordProperty("head_error_um", static_cast<int>(std::lround(error * 1e6)));
 
   // A sphere about the table through the middle seat holds only that seat: off it, the same
-  // centroid lands centimetres short along the ray.
+  // centroid lands short along the ray, where the ray through the true head meets the sphere.
   UserHeadConfig sphere;
-  sphere.surface = {Eigen::Vector3d(0.0, 0.0, kMiddleSeat.z()), Eigen::Vector3d::Zero(), kMiddleSeat.x()};
+  const Eigen::Vector3d centre(0.0, 0.0, kMiddleSeat.z());
+  sphere.surface = {centre, Eigen::Vector3d::Zero(), kMiddleSeat.x()};
   const auto on_sphere = FindUserHead(view.lab, view.k, view.X_WC, sphere);
   ASSERT_TRUE(on_sphere.has_value());
-  const double seat_off_sphere = Eigen::Vector3d(truth.x(), truth.y(), 0.0).norm() - kMiddleSeat.x();
-  EXPECT_NEAR((on_sphere->p_W - truth).norm(), seat_off_sphere, 0.01 + 0.1 * seat_off_sphere);
+  const Eigen::Vector3d eye = view.X_WC.translation(), ray = (truth - eye).normalized();
+  // |eye + s·ray − centre| = radius; the eye is inside the sphere, so the root ahead of it.
+  const double along = ray.dot(eye - centre);
+  const double s = -along + std::sqrt(along * along - (eye - centre).squaredNorm() + kMiddleSeat.x() * kMiddleSeat.x());
+  const Eigen::Vector3d on_the_sphere = eye + s * ray;
+  if (GetParam() != 0.0) EXPECT_GT((on_the_sphere - truth).norm(), 0.03) << "off the middle seat, off the sphere";
+  EXPECT_LT((on_sphere->p_W - on_the_sphere).norm(), 0.01);
 }
 
 INSTANTIATE_TEST_SUITE_P(Seats, PlantUserHeadTest, ::testing::Values(0.0, -0.3, -0.4));

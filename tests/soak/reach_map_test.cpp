@@ -28,15 +28,18 @@ TEST(ReachMapTest, SeededPointsWithinTheReachAreLookedAtFromAboveTouchedAndGrasp
 
 TEST(ReachMapTest, BeyondTheReachAndTooNearTheShoulderTheActsFailSayingWhy) {
   testing::TempFolder folder("reach-map");
-  // 0.75 m from the base: joint 5, 0.21 m over the fingers, is farther than the 0.65 m the
-  // upper arm and forearm span. Straight in front of the base, the elbow would fold past its limit.
-  const ReachPoint far = MapReachAt({0.15, 0.0}, folder.path());
+  // 1.04 m from the post: joint 5, 0.18 m over the fingers, is farther than the 0.92 m the
+  // upper arm and forearm span. 0.11 m in front of the post, at the table's edge, the grasp
+  // would fold the elbow past its limit: the wrist 0.127 m from the shoulder, the fold 0.136 m.
+  const ReachPoint far = MapReachAt({0.40, 0.40}, folder.path());
   EXPECT_FALSE(far.touch.ok);
   EXPECT_NE(far.touch.why.find("out of reach: "), std::string::npos) << far.touch.why;
   EXPECT_NE(far.grasp.why.find("out of reach: "), std::string::npos) << far.grasp.why;
-  const ReachPoint near = MapReachAt({-0.40, 0.0}, folder.path());
-  EXPECT_NE(near.touch.why.find("too near the shoulder: "), std::string::npos) << near.touch.why;
+  const ReachPoint near = MapReachAt({-0.44, 0.0}, folder.path());
   EXPECT_NE(near.grasp.why.find("too near the shoulder: "), std::string::npos) << near.grasp.why;
+  // The touch's probe, 3 cm higher at the fingertips, lies within a millimetre of the fold.
+  EXPECT_FALSE(near.touch.ok);
+  EXPECT_NE(near.touch.why.find("probe: "), std::string::npos) << near.touch.why;
 }
 
 TEST(ReachMapTest, TheGridCoversItsAreaRowByRow) {

@@ -113,9 +113,9 @@ TEST(PlannerTest, GiveMeCarriesItTowardTheUserAsFarAsTheArmReaches) {
   const auto steps = PlanSteps({Do(Action::Verb::kGiveMe, {"o1"})}, Table());
   ASSERT_TRUE(steps.has_value());
   const json place = steps->back().command["place"];
-  EXPECT_DOUBLE_EQ(place[0].get<double>(), 0.0);
-  // On the line from o1 (-0.2, 0) to the head (0.75, 0.5): y = 0.5 * 0.2 / 0.95.
-  EXPECT_NEAR(place[1].get<double>(), 0.5 * 0.2 / 0.95, 1e-9);
+  EXPECT_DOUBLE_EQ(place[0].get<double>(), 0.18);
+  // On the line from o1 (-0.2, 0) to the head (0.75, 0.5): y = 0.5 * 0.38 / 0.95.
+  EXPECT_NEAR(place[1].get<double>(), 0.5 * 0.38 / 0.95, 1e-9);
   PlanningScene unseen = Table();
   unseen.speaker.reset();
   EXPECT_FALSE(PlanSteps({Do(Action::Verb::kGiveMe, {"o1"})}, unseen).has_value());
