@@ -16,15 +16,20 @@ int main(int argc, char** argv) {
   std::uint64_t first_seed = 1;
   std::string folder;
   bool details = false;
+  bool workspace = false;
   app.add_option("--seeds", seeds, "how many tabletops")->check(CLI::PositiveNumber);
   app.add_option("--commands", commands, "commands per tabletop")->check(CLI::PositiveNumber);
   app.add_option("--first-seed", first_seed, "the first tabletop's seed; the others follow it");
   app.add_option("--folder", folder, "where the episodes and truth files go (must exist)")->required()->check(CLI::ExistingDirectory);
   app.add_flag("--details", details, "print every command and the model's state after it to stderr");
+  app.add_flag("--workspace", workspace,
+               "lay the tokens, and put them, over the whole workspace the arm is built for (x -0.40..0.20, "
+               "|y| <= 0.45), not the middle of the robot's half");
   CLI11_PARSE(app, argc, argv);
   std::vector<simrip::SoakRun> runs;
   for (int i = 0; i < seeds; ++i) {
-    runs.push_back(simrip::RunSoak(first_seed + i, commands, folder));
+    runs.push_back(simrip::RunSoak(first_seed + i, commands, folder,
+                                   workspace ? simrip::WorkspaceSpread() : simrip::TabletopSpread{}));
     std::cerr << "seed " << first_seed + i << ": " << runs.back().tokens << " tokens, done\n";
     for (std::size_t c = 0; details && c < runs.back().commands.size(); ++c) {
       const simrip::CommandRecord& r = runs.back().commands[c];

@@ -7,8 +7,6 @@ namespace {
 
 using nlohmann::json;
 
-//! Where a put may set an object down: the area RandomTabletop lays tokens in.
-constexpr double kXMin = -0.26, kXMax = -0.02, kYMax = 0.21;
 constexpr double kFreeGap = 0.1;  //!< m from every other object's centre
 
 struct Choice {
@@ -26,9 +24,10 @@ const char* Pick(std::mt19937_64& random, const std::vector<Choice>& choices) {
   return choices.back().action;
 }
 
-//! A point of the area at least kFreeGap from every object; the freest of 200 draws otherwise.
-Eigen::Vector3d FreePlace(std::mt19937_64& random, const std::vector<ModelObject>& objects) {
-  std::uniform_real_distribution<double> x(kXMin, kXMax), y(-kYMax, kYMax);
+//! A point of the spread's area at least kFreeGap from every object; the freest of 200 draws
+//! otherwise.
+Eigen::Vector3d FreePlace(std::mt19937_64& random, const std::vector<ModelObject>& objects, const TabletopSpread& spread) {
+  std::uniform_real_distribution<double> x(spread.x_min, spread.x_max), y(-spread.y_max, spread.y_max);
   Eigen::Vector3d best = Eigen::Vector3d::Zero();
   double best_room = -1.0;
   for (int draw = 0; draw < 200 && best_room < kFreeGap; ++draw) {
@@ -59,7 +58,8 @@ std::vector<ModelObject> ModelObjects(const json& answer) {
   return objects;
 }
 
-PlannedCommand NextCommand(std::mt19937_64& random, const std::vector<ModelObject>& objects, const std::string& held) {
+PlannedCommand NextCommand(std::mt19937_64& random, const std::vector<ModelObject>& objects, const std::string& held,
+                           const TabletopSpread& spread) {
   std::vector<ModelObject> others;
   for (const ModelObject& object : objects) {
     if (object.id != held) others.push_back(object);
@@ -68,12 +68,14 @@ PlannedCommand NextCommand(std::mt19937_64& random, const std::vector<ModelObjec
   const std::string action = held.empty() || others.empty()
       ? Pick(random, {{"touch", 3}, {"grasp", 3}, {"weigh", 2}, {"look_at", 2}, {"stop", 1}})
       : Pick(random, {{"lift", 2}, {"put", 3}, {"put_next_to", 2}, {"release", 1}, {"look_at", 1}});
-  if (held.empty() && others.empty()) return {"look_at", "", {{"action", "look_at"}, {"point", {-0.14, 0.0, 0.0}}}};
+  if (held.empty() && others.empty()) {
+    return {"look_at", "", {{"action", "look_at"}, {"point", {(spread.x_min + spread.x_max) / 2.0, 0.0, 0.0}}}};
+  }
   if (action == "lift") return {"lift", "", {{"action", "lift"}, {"height", 0.1}}};
   if (action == "release") return {"release", "", {{"action", "release"}}};
   if (action == "stop") return {"stop", "", {{"action", "wait"}, {"seconds", 30}}};
   if (action == "put") {
-    const Eigen::Vector3d place = FreePlace(random, objects);
+    const Eigen::Vector3d place = FreePlace(random, objects, spread);
     return {"put", "", {{"action", "put"}, {"place", {place.x(), place.y(), 0.0}}}};
   }
   const std::string target = any_other();

@@ -10,6 +10,8 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "soak/random_tabletop.hpp"
+
 namespace simrip {
 
 //! An object as GET /v1/objects shows it.
@@ -30,7 +32,9 @@ struct PlannedCommand {
 };
 
 //! The next command: from those that make sense while the robot holds `held` (a model id, or
-//! "" for nothing), each with its weight; free places lie in the area the tokens were laid in.
-PlannedCommand NextCommand(std::mt19937_64& random, const std::vector<ModelObject>& objects, const std::string& held);
+//! "" for nothing), each with its weight; free places lie in `spread`'s area, where the tokens
+//! were laid.
+PlannedCommand NextCommand(std::mt19937_64& random, const std::vector<ModelObject>& objects, const std::string& held,
+                           const TabletopSpread& spread);
 
 }  // namespace simrip

@@ -9,6 +9,7 @@
 #include "plant/scenarios/layout.hpp"
 #include "plant/scenarios/scene_actions.hpp"
 #include "plant/scenarios/scene_format.hpp"
+#include "robot/arm_model.hpp"
 
 namespace simrip {
 namespace {
@@ -39,6 +40,15 @@ SceneAction PushOffTheSide(const Scene& scene, const TabletopSpread& spread, dou
 }
 
 }  // namespace
+
+TabletopSpread WorkspaceSpread() {
+  constexpr double kInside = 0.02;
+  TabletopSpread spread;
+  spread.x_min = kWorkspaceXMin + kInside;
+  spread.x_max = kWorkspaceXMax - kInside;
+  spread.y_max = kWorkspaceHalfY - kInside;
+  return spread;
+}
 
 Scene RandomTabletop(std::uint64_t seed, const TabletopSpread& spread) {
   std::mt19937_64 random = LayoutRandom(seed);

@@ -12,12 +12,17 @@ namespace simrip {
 struct TabletopSpread {
   int min_tokens = 6;
   int max_tokens = 9;
-  //! The area the tokens' centres lie in, W metres: the arm's reach for a top grasp today.
+  //! The area the tokens' centres lie in, W metres, and where free puts go: by default the
+  //! middle of the robot's half, where the soaks before the shared workspace ran.
   double x_min = -0.26, x_max = -0.02, y_max = 0.21;
   double gap = 0.05;  //!< between two tokens' footprints, at least: room for the fingers
   //! s of episode time within which the user's push off the table falls (odd seeds only).
   double push_from = 15.0, push_until = 45.0;
 };
+
+//! Tokens over the whole workspace the arm is built for (robot/arm_model.hpp), their centres
+//! 2 cm inside its edges.
+TabletopSpread WorkspaceSpread();
 
 //! A scene named "soak-<seed>": the robot watches the middle of the area. On an odd seed the
 //! user, amid the robot's commands at a seeded time, pushes the token nearest a side edge off

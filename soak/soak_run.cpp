@@ -76,6 +76,34 @@ Response WaitThenStop(SoakSession& session, const json& wait, Response& halted) 
   return stopped;
 }
 
+//! Points to look at before the commands so the model knows every token of `spread`: a vantage
+//! above (robot/vantage.hpp) takes in about 0.40 × 0.55 m of the table, the tokens' footprints
+//! reach 0.05 m past their centres' area. None where the start's watch takes in the whole area.
+std::vector<Eigen::Vector3d> SurveyPoints(const TabletopSpread& spread) {
+  constexpr double kViewX = 0.40, kViewY = 0.55, kFootprints = 0.10;
+  const int nx = static_cast<int>(std::ceil((spread.x_max - spread.x_min + kFootprints) / kViewX));
+  const int ny = static_cast<int>(std::ceil((2.0 * spread.y_max + kFootprints) / kViewY));
+  std::vector<Eigen::Vector3d> points;
+  if (nx * ny <= 1) return points;
+  for (int i = 0; i < nx; ++i) {
+    for (int j = 0; j < ny; ++j) {
+      points.emplace_back(spread.x_min + (i + 0.5) * (spread.x_max - spread.x_min) / nx,
+                          -spread.y_max + (j + 0.5) * 2.0 * spread.y_max / ny, 0.0);
+    }
+  }
+  return points;
+}
+
+void Survey(SoakSession& session, const TabletopSpread& spread) {
+  for (const Eigen::Vector3d& p : SurveyPoints(spread)) {
+    const Response r = session.Command({{"action", "look_at"}, {"point", {p.x(), p.y(), p.z()}}});
+    if (r.status != 200 || json::parse(r.body).value("outcome", "") != "succeeded") {
+      throw std::runtime_error("the soak's survey look at (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) +
+                               ") failed: " + r.body);
+    }
+  }
+}
+
 CommandRecord Carry(SoakSession& session, const PlannedCommand& planned) {
   CommandRecord record;
   record.action = planned.action;
@@ -216,13 +244,14 @@ void TimeTheNotices(SoakSession& session, SoakRun& run) {
 
 }  // namespace
 
-SoakRun RunSoak(std::uint64_t seed, int commands, const std::filesystem::path& folder) {
-  const Scene scene = RandomTabletop(seed);
+SoakRun RunSoak(std::uint64_t seed, int commands, const std::filesystem::path& folder, const TabletopSpread& spread) {
+  const Scene scene = RandomTabletop(seed, spread);
   const std::filesystem::path episode = folder / (scene.name + ".db");
   SoakSession session(scene, seed, episode);
   auto truth = TruthFile::Open(TruthPathFor(episode));
   if (!truth) throw std::runtime_error(truth.error());
   const TruthScene view = PlantTruthScene();
+  Survey(session, spread);
   SoakRun run;
   run.seed = seed;
   run.tokens = static_cast<int>(scene.objects.size());
@@ -230,7 +259,7 @@ SoakRun RunSoak(std::uint64_t seed, int commands, const std::filesystem::path& f
   std::map<std::string, int> true_of_model;
   Picture before = TakePicture(session, *truth, view);
   for (int i = 0; i < commands; ++i) {
-    const PlannedCommand planned = NextCommand(random, before.model, before.held);
+    const PlannedCommand planned = NextCommand(random, before.model, before.held, spread);
     CommandRecord record = Carry(session, planned);
     Picture after = TakePicture(session, *truth, view);
     Score(record, planned, before, after, *truth, view.arm);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "soak/pushed_off.hpp"
+#include "soak/random_tabletop.hpp"
 
 namespace simrip {
 
@@ -44,8 +45,8 @@ struct SoakRun {
   std::vector<PushedOff> pushed_off;  //!< tokens that left the table (the user's push), and when the model noticed
 };
 
-//! Runs `commands` commands on the random tabletop of `seed`, its episode and truth in `folder`.
-//! Throws std::runtime_error when the recording fails or hangs.
-SoakRun RunSoak(std::uint64_t seed, int commands, const std::filesystem::path& folder);
+//! Runs `commands` commands on the random tabletop of `seed` laid over `spread`, its episode
+//! and truth in `folder`. Throws std::runtime_error when the recording fails or hangs.
+SoakRun RunSoak(std::uint64_t seed, int commands, const std::filesystem::path& folder, const TabletopSpread& spread = {});
 
 }  // namespace simrip
