@@ -2,6 +2,8 @@
 #include "control/arm_controller.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 
 #include "control/min_jerk.hpp"
 #include "robot/dynamics.hpp"
@@ -83,8 +85,27 @@ IkResult ArmController::MoveTo(const ReachTarget& goal, double duration) {
   if (goal.approach) start.approach = f.approach();
   if (goal.closing_axis) start.closing_axis = f.closing_axis();
   const CartesianPath path(start, goal, duration);
-  Follow([path](double t) { return path.At(t); }, duration);
+  const auto target = [path](double t) { return path.At(t); };
+  if (TrackingTurnsAway(target, duration, check.q)) {
+    MoveJoints(check.q, duration);
+  } else {
+    Follow(target, duration);
+  }
   return check;
+}
+
+bool ArmController::TrackingTurnsAway(const std::function<ReachTarget(double)>& path, double duration,
+                                      const JointVector& end) const {
+  const auto away = [](const JointVector& q) { return std::abs(q[0]) > std::numbers::pi / 2.0; };
+  if (away(q_target_) || away(end)) return false;
+  // The same ticks AdvanceTarget will take, so a path that passes is followed exactly.
+  JointVector q = q_target_;
+  for (double t = 0.0; t < duration;) {
+    t = std::min(t + kControlPeriodSeconds, duration);
+    q = TrackReach(model_, path(t), q, gains_.ik_iterations).q;
+    if (away(q)) return true;
+  }
+  return false;
 }
 
 void ArmController::Follow(std::function<ReachTarget(double)> path, double duration) {
