@@ -259,7 +259,9 @@ TEST_P(PlantUserHeadTest, TheHeadIsFoundWithinACentimetreOfTruth) {
   const double along = ray.dot(eye - centre);
   const double s = -along + std::sqrt(along * along - (eye - centre).squaredNorm() + kMiddleSeat.x() * kMiddleSeat.x());
   const Eigen::Vector3d on_the_sphere = eye + s * ray;
-  if (GetParam() != 0.0) EXPECT_GT((on_the_sphere - truth).norm(), 0.03) << "off the middle seat, off the sphere";
+  if (GetParam() != 0.0) {
+    EXPECT_GT((on_the_sphere - truth).norm(), 0.03) << "off the middle seat, off the sphere";
+  }
   EXPECT_LT((on_sphere->p_W - on_the_sphere).norm(), 0.01);
 }
 
