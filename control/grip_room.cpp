@@ -1,10 +1,9 @@
-// SimRip — room for the fingers: footprint gaps, the grasp's axis and opening, the spot beside.
+// SimRip — room for the fingers: footprint gaps, the grasp's axis and opening.
 #include "control/grip_room.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <tuple>
 #include <vector>
 
 namespace simrip {
@@ -95,32 +94,6 @@ std::optional<FingerSpread> ChooseGrasp(const GripperSpec& gripper, const Footpr
     if (!reachable || reachable(spread.axis)) return spread;
   }
   return order.front();
-}
-
-Eigen::Vector2d BesideSpot(const GripperSpec& gripper, const Footprint& other, const Eigen::Vector2d& held,
-                           const FingerSpread& spread, double gap, std::span<const Eigen::Vector2d> sides,
-                           std::span<const Footprint> around, const GripRoomOptions& options,
-                           const SpotReachable& reachable) {
-  std::vector<Footprint> everything(around.begin(), around.end());
-  everything.push_back(other);
-  const double finger_out = (spread.opening - held[spread.axis]) / 2.0 + gripper.finger_size.y();
-  // Best first: reachable, then with room, then with more room.
-  Eigen::Vector2d best = other.centre;
-  std::tuple<bool, bool, double> best_rank{false, false, -std::numeric_limits<double>::infinity()};
-  for (const Eigen::Vector2d& side : sides) {
-    const bool across_fingers = std::abs(side[spread.axis]) > 0.5;
-    const double clear = across_fingers ? std::max(gap, finger_out + options.room) : gap;
-    const Eigen::Vector2d reach = (other.size + held).cwiseProduct(side.cwiseAbs()) / 2.0;
-    const Eigen::Vector2d spot = other.centre + side * (reach.sum() + clear);
-    const double room = RoomAround(gripper, Footprint{spot, held}, spread, everything);
-    const std::tuple<bool, bool, double> rank{!reachable || reachable(spot), Enough(room, options), room};
-    if (std::get<0>(rank) && std::get<1>(rank)) return spot;
-    if (rank > best_rank) {
-      best = spot;
-      best_rank = rank;
-    }
-  }
-  return best;
 }
 
 }  // namespace simrip

@@ -1,6 +1,6 @@
 // SimRip — room for the fingers on a crowded table: which way a grasp from above closes and
-// how wide the fingers open so they come down clear of the neighbours, and on which side of
-// another object a held one can be set down with its fingers clear of everything around.
+// how wide the fingers open so they come down clear of the neighbours, and how much room a
+// held object set down somewhere leaves with its fingers opening round it.
 // Footprints are the objects' outlines on the table in W's xy, upright boxes with faces along
 // W's axes (a ball as its square); the open fingers hang lower than most tops, so every
 // neighbour counts whatever its height.
@@ -52,9 +52,8 @@ struct GripRoomOptions {
   double room = 0.01;         //!< m wanted between the fingers and any neighbour
 };
 
-//! Whether the arm can take a grasp closing along an axis (0: W's x, 1: y), or reach a spot.
+//! Whether the arm can take a grasp closing along an axis (0: W's x, 1: y).
 using AxisReachable = std::function<bool(int axis)>;
-using SpotReachable = std::function<bool(const Eigen::Vector2d& spot)>;
 
 //! How to grasp `object` among `others`: along W's y when that leaves `room`, else along the
 //! axis that leaves more; on each axis the widest opening (between min_margin and margin each
@@ -70,15 +69,5 @@ std::optional<FingerSpread> ChooseGrasp(const GripperSpec& gripper, const Footpr
 //! never narrower than the first try's `spread`.
 double RetryOpening(const GripperSpec& gripper, const Footprint& object, const FingerSpread& spread,
                     std::span<const Footprint> others, const GripRoomOptions& options = {});
-
-//! Where to set down the centre of a held object of footprint size `held` (fingers spread as
-//! `spread`) beside `other`, its footprint `gap` from the other's: the first side in `sides`
-//! (unit directions in W's xy) whose spot leaves `room` to everything in `around` and to
-//! `other`, else the spot that leaves most; spots `reachable` refuses come last. A side along
-//! the closing axis moves out far enough for the finger between the two.
-Eigen::Vector2d BesideSpot(const GripperSpec& gripper, const Footprint& other, const Eigen::Vector2d& held,
-                           const FingerSpread& spread, double gap, std::span<const Eigen::Vector2d> sides,
-                           std::span<const Footprint> around, const GripRoomOptions& options = {},
-                           const SpotReachable& reachable = {});
 
 }  // namespace simrip

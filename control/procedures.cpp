@@ -450,19 +450,11 @@ std::unique_ptr<Procedure> Skills::Put(const Eigen::Vector3d& place, double pace
   return std::make_unique<Procedure>(controller_, "put", PutPhases(place, pace), LookBack([place] { return place; }, pace));
 }
 
-std::unique_ptr<Procedure> Skills::PutBeside(const Footprint& other, double gap, std::span<const Eigen::Vector2d> sides,
-                                             std::span<const Footprint> around, double pace) {
-  if (!holding_) return Put(Eigen::Vector3d(other.centre.x(), other.centre.y(), 0.0), pace);  // fails: holding nothing
-  const double centre_z = holding_->size.z() / 2.0;
-  const double grasp_z = centre_z + holding_->grasp_height;
-  const auto reachable = [&](const Eigen::Vector2d& spot) {
-    const Eigen::Vector3d at(spot.x(), spot.y(), grasp_z);
-    return Reachable({at + Eigen::Vector3d(0, 0, options_.hover), kDown, ClosingAxis()}) &&
-           Reachable({at, kDown, ClosingAxis()});
-  };
-  const Eigen::Vector2d spot = BesideSpot(controller_.model().gripper, other, holding_->size.head<2>(), ReleaseSpread(),
-                                          gap, sides, around, options_.grip, reachable);
-  return Put(Eigen::Vector3d(spot.x(), spot.y(), centre_z), pace);
+bool Skills::CanSetDown(const Eigen::Vector2d& spot) const {
+  if (!holding_) return false;
+  const Eigen::Vector3d at(spot.x(), spot.y(), holding_->size.z() / 2.0 + holding_->grasp_height);
+  return Reachable({at + Eigen::Vector3d(0, 0, options_.hover), kDown, ClosingAxis()}) &&
+         Reachable({at, kDown, ClosingAxis()});
 }
 
 std::unique_ptr<Procedure> Skills::Release(double pace) {

@@ -89,11 +89,6 @@ class Skills {
   std::unique_ptr<Procedure> Lift(double height, double pace = 1.0);
   //! Carries the held object so its centre comes to `place`, sets it down, lets go and looks.
   std::unique_ptr<Procedure> Put(const Eigen::Vector3d& place, double pace = 1.0);
-  //! Put on the table beside `other`, the footprints `gap` apart: on the first of `sides` (unit
-  //! directions in W's xy) where the held object and its fingers leave room to `other` and to
-  //! the believed neighbours `around` (BesideSpot). Holding nothing, it fails as Put does.
-  std::unique_ptr<Procedure> PutBeside(const Footprint& other, double gap, std::span<const Eigen::Vector2d> sides,
-                                       std::span<const Footprint> around, double pace = 1.0);
   //! Opens the fingers, backs away upward unless the hand is already a hover's height above
   //! the table, and looks at the table below.
   std::unique_ptr<Procedure> Release(double pace = 1.0);
@@ -105,6 +100,13 @@ class Skills {
                                    std::span<const Footprint> around = {});
 
   const std::optional<Holding>& holding() const { return holding_; }
+  const ArmModel& arm() const { return controller_.model(); }
+  //! Whether the held object can be carried over `spot` (its centre in W's xy) and lowered
+  //! onto the table there, from where the arm is meant to be now. False holding nothing.
+  bool CanSetDown(const Eigen::Vector2d& spot) const;
+  //! The spread that lets the held object go: just wider than it along the closing axis
+  //! (fully open when holding nothing), so the fingers stay clear of its neighbours.
+  FingerSpread ReleaseSpread() const;
 
  private:
   //! A move to `goal`; it ends when the sensed tool point settles there or, where
@@ -148,9 +150,6 @@ class Skills {
   bool Reachable(const ReachTarget& goal) const;
   //! W's axis the fingers close along: the held object's grasp's, else W's y.
   Eigen::Vector3d ClosingAxis() const;
-  //! The spread that lets the held object go: just wider than it along the closing axis
-  //! (fully open when holding nothing), so the fingers stay clear of its neighbours.
-  FingerSpread ReleaseSpread() const;
   //! What the gripper now holds; while it holds anything the controller learns its weight.
   void SetHolding(std::optional<Holding> holding);
 

@@ -15,6 +15,15 @@
 
 namespace simrip {
 
+//! The enum value whose name in `names` (in the enum's order) is `name`.
+template <typename Enum, std::size_t N>
+std::optional<Enum> EnumNamed(const std::array<std::string_view, N>& names, std::string_view name) {
+  for (std::size_t i = 0; i < N; ++i) {
+    if (names[i] == name) return static_cast<Enum>(i);
+  }
+  return std::nullopt;
+}
+
 //! The procedures a client may ask for (control/procedures.hpp's Skills), waiting (the arm
 //! holds still while time passes) and stopping the procedure that runs.
 enum class CommandAction { kTouch, kLookAt, kGrasp, kLift, kPut, kWeigh, kPointAt, kRelease, kWait, kStop };
@@ -28,10 +37,7 @@ inline std::string_view ActionName(CommandAction action) {
 }
 
 inline std::optional<CommandAction> ParseAction(std::string_view name) {
-  for (std::size_t i = 0; i < kCommandActionNames.size(); ++i) {
-    if (kCommandActionNames[i] == name) return static_cast<CommandAction>(i);
-  }
-  return std::nullopt;
+  return EnumNamed<CommandAction>(kCommandActionNames, name);
 }
 
 //! How fast the arm moves while carrying a command out.
@@ -42,26 +48,48 @@ inline constexpr std::array<std::string_view, 3> kMannerNames = {"slow", "normal
 
 inline std::string_view MannerName(Manner manner) { return kMannerNames[static_cast<std::size_t>(manner)]; }
 
-inline std::optional<Manner> ParseManner(std::string_view name) {
-  for (std::size_t i = 0; i < kMannerNames.size(); ++i) {
-    if (kMannerNames[i] == name) return static_cast<Manner>(i);
-  }
-  return std::nullopt;
-}
+inline std::optional<Manner> ParseManner(std::string_view name) { return EnumNamed<Manner>(kMannerNames, name); }
 
 //! An object as the mental model believes it at the latest tick.
 struct CommandTarget {
   ObjectId id = 0;
   Vec3 centre{};  //!< m in W
   Vec3 size{};    //!< full extents in W; a ball's diameter on each axis
+  bool round = false;  //!< a ball: nothing stays on top of it
   bool operator==(const CommandTarget&) const = default;
 };
 
-//! Where put sets the held object down.
+//! Where put sets the held object down (docs/PLACEMENT.md gives each one's geometry).
 enum class Placement {
-  kPlace,   //!< its bottom centre on `point`
-  kOn,      //!< on top of `reference`
-  kNextTo,  //!< on the table beside `reference`
+  kPlace,        //!< its bottom centre on `point`
+  kOn,           //!< centred on top of `reference`
+  kNextTo,       //!< beside `reference`, on the side nearest where the held object was
+  kLeftOf,       //!< beside `reference`, on its left as `viewer` sees it
+  kRightOf,      //!< ... on its right
+  kInFrontOf,    //!< ... on the viewer's side of it
+  kBehind,       //!< ... on its far side from the viewer
+  kBetween,      //!< at the midpoint of `reference` and `second_reference`
+  kAwayFrom,     //!< at least 15 cm further from `reference` than where the held object was
+  kOtherSideOf,  //!< where it was, mirrored through `reference` along the viewer's left-right
+};
+
+//! "place", "on", "next_to", ...: the names in /v1/commands and in the command log.
+inline constexpr std::array<std::string_view, 10> kPlacementNames = {
+    "place", "on", "next_to", "left_of", "right_of", "in_front_of", "behind", "between", "away_from", "other_side_of"};
+
+inline std::string_view PlacementName(Placement placement) {
+  return kPlacementNames[static_cast<std::size_t>(placement)];
+}
+
+inline std::optional<Placement> ParsePlacement(std::string_view name) {
+  return EnumNamed<Placement>(kPlacementNames, name);
+}
+
+//! Whose left, right, front and back a placement means.
+struct Viewer {
+  Vec3 eye{};         //!< m in W: the user's head as the model believes it, or the robot's base
+  bool user = false;  //!< the user's, else the robot's
+  bool operator==(const Viewer&) const = default;
 };
 
 struct RobotCommand {
@@ -71,7 +99,10 @@ struct RobotCommand {
   std::optional<CommandTarget> object;
   std::optional<Vec3> point;  //!< look_at, point_at: a point instead; put (kPlace): where
   Placement placement = Placement::kPlace;     //!< put only
-  std::optional<CommandTarget> reference;      //!< put kOn / kNextTo: the other object
+  std::optional<CommandTarget> reference;      //!< put, but kPlace: the other object
+  std::optional<CommandTarget> second_reference;  //!< put kBetween: the second other object
+  //! put kLeftOf, kRightOf, kInFrontOf, kBehind, kOtherSideOf: whose view; none, the robot's.
+  std::optional<Viewer> viewer;
   //! touch, grasp, weigh, put: the other objects the model believes near where the hand goes
   //! down, so the fingers can keep clear of them (and no object is acted on under another).
   std::vector<CommandTarget> nearby;

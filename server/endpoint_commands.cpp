@@ -3,6 +3,7 @@
 #include "server/endpoint_commands.hpp"
 
 #include <cmath>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -30,7 +31,8 @@ std::span<const std::string_view> FieldsOf(CommandAction action) {
   static constexpr std::string_view kObject[] = {"object"};
   static constexpr std::string_view kAim[] = {"object", "point"};
   static constexpr std::string_view kLift[] = {"object", "height"};
-  static constexpr std::string_view kPut[] = {"object", "place", "on", "next_to"};
+  static constexpr std::string_view kPut[] = {"object", "place",  "on",        "next_to",   "left_of",       "right_of",
+                                              "in_front_of", "behind", "between", "away_from", "other_side_of", "viewer"};
   static constexpr std::string_view kWait[] = {"seconds"};
   switch (action) {
     case CommandAction::kTouch:
@@ -66,6 +68,7 @@ CommandTarget TargetOf(const ObjectView& object) {
   target.centre = object.position;
   const ObjectProperties& p = object.properties;
   target.size = p.shape == Shape::kBall ? Vec3{2 * p.radius, 2 * p.radius, 2 * p.radius} : p.size;
+  target.round = p.shape == Shape::kBall;
   return target;
 }
 
@@ -89,21 +92,22 @@ Parsed<CommandTarget> ResolveObject(const json& body, std::string_view field, co
   return TargetOf(object);
 }
 
-//! The objects present in the model within kNearbyRadius of `where` on the table, but for the
+//! The objects present in the model within `radius` of `where` on the table, but for the
 //! command's own and the one in the hand.
-Parsed<std::vector<CommandTarget>> NearbyObjects(const RobotCommand& command, const Vec3& where,
+Parsed<std::vector<CommandTarget>> NearbyObjects(const RobotCommand& command, const Vec3& where, double radius,
                                                  const QueryService& service) {
   const QueryResult<WorldView> world = service.WorldAt(TimeSpec::Latest());
   if (!world) return std::unexpected(ErrorResponse(world.error()));
   const auto named = [&](ObjectId id) {
-    return (command.object && command.object->id == id) || (command.reference && command.reference->id == id) ||
+    const auto is = [id](const std::optional<CommandTarget>& target) { return target && target->id == id; };
+    return is(command.object) || is(command.reference) || is(command.second_reference) ||
            (world->robot && world->robot->holding == id);
   };
   std::vector<CommandTarget> nearby;
   for (const ObjectView& object : world->objects) {
     const double dx = object.position[0] - where[0];
     const double dy = object.position[1] - where[1];
-    if (object.status == ObjectStatus::kGone || named(object.id) || std::hypot(dx, dy) > kNearbyRadius) continue;
+    if (object.status == ObjectStatus::kGone || named(object.id) || std::hypot(dx, dy) > radius) continue;
     nearby.push_back(TargetOf(object));
   }
   return nearby;
@@ -116,7 +120,10 @@ Parsed<RobotCommand> WithNearby(RobotCommand command, const QueryService& servic
                          a == CommandAction::kTouch;
   if (!goes_down) return command;
   const Vec3 where = command.reference ? command.reference->centre : command.point ? *command.point : command.object->centre;
-  auto nearby = NearbyObjects(command, where, service);
+  // A put may go a long way from its reference (away from it, to its other side): every
+  // object on the table counts.
+  const double radius = a == CommandAction::kPut ? std::numeric_limits<double>::infinity() : kNearbyRadius;
+  auto nearby = NearbyObjects(command, where, radius, service);
   if (!nearby) return std::unexpected(nearby.error());
   command.nearby = std::move(*nearby);
   return command;
@@ -129,6 +136,85 @@ Parsed<double> ParsePositive(const json& body, std::string_view field, double mo
     return std::unexpected(BadRequest(std::string(field) + " must be a number of " + std::string(what)));
   }
   return value.get<double>();
+}
+
+//! Whose view a sided placement takes: "viewer" if given, else the user's once the model has
+//! seen the user, else the robot's.
+Parsed<std::optional<Viewer>> ParseViewer(const json& body, const QueryService& service) {
+  const QueryResult<WorldView> world = service.WorldAt(TimeSpec::Latest());
+  if (!world) return std::unexpected(ErrorResponse(world.error()));
+  std::string who = world->user_head ? "user" : "robot";
+  if (body.contains("viewer")) {
+    const json& viewer = body["viewer"];
+    if (!viewer.is_string() || (viewer != "user" && viewer != "robot")) {
+      return std::unexpected(BadRequest("viewer must be \"user\" or \"robot\": whose left, right, front and back"));
+    }
+    who = viewer.get<std::string>();
+  }
+  if (who == "robot") return std::optional<Viewer>{};
+  if (!world->user_head) {
+    return std::unexpected(ErrorResponse(409, "user_unseen",
+                                         "the model has not seen the user, so it knows no user's view; "
+                                         "use \"viewer\":\"robot\" or let the user be seen first"));
+  }
+  return std::optional<Viewer>{Viewer{*world->user_head, true}};
+}
+
+//! The two distinct objects "between" names: ["o2", "o3"].
+Parsed<std::array<CommandTarget, 2>> ResolvePair(const json& body, const QueryService& service) {
+  const json& pair = body["between"];
+  const auto is_id = [](const json& value) { return value.is_string(); };
+  if (!pair.is_array() || pair.size() != 2 || !std::ranges::all_of(pair, is_id) || pair[0] == pair[1]) {
+    return std::unexpected(BadRequest("between must be two different object ids, such as [\"o2\", \"o3\"]"));
+  }
+  std::array<CommandTarget, 2> targets;
+  for (std::size_t i = 0; i < 2; ++i) {
+    auto target = ResolveObject(json{{"id", pair[i]}}, "id", service);
+    if (!target) return std::unexpected(target.error());
+    targets[i] = *target;
+  }
+  return targets;
+}
+
+//! A put's placement: its kind, the objects it is relative to and, where it takes sides,
+//! whose view. Put takes no object as its own reference.
+Parsed<RobotCommand> WithPlacement(RobotCommand command, const json& body, const QueryService& service) {
+  const auto field = std::ranges::find_if(kPlacementNames, [&](std::string_view name) { return body.contains(std::string(name)); });
+  command.placement = *ParsePlacement(*field);
+  if (command.placement == Placement::kPlace) return command;
+  if (command.placement == Placement::kBetween) {
+    auto pair = ResolvePair(body, service);
+    if (!pair) return std::unexpected(pair.error());
+    command.reference = (*pair)[0];
+    command.second_reference = (*pair)[1];
+  } else {
+    auto reference = ResolveObject(body, *field, service);
+    if (!reference) return std::unexpected(reference.error());
+    command.reference = *reference;
+  }
+  if (!command.object) {
+    // The held object, so the placement knows its shape; holding nothing, the robot refuses.
+    const QueryResult<WorldView> world = service.WorldAt(TimeSpec::Latest());
+    if (!world) return std::unexpected(ErrorResponse(world.error()));
+    for (const ObjectView& object : world->objects) {
+      if (world->robot && world->robot->holding == object.id) command.object = TargetOf(object);
+    }
+  }
+  const auto names = [&](const std::optional<CommandTarget>& other) { return command.object && other && other->id == command.object->id; };
+  if (names(command.reference) || names(command.second_reference)) {
+    return std::unexpected(BadRequest("put cannot place " + FormatObjectId(command.object->id) + " relative to itself"));
+  }
+  const Placement p = command.placement;
+  const bool sided = p == Placement::kLeftOf || p == Placement::kRightOf || p == Placement::kInFrontOf ||
+                     p == Placement::kBehind || p == Placement::kOtherSideOf;
+  if (!sided) {
+    if (body.contains("viewer")) return std::unexpected(BadRequest("viewer is taken only by left_of, right_of, in_front_of, behind and other_side_of"));
+    return command;
+  }
+  auto viewer = ParseViewer(body, service);
+  if (!viewer) return std::unexpected(viewer.error());
+  command.viewer = *viewer;
+  return command;
 }
 
 Parsed<RobotCommand> ParseCommand(const json& body, const QueryService& service) {
@@ -166,9 +252,13 @@ Parsed<RobotCommand> ParseCommand(const json& body, const QueryService& service)
   if (aims && has("object") == has("point")) {
     return std::unexpected(BadRequest(name + " takes exactly one of object (an id) and point ([x, y, z])"));
   }
-  if (*action == CommandAction::kPut && has("place") + has("on") + has("next_to") != 1) {
-    return std::unexpected(BadRequest("put takes exactly one of place ([x, y, z]: where the object's bottom goes), "
-                                      "on (an id) and next_to (an id)"));
+  if (*action == CommandAction::kPut) {
+    const auto given = std::ranges::count_if(kPlacementNames, [&](std::string_view field) { return has(field); });
+    if (given != 1) {
+      return std::unexpected(BadRequest("put takes exactly one of place ([x, y, z]: where the object's bottom goes), "
+                                        "between ([id, id]) and " + JoinedNames(std::span(kPlacementNames).subspan(1)) +
+                                        " (an id; see docs/PLACEMENT.md)"));
+    }
   }
   // Syntax before the model: a malformed field is a 400 whatever the model holds.
   std::optional<Vec3> point;
@@ -196,11 +286,10 @@ Parsed<RobotCommand> ParseCommand(const json& body, const QueryService& service)
     command.object = *object;
   }
   command.point = point;
-  if (has("on") || has("next_to")) {
-    command.placement = has("on") ? Placement::kOn : Placement::kNextTo;
-    auto reference = ResolveObject(body, has("on") ? "on" : "next_to", service);
-    if (!reference) return std::unexpected(reference.error());
-    command.reference = *reference;
+  if (*action == CommandAction::kPut) {
+    auto placed = WithPlacement(std::move(command), body, service);
+    if (!placed) return std::unexpected(placed.error());
+    command = std::move(*placed);
   }
   return WithNearby(std::move(command), service);
 }

@@ -9,6 +9,12 @@ add_library(simrip_soak
   reach_map.cpp
   reach_report.cpp
   pushed_off.cpp
+  placement_judge.cpp
+  plant_trial.cpp
+  placement_trials.cpp
+  placement_report.cpp
+  grasp_trials.cpp
+  grasp_report.cpp
 )
 target_include_directories(simrip_soak PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(simrip_soak PUBLIC simrip_evaluation simrip_tabletop simrip_server)

@@ -1,6 +1,9 @@
 #include "soak/command_mix.hpp"
 
 #include <algorithm>
+#include <iterator>
+
+#include "ports/command_sink.hpp"
 
 namespace simrip {
 namespace {
@@ -42,6 +45,30 @@ Eigen::Vector3d FreePlace(std::mt19937_64& random, const std::vector<ModelObject
   return best;
 }
 
+//! A put relative to one of `others` (two for between), any placement but a free place.
+PlannedCommand PutRelative(std::mt19937_64& random, const std::vector<ModelObject>& others) {
+  const auto any = [&](const std::vector<ModelObject>& from) {
+    return from[std::uniform_int_distribution<std::size_t>(0, from.size() - 1)(random)].id;
+  };
+  std::string placement(kPlacementNames[std::uniform_int_distribution<std::size_t>(1, kPlacementNames.size() - 1)(random)]);
+  std::vector<ModelObject> blocks;
+  std::ranges::copy_if(others, std::back_inserter(blocks), [](const ModelObject& o) { return !o.round; });
+  if ((placement == "on" && blocks.empty()) || (placement == "between" && others.size() < 2)) placement = "next_to";
+  PlannedCommand planned{"put", placement == "on" ? any(blocks) : any(others), placement, "", {{"action", "put"}}};
+  if (placement == "between") {
+    do {
+      planned.second = any(others);
+    } while (planned.second == planned.target);
+    planned.body["between"] = {planned.target, planned.second};
+    return planned;
+  }
+  planned.body[placement] = planned.target;
+  const bool sided = placement == "left_of" || placement == "right_of" || placement == "in_front_of" ||
+                     placement == "behind" || placement == "other_side_of";
+  if (sided) planned.body["viewer"] = "robot";  // the truth's judge takes the robot's view, which it knows exactly
+  return planned;
+}
+
 }  // namespace
 
 std::vector<ModelObject> ModelObjects(const json& answer) {
@@ -53,7 +80,8 @@ std::vector<ModelObject> ModelObjects(const json& answer) {
     const double footprint = size.contains("radius") ? 2.0 * size["radius"].get<double>()
                                                       : std::max(size["x"].get<double>(), size["y"].get<double>());
     const Eigen::Vector3d centre(position[0].get<double>(), position[1].get<double>(), position[2].get<double>());
-    objects.push_back({object.at("id").get<std::string>(), centre, footprint, object.at("status").get<std::string>()});
+    objects.push_back({object.at("id").get<std::string>(), centre, footprint, size.contains("radius"),
+                       object.at("status").get<std::string>()});
   }
   return objects;
 }
@@ -67,20 +95,20 @@ PlannedCommand NextCommand(std::mt19937_64& random, const std::vector<ModelObjec
   const auto any_other = [&] { return others[std::uniform_int_distribution<std::size_t>(0, others.size() - 1)(random)].id; };
   const std::string action = held.empty() || others.empty()
       ? Pick(random, {{"touch", 3}, {"grasp", 3}, {"weigh", 2}, {"look_at", 2}, {"stop", 1}})
-      : Pick(random, {{"lift", 2}, {"put", 3}, {"put_next_to", 2}, {"release", 1}, {"look_at", 1}});
+      : Pick(random, {{"lift", 2}, {"put", 3}, {"put_relative", 3}, {"release", 1}, {"look_at", 1}});
   if (held.empty() && others.empty()) {
-    return {"look_at", "", {{"action", "look_at"}, {"point", {(spread.x_min + spread.x_max) / 2.0, 0.0, 0.0}}}};
+    return {"look_at", "", "", "", {{"action", "look_at"}, {"point", {(spread.x_min + spread.x_max) / 2.0, 0.0, 0.0}}}};
   }
-  if (action == "lift") return {"lift", "", {{"action", "lift"}, {"height", 0.1}}};
-  if (action == "release") return {"release", "", {{"action", "release"}}};
-  if (action == "stop") return {"stop", "", {{"action", "wait"}, {"seconds", 30}}};
+  if (action == "lift") return {"lift", "", "", "", {{"action", "lift"}, {"height", 0.1}}};
+  if (action == "release") return {"release", "", "", "", {{"action", "release"}}};
+  if (action == "stop") return {"stop", "", "", "", {{"action", "wait"}, {"seconds", 30}}};
   if (action == "put") {
     const Eigen::Vector3d place = FreePlace(random, objects, spread);
-    return {"put", "", {{"action", "put"}, {"place", {place.x(), place.y(), 0.0}}}};
+    return {"put", "", "", "", {{"action", "put"}, {"place", {place.x(), place.y(), 0.0}}}};
   }
+  if (action == "put_relative") return PutRelative(random, others);
   const std::string target = any_other();
-  if (action == "put_next_to") return {"put", target, {{"action", "put"}, {"next_to", target}}};
-  return {action, target, {{"action", action}, {"object", target}}};
+  return {action, target, "", "", {{"action", action}, {"object", target}}};
 }
 
 }  // namespace simrip

@@ -8,6 +8,8 @@
 #include <map>
 #include <sstream>
 
+#include "soak/quantile.hpp"
+
 namespace simrip {
 namespace {
 
@@ -48,12 +50,6 @@ std::string Kind(const std::string& why) {
     kind += '#';
   }
   return kind;
-}
-
-double Quantile(std::vector<double> values, double q) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  return values[static_cast<std::size_t>(std::lround(q * static_cast<double>(values.size() - 1)))];
 }
 
 void DrawGrid(std::ostringstream& out, const std::vector<ReachPoint>& points) {

@@ -4,14 +4,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "soak/quantile.hpp"
+
 namespace simrip {
 namespace {
-
-double Quantile(std::vector<double> values, double q) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  return values[static_cast<std::size_t>(q * static_cast<double>(values.size() - 1) + 0.5)];
-}
 
 std::string Line(const char* format, double a, double b = 0.0) {
   char text[256];
@@ -39,7 +35,7 @@ std::string NoticeLine(const SoakRun& run, const PushedOff& off) {
 
 SoakSummary Summarize(const std::vector<SoakRun>& runs) {
   SoakSummary summary;
-  std::vector<double> belief, held;
+  std::vector<double> belief, held, placement;
   double episode = 0.0, wall = 0.0;
   for (const SoakRun& run : runs) {
     ++summary.runs;
@@ -63,6 +59,10 @@ SoakSummary Summarize(const std::vector<SoakRun>& runs) {
       episode += c.episode_seconds;
       wall += c.wall_seconds;
       summary.out_of_reach += c.out_of_reach;
+      summary.placed += c.set_down;
+      summary.placement_kept += c.placement_kept;
+      summary.placement_refused += !c.placement.empty() && c.answer == "cannot_place";
+      if (c.set_down) placement.push_back(c.placement_error);
       if (c.right) {
         ++summary.right;
       } else {
@@ -71,6 +71,8 @@ SoakSummary Summarize(const std::vector<SoakRun>& runs) {
       }
     }
   }
+  summary.placement_median = Quantile(placement, 0.5);
+  summary.placement_p95 = Quantile(placement, 0.95);
   summary.belief_median = Quantile(belief, 0.5);
   summary.belief_p95 = Quantile(belief, 0.95);
   summary.held_max = held.empty() ? 0.0 : *std::max_element(held.begin(), held.end());
@@ -96,6 +98,11 @@ std::string FormatSummary(const SoakSummary& s) {
   text += Line("| commands right by the truth (named object only) | %.1f%% |\n", right);
   text += Line("| of all commands, on an object out of the arm's reach (right when failed or refused) | %.0f |\n",
                s.out_of_reach);
+  text += Line("| puts relative to other objects set down where the placement says (docs/PLACEMENT.md) | %.0f of %.0f |\n",
+               s.placement_kept, s.placed);
+  text += Line("| their placement error: median / p95 | %.1f / %.1f mm |\n", s.placement_median * 1000, s.placement_p95 * 1000);
+  text += Line("| puts relative to other objects refused for want of a spot (cannot_place; counted right) | %.0f |\n",
+               s.placement_refused);
   text += Line("| belief error, every object in view: median / p95 | %.1f / %.1f cm |\n", s.belief_median * 100, s.belief_p95 * 100);
   text += Line("| held object, model vs truth, worst | %.1f cm |\n", s.held_max * 100);
   text += Line("| per command: episode time (= wall time at real-time pace) / lock-step wall time | %.2f s / %.2f s |\n",

@@ -20,6 +20,10 @@ struct SoakSummary {
   int renewed = 0;
   int right = 0;          //!< commands right by the truth
   int out_of_reach = 0;   //!< commands on a target beyond the arm, where it truly was
+  int placed = 0;         //!< puts relative to other objects the truth judged where they left the object
+  int placement_kept = 0; //!< of those, lying where the placement says
+  int placement_refused = 0;  //!< puts relative to others refused for want of a spot (cannot_place)
+  double placement_median = 0.0, placement_p95 = 0.0;  //!< m, the placements' own error
   double belief_median = 0.0, belief_p95 = 0.0;  //!< m
   double held_max = 0.0;                          //!< m
   double episode_seconds_per_command = 0.0;      //!< the procedure's own time: wall time at real-time pace

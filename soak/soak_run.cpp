@@ -14,6 +14,7 @@
 #include "evaluation/visibility.hpp"
 #include "plant/truth_log.hpp"
 #include "soak/command_mix.hpp"
+#include "soak/placement_judge.hpp"
 #include "soak/random_tabletop.hpp"
 #include "soak/soak_session.hpp"
 
@@ -135,9 +136,40 @@ int HeldInTruth(TruthFile& truth, std::int64_t tick) {
   return -1;
 }
 
-//! Scores the command by the truth's contacts between `before` and `after`.
+//! Where each true token was when the robot last picked it up (a grasp that succeeded).
+using PickedAt = std::map<int, Eigen::Vector2d>;
+
+//! A put relative to other objects, judged where the truth has the object once it has settled
+//! (the put ends with a look and a dwell). A refusal for want of a spot (cannot_place) is
+//! counted apart: the truth alone cannot say whether a spot was there.
+void JudgePut(CommandRecord& record, const PlannedCommand& planned, const Picture& before, const Picture& after,
+              int held, const PickedAt& picked_at, TruthFile& truth, const ArmModel& arm) {
+  record.placement = planned.placement;
+  if (record.answer == "cannot_place") {
+    record.right = true;
+    record.why.clear();
+    return;
+  }
+  const int reference = TrueOf(before, planned.target);
+  const int second = planned.second.empty() ? -1 : TrueOf(before, planned.second);
+  if (record.answer != "succeeded" || held < 0 || reference < 0 || (!planned.second.empty() && second < 0)) return;
+  const auto picked = picked_at.find(held);
+  const Eigen::Vector2d was = picked != picked_at.end() ? picked->second : Eigen::Vector2d(before.poses[held].position.head<2>());
+  const PlacementCase put{*ParsePlacement(planned.placement), held, reference, second, was, arm.base.head<2>()};
+  const PlacementVerdict verdict = JudgePlacement(put, truth.objects(), after.poses);
+  record.set_down = true;
+  record.placement_kept = verdict.right;
+  record.placement_error = verdict.error;
+  if (!verdict.right && record.right) {
+    record.right = false;
+    record.why = "placement: " + verdict.why;
+  }
+}
+
+//! Scores the command by the truth's contacts between `before` and `after`, and a put relative
+//! to others by where it left the object.
 void Score(CommandRecord& record, const PlannedCommand& planned, const Picture& before, const Picture& after,
-           TruthFile& truth, const ArmModel& arm) {
+           TruthFile& truth, const ArmModel& arm, PickedAt& picked_at) {
   ScoredCommand scored;
   scored.action = planned.action == "stop" ? "wait" : planned.action;
   scored.target = planned.action == "put" ? -1 : TrueOf(before, planned.target);
@@ -155,6 +187,10 @@ void Score(CommandRecord& record, const PlannedCommand& planned, const Picture& 
   const CommandScore score = ScoreCommand(scored, truth.Contacts(before.tick + 1, after.tick), truth.objects());
   record.right = score.right;
   record.why = score.why;
+  if (!planned.placement.empty()) JudgePut(record, planned, before, after, scored.held, picked_at, truth, arm);
+  if (scored.action == "grasp" && record.answer == "succeeded" && scored.target >= 0) {
+    picked_at[scored.target] = before.poses[scored.target].position.head<2>();
+  }
 }
 
 //! The model against the truth after a command: one-to-one matches, ghosts, identities, deletions.
@@ -257,12 +293,13 @@ SoakRun RunSoak(std::uint64_t seed, int commands, const std::filesystem::path& f
   run.tokens = static_cast<int>(scene.objects.size());
   std::mt19937_64 random(seed + 0x50A4);
   std::map<std::string, int> true_of_model;
+  PickedAt picked_at;
   Picture before = TakePicture(session, *truth, view);
   for (int i = 0; i < commands; ++i) {
     const PlannedCommand planned = NextCommand(random, before.model, before.held, spread);
     CommandRecord record = Carry(session, planned);
     Picture after = TakePicture(session, *truth, view);
-    Score(record, planned, before, after, *truth, view.arm);
+    Score(record, planned, before, after, *truth, view.arm, picked_at);
     Measure(record, after, view, true_of_model, run);
     NoteLeavingTheTable(before, after, view, *truth, run);
     NoteLooksThere(before, after, view, *truth, run, record);

@@ -23,6 +23,10 @@ struct CommandRecord {
   bool right = false;     //!< by the truth's contacts (evaluation/command_score.hpp)
   std::string why;        //!< what was wrong, when not right
   bool out_of_reach = false;  //!< its target, where it truly was, beyond the arm (evaluation/reach.hpp)
+  std::string placement;      //!< a put's placement relative to other objects ("next_to", ...), or ""
+  bool set_down = false;      //!< such a put succeeded and the truth could judge where it left the object
+  bool placement_kept = false;   //!< ... and it lies where the placement says (soak/placement_judge.hpp)
+  double placement_error = 0.0;  //!< m, the placement's own measure
   int on_table = 0;       //!< true objects on the table after it
   int matched = 0;        //!< of those, matched one to one to a model object within 3 cm
   int ghosts = 0;         //!< model objects matching no true object

@@ -5,6 +5,7 @@ add_library(simrip_tabletop
   plant_feed.cpp
   tabletop_source.cpp
   robot_commands.cpp
+  placement.cpp
   scenario_registry.cpp
   scenario_recording.cpp
   command_log.cpp

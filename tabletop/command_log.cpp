@@ -9,21 +9,21 @@ namespace {
 
 using nlohmann::json;
 
-constexpr std::array<std::string_view, 3> kPlacementNames = {"place", "on", "next_to"};
-
 json TargetJson(const CommandTarget& target) {
-  return {{"id", target.id}, {"centre", target.centre}, {"size", target.size}};
+  json value = {{"id", target.id}, {"centre", target.centre}, {"size", target.size}};
+  if (target.round) value["round"] = true;
+  return value;
 }
 
 CommandTarget TargetOf(const json& value) {
-  return {value.at("id").get<ObjectId>(), value.at("centre").get<Vec3>(), value.at("size").get<Vec3>()};
+  return {value.at("id").get<ObjectId>(), value.at("centre").get<Vec3>(), value.at("size").get<Vec3>(),
+          value.value("round", false)};  // logs from before balls were marked have no "round"
 }
 
 Placement PlacementOf(const std::string& name) {
-  for (std::size_t i = 0; i < kPlacementNames.size(); ++i) {
-    if (kPlacementNames[i] == name) return static_cast<Placement>(i);
-  }
-  throw std::invalid_argument("unknown placement '" + name + "'");
+  const std::optional<Placement> placement = ParsePlacement(name);
+  if (!placement) throw std::invalid_argument("unknown placement '" + name + "'");
+  return *placement;
 }
 
 //! The refusal an outcome's JSON records, if it is one.
@@ -44,6 +44,11 @@ RobotCommand ReadCommand(const json& value) {
   if (value.contains("point")) command.point = value.at("point").get<Vec3>();
   command.placement = PlacementOf(value.at("placement").get<std::string>());
   if (value.contains("reference")) command.reference = TargetOf(value.at("reference"));
+  if (value.contains("second_reference")) command.second_reference = TargetOf(value.at("second_reference"));
+  if (value.contains("viewer")) {
+    const json& viewer = value.at("viewer");
+    command.viewer = Viewer{viewer.at("eye").get<Vec3>(), viewer.at("user").get<bool>()};
+  }
   if (value.contains("nearby")) {
     for (const json& other : value.at("nearby")) command.nearby.push_back(TargetOf(other));
   }
@@ -57,12 +62,14 @@ RobotCommand ReadCommand(const json& value) {
 std::string CommandToJson(const RobotCommand& command, bool scripted) {
   json value = {{"action", ActionName(command.action)},
                 {"manner", MannerName(command.manner)},
-                {"placement", kPlacementNames[static_cast<std::size_t>(command.placement)]},
+                {"placement", PlacementName(command.placement)},
                 {"height", command.height},
                 {"seconds", command.seconds}};
   if (command.object) value["object"] = TargetJson(*command.object);
   if (command.point) value["point"] = *command.point;
   if (command.reference) value["reference"] = TargetJson(*command.reference);
+  if (command.second_reference) value["second_reference"] = TargetJson(*command.second_reference);
+  if (command.viewer) value["viewer"] = {{"eye", command.viewer->eye}, {"user", command.viewer->user}};
   if (!command.nearby.empty()) {
     json& nearby = value["nearby"] = json::array();
     for (const CommandTarget& other : command.nearby) nearby.push_back(TargetJson(other));

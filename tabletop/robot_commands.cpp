@@ -8,16 +8,13 @@
 #include <string>
 #include <utility>
 
+#include "tabletop/placement.hpp"
+
 namespace simrip {
 namespace {
 
 const CommandRefusal kScriptBusy{409, "robot_busy",
                                  "the robot is running its scenario's own procedures; retry when it is idle"};
-
-//! m between the footprints of the held object and the one it is put next to.
-constexpr double kBesideGap = 0.02;
-//! x of the middle of the workspace the arm grasps in from above.
-constexpr double kBesideMiddleX = (kWorkspaceXMin + kWorkspaceXMax) / 2.0;
 
 //! Skills' pace for each manner. At 1.6 every procedure still settles and succeeds, and weighing
 //! at that pace (its strokes included) reads the masses as well as at 1.
@@ -50,21 +47,17 @@ std::vector<Footprint> AroundOf(const RobotCommand& command, const std::optional
   return around;
 }
 
-//! Put's procedure: on the other's top, beside it, or at a place.
+//! Put's procedure: on the other's top, or at a place.
 std::unique_ptr<Procedure> PutProcedure(Skills& skills, const RobotCommand& command,
                                         const std::optional<HeldObject>& held, double pace) {
   const double half = held ? held->size[2] / 2.0 : 0.0;
-  if (command.placement == Placement::kPlace) return skills.Put(ToEigen(*command.point) + Eigen::Vector3d(0, 0, half), pace);
-  const CommandTarget& other = *command.reference;
   if (command.placement == Placement::kOn) {
+    const CommandTarget& other = *command.reference;
     return skills.Put({other.centre[0], other.centre[1], other.centre[2] + other.size[2] / 2.0 + half}, pace);
   }
-  // Beside it along x first, on the side toward the middle of the area the arm grasps in;
-  // along y only where x has no room.
-  const double toward_middle = other.centre[0] < kBesideMiddleX ? 1.0 : -1.0;
-  const std::array<Eigen::Vector2d, 4> sides = {Eigen::Vector2d(toward_middle, 0.0), Eigen::Vector2d(-toward_middle, 0.0),
-                                                Eigen::Vector2d(0.0, 1.0), Eigen::Vector2d(0.0, -1.0)};
-  return skills.PutBeside(FootprintOf(other), kBesideGap, sides, AroundOf(command, held), pace);
+  // No point: a placement Placed left as it was, holding nothing; the put fails so.
+  const Eigen::Vector3d place = command.point ? ToEigen(*command.point) : ToEigen(command.reference->centre);
+  return skills.Put(place + Eigen::Vector3d(0, 0, half), pace);
 }
 
 std::string Id(ObjectId id) { return FormatObjectId(id); }
@@ -79,6 +72,37 @@ std::optional<ObjectId> LyingOn(const CommandTarget& object, const std::vector<C
     if (over && other.centre[2] > top) return other.id;
   }
   return std::nullopt;
+}
+
+NamedOutline Named(const CommandTarget& target) {
+  return {{{target.centre[0], target.centre[1]}, {target.size[0], target.size[1]}, target.round}, Id(target.id)};
+}
+
+//! A put beside, between, away from ... other objects, as a put at the spot PlacementSpot
+//! finds where the robot can set what it holds down; on keeps its reference. Refused when no
+//! spot will do. Holding nothing, the command stays as it is (its put fails, holding nothing).
+std::expected<RobotCommand, CommandRefusal> Placed(RobotCommand command, const Skills& skills) {
+  const bool relative = command.placement != Placement::kPlace;
+  if (command.action != CommandAction::kPut || !relative || !skills.holding()) return command;
+  const Holding& holding = *skills.holding();
+  PlacementScene scene;
+  const bool round = command.object && command.object->round;
+  scene.held = {{holding.picked_at.head<2>(), holding.size.head<2>(), round},
+                command.object ? Id(command.object->id) : std::string("what it holds")};
+  scene.references.push_back(Named(*command.reference));
+  if (command.second_reference) scene.references.push_back(Named(*command.second_reference));
+  for (const CommandTarget& other : command.nearby) {
+    if (!command.object || other.id != command.object->id) scene.around.push_back(Named(other));
+  }
+  scene.viewer = command.viewer ? Eigen::Vector2d(command.viewer->eye[0], command.viewer->eye[1])
+                                : Eigen::Vector2d(skills.arm().base.head<2>());
+  scene.viewer_name = command.viewer && command.viewer->user ? "the user" : "the robot";
+  const std::expected<Eigen::Vector2d, std::string> spot = PlacementSpot(command.placement, scene, CheckOf(skills));
+  if (!spot) return std::unexpected(CommandRefusal{409, "cannot_place", spot.error()});
+  if (command.placement == Placement::kOn) return command;
+  command.placement = Placement::kPlace;
+  command.point = Vec3{spot->x(), spot->y(), 0.0};
+  return command;
 }
 
 }  // namespace
@@ -205,6 +229,12 @@ std::optional<CommandRefusal> RobotCommands::Check(const RobotCommand& command) 
                             Id(*above) + " lies on " + Id(command.object->id) + "; take it off first"};
     }
   }
+  if (command.action == CommandAction::kPut && command.placement == Placement::kOn) {
+    if (const std::optional<ObjectId> above = LyingOn(*command.reference, command.nearby)) {
+      return CommandRefusal{409, "object_covered",
+                            Id(*above) + " lies on " + Id(command.reference->id) + "; put it on " + Id(*above) + " instead"};
+    }
+  }
   const bool acts_on_held = command.action == CommandAction::kLift || command.action == CommandAction::kPut ||
                             command.action == CommandAction::kRelease;
   if (!acts_on_held) return std::nullopt;
@@ -288,6 +318,8 @@ void RobotCommands::Start(TabletopScenario& scenario, const RobotCommand& comman
     return Refuse(std::move(row), kScriptBusy, false);  // the scene's script has the robot first
   }
   if (auto refused = Check(command)) return Refuse(std::move(row), *refused, scripted);
+  const std::expected<RobotCommand, CommandRefusal> placed = Placed(command, scenario.skills());
+  if (!placed) return Refuse(std::move(row), placed.error(), scripted);
   const double t_start = scenario.seconds();
   const std::optional<HeldObject> held = held_;
   log_.push_back(row);  // logged as it starts; its end replaces the row
@@ -298,7 +330,7 @@ void RobotCommands::Start(TabletopScenario& scenario, const RobotCommand& comman
   if (grasps && command.object) running_grasp_ = HeldObject{command.object->id, command.object->size};
   running_scripted_ = scripted;
   const bool started = scenario.TryRun(
-      [command, held](Skills& skills) { return MakeProcedure(skills, command, held); },
+      [placed, held](Skills& skills) { return MakeProcedure(skills, *placed, held); },
       [this, &scenario, command, t_start](const RobotRecord& record) { OnDone(scenario, command, t_start, record); });
   if (!started) {
     log_.pop_back();

@@ -191,7 +191,7 @@ constexpr std::array<Phrase<SpatialPhrase>, 29> kSpatial = {{
     {"in between", {Relation::kBetween, 0, Side{}, Reference::kTwoObjects}},
 }};
 
-constexpr std::array<Phrase<PutRelation>, 20> kPutRelations = {{
+constexpr std::array<Phrase<PutRelation>, 27> kPutRelations = {{
     {"on", PutRelation::kOn},
     {"onto", PutRelation::kOn},
     {"on top of", PutRelation::kOn},
@@ -212,6 +212,13 @@ constexpr std::array<Phrase<PutRelation>, 20> kPutRelations = {{
     {"to the right of", PutRelation::kRightOf},
     {"on the right of", PutRelation::kRightOf},
     {"right of", PutRelation::kRightOf},
+    {"on the other side of", PutRelation::kOtherSideOf},
+    {"to the other side of", PutRelation::kOtherSideOf},
+    {"the other side of", PutRelation::kOtherSideOf},
+    {"under", PutRelation::kUnder},
+    {"underneath", PutRelation::kUnder},
+    {"beneath", PutRelation::kUnder},
+    {"below", PutRelation::kUnder},
 }};
 
 constexpr std::array<Phrase<Perspective>, 16> kViewpoints = {{

@@ -255,8 +255,8 @@ void Parser::ParsePut(Action& action, const std::string& verb) {
   const std::optional<PutPhrase> put = MatchPutRelation(Rest());
   if (!put) {
     Fail(Concat({"I expected where to put ", Quoted(Desc(action.object).text),
-                 ": on, next to, behind, in front of, between, away from, left or right of "
-                 "something, or down"}));
+                 ": on, next to, behind, in front of, between, away from, left or right of, "
+                 "the other side of or under something, or down"}));
   }
   const std::size_t start = pos_;
   pos_ += put->length;

@@ -1,5 +1,6 @@
 // SimRip — planning commands: one gripper, so whatever is held is put down before the robot
-// grasps or weighs something else; place points worked out in the speaker's view.
+// grasps or weighs something else; placements named as /v1/commands takes them, whose
+// geometry the robot works out; "under" as three puts.
 #include "clients/language/planner.hpp"
 
 #include <cmath>
@@ -11,10 +12,6 @@ using nlohmann::json;
 
 //! How high "pick up" and "lift" raise the object: clear of its neighbours.
 constexpr double kLiftHeight = 0.1;
-//! The gap left between an object put beside another and that other.
-constexpr double kPlaceGap = 0.03;
-//! "put X away from Y" carries X this much further from Y.
-constexpr double kAwayDistance = 0.15;
 //! "give me X" carries X toward the user's head up to here: the arm puts down from above as
 //! far as x = 0.20 m in W, 0.25 m past the table's middle line; 2 cm short of it leaves room.
 constexpr double kReachX = 0.18;
@@ -81,33 +78,44 @@ class StepWriter {
 
 json PlacePoint(double x, double y) { return json::array({x, y, 0.0}); }
 
-//! Where put sets `object` down relative to `destination`, for the relations /v1/commands
-//! does not take itself (on and next_to it does).
-std::expected<json, std::string> PlaceFor(const GroundedAction& a, const ObjectRecord& object,
-                                          const PlanningScene& scene) {
-  const ObjectRecord& ref = Find(scene, a.destination.front());
-  const double gap = (std::max(object.size[0], object.size[1]) + std::max(ref.size[0], ref.size[1])) / 2.0 + kPlaceGap;
-  if (a.action.put == PutRelation::kAwayFrom) {
-    const double dx = object.position[0] - ref.position[0], dy = object.position[1] - ref.position[1];
-    const double d = std::max(1e-6, std::hypot(dx, dy));
-    return PlacePoint(object.position[0] + dx / d * kAwayDistance, object.position[1] + dy / d * kAwayDistance);
+//! The /v1/commands field of a placement relative to other objects (docs/PLACEMENT.md); under
+//! is planned as several puts.
+std::string PlacementField(PutRelation put) {
+  switch (put) {
+    case PutRelation::kOn: return "on";
+    case PutRelation::kNextTo: return "next_to";
+    case PutRelation::kBehind: return "behind";
+    case PutRelation::kInFrontOf: return "in_front_of";
+    case PutRelation::kBetween: return "between";
+    case PutRelation::kAwayFrom: return "away_from";
+    case PutRelation::kLeftOf: return "left_of";
+    case PutRelation::kRightOf: return "right_of";
+    case PutRelation::kOtherSideOf: return "other_side_of";
+    case PutRelation::kUnder: break;
   }
-  if (a.action.put == PutRelation::kBetween) {
-    const ObjectRecord& other = Find(scene, a.destination.back());
-    return PlacePoint((ref.position[0] + other.position[0]) / 2, (ref.position[1] + other.position[1]) / 2);
+  throw std::logic_error("under is not a placement of /v1/commands");
+}
+
+//! "put X under Y": Y set aside, X put where Y was, Y put back on X. Refused when the pile
+//! would not stand: nothing stays on top of a ball.
+std::expected<void, std::string> PlanUnder(const std::string& id, const std::string& top, const PlanningScene& scene,
+                                           Manner manner, StepWriter& out) {
+  const ObjectRecord& object = Find(scene, id);
+  if (object.shape == "ball") {
+    return std::unexpected("I cannot put " + id + " under " + top + ": " + id + " is a ball, and nothing stays on top of a ball.");
   }
-  if (!scene.speaker) return std::unexpected(std::string("I have not seen you yet, so I do not know your front from your back."));
-  const ViewFrame& view = *scene.speaker;
-  Point along = view.forward;
-  double sign = 1.0;
-  switch (a.action.put) {
-    case PutRelation::kBehind: break;  // further from the speaker
-    case PutRelation::kInFrontOf: sign = -1.0; break;
-    case PutRelation::kLeftOf: along = view.left; break;
-    case PutRelation::kRightOf: along = view.left, sign = -1.0; break;
-    default: break;
-  }
-  return PlacePoint(ref.position[0] + sign * along[0] * gap, ref.position[1] + sign * along[1] * gap);
+  const ObjectRecord& was = Find(scene, top);
+  out.Hold(top, manner, "take " + top + " off its place");
+  out.Add({{"action", "put"}, {"object", top}, {"away_from", id}}, "set " + top + " aside", manner);
+  out.Released();
+  out.Hold(id, manner, "pick up " + id + " to go under " + top);
+  out.Add({{"action", "put"}, {"object", id}, {"place", PlacePoint(was.position[0], was.position[1])}},
+          "put " + id + " where " + top + " was", manner);
+  out.Released();
+  out.Hold(top, manner, "pick " + top + " up again");
+  out.Add({{"action", "put"}, {"object", top}, {"on", id}}, "put " + top + " back on " + id, manner);
+  out.Released();
+  return {};
 }
 
 std::expected<void, std::string> PlanOne(const GroundedAction& a, const std::string& id, const PlanningScene& scene,
@@ -163,19 +171,18 @@ std::expected<void, std::string> PlanOne(const GroundedAction& a, const std::str
       return {};
     }
     case Action::Verb::kPut: {
+      if (!a.destination.empty() && a.action.put == PutRelation::kUnder) {
+        return PlanUnder(id, a.destination.front(), scene, manner, out);
+      }
       const ObjectRecord& object = Find(scene, id);
       out.Hold(id, manner, "pick up " + id + " to move it");
       json command = {{"action", "put"}, {"object", id}};
       if (a.destination.empty()) {
         command["place"] = PlacePoint(object.position[0], object.position[1]);
-      } else if (a.action.put == PutRelation::kOn) {
-        command["on"] = a.destination.front();
-      } else if (a.action.put == PutRelation::kNextTo) {
-        command["next_to"] = a.destination.front();
+      } else if (a.action.put == PutRelation::kBetween) {
+        command["between"] = {a.destination.front(), a.destination.back()};
       } else {
-        auto place = PlaceFor(a, object, scene);
-        if (!place) return std::unexpected(place.error());
-        command["place"] = *place;
+        command[PlacementField(a.action.put)] = a.destination.front();
       }
       out.Add(std::move(command), "put " + id + " down", manner);
       out.Released();

@@ -1,7 +1,7 @@
 // SimRip — from grounded actions to the robot's commands: "pick up the red ball and the blue
 // one" becomes grasp, lift, put down, grasp, lift, because the gripper holds one thing; "put
-// it behind the ball" becomes a place point in the speaker's view. Each step is a body for
-// POST /v1/commands.
+// it behind the ball" becomes a put behind it, in the user's view once the robot has seen the
+// user (the robot works the spot out, docs/PLACEMENT.md). Each step is a body for POST /v1/commands.
 #pragma once
 
 #include <optional>
@@ -32,7 +32,7 @@ struct PlanStep {
 };
 
 //! What the planner knows of the table: the objects now, what the robot holds, and the
-//! speaker's frame (for behind, in front of, left of, and "give me").
+//! speaker's frame (for "give me").
 struct PlanningScene {
   std::vector<ObjectRecord> objects;
   std::optional<std::string> held;

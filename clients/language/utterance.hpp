@@ -100,7 +100,9 @@ struct Description {
 enum class Manner { kNormal, kSlowly, kQuickly };
 
 //! Where put sets the object down, relative to the destination objects.
-enum class PutRelation { kOn, kNextTo, kBehind, kInFrontOf, kBetween, kAwayFrom, kLeftOf, kRightOf };
+//! Where put sets the object: /v1/commands' placements (docs/PLACEMENT.md), and under, which
+//! the planner composes of them.
+enum class PutRelation { kOn, kNextTo, kBehind, kInFrontOf, kBetween, kAwayFrom, kLeftOf, kRightOf, kOtherSideOf, kUnder };
 
 //! One thing the robot is told to do.
 struct Action {

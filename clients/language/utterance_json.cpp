@@ -174,6 +174,10 @@ std::string_view Name(PutRelation put) {
       return "left_of";
     case PutRelation::kRightOf:
       return "right_of";
+    case PutRelation::kOtherSideOf:
+      return "other_side_of";
+    case PutRelation::kUnder:
+      return "under";
   }
   return "unknown";
 }

@@ -383,6 +383,14 @@ class SimRipClient:
         place: Vec3 | None = None,
         on: str | None = None,
         next_to: str | None = None,
+        left_of: str | None = None,
+        right_of: str | None = None,
+        in_front_of: str | None = None,
+        behind: str | None = None,
+        between: tuple[str, str] | None = None,
+        away_from: str | None = None,
+        other_side_of: str | None = None,
+        viewer: str | None = None,
         height: float | None = None,
         seconds: float | None = None,
         manner: str | None = None,
@@ -393,7 +401,9 @@ class SimRipClient:
         ``action`` is touch, look_at, grasp, lift, put, weigh, point_at, release, wait or stop.
         ``object_id`` is the object acted on (touch, grasp, weigh; look_at and point_at unless
         ``point``), or for lift, put and release the one in hand; put takes one of ``place``
-        (``[x, y, z]``), ``on`` or ``next_to`` (object ids); lift takes ``height`` in metres,
+        (``[x, y, z]``), ``between`` (two object ids) and ``on``, ``next_to``, ``left_of``,
+        ``right_of``, ``in_front_of``, ``behind``, ``away_from``, ``other_side_of`` (an object
+        id), the sided ones in ``viewer``'s view, "user" or "robot" (docs/PLACEMENT.md); lift takes ``height`` in metres,
         (0, 0.3]; wait takes ``seconds``, (0, 600], and lets that much time pass with the arm
         still (in ``simrip demo --lock-step`` the way to let time pass); stop halts the command
         in hand, which then answers failed, "stopped"; every action takes ``manner``, slow,
@@ -402,7 +412,8 @@ class SimRipClient:
         "outcome": "succeeded" | "failed", "reason" (when failed), "weight" (weigh),
         "t_start", "t_end", "tick"}``. Raises SimRipError 400 bad_request, 401 unauthorized,
         404 unknown_object, 404 not_found (a server that drives no robot: only ``simrip demo``
-        does), 409 robot_busy / object_gone / not_holding / robot_stopped.
+        does), 409 robot_busy / object_gone / not_holding / robot_stopped / cannot_place /
+        object_covered / user_unseen.
         """
         body = _drop_none(
             {
@@ -412,6 +423,14 @@ class SimRipClient:
                 "place": None if place is None else list(place),
                 "on": on,
                 "next_to": next_to,
+                "left_of": left_of,
+                "right_of": right_of,
+                "in_front_of": in_front_of,
+                "behind": behind,
+                "between": None if between is None else list(between),
+                "away_from": away_from,
+                "other_side_of": other_side_of,
+                "viewer": viewer,
                 "height": height,
                 "seconds": seconds,
                 "manner": manner,

@@ -65,6 +65,8 @@ class TabletopScenario {
   bool StopRobot(const std::string& reason);
   //! True while the gripper holds something, as far as the robot knows.
   bool robot_holding() const { return skills_.holding().has_value(); }
+  //! The robot's skills as they stand: what it holds, where it can set it down.
+  const Skills& skills() const { return skills_; }
 
   //! Takes the script's robot actions (look_at, wait, weigh) out of the plant before the first
   //! step, in the order they fall due, so that whoever drives the robot (the tabletop source,

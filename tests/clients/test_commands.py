@@ -76,6 +76,19 @@ class CommandTests(ServerCase):
                 self.client.command(action, **kwargs)
             self.assertEqual((caught.exception.status, caught.exception.code), (400, "bad_request"))
 
+    def test_placements_reach_the_robot_and_bad_ones_are_refused_first(self) -> None:
+        object_id = self.first_object()
+        with self.assertRaises(SimRipError) as same:
+            self.client.command("put", between=(object_id, object_id))
+        self.assertEqual((same.exception.status, same.exception.code), (400, "bad_request"))
+        with self.assertRaises(SimRipError) as sides:
+            self.client.command("put", on=object_id, viewer="robot")
+        self.assertEqual((sides.exception.status, sides.exception.code), (400, "bad_request"))
+        # Well formed, but the robot holds nothing: the robot's own refusal.
+        with self.assertRaises(SimRipError) as empty:
+            self.client.command("put", left_of=object_id, viewer="robot")
+        self.assertEqual((empty.exception.status, empty.exception.code), (409, "not_holding"))
+
     def test_an_unknown_object_is_refused(self) -> None:
         self.first_object()
         with self.assertRaises(SimRipError) as caught:

@@ -1,6 +1,6 @@
 // SimRip — grasps and puts among close neighbours, against the plant: the fingers open only as
-// wide as the believed neighbours leave room for, turn to the axis with room, and a put
-// beside another object takes a side with room; the truth's contacts judge.
+// wide as the believed neighbours leave room for and turn to the axis with room; the truth's
+// contacts judge. (Puts beside another object: tests/soak/placement_trials_test.cpp.)
 #include <gtest/gtest.h>
 
 #include <random>
@@ -109,41 +109,6 @@ TEST(CrowdedTableTest, ABlockTurnedOnTheTableIsGraspedOpenWiderOnceTheFingersMee
     ASSERT_TRUE(put.ok()) << "trial " << trial << ": " << put.reason;
     EXPECT_LT((truth.object(index).position - place).head<2>().norm(), 0.02) << "trial " << trial;
     EXPECT_LT(truth.object(index).position.z(), block.size.z() / 2.0 + 0.01) << "trial " << trial << ": it stayed down";
-  }
-}
-
-TEST(CrowdedTableTest, APutBesideAnotherTakesASideWithRoom) {
-  // Seeded: the held block goes beside a token whose side toward the middle is taken by a
-  // third; it lands on another side, 1-3 cm from the token, touching neither.
-  std::mt19937_64 random(29);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  for (int trial = 0; trial < 3; ++trial) {
-    Plant plant(ReadyConfig(trial + 1));
-    const PlantObjectSpec held = Token(false, 0.04 + 0.01 * unit(random), {-0.2, -0.15});
-    const PlantObjectIndex held_index = plant.AddObject(held);
-    const double other_size = 0.03 + 0.02 * unit(random);
-    const Eigen::Vector2d other_at(-0.2 + 0.06 * unit(random), 0.02 + 0.1 * unit(random));
-    const PlantObjectSpec other = Token(unit(random) < 0.5, other_size, other_at);
-    const PlantObjectSpec blocker =
-        Token(unit(random) < 0.5, 0.04, other_at + Eigen::Vector2d(other_size / 2 + 0.015 + 0.02 + 0.01 * unit(random), 0.0));
-    plant.AddObject(other);
-    plant.AddObject(blocker);
-    ArmController controller(plant.config().arm, plant.sensors());
-    Skills skills(controller);
-    const PlantTruth truth(plant);
-    ASSERT_TRUE(RunProcedure(plant, *skills.Grasp(held.position, held.size)).ok()) << "trial " << trial;
-    const std::vector<Eigen::Vector2d> sides = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
-    const std::vector<Footprint> around = {Believed(blocker, random, 0.002)};
-    const ProcedureOutcome put =
-        RunProcedure(plant, *skills.PutBeside(Believed(other, random, 0.002), 0.02, sides, around));
-    ASSERT_TRUE(put.ok()) << "trial " << trial << ": " << put.reason;
-    for (int i = 0; i < 100; ++i) plant.Step(controller.Tick(plant.sensors()));
-    const Eigen::Vector3d landed = truth.object(held_index).position;
-    EXPECT_LT(landed.x(), other_at.x()) << "trial " << trial << ": the +x side was taken";
-    const double gap = Gap({landed.head<2>(), held.size.head<2>()}, {other_at, other.size.head<2>()});
-    EXPECT_GT(gap, 0.01) << "trial " << trial;
-    EXPECT_LT(gap, 0.03) << "trial " << trial;
-    for (const std::string& strike : StrikesBesides(truth, held_index)) ADD_FAILURE() << "trial " << trial << ": " << strike;
   }
 }
 

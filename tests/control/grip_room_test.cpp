@@ -144,32 +144,5 @@ TEST(GripRoomTest, WhereverThereIsRoomTheChosenFingersKeepIt) {
   EXPECT_GT(crowded, 50) << "the tables are crowded enough to matter";
 }
 
-TEST(GripRoomTest, BesideTakesTheFirstSideWithRoom) {
-  const Footprint other = Square(-0.15, 0.0, 0.04);
-  const Eigen::Vector2d held(0.045, 0.045);
-  const FingerSpread spread{1, 0.045 + 0.012};
-  const std::vector<Eigen::Vector2d> sides = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
-  const double gap = 0.02;
-  const Eigen::Vector2d free = BesideSpot(kGripper, other, held, spread, gap, sides, {});
-  EXPECT_NEAR(free.x(), -0.15 + 0.02 + 0.0225 + gap, 1e-9);
-  EXPECT_NEAR(free.y(), 0.0, 1e-9);
-  // The +x spot is taken: the -x side is next.
-  const std::vector<Footprint> taken = {Square(free.x() + 0.01, 0.0, 0.05)};
-  const Eigen::Vector2d second = BesideSpot(kGripper, other, held, spread, gap, sides, taken);
-  EXPECT_NEAR(second.x(), -0.15 - 0.02 - 0.0225 - gap, 1e-9);
-  // Both x sides taken: +y, far enough out that the finger between the two keeps its room.
-  std::vector<Footprint> both = taken;
-  both.push_back(Square(second.x() - 0.01, 0.0, 0.05));
-  const Eigen::Vector2d third = BesideSpot(kGripper, other, held, spread, gap, sides, both);
-  EXPECT_NEAR(third.x(), -0.15, 1e-9);
-  EXPECT_GT(third.y(), 0.0);
-  EXPECT_GE(RoomAround(kGripper, {third, held}, spread, std::vector<Footprint>{other}), GripRoomOptions{}.room - 1e-9);
-  EXPECT_GE(RoomAround(kGripper, {third, held}, spread, both), GripRoomOptions{}.room - 1e-9);
-  // A spot out of the arm's reach is passed over for the next side with room.
-  const auto not_plus_x = [&](const Eigen::Vector2d& spot) { return spot.x() < other.centre.x(); };
-  const Eigen::Vector2d reachable = BesideSpot(kGripper, other, held, spread, gap, sides, {}, {}, not_plus_x);
-  EXPECT_NEAR(reachable.x(), second.x(), 1e-9);
-}
-
 }  // namespace
 }  // namespace simrip

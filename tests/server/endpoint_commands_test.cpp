@@ -183,7 +183,7 @@ TEST_F(CommandsEndpointTest, PointsPlacesAndReferenceObjectsReachTheRobot) {
 }
 
 //! A table of the model's: o1 (a ball) with o4 6 cm away, o5 40 cm away, o6 gone beside o1,
-//! and o7 in the robot's hand above it.
+//! and o7 in the robot's hand above it; the user's head where `user_head` says.
 class CrowdedTable final : public FakeQueryService {
  public:
   QueryResult<WorldView> WorldAt(TimeSpec) const override {
@@ -191,8 +191,10 @@ class CrowdedTable final : public FakeQueryService {
     for (ObjectId id : {1u, 4u, 5u, 6u, 7u}) world.objects.push_back(View(id));
     world.robot = RobotView{};
     world.robot->holding = 7;
+    world.user_head = user_head;
     return world;
   }
+  std::optional<Vec3> user_head;
   QueryResult<ObjectAtTime> ObjectAt(ObjectId id, TimeSpec) const override { return ObjectAtTime{1000, 10.0, View(id)}; }
 
  private:
@@ -210,7 +212,7 @@ class CrowdedTable final : public FakeQueryService {
   }
 };
 
-TEST(CommandsEndpointNearbyTest, TouchesGraspsWeighingsAndPutsCarryTheObjectsBelievedNearWhereTheHandGoesDown) {
+TEST(CommandsEndpointNearbyTest, TouchesGraspsAndWeighingsCarryTheObjectsBelievedNearAndPutsEveryObjectOnTheTable) {
   CrowdedTable service;
   FakeRobot robot;
   HandlerOptions options;
@@ -233,10 +235,71 @@ TEST(CommandsEndpointNearbyTest, TouchesGraspsWeighingsAndPutsCarryTheObjectsBel
   EXPECT_EQ(robot.commands[0].nearby[0].size, (Vec3{0.04, 0.05, 0.03}));
   EXPECT_EQ(robot.commands[0].nearby[0].centre, (Vec3{-0.2, 0.16, 0.015}));
   EXPECT_EQ(ids(robot.commands[1]), (std::vector<ObjectId>{1}));
-  EXPECT_EQ(ids(robot.commands[2]), (std::vector<ObjectId>{1}));
-  EXPECT_EQ(ids(robot.commands[3]), (std::vector<ObjectId>{5}));
+  // A put may carry its object far from the reference: every object present but the named and held.
+  EXPECT_EQ(ids(robot.commands[2]), (std::vector<ObjectId>{1, 5}));
+  EXPECT_EQ(ids(robot.commands[3]), (std::vector<ObjectId>{1, 4, 5}));
   EXPECT_EQ(ids(robot.commands[4]), (std::vector<ObjectId>{4})) << "a touch must not come down on one above";
   EXPECT_TRUE(robot.commands[5].nearby.empty()) << "a look comes down on nothing";
+}
+
+TEST(CommandsEndpointPlacementTest, EachPlacementReachesTheRobotWithItsObjectsAndTheHeldOnesShape) {
+  CrowdedTable service;
+  FakeRobot robot;
+  HandlerOptions options;
+  options.commands = &robot;
+  const auto post = [&](const std::string& body) { return CommandsEndpoint({"POST", "/v1/commands", body}, service, options); };
+  const std::map<std::string, Placement> single = {
+      {"on", Placement::kOn},           {"next_to", Placement::kNextTo},     {"left_of", Placement::kLeftOf},
+      {"right_of", Placement::kRightOf}, {"in_front_of", Placement::kInFrontOf}, {"behind", Placement::kBehind},
+      {"away_from", Placement::kAwayFrom}, {"other_side_of", Placement::kOtherSideOf}};
+  for (const auto& [field, placement] : single) {
+    ASSERT_EQ(post(R"({"action":"put",")" + field + R"(":"o1"})").status, 200) << field;
+    const RobotCommand& command = robot.commands.back();
+    EXPECT_EQ(command.placement, placement) << field;
+    EXPECT_EQ(command.reference->id, 1u) << field;
+    EXPECT_TRUE(command.reference->round) << field << ": o1 is a ball";
+    ASSERT_TRUE(command.object.has_value()) << field << ": the held object, for its shape";
+    EXPECT_EQ(command.object->id, 7u) << field;
+    EXPECT_FALSE(command.object->round) << field;
+    EXPECT_FALSE(command.viewer.has_value()) << field << ": the user unseen, the robot's view";
+  }
+  ASSERT_EQ(post(R"({"action":"put","between":["o4","o1"]})").status, 200);
+  EXPECT_EQ(robot.commands.back().placement, Placement::kBetween);
+  EXPECT_EQ(robot.commands.back().reference->id, 4u);
+  EXPECT_EQ(robot.commands.back().second_reference->id, 1u);
+  for (ObjectId id : {1u, 4u}) {
+    for (const CommandTarget& other : robot.commands.back().nearby) EXPECT_NE(other.id, id) << "a named one is not nearby";
+  }
+  // Once the user is seen, sided placements take the user's view unless told the robot's.
+  service.user_head = Vec3{0.8, 0.1, 0.5};
+  ASSERT_EQ(post(R"({"action":"put","behind":"o1"})").status, 200);
+  ASSERT_TRUE(robot.commands.back().viewer.has_value());
+  EXPECT_TRUE(robot.commands.back().viewer->user);
+  EXPECT_EQ(robot.commands.back().viewer->eye, (Vec3{0.8, 0.1, 0.5}));
+  ASSERT_EQ(post(R"({"action":"put","left_of":"o1","viewer":"robot"})").status, 200);
+  EXPECT_FALSE(robot.commands.back().viewer.has_value());
+  ASSERT_EQ(post(R"({"action":"put","next_to":"o1"})").status, 200);
+  EXPECT_FALSE(robot.commands.back().viewer.has_value()) << "next to has no sides to take";
+}
+
+TEST(CommandsEndpointPlacementTest, MalformedPlacementsAreRefusedBeforeTheRobotMoves) {
+  CrowdedTable service;
+  FakeRobot robot;
+  HandlerOptions options;
+  options.commands = &robot;
+  const auto post = [&](const std::string& body) { return CommandsEndpoint({"POST", "/v1/commands", body}, service, options); };
+  ExpectError(post(R"({"action":"put","between":"o1"})"), 400, "bad_request", "between must be two different");
+  ExpectError(post(R"({"action":"put","between":["o1"]})"), 400, "bad_request", "between must be two different");
+  ExpectError(post(R"({"action":"put","between":["o1","o1"]})"), 400, "bad_request", "between must be two different");
+  ExpectError(post(R"({"action":"put","between":["o1",4]})"), 400, "bad_request", "between must be two different");
+  ExpectError(post(R"({"action":"put","between":["o1","o6"]})"), 409, "object_gone");
+  ExpectError(post(R"({"action":"put","behind":"o1","viewer":"the cat"})"), 400, "bad_request", "viewer must be");
+  ExpectError(post(R"({"action":"put","on":"o1","viewer":"robot"})"), 400, "bad_request", "viewer is taken only by");
+  ExpectError(post(R"({"action":"put","behind":"o1","viewer":"user"})"), 409, "user_unseen", "has not seen the user");
+  ExpectError(post(R"({"action":"put","on":"o7"})"), 400, "bad_request", "relative to itself");
+  ExpectError(post(R"({"action":"put","left_of":"o1","away_from":"o4"})"), 400, "bad_request", "exactly one of place");
+  ExpectError(post(R"({"action":"put","under":"o1"})"), 400, "bad_request", "'under'");
+  EXPECT_TRUE(robot.commands.empty());
 }
 
 TEST_F(CommandsEndpointTest, MalformedBodiesAreRefusedNamingTheField) {

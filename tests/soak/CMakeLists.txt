@@ -5,4 +5,7 @@ simrip_test(simrip_soak_tests
   reach_map_test.cpp
   soak_report_test.cpp
   soak_test.cpp
+  placement_judge_test.cpp
+  placement_trials_test.cpp
+  grasp_trials_test.cpp
 )

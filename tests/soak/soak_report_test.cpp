@@ -52,5 +52,32 @@ TEST(SoakReportTest, GhostsAwaitingALookAreCountedApartAndNoticesWithinTwoSecond
   EXPECT_NE(text.find("(late or never)"), std::string::npos) << text;
 }
 
+TEST(SoakReportTest, PlacementsAreCountedSetDownKeptAndRefusedWithTheirError) {
+  SoakRun run;
+  run.seed = 3;
+  for (const auto& [kept, error] : {std::pair{true, 0.002}, std::pair{true, 0.004}, std::pair{false, 0.02}}) {
+    CommandRecord put = Command(0, 0, kept);
+    put.placement = "left_of";
+    put.set_down = true;
+    put.placement_kept = kept;
+    put.placement_error = error;
+    run.commands.push_back(put);
+  }
+  CommandRecord refused = Command(0, 0, true);
+  refused.placement = "between";
+  refused.status = 409;
+  refused.answer = "cannot_place";
+  run.commands.push_back(refused);
+  const SoakSummary summary = Summarize({run});
+  EXPECT_EQ(summary.placed, 3);
+  EXPECT_EQ(summary.placement_kept, 2);
+  EXPECT_EQ(summary.placement_refused, 1);
+  EXPECT_DOUBLE_EQ(summary.placement_median, 0.004);
+  const std::string text = FormatSummary(summary);
+  EXPECT_NE(text.find("where the placement says (docs/PLACEMENT.md) | 2 of 3 |"), std::string::npos) << text;
+  EXPECT_NE(text.find("| 4.0 / 20.0 mm |"), std::string::npos) << text;
+  EXPECT_NE(text.find("(cannot_place; counted right) | 1 |"), std::string::npos) << text;
+}
+
 }  // namespace
 }  // namespace simrip

@@ -2,7 +2,8 @@
 // /v1/commands in lock-step, every one measured against the truth with the evaluation library.
 // It holds the model to what it achieves today (nothing on the table judged gone, the belief
 // within 2 cm of the truth for everything in view, the held object within 2 cm, a token the
-// user pushed off the table judged gone within 2 s of the robot's look there), every answer
+// user pushed off the table judged gone within 2 s of the robot's look there, a put relative to
+// other objects leaving its object where the placement says), every answer
 // well formed, and the whole soak episode replayed from its command log tick for tick; the
 // measures it does not reach yet (docs/BENCHMARKS.md) are printed, not asserted.
 #include <gtest/gtest.h>
@@ -35,6 +36,9 @@ TEST_P(SoakTest, TwentyRandomCommandsKeepTheModelTrueAndTheEpisodeReplays) {
     EXPECT_EQ(command.switches, 0) << command.body << ": a model id took another true object";
     // The only ghost allowed stands for a token pushed off while the robot looked elsewhere.
     EXPECT_EQ(command.ghosts, command.awaiting_look) << command.body << ": a duplicate or a ghost";
+    if (command.set_down) {
+      EXPECT_TRUE(command.placement_kept) << command.body << ": " << command.why;
+    }
   }
   EXPECT_GT(summary.on_table, 0);
   EXPECT_LE(summary.belief_p95, 0.02) << "belief error p95 of what the camera sees";

@@ -7,4 +7,5 @@ simrip_test(simrip_tabletop_tests
   robot_commands_grounding_test.cpp
   lock_step_test.cpp
   command_replay_test.cpp
+  placement_test.cpp
 )

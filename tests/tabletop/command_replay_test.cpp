@@ -147,6 +147,24 @@ TEST(CommandLogTest, CommandsReadBackExactlyAndADamagedLogNamesItsRow) {
   const auto back = CommandFromJson(CommandToJson(put));
   ASSERT_TRUE(back.has_value()) << back.error();
   EXPECT_TRUE(*back == put) << CommandToJson(*back);
+  // Every placement, with a second reference, a ball and a viewer.
+  put.second_reference = TargetAt(6, {0.05, 0.05, 0.02}, {0.04, 0.04, 0.04});
+  put.second_reference->round = true;
+  put.viewer = Viewer{{0.8, -1.0 / 3.0, 0.5}, true};
+  for (std::size_t i = 0; i < kPlacementNames.size(); ++i) {
+    put.placement = static_cast<Placement>(i);
+    const auto each = CommandFromJson(CommandToJson(put));
+    ASSERT_TRUE(each.has_value()) << each.error();
+    EXPECT_TRUE(*each == put) << CommandToJson(*each);
+  }
+  // A log written before balls were marked and placements took sides reads as it did.
+  const auto older = CommandFromJson(
+      R"({"action":"put","manner":"normal","placement":"next_to","height":0.1,"seconds":0,)"
+      R"("reference":{"id":4,"centre":[0,0,0.02],"size":[0.04,0.04,0.04]}})");
+  ASSERT_TRUE(older.has_value()) << older.error();
+  EXPECT_FALSE(older->reference->round);
+  EXPECT_FALSE(older->viewer.has_value());
+  EXPECT_FALSE(CommandFromJson(R"({"action":"put","manner":"normal","placement":"under","height":0.1,"seconds":0})"));
 
   EXPECT_FALSE(CommandFromJson("[1, 2]").has_value());
   EXPECT_FALSE(CommandFromJson(R"({"action":"dance","manner":"normal"})").has_value());

@@ -96,6 +96,18 @@ class RobotCommandsTest : public ::testing::Test {
     return best;
   }
 
+  //! Once the scenario is idle, grasps the block the model believes nearest `near`; the
+  //! command it posted.
+  RobotCommand GraspTheBlockAt(const Eigen::Vector3d& near) {
+    StepUntil([&] { return source_.Idle(); });
+    RobotCommand grasp;
+    grasp.action = CommandAction::kGrasp;
+    grasp.object = Believed(near);
+    const Answer grasped = RunAndRecord(grasp, [] {});
+    EXPECT_TRUE(grasped.has_value() && grasped->succeeded);
+    return grasp;
+  }
+
   void Finish() {
     ASSERT_TRUE(recorder_->Finish().has_value());
     writer_.reset();
@@ -306,13 +318,8 @@ TEST_F(RobotCommandsTest, WhatTheRobotHoldsIsInTheModelFromItsGraspUntilItsRelea
 }
 
 TEST_F(RobotCommandsTest, PutNextToSetsTheObjectDownBesideTheOtherWithoutTouchingIt) {
-  StepUntil([&] { return source_.Idle(); });
-  RobotCommand grasp;
-  grasp.action = CommandAction::kGrasp;
-  grasp.object = Believed({-0.15, 0.12, 0.025});
+  const RobotCommand grasp = GraspTheBlockAt({-0.15, 0.12, 0.025});
   const int held = TrueNearest(ToEigen(grasp.object->centre));
-  const Answer grasped = RunAndRecord(grasp, [] {});
-  ASSERT_TRUE(grasped.has_value() && grasped->succeeded);
   RobotCommand put;
   put.action = CommandAction::kPut;
   put.placement = Placement::kNextTo;
@@ -336,6 +343,53 @@ TEST_F(RobotCommandsTest, PutNextToSetsTheObjectDownBesideTheOtherWithoutTouchin
   EXPECT_LE(gap, 0.03);
   EXPECT_LT(std::min(std::abs(a.x() - b.x()), std::abs(a.y() - b.y())), 0.01);
   EXPECT_LT(a.z(), 0.03) << "resting on the table";
+}
+
+TEST_F(RobotCommandsTest, APlacementWithoutRoomIsRefusedWhereTheRobotStandsAndOneWithRoomLandsWhereItSays) {
+  const RobotCommand grasp = GraspTheBlockAt({-0.15, 0.12, 0.025});
+  const int held = TrueNearest(ToEigen(grasp.object->centre));
+  RobotCommand put;
+  put.action = CommandAction::kPut;
+  put.object = grasp.object;
+  put.reference = Believed({-0.15, -0.12, 0.025});
+  const int other = TrueNearest(ToEigen(put.reference->centre));
+
+  // Refused before the arm moves: a ball to put on, and a side another object takes.
+  const Eigen::Vector3d before = PlantTruth(source_.scenario().plant()).grasp_point();
+  RobotCommand on_ball = put;
+  on_ball.placement = Placement::kOn;
+  on_ball.reference->round = true;
+  const Answer refused_ball = RunAndRecord(on_ball, [] {});
+  ASSERT_FALSE(refused_ball.has_value());
+  EXPECT_EQ(refused_ball.error().code, "cannot_place");
+  EXPECT_EQ(refused_ball.error().message, FormatObjectId(on_ball.reference->id) + " is a ball: nothing stays on top of it");
+  RobotCommand crowded = put;
+  crowded.placement = Placement::kLeftOf;  // the robot's left of the -y block: toward +y
+  CommandTarget blocker = *put.reference;
+  blocker.id = 99;
+  blocker.centre[1] += 0.07;
+  crowded.nearby = {blocker};
+  const Answer refused_side = RunAndRecord(crowded, [] {});
+  ASSERT_FALSE(refused_side.has_value());
+  EXPECT_NE(refused_side.error().message.find("no room left of " + FormatObjectId(put.reference->id) + " as the robot sees it: o99"),
+            std::string::npos)
+      << refused_side.error().message;
+  EXPECT_LT((PlantTruth(source_.scenario().plant()).grasp_point() - before).norm(), 0.01) << "the arm stayed";
+  ASSERT_TRUE(source_.scenario().robot_holding()) << "and still holds its block";
+
+  // With room: left of it as the robot sees it, the footprints 1 to 3 cm apart.
+  put.placement = Placement::kLeftOf;
+  const Answer placed = RunAndRecord(put, [] {});
+  ASSERT_TRUE(placed.has_value()) << placed.error().message;
+  ASSERT_TRUE(placed->succeeded) << placed->reason;
+  const PlantTruth truth(source_.scenario().plant());
+  const Eigen::Vector2d a = truth.object(held).position.head<2>(), b = truth.object(other).position.head<2>();
+  const Eigen::Vector2d gaze = (b - ArmModel::Ripley().base.head<2>()).normalized();
+  const Eigen::Vector2d left(-gaze.y(), gaze.x());
+  EXPECT_GT((a - b).normalized().dot(left), 0.8) << "on the robot's left of it";
+  const double gap = (a - b).dot(left) - 0.05;  // 5 cm cubes, side by side along the robot's left
+  EXPECT_GE(gap, 0.008);
+  EXPECT_LE(gap, 0.03);
 }
 
 TEST_F(RobotCommandsTest, ASlowTouchTakesLongerAndAFastOneShorterAndSlowAndFastWeighingsReadTheMass) {

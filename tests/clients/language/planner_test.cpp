@@ -1,5 +1,5 @@
 // SimRip tests — planning grounded actions into /v1/commands bodies: one gripper, a look
-// before reaching for what the camera has not just seen, place points in the speaker's view.
+// before reaching for what the camera has not just seen, placements as the server names them.
 #include "clients/language/planner.hpp"
 
 #include <gtest/gtest.h>
@@ -85,28 +85,47 @@ TEST(PlannerTest, DroppingWhatIsNotHeldIsRefusedAndNothingIsPlanned) {
   EXPECT_EQ(Actions(*dropped), (std::vector<std::string>{"release o2"}));
 }
 
-TEST(PlannerTest, BehindAndInFrontAreAlongTheSpeakersGaze) {
-  const PlanningScene scene = Table();
-  const auto along = [&](PutRelation put) {
-    const auto steps = PlanSteps({Do(Action::Verb::kPut, {"o2"}, {"o1"}, put)}, scene);
-    EXPECT_TRUE(steps.has_value());
-    const json place = steps->back().command["place"];
-    const double dx = place[0].get<double>() - (-0.2), dy = place[1].get<double>() - 0.0;
-    return std::pair{dx * scene.speaker->forward[0] + dy * scene.speaker->forward[1],
-                     dx * scene.speaker->left[0] + dy * scene.speaker->left[1]};
-  };
-  EXPECT_GT(along(PutRelation::kBehind).first, 0.05);
-  EXPECT_LT(along(PutRelation::kInFrontOf).first, -0.05);
-  EXPECT_GT(along(PutRelation::kLeftOf).second, 0.05);
-  EXPECT_LT(along(PutRelation::kRightOf).second, -0.05);
+TEST(PlannerTest, EveryPlacementIsTheServersOwnAndNamesItsObjects) {
+  const std::pair<PutRelation, std::string> fields[] = {
+      {PutRelation::kOn, "on"},           {PutRelation::kNextTo, "next_to"},     {PutRelation::kBehind, "behind"},
+      {PutRelation::kInFrontOf, "in_front_of"}, {PutRelation::kLeftOf, "left_of"}, {PutRelation::kRightOf, "right_of"},
+      {PutRelation::kAwayFrom, "away_from"}, {PutRelation::kOtherSideOf, "other_side_of"}};
+  for (const auto& [put, field] : fields) {
+    const auto steps = PlanSteps({Do(Action::Verb::kPut, {"o2"}, {"o1"}, put)}, Table());
+    ASSERT_TRUE(steps.has_value()) << field;
+    EXPECT_EQ(Actions(*steps), (std::vector<std::string>{"grasp o2", "lift o2", "put o2"})) << field;
+    EXPECT_EQ(steps->back().command[field], "o1") << field;
+    EXPECT_EQ(steps->back().command.size(), 3u) << field << ": action, object and the placement, no viewer";
+  }
+  const auto between = PlanSteps({Do(Action::Verb::kPut, {"o2"}, {"o1", "o3"}, PutRelation::kBetween)}, Table());
+  ASSERT_TRUE(between.has_value());
+  EXPECT_EQ(between->back().command["between"], json::array({"o1", "o3"}));
+  // Not seen the user: the robot takes its own view, as /v1/commands does.
+  PlanningScene unseen = Table();
+  unseen.speaker.reset();
+  EXPECT_TRUE(PlanSteps({Do(Action::Verb::kPut, {"o2"}, {"o1"}, PutRelation::kBehind)}, unseen).has_value());
 }
 
-TEST(PlannerTest, OnAndNextToAreTheServersOwnPlacements) {
-  const auto on = PlanSteps({Do(Action::Verb::kPut, {"o2"}, {"o1"}, PutRelation::kOn)}, Table());
-  ASSERT_TRUE(on.has_value());
-  EXPECT_EQ(on->back().command["on"], "o1");
-  const auto beside = PlanSteps({Do(Action::Verb::kPut, {"o2"}, {"o1"}, PutRelation::kNextTo)}, Table());
-  EXPECT_EQ(beside->back().command["next_to"], "o1");
+TEST(PlannerTest, UnderSetsTheTopAsidePutsTheObjectInItsPlaceAndTheTopBackOnIt) {
+  const auto steps = PlanSteps({Do(Action::Verb::kPut, {"o2"}, {"o1"}, PutRelation::kUnder)}, Table());
+  ASSERT_TRUE(steps.has_value());
+  EXPECT_EQ(Actions(*steps), (std::vector<std::string>{"grasp o1", "lift o1", "put o1", "look_at o2", "grasp o2", "lift o2",
+                                                       "put o2", "look_at o1", "grasp o1", "lift o1", "put o1"}));
+  EXPECT_EQ((*steps)[2].command["away_from"], "o2") << "set aside, clear of what goes under it";
+  EXPECT_EQ((*steps)[6].command["place"], json::array({-0.2, 0.0, 0.0})) << "where o1 stood";
+  EXPECT_EQ((*steps)[10].command["on"], "o2");
+  // Holding the one to go under: it is put down first, where it was taken.
+  PlanningScene holding = Table();
+  holding.held = "o2";
+  const auto held = PlanSteps({Do(Action::Verb::kPut, {"o2"}, {"o1"}, PutRelation::kUnder)}, holding);
+  ASSERT_TRUE(held.has_value());
+  EXPECT_EQ(Actions(*held).front(), "put ");
+  // A ball under a block would not hold it up.
+  PlanningScene balls = Table();
+  balls.objects[1].shape = "ball";
+  const auto refused = PlanSteps({Do(Action::Verb::kPut, {"o2"}, {"o1"}, PutRelation::kUnder)}, balls);
+  ASSERT_FALSE(refused.has_value());
+  EXPECT_EQ(refused.error(), "I cannot put o2 under o1: o2 is a ball, and nothing stays on top of a ball.");
 }
 
 TEST(PlannerTest, GiveMeCarriesItTowardTheUserAsFarAsTheArmReaches) {
