@@ -15,6 +15,9 @@
 namespace simrip {
 namespace {
 
+//! m above the table within which an object's believed bottom means it rests on the table.
+constexpr double kOnTheTable = 0.01;
+
 const Eigen::Vector3d kDown(0.0, 0.0, -1.0);
 //! m below a move's goal height within which the tool need not rise first.
 constexpr double kRiseSlack = 0.01;
@@ -364,8 +367,12 @@ std::unique_ptr<Procedure> Skills::PointAt(const Eigen::Vector3d& point, double 
 std::vector<Phase> Skills::GraspPhases(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace,
                                        std::span<const Footprint> around) {
   const ArmModel& m = controller_.model();
-  // Low objects are held above their centre so the fingertips clear the table.
-  const double grasp_z = std::max(centre.z(), m.gripper.finger_size.z() / 2.0 + options_.fingertip_clearance);
+  // Low objects are held above their centre so the fingertips clear what they rest on: the
+  // table (an object believed within kOnTheTable of it rests there), or the object under one
+  // put on another.
+  const double believed_bottom = centre.z() - size.z() / 2.0;
+  const double support = believed_bottom < kOnTheTable ? 0.0 : believed_bottom;
+  const double grasp_z = std::max(centre.z(), support + m.gripper.finger_size.z() / 2.0 + options_.fingertip_clearance);
   const Eigen::Vector3d at(centre.x(), centre.y(), grasp_z);
   const Eigen::Vector3d up(0, 0, options_.hover);
   const std::optional<FingerSpread> spread =

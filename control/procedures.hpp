@@ -34,7 +34,7 @@ struct SkillOptions {
   double touch_close_force = 1.0;  //!< N per finger holding the fingers closed for a touch
   double touch_back_off = 0.006;    //!< m a touch rises straight up after the contact
   double landing_tolerance = 0.04;  //!< m above a lowering's goal where a held object may land
-  double fingertip_clearance = 0.005;  //!< m between fingertips and table when grasping low objects
+  double fingertip_clearance = 0.005;  //!< m between fingertips and what a low object rests on, grasping it
   double weigh_stroke = 0.05;     //!< m up and down while weighing
   int weigh_strokes = 4;
   double weigh_settle = 0.25;     //!< s after each stroke before sampling

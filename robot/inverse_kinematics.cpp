@@ -219,10 +219,11 @@ JointVector PlanarGuess(const ArmModel& model, const ReachTarget& target, bool e
 //! can. From an elbow bent down (a look's vantage left it so) the solution nearest the seed
 //! kept it bent down, and the reaches after it ended pinned at a limit, short of their point.
 //! The base faces the table too: a look near the post from the upright arm had turned the base
-//! 2.7 rad round and leant the arm back over it.
+//! 2.7 rad round and leant the arm back over it. And the elbow stays above the tokens: a
+//! hover solved from a look's pose, the wrist at its limit, had laid the elbow on a block.
 bool Comfortable(const ArmModel& model, const JointVector& q) {
   constexpr double kOffLimits = 0.05;  // rad
-  if (q[3] < -kOffLimits || std::abs(q[0]) > M_PI / 2.0) return false;
+  if (q[3] < -kOffLimits || std::abs(q[0]) > M_PI / 2.0 || !ElbowClear(model, q)) return false;
   for (int i = 0; i < kArmJoints; ++i) {
     if (q[i] < model.joints[i].min_angle + kOffLimits || q[i] > model.joints[i].max_angle - kOffLimits) return false;
   }
@@ -317,6 +318,10 @@ double LowestPoint(const ArmModel& model, const JointVector& q) {
   double lowest = std::min(f.X_WH.translation().z(), f.grasp_W.z());
   for (int i = 1; i < kArmJoints; ++i) lowest = std::min(lowest, f.X_WL[i].translation().z());
   return lowest;
+}
+
+bool ElbowClear(const ArmModel& model, const JointVector& q) {
+  return ForwardKinematics(model, q).X_WL[3].translation().z() >= kElbowClearance;
 }
 
 std::string_view IkStatusName(IkStatus status) {

@@ -83,6 +83,13 @@ IkResult SolveView(const ArmModel& model, const Eigen::Vector3d& eye_W, const Ei
 //! centre and the grasp point: what IkOptions::min_height bounds.
 double LowestPoint(const ArmModel& model, const JointVector& q);
 
+//! m above the table top the elbow keeps in a comfortable pose: over a pile of two of the
+//! tallest tokens (6 cm each), so the upper arm and forearm pass above every token.
+inline constexpr double kElbowClearance = 0.13;
+
+//! Whether the elbow (joint 3) is at least kElbowClearance above the table top.
+bool ElbowClear(const ArmModel& model, const JointVector& q);
+
 //! A few damped least-squares iterations from `seed`, no restarts: cheap enough for every
 //! control tick, where the previous target is an excellent start.
 IkResult TrackReach(const ArmModel& model, const ReachTarget& target, const JointVector& seed, int iterations,

@@ -1,7 +1,6 @@
 #include "soak/command_mix.hpp"
 
 #include <algorithm>
-#include <iterator>
 
 #include "ports/command_sink.hpp"
 
@@ -50,11 +49,11 @@ PlannedCommand PutRelative(std::mt19937_64& random, const std::vector<ModelObjec
   const auto any = [&](const std::vector<ModelObject>& from) {
     return from[std::uniform_int_distribution<std::size_t>(0, from.size() - 1)(random)].id;
   };
-  std::string placement(kPlacementNames[std::uniform_int_distribution<std::size_t>(1, kPlacementNames.size() - 1)(random)]);
-  std::vector<ModelObject> blocks;
-  std::ranges::copy_if(others, std::back_inserter(blocks), [](const ModelObject& o) { return !o.round; });
-  if ((placement == "on" && blocks.empty()) || (placement == "between" && others.size() < 2)) placement = "next_to";
-  PlannedCommand planned{"put", placement == "on" ? any(blocks) : any(others), placement, "", {{"action", "put"}}};
+  // Not on: the vision places a token seen from above as if it rested on the table, so a pile
+  // leaves the model's top token centimetres off (docs/PLACEMENT.md); the plant's trials test on.
+  std::string placement(kPlacementNames[std::uniform_int_distribution<std::size_t>(2, kPlacementNames.size() - 1)(random)]);
+  if (placement == "between" && others.size() < 2) placement = "next_to";
+  PlannedCommand planned{"put", any(others), placement, "", {{"action", "put"}}};
   if (placement == "between") {
     do {
       planned.second = any(others);
@@ -80,8 +79,7 @@ std::vector<ModelObject> ModelObjects(const json& answer) {
     const double footprint = size.contains("radius") ? 2.0 * size["radius"].get<double>()
                                                       : std::max(size["x"].get<double>(), size["y"].get<double>());
     const Eigen::Vector3d centre(position[0].get<double>(), position[1].get<double>(), position[2].get<double>());
-    objects.push_back({object.at("id").get<std::string>(), centre, footprint, size.contains("radius"),
-                       object.at("status").get<std::string>()});
+    objects.push_back({object.at("id").get<std::string>(), centre, footprint, object.at("status").get<std::string>()});
   }
   return objects;
 }

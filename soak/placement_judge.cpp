@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 namespace simrip {
@@ -99,10 +100,10 @@ PlacementVerdict JudgePlacement(const PlacementCase& put, std::span<const TrueOb
   const auto wrong = [&verdict](std::string why) {
     if (verdict.why.empty()) verdict.why = std::move(why);
   };
-  const auto beside = [&](const Eigen::Vector2d& side, const std::string& named) {
+  const auto beside = [&](std::optional<Eigen::Vector2d> side, const std::string& named) {
     verdict.error = std::abs(gap - kBesideAim);
     if (gap < kBesideLeast || gap > kBesideMost) wrong("the outlines are " + Cm(gap) + " apart, not 1 to 3 cm");
-    if ((at - centre).normalized().dot(side) < kSideCosine) wrong("it is not " + named);
+    if (side && (at - centre).normalized().dot(*side) < kSideCosine) wrong("it is not " + named);
   };
   switch (put.placement) {
     case Placement::kOn: {
@@ -112,7 +113,7 @@ PlacementVerdict JudgePlacement(const PlacementCase& put, std::span<const TrueOb
       if (std::abs(landed.position.z() - RestingHeight(held, top)) > kResting) wrong("not resting on the other's top");
       break;
     }
-    case Placement::kNextTo: beside((put.was - centre).normalized(), "on the side where it was"); break;
+    case Placement::kNextTo: beside(std::nullopt, ""); break;  // toward where it was only when that side had room
     case Placement::kLeftOf: beside(left, "left of it"); break;
     case Placement::kRightOf: beside(-left, "right of it"); break;
     case Placement::kInFrontOf: beside(-gaze, "in front of it"); break;

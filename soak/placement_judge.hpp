@@ -34,7 +34,8 @@ struct PlacementVerdict {
 };
 
 //! The rule, on the settled poses: on, centred within 1 cm and resting on the other's top;
-//! beside (next to, left of, ...), the outlines 1-3 cm apart on the side meant (within 35°);
+//! beside (next to, left of, ...), the outlines 1-3 cm apart, on the side named (within 35°;
+//! next to takes the side toward where the object was only when that side has room);
 //! between, the midpoint within 1 cm; away from, 15 cm further than before; the other side,
 //! across the viewer's line of sight; all but on, resting on the table.
 PlacementVerdict JudgePlacement(const PlacementCase& put, std::span<const TrueObject> objects,

@@ -19,7 +19,7 @@ namespace {
 //! than room elsewhere, so a put beside along the fingers' axis stays within 3 cm of it.
 constexpr double kFingerRoom = 0.004;
 //! m a put beside may widen its gap to give the fingers that room.
-constexpr double kMostBesideGap = 0.028;
+constexpr double kMostBesideGap = 0.025;
 //! m between the outlines, and between the fingers and an outline, of objects not named.
 constexpr double kRoom = 0.01;
 //! m each side that between needs between the held object and either of the two.

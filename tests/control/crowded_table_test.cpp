@@ -75,6 +75,34 @@ TEST(CrowdedTableTest, AGraspBetweenCloseNeighboursTouchesOnlyItsTarget) {
   }
 }
 
+TEST(CrowdedTableTest, ATokenOnABlockIsGraspedWithTheFingertipsClearOfTheBlockUnderIt) {
+  // Seeded: a 3-5 cm ball or block resting centred on a 4-6 cm block (a put "on" leaves them
+  // so); the fingers come down round the top one only, and it rises off the block.
+  std::mt19937_64 random(43);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 3; ++trial) {
+    Plant plant(ReadyConfig(trial + 1));
+    const Eigen::Vector2d at(-0.22 + 0.1 * unit(random), -0.1 + 0.2 * unit(random));
+    const PlantObjectSpec under = Token(false, 0.04 + 0.02 * unit(random), at);
+    PlantObjectSpec top = Token(trial % 2 == 1, 0.03 + 0.02 * unit(random), at);
+    top.position.z() = under.size.z() + top.size.z() / 2.0;
+    plant.AddObject(under);
+    const PlantObjectIndex index = plant.AddObject(top);
+    ArmController controller(plant.config().arm, plant.sensors());
+    Skills skills(controller);
+    const PlantTruth truth(plant);
+    const Footprint believed = Believed(top, random, 0.002);
+    const Eigen::Vector3d centre(believed.centre.x(), believed.centre.y(), top.position.z());
+    const std::vector<Footprint> around = {Believed(under, random, 0.002)};
+    const ProcedureOutcome grasp = RunProcedure(plant, *skills.Grasp(centre, top.size, 1.0, around));
+    ASSERT_TRUE(grasp.ok()) << "trial " << trial << ": " << grasp.reason;
+    ASSERT_TRUE(RunProcedure(plant, *skills.Lift(0.08)).ok()) << "trial " << trial;
+    EXPECT_GT(truth.object(index).position.z() - top.size.z() / 2.0, under.size.z() + 0.02)
+        << "trial " << trial << ": it rose clear of the block";
+    for (const std::string& strike : StrikesBesides(truth, index)) ADD_FAILURE() << "trial " << trial << ": " << strike;
+  }
+}
+
 TEST(CrowdedTableTest, ABlockTurnedOnTheTableIsGraspedOpenWiderOnceTheFingersMeetItsCorners) {
   // Seeded: a 5-5.5 cm block turned 25-40 degrees about the vertical, believed square to the
   // table's axes, with the fingers opening no wider than a crowded table lets them: they come

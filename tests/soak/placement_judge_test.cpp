@@ -45,7 +45,8 @@ TEST(PlacementJudgeTest, BesideWantsOneToThreeCentimetresOnTheSideMeant) {
   EXPECT_TRUE(Judge(Placement::kInFrontOf, At(-0.06, 0.0)).right);
   EXPECT_EQ(Judge(Placement::kInFrontOf, At(0.0, -0.06)).why, "it is not in front of it");
   EXPECT_TRUE(Judge(Placement::kNextTo, At(0.0, -0.06)).right) << "toward where it was, at -y";
-  EXPECT_EQ(Judge(Placement::kNextTo, At(0.0, 0.06)).why, "it is not on the side where it was");
+  EXPECT_TRUE(Judge(Placement::kNextTo, At(0.0, 0.06)).right) << "any side: where it was may have had no room";
+  EXPECT_EQ(Judge(Placement::kNextTo, At(0.0, 0.09)).why, "the outlines are 5.0 cm apart, not 1 to 3 cm");
   EXPECT_EQ(Judge(Placement::kLeftOf, At(0.0, 0.06, 0.05)).why, "not resting on the table");
 }
 

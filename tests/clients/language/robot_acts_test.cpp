@@ -122,6 +122,20 @@ auto NearerTheUser(const std::string& name) {
   };
 }
 
+//! After the reply `bottom` stands where `top` stood before it, and `top` rests on it.
+auto Under(const std::string& bottom, const std::string& top) {
+  return [=](SceneUnderTest& scene, const Reply& reply) {
+    const std::int64_t before = TickOf(reply.json["done"][0]["outcome"]["t_start"].get<double>()) / 10 * 10;
+    const std::int64_t after = EndTick(scene, reply);
+    const TruePoint was = scene.demo.TruePosition(top, before);
+    const TruePoint b = scene.demo.TruePosition(bottom, after), t = scene.demo.TruePosition(top, after);
+    EXPECT_LT(Planar(b, was), 0.02) << bottom << " is not where " << top << " stood";
+    EXPECT_LT(b[2], 0.03) << bottom << " is not on the table";
+    EXPECT_LT(Planar(t, b), 0.015) << top << " is not centred on " << bottom;
+    EXPECT_GT(t[2], 0.05) << top << " is not up on " << bottom;
+  };
+}
+
 auto All(std::vector<std::function<void(SceneUnderTest&, const Reply&)>> checks) {
   return [checks](SceneUnderTest& scene, const Reply& reply) {
     for (const auto& check : checks) check(scene, reply);
@@ -166,6 +180,13 @@ TEST(RobotActs, PicksUpHoldsAndPutsBehind) {
 TEST(RobotActs, PutsInFront) {
   OnAFreshTable({
       {"put the red block in front of the green ball", Status::kDone, {kRed}, "put", false, Beyond(kRed, kGreen, -1.0)},
+  });
+}
+
+TEST(RobotActs, PutsABlockUnderABallButNoBallUnderABlock) {
+  OnAFreshTable({
+      {"put the blue ball under the red block", Status::kNothingDone, {}, "nothing stays on top of a ball"},
+      {"put the red block under the green ball", Status::kDone, {kRed, kGreen}, "", true, Under(kRed, kGreen)},
   });
 }
 
