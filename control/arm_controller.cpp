@@ -86,7 +86,7 @@ IkResult ArmController::MoveTo(const ReachTarget& goal, double duration) {
   if (goal.closing_axis) start.closing_axis = f.closing_axis();
   const CartesianPath path(start, goal, duration);
   const auto target = [path](double t) { return path.At(t); };
-  if (TrackingStrays(target, duration, check.q)) {
+  if (TrackingTurnsAway(target, duration, check.q)) {
     MoveJoints(check.q, duration);
   } else {
     Follow(target, duration);
@@ -94,18 +94,16 @@ IkResult ArmController::MoveTo(const ReachTarget& goal, double duration) {
   return check;
 }
 
-bool ArmController::TrackingStrays(const std::function<ReachTarget(double)>& path, double duration,
+bool ArmController::TrackingTurnsAway(const std::function<ReachTarget(double)>& path, double duration,
                                       const JointVector& end) const {
-  const auto astray = [this](const JointVector& q) {
-    return std::abs(q[0]) > std::numbers::pi / 2.0 || !ElbowClear(model_, q);
-  };
-  if (astray(q_target_) || astray(end)) return false;
+  const auto away = [](const JointVector& q) { return std::abs(q[0]) > std::numbers::pi / 2.0; };
+  if (away(q_target_) || away(end)) return false;
   // The same ticks AdvanceTarget will take, so a path that passes is followed exactly.
   JointVector q = q_target_;
   for (double t = 0.0; t < duration;) {
     t = std::min(t + kControlPeriodSeconds, duration);
     q = TrackReach(model_, path(t), q, gains_.ik_iterations).q;
-    if (astray(q)) return true;
+    if (away(q)) return true;
   }
   return false;
 }

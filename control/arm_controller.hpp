@@ -46,10 +46,9 @@ class ArmController {
 
   //! Moves the grasp point (or tool point) along a minimum-jerk path from the current target.
   //! Fails, leaving the motion unchanged, when the end cannot be reached. Where following that
-  //! path tick by tick would turn the base to face away from the table (|q0| > π/2) or bring the
-  //! elbow down among the tokens though neither end does (the solve escaping a joint's limit by
-  //! swinging the arm round and over backwards, or folding it under), the joints move straight
-  //! to the end instead.
+  //! path tick by tick would turn the base to face away from the table (|q0| > π/2) though
+  //! neither end does (the solve escaping a joint's limit by swinging the arm round and over
+  //! backwards), the joints move straight to the end instead.
   IkResult MoveTo(const ReachTarget& goal, double duration);
   //! Follows any path of targets over [0, duration], e.g. a replayed gesture.
   void Follow(std::function<ReachTarget(double)> path, double duration);
@@ -97,9 +96,8 @@ class ArmController {
   JointVector a_target_ = JointVector::Zero();
   ControlMode mode_ = ControlMode::kHold;
   //! Whether following `path` from the joint target, tick by tick, turns the base to face away
-  //! from the table or lowers the elbow among the tokens (ElbowClear) where neither the joint
-  //! target nor `end` does.
-  bool TrackingStrays(const std::function<ReachTarget(double)>& path, double duration, const JointVector& end) const;
+  //! from the table where neither the joint target nor `end` does.
+  bool TrackingTurnsAway(const std::function<ReachTarget(double)>& path, double duration, const JointVector& end) const;
 
   std::function<ReachTarget(double)> path_;
   std::function<JointVector(double)> joint_path_;

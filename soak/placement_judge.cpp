@@ -2,6 +2,7 @@
 #include "soak/placement_judge.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <limits>
 #include <numbers>
@@ -30,6 +31,34 @@ const double kSideCosine = std::cos(35.0 * std::numbers::pi / 180.0);
 //! within which the other side may be taken across either line.
 constexpr double kInLineBand = 0.01;
 
+//! A block's outline on the table: the convex hull of its eight corners seen from above,
+//! counter-clockwise, whatever way it lies (turned, or tipped onto a side).
+std::vector<Eigen::Vector2d> BlockOutline(const TrueObject& object, const TruePose& pose) {
+  std::vector<Eigen::Vector2d> corners;
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d corner((i & 1 ? 0.5 : -0.5) * object.size.x(), (i & 2 ? 0.5 : -0.5) * object.size.y(),
+                                 (i & 4 ? 0.5 : -0.5) * object.size.z());
+    corners.push_back(pose.position.head<2>() + (pose.orientation * corner).head<2>());
+  }
+  std::ranges::sort(corners, [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  const auto turn = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+  };
+  std::vector<Eigen::Vector2d> hull;  // Andrew's monotone chain: the lower half, then the upper
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::size_t start = hull.size();
+    for (const Eigen::Vector2d& p : corners) {
+      while (hull.size() >= start + 2 && turn(hull[hull.size() - 2], hull.back(), p) <= 1e-12) hull.pop_back();
+      hull.push_back(p);
+    }
+    hull.pop_back();
+    std::ranges::reverse(corners);
+  }
+  return hull;
+}
+
 std::vector<Eigen::Vector2d> EdgePoints(const TrueObject& object, const TruePose& pose) {
   std::vector<Eigen::Vector2d> points;
   const Eigen::Vector2d centre = pose.position.head<2>();
@@ -40,23 +69,23 @@ std::vector<Eigen::Vector2d> EdgePoints(const TrueObject& object, const TruePose
     }
     return points;
   }
-  // The outline of an upright block is the footprint of its vertical edges, turned as it lies.
-  std::vector<Eigen::Vector2d> corners;
-  for (const auto& [sx, sy] : {std::pair{1, 1}, std::pair{-1, 1}, std::pair{-1, -1}, std::pair{1, -1}}) {
-    const Eigen::Vector3d corner(sx * object.size.x() / 2.0, sy * object.size.y() / 2.0, 0.0);
-    corners.push_back(centre + (pose.orientation * corner).head<2>());
-  }
-  for (int edge = 0; edge < 4; ++edge) {
-    for (int i = 0; i < 100; ++i) points.push_back(corners[edge] + (corners[(edge + 1) % 4] - corners[edge]) * (i / 100.0));
+  const std::vector<Eigen::Vector2d> hull = BlockOutline(object, pose);
+  for (std::size_t edge = 0; edge < hull.size(); ++edge) {
+    const Eigen::Vector2d& from = hull[edge];
+    const Eigen::Vector2d& to = hull[(edge + 1) % hull.size()];
+    for (int i = 0; i < 100; ++i) points.push_back(from + (to - from) * (i / 100.0));
   }
   return points;
 }
 
 bool Inside(const Eigen::Vector2d& p, const TrueObject& object, const TruePose& pose) {
-  const Eigen::Vector2d centre = pose.position.head<2>();
-  if (object.shape == "ball") return (p - centre).norm() <= object.size.x() / 2.0;
-  const Eigen::Vector3d local = pose.orientation.inverse() * Eigen::Vector3d(p.x() - centre.x(), p.y() - centre.y(), 0.0);
-  return std::abs(local.x()) <= object.size.x() / 2.0 && std::abs(local.y()) <= object.size.y() / 2.0;
+  if (object.shape == "ball") return (p - pose.position.head<2>()).norm() <= object.size.x() / 2.0;
+  const std::vector<Eigen::Vector2d> hull = BlockOutline(object, pose);
+  for (std::size_t edge = 0; edge < hull.size(); ++edge) {
+    const Eigen::Vector2d along = hull[(edge + 1) % hull.size()] - hull[edge], to = p - hull[edge];
+    if (along.x() * to.y() - along.y() * to.x() < 0.0) return false;  // right of a counter-clockwise edge
+  }
+  return true;
 }
 
 std::string Cm(double metres) {

@@ -32,6 +32,16 @@ TEST(PlacementJudgeTest, TrueGapIsBetweenTurnedOutlinesAndZeroWhenTheyOverlap) {
   // Turned 45 degrees, a 4 cm block reaches 2.83 cm from its centre.
   EXPECT_NEAR(TrueGap(kBlock, At(0.07, 0.0, 0.02, std::numbers::pi / 4), kBlock, At(0.0, 0.0)), 0.07 - 0.02 - 0.0283, 1e-3);
   EXPECT_EQ(TrueGap(kBlock, At(0.01, 0.0), kBlock, At(0.0, 0.0)), 0.0);
+  // Tipped onto a side (a quarter turn about x), a cube lies on the same square.
+  TruePose tipped = At(0.06, 0.03);
+  tipped.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitX()));
+  EXPECT_NEAR(TrueGap(kBlock, tipped, kBlock, At(0.0, 0.0)), 0.02, 1e-3);
+  const TrueObject brick{2, "brick", "block", {0.08, 0.04, 0.02}, "red", 0.1};
+  TruePose brick_tipped = tipped;
+  brick_tipped.position = {0.08, 0.0, 0.02};
+  EXPECT_NEAR(TrueGap(brick, brick_tipped, kBlock, At(0.0, 0.0)), 0.02, 1e-3) << "lying on its 8 x 2 side, 4 cm from its centre";
+  brick_tipped.position = {0.0, 0.04, 0.02};
+  EXPECT_NEAR(TrueGap(brick, brick_tipped, kBlock, At(0.0, 0.0)), 0.01, 1e-3) << "1 cm across its 2 cm width";
 }
 
 TEST(PlacementJudgeTest, BesideWantsOneToThreeCentimetresOnTheSideMeant) {
