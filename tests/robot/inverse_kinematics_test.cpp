@@ -191,6 +191,24 @@ TEST(InverseKinematicsTest, FromAnElbowBentDownItFindsTheArmWithItsElbowUpAndOff
   }
 }
 
+TEST(InverseKinematicsTest, FromAShoulderLeantDownItFindsTheArmWithItsElbowAboveTheTokens) {
+  // Seeded hovers over the robot's half, fingers down, solved from the pose a soak's weigh
+  // ended in: the shoulder leant 1.84 rad forward, the wrist at its limit and the elbow 3 cm
+  // above the table, lying on a block. The solve must lift the elbow clear of the tokens.
+  const ArmModel arm = ArmModel::Ripley();
+  JointVector leant;
+  leant << 0.218, 1.836, -2.250, 2.122, -1.629, -2.45, 2.896;
+  ASSERT_FALSE(ElbowClear(arm, leant)) << "the seed itself lays the elbow among the tokens";
+  std::mt19937_64 rng(53);
+  std::uniform_real_distribution<double> x(-0.3, -0.05), y(-0.25, 0.05), z(0.1, 0.16);
+  for (int trial = 0; trial < 20; ++trial) {
+    const ReachTarget target{{x(rng), y(rng), z(rng)}, Eigen::Vector3d(0, 0, -1), Eigen::Vector3d::UnitY()};
+    const IkResult r = SolveReach(arm, target, leant);
+    ASSERT_TRUE(r.ok()) << "trial " << trial;
+    EXPECT_GE(ForwardKinematics(arm, r.q).X_WL[3].translation().z(), kElbowClearance) << "trial " << trial;
+  }
+}
+
 TEST(InverseKinematicsTest, AtTheEdgeOfTheLimitsABestWithinAMillimetreCountsAsSolved) {
   // A target from a seeded sweep over the workspace, high over its far corner near the joint
   // limits: every start stalls short of it by under a millimetre, finer than the controller
