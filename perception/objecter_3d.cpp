@@ -16,6 +16,10 @@ namespace {
 //! sight, or cut by the border) says nothing of how it moves now.
 constexpr Tick kMaxVelocityGap = 15;
 
+//! An object whose centre the model has this far above its resting height stands on another
+//! (or is in the air: falling, or held): vision may read it at that height, metres.
+constexpr double kRaised = 0.01;
+
 //! A velocity is corrected only when it differs from the model's by more than this, m/s, so
 //! a resting object is not woken by every frame.
 constexpr double kVelocityTolerance = 0.02;
@@ -68,6 +72,16 @@ double RestingHeight(const ObjectProperties& properties) {
   return properties.shape == Shape::kBall ? properties.radius : properties.size[2] / 2.0;
 }
 
+ObjectPercept RaisedAlongRay(const ObjectPercept& percept, const Eigen::Vector3d& eye_W, double centre_height) {
+  const double drop = percept.p_W.z() - eye_W.z();
+  const double ratio = std::abs(drop) < 1e-9 ? 0.0 : (centre_height - eye_W.z()) / drop;
+  if (ratio <= 0.0) return percept;
+  ObjectPercept raised = percept;
+  raised.p_W = eye_W + ratio * (percept.p_W - eye_W);
+  raised.size = ratio * percept.size;  // the same angle, seen that much nearer
+  return raised;
+}
+
 Objecter3D::Objecter3D(const WorldModel& model, const Objecter3DConfig& config) : model_(model), config_(config) {}
 
 double Objecter3D::Cost(const ObjectState& object, const Eigen::Vector3d& lab, const ObjectPercept& percept,
@@ -87,6 +101,16 @@ double Objecter3D::Cost(const ObjectState& object, const Eigen::Vector3d& lab, c
   if (percept.partly_hidden) position_sd += BoundingRadius(object.properties);
   const double position = (percept.p_W - predicted).head<2>().norm() / position_sd;
   return position * position + AppearanceCost(object, lab, percept);
+}
+
+ObjectPercept Objecter3D::ReadingFor(const ObjectState& object, const Eigen::Vector3d& lab,
+                                     const ObjectPercept& percept, const render::Camera& camera, Tick tick) const {
+  ObjectPercept on_table = percept;
+  on_table.p_W.z() = RestingHeight(object.properties);
+  const double height = object.body.position[2];
+  if (height - RestingHeight(object.properties) <= kRaised) return on_table;
+  const ObjectPercept raised = RaisedAlongRay(percept, camera.X_WC.translation(), height);
+  return Cost(object, lab, raised, tick) < Cost(object, lab, on_table, tick) ? raised : on_table;
 }
 
 double Objecter3D::AppearanceCost(const ObjectState& object, const Eigen::Vector3d& lab,
@@ -132,6 +156,29 @@ void Objecter3D::Reidentify(const FramePercepts& frame, const WorldState& belief
   }
 }
 
+bool Objecter3D::MayBeHiddenInPart(std::size_t i, const FramePercepts& frame, const std::vector<int>& object_of,
+                                   const std::vector<const ObjectState*>& alive) {
+  const int cut_from = frame.objects[i].cut_from;
+  if (cut_from == 0) return false;
+  const Eigen::Vector3d eye = frame.camera.X_WC.translation();
+  const double distance = (ToEigen(alive[object_of[i]]->body.position) - eye).norm();
+  for (std::size_t k = 0; k < frame.objects.size(); ++k) {
+    if (k == i || frame.objects[k].cut_from != cut_from) continue;
+    if (object_of[k] < 0 || (ToEigen(alive[object_of[k]]->body.position) - eye).norm() < distance) return true;
+  }
+  return false;
+}
+
+bool Objecter3D::BearsAnother(const ObjectState& object, const std::vector<const ObjectState*>& alive) {
+  const Eigen::Vector3d centre = ToEigen(object.body.position);
+  const double top = centre.z() + RestingHeight(object.properties);
+  const double reach = FootprintInnerRadius(object.properties);
+  return std::any_of(alive.begin(), alive.end(), [&](const ObjectState* other) {
+    const Eigen::Vector3d above = ToEigen(other->body.position);
+    return other != &object && above.z() > top && (above - centre).head<2>().norm() < reach;
+  });
+}
+
 bool Objecter3D::PredictedInSight(const render::Camera& camera, const ObjectState& object) const {
   const Eigen::Vector3d p_C = camera.X_WC.inverse() * ToEigen(object.body.position);
   if (p_C.z() <= render::kNearDepth) return false;
@@ -163,8 +210,7 @@ void Objecter3D::Seen(const ObjectState& object, const ObjectPercept& percept, c
     return;
   }
   track.grip = {};
-  Eigen::Vector3d p_W = percept.p_W;
-  p_W.z() = RestingHeight(object.properties);
+  const Eigen::Vector3d p_W = percept.p_W;
   const Eigen::Vector3d predicted = ToEigen(object.body.position);
   if ((p_W - predicted).norm() > config_.still_distance) seen.position = ToVec3(p_W);
   if (track.last_measured >= 0 && tick - track.last_measured <= kMaxVelocityGap) {
@@ -355,7 +401,7 @@ std::vector<Observation> Objecter3D::Update(const FramePercepts& frame, const Wo
   Eigen::MatrixXd cost(percepts.size(), alive.size());
   for (std::size_t i = 0; i < percepts.size(); ++i) {
     for (std::size_t j = 0; j < alive.size(); ++j) {
-      const double c = Cost(*alive[j], lab_of[j], percepts[i], tick);
+      const double c = Cost(*alive[j], lab_of[j], ReadingFor(*alive[j], lab_of[j], percepts[i], frame.camera, tick), tick);
       cost(i, j) = c <= config_.gate ? c : std::numeric_limits<double>::infinity();
     }
   }
@@ -377,7 +423,11 @@ std::vector<Observation> Objecter3D::Update(const FramePercepts& frame, const Wo
     if (!matched[j]) Missed(*alive[j], frame.camera, cover, unsettled_frames_ == 0 && PlaceEmpty(*alive[j], percepts), out);
   }
   for (std::size_t i = 0; i < percepts.size(); ++i) {
-    if (object_of[i] >= 0) Seen(*alive[object_of[i]], percepts[i], frame.camera, tick, out);
+    if (object_of[i] < 0) continue;
+    const int j = object_of[i];
+    ObjectPercept reading = ReadingFor(*alive[j], lab_of[j], percepts[i], frame.camera, tick);
+    if (MayBeHiddenInPart(i, frame, object_of, alive) || BearsAnother(*alive[j], alive)) reading.partly_hidden = true;
+    Seen(*alive[j], reading, frame.camera, tick, out);
   }
   Instantiate(percepts, object_of, alive, matched, cover, belief.next_id, tick, out);
   return out;

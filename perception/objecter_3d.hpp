@@ -135,6 +135,12 @@ class Objecter3D {
 
   //! The cost of `percept` being `object`, whose colour is `lab` (8-bit Lab).
   double Cost(const ObjectState& object, const Eigen::Vector3d& lab, const ObjectPercept& percept, Tick tick) const;
+  //! What `percept` says of `object`, its centre at the height the object would have: on the
+  //! table, or, for one the model has resting on another, that height along the same ray
+  //! (RaisedAlongRay) when that fits the object better. Vision reads every region as resting
+  //! on the table, which puts a pile's upper tokens beyond it, too large.
+  ObjectPercept ReadingFor(const ObjectState& object, const Eigen::Vector3d& lab, const ObjectPercept& percept,
+                           const render::Camera& camera, Tick tick) const;
   //! Cost's terms but the position's: colour, size and shape.
   double AppearanceCost(const ObjectState& object, const Eigen::Vector3d& lab, const ObjectPercept& percept) const;
   //! Pairs each percept that matched nothing, and would make a new object, with an object
@@ -146,6 +152,14 @@ class Objecter3D {
                   const std::vector<Eigen::Vector3d>& lab_of, Tick tick, std::vector<int>& object_of,
                   std::vector<bool>& matched);
   bool PredictedInSight(const render::Camera& camera, const ObjectState& object) const;
+  //! Whether the model has another object resting on `object`: its top is hidden then, and
+  //! the part in sight has its centroid off the object's centre.
+  static bool BearsAnother(const ObjectState& object, const std::vector<const ObjectState*>& alive);
+  //! Whether percept `i`, cut by colour from one region with others, may have part of it
+  //! hidden by one of them: one the model has nearer the camera, or one it cannot place.
+  static bool MayBeHiddenInPart(std::size_t i, const FramePercepts& frame, const std::vector<int>& object_of,
+                                const std::vector<const ObjectState*>& alive);
+  //! `object` seen as `percept`, which ReadingFor has put at the object's height.
   void Seen(const ObjectState& object, const ObjectPercept& percept, const render::Camera& camera, Tick tick,
             std::vector<Observation>& out);
   //! `evidence`: the view has settled and nothing lies where the object should be, so a miss in
@@ -185,5 +199,10 @@ ObjectProperties PropertiesOf(const ObjectPercept& percept);
 
 //! The height of an object's centre when it rests on the table.
 double RestingHeight(const ObjectProperties& properties);
+
+//! `percept` (read as resting on the table) as the same region reads with the object's centre
+//! at `centre_height` instead: along the ray from the camera at `eye_W`, nearer it, and smaller
+//! by the same ratio. Unchanged if the ray cannot reach that height in front of the camera.
+ObjectPercept RaisedAlongRay(const ObjectPercept& percept, const Eigen::Vector3d& eye_W, double centre_height);
 
 }  // namespace simrip

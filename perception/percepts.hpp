@@ -29,6 +29,9 @@ struct ObjectPercept {
   //! The region touches the image border or the user's skin: the object is seen, but its
   //! centroid, size and shape are those of the part in sight, not of the object.
   bool partly_hidden = false;
+  //! Shared by the regions cut by colour from one region (sensing::Region::cut_from): objects
+  //! touching in the image, the nearer of which may hide part of the other; 0 if not cut.
+  int cut_from = 0;
   int visual_id = 0;        //!< the 2-D Objecter's id for the region
   bool confirmed = false;   //!< the 2-D Objecter has seen it consistently enough
 };

@@ -122,8 +122,10 @@ FramePercepts Vision::See(const cv::Mat& bgr, const Eigen::Isometry3d& X_WC) {
     foreground_.setTo(0, near_skin_);
     cv::dilate(near_skin_, near_skin_, cv::getStructuringElement(cv::MORPH_RECT, {2 * kSkinReach + 1, 2 * kSkinReach + 1}));
   }
-  const auto regions = sensing::DescribeRegions(
-      lab_, labels_, sensing::FindRegions(foreground_, config_.min_region_area, labels_), config_.shape);
+  // Tokens touching in the image (one on another) are one region until cut by colour.
+  const auto found = sensing::SplitByColour(lab_, labels_, sensing::FindRegions(foreground_, config_.min_region_area, labels_),
+                                            config_.min_region_area, config_.colour_split);
+  const auto regions = sensing::DescribeRegions(lab_, labels_, found, config_.shape);
   counts_.regions += static_cast<std::int64_t>(regions.size());
   const sensing::ObjecterUpdate update = objecter_.Update(regions);
 
@@ -145,6 +147,7 @@ FramePercepts Vision::See(const cv::Mat& bgr, const Eigen::Isometry3d& X_WC) {
     percept.color = NameColour({named[0], named[1], named[2]});
     percept.lab = lab;
     percept.partly_hidden = partly_hidden;
+    percept.cut_from = region.region.cut_from;
     percept.visual_id = update.ids[i];
     percept.confirmed = objecter_.Find(update.ids[i])->confirmed;
   }

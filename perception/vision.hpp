@@ -13,6 +13,7 @@
 #include "perception/percepts.hpp"
 #include "sensing/background_colours.hpp"
 #include "sensing/colour_models.hpp"
+#include "sensing/colour_split.hpp"
 #include "sensing/face_detector.hpp"
 #include "sensing/objecter_2d.hpp"
 #include "sensing/region_features.hpp"
@@ -37,6 +38,7 @@ struct VisionConfig {
   int min_region_area = 50;
   sensing::BackgroundColoursConfig background;
   sensing::ShapeConfig shape;
+  sensing::ColourSplitConfig colour_split;
   sensing::ColourModelsConfig colours;
   sensing::ObjecterConfig objecter;
   sensing::UserHeadConfig user_head;

@@ -7,6 +7,7 @@ add_library(simrip_sensing
   regions.cpp
   region_features.cpp
   colour_models.cpp
+  colour_split.cpp
   table_projection.cpp
   assignment.cpp
   objecter_2d.cpp

@@ -13,6 +13,9 @@ struct Region {
   int area = 0;           //!< pixels
   cv::Rect box;           //!< bounding box, pixels
   cv::Point2d centroid;   //!< (u, v) = (column, row), pixel centres at integers
+  //! The label of the region of several colours this one was cut from (SplitByColour), shared
+  //! by every part of it; 0 for a region as found.
+  int cut_from = 0;
 };
 
 //! Components of at least `min_area` pixels, in label order. `labels` (CV_32SC1) receives the

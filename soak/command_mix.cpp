@@ -49,9 +49,7 @@ PlannedCommand PutRelative(std::mt19937_64& random, const std::vector<ModelObjec
   const auto any = [&](const std::vector<ModelObject>& from) {
     return from[std::uniform_int_distribution<std::size_t>(0, from.size() - 1)(random)].id;
   };
-  // Not on: the vision places a token seen from above as if it rested on the table, so a pile
-  // leaves the model's top token centimetres off (docs/PLACEMENT.md); the plant's trials test on.
-  std::string placement(kPlacementNames[std::uniform_int_distribution<std::size_t>(2, kPlacementNames.size() - 1)(random)]);
+  std::string placement(kPlacementNames[std::uniform_int_distribution<std::size_t>(1, kPlacementNames.size() - 1)(random)]);
   if (placement == "between" && others.size() < 2) placement = "next_to";
   PlannedCommand planned{"put", any(others), placement, "", {{"action", "put"}}};
   if (placement == "between") {

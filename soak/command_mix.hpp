@@ -35,8 +35,8 @@ struct PlannedCommand {
 
 //! The next command: from those that make sense while the robot holds `held` (a model id, or
 //! "" for nothing), each with its weight; free places lie in `spread`'s area, where the tokens
-//! were laid. A put relative to others takes any placement of docs/PLACEMENT.md but on
-//! (between two others), its sides in the robot's view.
+//! were laid. A put relative to others takes any placement of docs/PLACEMENT.md but a free
+//! place (`on` included: the soak stacks), its sides in the robot's view.
 PlannedCommand NextCommand(std::mt19937_64& random, const std::vector<ModelObject>& objects, const std::string& held,
                            const TabletopSpread& spread);
 

@@ -141,7 +141,8 @@ using PickedAt = std::map<int, Eigen::Vector2d>;
 
 //! A put relative to other objects, judged where the truth has the object once it has settled
 //! (the put ends with a look and a dwell). A refusal for want of a spot (cannot_place) is
-//! counted apart: the truth alone cannot say whether a spot was there.
+//! counted apart: the truth alone cannot say whether a spot was there. One on a covered
+//! object (object_covered) is right when the truth has something on it.
 void JudgePut(CommandRecord& record, const PlannedCommand& planned, const Picture& before, const Picture& after,
               int held, const PickedAt& picked_at, TruthFile& truth, const ArmModel& arm) {
   record.placement = planned.placement;
@@ -151,6 +152,12 @@ void JudgePut(CommandRecord& record, const PlannedCommand& planned, const Pictur
     return;
   }
   const int reference = TrueOf(before, planned.target);
+  if (record.answer == "object_covered") {
+    // On an object something else stands on: right when the truth has it covered too.
+    record.right = reference >= 0 && CoveredInTruth(before.poses, truth.objects(), reference);
+    record.why = record.right ? "" : "refused: the truth has nothing on it";
+    return;
+  }
   const int second = planned.second.empty() ? -1 : TrueOf(before, planned.second);
   if (record.answer != "succeeded" || held < 0 || reference < 0 || (!planned.second.empty() && second < 0)) return;
   const auto picked = picked_at.find(held);

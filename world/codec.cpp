@@ -12,7 +12,9 @@ constexpr std::uint8_t kStateFormat = 4;
 //! 2: kUnseen carries an inferred position and velocity; 3: the robot's acts; 4: observations
 //! say whether the user's hand moved the object.
 constexpr std::uint8_t kInputFormat = 4;
-constexpr std::uint8_t kModelFormat = 2;
+//! 3: whether steps with objects touching are exact (format 2, which lacks it, read as not).
+constexpr std::uint8_t kModelFormat = 3;
+constexpr std::uint8_t kModelFormatWithoutExactStep = 2;
 
 template <typename T>
 void PutOptional(ByteWriter& out, const std::optional<T>& value) {
@@ -253,12 +255,14 @@ Bytes EncodeModel(const WorldModel& model) {
   out.Put(model.moving_stop_speed);
   out.Put(model.collision_min_speed);
   out.Put(model.user_moved_distance);
+  out.Put<std::uint8_t>(model.exact_step_on_contact);
   return bytes;
 }
 
 std::expected<WorldModel, std::string> DecodeModel(std::span<const std::uint8_t> bytes) {
   ByteReader in(bytes);
-  if (const auto format = in.Get<std::uint8_t>(); format != kModelFormat) {
+  const auto format = in.Get<std::uint8_t>();
+  if (format != kModelFormat && format != kModelFormatWithoutExactStep) {
     return std::unexpected(OtherFormat("world model", format, kModelFormat));
   }
   WorldModel model;
@@ -287,6 +291,7 @@ std::expected<WorldModel, std::string> DecodeModel(std::span<const std::uint8_t>
   model.moving_stop_speed = in.Get<double>();
   model.collision_min_speed = in.Get<double>();
   model.user_moved_distance = in.Get<double>();
+  model.exact_step_on_contact = format == kModelFormat && in.Get<std::uint8_t>() != 0;
   if (!in.failed() && model.dt.count() <= 0) return std::unexpected("world model with dt <= 0");
   return Finish(in, std::move(model), "world model");
 }

@@ -5,7 +5,8 @@
 
 namespace simrip {
 
-//! Initialises ODE once per process and its per-thread data once per calling thread.
+//! Initialises ODE once per process (its harmless LCP warnings silenced) and its per-thread
+//! data once per calling thread.
 void EnsureOdeReady();
 
 //! dWorldQuickStep reorders constraints with ODE's global generator; the seed is per-world

@@ -415,7 +415,13 @@ struct World::Impl {
     {
       std::lock_guard lock(OdeRandomMutex());
       dRandSetSeed(scalars.rng_seed);
-      dWorldQuickStep(world, model.dt_seconds());
+      // The exact solver settles objects touching one another, and costs little while few
+      // bodies are awake (the rest sleep out of it); a lone object needs no more than QuickStep.
+      if (!model.exact_step_on_contact || scalars.contacts.empty()) {
+        dWorldQuickStep(world, model.dt_seconds());
+      } else {
+        dWorldStep(world, model.dt_seconds());
+      }
       scalars.rng_seed = dRandGetSeed();
     }
     dJointGroupEmpty(contact_group);

@@ -38,6 +38,10 @@ struct WorldModel {
   double linear_damping = 0.001;     //!< air
   double angular_damping = 0.001;
   int solver_iterations = 20;
+  //! Steps in which objects touch one another use ODE's exact solver, the others QuickStep:
+  //! under QuickStep's iterations a pile rocks by millimetres a second and never comes to rest.
+  //! False in episodes recorded before it (model format 2), which re-simulate as they ran.
+  bool exact_step_on_contact = true;
 
   // Objects at rest sleep (are left out of the solver) until touched or observed moving;
   // ODE's own auto-disable keeps counters a snapshot cannot hold, so SimRip decides itself.

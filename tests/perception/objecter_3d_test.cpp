@@ -21,6 +21,8 @@ namespace {
 constexpr std::array<std::uint8_t, 3> kRed{200, 30, 30};
 constexpr std::array<std::uint8_t, 3> kBlue{40, 60, 220};
 
+Eigen::Vector3d ToEigen3(const Vec3& v) { return {v[0], v[1], v[2]}; }
+
 ObjectPercept Percept(const Eigen::Vector3d& p_W, const std::array<std::uint8_t, 3>& rgb, double size = 0.05,
                       Shape shape = Shape::kBall) {
   ObjectPercept percept;
@@ -468,6 +470,100 @@ TEST(Objecter3DTest, ARegionCutByTheBorderKeepsTheObjectSeenWithoutMovingIt) {
   EXPECT_EQ(observations[0].kind, ObservationKind::kUpdate);
   EXPECT_FALSE(observations[0].position);
   EXPECT_EQ(loop.Object(1).status, ObjectStatus::kVisible);
+}
+
+TEST(Objecter3DTest, RaisingAPerceptKeepsItOnItsRayAndShrinksItAsMuchAsItNears) {
+  const Eigen::Vector3d eye(-0.45, 0.0, 0.6);
+  const ObjectPercept on_table = Percept({0.05, 0.1, 0.025}, kRed, 0.055, Shape::kBlock);
+  const ObjectPercept raised = RaisedAlongRay(on_table, eye, 0.075);
+  EXPECT_NEAR(raised.p_W.z(), 0.075, 1e-12);
+  EXPECT_LT((raised.p_W - eye).cross(on_table.p_W - eye).norm(), 1e-12) << "off the region's ray";
+  const double nearer = (raised.p_W - eye).norm() / (on_table.p_W - eye).norm();
+  EXPECT_NEAR(nearer, (0.6 - 0.075) / (0.6 - 0.025), 1e-12);
+  EXPECT_NEAR(raised.size, 0.055 * nearer, 1e-12);
+  // Nothing above the camera can be on that ray in front of it.
+  EXPECT_EQ(RaisedAlongRay(on_table, eye, 0.7).p_W, on_table.p_W);
+}
+
+//! A loop whose model has a 5 cm red block at (0.05, 0.1) and a 4 cm blue block resting on it.
+struct PileLoop : Loop {
+  PileLoop() {
+    for (int i = 0; i < 2; ++i) Frame({Percept({0.05, 0.1, 0.0}, kRed, 0.05, Shape::kBlock)});
+    Observation top;
+    top.kind = ObservationKind::kAppear;
+    top.properties = PropertiesOf(Percept(Eigen::Vector3d::Zero(), kBlue, 0.04, Shape::kBlock));
+    top.position = Vec3{0.05, 0.1, 0.071};
+    TickInput input;
+    input.observations = {top};
+    world.Step(input, events);
+    for (int i = 0; i < 50; ++i) world.Step({}, events);
+  }
+  //! The top block's percept as vision reads it when its centre is at `centre`: on the ray
+  //! through it, where that ray would put a block resting on the table.
+  ObjectPercept TopSeenAt(const Eigen::Vector3d& centre) const {
+    const Eigen::Vector3d eye = camera.X_WC.translation();
+    const double down = (0.02 - eye.z()) / (centre.z() - eye.z());
+    ObjectPercept percept = Percept(eye + down * (centre - eye), kBlue, 0.04 * down, Shape::kBlock);
+    return percept;
+  }
+};
+
+TEST(Objecter3DTest, ATokenOnAnotherIsSeenAtItsHeightNotBeyondItOnTheTable) {
+  PileLoop loop;
+  ASSERT_NEAR(loop.Object(2).body.position[2], 0.07, 0.002) << "the model's pile";
+  const Eigen::Vector3d centre(0.05, 0.1, 0.07);
+  ASSERT_GT((loop.TopSeenAt(centre).p_W - centre).head<2>().norm(), 0.03) << "read on the table, far beyond";
+  ObjectPercept lower = Percept({0.05, 0.1, 0.025}, kRed, 0.05, Shape::kBlock);
+  for (int frame = 0; frame < 5; ++frame) {
+    for (const Observation& o : loop.Frame({lower, loop.TopSeenAt(centre)})) {
+      EXPECT_NE(o.kind, ObservationKind::kAppear) << "frame " << frame;
+    }
+  }
+  EXPECT_LT((ToEigen3(loop.Object(2).body.position) - centre).norm(), 0.003);
+  EXPECT_EQ(loop.Object(2).status, ObjectStatus::kVisible);
+  // The top token seen 8 mm along y on the pile: the model moves it there, at its height.
+  const Eigen::Vector3d shifted = centre + Eigen::Vector3d(0.0, 0.008, 0.0);
+  for (int frame = 0; frame < 3; ++frame) loop.Frame({lower, loop.TopSeenAt(shifted)});
+  EXPECT_LT((ToEigen3(loop.Object(2).body.position) - shifted).norm(), 0.003);
+}
+
+TEST(Objecter3DTest, ATokenFallenOffAPileIsSeenOnTheTableAgain) {
+  PileLoop loop;
+  const Eigen::Vector3d fallen(0.05, 0.16, 0.02);
+  const ObjectPercept lower = Percept({0.05, 0.1, 0.025}, kRed, 0.05, Shape::kBlock);
+  for (int frame = 0; frame < 3; ++frame) loop.Frame({lower, Percept(fallen, kBlue, 0.04, Shape::kBlock)});
+  EXPECT_LT((ToEigen3(loop.Object(2).body.position) - fallen).norm(), 0.003);
+  EXPECT_EQ(loop.world.Save().next_id, 3u) << "the same token, not a new one";
+}
+
+TEST(Objecter3DTest, ATokenBearingAnotherKeepsItsPlaceWhatItsVisiblePartSays) {
+  // Its visible part's centroid lies off its centre, away from what hides its top.
+  for (const int cut_from : {0, 7}) {
+    PileLoop loop;
+    ObjectPercept lower = Percept({0.05, 0.088, 0.025}, kRed, 0.047, Shape::kBlock);
+    ObjectPercept upper = loop.TopSeenAt({0.05, 0.1, 0.07});
+    lower.cut_from = upper.cut_from = cut_from;  // cut by colour from one region, or found apart
+    for (int frame = 0; frame < 3; ++frame) loop.Frame({lower, upper});
+    EXPECT_NEAR(loop.Object(1).body.position[1], 0.1, 0.002) << "cut_from " << cut_from;
+    EXPECT_EQ(loop.Object(1).status, ObjectStatus::kVisible);
+  }
+}
+
+TEST(Objecter3DTest, OfTwoTokensCutFromOneRegionTheFartherIsNotMovedByItsPart) {
+  Loop loop;
+  loop.Frame({Percept({0.05, 0.1, 0.025}, kRed, 0.05, Shape::kBlock), Percept({-0.01, 0.1, 0.02}, kBlue, 0.04, Shape::kBlock)});
+  loop.Frame({Percept({0.05, 0.1, 0.025}, kRed, 0.05, Shape::kBlock), Percept({-0.01, 0.1, 0.02}, kBlue, 0.04, Shape::kBlock)});
+  // Seen from the robot's side, the blue block hides the red's near edge: the red's part sits
+  // 6 mm farther on, its size within the 12% a whole region may differ by.
+  ObjectPercept farther = Percept({0.056, 0.1, 0.025}, kRed, 0.046, Shape::kBlock);
+  ObjectPercept nearer = Percept({-0.01, 0.1, 0.02}, kBlue, 0.04, Shape::kBlock);
+  farther.cut_from = nearer.cut_from = 3;
+  for (int frame = 0; frame < 3; ++frame) loop.Frame({farther, nearer});
+  EXPECT_NEAR(loop.Object(1).body.position[0], 0.05, 0.002);
+  // Found as a region of its own, the same part is the whole object, and moves it.
+  farther.cut_from = nearer.cut_from = 0;
+  for (int frame = 0; frame < 3; ++frame) loop.Frame({farther, nearer});
+  EXPECT_NEAR(loop.Object(1).body.position[0], 0.056, 0.002);
 }
 
 TEST(Objecter3DTest, SameFramesSameDecisions) {

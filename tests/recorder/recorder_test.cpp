@@ -56,10 +56,10 @@ TEST_F(RecorderTest, ObjectsAtRestCostNoTrackRows) {
   auto reader = EpisodeReader::Open(path_.path()).value();
   std::size_t moving_rows = 0, resting_rows = 0;
   for (const ObjectRow& object : reader->Objects()) {
-    moving_rows += reader->Track(object.id, 10, 100).size();
+    moving_rows += reader->Track(object.id, 10, 80).size();
     resting_rows += reader->Track(object.id, 1000, 1500).size();
   }
-  EXPECT_EQ(moving_rows, 6u * 10u);  // every grid tick while the balls roll
+  EXPECT_EQ(moving_rows, 6u * 8u);   // every grid tick while the balls roll (one stops by 0.95 s)
   EXPECT_EQ(resting_rows, 0u);       // the balls are at rest by then
 }
 

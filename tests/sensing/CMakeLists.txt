@@ -6,6 +6,7 @@ simrip_test(simrip_sensing_tests
   regions_test.cpp
   region_features_test.cpp
   colour_models_test.cpp
+  colour_split_test.cpp
   table_projection_test.cpp
   crowd_perception_test.cpp
   assignment_test.cpp

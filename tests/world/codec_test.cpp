@@ -67,9 +67,29 @@ TEST(CodecTest, ModelRoundTrips) {
   WorldModel model;
   model.dt = std::chrono::milliseconds(5);
   model.friction = 0.9;
-  const auto decoded = DecodeModel(EncodeModel(model));
+  for (const bool exact : {true, false}) {
+    model.exact_step_on_contact = exact;
+    const auto decoded = DecodeModel(EncodeModel(model));
+    ASSERT_TRUE(decoded.has_value()) << decoded.error();
+    EXPECT_EQ(*decoded, model);
+  }
+}
+
+TEST(CodecTest, AModelOfTheFormatBeforeExactStepsReadsAsQuickStepsOnly) {
+  // Episodes recorded before steps with touching objects were exact re-simulate as they ran.
+  WorldModel model;
+  model.friction = 0.9;
+  Bytes bytes = EncodeModel(model);
+  bytes[0] = 2;
+  bytes.pop_back();  // format 2 ends before the flag
+  const auto decoded = DecodeModel(bytes);
   ASSERT_TRUE(decoded.has_value()) << decoded.error();
+  EXPECT_FALSE(decoded->exact_step_on_contact);
+  EXPECT_DOUBLE_EQ(decoded->friction, 0.9);
+  model.exact_step_on_contact = false;
   EXPECT_EQ(*decoded, model);
+  bytes[0] = 3;  // the current format needs the flag
+  EXPECT_FALSE(DecodeModel(bytes).has_value());
 }
 
 TEST(CodecTest, TruncatedOrPaddedBytesAreRejected) {

@@ -278,5 +278,59 @@ TEST(WorldSleepTest, ObjectsAtRestSleepAndAreWokenByWhatHitsThem) {
   }));
 }
 
+//! Blocks of `edges`, each set on the one before, a few millimetres off its centre.
+TickInput Pile(const std::vector<double>& edges) {
+  TickInput input;
+  double bottom = 0.0;
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    Observation block;
+    block.kind = ObservationKind::kAppear;
+    block.properties.shape = Shape::kBlock;
+    block.properties.size = {edges[i], edges[i], edges[i]};
+    const double off = 0.003 * static_cast<double>(i);
+    block.position = Vec3{-0.2 + off, -0.15 - off, bottom + edges[i] / 2.0 + 0.0005};
+    bottom += edges[i];
+    input.observations.push_back(block);
+  }
+  return input;
+}
+
+TEST(WorldSleepTest, APileSettlesAndSleepsWithoutMovingAgain) {
+  // With QuickStep alone the upper blocks rocked by millimetres a second for ever: a started
+  // and a stopped motion every few ticks, never asleep.
+  for (const auto& edges : std::vector<std::vector<double>>{{0.056, 0.056}, {0.056, 0.05, 0.04}, {0.03, 0.06}}) {
+    World world{WorldModel{}};
+    std::vector<Event> events;
+    world.Step(Pile(edges), events);
+    for (int tick = 0; tick < 200; ++tick) world.Step({}, events);  // settling, and falling asleep: 2 s
+    const WorldState settled = world.Save();
+    events.clear();
+    for (int tick = 0; tick < 500; ++tick) world.Step({}, events);
+    const WorldState later = world.Save();
+    EXPECT_TRUE(OfType(events, EventType::kStartedMoving).empty()) << edges.size() << " blocks";
+    for (std::size_t i = 0; i < edges.size(); ++i) {
+      const ObjectState& block = *later.Find(static_cast<ObjectId>(i + 1));
+      EXPECT_TRUE(block.asleep) << "block " << i + 1 << " of " << edges.size();
+      const auto& then = settled.Find(static_cast<ObjectId>(i + 1))->body.position;
+      EXPECT_LT(std::hypot(block.body.position[0] - then[0], block.body.position[1] - then[1],
+                           block.body.position[2] - then[2]), 1e-3);
+    }
+  }
+}
+
+TEST(WorldSleepTest, EpisodesOfQuickStepsAloneKeepTheirRockingPiles) {
+  // A model of the format before exact steps (exact_step_on_contact false) re-simulates as it
+  // was recorded: QuickStep alone, under which the pile never comes to rest.
+  WorldModel model;
+  model.exact_step_on_contact = false;
+  World world{model};
+  std::vector<Event> events;
+  world.Step(Pile({0.056, 0.056}), events);
+  for (int tick = 0; tick < 200; ++tick) world.Step({}, events);
+  events.clear();
+  for (int tick = 0; tick < 500; ++tick) world.Step({}, events);
+  EXPECT_GT(OfType(events, EventType::kStartedMoving).size(), 10u);
+}
+
 }  // namespace
 }  // namespace simrip
