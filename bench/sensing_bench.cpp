@@ -1,7 +1,8 @@
 // SimRip bench — sensing on one 640x480 head-camera frame of the settled `crowd` tabletop, one
 // core: the bare OpenCV ceiling (Lab conversion, difference from the table's mean colour,
 // threshold, BBDT labelling) against SimRip's chain (Lab, background colour Gaussians by lookup
-// table, regions, features with colour moments and shape), alone and with the 2-D Objecter; the
+// table, regions cut by colour, features with colour moments and shape), alone and with the
+// 2-D Objecter; the cut by colour alone, on the same regions; the
 // background's segmentation and learning alone; the Objecter's own cost on the crowd's regions;
 // and the skin mask (5x5 mean, then the skin Gaussian) against cv::blur plus the per-pixel
 // Mahalanobis test it replaced, and cv::blur alone.
@@ -12,6 +13,7 @@
 #include "plant/head_camera.hpp"
 #include "tabletop/scenario_registry.hpp"
 #include "sensing/background_colours.hpp"
+#include "sensing/colour_split.hpp"
 #include "sensing/objecter_2d.hpp"
 #include "sensing/region_features.hpp"
 #include "sensing/user_head.hpp"
@@ -68,7 +70,8 @@ static void BM_SensingRegionsAndFeatures(benchmark::State& state) {
   for (auto _ : state) {
     const cv::Mat lab = sensing::ToLab(f.bgr);
     f.background.Segment(lab, mask);
-    const auto features = sensing::DescribeRegions(lab, labels, sensing::FindRegions(mask, 50, labels));
+    const auto found = sensing::SplitByColour(lab, labels, sensing::FindRegions(mask, 50, labels), 50);
+    const auto features = sensing::DescribeRegions(lab, labels, found);
     regions = features.size();
     benchmark::DoNotOptimize(features.data());
   }
@@ -76,6 +79,23 @@ static void BM_SensingRegionsAndFeatures(benchmark::State& state) {
   state.counters["frames/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_SensingRegionsAndFeatures)->Unit(benchmark::kMicrosecond);
+
+//! The cut by colour alone over the crowd's regions (none of which it cuts: the tokens lie
+//! apart), each pass on a fresh copy of the label image.
+static void BM_ColourSplit(benchmark::State& state) {
+  const CrowdFrame& f = Frame();
+  const cv::Mat lab = sensing::ToLab(f.bgr);
+  cv::Mat mask, found_labels, labels;
+  f.background.Segment(lab, mask);
+  const auto found = sensing::FindRegions(mask, 50, found_labels);
+  for (auto _ : state) {
+    found_labels.copyTo(labels);
+    const auto parts = sensing::SplitByColour(lab, labels, found, 50);
+    benchmark::DoNotOptimize(parts.data());
+  }
+  state.counters["regions"] = static_cast<double>(found.size());
+}
+BENCHMARK(BM_ColourSplit)->Unit(benchmark::kMicrosecond);
 
 //! The background segmentation alone: one lookup per pixel.
 static void BM_BackgroundColoursSegment(benchmark::State& state) {
@@ -136,7 +156,8 @@ static void BM_SensingWithObjecter(benchmark::State& state) {
   for (auto _ : state) {
     const cv::Mat lab = sensing::ToLab(f.bgr);
     f.background.Segment(lab, mask);
-    const auto update = objecter.Update(sensing::DescribeRegions(lab, labels, sensing::FindRegions(mask, 50, labels)));
+    const auto found = sensing::SplitByColour(lab, labels, sensing::FindRegions(mask, 50, labels), 50);
+    const auto update = objecter.Update(sensing::DescribeRegions(lab, labels, found));
     benchmark::DoNotOptimize(update.ids.data());
   }
   state.counters["objects"] = static_cast<double>(objecter.objects().size());

@@ -39,6 +39,34 @@ std::vector<HuePixel> ChromaticPixels(const cv::Mat& lab, const cv::Mat& labels,
   return pixels;
 }
 
+//! Whether the region's chromatic pixels may hold more than one hue: the circular spread of
+//! their hues (from the mean of their unit chroma vectors) is above `max_spread` degrees. One
+//! token's faces, darker or lighter, keep its hue. Every other column, and a square root a
+//! pixel rather than an arctangent: cheap, for the many regions that hold one colour.
+bool MayHoldTwoHues(const cv::Mat& lab, const cv::Mat& labels, const Region& region, double min_chroma,
+                    double max_spread) {
+  double n = 0.0, sum_a = 0.0, sum_b = 0.0;
+  const double min_chroma_sq = min_chroma * min_chroma;
+  for (int row = region.box.y; row < region.box.y + region.box.height; ++row) {
+    const auto* colour = lab.ptr<cv::Vec3b>(row);
+    const int* label = labels.ptr<int>(row);
+    for (int col = region.box.x; col < region.box.x + region.box.width; col += 2) {
+      if (label[col] != region.label) continue;
+      const double a = colour[col][1] - 128.0, b = colour[col][2] - 128.0;
+      const double chroma_sq = a * a + b * b;
+      if (chroma_sq < min_chroma_sq) continue;
+      const double inverse = 1.0 / std::sqrt(chroma_sq);
+      n += 1.0;
+      sum_a += a * inverse;
+      sum_b += b * inverse;
+    }
+  }
+  if (n == 0.0) return false;
+  const double resultant = std::min(1.0, std::hypot(sum_a, sum_b) / n);
+  if (resultant <= 0.0) return true;
+  return std::sqrt(-2.0 * std::log(resultant)) * 180.0 / std::numbers::pi > max_spread;
+}
+
 //! The middle of the longest run of empty 1° bins of the hue circle: hues measured from there
 //! (0 to 360) put no colour across the wrap.
 double EmptiestHue(const std::vector<HuePixel>& pixels) {
@@ -99,10 +127,14 @@ class Splitter {
       : lab_(lab), labels_(labels), min_area_(min_area), config_(config) {}
 
   void Split(const Region& region, int depth, std::vector<Region>& out) {
+    if (depth >= config_.max_depth || region.area < 2 * min_area_ ||
+        !MayHoldTwoHues(lab_, labels_, region, config_.min_chroma, config_.max_one_hue_spread)) {
+      out.push_back(region);
+      return;
+    }
     const auto pixels = ChromaticPixels(lab_, labels_, region, config_.min_chroma);
-    const auto cut = depth < config_.max_depth && pixels.size() >= 2u * static_cast<std::size_t>(min_area_)
-                         ? HueCut(pixels, min_area_, config_)
-                         : std::nullopt;
+    const auto cut = pixels.size() >= 2u * static_cast<std::size_t>(min_area_) ? HueCut(pixels, min_area_, config_)
+                                                                                 : std::nullopt;
     if (!cut) {
       out.push_back(region);
       return;

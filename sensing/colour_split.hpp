@@ -25,6 +25,11 @@ struct ColourSplitConfig {
   //! ... and apart by this many times the larger class's spread, so a continuous run of hues
   //! (a rim's blend) is not cut in two.
   double min_separation = 3.0;
+  //! Regions whose hues spread less than this (circular standard deviation, degrees) hold one
+  //! colour and are not looked at further: one token spreads 1–2° (its rim blending into the
+  //! table a little more); blue and purple, the closest pair, 19° apart, spread 9° in equal
+  //! shares and 4° when one has a twentieth of the pixels.
+  double max_one_hue_spread = 3.0;
   //! A part may be cut again, this many times in all: three tokens in a pile.
   int max_depth = 2;
 };
