@@ -193,8 +193,9 @@ Phase Skills::LookPhase(const Eigen::Vector3d& point, double pace) {
     plan->duration = std::max(1.0, (plan->vantage.eye - start.X_WC.translation()).norm() / options_.speed) / pace;
     // From low among the tokens (after a grasp or a touch) the straight way sweeps the fingers
     // and what they hold across the neighbours, however high it ends: rise first.
-    const bool low = LowestPoint(m, from) < options_.look_clearance;
-    const bool dips = !JointPathClear(m, from, r.q, options_.look_clearance);
+    const double clearance = std::max(options_.look_clearance, highest_top_ + options_.look_above_tops);
+    const bool low = LowestPoint(m, from) < clearance;
+    const bool dips = !JointPathClear(m, from, r.q, clearance);
     plan->rising = !plan->rising && (low || dips);
     // A hover's height clears the tokens; a way that dips needs the arm high above them.
     plan->rise_to = dips ? options_.look_rise : start.grasp_W.z() + options_.hover;

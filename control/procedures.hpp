@@ -41,6 +41,10 @@ struct SkillOptions {
   double weigh_window = 0.4;      //!< s of torque samples per stroke
   double look_from_above_below = kLookFromAboveBelow;  //!< m (robot/vantage.hpp)
   double look_clearance = 0.05;   //!< m: the way to a vantage keeps the arm this high (or as high as it starts)
+  //! m the way to a vantage keeps the arm above the highest top around (KeepLooksAbove), if
+  //! that is higher: a joint path clear of the table by 5 cm swept the fingers across the top
+  //! edge of a 5.5 cm block 2 cm from the 3 cm one just touched.
+  double look_above_tops = 0.02;
   double look_rise = 0.25;        //!< m the grasp point first rises to when the way would dip lower
   VantageOptions vantage;         //!< where a look at a table point looks from
   GripRoomOptions grip;           //!< how wide the fingers open among neighbours
@@ -99,6 +103,10 @@ class Skills {
   std::unique_ptr<Procedure> Weigh(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace = 1.0,
                                    std::span<const Footprint> around = {});
 
+  //! The highest top of the objects believed around where the next procedures act, m above
+  //! the table (0: none); their looks keep the arm look_above_tops over it on the way.
+  void KeepLooksAbove(double highest_top) { highest_top_ = highest_top; }
+
   const std::optional<Holding>& holding() const { return holding_; }
   const ArmModel& arm() const { return controller_.model(); }
   //! Whether the held object can be carried over `spot` (its centre in W's xy) and lowered
@@ -156,6 +164,7 @@ class Skills {
   ArmController& controller_;
   SkillOptions options_;
   std::optional<Holding> holding_;
+  double highest_top_ = 0.0;
 };
 
 }  // namespace simrip

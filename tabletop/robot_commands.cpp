@@ -62,6 +62,17 @@ std::unique_ptr<Procedure> PutProcedure(Skills& skills, const RobotCommand& comm
 
 std::string Id(ObjectId id) { return FormatObjectId(id); }
 
+//! The highest top among the objects the command names or has near, m above the table.
+double HighestTop(const RobotCommand& command) {
+  double top = 0.0;
+  const auto raise = [&top](const CommandTarget& object) { top = std::max(top, object.centre[2] + object.size[2] / 2.0); };
+  for (const CommandTarget& object : command.nearby) raise(object);
+  for (const auto* named : {&command.object, &command.reference, &command.second_reference}) {
+    if (*named) raise(**named);
+  }
+  return top;
+}
+
 //! One of `nearby` the model believes rests on `object`: its centre above the other's top and
 //! over its footprint, where the fingers coming down would meet it first.
 std::optional<ObjectId> LyingOn(const CommandTarget& object, const std::vector<CommandTarget>& nearby) {
@@ -110,6 +121,7 @@ std::expected<RobotCommand, CommandRefusal> Placed(RobotCommand command, const S
 std::unique_ptr<Procedure> MakeProcedure(Skills& skills, const RobotCommand& command,
                                          const std::optional<HeldObject>& held) {
   const double pace = PaceOf(command.manner);
+  skills.KeepLooksAbove(HighestTop(command));
   switch (command.action) {
     case CommandAction::kTouch: {
       const CommandTarget& object = *command.object;

@@ -274,5 +274,35 @@ TEST(LookAtTest, ALookFromTheTableRisesBeforeItSwingsOverTheTokens) {
   }
 }
 
+TEST(LookAtTest, TheLookAfterATouchKeepsAboveATallerNeighbour) {
+  // A soak's touch of a 3 cm block with a 5.5 cm one 2 cm beyond it: the look back's joint
+  // path, clear of the table by the 5 cm of look_clearance, swept the fingers across the
+  // neighbour's top edge. Told the highest top around, the look keeps above it. Seeded
+  // neighbours all round the touched block, 2 to 3 cm from it.
+  std::mt19937_64 rng(2512);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 8; ++trial) {
+    Plant plant(ReadyConfig(trial + 1));
+    const Eigen::Vector3d touched(-0.20 + 0.08 * unit(rng), -0.2 + 0.4 * unit(rng), 0.015);
+    const double heading = trial == 0 ? std::atan2(0.0307, 0.0649) : 2.0 * M_PI * unit(rng);
+    const double apart = 0.015 + 0.0275 + 0.02 + 0.01 * unit(rng);
+    const Eigen::Vector3d neighbour =
+        Eigen::Vector3d(touched.x(), touched.y(), 0.0275) + apart * Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0);
+    plant.AddObject({"touched", PlantShape::kBlock, Eigen::Vector3d::Constant(0.03), 0.17, {"red", {200, 30, 30}}, touched});
+    const PlantObjectIndex tall = plant.AddObject(
+        {"neighbour", PlantShape::kBlock, Eigen::Vector3d::Constant(0.055), 0.24, {"purple", {140, 40, 170}}, neighbour});
+    ArmController controller(plant.config().arm, plant.sensors());
+    Skills skills(controller);
+    skills.KeepLooksAbove(0.055);
+    const PlantTruth truth(plant);
+    const ProcedureOutcome touch = RunProcedure(plant, *skills.Touch(touched + Eigen::Vector3d(0, 0, 0.015)));
+    EXPECT_TRUE(touch.ok()) << "trial " << trial << ": " << touch.reason;
+    for (const PlantContact& contact : truth.contacts()) {
+      EXPECT_NE(contact.object, tall) << "trial " << trial << ": the " << ContactPartName(contact.part)
+                                      << " struck the neighbour at step " << contact.first_step;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace simrip
