@@ -10,6 +10,13 @@
 #include "robot/kinematics.hpp"
 
 namespace simrip {
+namespace {
+
+//! m: a Cartesian move whose dry run ends farther than this from its goal goes in joint space;
+//! the procedures' moves settle within 5 mm (SkillOptions::settle_tolerance).
+constexpr double kTrackedEndTolerance = 0.005;
+
+}  // namespace
 
 ArmController::ArmController(const ArmModel& model, const Proprioception& first, const ControllerGains& gains)
     : model_(model), gains_(gains), q_(first.joint_angles), q_target_(first.joint_angles) {}
@@ -86,7 +93,7 @@ IkResult ArmController::MoveTo(const ReachTarget& goal, double duration) {
   if (goal.closing_axis) start.closing_axis = f.closing_axis();
   const CartesianPath path(start, goal, duration);
   const auto target = [path](double t) { return path.At(t); };
-  if (TrackingTurnsAway(target, duration, check.q)) {
+  if (TrackingFails(target, duration, check.q)) {
     MoveJoints(check.q, duration);
   } else {
     Follow(target, duration);
@@ -94,18 +101,20 @@ IkResult ArmController::MoveTo(const ReachTarget& goal, double duration) {
   return check;
 }
 
-bool ArmController::TrackingTurnsAway(const std::function<ReachTarget(double)>& path, double duration,
-                                      const JointVector& end) const {
+bool ArmController::TrackingFails(const std::function<ReachTarget(double)>& path, double duration,
+                                  const JointVector& end) const {
   const auto away = [](const JointVector& q) { return std::abs(q[0]) > std::numbers::pi / 2.0; };
-  if (away(q_target_) || away(end)) return false;
+  const bool may_turn_away = !away(q_target_) && !away(end);
   // The same ticks AdvanceTarget will take, so a path that passes is followed exactly.
   JointVector q = q_target_;
   for (double t = 0.0; t < duration;) {
     t = std::min(t + kControlPeriodSeconds, duration);
     q = TrackReach(model_, path(t), q, gains_.ik_iterations).q;
-    if (away(q)) return true;
+    if (may_turn_away && away(q)) return true;
   }
-  return false;
+  const ReachTarget goal = path(duration);
+  const ArmFrames f = ForwardKinematics(model_, q);
+  return (f.grasp_W + goal.tool_offset * f.approach() - goal.position).norm() > kTrackedEndTolerance;
 }
 
 void ArmController::Follow(std::function<ReachTarget(double)> path, double duration) {

@@ -96,8 +96,12 @@ class ArmController {
   JointVector a_target_ = JointVector::Zero();
   ControlMode mode_ = ControlMode::kHold;
   //! Whether following `path` from the joint target, tick by tick, turns the base to face away
-  //! from the table where neither the joint target nor `end` does.
-  bool TrackingTurnsAway(const std::function<ReachTarget(double)>& path, double duration, const JointVector& end) const;
+  //! from the table where neither the joint target nor `end` does, or ends more than
+  //! kTrackedEndTolerance from the path's goal: tracking that winds a joint to its limit on the
+  //! way stops short of a goal the solve from the start reaches (a soak's hover from a vantage,
+  //! the wrist's rolls wound to 2.8 rad, ended 2.8 cm off). Either way the move goes in joint
+  //! space to `end`, the solve's.
+  bool TrackingFails(const std::function<ReachTarget(double)>& path, double duration, const JointVector& end) const;
 
   std::function<ReachTarget(double)> path_;
   std::function<JointVector(double)> joint_path_;

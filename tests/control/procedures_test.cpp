@@ -206,6 +206,23 @@ TEST(ProceduresTest, AHeldObjectThatLandsShortOfItsPlaceIsPutDownThere) {
   EXPECT_LT((landed - Eigen::Vector3d(-0.1, 0.1, 0.025)).head<2>().norm(), 0.03);
 }
 
+TEST(ProceduresTest, AWeighFromAVantageWithTheWristWoundStillReachesItsHover) {
+  // The pose a soak's look left the arm in (seed 3 before its tenth command): its rolls wound
+  // (1.61, 1.14 and -1.30 rad). Tracked along the straight line down to the hover over a 3 cm
+  // ball, the wrist's rolls wound on to 2.8 rad and the hand stopped 2.8 cm short ("hover: did
+  // not settle"); the move now goes in joint space to the solve's pose.
+  PlantConfig config = ReadyConfig(3);
+  config.initial_angles << -1.2952, 0.1833, 1.6133, 1.7039, 1.1395, -0.4681, -1.2956;
+  Plant plant(config);
+  const Eigen::Vector3d centre(-0.0547, -0.2046, 0.0155);
+  plant.AddObject({"red ball", PlantShape::kBall, Eigen::Vector3d::Constant(0.031), 0.29, {"red", {200, 30, 30}}, centre});
+  ArmController controller(plant.config().arm, plant.sensors());
+  Skills skills(controller);
+  const ProcedureOutcome weigh = RunProcedure(plant, *skills.Weigh(centre, Eigen::Vector3d::Constant(0.031)), 30.0);
+  ASSERT_TRUE(weigh.ok()) << weigh.reason;
+  EXPECT_NEAR(weigh.value, 0.29, 0.05);
+}
+
 TEST(ProceduresTest, GraspingNothingFails) {
   Plant plant(ReadyConfig());
   ArmController controller(plant.config().arm, plant.sensors());
