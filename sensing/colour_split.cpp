@@ -22,20 +22,31 @@ struct HuePixel {
   double hue = 0.0;
 };
 
-std::vector<HuePixel> ChromaticPixels(const cv::Mat& lab, const cv::Mat& labels, const Region& region,
-                                      double min_chroma) {
-  std::vector<HuePixel> pixels;
+//! Calls `visit(column, row, a, b, chroma²)` for the region's pixels of at least `min_chroma`
+//! (a and b centred on grey), every `column_step`th column.
+template <typename Visit>
+void ForEachChromaticPixel(const cv::Mat& lab, const cv::Mat& labels, const Region& region, double min_chroma,
+                           int column_step, Visit visit) {
+  const double min_chroma_sq = min_chroma * min_chroma;
   for (int row = region.box.y; row < region.box.y + region.box.height; ++row) {
     const auto* colour = lab.ptr<cv::Vec3b>(row);
     const int* label = labels.ptr<int>(row);
-    for (int col = region.box.x; col < region.box.x + region.box.width; ++col) {
+    for (int col = region.box.x; col < region.box.x + region.box.width; col += column_step) {
       if (label[col] != region.label) continue;
       const double a = colour[col][1] - 128.0, b = colour[col][2] - 128.0;
-      if (std::hypot(a, b) < min_chroma) continue;
-      const double hue = std::atan2(b, a) * 180.0 / std::numbers::pi;
-      pixels.push_back({{col, row}, hue < 0.0 ? hue + 360.0 : hue});
+      const double chroma_sq = a * a + b * b;
+      if (chroma_sq >= min_chroma_sq) visit(col, row, a, b, chroma_sq);
     }
   }
+}
+
+std::vector<HuePixel> ChromaticPixels(const cv::Mat& lab, const cv::Mat& labels, const Region& region,
+                                      double min_chroma) {
+  std::vector<HuePixel> pixels;
+  ForEachChromaticPixel(lab, labels, region, min_chroma, 1, [&](int col, int row, double a, double b, double) {
+    const double hue = std::atan2(b, a) * 180.0 / std::numbers::pi;
+    pixels.push_back({{col, row}, hue < 0.0 ? hue + 360.0 : hue});
+  });
   return pixels;
 }
 
@@ -46,21 +57,12 @@ std::vector<HuePixel> ChromaticPixels(const cv::Mat& lab, const cv::Mat& labels,
 bool MayHoldTwoHues(const cv::Mat& lab, const cv::Mat& labels, const Region& region, double min_chroma,
                     double max_spread) {
   double n = 0.0, sum_a = 0.0, sum_b = 0.0;
-  const double min_chroma_sq = min_chroma * min_chroma;
-  for (int row = region.box.y; row < region.box.y + region.box.height; ++row) {
-    const auto* colour = lab.ptr<cv::Vec3b>(row);
-    const int* label = labels.ptr<int>(row);
-    for (int col = region.box.x; col < region.box.x + region.box.width; col += 2) {
-      if (label[col] != region.label) continue;
-      const double a = colour[col][1] - 128.0, b = colour[col][2] - 128.0;
-      const double chroma_sq = a * a + b * b;
-      if (chroma_sq < min_chroma_sq) continue;
-      const double inverse = 1.0 / std::sqrt(chroma_sq);
-      n += 1.0;
-      sum_a += a * inverse;
-      sum_b += b * inverse;
-    }
-  }
+  ForEachChromaticPixel(lab, labels, region, min_chroma, 2, [&](int, int, double a, double b, double chroma_sq) {
+    const double inverse = 1.0 / std::sqrt(chroma_sq);
+    n += 1.0;
+    sum_a += a * inverse;
+    sum_b += b * inverse;
+  });
   if (n == 0.0) return false;
   const double resultant = std::min(1.0, std::hypot(sum_a, sum_b) / n);
   if (resultant <= 0.0) return true;
