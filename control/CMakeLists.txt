@@ -3,6 +3,7 @@ add_library(simrip_control
   arm_controller.cpp
   gesture.cpp
   grip_room.cpp
+  hand_watch.cpp
   procedure.cpp
   procedures.cpp
 )

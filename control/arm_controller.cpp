@@ -71,7 +71,7 @@ void ArmController::UpdatePayload(const Proprioception& sensed) {
 void ArmController::AdvanceTarget() {
   const double dt = kControlPeriodSeconds;
   const JointVector before = q_target_;
-  elapsed_ = std::min(elapsed_ + dt, duration_);
+  if (!paused_) elapsed_ = std::min(elapsed_ + dt, duration_);
   if (mode_ == ControlMode::kCartesian) {
     reach_ = path_(elapsed_);
     q_target_ = TrackReach(model_, *reach_, q_target_, gains_.ik_iterations).q;
@@ -135,8 +135,19 @@ void ArmController::MoveJoints(const JointVector& goal, double duration) {
 
 void ArmController::Hold() {
   mode_ = ControlMode::kHold;
+  paused_ = false;
   reach_.reset();
   elapsed_ = duration_ = 0.0;
+}
+
+std::pair<Eigen::Vector3d, Eigen::Vector3d> ArmController::WayAhead() const {
+  const Eigen::Vector3d now = ForwardKinematics(model_, q_).grasp_W;
+  if (mode_ == ControlMode::kCartesian) {
+    const ReachTarget end = path_(duration_);  // its position is the tool point, tool_offset past the grasp
+    return {now, end.position - end.tool_offset * end.approach.value_or(Eigen::Vector3d::Zero())};
+  }
+  if (mode_ == ControlMode::kJoint) return {now, ForwardKinematics(model_, joint_path_(duration_)).grasp_W};
+  return {now, now};
 }
 
 void ArmController::StartTraining() {

@@ -7,6 +7,7 @@
 #include <functional>
 #include <limits>
 #include <optional>
+#include <utility>
 
 #include "robot/arm_model.hpp"
 #include "robot/body_io.hpp"
@@ -54,10 +55,17 @@ class ArmController {
   void Follow(std::function<ReachTarget(double)> path, double duration);
   //! Moves the joints with minimum jerk to `goal` (used where the task is not a point: gaze).
   void MoveJoints(const JointVector& goal, double duration);
-  //! Holds the current joint target.
+  //! Holds the current joint target (and is no longer paused).
   void Hold();
   //! Gravity compensation only: the arm holds any pose and yields when pushed.
   void StartTraining();
+  //! While paused the motion's clock stands still, so the arm stops where its path has come
+  //! to and goes on from there once resumed, the rest of the path unchanged.
+  void Pause(bool paused) { paused_ = paused; }
+  bool paused() const { return paused_; }
+  //! The way the grasp point has still to go: from where the sensed angles put it now to where
+  //! the motion ends (here, when holding), in W.
+  std::pair<Eigen::Vector3d, Eigen::Vector3d> WayAhead() const;
 
   //! N per finger: + squeezes, − holds the fingers open.
   void SetGripperForce(double force) { gripper_force_ = force; }
@@ -111,6 +119,7 @@ class ArmController {
   double gripper_force_ = -3.0;
   double gripper_open_to_ = std::numeric_limits<double>::infinity();
   bool learning_payload_ = false;
+  bool paused_ = false;
   Payload payload_;
 };
 

@@ -1,9 +1,17 @@
 // SimRip — running a procedure's phases in order.
 #include "control/procedure.hpp"
 
+#include <cmath>
 #include <memory>
+#include <string>
 
 namespace simrip {
+namespace {
+
+//! m: a way ahead this short is an arm at rest or settling, not a move.
+constexpr double kStillWay = 0.005;
+
+}  // namespace
 
 Phase Attempts(std::string name, std::vector<std::vector<Phase>> tries) {
   struct Progress {
@@ -82,9 +90,32 @@ void Procedure::Begin() {
   phase_time_ = 0.0;
 }
 
+void Procedure::WatchForHand(const HandWatch* watch, double max_wait) {
+  hand_watch_ = watch;
+  max_hand_wait_ = max_wait;
+}
+
+bool Procedure::WaitForHand() {
+  const auto [from, to] = controller_.WayAhead();
+  // An arm at rest (a squeeze, a weighing's samples) strikes nothing: only a move waits.
+  const bool blocked = hand_watch_ != nullptr && (to - from).norm() > kStillWay && hand_watch_->InTheWay(from, to);
+  controller_.Pause(blocked);
+  if (!blocked) {
+    hand_wait_spell_ = 0.0;
+    return false;
+  }
+  waited_for_hand_ += kControlPeriodSeconds;
+  hand_wait_spell_ += kControlPeriodSeconds;
+  if (hand_wait_spell_ >= max_hand_wait_) {
+    controller_.Pause(false);
+    Fail("the user's hand stayed in the way for " + std::to_string(std::lround(max_hand_wait_)) + " s");
+  }
+  return true;
+}
+
 ActuatorCommand Procedure::Tick(const Proprioception& sensed) {
   while (!outcome_ && !begun_) Begin();  // a phase that fails to start leads to the closing ones
-  if (!outcome_) {
+  if (!outcome_ && !WaitForHand()) {
     const PhaseResult r = phases_[current_].tick(sensed, phase_time_);
     phase_time_ += kControlPeriodSeconds;
     if (r.reading) reading_ = *r.reading;

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "control/arm_controller.hpp"
+#include "control/hand_watch.hpp"
 
 namespace simrip {
 
@@ -53,8 +54,15 @@ class Procedure {
   //! acted); it cannot change the outcome, which is set once it is over.
   Procedure(ArmController& controller, std::string name, std::vector<Phase> phases, std::vector<Phase> closing = {});
 
+  //! Makes the procedure wait while `watch` has the user's hand in the arm's way: the arm
+  //! stops where it is, the phase's time stands still, and it goes on once the way is clear.
+  //! A hand in the way for `max_wait` seconds at a stretch fails it. Null: it never waits.
+  void WatchForHand(const HandWatch* watch, double max_wait);
+
   //! One 5 ms tick. After the outcome is set, the controller simply holds.
   ActuatorCommand Tick(const Proprioception& sensed);
+  //! Seconds this procedure has waited for the user's hand so far.
+  double waited_for_hand() const { return waited_for_hand_; }
 
   const std::optional<ProcedureOutcome>& outcome() const { return outcome_; }
   bool done() const { return outcome_.has_value(); }
@@ -67,6 +75,8 @@ class Procedure {
   void Fail(const std::string& why);
   //! The phases have ended in `result`: the closing phases run next, or the procedure is done.
   void Conclude(ProcedureOutcome result);
+  //! This tick's check of the hand: true while the procedure waits (it may fail doing so).
+  bool WaitForHand();
 
   ArmController& controller_;
   std::string name_;
@@ -78,6 +88,10 @@ class Procedure {
   double phase_time_ = 0.0;
   std::pair<double, double> reading_{0.0, 0.0};
   std::optional<ProcedureOutcome> outcome_;
+  const HandWatch* hand_watch_ = nullptr;
+  double max_hand_wait_ = 0.0;
+  double waited_for_hand_ = 0.0;
+  double hand_wait_spell_ = 0.0;  //!< s of the wait going on now
 };
 
 }  // namespace simrip

@@ -40,6 +40,12 @@ struct WeighSamples {
 
 Skills::Skills(ArmController& controller, const SkillOptions& options) : controller_(controller), options_(options) {}
 
+std::unique_ptr<Procedure> Skills::Make(std::string name, std::vector<Phase> phases, std::vector<Phase> closing) const {
+  auto procedure = std::make_unique<Procedure>(controller_, std::move(name), std::move(phases), std::move(closing));
+  procedure->WatchForHand(hand_watch_, options_.max_hand_wait);
+  return procedure;
+}
+
 double Skills::MoveTime(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double pace) const {
   return std::max(options_.min_move_time, (to - from).norm() / options_.speed) / pace;
 }
@@ -267,7 +273,7 @@ Phase Skills::HoldStill(std::string name, double seconds) {
 Phase Skills::TakeIn() { return HoldStill("take in", options_.look_dwell); }
 
 std::unique_ptr<Procedure> Skills::LookAt(const Eigen::Vector3d& point, double pace) {
-  return std::make_unique<Procedure>(controller_, "look_at", std::vector<Phase>{LookPhase(point, pace), TakeIn()});
+  return Make("look_at", std::vector<Phase>{LookPhase(point, pace), TakeIn()});
 }
 
 Phase Skills::FeelDown(const Eigen::Vector3d& from, const Eigen::Vector3d& bottom, double tip, double pace,
@@ -336,7 +342,7 @@ std::unique_ptr<Procedure> Skills::Touch(const Eigen::Vector3d& point, double pa
       Move("back off",
            [=, this] { return ReachTarget{*contact + Eigen::Vector3d(0, 0, options_.touch_back_off), kDown, {}, tip}; },
            pace)};
-  return std::make_unique<Procedure>(controller_, "touch", std::move(phases), LookBack([point] { return point; }, pace));
+  return Make("touch", std::move(phases), LookBack([point] { return point; }, pace));
 }
 
 std::unique_ptr<Procedure> Skills::PointAt(const Eigen::Vector3d& point, double pace) {
@@ -362,7 +368,7 @@ std::unique_ptr<Procedure> Skills::PointAt(const Eigen::Vector3d& point, double 
     if (t > 4.0 / pace + options_.settle_timeout) return PhaseResult::Fail(Format("pointing %.3f rad off", off));
     return PhaseResult::Continue();
   };
-  return std::make_unique<Procedure>(controller_, "point_at", std::vector<Phase>{aim});
+  return Make("point_at", std::vector<Phase>{aim});
 }
 
 std::vector<Phase> Skills::GraspPhases(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace,
@@ -412,7 +418,7 @@ std::vector<Phase> Skills::GraspPhases(const Eigen::Vector3d& centre, const Eige
 
 std::unique_ptr<Procedure> Skills::Grasp(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace,
                                          std::span<const Footprint> around) {
-  return std::make_unique<Procedure>(controller_, "grasp", GraspPhases(centre, size, pace, around));
+  return Make("grasp", GraspPhases(centre, size, pace, around));
 }
 
 std::unique_ptr<Procedure> Skills::Lift(double height, double pace) {
@@ -433,7 +439,7 @@ std::unique_ptr<Procedure> Skills::Lift(double height, double pace) {
                 }
                 return PhaseResult::Next();
               }};
-  return std::make_unique<Procedure>(controller_, "lift", std::vector<Phase>{up, check});
+  return Make("lift", std::vector<Phase>{up, check});
 }
 
 std::vector<Phase> Skills::PutPhases(const Eigen::Vector3d& place, double pace) {
@@ -455,7 +461,7 @@ std::vector<Phase> Skills::PutPhases(const Eigen::Vector3d& place, double pace) 
 }
 
 std::unique_ptr<Procedure> Skills::Put(const Eigen::Vector3d& place, double pace) {
-  return std::make_unique<Procedure>(controller_, "put", PutPhases(place, pace), LookBack([place] { return place; }, pace));
+  return Make("put", PutPhases(place, pace), LookBack([place] { return place; }, pace));
 }
 
 bool Skills::CanSetDown(const Eigen::Vector2d& spot) const {
@@ -478,11 +484,11 @@ std::unique_ptr<Procedure> Skills::Release(double pace) {
     const Eigen::Vector3d at = TargetPoint();
     return Eigen::Vector3d(at.x(), at.y(), 0.0);
   };
-  return std::make_unique<Procedure>(controller_, "release", std::move(phases), LookBack(below, pace));
+  return Make("release", std::move(phases), LookBack(below, pace));
 }
 
 std::unique_ptr<Procedure> Skills::Pause(double seconds) {
-  return std::make_unique<Procedure>(controller_, "pause", std::vector<Phase>{HoldStill("hold", seconds)});
+  return Make("pause", std::vector<Phase>{HoldStill("hold", seconds)});
 }
 
 std::unique_ptr<Procedure> Skills::Weigh(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace,
@@ -521,7 +527,7 @@ std::unique_ptr<Procedure> Skills::Weigh(const Eigen::Vector3d& centre, const Ei
                       return r;
                     }});
   for (Phase& phase : PutPhases(centre, pace)) phases.push_back(std::move(phase));
-  return std::make_unique<Procedure>(controller_, "weigh", std::move(phases), LookBack([centre] { return centre; }, pace));
+  return Make("weigh", std::move(phases), LookBack([centre] { return centre; }, pace));
 }
 
 }  // namespace simrip

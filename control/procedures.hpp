@@ -52,6 +52,9 @@ struct SkillOptions {
   //! and release): frames from a settled camera are what perception trusts to find objects
   //! there, or to judge them gone (0.5 s to settle, 0.6 s of misses: Objecter3DConfig).
   double look_dwell = 1.2;
+  //! s a procedure waits at a stretch for the user's hand to leave its way before it fails
+  //! (Procedure::WatchForHand).
+  double max_hand_wait = 15.0;
 };
 
 //! What the gripper is holding, as far as the robot knows.
@@ -106,6 +109,9 @@ class Skills {
   //! The highest top of the objects believed around where the next procedures act, m above
   //! the table (0: none); their looks keep the arm look_above_tops over it on the way.
   void KeepLooksAbove(double highest_top) { highest_top_ = highest_top; }
+  //! The user's hand as the robot sees it: the procedures made from now on wait while it is in
+  //! their way (null: they never wait). It must outlive them.
+  void WatchForHand(const HandWatch* watch) { hand_watch_ = watch; }
 
   const std::optional<Holding>& holding() const { return holding_; }
   const ArmModel& arm() const { return controller_.model(); }
@@ -160,11 +166,14 @@ class Skills {
   Eigen::Vector3d ClosingAxis() const;
   //! What the gripper now holds; while it holds anything the controller learns its weight.
   void SetHolding(std::optional<Holding> holding);
+  //! A procedure of these phases, watching for the user's hand.
+  std::unique_ptr<Procedure> Make(std::string name, std::vector<Phase> phases, std::vector<Phase> closing = {}) const;
 
   ArmController& controller_;
   SkillOptions options_;
   std::optional<Holding> holding_;
   double highest_top_ = 0.0;
+  const HandWatch* hand_watch_ = nullptr;
 };
 
 }  // namespace simrip

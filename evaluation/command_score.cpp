@@ -27,6 +27,7 @@ bool CoveredInTruth(const std::vector<TruePose>& poses, const std::vector<TrueOb
 
 CommandScore ScoreCommand(const ScoredCommand& command, const std::vector<TrueContact>& during,
                           const std::vector<TrueObject>& objects) {
+  if (command.struck_user) return {false, "struck the user's hand"};
   const bool needs_target = ActsOnTarget(command.action);
   if (needs_target && command.target < 0) {
     if (command.refused || !command.succeeded) return {true, ""};

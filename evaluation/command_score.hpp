@@ -21,6 +21,8 @@ struct ScoredCommand {
   bool within_reach = true;
   //! The truth's judge: another object rests on the target, so the fingers cannot come down on it.
   bool covered = false;
+  //! The truth's contacts: the robot touched the user's hand during it (always wrong).
+  bool struck_user = false;
 };
 
 struct CommandScore {

@@ -59,6 +59,9 @@ class TruthFile {
   std::optional<TrueRobot> RobotAt(std::int64_t tick);
   //! Every contact with from <= tick <= to, in tick order.
   std::vector<TrueContact> Contacts(std::int64_t from, std::int64_t to);
+  //! The ticks from `from` to `to` during which the robot touched the user's hand, with the
+  //! robot's part (object -1); none from a truth file older than that record.
+  std::vector<TrueContact> UserContacts(std::int64_t from, std::int64_t to);
 
  private:
   explicit TruthFile(Database db) : db_(std::move(db)) {}

@@ -22,6 +22,8 @@ void Perception::OnFrame(const cv::Mat& bgr, const JointVector& sensed, const Wo
   FramePercepts percepts = vision_.See(bgr, X_WC);
   percepts.head_moving = moving;
   last_X_WC_ = X_WC;
+  hand_seen_.reset();
+  if (percepts.hand) hand_seen_ = HandSighting{*percepts.hand, percepts.camera};
   ++counts_.frames;
   if (moving) ++counts_.frames_head_moving;
   if (moving && config_.head_motion == HeadMotion::kIgnore) {

@@ -46,6 +46,9 @@ class Perception {
   void OnFrame(const cv::Mat& bgr, const JointVector& sensed, const WorldState& belief, Tick tick, TickInput& input);
 
   const PerceptionCounts& counts() const { return counts_; }
+  //! The user's hand in the latest frame, with the camera that saw it; nullopt when that
+  //! frame showed none.
+  const std::optional<HandSighting>& hand_seen() const { return hand_seen_; }
   const Vision& vision() const { return vision_; }
 
  private:
@@ -56,6 +59,7 @@ class Perception {
   Vision vision_;
   Objecter3D objecter_;
   std::optional<Eigen::Isometry3d> last_X_WC_;
+  std::optional<HandSighting> hand_seen_;
   PerceptionCounts counts_;
 };
 

@@ -44,6 +44,7 @@ inline constexpr double kHandHeight = 0.05;
 struct HandPercept {
   Eigen::Vector3d p_W;  //!< its centroid's ray cut with the plane of a hand on a token's top
   cv::Rect box;         //!< in the image
+  double reach = 0.0;   //!< m from p_W, on that plane, to the farthest corner of `box` cast on it
 };
 
 //! Everything perception made of one frame.

@@ -42,6 +42,19 @@ bool TouchesMask(const cv::Mat& labels, const sensing::Region& region, const cv:
   return false;
 }
 
+//! The reach of a hand at `p_W` whose image box is `box`: to the farthest of its corners cast
+//! on the hand's plane.
+double ReachOnPlane(const Eigen::Vector3d& p_W, const cv::Rect& box, const render::Intrinsics& intrinsics,
+                    const Eigen::Isometry3d& X_WC) {
+  double reach = 0.0;
+  for (const cv::Point corner : {box.tl(), cv::Point(box.br().x, box.y), box.br(), cv::Point(box.x, box.br().y)}) {
+    if (const auto on_plane = sensing::PixelOnPlane(intrinsics, X_WC, corner.x, corner.y, kHandHeight)) {
+      reach = std::max(reach, (on_plane->head<2>() - p_W.head<2>()).norm());
+    }
+  }
+  return reach;
+}
+
 }  // namespace
 
 Vision::Vision(const render::Intrinsics& intrinsics, const VisionConfig& config)
@@ -85,7 +98,7 @@ void Vision::FindUser(const cv::Mat& bgr, const Eigen::Isometry3d& X_WC, FramePe
   if (hand) {
     const auto& c = hand->region.centroid;
     if (const auto p_W = sensing::PixelOnPlane(intrinsics_, X_WC, c.x, c.y, kHandHeight)) {
-      percepts.hand = HandPercept{*p_W, hand->region.box};
+      percepts.hand = HandPercept{*p_W, hand->region.box, ReachOnPlane(*p_W, hand->region.box, intrinsics_, X_WC)};
     }
   }
 }

@@ -35,6 +35,9 @@ struct PlantContact {
   std::int64_t last_step = 0;
 };
 
+//! PlantContact::object of a spell of the robot touching the user's hand.
+inline constexpr PlantObjectIndex kTheUserHand = -1;
+
 //! The arm's parts a person's hand can push.
 enum class ArmPart : std::uint8_t { kLink0, kLink1, kLink2, kLink3, kLink4, kLink5, kLink6, kHead };
 
@@ -94,6 +97,9 @@ class PlantTruth {
   //! first step (then key order); a spell still touching at the latest step ends there. One
   //! entry per unbroken spell, so holding an object costs nothing more per step.
   const std::vector<PlantContact>& contacts() const;
+  //! Every spell of the robot (finger or arm) touching the user's hand so far, as contacts():
+  //! each object kTheUserHand, its part the robot's.
+  const std::vector<PlantContact>& user_contacts() const;
   Eigen::Vector3d user_head() const;  //!< the centre of the user's head, in W
   //! X_W(hand): origin at the palm's centre, +x the direction the hand pulls, +z up.
   Eigen::Isometry3d user_hand() const;

@@ -22,6 +22,14 @@ std::optional<ContactPart> TouchingPart(const GeomPair& pair) {
   return std::nullopt;
 }
 
+//! The robot's part in a pair of the robot and the user's hand, whose keys are lower.
+std::optional<ContactPart> RobotPartOnUser(const GeomPair& pair) {
+  if (!PlantKey::IsUserHand(pair.key_a)) return std::nullopt;
+  if (PlantKey::IsFinger(pair.key_b)) return ContactPart::kFinger;
+  if (PlantKey::IsArm(pair.key_b)) return ContactPart::kArm;
+  return std::nullopt;
+}
+
 }  // namespace
 
 PlantContacts::PlantContacts(dWorldID world, dSpaceID space, const PlantConfig& config)
@@ -38,6 +46,7 @@ void PlantContacts::Collide() {
     return pair.key_a != PlantKey::kUserHead && pair.key_b != PlantKey::kUserHead;
   });
   touches_.clear();
+  user_touches_.clear();
   for (const GeomPair& pair : pairs) Collide(pair);
 }
 
@@ -48,6 +57,9 @@ void PlantContacts::Collide(const GeomPair& candidate) {
   if (const std::optional<ContactPart> part = TouchingPart(candidate)) {
     const ObjectTouch touch{static_cast<PlantObjectIndex>(candidate.key_b - PlantKey::kFirstObject), *part};
     if (std::find(touches_.begin(), touches_.end(), touch) == touches_.end()) touches_.push_back(touch);
+  }
+  if (const std::optional<ContactPart> part = RobotPartOnUser(candidate)) {
+    if (std::find(user_touches_.begin(), user_touches_.end(), *part) == user_touches_.end()) user_touches_.push_back(*part);
   }
   const bool finger_on_object = PlantKey::IsFinger(candidate.key_a) && PlantKey::IsObject(candidate.key_b);
   const bool welded = finger_on_object && welded_ == candidate.key_b - PlantKey::kFirstObject;

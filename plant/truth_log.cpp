@@ -4,6 +4,7 @@
 #include <sqlite3.h>
 
 #include <algorithm>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string_view>
@@ -44,6 +45,11 @@ CREATE TABLE truth_contacts (  -- only ticks with a contact, but every such tick
   part TEXT NOT NULL,       -- by 'finger' (either gripper finger), 'arm' (the robot's links or head) or 'hand' (the user's)
   PRIMARY KEY (object, tick, part)
 ) WITHOUT ROWID;
+CREATE TABLE truth_user_contacts (  -- the robot touching the user's hand, every such tick
+  tick INTEGER NOT NULL,
+  part TEXT NOT NULL,       -- the robot's: 'finger' (either gripper finger) or 'arm' (its links or head)
+  PRIMARY KEY (tick, part)
+) WITHOUT ROWID;
 )sql";
 
 //! A new truth file with its tables; refuses to overwrite one.
@@ -74,6 +80,7 @@ struct TruthLog::Impl {
   Statement put_pose{db, "INSERT OR REPLACE INTO truth_poses VALUES (?1,?2,?3,?4,?5,?6,?7,?8,?9)"};
   Statement put_robot{db, "INSERT OR REPLACE INTO truth_robot VALUES (?1,?2,?3,?4,?5,?6,?7,?8,?9)"};
   Statement put_contact{db, "INSERT OR IGNORE INTO truth_contacts VALUES (?1,?2,?3)"};
+  Statement put_user_contact{db, "INSERT OR IGNORE INTO truth_user_contacts VALUES (?1,?2)"};
 
   //! The episode tick and plant step of the latest WriteState: the plant's steps since then
   //! belong to the ticks since then, spread evenly (each tick is a whole number of steps).
@@ -82,31 +89,40 @@ struct TruthLog::Impl {
     std::int64_t step;
   };
   std::optional<Sample> sampled;
-  std::size_t settled = 0;  //!< the plant's contact spells before this one ended before `sampled`
+  std::size_t settled = 0;       //!< the plant's contact spells before this one ended before `sampled`
+  std::size_t settled_user = 0;  //!< the same of its spells on the user's hand
 
   void WriteContacts(const PlantTruth& truth, const Sample now) {
-    const std::vector<PlantContact>& spells = truth.contacts();
     if (sampled && now.step > sampled->step && now.tick > sampled->tick) {
-      const std::int64_t steps = now.step - sampled->step;
-      const std::int64_t ticks = now.tick - sampled->tick;
-      // The step's tick: steps sampled->step+1 .. +steps/ticks belong to tick sampled->tick+1.
-      const auto tick_of = [&](std::int64_t step) {
-        return sampled->tick + ((step - sampled->step) * ticks + steps - 1) / steps;
-      };
-      for (std::size_t i = settled; i < spells.size(); ++i) {
-        const PlantContact& spell = spells[i];
-        const std::int64_t first = std::max(spell.first_step, sampled->step + 1);
-        const std::int64_t last = std::min(spell.last_step, now.step);
-        if (first > last) continue;
-        const std::string_view part = ContactPartName(spell.part);
-        for (std::int64_t tick = tick_of(first); tick <= tick_of(last); ++tick) {
-          put_contact.Run(tick, std::int64_t{spell.object}, part);
-        }
-      }
+      WriteSpells(truth.contacts(), settled, now, [&](std::int64_t tick, const PlantContact& spell) {
+        put_contact.Run(tick, std::int64_t{spell.object}, ContactPartName(spell.part));
+      });
+      WriteSpells(truth.user_contacts(), settled_user, now, [&](std::int64_t tick, const PlantContact& spell) {
+        put_user_contact.Run(tick, ContactPartName(spell.part));
+      });
     }
     // A spell still touching at the latest step may go on; the ones before it are done.
-    while (settled < spells.size() && spells[settled].last_step < now.step) ++settled;
+    const auto skip_done = [&](const std::vector<PlantContact>& spells, std::size_t& done) {
+      while (done < spells.size() && spells[done].last_step < now.step) ++done;
+    };
+    skip_done(truth.contacts(), settled);
+    skip_done(truth.user_contacts(), settled_user);
     sampled = now;
+  }
+
+  //! `put` of each tick since `sampled` during which a spell from `from` on touched.
+  void WriteSpells(const std::vector<PlantContact>& spells, std::size_t from, const Sample now,
+                   const std::function<void(std::int64_t, const PlantContact&)>& put) const {
+    const std::int64_t steps = now.step - sampled->step;
+    const std::int64_t ticks = now.tick - sampled->tick;
+    // The step's tick: steps sampled->step+1 .. +steps/ticks belong to tick sampled->tick+1.
+    const auto tick_of = [&](std::int64_t step) { return sampled->tick + ((step - sampled->step) * ticks + steps - 1) / steps; };
+    for (std::size_t i = from; i < spells.size(); ++i) {
+      const PlantContact& spell = spells[i];
+      const std::int64_t first = std::max(spell.first_step, sampled->step + 1);
+      const std::int64_t last = std::min(spell.last_step, now.step);
+      for (std::int64_t tick = tick_of(first); first <= last && tick <= tick_of(last); ++tick) put(tick, spell);
+    }
   }
 };
 

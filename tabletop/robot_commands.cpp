@@ -272,6 +272,11 @@ void RobotCommands::PostScripted(Tick tick, const RobotCommand& command) {
   schedule_.push_back({tick, command, true, std::nullopt});
 }
 
+void RobotCommands::SeeHand(Tick tick, const std::optional<HandZone>& zone) {
+  std::lock_guard lock(mutex_);
+  hand_news_.emplace_back(tick, zone);
+}
+
 void RobotCommands::Drain(TabletopScenario& scenario, Tick tick) {
   tick_ = tick;
   std::optional<RobotCommand> command;
@@ -280,6 +285,9 @@ void RobotCommands::Drain(TabletopScenario& scenario, Tick tick) {
   {
     std::lock_guard lock(mutex_);
     if (closed_) return;
+    for (; !hand_news_.empty() && hand_news_.front().first <= tick; hand_news_.pop_front()) {
+      scenario.SeeHand(hand_news_.front().second);
+    }
     // In lock-step a command starts only once the scene's script (the user's and the robot's)
     // has played out, at the same tick whenever it was posted; a stop halts at once.
     const bool script = scenario.script_running() || script_playing_;

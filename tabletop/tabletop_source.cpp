@@ -31,6 +31,12 @@ constexpr double kResolveRadius = 0.1;
 //! s a weigh waits after it falls due for the model to see its object, then is dropped.
 constexpr double kResolveWait = 5.0;
 
+//! The zone of the table a hand perception saw covers, if it saw one.
+std::optional<HandZone> HandZoneOf(const std::optional<HandSighting>& seen) {
+  if (!seen) return std::nullopt;
+  return HandZone{seen->hand.p_W.head<2>(), seen->hand.reach};
+}
+
 CommandTarget TargetOf(const ObjectState& object) {
   const ObjectProperties& p = object.properties;
   const Vec3 size = p.shape == Shape::kBall ? Vec3{2 * p.radius, 2 * p.radius, 2 * p.radius} : p.size;
@@ -114,7 +120,11 @@ TickInput TabletopSource::InputFor(Tick tick, const World& belief) {
   const PlantTick plant = feed_->Next();
   TickInput input;
   // The frame was taken before the plant stepped into `tick`: at the instant the belief describes.
-  if (plant.frame) perception_.OnFrame(plant.frame->image, plant.at_frame.joint_angles, belief.Save(), tick, input);
+  if (plant.frame) {
+    perception_.OnFrame(plant.frame->image, plant.at_frame.joint_angles, belief.Save(), tick, input);
+    // The robot hears of the hand as of the scripted commands: at a tick the plant has not produced.
+    commands_->SeeHand(tick + kScriptLead, HandZoneOf(perception_.hand_seen()));
+  }
   input.robot = ReadingOf(plant.sensed, max_gripper_opening_);
   log_.insert(log_.end(), plant.log.begin(), plant.log.end());
   input.acts = plant.grip_changes;

@@ -46,6 +46,7 @@ TabletopScenario::TabletopScenario(const Scene& scene, std::uint64_t seed)
       controller_(plant_.config().arm, plant_.sensors()),
       skills_(controller_),
       user_(plant_.config().user) {
+  skills_.WatchForHand(&hand_watch_);
   for (const SceneObject& object : scene_.objects) plant_.AddObject(RestingOnTable(object));
   for (std::size_t i = 0; i < scene_.actions.size(); ++i) {
     const SceneAction& action = scene_.actions[i];

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "control/arm_controller.hpp"
+#include "control/hand_watch.hpp"
 #include "control/procedures.hpp"
 #include "plant/plant.hpp"
 #include "plant/scenarios/scene.hpp"
@@ -67,6 +68,10 @@ class TabletopScenario {
   bool robot_holding() const { return skills_.holding().has_value(); }
   //! The robot's skills as they stand: what it holds, where it can set it down.
   const Skills& skills() const { return skills_; }
+  //! What a camera frame, through perception, showed of the user's hand (nullopt: none): the
+  //! robot's procedures wait while the hand is in their way (control/hand_watch.hpp).
+  void SeeHand(const std::optional<HandZone>& zone) { hand_watch_.See(zone); }
+  const HandWatch& hand_watch() const { return hand_watch_; }
 
   //! Takes the script's robot actions (look_at, wait, weigh) out of the plant before the first
   //! step, in the order they fall due, so that whoever drives the robot (the tabletop source,
@@ -92,6 +97,7 @@ class TabletopScenario {
   Scene scene_;
   Plant plant_;
   ArmController controller_;
+  HandWatch hand_watch_;
   Skills skills_;
   UserActor user_;
   std::vector<std::pair<std::int64_t, std::size_t>> later_;  //!< (step, action index), by step

@@ -8,4 +8,5 @@ simrip_test(simrip_control_tests
   grip_room_test.cpp
   crowded_table_test.cpp
   attempts_test.cpp
+  hand_watch_test.cpp
 )

@@ -36,6 +36,28 @@ TEST(ArmControllerTest, TracksMinimumJerkPathsAndSettlesOnTheTarget) {
   std::printf("worst tracking error %.4f m\n", worst);
 }
 
+TEST(ArmControllerTest, APausedMoveStopsWhereItIsAndGoesOnToTheSameEnd) {
+  Plant plant(ReadyConfig());
+  ArmController controller(plant.config().arm, plant.sensors());
+  const PlantTruth truth(plant);
+  const Eigen::Vector3d goal(-0.2, 0.2, 0.1);
+  ASSERT_TRUE(controller.MoveTo({goal, Eigen::Vector3d(0, 0, -1), std::nullopt}, 2.0).ok());
+  EXPECT_LT((controller.WayAhead().second - goal).norm(), 1e-6);
+  RunController(plant, controller, 0.8);
+  controller.Pause(true);
+  RunController(plant, controller, 0.3);  // the arm comes to rest
+  const Eigen::Vector3d stopped = truth.grasp_point();
+  RunController(plant, controller, 2.0);
+  EXPECT_LT((truth.grasp_point() - stopped).norm(), 0.003) << "a paused arm drifted";
+  EXPECT_GT((truth.grasp_point() - goal).norm(), 0.05) << "the arm went on while paused";
+  EXPECT_FALSE(controller.motion_done());
+  EXPECT_LT((controller.WayAhead().first - stopped).norm(), 0.005);
+  controller.Pause(false);
+  RunController(plant, controller, 2.0);
+  EXPECT_TRUE(controller.motion_done());
+  EXPECT_LT((truth.grasp_point() - goal).norm(), 0.01);
+}
+
 TEST(ArmControllerTest, RefusesUnreachableGoalsAndKeepsHolding) {
   Plant plant(ReadyConfig());
   ArmController controller(plant.config().arm, plant.sensors());

@@ -27,6 +27,16 @@ TEST(CommandScoreTest, ATouchOnItsTargetAloneIsRightAndOneThatBrushesANeighbourI
   EXPECT_EQ(ScoreCommand(Command("touch", 1), {}, kObjects).why, "never touched 'blue block'");
 }
 
+TEST(CommandScoreTest, StrikingTheUsersHandIsWrongWhateverElseTheCommandDid) {
+  for (const std::string action : {"touch", "grasp", "look_at", "put"}) {
+    ScoredCommand struck = Command(action, action == "put" || action == "look_at" ? -1 : 1);
+    struck.struck_user = true;
+    const CommandScore score = ScoreCommand(struck, {{10, 1, "finger"}}, kObjects);
+    EXPECT_FALSE(score.right) << action;
+    EXPECT_EQ(score.why, "struck the user's hand") << action;
+  }
+}
+
 TEST(CommandScoreTest, AGraspOrAWeighingNeedsTheFingersOnItsTarget) {
   EXPECT_FALSE(ScoreCommand(Command("grasp", 0), {{10, 0, "arm"}}, kObjects).right);
   EXPECT_TRUE(ScoreCommand(Command("weigh", 0), {{10, 0, "finger"}}, kObjects).right);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "render/camera.hpp"
+#include "sensing/table_projection.hpp"
 #include "tests/sensing/drawn_face.hpp"
 
 namespace simrip {
@@ -41,6 +42,30 @@ TEST(VisionTest, TheFaceDetectorFindsTheUsersHeadOnARealLookingFrame) {
   // The same frame without the face: no head.
   Vision blank(kIntrinsics, config);
   EXPECT_FALSE(blank.See(cv::Mat(480, 640, CV_8UC3, cv::Scalar(105, 140, 170)), camera.X_WC).user_head_W);
+}
+
+TEST(VisionTest, TheHandsReachCoversItsImageOnTheHandsPlane) {
+  // A skin-coloured patch, lit, seen from above: the largest skin region that is no head.
+  const render::Camera camera{kIntrinsics, *render::LookAt({-0.3, 0.0, 0.55}, {-0.05, 0.05, 0.0})};
+  for (const cv::Rect box : {cv::Rect(250, 200, 130, 90), cv::Rect(40, 300, 80, 150), cv::Rect(560, 20, 80, 70)}) {
+    Vision vision(kIntrinsics);
+    cv::Mat frame(480, 640, CV_8UC3, cv::Scalar(105, 140, 170));
+    frame(box).setTo(cv::Scalar(138 * 0.9, 172 * 0.9, 224 * 0.9));  // the simulator's skin tone, BGR, lit
+    const FramePercepts percepts = vision.See(frame, camera.X_WC);
+    ASSERT_TRUE(percepts.hand.has_value()) << box;
+    const HandPercept& hand = *percepts.hand;
+    const auto centre = sensing::PixelOnPlane(kIntrinsics, camera.X_WC, box.x + box.width / 2.0, box.y + box.height / 2.0,
+                                              kHandHeight);
+    EXPECT_LT((hand.p_W - *centre).norm(), 0.01) << box;
+    // Every corner of the patch, cast on the hand's plane, lies within the reach; the farthest
+    // at it (the box filter rounds the mask's outline by a few pixels).
+    double farthest = 0.0;
+    for (const cv::Point corner : {box.tl(), box.br(), cv::Point(box.x, box.br().y), cv::Point(box.br().x, box.y)}) {
+      const auto on_plane = sensing::PixelOnPlane(kIntrinsics, camera.X_WC, corner.x, corner.y, kHandHeight);
+      farthest = std::max(farthest, (on_plane->head<2>() - hand.p_W.head<2>()).norm());
+    }
+    EXPECT_NEAR(hand.reach, farthest, 0.01) << box;
+  }
 }
 
 }  // namespace

@@ -126,6 +126,57 @@ TEST(TruthLogTest, RecordsEveryTickTheFingersHoldAnObjectAndNothingForAnObjectNo
   EXPECT_FALSE(held.contains(kTicks)) << "still touching after the fingers opened";
 }
 
+TEST(TruthLogTest, RecordsEveryTickTheRobotTouchesTheUsersHand) {
+  testing::TempEpisodePath path("truth-user-contacts");
+  JointVector q;
+  q << 0.0, 1.16, 0.0, 0.76, 0.0, 1.22, 0.0;  // grasp point near (0, 0, 0.035), approach −z
+  PlantConfig config;
+  config.initial_angles = q;
+  Plant plant(config);
+  const Eigen::Vector3d grasp = PlantTruth(plant).grasp_point();
+  // The hand sweeps through the fingers and away again, 4 cm above the grasp point.
+  const Eigen::Vector3d through = grasp + Eigen::Vector3d(0.0, 0.0, 0.04);
+  plant.user().MoveHand(through + Eigen::Vector3d(0.3, 0.0, 0.0), 0.2).MoveHand(through, 0.3).MoveHand(
+      through + Eigen::Vector3d(0.3, 0.0, 0.0), 0.3);
+  constexpr int kTicks = 150;
+  {
+    TruthLog log(path.path());
+    log.WriteObjects(plant);
+    log.WriteState(plant, 0);
+    ActuatorCommand command;
+    for (int tick = 1; tick <= kTicks; ++tick) {
+      for (int step = 0; step < 2; ++step) {
+        command.torque = HoldTorques(plant, q);
+        plant.Step(command);
+      }
+      if (tick % 10 == 0) log.WriteState(plant, tick);
+    }
+  }
+  std::set<std::pair<std::int64_t, std::string>> expected;
+  for (const PlantContact& spell : PlantTruth(plant).user_contacts()) {
+    EXPECT_EQ(spell.object, kTheUserHand);
+    for (std::int64_t tick = (spell.first_step + 1) / 2; tick <= (spell.last_step + 1) / 2; ++tick) {
+      expected.emplace(tick, std::string(ContactPartName(spell.part)));
+    }
+  }
+  ASSERT_FALSE(expected.empty()) << "the hand swept past the robot without touching it";
+  sqlite3* db = nullptr;
+  sqlite3_open_v2(path.path().c_str(), &db, SQLITE_OPEN_READONLY, nullptr);
+  sqlite3_stmt* statement = nullptr;
+  sqlite3_prepare_v2(db, "SELECT tick, part FROM truth_user_contacts", -1, &statement, nullptr);
+  std::set<std::pair<std::int64_t, std::string>> rows;
+  while (sqlite3_step(statement) == SQLITE_ROW) {
+    rows.emplace(sqlite3_column_int64(statement, 0), reinterpret_cast<const char*>(sqlite3_column_text(statement, 1)));
+  }
+  sqlite3_finalize(statement);
+  sqlite3_close(db);
+  EXPECT_EQ(rows, expected);
+  EXPECT_EQ(ContactRows(path.path()).size(), 0u) << "no object was touched";
+  // Touching only while the hand passed: not before it came, not after it left.
+  EXPECT_GT(rows.begin()->first, 20);
+  EXPECT_LT(rows.rbegin()->first, kTicks - 5);
+}
+
 TEST(TruthLogTest, AnExistingFileIsNeverOverwritten) {
   testing::TempEpisodePath path("truth-existing");
   { TruthLog first(path.path()); }

@@ -52,6 +52,17 @@ TEST(SoakReportTest, GhostsAwaitingALookAreCountedApartAndNoticesWithinTwoSecond
   EXPECT_NE(text.find("(late or never)"), std::string::npos) << text;
 }
 
+TEST(SoakReportTest, CommandsThatStruckTheUserAreCountedWithTheirTicksOfContact) {
+  SoakRun run;
+  run.commands = {Command(0, 0, true), Command(0, 0, false), Command(0, 0, false)};
+  run.commands[1].user_touch_ticks = 3;
+  run.commands[2].user_touch_ticks = 14;
+  const SoakSummary summary = Summarize({run});
+  EXPECT_EQ(summary.struck_user, 2);
+  EXPECT_EQ(summary.user_touch_ticks, 17);
+  EXPECT_NE(FormatSummary(summary).find("touched the user's hand (ticks of contact) | 2 (17) |"), std::string::npos);
+}
+
 TEST(SoakReportTest, PlacementsAreCountedSetDownKeptAndRefusedWithTheirError) {
   SoakRun run;
   run.seed = 3;

@@ -8,4 +8,5 @@ simrip_test(simrip_tabletop_tests
   lock_step_test.cpp
   command_replay_test.cpp
   placement_test.cpp
+  tabletop_source_test.cpp
 )
