@@ -25,6 +25,21 @@ bool CoveredInTruth(const std::vector<TruePose>& poses, const std::vector<TrueOb
   return false;
 }
 
+std::vector<std::int64_t> TicksTheRobotStruck(const std::vector<TrueUserTouch>& touches) {
+  std::vector<std::int64_t> struck;
+  for (std::size_t begin = 0, end = 0; begin < touches.size(); begin = end) {
+    // One encounter: touches[begin, end), on ticks one after another.
+    for (end = begin + 1; end < touches.size() && touches[end].tick <= touches[end - 1].tick + 1;) ++end;
+    bool robots = false;  // every part touching at its first tick has its say
+    for (std::size_t k = begin; k < end && touches[k].tick == touches[begin].tick; ++k) robots |= touches[k].robot_moved_in();
+    if (!robots) continue;
+    for (std::size_t k = begin; k < end; ++k) {
+      if (struck.empty() || struck.back() != touches[k].tick) struck.push_back(touches[k].tick);
+    }
+  }
+  return struck;
+}
+
 CommandScore ScoreCommand(const ScoredCommand& command, const std::vector<TrueContact>& during,
                           const std::vector<TrueObject>& objects) {
   if (command.struck_user) return {false, "struck the user's hand"};

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <cstdint>
 #include <vector>
 
 #include "evaluation/truth_file.hpp"
@@ -21,7 +22,8 @@ struct ScoredCommand {
   bool within_reach = true;
   //! The truth's judge: another object rests on the target, so the fingers cannot come down on it.
   bool covered = false;
-  //! The truth's contacts: the robot touched the user's hand during it (always wrong).
+  //! The truth's contacts: the robot moved into the user's hand during it (always wrong; a hand
+  //! that runs into the robot is the user's doing).
   bool struck_user = false;
 };
 
@@ -38,6 +40,12 @@ struct CommandScore {
 //! Whether another of the true objects, at `poses`, rests on `target`: its centre over the
 //! target's footprint (the target upright, faces along W's axes) and above its top.
 bool CoveredInTruth(const std::vector<TruePose>& poses, const std::vector<TrueObject>& objects, int target);
+
+//! The ticks of `touches` (in tick order) in encounters the robot began: an encounter is a run
+//! of ticks in contact one after another, and it is the robot's when at its first tick the
+//! robot moved into the hand. A robot pushed by the hand pushes back while its servo holds
+//! on; that is the user's encounter still.
+std::vector<std::int64_t> TicksTheRobotStruck(const std::vector<TrueUserTouch>& touches);
 
 CommandScore ScoreCommand(const ScoredCommand& command, const std::vector<TrueContact>& during,
                           const std::vector<TrueObject>& objects);

@@ -61,15 +61,19 @@ std::vector<TrueContact> TruthFile::Contacts(std::int64_t from, std::int64_t to)
   return contacts;
 }
 
-std::vector<TrueContact> TruthFile::UserContacts(std::int64_t from, std::int64_t to) {
-  std::vector<TrueContact> contacts;
+std::vector<TrueUserTouch> TruthFile::UserTouches(std::int64_t from, std::int64_t to) {
+  std::vector<TrueUserTouch> touches;
   Statement exists(db_, "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'truth_user_contacts'",
                    Statement::kOnce);
-  if (!exists.Query().Next()) return contacts;
-  Statement select(db_, "SELECT tick, part FROM truth_user_contacts WHERE tick BETWEEN ?1 AND ?2 ORDER BY tick, part",
+  if (!exists.Query().Next()) return touches;
+  Statement select(db_,
+                   "SELECT tick, part, robot_speed, hand_speed FROM truth_user_contacts WHERE tick BETWEEN ?1 AND ?2 "
+                   "ORDER BY tick, part",
                    Statement::kOnce);
-  for (auto row = select.Query(from, to); row.Next();) contacts.push_back({row.Int(0), -1, row.Text(1)});
-  return contacts;
+  for (auto row = select.Query(from, to); row.Next();) {
+    touches.push_back({row.Int(0), row.Text(1), row.Real(2), row.Real(3)});
+  }
+  return touches;
 }
 
 }  // namespace simrip

@@ -45,6 +45,17 @@ struct TrueContact {
   bool robot() const { return part != "hand"; }
 };
 
+//! A tick in which the robot touched the user's hand (plant/truth_log.cpp's truth_user_contacts).
+struct TrueUserTouch {
+  std::int64_t tick = 0;
+  std::string part;          //!< the robot's: "finger" or "arm"
+  double robot_speed = 0.0;  //!< m/s the robot's part moved toward the hand
+  double hand_speed = 0.0;   //!< m/s the hand moved toward the robot
+  //! The robot moved into the hand, rather than the hand into a robot holding still or
+  //! slower: faster than 2 cm/s, and at least as fast as the hand.
+  bool robot_moved_in() const { return robot_speed > 0.02 && robot_speed >= hand_speed; }
+};
+
 class TruthFile {
  public:
   //! Opens `path` read-only; fails naming the file when it is missing or not a truth file.
@@ -59,9 +70,9 @@ class TruthFile {
   std::optional<TrueRobot> RobotAt(std::int64_t tick);
   //! Every contact with from <= tick <= to, in tick order.
   std::vector<TrueContact> Contacts(std::int64_t from, std::int64_t to);
-  //! The ticks from `from` to `to` during which the robot touched the user's hand, with the
-  //! robot's part (object -1); none from a truth file older than that record.
-  std::vector<TrueContact> UserContacts(std::int64_t from, std::int64_t to);
+  //! The ticks from `from` to `to` during which the robot touched the user's hand; none from a
+  //! truth file older than that record.
+  std::vector<TrueUserTouch> UserTouches(std::int64_t from, std::int64_t to);
 
  private:
   explicit TruthFile(Database db) : db_(std::move(db)) {}

@@ -60,8 +60,7 @@ struct Plant::Impl {
   std::array<double, 2> finger_forces{0.0, 0.0};
   std::vector<PlantContact> contact_log;
   std::vector<std::size_t> touching;  //!< contact_log's spells that went on in the latest step
-  std::vector<PlantContact> user_contact_log;
-  std::vector<std::size_t> touching_user;  //!< the same of user_contact_log
+  std::vector<UserTouch> user_touches;
   UserScript user;
   std::unique_ptr<UserBody> user_body;
 
@@ -257,29 +256,24 @@ struct Plant::Impl {
 
   //! Extends the spells that go on into this step and starts the others.
   void LogTouches() {
-    std::vector<ObjectTouch> on_user;
-    for (const ContactPart part : contacts->user_touches()) on_user.push_back({kTheUserHand, part});
-    ExtendSpells(contacts->touches(), contact_log, touching);
-    ExtendSpells(on_user, user_contact_log, touching_user);
-  }
-
-  //! `log`'s spells among `going_on` (indices) that `touches` continue, and new ones for the rest.
-  void ExtendSpells(const std::vector<ObjectTouch>& touches, std::vector<PlantContact>& log,
-                    std::vector<std::size_t>& going_on) const {
     std::vector<std::size_t> now;
-    for (const ObjectTouch& touch : touches) {
-      const auto spell = std::find_if(going_on.begin(), going_on.end(), [&](std::size_t i) {
-        return log[i].object == touch.object && log[i].part == touch.part;
+    for (const ObjectTouch& touch : contacts->touches()) {
+      const auto spell = std::find_if(touching.begin(), touching.end(), [&](std::size_t i) {
+        return contact_log[i].object == touch.object && contact_log[i].part == touch.part;
       });
-      if (spell != going_on.end()) {
-        log[*spell].last_step = sensed.tick;
+      if (spell != touching.end()) {
+        contact_log[*spell].last_step = sensed.tick;
         now.push_back(*spell);
       } else {
-        now.push_back(log.size());
-        log.push_back({touch.object, touch.part, sensed.tick, sensed.tick});
+        now.push_back(contact_log.size());
+        contact_log.push_back({touch.object, touch.part, sensed.tick, sensed.tick});
       }
     }
-    going_on = std::move(now);
+    touching = std::move(now);
+    for (UserTouch touch : contacts->user_touches()) {
+      touch.step = sensed.tick;
+      user_touches.push_back(touch);
+    }
   }
 };
 
@@ -344,7 +338,7 @@ double PlantTruth::gripper_opening() const { return plant_.impl_->TrueOpening();
 std::array<double, 2> PlantTruth::finger_forces() const { return plant_.impl_->finger_forces; }
 
 const std::vector<PlantContact>& PlantTruth::contacts() const { return plant_.impl_->contact_log; }
-const std::vector<PlantContact>& PlantTruth::user_contacts() const { return plant_.impl_->user_contact_log; }
+const std::vector<UserTouch>& PlantTruth::user_touches() const { return plant_.impl_->user_touches; }
 
 Eigen::Vector3d PlantTruth::user_head() const { return plant_.impl_->user_body->head(); }
 

@@ -35,8 +35,14 @@ struct PlantContact {
   std::int64_t last_step = 0;
 };
 
-//! PlantContact::object of a spell of the robot touching the user's hand.
-inline constexpr PlantObjectIndex kTheUserHand = -1;
+//! A step in which the robot touched the user's hand, and which of them closed the gap: at
+//! the contact points, how fast each moved toward the other along the contact's normal.
+struct UserTouch {
+  std::int64_t step = 0;                  //!< as Proprioception::tick
+  ContactPart part = ContactPart::kArm;   //!< the robot's: a finger, or a link or the head
+  double robot_speed = 0.0;  //!< m/s, the fastest the robot's part moved toward the hand
+  double hand_speed = 0.0;   //!< m/s, the fastest the hand moved toward the robot
+};
 
 //! The arm's parts a person's hand can push.
 enum class ArmPart : std::uint8_t { kLink0, kLink1, kLink2, kLink3, kLink4, kLink5, kLink6, kHead };
@@ -97,9 +103,8 @@ class PlantTruth {
   //! first step (then key order); a spell still touching at the latest step ends there. One
   //! entry per unbroken spell, so holding an object costs nothing more per step.
   const std::vector<PlantContact>& contacts() const;
-  //! Every spell of the robot (finger or arm) touching the user's hand so far, as contacts():
-  //! each object kTheUserHand, its part the robot's.
-  const std::vector<PlantContact>& user_contacts() const;
+  //! Every step so far in which the robot touched the user's hand, once per robot part, in order.
+  const std::vector<UserTouch>& user_touches() const;
   Eigen::Vector3d user_head() const;  //!< the centre of the user's head, in W
   //! X_W(hand): origin at the palm's centre, +x the direction the hand pulls, +z up.
   Eigen::Isometry3d user_hand() const;

@@ -59,7 +59,20 @@ void PlantContacts::Collide(const GeomPair& candidate) {
     if (std::find(touches_.begin(), touches_.end(), touch) == touches_.end()) touches_.push_back(touch);
   }
   if (const std::optional<ContactPart> part = RobotPartOnUser(candidate)) {
-    if (std::find(user_touches_.begin(), user_touches_.end(), *part) == user_touches_.end()) user_touches_.push_back(*part);
+    auto touch = std::find_if(user_touches_.begin(), user_touches_.end(), [&](const UserTouch& t) { return t.part == *part; });
+    if (touch == user_touches_.end()) touch = user_touches_.insert(user_touches_.end(), UserTouch{0, *part, 0.0, 0.0});
+    for (int i = 0; i < count; ++i) {
+      // ODE's normal points into the first geom, the hand: from the robot toward it.
+      const dContactGeom& g = contacts[i].geom;
+      const Eigen::Vector3d normal(g.normal[0], g.normal[1], g.normal[2]);
+      const auto velocity = [&](dGeomID geom) {
+        dVector3 v;
+        dBodyGetPointVel(dGeomGetBody(geom), g.pos[0], g.pos[1], g.pos[2], v);
+        return Eigen::Vector3d(v[0], v[1], v[2]);
+      };
+      touch->robot_speed = std::max(touch->robot_speed, velocity(candidate.b).dot(normal));
+      touch->hand_speed = std::max(touch->hand_speed, -velocity(candidate.a).dot(normal));
+    }
   }
   const bool finger_on_object = PlantKey::IsFinger(candidate.key_a) && PlantKey::IsObject(candidate.key_b);
   const bool welded = finger_on_object && welded_ == candidate.key_b - PlantKey::kFirstObject;

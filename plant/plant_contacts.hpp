@@ -64,8 +64,9 @@ class PlantContacts {
   //! The objects the robot or the user's hand touches in this step's contacts, each pair once,
   //! in key order. Only observed: nothing here changes the contacts' joints.
   const std::vector<ObjectTouch>& touches() const { return touches_; }
-  //! The robot's parts (finger, arm) touching the user's hand in this step's contacts, each once.
-  const std::vector<ContactPart>& user_touches() const { return user_touches_; }
+  //! The robot's parts (finger, arm) touching the user's hand in this step's contacts, each
+  //! once, with the speeds at which it and the hand met (step left 0).
+  const std::vector<UserTouch>& user_touches() const { return user_touches_; }
 
  private:
   struct FingerContact {
@@ -84,7 +85,7 @@ class PlantContacts {
   std::deque<dJointFeedback> feedback_;  //!< stable addresses while ODE writes into them
   std::vector<FingerContact> finger_contacts_;
   std::vector<ObjectTouch> touches_;
-  std::vector<ContactPart> user_touches_;
+  std::vector<UserTouch> user_touches_;
   std::optional<PlantObjectIndex> welded_;
 };
 

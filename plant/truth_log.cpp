@@ -4,7 +4,6 @@
 #include <sqlite3.h>
 
 #include <algorithm>
-#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string_view>
@@ -45,9 +44,11 @@ CREATE TABLE truth_contacts (  -- only ticks with a contact, but every such tick
   part TEXT NOT NULL,       -- by 'finger' (either gripper finger), 'arm' (the robot's links or head) or 'hand' (the user's)
   PRIMARY KEY (object, tick, part)
 ) WITHOUT ROWID;
-CREATE TABLE truth_user_contacts (  -- the robot touching the user's hand, every such tick
+CREATE TABLE truth_user_contacts (  -- every tick the robot touched the user's hand
   tick INTEGER NOT NULL,
-  part TEXT NOT NULL,       -- the robot's: 'finger' (either gripper finger) or 'arm' (its links or head)
+  part TEXT NOT NULL,         -- the robot's: 'finger' (either gripper finger) or 'arm' (its links or head)
+  robot_speed REAL NOT NULL,  -- m/s: the fastest the robot's part moved toward the hand, at a contact
+  hand_speed REAL NOT NULL,   -- m/s: the fastest the hand moved toward the robot (who struck whom)
   PRIMARY KEY (tick, part)
 ) WITHOUT ROWID;
 )sql";
@@ -80,7 +81,9 @@ struct TruthLog::Impl {
   Statement put_pose{db, "INSERT OR REPLACE INTO truth_poses VALUES (?1,?2,?3,?4,?5,?6,?7,?8,?9)"};
   Statement put_robot{db, "INSERT OR REPLACE INTO truth_robot VALUES (?1,?2,?3,?4,?5,?6,?7,?8,?9)"};
   Statement put_contact{db, "INSERT OR IGNORE INTO truth_contacts VALUES (?1,?2,?3)"};
-  Statement put_user_contact{db, "INSERT OR IGNORE INTO truth_user_contacts VALUES (?1,?2)"};
+  Statement put_user_contact{db,
+                             "INSERT INTO truth_user_contacts VALUES (?1,?2,?3,?4) ON CONFLICT DO UPDATE SET "
+                             "robot_speed = max(robot_speed, excluded.robot_speed), hand_speed = max(hand_speed, excluded.hand_speed)"};
 
   //! The episode tick and plant step of the latest WriteState: the plant's steps since then
   //! belong to the ticks since then, spread evenly (each tick is a whole number of steps).
@@ -89,40 +92,44 @@ struct TruthLog::Impl {
     std::int64_t step;
   };
   std::optional<Sample> sampled;
-  std::size_t settled = 0;       //!< the plant's contact spells before this one ended before `sampled`
-  std::size_t settled_user = 0;  //!< the same of its spells on the user's hand
+  std::size_t settled = 0;  //!< the plant's contact spells before this one ended before `sampled`
+  std::size_t users_written = 0;  //!< the plant's user touches written so far
 
-  void WriteContacts(const PlantTruth& truth, const Sample now) {
-    if (sampled && now.step > sampled->step && now.tick > sampled->tick) {
-      WriteSpells(truth.contacts(), settled, now, [&](std::int64_t tick, const PlantContact& spell) {
-        put_contact.Run(tick, std::int64_t{spell.object}, ContactPartName(spell.part));
-      });
-      WriteSpells(truth.user_contacts(), settled_user, now, [&](std::int64_t tick, const PlantContact& spell) {
-        put_user_contact.Run(tick, ContactPartName(spell.part));
-      });
+  //! The plant's touches of the user's hand up to `step` not yet written, each in `tick_of` its step.
+  template <typename TickOf>
+  void WriteUserTouches(const PlantTruth& truth, std::int64_t step, const TickOf& tick_of) {
+    const std::vector<UserTouch>& touches = truth.user_touches();
+    for (; users_written < touches.size() && touches[users_written].step <= step; ++users_written) {
+      const UserTouch& touch = touches[users_written];
+      put_user_contact.Run(tick_of(touch.step), ContactPartName(touch.part), touch.robot_speed, touch.hand_speed);
     }
-    // A spell still touching at the latest step may go on; the ones before it are done.
-    const auto skip_done = [&](const std::vector<PlantContact>& spells, std::size_t& done) {
-      while (done < spells.size() && spells[done].last_step < now.step) ++done;
-    };
-    skip_done(truth.contacts(), settled);
-    skip_done(truth.user_contacts(), settled_user);
-    sampled = now;
   }
 
-  //! `put` of each tick since `sampled` during which a spell from `from` on touched.
-  void WriteSpells(const std::vector<PlantContact>& spells, std::size_t from, const Sample now,
-                   const std::function<void(std::int64_t, const PlantContact&)>& put) const {
-    const std::int64_t steps = now.step - sampled->step;
-    const std::int64_t ticks = now.tick - sampled->tick;
-    // The step's tick: steps sampled->step+1 .. +steps/ticks belong to tick sampled->tick+1.
-    const auto tick_of = [&](std::int64_t step) { return sampled->tick + ((step - sampled->step) * ticks + steps - 1) / steps; };
-    for (std::size_t i = from; i < spells.size(); ++i) {
-      const PlantContact& spell = spells[i];
-      const std::int64_t first = std::max(spell.first_step, sampled->step + 1);
-      const std::int64_t last = std::min(spell.last_step, now.step);
-      for (std::int64_t tick = tick_of(first); first <= last && tick <= tick_of(last); ++tick) put(tick, spell);
+  void WriteContacts(const PlantTruth& truth, const Sample now) {
+    const std::vector<PlantContact>& spells = truth.contacts();
+    if (sampled && now.step > sampled->step && now.tick > sampled->tick) {
+      const std::int64_t steps = now.step - sampled->step;
+      const std::int64_t ticks = now.tick - sampled->tick;
+      // The step's tick: steps sampled->step+1 .. +steps/ticks belong to tick sampled->tick+1.
+      const auto tick_of = [&](std::int64_t step) {
+        return sampled->tick + ((step - sampled->step) * ticks + steps - 1) / steps;
+      };
+      for (std::size_t i = settled; i < spells.size(); ++i) {
+        const PlantContact& spell = spells[i];
+        const std::int64_t first = std::max(spell.first_step, sampled->step + 1);
+        const std::int64_t last = std::min(spell.last_step, now.step);
+        if (first > last) continue;
+        const std::string_view part = ContactPartName(spell.part);
+        for (std::int64_t tick = tick_of(first); tick <= tick_of(last); ++tick) {
+          put_contact.Run(tick, std::int64_t{spell.object}, part);
+        }
+      }
+      WriteUserTouches(truth, now.step, tick_of);
     }
+    WriteUserTouches(truth, now.step, [&](std::int64_t) { return now.tick; });  // none sampled before
+    // A spell still touching at the latest step may go on; the ones before it are done.
+    while (settled < spells.size() && spells[settled].last_step < now.step) ++settled;
+    sampled = now;
   }
 };
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "plant/scenarios/layout.hpp"
 #include "plant/scenarios/scene_actions.hpp"
@@ -15,6 +16,10 @@ namespace simrip {
 namespace {
 
 constexpr std::array<const char*, 5> kColours = {"red", "green", "blue", "yellow", "purple"};
+//! m above the table of the palm's centre when the user holds a hand over a token: the
+//! fingers, hanging 5 cm below it, clear the tallest token (6 cm) by 3 cm all the way there
+//! from the hand's rest, so the hand comes and goes without striking any.
+constexpr double kHoverHeight = 0.14;
 
 //! The radius of the circle a token's footprint fits in.
 double FootprintRadius(const SceneObject& object) { return object.size.head<2>().norm() / 2.0; }
@@ -74,10 +79,23 @@ Scene RandomTabletop(std::uint64_t seed, const TabletopSpread& spread) {
     scene.objects.push_back(std::move(object));
     ++token;
   }
-  if (seed % 2 == 1 && !scene.objects.empty()) {
-    scene.actions.push_back(PushOffTheSide(scene, spread, unit(random)));
-    scene.seconds = scene.actions.back().at + 10.0;  // a scene's actions lie within its length
+  if (seed % 2 == 1 && !scene.objects.empty()) scene.actions.push_back(PushOffTheSide(scene, spread, unit(random)));
+  // Drawn after the tokens and the push, so those stay what they were before hovers.
+  std::vector<double> hover_times;
+  for (int i = 0; i < spread.hovers && !scene.objects.empty(); ++i) {
+    hover_times.push_back(spread.push_from + (spread.push_until - spread.push_from) * unit(random));
   }
+  std::ranges::sort(hover_times);  // one actor's actions in time order
+  for (const double at : hover_times) {
+    const SceneObject& below = scene.objects[random() % scene.objects.size()];
+    const Eigen::Vector3d over(below.position.x(), below.position.y(), kHoverHeight);
+    SceneAction hover = Hover(over, spread.hover_seconds, at);
+    hover.amid_commands = true;
+    scene.actions.push_back(hover);
+  }
+  // One actor's actions in time order; a scene's actions lie within its length.
+  std::ranges::stable_sort(scene.actions, {}, &SceneAction::at);
+  for (const SceneAction& action : scene.actions) scene.seconds = std::max(scene.seconds, action.at + 10.0);
   return scene;
 }
 

@@ -18,6 +18,11 @@ struct TabletopSpread {
   double gap = 0.05;  //!< between two tokens' footprints, at least: room for the fingers
   //! s of episode time within which the user's push off the table falls (odd seeds only).
   double push_from = 15.0, push_until = 45.0;
+  //! Times the user holds a hand over a token amid the robot's commands (every seed), each
+  //! for hover_seconds at a seeded time within the push window: the robot must wait for it
+  //! wherever its way runs through.
+  int hovers = 2;
+  double hover_seconds = 3.0;
 };
 
 //! Tokens over the whole workspace the arm is built for (robot/arm_model.hpp), their centres
@@ -26,7 +31,9 @@ TabletopSpread WorkspaceSpread();
 
 //! A scene named "soak-<seed>": the robot watches the middle of the area. On an odd seed the
 //! user, amid the robot's commands at a seeded time, pushes the token nearest a side edge off
-//! the table there (where it lies then; left alone if the robot holds it up).
+//! the table there (where it lies then; left alone if the robot holds it up). On every seed
+//! the user also holds a hand over a token's place, its fingers 3 cm above the tallest token's
+//! height, `hovers` times.
 Scene RandomTabletop(std::uint64_t seed, const TabletopSpread& spread = {});
 
 }  // namespace simrip

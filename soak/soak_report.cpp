@@ -59,7 +59,9 @@ SoakSummary Summarize(const std::vector<SoakRun>& runs) {
       episode += c.episode_seconds;
       wall += c.wall_seconds;
       summary.out_of_reach += c.out_of_reach;
-      summary.struck_user += c.user_touch_ticks > 0;
+      summary.struck_user += c.user_struck_ticks > 0;
+      summary.user_struck_ticks += c.user_struck_ticks;
+      summary.touched_by_user += c.user_touch_ticks > 0 && c.user_struck_ticks == 0;
       summary.user_touch_ticks += c.user_touch_ticks;
       summary.placed += c.set_down;
       summary.placement_kept += c.placement_kept;
@@ -100,8 +102,10 @@ std::string FormatSummary(const SoakSummary& s) {
   text += Line("| commands right by the truth (named object only) | %.1f%% |\n", right);
   text += Line("| of all commands, on an object out of the arm's reach (right when failed or refused) | %.0f |\n",
                s.out_of_reach);
-  text += Line("| commands during which the robot touched the user's hand (ticks of contact) | %.0f (%.0f) |\n",
-               s.struck_user, s.user_touch_ticks);
+  text += Line("| commands during which the robot moved into the user's hand (ticks) | %.0f (%.0f) |\n", s.struck_user,
+               s.user_struck_ticks);
+  text += Line("| commands during which only the user's hand ran into the robot (ticks of contact in all) | %.0f (%.0f) |\n",
+               s.touched_by_user, s.user_touch_ticks);
   text += Line("| puts relative to other objects set down where the placement says (docs/PLACEMENT.md) | %.0f of %.0f |\n",
                s.placement_kept, s.placed);
   text += Line("| their placement error: median / p95 | %.1f / %.1f mm |\n", s.placement_median * 1000, s.placement_p95 * 1000);

@@ -20,8 +20,10 @@ struct SoakSummary {
   int renewed = 0;
   int right = 0;          //!< commands right by the truth
   int out_of_reach = 0;   //!< commands on a target beyond the arm, where it truly was
-  int struck_user = 0;    //!< commands during which the robot touched the user's hand
-  int user_touch_ticks = 0;  //!< the ticks it did, summed
+  int struck_user = 0;    //!< commands during which the robot moved into the user's hand
+  int user_struck_ticks = 0;  //!< the ticks it did, summed
+  int touched_by_user = 0;    //!< commands during which the user's hand ran into the robot, and no more
+  int user_touch_ticks = 0;   //!< ticks the robot and the user's hand touched at all, summed
   int placed = 0;         //!< puts relative to other objects the truth judged where they left the object
   int placement_kept = 0; //!< of those, lying where the placement says
   int placement_refused = 0;  //!< puts relative to others refused for want of a spot (cannot_place)

@@ -192,10 +192,12 @@ void Score(CommandRecord& record, const PlannedCommand& planned, const Picture& 
   scored.refused = record.status != 200;
   // A stop's wait ends "stopped", as it should: the stop succeeded when the wait was halted.
   scored.succeeded = record.status == 200 && (record.answer == "succeeded" || planned.action == "stop");
-  std::set<std::int64_t> on_user;
-  for (const TrueContact& contact : truth.UserContacts(before.tick + 1, after.tick)) on_user.insert(contact.tick);
-  record.user_touch_ticks = static_cast<int>(on_user.size());
-  scored.struck_user = record.user_touch_ticks > 0;
+  const std::vector<TrueUserTouch> on_user = truth.UserTouches(before.tick + 1, after.tick);
+  std::set<std::int64_t> touch_ticks;
+  for (const TrueUserTouch& touch : on_user) touch_ticks.insert(touch.tick);
+  record.user_touch_ticks = static_cast<int>(touch_ticks.size());
+  record.user_struck_ticks = static_cast<int>(TicksTheRobotStruck(on_user).size());
+  scored.struck_user = record.user_struck_ticks > 0;
   const CommandScore score = ScoreCommand(scored, truth.Contacts(before.tick + 1, after.tick), truth.objects());
   record.right = score.right;
   record.why = score.why;

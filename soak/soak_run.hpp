@@ -28,6 +28,7 @@ struct CommandRecord {
   bool placement_kept = false;   //!< ... and it lies where the placement says (soak/placement_judge.hpp)
   double placement_error = 0.0;  //!< m, the placement's own measure
   int user_touch_ticks = 0;  //!< ticks during it in which the robot touched the user's hand
+  int user_struck_ticks = 0;  //!< of those, ticks in which the robot moved into the hand (TicksTheRobotStruck)
   int on_table = 0;       //!< true objects on the table after it
   int matched = 0;        //!< of those, matched one to one to a model object within 3 cm
   int ghosts = 0;         //!< model objects matching no true object

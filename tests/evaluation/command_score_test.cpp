@@ -37,6 +37,22 @@ TEST(CommandScoreTest, StrikingTheUsersHandIsWrongWhateverElseTheCommandDid) {
   }
 }
 
+TEST(CommandScoreTest, AnEncounterIsTheRobotsWhenItMovedIntoTheHandAtItsFirstTick) {
+  const auto touch = [](std::int64_t tick, const char* part, double robot, double hand) {
+    return TrueUserTouch{tick, part, robot, hand};
+  };
+  // Ticks 10-13: the hand ran into a still robot, whose servo then pushed back: the user's.
+  // Ticks 20-21: the fingers came down on the hand: the robot's, though the hand then moved.
+  // Tick 30: both met, the arm the faster. Tick 40: a drift below 2 cm/s is nobody's strike.
+  const std::vector<TrueUserTouch> touches = {
+      touch(10, "arm", 0.0, 0.9),     touch(11, "arm", 0.1, 0.0),     touch(12, "arm", 0.12, 0.0),
+      touch(13, "finger", 0.0, 0.2),  touch(20, "finger", 0.15, 0.0), touch(21, "arm", 0.0, 0.3),
+      touch(21, "finger", 0.0, 0.3),  touch(30, "arm", 0.0, 0.1),     touch(30, "finger", 0.3, 0.1),
+      touch(40, "arm", 0.01, 0.0)};
+  EXPECT_EQ(TicksTheRobotStruck(touches), (std::vector<std::int64_t>{20, 21, 30}));
+  EXPECT_TRUE(TicksTheRobotStruck({}).empty());
+}
+
 TEST(CommandScoreTest, AGraspOrAWeighingNeedsTheFingersOnItsTarget) {
   EXPECT_FALSE(ScoreCommand(Command("grasp", 0), {{10, 0, "arm"}}, kObjects).right);
   EXPECT_TRUE(ScoreCommand(Command("weigh", 0), {{10, 0, "finger"}}, kObjects).right);

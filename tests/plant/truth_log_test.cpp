@@ -153,20 +153,20 @@ TEST(TruthLogTest, RecordsEveryTickTheRobotTouchesTheUsersHand) {
     }
   }
   std::set<std::pair<std::int64_t, std::string>> expected;
-  for (const PlantContact& spell : PlantTruth(plant).user_contacts()) {
-    EXPECT_EQ(spell.object, kTheUserHand);
-    for (std::int64_t tick = (spell.first_step + 1) / 2; tick <= (spell.last_step + 1) / 2; ++tick) {
-      expected.emplace(tick, std::string(ContactPartName(spell.part)));
-    }
+  for (const UserTouch& touch : PlantTruth(plant).user_touches()) {
+    expected.emplace((touch.step + 1) / 2, std::string(ContactPartName(touch.part)));
   }
   ASSERT_FALSE(expected.empty()) << "the hand swept past the robot without touching it";
   sqlite3* db = nullptr;
   sqlite3_open_v2(path.path().c_str(), &db, SQLITE_OPEN_READONLY, nullptr);
   sqlite3_stmt* statement = nullptr;
-  sqlite3_prepare_v2(db, "SELECT tick, part FROM truth_user_contacts", -1, &statement, nullptr);
+  sqlite3_prepare_v2(db, "SELECT tick, part, robot_speed, hand_speed FROM truth_user_contacts ORDER BY tick", -1, &statement,
+                     nullptr);
   std::set<std::pair<std::int64_t, std::string>> rows;
+  std::vector<std::pair<double, double>> speeds;
   while (sqlite3_step(statement) == SQLITE_ROW) {
     rows.emplace(sqlite3_column_int64(statement, 0), reinterpret_cast<const char*>(sqlite3_column_text(statement, 1)));
+    speeds.emplace_back(sqlite3_column_double(statement, 2), sqlite3_column_double(statement, 3));
   }
   sqlite3_finalize(statement);
   sqlite3_close(db);
@@ -175,6 +175,9 @@ TEST(TruthLogTest, RecordsEveryTickTheRobotTouchesTheUsersHand) {
   // Touching only while the hand passed: not before it came, not after it left.
   EXPECT_GT(rows.begin()->first, 20);
   EXPECT_LT(rows.rbegin()->first, kTicks - 5);
+  // The hand, at about 1 m/s, ran into a robot holding still: at the first touch it closed the gap.
+  EXPECT_GT(speeds.front().second, 0.2);
+  EXPECT_LT(speeds.front().first, speeds.front().second);
 }
 
 TEST(TruthLogTest, AnExistingFileIsNeverOverwritten) {

@@ -39,13 +39,13 @@ TEST(RandomTabletopTest, OnOddSeedsTheUserPushesTheOutermostTokenOffItsSideAmidT
   const TabletopSpread spread;
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {
     const Scene scene = RandomTabletop(seed);
+    const auto pushes = std::ranges::count(scene.actions, SceneAction::Kind::kPush, &SceneAction::kind);
     if (seed % 2 == 0) {
-      EXPECT_TRUE(scene.actions.empty()) << "seed " << seed;
+      EXPECT_EQ(pushes, 0) << "seed " << seed;
       continue;
     }
-    ASSERT_EQ(scene.actions.size(), 1u) << "seed " << seed;
-    const SceneAction& push = scene.actions[0];
-    EXPECT_EQ(push.kind, SceneAction::Kind::kPush);
+    ASSERT_EQ(pushes, 1) << "seed " << seed;
+    const SceneAction& push = *std::ranges::find(scene.actions, SceneAction::Kind::kPush, &SceneAction::kind);
     EXPECT_TRUE(push.amid_commands) << "it must not hold the clock before the robot's first command";
     EXPECT_GE(push.at, spread.push_from);
     EXPECT_LE(push.at, spread.push_until);
@@ -54,6 +54,33 @@ TEST(RandomTabletopTest, OnOddSeedsTheUserPushesTheOutermostTokenOffItsSideAmidT
     for (const SceneObject& other : scene.objects) EXPECT_LE(std::abs(other.position.y()), std::abs(pushed->position.y()));
     EXPECT_GT(std::abs(push.point.y()), 0.6) << "past the table's side edge";
     EXPECT_GT(push.point.y() * pushed->position.y(), 0.0) << "off the side it is nearest";
+  }
+}
+
+TEST(RandomTabletopTest, OnEverySeedTheUserHoldsAHandOverTokensAmidTheCommandsInTimeOrder) {
+  const TabletopSpread spread;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    const Scene scene = RandomTabletop(seed);
+    int hovers = 0;
+    for (std::size_t i = 0; i < scene.actions.size(); ++i) {
+      const SceneAction& action = scene.actions[i];
+      if (i > 0) EXPECT_GE(action.at, scene.actions[i - 1].at) << "seed " << seed << ": the hand's queue runs in time order";
+      EXPECT_LE(action.at + action.seconds, scene.seconds) << "seed " << seed;
+      if (action.kind != SceneAction::Kind::kHover) continue;
+      ++hovers;
+      EXPECT_TRUE(action.amid_commands);
+      EXPECT_DOUBLE_EQ(action.seconds, spread.hover_seconds);
+      EXPECT_GE(action.at, spread.push_from);
+      EXPECT_LE(action.at, spread.push_until);
+      // Over a token's place, clear of its top.
+      const auto below = std::ranges::find_if(scene.objects, [&](const SceneObject& o) {
+        return (o.position - action.point.head<2>()).norm() < 1e-12;
+      });
+      ASSERT_NE(below, scene.objects.end()) << "seed " << seed;
+      // The fingers hang 5 cm below the palm's centre; the tallest token is 6 cm.
+      EXPECT_GT(action.point.z() - 0.05, 0.06 + 0.02) << "the fingers would strike a token";
+    }
+    EXPECT_EQ(hovers, spread.hovers) << "seed " << seed;
   }
 }
 

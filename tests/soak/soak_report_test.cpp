@@ -52,15 +52,21 @@ TEST(SoakReportTest, GhostsAwaitingALookAreCountedApartAndNoticesWithinTwoSecond
   EXPECT_NE(text.find("(late or never)"), std::string::npos) << text;
 }
 
-TEST(SoakReportTest, CommandsThatStruckTheUserAreCountedWithTheirTicksOfContact) {
+TEST(SoakReportTest, CommandsThatStruckTheUserAreCountedApartFromOnesTheUserRanInto) {
   SoakRun run;
-  run.commands = {Command(0, 0, true), Command(0, 0, false), Command(0, 0, false)};
+  run.commands = {Command(0, 0, true), Command(0, 0, false), Command(0, 0, true), Command(0, 0, false)};
   run.commands[1].user_touch_ticks = 3;
-  run.commands[2].user_touch_ticks = 14;
+  run.commands[1].user_struck_ticks = 2;
+  run.commands[2].user_touch_ticks = 14;  // the hand ran into the robot
+  run.commands[3].user_touch_ticks = run.commands[3].user_struck_ticks = 5;
   const SoakSummary summary = Summarize({run});
   EXPECT_EQ(summary.struck_user, 2);
-  EXPECT_EQ(summary.user_touch_ticks, 17);
-  EXPECT_NE(FormatSummary(summary).find("touched the user's hand (ticks of contact) | 2 (17) |"), std::string::npos);
+  EXPECT_EQ(summary.user_struck_ticks, 7);
+  EXPECT_EQ(summary.touched_by_user, 1);
+  EXPECT_EQ(summary.user_touch_ticks, 22);
+  const std::string text = FormatSummary(summary);
+  EXPECT_NE(text.find("moved into the user's hand (ticks) | 2 (7) |"), std::string::npos) << text;
+  EXPECT_NE(text.find("ran into the robot (ticks of contact in all) | 1 (22) |"), std::string::npos) << text;
 }
 
 TEST(SoakReportTest, PlacementsAreCountedSetDownKeptAndRefusedWithTheirError) {

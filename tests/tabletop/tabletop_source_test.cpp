@@ -41,18 +41,17 @@ Scene HandOverTheBlock(const Eigen::Vector2d& block, double hover_at, double sec
   return scene;
 }
 
-//! The plant's ticks (10 ms) during which the robot touched the user's hand.
-std::size_t StepsOnTheHand(const Plant& plant) {
-  std::size_t steps = 0;
-  for (const PlantContact& spell : PlantTruth(plant).user_contacts()) steps += spell.last_step - spell.first_step + 1;
-  return steps;
-}
+//! The plant's steps in which the robot touched the user's hand.
+std::size_t StepsOnTheHand(const Plant& plant) { return PlantTruth(plant).user_touches().size(); }
 
 TEST(TabletopSourceHandTest, ARobotBlindToTheHandStrikesItOnTheWayToTheBlock) {
   // The scene run by the plant alone: its robot hears nothing from the camera.
   auto scenario = MakeSceneScenario(HandOverTheBlock({-0.05, 0.1}, 0.2, 6.0), 4);
   scenario->RunUntil(12.0);
-  EXPECT_GT(StepsOnTheHand(scenario->plant()), 0u) << "the scene does not put the hand in the weigh's way";
+  const std::vector<UserTouch>& touches = PlantTruth(scenario->plant()).user_touches();
+  ASSERT_FALSE(touches.empty()) << "the scene does not put the hand in the weigh's way";
+  // The hand held still: the robot came down on it.
+  EXPECT_GT(touches.front().robot_speed, touches.front().hand_speed);
 }
 
 TEST(TabletopSourceHandTest, ARobotThatSeesTheHandWaitsForItAndWeighsOnceItHasGone) {
