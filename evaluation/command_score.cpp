@@ -25,11 +25,16 @@ bool CoveredInTruth(const std::vector<TruePose>& poses, const std::vector<TrueOb
   return false;
 }
 
+//! Ticks between two touches of the user's hand that still make one encounter: a robot the
+//! hand pushed aside springs back into it a few ticks after it let go (0.6 m/s, 3 ticks on,
+//! in a soak).
+constexpr std::int64_t kEncounterGap = 20;
+
 std::vector<std::int64_t> TicksTheRobotStruck(const std::vector<TrueUserTouch>& touches) {
   std::vector<std::int64_t> struck;
   for (std::size_t begin = 0, end = 0; begin < touches.size(); begin = end) {
-    // One encounter: touches[begin, end), on ticks one after another.
-    for (end = begin + 1; end < touches.size() && touches[end].tick <= touches[end - 1].tick + 1;) ++end;
+    // One encounter: touches[begin, end), none more than kEncounterGap ticks after the last.
+    for (end = begin + 1; end < touches.size() && touches[end].tick <= touches[end - 1].tick + kEncounterGap;) ++end;
     bool robots = false;  // every part touching at its first tick has its say
     for (std::size_t k = begin; k < end && touches[k].tick == touches[begin].tick; ++k) robots |= touches[k].robot_moved_in();
     if (!robots) continue;

@@ -42,9 +42,10 @@ struct CommandScore {
 bool CoveredInTruth(const std::vector<TruePose>& poses, const std::vector<TrueObject>& objects, int target);
 
 //! The ticks of `touches` (in tick order) in encounters the robot began: an encounter is a run
-//! of ticks in contact one after another, and it is the robot's when at its first tick the
-//! robot moved into the hand. A robot pushed by the hand pushes back while its servo holds
-//! on; that is the user's encounter still.
+//! of ticks in contact, none more than 0.2 s after the one before, and it is the robot's when
+//! at its first tick the robot moved into the hand. A robot pushed by the hand pushes back
+//! while its servo holds on, and springs back into it once let go; that is the user's
+//! encounter still.
 std::vector<std::int64_t> TicksTheRobotStruck(const std::vector<TrueUserTouch>& touches);
 
 CommandScore ScoreCommand(const ScoredCommand& command, const std::vector<TrueContact>& during,

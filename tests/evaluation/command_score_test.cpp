@@ -41,15 +41,16 @@ TEST(CommandScoreTest, AnEncounterIsTheRobotsWhenItMovedIntoTheHandAtItsFirstTic
   const auto touch = [](std::int64_t tick, const char* part, double robot, double hand) {
     return TrueUserTouch{tick, part, robot, hand};
   };
-  // Ticks 10-13: the hand ran into a still robot, whose servo then pushed back: the user's.
-  // Ticks 20-21: the fingers came down on the hand: the robot's, though the hand then moved.
-  // Tick 30: both met, the arm the faster. Tick 40: a drift below 2 cm/s is nobody's strike.
+  // Ticks 10-16: the hand ran into a still robot, whose servo pushed back and, let go,
+  // sprang back into it: the user's. Ticks 40-41: the fingers came down on the hand: the
+  // robot's, though the hand then moved. Tick 70: both met, the arm the faster. Tick 100: a
+  // drift below 2 cm/s is nobody's strike.
   const std::vector<TrueUserTouch> touches = {
-      touch(10, "arm", 0.0, 0.9),     touch(11, "arm", 0.1, 0.0),     touch(12, "arm", 0.12, 0.0),
-      touch(13, "finger", 0.0, 0.2),  touch(20, "finger", 0.15, 0.0), touch(21, "arm", 0.0, 0.3),
-      touch(21, "finger", 0.0, 0.3),  touch(30, "arm", 0.0, 0.1),     touch(30, "finger", 0.3, 0.1),
-      touch(40, "arm", 0.01, 0.0)};
-  EXPECT_EQ(TicksTheRobotStruck(touches), (std::vector<std::int64_t>{20, 21, 30}));
+      touch(10, "arm", 0.0, 0.9),      touch(11, "arm", 0.1, 0.0),     touch(12, "arm", 0.12, 0.0),
+      touch(16, "finger", 0.6, 0.2),   touch(40, "finger", 0.15, 0.0), touch(41, "arm", 0.0, 0.3),
+      touch(41, "finger", 0.0, 0.3),   touch(70, "arm", 0.0, 0.1),     touch(70, "finger", 0.3, 0.1),
+      touch(100, "arm", 0.01, 0.0)};
+  EXPECT_EQ(TicksTheRobotStruck(touches), (std::vector<std::int64_t>{40, 41, 70}));
   EXPECT_TRUE(TicksTheRobotStruck({}).empty());
 }
 
