@@ -4,13 +4,18 @@
 
 namespace simrip {
 
-void HandWatch::See(const std::optional<HandZone>& seen) {
-  if (seen) {
-    hand_ = HandZone{seen->centre, std::clamp(seen->radius, options_.least_radius, options_.most_radius)};
-    frames_without_ = 0;
-  } else if (hand_ && ++frames_without_ >= options_.frames_to_forget) {
-    hand_.reset();
+void HandWatch::See(const HandNews& news) {
+  if (news.seen) {
+    hand_ = HandZone{news.seen->centre, std::clamp(news.seen->radius, options_.least_radius, options_.most_radius)};
+    frames_without_ = frames_unseen_ = 0;
+    return;
   }
+  if (!hand_) return;
+  const auto at = [&](double z) { return Eigen::Vector3d(hand_->centre.x(), hand_->centre.y(), z); };
+  const bool place_in_view = news.in_view && news.in_view(at(options_.low)) && news.in_view(at(options_.high));
+  frames_without_ = place_in_view ? frames_without_ + 1 : 0;
+  ++frames_unseen_;
+  if (frames_without_ >= options_.frames_to_forget || frames_unseen_ >= options_.unseen_frames_to_forget) hand_.reset();
 }
 
 bool HandWatch::InTheWay(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {

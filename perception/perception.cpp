@@ -15,6 +15,11 @@ bool Perception::HeadMoved(const Eigen::Isometry3d& X_WC) const {
          Eigen::AngleAxisd(change.linear()).angle() > config_.still_rotation;
 }
 
+std::optional<render::Camera> Perception::camera() const {
+  if (!last_X_WC_) return std::nullopt;
+  return render::Camera{vision_.intrinsics(), *last_X_WC_};
+}
+
 void Perception::OnFrame(const cv::Mat& bgr, const JointVector& sensed, const WorldState& belief, Tick tick,
                          TickInput& input) {
   const Eigen::Isometry3d X_WC = ForwardKinematics(arm_, sensed).X_WC;

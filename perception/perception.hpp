@@ -49,6 +49,9 @@ class Perception {
   //! The user's hand in the latest frame, with the camera that saw it; nullopt when that
   //! frame showed none.
   const std::optional<HandSighting>& hand_seen() const { return hand_seen_; }
+  //! The camera the latest frame was taken with (its pose from the sensed angles); none
+  //! before the first frame.
+  std::optional<render::Camera> camera() const;
   const Vision& vision() const { return vision_; }
 
  private:

@@ -272,9 +272,9 @@ void RobotCommands::PostScripted(Tick tick, const RobotCommand& command) {
   schedule_.push_back({tick, command, true, std::nullopt});
 }
 
-void RobotCommands::SeeHand(Tick tick, const std::optional<HandZone>& zone) {
+void RobotCommands::SeeHand(Tick tick, HandNews news) {
   std::lock_guard lock(mutex_);
-  hand_news_.emplace_back(tick, zone);
+  hand_news_.emplace_back(tick, std::move(news));
 }
 
 void RobotCommands::Drain(TabletopScenario& scenario, Tick tick) {

@@ -65,9 +65,9 @@ class RobotCommands final : public CommandSink {
   //! (which the plant has not produced yet); it starts once the robot is free, as a client's
   //! command would, and its end comes back marked scripted.
   void PostScripted(Tick tick, const RobotCommand& command);
-  //! The model's side: what a frame showed of the user's hand (nullopt: none), for the robot's
-  //! hand watch from `tick` on (a tick the plant has not produced yet, as PostScripted's).
-  void SeeHand(Tick tick, const std::optional<HandZone>& zone);
+  //! The model's side: what a frame showed of the user's hand, for the robot's hand watch
+  //! from `tick` on (a tick the plant has not produced yet, as PostScripted's).
+  void SeeHand(Tick tick, HandNews news);
   //! The model's side: whether the scene's robot script still plays; in lock-step clients'
   //! commands wait for it as for the user's script.
   void SetScriptPlaying(bool playing) { script_playing_ = playing; }
@@ -133,7 +133,7 @@ class RobotCommands final : public CommandSink {
   bool closed_ = false;
   bool stop_requested_ = false;             //!< a stop's client waits for the plant's side
   std::deque<ScheduledCommand> schedule_;   //!< a replay's commands, the scene's robot actions: not yet due
-  std::deque<std::pair<Tick, std::optional<HandZone>>> hand_news_;  //!< SeeHand's, not yet due
+  std::deque<std::pair<Tick, HandNews>> hand_news_;  //!< SeeHand's, not yet due
   std::atomic<bool> script_playing_{false};
   bool replaying_ = false;
   bool idle_ = false;                       //!< the recording waits in AwaitPosted

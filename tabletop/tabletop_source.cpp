@@ -31,10 +31,17 @@ constexpr double kResolveRadius = 0.1;
 //! s a weigh waits after it falls due for the model to see its object, then is dropped.
 constexpr double kResolveWait = 5.0;
 
-//! The zone of the table a hand perception saw covers, if it saw one.
-std::optional<HandZone> HandZoneOf(const std::optional<HandSighting>& seen) {
-  if (!seen) return std::nullopt;
-  return HandZone{seen->hand.p_W.head<2>(), seen->hand.reach};
+//! What perception's latest frame showed of the user's hand, for the robot's hand watch.
+HandNews HandNewsOf(const Perception& perception) {
+  HandNews news;
+  if (const auto& seen = perception.hand_seen()) news.seen = HandZone{seen->hand.p_W.head<2>(), seen->hand.reach};
+  if (const std::optional<render::Camera> camera = perception.camera()) {
+    news.in_view = [camera = *camera](const Eigen::Vector3d& p_W) {
+      const std::optional<Eigen::Vector2d> uv = render::Project(camera, p_W);
+      return uv && uv->x() >= 0 && uv->y() >= 0 && uv->x() < camera.intrinsics.width && uv->y() < camera.intrinsics.height;
+    };
+  }
+  return news;
 }
 
 CommandTarget TargetOf(const ObjectState& object) {
@@ -123,7 +130,7 @@ TickInput TabletopSource::InputFor(Tick tick, const World& belief) {
   if (plant.frame) {
     perception_.OnFrame(plant.frame->image, plant.at_frame.joint_angles, belief.Save(), tick, input);
     // The robot hears of the hand as of the scripted commands: at a tick the plant has not produced.
-    commands_->SeeHand(tick + kScriptLead, HandZoneOf(perception_.hand_seen()));
+    commands_->SeeHand(tick + kScriptLead, HandNewsOf(perception_));
   }
   input.robot = ReadingOf(plant.sensed, max_gripper_opening_);
   log_.insert(log_.end(), plant.log.begin(), plant.log.end());

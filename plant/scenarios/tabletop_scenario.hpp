@@ -68,9 +68,9 @@ class TabletopScenario {
   bool robot_holding() const { return skills_.holding().has_value(); }
   //! The robot's skills as they stand: what it holds, where it can set it down.
   const Skills& skills() const { return skills_; }
-  //! What a camera frame, through perception, showed of the user's hand (nullopt: none): the
-  //! robot's procedures wait while the hand is in their way (control/hand_watch.hpp).
-  void SeeHand(const std::optional<HandZone>& zone) { hand_watch_.See(zone); }
+  //! What a camera frame, through perception, showed of the user's hand: the robot's
+  //! procedures wait while the hand is in their way (control/hand_watch.hpp).
+  void SeeHand(const HandNews& news) { hand_watch_.See(news); }
   const HandWatch& hand_watch() const { return hand_watch_; }
 
   //! Takes the script's robot actions (look_at, wait, weigh) out of the plant before the first

@@ -10,6 +10,13 @@
 namespace simrip {
 namespace {
 
+HandNews Seen(const HandZone& zone) { return {zone, nullptr}; }
+
+//! A frame without the hand whose view takes in everything (true) or nothing (false).
+HandNews NoneSeen(bool view_takes_in_its_place) {
+  return {std::nullopt, [view_takes_in_its_place](const Eigen::Vector3d&) { return view_takes_in_its_place; }};
+}
+
 //! The least horizontal distance from `hand` to the way's points below `ceiling`, sampled
 //! finely; infinite when the whole way is higher.
 double SampledDistanceBelow(const Eigen::Vector3d& from, const Eigen::Vector3d& to, const Eigen::Vector2d& hand,
@@ -31,7 +38,7 @@ TEST(HandWatchTest, AWayIsInTheHandsWayWhereItRunsBelowTheCeilingWithinTheCleara
   for (int trial = 0; trial < 2000; ++trial) {
     HandWatch watch(options);
     const HandZone zone{{x(random), y(random)}, radius(random)};
-    watch.See(zone);
+    watch.See(Seen(zone));
     const Eigen::Vector3d from(x(random), y(random), z(random)), to(x(random), y(random), z(random));
     const double distance = SampledDistanceBelow(from, to, zone.centre, options.ceiling);
     const double limit = zone.radius + options.clearance;
@@ -47,7 +54,7 @@ TEST(HandWatchTest, AWayIsInTheHandsWayWhereItRunsBelowTheCeilingWithinTheCleara
 
 TEST(HandWatchTest, AStillArmIsJudgedByWhereItIs) {
   HandWatch watch;
-  watch.See(HandZone{{0.0, 0.0}, 0.06});
+  watch.See(Seen(HandZone{{0.0, 0.0}, 0.06}));
   EXPECT_TRUE(watch.InTheWay({0.1, 0.0, 0.1}, {0.1, 0.0, 0.1}));
   EXPECT_FALSE(watch.InTheWay({0.12, 0.0, 0.1}, {0.12, 0.0, 0.1}));
   EXPECT_FALSE(watch.InTheWay({0.0, 0.0, 0.3}, {0.0, 0.0, 0.3})) << "over the hand, above the ceiling";
@@ -56,29 +63,59 @@ TEST(HandWatchTest, AStillArmIsJudgedByWhereItIs) {
 TEST(HandWatchTest, AZoneIsNeverSmallerThanAPalmNorLargerThanAHandsReach) {
   const HandWatchOptions options;
   HandWatch watch(options);
-  watch.See(HandZone{{0.0, 0.0}, 0.01});
+  watch.See(Seen(HandZone{{0.0, 0.0}, 0.01}));
   EXPECT_DOUBLE_EQ(watch.hand()->radius, options.least_radius);
-  watch.See(HandZone{{0.0, 0.0}, 4.0});  // a box cast near the horizon
+  watch.See(Seen(HandZone{{0.0, 0.0}, 4.0}));  // a box cast near the horizon
   EXPECT_DOUBLE_EQ(watch.hand()->radius, options.most_radius);
   EXPECT_FALSE(watch.InTheWay({0.5, 0.0, 0.1}, {0.5, 0.3, 0.1}));
 }
 
-TEST(HandWatchTest, AHandSeenCountsAsThereUntilThreeFramesInARowShowNone) {
+TEST(HandWatchTest, AHandSeenCountsAsThereUntilThreeFramesInARowThatTakeInItsPlaceShowNone) {
   HandWatch watch;
   const Eigen::Vector3d over(0.0, 0.0, 0.1);
   EXPECT_FALSE(watch.InTheWay(over, over)) << "no hand seen yet";
-  watch.See(HandZone{{0.0, 0.0}, 0.06});
-  watch.See(std::nullopt);
-  watch.See(std::nullopt);
+  watch.See(Seen(HandZone{{0.0, 0.0}, 0.06}));
+  watch.See(NoneSeen(true));
+  watch.See(NoneSeen(true));
   EXPECT_TRUE(watch.InTheWay(over, over)) << "two missed frames";
-  watch.See(HandZone{{0.02, 0.0}, 0.06});  // seen again: the count starts over
-  watch.See(std::nullopt);
-  watch.See(std::nullopt);
+  watch.See(Seen(HandZone{{0.02, 0.0}, 0.06}));  // seen again: the count starts over
+  watch.See(NoneSeen(true));
+  watch.See(NoneSeen(false));  // looking elsewhere: the count starts over too
+  watch.See(NoneSeen(true));
+  watch.See(NoneSeen(true));
   EXPECT_TRUE(watch.hand().has_value());
   EXPECT_DOUBLE_EQ(watch.hand()->centre.x(), 0.02);
-  watch.See(std::nullopt);
+  watch.See(NoneSeen(true));
   EXPECT_FALSE(watch.hand().has_value());
   EXPECT_FALSE(watch.InTheWay(over, over));
+}
+
+TEST(HandWatchTest, AHandOutOfViewIsGivenUpOnlyAfterFiveSecondsUnseen) {
+  const HandWatchOptions options;
+  HandWatch watch(options);
+  watch.See(Seen(HandZone{{0.1, 0.0}, 0.06}));
+  for (int frame = 1; frame < options.unseen_frames_to_forget; ++frame) {
+    watch.See(frame % 2 == 0 ? NoneSeen(false) : HandNews{});  // out of view, or no camera at all
+    ASSERT_TRUE(watch.hand().has_value()) << "frame " << frame;
+  }
+  watch.See(NoneSeen(false));
+  EXPECT_FALSE(watch.hand().has_value());
+}
+
+TEST(HandWatchTest, ItsPlaceIsInViewOnlyWhenTheViewTakesInTheWholeColumnAHandCouldStandIn) {
+  const HandWatchOptions options;
+  HandWatch watch(options);
+  watch.See(Seen(HandZone{{0.1, 0.2}, 0.06}));
+  // A view that takes in the table under the hand but not the height of a hand at rest.
+  const HandNews low_view{std::nullopt, [&](const Eigen::Vector3d& p) { return p.z() < options.high; }};
+  for (int frame = 0; frame < 10; ++frame) watch.See(low_view);
+  EXPECT_TRUE(watch.hand().has_value());
+  const HandNews whole{std::nullopt, [&](const Eigen::Vector3d& p) {
+                         return (p.head<2>() - Eigen::Vector2d(0.1, 0.2)).norm() < 1e-12 && p.z() >= options.low &&
+                                p.z() <= options.high;
+                       }};
+  for (int frame = 0; frame < options.frames_to_forget; ++frame) watch.See(whole);
+  EXPECT_FALSE(watch.hand().has_value());
 }
 
 }  // namespace
