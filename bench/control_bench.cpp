@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "control/arm_controller.hpp"
+#include "control/hand_watch.hpp"
 #include "control/procedures.hpp"
 #include "plant/plant.hpp"
 #include "robot/inverse_kinematics.hpp"
@@ -36,14 +37,19 @@ void BM_PlantStep(benchmark::State& state) {
 }
 BENCHMARK(BM_PlantStep);
 
-//! A whole weighing (grasp, lift, strokes, put back) in the plant: per 5 ms period.
-void BM_WeighLoop(benchmark::State& state) {
+//! A whole weighing (grasp, lift, strokes, put back) in the plant: per 5 ms period. With
+//! `watching`, the robot watches a user's hand that lies out of its way (at the far edge), so
+//! every tick checks the way ahead against it and none waits.
+void WeighLoop(benchmark::State& state, bool watching) {
   std::int64_t ticks = 0;
+  HandWatch watch;
+  watch.See(HandNews{HandZone{{0.45, 0.3}, 0.1}, nullptr});
   for (auto _ : state) {
     Plant plant(Ready());
     plant.AddObject({"block", PlantShape::kBlock, {0.05, 0.05, 0.05}, 0.1, {}, {-0.15, 0.1, 0.025}});
     ArmController controller(plant.config().arm, plant.sensors());
     Skills skills(controller);
+    if (watching) skills.WatchForHand(&watch);
     auto weigh = skills.Weigh({-0.15, 0.1, 0.025}, {0.05, 0.05, 0.05});
     while (!weigh->done() && plant.sensors().tick < 6000) plant.Step(weigh->Tick(plant.sensors()));
     ticks += plant.sensors().tick;
@@ -52,7 +58,10 @@ void BM_WeighLoop(benchmark::State& state) {
   state.counters["real_time_multiple"] = benchmark::Counter(
       static_cast<double>(ticks) * 0.005, benchmark::Counter::kIsRate);
 }
+void BM_WeighLoop(benchmark::State& state) { WeighLoop(state, false); }
+void BM_WeighLoopWatchingTheHand(benchmark::State& state) { WeighLoop(state, true); }
 BENCHMARK(BM_WeighLoop)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WeighLoopWatchingTheHand)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace simrip

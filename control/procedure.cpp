@@ -96,9 +96,12 @@ void Procedure::WatchForHand(const HandWatch* watch, double max_wait) {
 }
 
 bool Procedure::WaitForHand() {
-  const auto [from, to] = controller_.WayAhead();
-  // An arm at rest (a squeeze, a weighing's samples) strikes nothing: only a move waits.
-  const bool blocked = hand_watch_ != nullptr && (to - from).norm() > kStillWay && hand_watch_->InTheWay(from, to);
+  bool blocked = false;
+  if (hand_watch_ != nullptr) {
+    const auto [from, to] = controller_.WayAhead();
+    // An arm at rest (a squeeze, a weighing's samples) strikes nothing: only a move waits.
+    blocked = (to - from).norm() > kStillWay && hand_watch_->InTheWay(from, to);
+  }
   controller_.Pause(blocked);
   if (!blocked) {
     hand_wait_spell_ = 0.0;
