@@ -62,7 +62,6 @@ class ArmController {
   //! While paused the motion's clock stands still, so the arm stops where its path has come
   //! to and goes on from there once resumed, the rest of the path unchanged.
   void Pause(bool paused) { paused_ = paused; }
-  bool paused() const { return paused_; }
   //! The way the grasp point has still to go: from where the sensed angles put it now to where
   //! the motion ends (here, when holding), in W.
   std::pair<Eigen::Vector3d, Eigen::Vector3d> WayAhead() const;

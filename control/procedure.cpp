@@ -107,7 +107,6 @@ bool Procedure::WaitForHand() {
     hand_wait_spell_ = 0.0;
     return false;
   }
-  waited_for_hand_ += kControlPeriodSeconds;
   hand_wait_spell_ += kControlPeriodSeconds;
   if (hand_wait_spell_ >= max_hand_wait_) {
     controller_.Pause(false);

@@ -61,8 +61,6 @@ class Procedure {
 
   //! One 5 ms tick. After the outcome is set, the controller simply holds.
   ActuatorCommand Tick(const Proprioception& sensed);
-  //! Seconds this procedure has waited for the user's hand so far.
-  double waited_for_hand() const { return waited_for_hand_; }
 
   const std::optional<ProcedureOutcome>& outcome() const { return outcome_; }
   bool done() const { return outcome_.has_value(); }
@@ -90,7 +88,6 @@ class Procedure {
   std::optional<ProcedureOutcome> outcome_;
   const HandWatch* hand_watch_ = nullptr;
   double max_hand_wait_ = 0.0;
-  double waited_for_hand_ = 0.0;
   double hand_wait_spell_ = 0.0;  //!< s of the wait going on now
 };
 

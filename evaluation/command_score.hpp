@@ -3,8 +3,8 @@
 // judge; the command's model object is the true object the matching pairs it with.
 #pragma once
 
-#include <string>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "evaluation/truth_file.hpp"
