@@ -74,10 +74,16 @@ std::vector<std::tuple<std::int64_t, int, std::string>> ContactRows(const std::f
 
 using testing::HoldTorques;
 
+//! Joint angles that put the grasp point near (0, 0, 0.035), the fingers pointing down.
+JointVector FingersDown() {
+  JointVector q;
+  q << 0.0, 1.16, 0.0, 0.76, 0.0, 1.22, 0.0;
+  return q;
+}
+
 TEST(TruthLogTest, RecordsEveryTickTheFingersHoldAnObjectAndNothingForAnObjectNobodyTouched) {
   testing::TempEpisodePath path("truth-contacts");
-  JointVector q;
-  q << 0.0, 1.16, 0.0, 0.76, 0.0, 1.22, 0.0;  // grasp point near (0, 0, 0.035), approach −z
+  const JointVector q = FingersDown();
   PlantConfig config;
   config.initial_angles = q;
   Plant plant(config);
@@ -128,8 +134,7 @@ TEST(TruthLogTest, RecordsEveryTickTheFingersHoldAnObjectAndNothingForAnObjectNo
 
 TEST(TruthLogTest, RecordsEveryTickTheRobotTouchesTheUsersHand) {
   testing::TempEpisodePath path("truth-user-contacts");
-  JointVector q;
-  q << 0.0, 1.16, 0.0, 0.76, 0.0, 1.22, 0.0;  // grasp point near (0, 0, 0.035), approach −z
+  const JointVector q = FingersDown();
   PlantConfig config;
   config.initial_angles = q;
   Plant plant(config);
