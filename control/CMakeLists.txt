@@ -4,6 +4,7 @@ add_library(simrip_control
   gesture.cpp
   grip_room.cpp
   hand_watch.cpp
+  head_room.cpp
   procedure.cpp
   procedures.cpp
 )

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
+#include <limits>
 #include <numeric>
 
 #include "robot/dynamics.hpp"
@@ -56,6 +57,49 @@ Eigen::Vector3d Skills::TargetPoint() const {
 
 bool Skills::Reachable(const ReachTarget& goal) const {
   return SolveReach(controller_.model(), goal, controller_.joint_target()).ok();
+}
+
+double Skills::HighestTop() const {
+  double top = 0.0;
+  for (const Standing& other : around_) top = std::max(top, other.top);
+  return top;
+}
+
+double Skills::HangBelowGrasp() const {
+  return holding_ ? holding_->grasp_height + holding_->size.z() / 2.0 : controller_.model().gripper.finger_size.z() / 2.0;
+}
+
+ReachTarget Skills::AboveTheTops(ReachTarget hover) const {
+  // The target's point is tool_offset below the grasp point.
+  const double least = HighestTop() + options_.above_tops + HangBelowGrasp() - hover.tool_offset;
+  if (hover.position.z() >= least) return hover;
+  ReachTarget high = hover;
+  high.position.z() = least;
+  return Reachable(high) ? high : hover;
+}
+
+std::expected<std::optional<Eigen::Vector3d>, std::string> Skills::HeadTurn(
+    const Eigen::Vector3d& grasp, const std::function<bool(const Eigen::Vector3d&)>& usable) const {
+  const ArmModel& m = controller_.model();
+  const double bottom = HeadBottom(m, grasp.z());
+  const Eigen::Vector2d at = grasp.head<2>();
+  if (HeadGap(m, at, Eigen::Vector2d::UnitX(), bottom, around_) == std::numeric_limits<double>::infinity()) {
+    return std::nullopt;
+  }
+  const auto in_w = [](const Eigen::Vector2d& closing) { return Eigen::Vector3d(closing.x(), closing.y(), 0.0); };
+  const std::optional<Eigen::Vector2d> turn =
+      RoomiestHeadTurn(m, at, bottom, around_, [&](const Eigen::Vector2d& closing) { return usable(in_w(closing)); });
+  const double gap = turn ? HeadGap(m, at, *turn, bottom, around_) : -std::numeric_limits<double>::infinity();
+  if (gap < options_.head_room) {
+    return std::unexpected(
+        turn ? Format("no room for the head: the tops beside it leave it %.1f cm at best", 100.0 * gap)
+             : std::string("no room for the head: no turn of it the arm can take"));
+  }
+  return in_w(*turn);
+}
+
+Phase Skills::Check(std::string name, std::string reason) {
+  return {std::move(name), [reason] { return reason; }, [](const Proprioception&, double) { return PhaseResult::Next(); }};
 }
 
 Eigen::Vector3d Skills::ClosingAxis() const {
@@ -199,7 +243,7 @@ Phase Skills::LookPhase(const Eigen::Vector3d& point, double pace) {
     plan->duration = std::max(1.0, (plan->vantage.eye - start.X_WC.translation()).norm() / options_.speed) / pace;
     // From low among the tokens (after a grasp or a touch) the straight way sweeps the fingers
     // and what they hold across the neighbours, however high it ends: rise first.
-    const double clearance = std::max(options_.look_clearance, highest_top_ + options_.look_above_tops);
+    const double clearance = std::max(options_.look_clearance, HighestTop() + options_.above_tops);
     const bool low = LowestPoint(m, from) < clearance;
     const bool dips = !JointPathClear(m, from, r.q, clearance);
     plan->rising = !plan->rising && (low || dips);
@@ -276,21 +320,22 @@ std::unique_ptr<Procedure> Skills::LookAt(const Eigen::Vector3d& point, double p
   return Make("look_at", std::vector<Phase>{LookPhase(point, pace), TakeIn()});
 }
 
-Phase Skills::FeelDown(const Eigen::Vector3d& from, const Eigen::Vector3d& bottom, double tip, double pace,
+Phase Skills::FeelDown(const Eigen::Vector3d& from, const Eigen::Vector3d& bottom, double tip,
+                       const std::optional<Eigen::Vector3d>& across, double pace,
                        std::shared_ptr<Eigen::Vector3d> contact) {
   const double probe_time = (from - bottom).norm() / (options_.touch_probe_speed * pace);
   auto behind = std::make_shared<int>(0);  //!< ticks in a row the fingertips lagged the descent
   Phase probe;
   probe.name = "probe";
-  probe.start = [this, tip, bottom, probe_time, behind]() -> std::string {
+  probe.start = [this, tip, bottom, across, probe_time, behind]() -> std::string {
     const ArmFrames f = ForwardKinematics(controller_.model(), controller_.joint_target());
     const Eigen::Vector3d start = f.grasp_W + tip * f.approach();
-    const IkResult r = SolveReach(controller_.model(), ReachTarget{bottom, kDown, {}, tip}, controller_.joint_target());
+    const IkResult r = SolveReach(controller_.model(), ReachTarget{bottom, kDown, across, tip}, controller_.joint_target());
     if (!r.ok()) return DescribeFailure(r);
     // At a constant speed, so the speed at contact is the probe's whatever the belief's error.
     controller_.Follow(
-        [start, bottom, probe_time, tip](double t) {
-          return ReachTarget{start + std::clamp(t / probe_time, 0.0, 1.0) * (bottom - start), kDown, {}, tip};
+        [start, bottom, across, probe_time, tip](double t) {
+          return ReachTarget{start + std::clamp(t / probe_time, 0.0, 1.0) * (bottom - start), kDown, across, tip};
         },
         probe_time);
     *behind = 0;
@@ -298,7 +343,7 @@ Phase Skills::FeelDown(const Eigen::Vector3d& from, const Eigen::Vector3d& botto
   };
   // A contact: the sensed tool point falls behind the descending target (something holds the
   // arm up) two ticks in a row.
-  probe.tick = [this, tip, probe_time, bottom, contact, behind](const Proprioception& sensed, double t) {
+  probe.tick = [this, tip, across, probe_time, bottom, contact, behind](const Proprioception& sensed, double t) {
     const ArmFrames f = ForwardKinematics(controller_.model(), sensed.joint_angles);
     const Eigen::Vector3d at = f.grasp_W + tip * f.approach();
     const std::optional<ReachTarget>& goal = controller_.reach_target();
@@ -307,7 +352,7 @@ Phase Skills::FeelDown(const Eigen::Vector3d& from, const Eigen::Vector3d& botto
     if (*behind >= 2) {
       *contact = at;
       // Stop where the fingertips are, so the PD stops pressing.
-      controller_.Follow([at, tip](double) { return ReachTarget{at, kDown, {}, tip}; }, 0.0);
+      controller_.Follow([at, tip, across](double) { return ReachTarget{at, kDown, across, tip}; }, 0.0);
       return PhaseResult::Next();
     }
     if (t > probe_time + 0.5) {
@@ -334,13 +379,18 @@ std::unique_ptr<Procedure> Skills::Touch(const Eigen::Vector3d& point, double pa
   const Eigen::Vector3d above = point + Eigen::Vector3d(0, 0, options_.touch_probe_above);
   const Eigen::Vector3d bottom = point - Eigen::Vector3d(0, 0, options_.touch_probe_below);
   auto contact = std::make_shared<Eigen::Vector3d>(point);
-  const auto hover = [=, this] { return ReachTarget{point + Eigen::Vector3d(0, 0, options_.hover), kDown, {}, tip}; };
+  const Eigen::Vector3d high = point + Eigen::Vector3d(0, 0, options_.hover);
+  const auto turn = HeadTurn(point + Eigen::Vector3d(0, 0, tip), [&](const Eigen::Vector3d& closing) {
+    return Reachable({high, kDown, closing, tip}) && Reachable({point, kDown, closing, tip});
+  });
+  const std::optional<Eigen::Vector3d> across = turn.value_or(std::nullopt);
+  const auto hover = [=, this] { return AboveTheTops({high, kDown, across, tip}); };
   std::vector<Phase> phases{
-      close, RiseFor(hover, pace), Move("hover", hover, pace),
-      Move("approach", [=] { return ReachTarget{above, kDown, {}, tip}; }, pace),
-      FeelDown(above, bottom, tip, pace, contact),
+      Check("check room", turn ? std::string() : turn.error()), close, RiseFor(hover, pace), Move("hover", hover, pace),
+      Move("approach", [=] { return ReachTarget{above, kDown, across, tip}; }, pace),
+      FeelDown(above, bottom, tip, across, pace, contact),
       Move("back off",
-           [=, this] { return ReachTarget{*contact + Eigen::Vector3d(0, 0, options_.touch_back_off), kDown, {}, tip}; },
+           [=, this] { return ReachTarget{*contact + Eigen::Vector3d(0, 0, options_.touch_back_off), kDown, across, tip}; },
            pace)};
   return Make("touch", std::move(phases), LookBack([point] { return point; }, pace));
 }
@@ -382,23 +432,26 @@ std::vector<Phase> Skills::GraspPhases(const Eigen::Vector3d& centre, const Eige
   const double grasp_z = std::max(centre.z(), support + m.gripper.finger_size.z() / 2.0 + options_.fingertip_clearance);
   const Eigen::Vector3d at(centre.x(), centre.y(), grasp_z);
   const Eigen::Vector3d up(0, 0, options_.hover);
+  const auto head_room = [&](const Eigen::Vector3d& along) {
+    return HeadGap(m, at.head<2>(), along.head<2>(), HeadBottom(m, at.z()), around_) >= options_.head_room;
+  };
   const std::optional<FingerSpread> spread =
       ChooseGrasp(m.gripper, Footprint{centre.head<2>(), size.head<2>()}, around, options_.grip, [&](int axis) {
         const Eigen::Vector3d along = ClosingDirection({axis});
-        return Reachable({at + up, kDown, along}) && Reachable({at, kDown, along});
+        return Reachable({at + up, kDown, along}) && Reachable({at, kDown, along}) && head_room(along);
       });
   const Eigen::Vector3d across = ClosingDirection(spread.value_or(FingerSpread{}));
-  Phase check{"check size",
-              [size, spread]() -> std::string {
-                if (!spread) return Format("%.3f by %.3f m is too wide for the fingers", size.x(), size.y());
-                return {};
-              },
-              [](const Proprioception&, double) { return PhaseResult::Next(); }};
+  std::string unfit;
+  if (!spread) {
+    unfit = Format("%.3f by %.3f m is too wide for the fingers", size.x(), size.y());
+  } else if (!head_room(across)) {
+    unfit = "no room for the head: the tops beside the object rise to it whichever way the fingers close";
+  }
   Phase remember{"hold", nullptr, [this, size, grasp_z, centre, spread](const Proprioception& sensed, double) {
                    SetHolding(Holding{size, grasp_z - centre.z(), centre, *spread, sensed.gripper_opening});
                    return PhaseResult::Next();
                  }};
-  const auto hover = [=] { return ReachTarget{at + up, kDown, across}; };
+  const auto hover = [=, this] { return AboveTheTops({at + up, kDown, across}); };
   const double opening = spread ? spread->opening : 0.0;
   const auto down = [=] { return ReachTarget{at, kDown, across}; };
   // A block turned on the table (the model takes its faces along W's axes) is wider across
@@ -407,7 +460,7 @@ std::vector<Phase> Skills::GraspPhases(const Eigen::Vector3d& centre, const Eige
                                              around, options_.grip)
                               : 0.0;
   std::vector<Phase> wide{Move("rise", hover, pace), Open([retry] { return retry; }), Move("descend", down, pace)};
-  return {check,
+  return {Check("check size", unfit),
           Open([opening] { return opening; }),
           RiseFor(hover, pace),
           Move("hover", hover, pace),
@@ -425,11 +478,8 @@ std::unique_ptr<Procedure> Skills::Lift(double height, double pace) {
   Phase up = Move(
       "lift",
       [this, height] {
-        // The grasp point's height above what hangs lowest: the held object's bottom, or the fingertips.
-        const double above_bottom = holding_ ? holding_->grasp_height + holding_->size.z() / 2.0
-                                             : controller_.model().gripper.finger_size.z() / 2.0;
         const Eigen::Vector3d over = holding_ ? holding_->picked_at : TargetPoint();
-        return ReachTarget{{over.x(), over.y(), height + above_bottom}, kDown, ClosingAxis()};
+        return ReachTarget{{over.x(), over.y(), height + HangBelowGrasp()}, kDown, ClosingAxis()};
       },
       pace);
   Phase check{"check grip", nullptr, [this](const Proprioception& sensed, double) {
@@ -453,7 +503,7 @@ std::vector<Phase> Skills::PutPhases(const Eigen::Vector3d& place, double pace) 
   auto across = std::make_shared<Eigen::Vector3d>(Eigen::Vector3d::UnitY());
   const auto above = [=, this] {
     if (holding_) *across = ClosingAxis();
-    return ReachTarget{grasp_at() + Eigen::Vector3d(0, 0, options_.hover), kDown, *across};
+    return AboveTheTops({grasp_at() + Eigen::Vector3d(0, 0, options_.hover), kDown, *across});
   };
   return {check, RiseFor(above, pace), Move("carry", above, pace),
           Lower([=, this] { return ReachTarget{grasp_at(), kDown, ClosingAxis()}; }, pace),
@@ -464,11 +514,13 @@ std::unique_ptr<Procedure> Skills::Put(const Eigen::Vector3d& place, double pace
   return Make("put", PutPhases(place, pace), LookBack([place] { return place; }, pace));
 }
 
-bool Skills::CanSetDown(const Eigen::Vector2d& spot) const {
+bool Skills::CanSetDown(const Eigen::Vector2d& spot, std::span<const Standing> around) const {
   if (!holding_) return false;
   const Eigen::Vector3d at(spot.x(), spot.y(), holding_->size.z() / 2.0 + holding_->grasp_height);
+  const ArmModel& m = controller_.model();
   return Reachable({at + Eigen::Vector3d(0, 0, options_.hover), kDown, ClosingAxis()}) &&
-         Reachable({at, kDown, ClosingAxis()});
+         Reachable({at, kDown, ClosingAxis()}) &&
+         HeadGap(m, spot, ClosingAxis().head<2>(), HeadBottom(m, at.z()), around) >= options_.head_room;
 }
 
 std::unique_ptr<Procedure> Skills::Release(double pace) {

@@ -4,14 +4,18 @@
 // their faces along W's axes.
 #pragma once
 
+#include <expected>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <span>
+#include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
 #include "control/grip_room.hpp"
+#include "control/head_room.hpp"
 #include "control/procedure.hpp"
 #include "robot/vantage.hpp"
 
@@ -41,10 +45,15 @@ struct SkillOptions {
   double weigh_window = 0.4;      //!< s of torque samples per stroke
   double look_from_above_below = kLookFromAboveBelow;  //!< m (robot/vantage.hpp)
   double look_clearance = 0.05;   //!< m: the way to a vantage keeps the arm this high (or as high as it starts)
-  //! m the way to a vantage keeps the arm above the highest top around (KeepLooksAbove), if
-  //! that is higher: a joint path clear of the table by 5 cm swept the fingers across the top
-  //! edge of a 5.5 cm block 2 cm from the 3 cm one just touched.
-  double look_above_tops = 0.02;
+  //! m the arm keeps above the highest top around (KnowSurroundings) on the way to a vantage,
+  //! if that is higher than look_clearance (a joint path clear of the table by 5 cm swept the
+  //! fingers across the top edge of a 5.5 cm block 2 cm from the 3 cm one just touched), and
+  //! what hangs lowest keeps above it on a move across the table to a hover (a ball carried
+  //! 10 cm up swept the top block off a pile 10.3 cm high).
+  double above_tops = 0.02;
+  //! m the head's outline keeps from the tops that rise to its height beside a descent
+  //! (HeadGap): a touch of a 3 cm ball beside a pile brought the head's bottom onto the pile.
+  double head_room = 0.005;
   double look_rise = 0.25;        //!< m the grasp point first rises to when the way would dip lower
   VantageOptions vantage;         //!< where a look at a table point looks from
   GripRoomOptions grip;           //!< how wide the fingers open among neighbours
@@ -106,9 +115,10 @@ class Skills {
   std::unique_ptr<Procedure> Weigh(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double pace = 1.0,
                                    std::span<const Footprint> around = {});
 
-  //! The highest top of the objects believed around where the next procedures act, m above
-  //! the table (0: none); their looks keep the arm look_above_tops over it on the way.
-  void KeepLooksAbove(double highest_top) { highest_top_ = highest_top; }
+  //! The objects believed around where the next procedures act (the one held left out):
+  //! looks and moves across the table keep above_tops over their highest top, and touches,
+  //! grasps and set-downs turn the head clear of their tops (HeadGap).
+  void KnowSurroundings(std::vector<Standing> around) { around_ = std::move(around); }
   //! The user's hand as the robot sees it: the procedures made from now on wait while it is in
   //! their way (null: they never wait). It must outlive them.
   void WatchForHand(const HandWatch* watch) { hand_watch_ = watch; }
@@ -116,8 +126,9 @@ class Skills {
   const std::optional<Holding>& holding() const { return holding_; }
   const ArmModel& arm() const { return controller_.model(); }
   //! Whether the held object can be carried over `spot` (its centre in W's xy) and lowered
-  //! onto the table there, from where the arm is meant to be now. False holding nothing.
-  bool CanSetDown(const Eigen::Vector2d& spot) const;
+  //! onto the table there, from where the arm is meant to be now, the head clear of the tops
+  //! of `around` (HeadGap). False holding nothing.
+  bool CanSetDown(const Eigen::Vector2d& spot, std::span<const Standing> around = {}) const;
   //! The spread that lets the held object go: just wider than it along the closing axis
   //! (fully open when holding nothing), so the fingers stay clear of its neighbours.
   FingerSpread ReleaseSpread() const;
@@ -133,11 +144,11 @@ class Skills {
   //! A move lowering the held object onto its place: it also ends when the object lands
   //! early (it slipped down in the fingers while carried), the arm held up above the goal.
   Phase Lower(std::function<ReachTarget()> goal, double pace);
-  //! Descends from where the fingertips are (`from`, which times it) to `bottom` at the touch
-  //! probe's speed and ends at the first contact, where the fingertips stop and `contact` is
+  //! Descends from where the fingertips are (`from`, which times it) to `bottom`, the fingers
+  //! closing along `across` (none: any), at the touch probe's speed and ends at the first contact, where the fingertips stop and `contact` is
   //! set; fails when nothing was felt.
-  Phase FeelDown(const Eigen::Vector3d& from, const Eigen::Vector3d& bottom, double tip, double pace,
-                 std::shared_ptr<Eigen::Vector3d> contact);
+  Phase FeelDown(const Eigen::Vector3d& from, const Eigen::Vector3d& bottom, double tip,
+                 const std::optional<Eigen::Vector3d>& across, double pace, std::shared_ptr<Eigen::Vector3d> contact);
   //! A Move to the target `goal` gives when the phase begins; none, and the phase is skipped.
   Phase MoveIfNeeded(std::string name, std::function<std::optional<ReachTarget>()> goal, double pace);
   //! The look: the move to the vantage (or the turn), after a rise straight up when the
@@ -162,6 +173,20 @@ class Skills {
   Eigen::Vector3d TargetPoint() const;  //!< where the controller's target point is now
   //! Whether the inverse kinematics finds `goal` from where the arm is meant to be now.
   bool Reachable(const ReachTarget& goal) const;
+  double HighestTop() const;  //!< of the objects around, m above the table (0: none)
+  //! m below the grasp point that what hangs lowest reaches: the held object's bottom, or the fingertips.
+  double HangBelowGrasp() const;
+  //! `hover` raised, where the arm can take it, so that what hangs lowest passes above_tops
+  //! over the highest top around on the way there.
+  ReachTarget AboveTheTops(ReachTarget hover) const;
+  //! The closing axis for a descent whose grasp point comes down to `grasp`: none (any turn
+  //! will do) when no top around rises near the head's bottom there; else the turn that
+  //! `usable` accepts and that leaves the head the most room. An error when even that leaves
+  //! less than head_room.
+  std::expected<std::optional<Eigen::Vector3d>, std::string> HeadTurn(
+      const Eigen::Vector3d& grasp, const std::function<bool(const Eigen::Vector3d&)>& usable) const;
+  //! A phase that fails at once with `reason`, or passes when it is empty.
+  static Phase Check(std::string name, std::string reason);
   //! W's axis the fingers close along: the held object's grasp's, else W's y.
   Eigen::Vector3d ClosingAxis() const;
   //! What the gripper now holds; while it holds anything the controller learns its weight.
@@ -172,7 +197,7 @@ class Skills {
   ArmController& controller_;
   SkillOptions options_;
   std::optional<Holding> holding_;
-  double highest_top_ = 0.0;
+  std::vector<Standing> around_;
   const HandWatch* hand_watch_ = nullptr;
 };
 

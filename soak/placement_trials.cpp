@@ -107,6 +107,13 @@ PlacementTrial RunPlacementTrial(Placement placement, std::uint64_t seed) {
   std::vector<Footprint> around;
   for (const NamedOutline& other : scene.references) around.push_back({other.outline.centre, other.outline.size});
   around.push_back({scene.around.front().outline.centre, scene.around.front().outline.size});
+  // The tokens rest on the table, in the order of `around`.
+  std::vector<Standing> standing;
+  std::vector<const PlantObjectSpec*> specs{&table.reference};
+  if (table.second) specs.push_back(&*table.second);
+  specs.push_back(&table.bystander);
+  for (std::size_t i = 0; i < around.size(); ++i) standing.push_back({around[i], specs[i]->size.z()});
+  skills.KnowSurroundings(standing);
   const NamedOutline held = table.Believed(table.held, "o1");
   const Eigen::Vector3d held_at(held.outline.centre.x(), held.outline.centre.y(), table.held.size.z() / 2.0);
 
@@ -120,7 +127,7 @@ PlacementTrial RunPlacementTrial(Placement placement, std::uint64_t seed) {
     return trial;
   }
   scene.held = {{skills.holding()->picked_at.head<2>(), skills.holding()->size.head<2>(), held.outline.round}, "o1"};
-  const auto spot = PlacementSpot(placement, scene, CheckOf(skills));
+  const auto spot = PlacementSpot(placement, scene, CheckOf(skills, standing));
   if (!spot) {
     trial.refused = spot.error();
     return trial;

@@ -243,7 +243,7 @@ double OutlineGap(const Outline& a, const Outline& b) {
   return Gap(Footprint{a.centre, a.size}, Footprint{b.centre, b.size});
 }
 
-SetDownCheck CheckOf(const Skills& skills) {
+SetDownCheck CheckOf(const Skills& skills, std::vector<Standing> around) {
   const auto room = [&skills](const Eigen::Vector2d& spot, std::span<const Outline> others) {
     // The held object's outline (a ball's square: the robot holds sizes, not shapes) and the
     // two fingers opened to let it go.
@@ -258,7 +258,8 @@ SetDownCheck CheckOf(const Skills& skills) {
     }
     return least;
   };
-  return {[&skills](const Eigen::Vector2d& spot) { return skills.CanSetDown(spot); }, room};
+  return {[&skills, around = std::move(around)](const Eigen::Vector2d& spot) { return skills.CanSetDown(spot, around); },
+          room};
 }
 
 std::expected<Eigen::Vector2d, std::string> PlacementSpot(Placement placement, const PlacementScene& scene,

@@ -49,8 +49,9 @@ struct SetDownCheck {
   std::function<double(const Eigen::Vector2d& spot, std::span<const Outline> others)> room;
 };
 
-//! The check `skills` make: reach (Skills::CanSetDown) and the fingers' room (SetDownRoom).
-SetDownCheck CheckOf(const Skills& skills);
+//! The check `skills` make: reach and the head's room among `around` (Skills::CanSetDown), and
+//! the fingers' room (SetDownRoom).
+SetDownCheck CheckOf(const Skills& skills, std::vector<Standing> around = {});
 
 //! m between the outlines of an object put beside another and that other, aimed for.
 inline constexpr double kBesideGap = 0.02;

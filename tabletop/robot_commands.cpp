@@ -63,14 +63,17 @@ std::unique_ptr<Procedure> PutProcedure(Skills& skills, const RobotCommand& comm
 std::string Id(ObjectId id) { return FormatObjectId(id); }
 
 //! The highest top among the objects the command names or has near, m above the table.
-double HighestTop(const RobotCommand& command) {
-  double top = 0.0;
-  const auto raise = [&top](const CommandTarget& object) { top = std::max(top, object.centre[2] + object.size[2] / 2.0); };
-  for (const CommandTarget& object : command.nearby) raise(object);
+//! The objects the command names and those near them, but the held one, as the robot believes they stand.
+std::vector<Standing> StandingOf(const RobotCommand& command, const std::optional<HeldObject>& held) {
+  std::vector<Standing> standing;
+  const auto add = [&](const CommandTarget& object) {
+    if (!held || object.id != held->id) standing.push_back({FootprintOf(object), object.centre[2] + object.size[2] / 2.0});
+  };
+  for (const CommandTarget& object : command.nearby) add(object);
   for (const auto* named : {&command.object, &command.reference, &command.second_reference}) {
-    if (*named) raise(**named);
+    if (*named) add(**named);
   }
-  return top;
+  return standing;
 }
 
 //! One of `nearby` the model believes rests on `object`: its centre above the other's top and
@@ -92,7 +95,8 @@ NamedOutline Named(const CommandTarget& target) {
 //! A put beside, between, away from ... other objects, as a put at the spot PlacementSpot
 //! finds where the robot can set what it holds down; on keeps its reference. Refused when no
 //! spot will do. Holding nothing, the command stays as it is (its put fails, holding nothing).
-std::expected<RobotCommand, CommandRefusal> Placed(RobotCommand command, const Skills& skills) {
+std::expected<RobotCommand, CommandRefusal> Placed(RobotCommand command, const Skills& skills,
+                                                   const std::optional<HeldObject>& held) {
   const bool relative = command.placement != Placement::kPlace;
   if (command.action != CommandAction::kPut || !relative || !skills.holding()) return command;
   const Holding& holding = *skills.holding();
@@ -108,7 +112,7 @@ std::expected<RobotCommand, CommandRefusal> Placed(RobotCommand command, const S
   scene.viewer = command.viewer ? Eigen::Vector2d(command.viewer->eye[0], command.viewer->eye[1])
                                 : Eigen::Vector2d(skills.arm().base.head<2>());
   scene.viewer_name = command.viewer && command.viewer->user ? "the user" : "the robot";
-  const std::expected<Eigen::Vector2d, std::string> spot = PlacementSpot(command.placement, scene, CheckOf(skills));
+  const std::expected<Eigen::Vector2d, std::string> spot = PlacementSpot(command.placement, scene, CheckOf(skills, StandingOf(command, held)));
   if (!spot) return std::unexpected(CommandRefusal{409, "cannot_place", spot.error()});
   if (command.placement == Placement::kOn) return command;
   command.placement = Placement::kPlace;
@@ -121,7 +125,7 @@ std::expected<RobotCommand, CommandRefusal> Placed(RobotCommand command, const S
 std::unique_ptr<Procedure> MakeProcedure(Skills& skills, const RobotCommand& command,
                                          const std::optional<HeldObject>& held) {
   const double pace = PaceOf(command.manner);
-  skills.KeepLooksAbove(HighestTop(command));
+  skills.KnowSurroundings(StandingOf(command, held));
   switch (command.action) {
     case CommandAction::kTouch: {
       const CommandTarget& object = *command.object;
@@ -338,7 +342,7 @@ void RobotCommands::Start(TabletopScenario& scenario, const RobotCommand& comman
     return Refuse(std::move(row), kScriptBusy, false);  // the scene's script has the robot first
   }
   if (auto refused = Check(command)) return Refuse(std::move(row), *refused, scripted);
-  const std::expected<RobotCommand, CommandRefusal> placed = Placed(command, scenario.skills());
+  const std::expected<RobotCommand, CommandRefusal> placed = Placed(command, scenario.skills(), held_);
   if (!placed) return Refuse(std::move(row), placed.error(), scripted);
   const double t_start = scenario.seconds();
   const std::optional<HeldObject> held = held_;

@@ -9,4 +9,6 @@ simrip_test(simrip_control_tests
   crowded_table_test.cpp
   attempts_test.cpp
   hand_watch_test.cpp
+  head_room_test.cpp
+  tall_neighbours_test.cpp
 )

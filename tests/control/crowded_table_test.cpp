@@ -14,28 +14,13 @@ namespace {
 
 using testing::ReadyConfig;
 using testing::RunProcedure;
-
-PlantObjectSpec Token(bool ball, double size, const Eigen::Vector2d& at) {
-  return {ball ? "red ball" : "red block", ball ? PlantShape::kBall : PlantShape::kBlock, Eigen::Vector3d::Constant(size),
-          0.1, {"red", {200, 30, 30}}, Eigen::Vector3d(at.x(), at.y(), size / 2.0)};
-}
+using testing::StrikesBesides;
+using testing::Token;
 
 //! How the model would believe a token: its footprint, off by up to `error` m.
 Footprint Believed(const PlantObjectSpec& spec, std::mt19937_64& random, double error) {
   std::uniform_real_distribution<double> off(-error, error);
   return {spec.position.head<2>() + Eigen::Vector2d(off(random), off(random)), spec.size.head<2>()};
-}
-
-//! Every contact the robot made with objects other than `target`, as a description.
-std::vector<std::string> StrikesBesides(const PlantTruth& truth, PlantObjectIndex target) {
-  std::vector<std::string> strikes;
-  for (const PlantContact& contact : truth.contacts()) {
-    if (contact.object != target && contact.part != ContactPart::kHand) {
-      strikes.push_back("object " + std::to_string(contact.object) + " by the " + std::string(ContactPartName(contact.part)) +
-                        " at step " + std::to_string(contact.first_step));
-    }
-  }
-  return strikes;
 }
 
 TEST(CrowdedTableTest, AGraspBetweenCloseNeighboursTouchesOnlyItsTarget) {

@@ -293,7 +293,7 @@ TEST(LookAtTest, TheLookAfterATouchKeepsAboveATallerNeighbour) {
         {"neighbour", PlantShape::kBlock, Eigen::Vector3d::Constant(0.055), 0.24, {"purple", {140, 40, 170}}, neighbour});
     ArmController controller(plant.config().arm, plant.sensors());
     Skills skills(controller);
-    skills.KeepLooksAbove(0.055);
+    skills.KnowSurroundings({Standing{Footprint{neighbour.head<2>(), {0.055, 0.055}}, 0.055}});
     const PlantTruth truth(plant);
     const ProcedureOutcome touch = RunProcedure(plant, *skills.Touch(touched + Eigen::Vector3d(0, 0, 0.015)));
     EXPECT_TRUE(touch.ok()) << "trial " << trial << ": " << touch.reason;

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <functional>
+#include <string>
+#include <vector>
 
 #include "control/arm_controller.hpp"
 #include "control/procedure.hpp"
@@ -32,6 +34,24 @@ inline ProcedureOutcome RunProcedure(Plant& plant, Procedure& procedure, double 
   for (int i = 0; i < ticks && !procedure.done(); ++i) plant.Step(procedure.Tick(plant.sensors()));
   if (procedure.done()) return *procedure.outcome();
   return {ProcedureStatus::kFailed, "timed out in " + procedure.phase(), 0.0, 0.0};
+}
+
+//! A red token resting on the table at `at`.
+inline PlantObjectSpec Token(bool ball, double size, const Eigen::Vector2d& at) {
+  return {ball ? "red ball" : "red block", ball ? PlantShape::kBall : PlantShape::kBlock, Eigen::Vector3d::Constant(size),
+          0.1, {"red", {200, 30, 30}}, Eigen::Vector3d(at.x(), at.y(), size / 2.0)};
+}
+
+//! Every contact the robot made with objects other than `target`, as a description.
+inline std::vector<std::string> StrikesBesides(const PlantTruth& truth, PlantObjectIndex target) {
+  std::vector<std::string> strikes;
+  for (const PlantContact& contact : truth.contacts()) {
+    if (contact.object != target && contact.part != ContactPart::kHand) {
+      strikes.push_back("object " + std::to_string(contact.object) + " by the " + std::string(ContactPartName(contact.part)) +
+                        " at step " + std::to_string(contact.first_step));
+    }
+  }
+  return strikes;
 }
 
 inline void RunController(Plant& plant, ArmController& controller, double seconds,

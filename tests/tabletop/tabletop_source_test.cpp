@@ -55,7 +55,7 @@ TEST(TabletopSourceHandTest, ARobotBlindToTheHandStrikesItOnTheWayToTheBlock) {
 }
 
 TEST(TabletopSourceHandTest, ARobotThatSeesTheHandWaitsForItAndWeighsOnceItHasGone) {
-  for (const Eigen::Vector2d block : {Eigen::Vector2d(-0.05, 0.1), Eigen::Vector2d(-0.15, -0.2)}) {
+  for (const Eigen::Vector2d& block : {Eigen::Vector2d(-0.05, 0.1), Eigen::Vector2d(-0.15, -0.2)}) {
     const WorldModel model{};
     TabletopSource source(MakeSceneScenario(HandOverTheBlock(block, 0.2, 6.0), 4), 4, model, {},
                           TabletopOptions{{}, false});
