@@ -215,21 +215,6 @@ JointVector PlanarGuess(const ArmModel& model, const ReachTarget& target, bool e
   return model.Clamp(q);
 }
 
-//! An arm with its elbow bent up and every joint off its limits: what a solve returns when it
-//! can. From an elbow bent down (a look's vantage left it so) the solution nearest the seed
-//! kept it bent down, and the reaches after it ended pinned at a limit, short of their point.
-//! The base faces the table too: a look near the post from the upright arm had turned the base
-//! 2.7 rad round and leant the arm back over it. And the elbow stays above the tokens: a
-//! hover solved from a look's pose, the wrist at its limit, had laid the elbow on a block.
-bool Comfortable(const ArmModel& model, const JointVector& q) {
-  constexpr double kOffLimits = 0.05;  // rad
-  if (q[3] < -kOffLimits || std::abs(q[0]) > M_PI / 2.0 || !ElbowClear(model, q)) return false;
-  for (int i = 0; i < kArmJoints; ++i) {
-    if (q[i] < model.joints[i].min_angle + kOffLimits || q[i] > model.joints[i].max_angle - kOffLimits) return false;
-  }
-  return true;
-}
-
 IkResult Finish(const JointVector& q, const Task& t, IkStatus status) {
   return {status, q, t.position_error, t.angle_error};
 }
@@ -312,6 +297,16 @@ std::optional<IkResult> Unspanned(const ArmModel& model, const ReachTarget& targ
 }
 
 }  // namespace
+
+bool Comfortable(const ArmModel& model, const JointVector& q) {
+  constexpr double kOffLimits = 0.05;  // rad
+  if (q[3] < -kOffLimits || std::abs(q[0]) > M_PI / 2.0 || !ElbowClear(model, q)) return false;
+  for (int i = 0; i < kArmJoints; ++i) {
+    if (q[i] < model.joints[i].min_angle + kOffLimits || q[i] > model.joints[i].max_angle - kOffLimits) return false;
+  }
+  return true;
+}
+
 
 double LowestPoint(const ArmModel& model, const JointVector& q) {
   const ArmFrames f = ForwardKinematics(model, q);

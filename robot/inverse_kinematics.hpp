@@ -87,6 +87,14 @@ double LowestPoint(const ArmModel& model, const JointVector& q);
 //! tallest tokens (6 cm each), so the upper arm and forearm pass above every token.
 inline constexpr double kElbowClearance = 0.13;
 
+//! An arm with its elbow bent up and every joint off its limits: what a solve returns when it
+//! can. From an elbow bent down (a look's vantage left it so) the solution nearest the seed
+//! kept it bent down, and the reaches after it ended pinned at a limit, short of their point.
+//! The base faces the table too: a look near the post from the upright arm had turned the base
+//! 2.7 rad round and leant the arm back over it. And the elbow stays above the tokens: a
+//! hover solved from a look's pose, the wrist at its limit, had laid the elbow on a block.
+bool Comfortable(const ArmModel& model, const JointVector& q);
+
 //! Whether the elbow (joint 3) is at least kElbowClearance above the table top.
 bool ElbowClear(const ArmModel& model, const JointVector& q);
 

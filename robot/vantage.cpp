@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "robot/kinematics.hpp"
 
@@ -43,22 +44,29 @@ Eigen::Vector3d VantageEye(const ArmModel& model, const Eigen::Vector3d& point_W
 Vantage SolveVantage(const ArmModel& model, const Eigen::Vector3d& point_W, const JointVector& seed,
                      const VantageOptions& options) {
   const IkResult turn = SolveLookAt(model, point_W, seed);
-  if (turn.ok() && TurnSeesFromAbove(model, point_W, turn.q, options)) {
+  if (turn.ok() && Comfortable(model, turn.q) && TurnSeesFromAbove(model, point_W, turn.q, options)) {
     return {turn, ForwardKinematics(model, turn.q).X_WC.translation(), true};
   }
   JointVector nearest = seed;
   double nearest_error = std::numeric_limits<double>::infinity();
+  // A vantage the arm takes only leant back over its base, or with its elbow bent down, is
+  // kept for want of a comfortable one at any height and tilt: the joint path there from a
+  // comfortable pose swings the arm round behind the base and low over the table (from a put
+  // at (0.10, 0.38) the arm swept to 0.70 m behind the post and its head to 5 cm off the table).
+  std::optional<Vantage> uncomfortable;
   for (double tilt : options.tilts) {
     for (double height : options.heights) {
       const Eigen::Vector3d eye = VantageEye(model, point_W, height, tilt);
       const IkResult r = SolveView(model, eye, point_W, seed, options.ik);
-      if (r.ok()) return {r, eye, true};
+      if (r.ok() && Comfortable(model, r.q)) return {r, eye, true};
+      if (r.ok() && !uncomfortable) uncomfortable = Vantage{r, eye, true};
       if (r.position_error < nearest_error) {
         nearest = r.q;
         nearest_error = r.position_error;
       }
     }
   }
+  if (uncomfortable) return *uncomfortable;
   IkResult turned = SolveLookAt(model, point_W, nearest, options.ik);
   if (!turned.ok()) turned = SolveLookAt(model, point_W, seed);
   return {turned, ForwardKinematics(model, turned.q).X_WC.translation(), false};

@@ -47,10 +47,11 @@ struct Vantage {
 };
 
 //! The head turned from `seed` to face `point_W`, when that already sees it from above (the
-//! camera high enough, its axis steep enough); else the first vantage over `point_W` (heights
-//! within tilts, in the options' order) the arm can take from `seed`. If none, the look
-//! available: the gaze turned through the point from the configuration that came nearest to a
-//! vantage, else from `seed`.
+//! camera high enough, its axis steep enough) with the arm Comfortable; else the first vantage
+//! over `point_W` (heights within tilts, in the options' order) the arm can take from `seed`
+//! comfortably, else the first it can take at all. If none, the look available: the gaze
+//! turned through the point from the configuration that came nearest to a vantage, else from
+//! `seed`.
 Vantage SolveVantage(const ArmModel& model, const Eigen::Vector3d& point_W, const JointVector& seed,
                      const VantageOptions& options = {});
 

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "robot/inverse_kinematics.hpp"
 #include "robot/kinematics.hpp"
 
 namespace simrip {
@@ -73,6 +74,45 @@ TEST(VantageTest, OverTheWholeWorkspaceTheCameraLooksOutwardFromNearTheArmsPlane
     EXPECT_GE(out_from_base(eye).dot(out), std::cos(options.turn_round_most) - 1e-6) << point.transpose();
     EXPECT_GE(f.gaze().dot(out), -std::sin(options.turn_back_most) - 1e-6) << point.transpose();
   }
+}
+
+TEST(VantageTest, AfterAnyReachTheArmLooksWithItsBaseFacingTheTableAndItsElbowUp) {
+  // Seeded: a chain of reaches (hovers 5 to 25 cm up, the fingers turned at random) and looks
+  // over the whole workspace, each solved from where the last left the arm, as a session's
+  // commands do. A vantage leant back over the base, or with the elbow down, is reached from a
+  // comfortable pose only by swinging the arm round behind the post: from the pose a put at
+  // (0.10, 0.38) left, the look's joint path had swept the head to 5 cm off the table.
+  const ArmModel arm = ArmModel::Ripley();
+  std::mt19937_64 random(3);
+  std::uniform_real_distribution<double> x(kWorkspaceXMin, kWorkspaceXMax), y(-kWorkspaceHalfY, kWorkspaceHalfY);
+  std::uniform_real_distribution<double> turn(0.0, M_PI);
+  JointVector q = TouchPose(arm, -0.15, 0.0, 0.2);
+  int looks = 0;
+  for (int i = 0; i < 400; ++i) {
+    const Eigen::Vector3d point(x(random), y(random), 0.0);
+    const double a = turn(random);
+    const ReachTarget hover{point + Eigen::Vector3d(0, 0, 0.05 + 0.1 * (i % 3)), Eigen::Vector3d(0, 0, -1),
+                            Eigen::Vector3d(std::cos(a), std::sin(a), 0.0)};
+    const IkResult reach = SolveReach(arm, hover, q);
+    if (!reach.ok()) continue;
+    const Vantage vantage = SolveVantage(arm, point, reach.q);
+    ++looks;
+    EXPECT_TRUE(Comfortable(arm, vantage.ik.q)) << "at (" << point.x() << ", " << point.y() << "): base " << vantage.ik.q[0]
+                                                << " rad, elbow " << vantage.ik.q[3] << " rad";
+    q = vantage.ik.q;
+  }
+  EXPECT_GT(looks, 300);
+}
+
+TEST(VantageTest, TheLookAfterAPutInTheFarCornerIsAComfortableOne) {
+  // The pose a soak's put at (0.10, 0.38) left the arm in, its fingers 10 cm up.
+  const ArmModel arm = ArmModel::Ripley();
+  JointVector after_put;
+  after_put << 1.0518, 1.2190, -1.2811, 1.1945, -2.0069, -1.4464, 1.5073;
+  const Vantage vantage = SolveVantage(arm, {0.099, 0.381, 0.017}, after_put);
+  ASSERT_TRUE(vantage.ik.ok());
+  EXPECT_TRUE(vantage.from_above);
+  EXPECT_TRUE(Comfortable(arm, vantage.ik.q)) << "base " << vantage.ik.q[0] << " rad, elbow " << vantage.ik.q[3] << " rad";
 }
 
 TEST(VantageTest, TheSameQuestionGetsTheSameAnswer) {
