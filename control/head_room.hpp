@@ -38,6 +38,17 @@ std::optional<Eigen::Vector2d> RoomiestHeadTurn(const ArmModel& model, const Eig
                                                 double head_bottom, std::span<const Standing> around,
                                                 const std::function<bool(const Eigen::Vector2d&)>& usable);
 
+//! The gripper pointing along `approach` (unit), its fingers closed along `closing` (unit, at
+//! right angles to it), the fingertips at `tips`.
+struct HandPose {
+  Eigen::Vector3d tips, approach, closing;
+};
+
+//! The least room, m, between the head and the closed fingers of `hand` and the objects of
+//! `around` (each an upright box from the table to its top), over points every 5 mm on the
+//! faces of the two boxes; negative, the deepest a point lies in one, where they meet.
+double HandRoom(const ArmModel& model, const HandPose& hand, std::span<const Standing> around);
+
 //! The height of the head's bottom when the grasp point is at `grasp_z`, pointing straight down.
 inline double HeadBottom(const ArmModel& model, double grasp_z) { return grasp_z + model.gripper.finger_size.z() / 2.0; }
 

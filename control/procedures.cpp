@@ -6,6 +6,7 @@
 #include <cstdarg>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 #include <numeric>
 
 #include "robot/dynamics.hpp"
@@ -96,6 +97,33 @@ std::expected<std::optional<Eigen::Vector3d>, std::string> Skills::HeadTurn(
              : std::string("no room for the head: no turn of it the arm can take"));
   }
   return in_w(*turn);
+}
+
+std::optional<HandPose> Skills::Lean(const Eigen::Vector3d& point) const {
+  const ArmModel& m = controller_.model();
+  // Not what the fingertips come down on.
+  std::vector<Standing> others;
+  for (const Standing& other : around_) {
+    const bool under = (point.head<2>() - other.footprint.centre).cwiseAbs().maxCoeff() <= other.footprint.size.maxCoeff() / 2.0;
+    if (!under || other.top < point.z() - 0.01) others.push_back(other);
+  }
+  const double tip = m.gripper.finger_size.z() / 2.0;
+  constexpr int kHeadings = 8;
+  for (const double tilt : options_.lean_tilts) {
+    for (int k = 0; k < kHeadings; ++k) {
+      const double heading = 2.0 * std::numbers::pi * k / kHeadings;
+      const Eigen::Vector3d toward(std::cos(heading), std::sin(heading), 0.0);
+      // The gripper leans toward `heading`, its head away, the head's narrow side foremost.
+      const HandPose pose{point, std::sin(tilt) * toward - std::cos(tilt) * Eigen::Vector3d::UnitZ(),
+                          Eigen::Vector3d(-toward.y(), toward.x(), 0.0)};
+      if (HandRoom(m, pose, others) < options_.head_room) continue;
+      if (Reachable({point - options_.hover * pose.approach, pose.approach, pose.closing, tip}) &&
+          Reachable({point, pose.approach, pose.closing, tip})) {
+        return pose;
+      }
+    }
+  }
+  return std::nullopt;
 }
 
 Phase Skills::Check(std::string name, std::string reason) {
@@ -320,22 +348,22 @@ std::unique_ptr<Procedure> Skills::LookAt(const Eigen::Vector3d& point, double p
   return Make("look_at", std::vector<Phase>{LookPhase(point, pace), TakeIn()});
 }
 
-Phase Skills::FeelDown(const Eigen::Vector3d& from, const Eigen::Vector3d& bottom, double tip,
-                       const std::optional<Eigen::Vector3d>& across, double pace,
-                       std::shared_ptr<Eigen::Vector3d> contact) {
+Phase Skills::FeelDown(const Eigen::Vector3d& from, const Eigen::Vector3d& bottom, double tip, const Pointing& pointing,
+                       double pace, std::shared_ptr<Eigen::Vector3d> contact) {
   const double probe_time = (from - bottom).norm() / (options_.touch_probe_speed * pace);
   auto behind = std::make_shared<int>(0);  //!< ticks in a row the fingertips lagged the descent
   Phase probe;
   probe.name = "probe";
-  probe.start = [this, tip, bottom, across, probe_time, behind]() -> std::string {
+  probe.start = [this, tip, bottom, pointing, probe_time, behind]() -> std::string {
     const ArmFrames f = ForwardKinematics(controller_.model(), controller_.joint_target());
     const Eigen::Vector3d start = f.grasp_W + tip * f.approach();
-    const IkResult r = SolveReach(controller_.model(), ReachTarget{bottom, kDown, across, tip}, controller_.joint_target());
+    const IkResult r = SolveReach(controller_.model(), ReachTarget{bottom, pointing.approach, pointing.across, tip}, controller_.joint_target());
     if (!r.ok()) return DescribeFailure(r);
     // At a constant speed, so the speed at contact is the probe's whatever the belief's error.
     controller_.Follow(
-        [start, bottom, across, probe_time, tip](double t) {
-          return ReachTarget{start + std::clamp(t / probe_time, 0.0, 1.0) * (bottom - start), kDown, across, tip};
+        [start, bottom, pointing, probe_time, tip](double t) {
+          return ReachTarget{start + std::clamp(t / probe_time, 0.0, 1.0) * (bottom - start), pointing.approach,
+                             pointing.across, tip};
         },
         probe_time);
     *behind = 0;
@@ -343,16 +371,17 @@ Phase Skills::FeelDown(const Eigen::Vector3d& from, const Eigen::Vector3d& botto
   };
   // A contact: the sensed tool point falls behind the descending target (something holds the
   // arm up) two ticks in a row.
-  probe.tick = [this, tip, across, probe_time, bottom, contact, behind](const Proprioception& sensed, double t) {
+  probe.tick = [this, tip, pointing, probe_time, bottom, contact, behind](const Proprioception& sensed, double t) {
     const ArmFrames f = ForwardKinematics(controller_.model(), sensed.joint_angles);
     const Eigen::Vector3d at = f.grasp_W + tip * f.approach();
     const std::optional<ReachTarget>& goal = controller_.reach_target();
-    const double lag = goal ? at.z() - goal->position.z() : 0.0;
+    const double lag = goal ? (goal->position - at).dot(pointing.approach) : 0.0;
     *behind = lag > options_.touch_contact_lag ? *behind + 1 : 0;
     if (*behind >= 2) {
       *contact = at;
       // Stop where the fingertips are, so the PD stops pressing.
-      controller_.Follow([at, tip, across](double) { return ReachTarget{at, kDown, across, tip}; }, 0.0);
+      controller_.Follow([at, tip, pointing](double) { return ReachTarget{at, pointing.approach, pointing.across, tip}; },
+                         0.0);
       return PhaseResult::Next();
     }
     if (t > probe_time + 0.5) {
@@ -376,21 +405,25 @@ std::unique_ptr<Procedure> Skills::Touch(const Eigen::Vector3d& point, double pa
   // it, and a ball struck or pressed off its top rolls away. So the fingertips come down to
   // just above the believed top, then feel their way down slowly and back off straight up
   // from the first contact.
-  const Eigen::Vector3d above = point + Eigen::Vector3d(0, 0, options_.touch_probe_above);
-  const Eigen::Vector3d bottom = point - Eigen::Vector3d(0, 0, options_.touch_probe_below);
-  auto contact = std::make_shared<Eigen::Vector3d>(point);
-  const Eigen::Vector3d high = point + Eigen::Vector3d(0, 0, options_.hover);
+  // Straight down, the head turned clear of the tops beside it; else leaning away from them.
   const auto turn = HeadTurn(point + Eigen::Vector3d(0, 0, tip), [&](const Eigen::Vector3d& closing) {
+    const Eigen::Vector3d high = point + Eigen::Vector3d(0, 0, options_.hover);
     return Reachable({high, kDown, closing, tip}) && Reachable({point, kDown, closing, tip});
   });
-  const std::optional<Eigen::Vector3d> across = turn.value_or(std::nullopt);
-  const auto hover = [=, this] { return AboveTheTops({high, kDown, across, tip}); };
+  const std::optional<HandPose> lean = turn ? std::nullopt : Lean(point);
+  const Eigen::Vector3d approach = lean ? lean->approach : kDown;
+  const std::optional<Eigen::Vector3d> across = lean ? std::optional(lean->closing) : turn.value_or(std::nullopt);
+  const Eigen::Vector3d above = point - options_.touch_probe_above * approach;
+  const Eigen::Vector3d bottom = point + options_.touch_probe_below * approach;
+  auto contact = std::make_shared<Eigen::Vector3d>(point);
+  const Eigen::Vector3d high = point - options_.hover * approach;
+  const auto hover = [=, this] { return AboveTheTops({high, approach, across, tip}); };
   std::vector<Phase> phases{
-      Check("check room", turn ? std::string() : turn.error()), close, RiseFor(hover, pace), Move("hover", hover, pace),
-      Move("approach", [=] { return ReachTarget{above, kDown, across, tip}; }, pace),
-      FeelDown(above, bottom, tip, across, pace, contact),
+      Check("check room", turn || lean ? std::string() : turn.error()), close, RiseFor(hover, pace),
+      Move("hover", hover, pace), Move("approach", [=] { return ReachTarget{above, approach, across, tip}; }, pace),
+      FeelDown(above, bottom, tip, {approach, across}, pace, contact),
       Move("back off",
-           [=, this] { return ReachTarget{*contact + Eigen::Vector3d(0, 0, options_.touch_back_off), kDown, across, tip}; },
+           [=, this] { return ReachTarget{*contact - options_.touch_back_off * approach, approach, across, tip}; },
            pace)};
   return Make("touch", std::move(phases), LookBack([point] { return point; }, pace));
 }

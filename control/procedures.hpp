@@ -54,6 +54,9 @@ struct SkillOptions {
   //! m the head's outline keeps from the tops that rise to its height beside a descent
   //! (HeadGap): a touch of a 3 cm ball beside a pile brought the head's bottom onto the pile.
   double head_room = 0.005;
+  //! rad off vertical a touch leans its gripper, in order, where no turn of the head straight
+  //! down leaves it head_room (a ball beside a pile): the head leans away from the tops.
+  std::vector<double> lean_tilts{0.25, 0.45};
   double look_rise = 0.25;        //!< m the grasp point first rises to when the way would dip lower
   VantageOptions vantage;         //!< where a look at a table point looks from
   GripRoomOptions grip;           //!< how wide the fingers open among neighbours
@@ -144,11 +147,16 @@ class Skills {
   //! A move lowering the held object onto its place: it also ends when the object lands
   //! early (it slipped down in the fingers while carried), the arm held up above the goal.
   Phase Lower(std::function<ReachTarget()> goal, double pace);
-  //! Descends from where the fingertips are (`from`, which times it) to `bottom`, the fingers
-  //! closing along `across` (none: any), at the touch probe's speed and ends at the first contact, where the fingertips stop and `contact` is
+  //! Descends from where the fingertips are (`from`, which times it) to `bottom`, pointing the
+  //! gripper as `pointing` says, at the touch probe's speed and ends at the first contact, where the fingertips stop and `contact` is
   //! set; fails when nothing was felt.
-  Phase FeelDown(const Eigen::Vector3d& from, const Eigen::Vector3d& bottom, double tip,
-                 const std::optional<Eigen::Vector3d>& across, double pace, std::shared_ptr<Eigen::Vector3d> contact);
+  //! How a descent points the gripper: along `approach`, the fingers closing along `across` (none: any).
+  struct Pointing {
+    Eigen::Vector3d approach;
+    std::optional<Eigen::Vector3d> across;
+  };
+  Phase FeelDown(const Eigen::Vector3d& from, const Eigen::Vector3d& bottom, double tip, const Pointing& pointing,
+                 double pace, std::shared_ptr<Eigen::Vector3d> contact);
   //! A Move to the target `goal` gives when the phase begins; none, and the phase is skipped.
   Phase MoveIfNeeded(std::string name, std::function<std::optional<ReachTarget>()> goal, double pace);
   //! The look: the move to the vantage (or the turn), after a rise straight up when the
@@ -185,6 +193,10 @@ class Skills {
   //! less than head_room.
   std::expected<std::optional<Eigen::Vector3d>, std::string> HeadTurn(
       const Eigen::Vector3d& grasp, const std::function<bool(const Eigen::Vector3d&)>& usable) const;
+  //! A touch of `point` leaning the gripper (SkillOptions::lean_tilts) so that its head and
+  //! fingers keep head_room from every top around but the one under the fingertips, and the
+  //! arm can take it: the first lean that does, or none.
+  std::optional<HandPose> Lean(const Eigen::Vector3d& point) const;
   //! A phase that fails at once with `reason`, or passes when it is empty.
   static Phase Check(std::string name, std::string reason);
   //! W's axis the fingers close along: the held object's grasp's, else W's y.

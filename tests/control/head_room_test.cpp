@@ -74,5 +74,21 @@ TEST(HeadRoomTest, ATurnTheArmCannotTakeIsNeverChosen) {
   EXPECT_FALSE(RoomiestHeadTurn(kArm, {0, 0}, 0.09, around, [](const Eigen::Vector2d&) { return false; }));
 }
 
+TEST(HeadRoomTest, TheHandsRoomIsMeasuredFromItsFingertipsAndItsHeadAlike) {
+  const Eigen::Vector3d down(0, 0, -1), along_y(0, 1, 0);
+  // The closed fingertips 1 cm over a 2 cm cube under them.
+  const HandPose over_a_cube{{0.0, 0.0, 0.03}, down, along_y};
+  EXPECT_NEAR(HandRoom(kArm, over_a_cube, std::array<Standing, 1>{Pile(0.0, 0.0, 0.02, 0.02)}), 0.01, 1e-9);
+  // The head, 14 cm along the closing axis, a finger's length (6 cm) over the fingertips: a
+  // pile 10 cm tall whose face is 6 cm off along y reaches 1 cm into it; 6 cm off along x, it
+  // is 1 cm clear of the head's side.
+  EXPECT_NEAR(HandRoom(kArm, over_a_cube, std::array<Standing, 1>{Pile(0.0, 0.085, 0.05, 0.10)}), -0.01, 1e-9);
+  EXPECT_NEAR(HandRoom(kArm, over_a_cube, std::array<Standing, 1>{Pile(0.085, 0.0, 0.05, 0.10)}), 0.01, 1e-9);
+  // Leant 26 degrees toward the pile, the head swings away from it and clears it.
+  const Eigen::Vector3d toward_y(0.0, std::sin(0.45), -std::cos(0.45));
+  const HandPose leant{{0.0, 0.0, 0.03}, toward_y, {1, 0, 0}};
+  EXPECT_GT(HandRoom(kArm, leant, std::array<Standing, 1>{Pile(0.0, 0.085, 0.05, 0.10)}), 0.005);
+}
+
 }  // namespace
 }  // namespace simrip

@@ -63,6 +63,36 @@ TEST(TallNeighboursTest, ATouchBesideAPileTurnsTheHeadClearOfItsTop) {
   }
 }
 
+TEST(TallNeighboursTest, ATouchOfABallHemmedInByAPileLeansItsHeadAwayFromIt) {
+  // Seeded: a 3 cm ball with a pile 10-11 cm tall 7-8 cm from it, all round: the head, 10 cm
+  // across at its narrowest, cannot come straight down beside the pile whichever way it turns.
+  std::mt19937_64 random(73);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 4; ++trial) {
+    Plant plant(ReadyConfig(trial + 1));
+    const Eigen::Vector2d at(-0.22 + 0.1 * unit(random), -0.15 + 0.3 * unit(random));
+    const double heading = 2.0 * M_PI * unit(random), apart = 0.07 + 0.01 * unit(random);
+    const Pile pile = MakePile(at + apart * Eigen::Vector2d(std::cos(heading), std::sin(heading)), random, 0.05);
+    const PlantObjectIndex ball = plant.AddObject(Token(true, 0.03, at));
+    AddPile(plant, pile);
+    ArmController controller(plant.config().arm, plant.sensors());
+    Skills skills(controller);
+    const std::vector<Standing> around{pile.believed, Standing{{at, {0.03, 0.03}}, 0.03}};
+    skills.KnowSurroundings(around);
+    const Eigen::Vector3d top(at.x(), at.y(), 0.03);
+    for (int turn = 0; turn < 12; ++turn) {
+      const double a = turn * M_PI / 12.0;
+      const HandPose straight_down{top, -Eigen::Vector3d::UnitZ(), {std::cos(a), std::sin(a), 0.0}};
+      ASSERT_LT(HandRoom(plant.config().arm, straight_down, std::span(around).first(1)), 0.0)
+          << "trial " << trial << ": the head fits straight down";
+    }
+    const PlantTruth truth(plant);
+    const ProcedureOutcome touch = RunProcedure(plant, *skills.Touch(top));
+    EXPECT_TRUE(touch.ok()) << "trial " << trial << ": " << touch.reason;
+    for (const std::string& strike : StrikesBesides(truth, ball)) ADD_FAILURE() << "trial " << trial << ": " << strike;
+  }
+}
+
 TEST(TallNeighboursTest, AGraspBesideAPileClosesTheWayThatKeepsTheHeadOffItsTop) {
   // Seeded: a 3-4 cm token with a pile 6-6.5 cm off it along y. The fingers have room closing
   // along y, where a grasp closes by choice, but the head is 14 cm wide that way.
