@@ -357,7 +357,8 @@ Phase Skills::FeelDown(const Eigen::Vector3d& from, const Eigen::Vector3d& botto
   probe.start = [this, tip, bottom, pointing, probe_time, behind]() -> std::string {
     const ArmFrames f = ForwardKinematics(controller_.model(), controller_.joint_target());
     const Eigen::Vector3d start = f.grasp_W + tip * f.approach();
-    const IkResult r = SolveReach(controller_.model(), ReachTarget{bottom, pointing.approach, pointing.across, tip}, controller_.joint_target());
+    const ReachTarget end{bottom, pointing.approach, pointing.across, tip};
+    const IkResult r = SolveReach(controller_.model(), end, controller_.joint_target());
     if (!r.ok()) return DescribeFailure(r);
     // At a constant speed, so the speed at contact is the probe's whatever the belief's error.
     controller_.Follow(
@@ -403,9 +404,9 @@ std::unique_ptr<Procedure> Skills::Touch(const Eigen::Vector3d& point, double pa
   // The believed top may be off by a centimetre or two, and the arm is heavy next to a 50 g
   // ball: a move that ends on the believed top may strike the true one at speed, or press into
   // it, and a ball struck or pressed off its top rolls away. So the fingertips come down to
-  // just above the believed top, then feel their way down slowly and back off straight up
-  // from the first contact.
-  // Straight down, the head turned clear of the tops beside it; else leaning away from them.
+  // just above the believed top, then feel their way down slowly and back off the way they
+  // came from the first contact. They come straight down, the head turned clear of the tops
+  // beside it, else leaning away from them.
   const auto turn = HeadTurn(point + Eigen::Vector3d(0, 0, tip), [&](const Eigen::Vector3d& closing) {
     const Eigen::Vector3d high = point + Eigen::Vector3d(0, 0, options_.hover);
     return Reachable({high, kDown, closing, tip}) && Reachable({point, kDown, closing, tip});
