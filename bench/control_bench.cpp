@@ -63,6 +63,24 @@ void BM_WeighLoopWatchingTheHand(benchmark::State& state) { WeighLoop(state, tru
 BENCHMARK(BM_WeighLoop)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WeighLoopWatchingTheHand)->Unit(benchmark::kMillisecond);
 
+//! Planning a touch (building its procedure, no step run): on an open table, and beside a pile
+//! 10.5 cm tall 7.5 cm off, where no turn of the head fits straight down and the touch leans
+//! (every head turn and lean tried, each lean's head and fingers sampled every 5 mm).
+void TouchPlan(benchmark::State& state, bool beside_a_pile) {
+  Plant plant(Ready());
+  ArmController controller(plant.config().arm, plant.sensors());
+  Skills skills(controller);
+  const Eigen::Vector2d ball(-0.15, 0.1);
+  std::vector<Standing> around{{{ball, {0.03, 0.03}}, 0.03}};
+  if (beside_a_pile) around.push_back({{ball + Eigen::Vector2d(0.0, 0.075), {0.05, 0.05}}, 0.105});
+  skills.KnowSurroundings(around);
+  for (auto _ : state) benchmark::DoNotOptimize(skills.Touch({ball.x(), ball.y(), 0.03}));
+}
+void BM_TouchPlanOnAnOpenTable(benchmark::State& state) { TouchPlan(state, false); }
+void BM_TouchPlanBesideAPile(benchmark::State& state) { TouchPlan(state, true); }
+BENCHMARK(BM_TouchPlanOnAnOpenTable)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TouchPlanBesideAPile)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 }  // namespace simrip
 
