@@ -120,6 +120,28 @@ TEST(TallNeighboursTest, AGraspBesideAPileClosesTheWayThatKeepsTheHeadOffItsTop)
   }
 }
 
+TEST(TallNeighboursTest, ASpotToSetDownBesideAPileMustLeaveTheHeadRoom) {
+  // A 3 cm token held (its fingers closing along y), a pile 11 cm tall: a spot 8.5 cm from the
+  // pile's centre along y puts the head, 14 cm along y, 1 cm into the pile's top; the same
+  // distance along x, where the head is 10 cm, leaves it 1 cm clear.
+  Plant plant(ReadyConfig());
+  const PlantObjectSpec held = Token(true, 0.03, {-0.2, -0.15});
+  plant.AddObject(held);
+  ArmController controller(plant.config().arm, plant.sensors());
+  Skills skills(controller);
+  ASSERT_TRUE(RunProcedure(plant, *skills.Grasp(held.position, held.size)).ok());
+  ASSERT_TRUE(RunProcedure(plant, *skills.Lift(0.08)).ok());
+  ASSERT_EQ(skills.holding()->spread.axis, 1);
+  const Eigen::Vector2d pile(-0.15, 0.05);
+  const std::vector<Standing> around{{{pile, {0.05, 0.05}}, 0.11}};
+  const Eigen::Vector2d along_y = pile - Eigen::Vector2d(0.0, 0.085), along_x = pile - Eigen::Vector2d(0.085, 0.0);
+  EXPECT_TRUE(skills.CanSetDown(along_y)) << "the arm reaches it";
+  EXPECT_FALSE(skills.CanSetDown(along_y, around)) << "the head would meet the pile's top";
+  EXPECT_TRUE(skills.CanSetDown(along_x, around));
+  const std::vector<Standing> low{{{pile, {0.05, 0.05}}, 0.05}};
+  EXPECT_TRUE(skills.CanSetDown(along_y, low)) << "a token 5 cm tall stays under the head";
+}
+
 TEST(TallNeighboursTest, WhatTheArmCarriesPassesAboveAPileOnItsWay) {
   // Seeded: a token lifted 8 cm, carried across a pile 9-11 cm tall that stands midway on the
   // straight way to where it is put.
