@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <span>
+#include <string>
 #include <random>
 #include <vector>
 
@@ -39,72 +42,77 @@ void AddPile(Plant& plant, const Pile& pile) {
   plant.AddObject(pile.top);
 }
 
-TEST(TallNeighboursTest, ATouchBesideAPileTurnsTheHeadClearOfItsTop) {
-  // Seeded: a 3 cm ball with a pile 10-11 cm tall 9-9.6 cm from it, within 10° of W's y: the
-  // head's bottom, a finger's length over the ball's top, is lower than the pile's top, and
-  // the head closing along y (as the arm starts) would meet it.
-  std::mt19937_64 random(61);
+//! Where a trial puts the pile's centre, from the ball's place and the trial's numbers.
+using PilePlace = std::function<Eigen::Vector2d(const Eigen::Vector2d& ball, int trial, std::mt19937_64& random)>;
+
+//! Seeded trials of a touch of a 3 cm ball beside a pile 10-11 cm tall placed by `pile_at`:
+//! each touch succeeds and strikes nothing but the ball. `first` may check each scene.
+void TouchBesideAPile(std::uint64_t seed, int trials, const PilePlace& pile_at,
+                      const std::function<void(const ArmModel&, const Standing& pile, const Eigen::Vector3d& top)>& first = {}) {
+  std::mt19937_64 random(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  for (int trial = 0; trial < 4; ++trial) {
+  for (int trial = 0; trial < trials; ++trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
     Plant plant(ReadyConfig(trial + 1));
     const Eigen::Vector2d at(-0.22 + 0.1 * unit(random), -0.15 + 0.3 * unit(random));
-    const double heading = (trial % 2 == 0 ? 0.5 : -0.5) * M_PI + (20.0 * unit(random) - 10.0) * M_PI / 180.0;
-    const double apart = 0.09 + 0.006 * unit(random);
-    const Pile pile = MakePile(at + apart * Eigen::Vector2d(std::cos(heading), std::sin(heading)), random, 0.05);
+    const Pile pile = MakePile(pile_at(at, trial, random), random, 0.05);
     const PlantObjectIndex ball = plant.AddObject(Token(true, 0.03, at));
     AddPile(plant, pile);
+    const Eigen::Vector3d top(at.x(), at.y(), 0.03);
+    if (first) first(plant.config().arm, pile.believed, top);
     ArmController controller(plant.config().arm, plant.sensors());
     Skills skills(controller);
     skills.KnowSurroundings({pile.believed, Standing{{at, {0.03, 0.03}}, 0.03}});
     const PlantTruth truth(plant);
-    const ProcedureOutcome touch = RunProcedure(plant, *skills.Touch(Eigen::Vector3d(at.x(), at.y(), 0.03)));
-    EXPECT_TRUE(touch.ok()) << "trial " << trial << ": " << touch.reason;
-    for (const std::string& strike : StrikesBesides(truth, ball)) ADD_FAILURE() << "trial " << trial << ": " << strike;
+    const ProcedureOutcome touch = RunProcedure(plant, *skills.Touch(top));
+    EXPECT_TRUE(touch.ok()) << touch.reason;
+    for (const std::string& strike : StrikesBesides(truth, ball)) ADD_FAILURE() << strike;
   }
+}
+
+TEST(TallNeighboursTest, ATouchBesideAPileTurnsTheHeadClearOfItsTop) {
+  // A pile 9-9.6 cm from the ball, within 10° of W's y: the head's bottom, a finger's length
+  // over the ball's top, is lower than the pile's top, and the head closing along y (as the
+  // arm starts) would meet it.
+  TouchBesideAPile(61, 4, [](const Eigen::Vector2d& ball, int trial, std::mt19937_64& random) {
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const double heading = (trial % 2 == 0 ? 0.5 : -0.5) * M_PI + (20.0 * unit(random) - 10.0) * M_PI / 180.0;
+    const double apart = 0.09 + 0.006 * unit(random);
+    return Eigen::Vector2d(ball + apart * Eigen::Vector2d(std::cos(heading), std::sin(heading)));
+  });
 }
 
 TEST(TallNeighboursTest, ATouchOfABallHemmedInByAPileLeansItsHeadAwayFromIt) {
-  // Seeded: a 3 cm ball with a pile 10-11 cm tall 7-8 cm from it, all round: the head, 10 cm
-  // across at its narrowest, cannot come straight down beside the pile whichever way it turns.
-  std::mt19937_64 random(73);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  for (int trial = 0; trial < 4; ++trial) {
-    Plant plant(ReadyConfig(trial + 1));
-    const Eigen::Vector2d at(-0.22 + 0.1 * unit(random), -0.15 + 0.3 * unit(random));
-    const double heading = 2.0 * M_PI * unit(random), apart = 0.07 + 0.01 * unit(random);
-    const Pile pile = MakePile(at + apart * Eigen::Vector2d(std::cos(heading), std::sin(heading)), random, 0.05);
-    const PlantObjectIndex ball = plant.AddObject(Token(true, 0.03, at));
-    AddPile(plant, pile);
-    ArmController controller(plant.config().arm, plant.sensors());
-    Skills skills(controller);
-    const std::vector<Standing> around{pile.believed, Standing{{at, {0.03, 0.03}}, 0.03}};
-    skills.KnowSurroundings(around);
-    const Eigen::Vector3d top(at.x(), at.y(), 0.03);
+  // A pile 7-8 cm from the ball, all round: the head, 10 cm across at its narrowest, cannot
+  // come straight down beside it whichever way it turns.
+  const auto hemmed_in = [](const ArmModel& arm, const Standing& pile, const Eigen::Vector3d& top) {
     for (int turn = 0; turn < 12; ++turn) {
       const double a = turn * M_PI / 12.0;
       const HandPose straight_down{top, -Eigen::Vector3d::UnitZ(), {std::cos(a), std::sin(a), 0.0}};
-      ASSERT_LT(HandRoom(plant.config().arm, straight_down, std::span(around).first(1)), 0.0)
-          << "trial " << trial << ": the head fits straight down";
+      ASSERT_LT(HandRoom(arm, straight_down, std::span(&pile, 1)), 0.0) << "the head fits straight down";
     }
-    const PlantTruth truth(plant);
-    const ProcedureOutcome touch = RunProcedure(plant, *skills.Touch(top));
-    EXPECT_TRUE(touch.ok()) << "trial " << trial << ": " << touch.reason;
-    for (const std::string& strike : StrikesBesides(truth, ball)) ADD_FAILURE() << "trial " << trial << ": " << strike;
-  }
+  };
+  TouchBesideAPile(
+      73, 4,
+      [](const Eigen::Vector2d& ball, int, std::mt19937_64& random) {
+        std::uniform_real_distribution<double> unit(0.0, 1.0);
+        const double heading = 2.0 * M_PI * unit(random), apart = 0.07 + 0.01 * unit(random);
+        return Eigen::Vector2d(ball + apart * Eigen::Vector2d(std::cos(heading), std::sin(heading)));
+      },
+      hemmed_in);
 }
 
 TEST(TallNeighboursTest, AGraspBesideAPileClosesTheWayThatKeepsTheHeadOffItsTop) {
-  // Seeded: a 3-4 cm token with a pile 6-6.5 cm off it along y. The fingers have room closing
-  // along y, where a grasp closes by choice, but the head is 14 cm wide that way.
+  // Seeded: a 3-4 cm token with a pile centred 8.75-9.25 cm off it along y, its face 6 to 7 cm
+  // off. The fingers have room closing along y, where a grasp closes by choice, but the head
+  // is 14 cm wide that way.
   std::mt19937_64 random(67);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int trial = 0; trial < 3; ++trial) {
     Plant plant(ReadyConfig(trial + 1));
     const Eigen::Vector2d at(-0.22 + 0.1 * unit(random), -0.15 + 0.3 * unit(random));
     const double size = 0.03 + 0.01 * unit(random), side = trial % 2 == 0 ? 1.0 : -1.0;
-    Pile pile = MakePile(at, random);
-    const double apart = 0.06 + 0.005 * unit(random) + pile.under.size.y() / 2.0;
-    pile = MakePile(at + Eigen::Vector2d(0.0, side * apart), random);
+    const Pile pile = MakePile(at + Eigen::Vector2d(0.0, side * (0.0875 + 0.005 * unit(random))), random);
     const PlantObjectSpec target = Token(trial == 1, size, at);
     const PlantObjectIndex index = plant.AddObject(target);
     AddPile(plant, pile);
