@@ -7,6 +7,7 @@ add_library(simrip_control
   head_room.cpp
   procedure.cpp
   procedures.cpp
+  skills_room.cpp
 )
 target_include_directories(simrip_control PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(simrip_control PUBLIC simrip_robot)
