@@ -1,4 +1,5 @@
-// SimRip — the head's outline against the tops around it, by separating axes.
+// SimRip — the head's outline against the tops around it, by separating axes; the whole
+// hand's room, by points on the faces of its head and fingers.
 #include "control/head_room.hpp"
 
 #include <algorithm>
@@ -10,6 +11,7 @@ namespace simrip {
 namespace {
 
 constexpr int kTurns = 12;  //!< 15° apart: a box turned 180° is the same box
+constexpr double kSampleStep = 0.005;  //!< m between the points HandRoom tries on a face
 
 //! How far apart two rectangles lie along unit direction `n`: each spans its centre's
 //! projection plus or minus the sum of its half extents' projections.
@@ -19,8 +21,6 @@ double SeparationAlong(const Eigen::Vector2d& n, const Eigen::Vector2d& head_cen
   const double other_reach = other.size.x() / 2.0 * std::abs(n.x()) + other.size.y() / 2.0 * std::abs(n.y());
   return std::abs((other.centre - head_centre).dot(n)) - head_reach - other_reach;
 }
-
-constexpr double kSampleStep = 0.005;  //!< m between the points HandRoom tries on a face
 
 //! The signed distance from `p` to an upright box from the table to `other`'s top.
 double RoomFrom(const Eigen::Vector3d& p, const Standing& other) {
