@@ -20,6 +20,11 @@ constexpr Tick kMaxVelocityGap = 15;
 //! (or is in the air: falling, or held): vision may read it at that height, metres.
 constexpr double kRaised = 0.01;
 
+//! How far into the table an object is seated, metres: more than rounding, and about what the
+//! contact's softness lets a 0.5 kg token sink at rest, so the contact pushes it out at well
+//! under a millimetre a second.
+constexpr double kSeatDepth = 5e-6;
+
 //! A velocity is corrected only when it differs from the model's by more than this, m/s, so
 //! a resting object is not woken by every frame.
 constexpr double kVelocityTolerance = 0.02;
@@ -72,6 +77,8 @@ double RestingHeight(const ObjectProperties& properties) {
   return properties.shape == Shape::kBall ? properties.radius : properties.size[2] / 2.0;
 }
 
+double SeatedHeight(const ObjectProperties& properties) { return RestingHeight(properties) - kSeatDepth; }
+
 ObjectPercept RaisedAlongRay(const ObjectPercept& percept, const Eigen::Vector3d& eye_W, double centre_height) {
   const double drop = percept.p_W.z() - eye_W.z();
   const double ratio = std::abs(drop) < 1e-9 ? 0.0 : (centre_height - eye_W.z()) / drop;
@@ -106,7 +113,7 @@ double Objecter3D::Cost(const ObjectState& object, const Eigen::Vector3d& lab, c
 ObjectPercept Objecter3D::ReadingFor(const ObjectState& object, const Eigen::Vector3d& lab,
                                      const ObjectPercept& percept, const render::Camera& camera, Tick tick) const {
   ObjectPercept on_table = percept;
-  on_table.p_W.z() = RestingHeight(object.properties);
+  on_table.p_W.z() = SeatedHeight(object.properties);
   const double height = object.body.position[2];
   if (height - RestingHeight(object.properties) <= kRaised) return on_table;
   const ObjectPercept raised = RaisedAlongRay(percept, camera.X_WC.translation(), height);
@@ -304,7 +311,7 @@ bool Objecter3D::CarryWithHand(const ObjectState& object, Observation& observati
   // From where the last carry put it: the model has since moved it on by that carry's
   // velocity, which would count the hand's motion twice.
   Eigen::Vector3d p_W = (grip.carried ? *grip.carried : ToEigen(object.body.position)) + *hand_shift_;
-  p_W.z() = RestingHeight(object.properties);
+  p_W.z() = SeatedHeight(object.properties);
   grip.carried = p_W;
   grip.pulled += shift;
   observation.position = ToVec3(p_W);
@@ -362,7 +369,7 @@ void Objecter3D::Instantiate(const std::vector<ObjectPercept>& percepts, const s
     const auto under = cover.ObjectsAt(percepts[i].p_W);
     if (std::any_of(under.begin(), under.end(), [&](ObjectId id) { return missed.contains(id); })) continue;
     Eigen::Vector3d p_W = percepts[i].p_W;
-    p_W.z() = RestingHeight(properties);
+    p_W.z() = SeatedHeight(properties);
     Observation appear = About(ObservationKind::kAppear, 0);
     appear.properties = properties;
     appear.position = ToVec3(p_W);

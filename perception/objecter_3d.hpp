@@ -200,6 +200,12 @@ ObjectProperties PropertiesOf(const ObjectPercept& percept);
 //! The height of an object's centre when it rests on the table.
 double RestingHeight(const ObjectProperties& properties);
 
+//! Where the model is told to put an object on the table: its resting height less a few
+//! micrometres. An object set exactly touching the table can round to a hair above it; ODE then
+//! makes no contact, the object falls for a step and is pushed back up faster than a start of
+//! motion, so a first sighting on a still table logged started_moving and stopped_moving.
+double SeatedHeight(const ObjectProperties& properties);
+
 //! `percept` (read as resting on the table) as the same region reads with the object's centre
 //! at `centre_height` instead: along the ray from the camera at `eye_W`, nearer it, and smaller
 //! by the same ratio. Unchanged if the ray cannot reach that height in front of the camera.

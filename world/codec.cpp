@@ -13,7 +13,8 @@ constexpr std::uint8_t kStateFormat = 4;
 //! say whether the user's hand moved the object.
 constexpr std::uint8_t kInputFormat = 4;
 //! 3: whether steps with objects touching are exact (format 2, which lacks it, read as not).
-constexpr std::uint8_t kModelFormat = 3;
+constexpr std::uint8_t kModelFormat = 4;
+constexpr std::uint8_t kModelFormatWithoutWaking = 3;
 constexpr std::uint8_t kModelFormatWithoutExactStep = 2;
 
 template <typename T>
@@ -256,13 +257,14 @@ Bytes EncodeModel(const WorldModel& model) {
   out.Put(model.collision_min_speed);
   out.Put(model.user_moved_distance);
   out.Put<std::uint8_t>(model.exact_step_on_contact);
+  out.Put<std::uint8_t>(model.wake_touched_sleepers);
   return bytes;
 }
 
 std::expected<WorldModel, std::string> DecodeModel(std::span<const std::uint8_t> bytes) {
   ByteReader in(bytes);
   const auto format = in.Get<std::uint8_t>();
-  if (format != kModelFormat && format != kModelFormatWithoutExactStep) {
+  if (format != kModelFormat && format != kModelFormatWithoutWaking && format != kModelFormatWithoutExactStep) {
     return std::unexpected(OtherFormat("world model", format, kModelFormat));
   }
   WorldModel model;
@@ -291,7 +293,8 @@ std::expected<WorldModel, std::string> DecodeModel(std::span<const std::uint8_t>
   model.moving_stop_speed = in.Get<double>();
   model.collision_min_speed = in.Get<double>();
   model.user_moved_distance = in.Get<double>();
-  model.exact_step_on_contact = format == kModelFormat && in.Get<std::uint8_t>() != 0;
+  model.exact_step_on_contact = format >= kModelFormatWithoutWaking && in.Get<std::uint8_t>() != 0;
+  model.wake_touched_sleepers = format >= kModelFormat && in.Get<std::uint8_t>() != 0;
   if (!in.failed() && model.dt.count() <= 0) return std::unexpected("world model with dt <= 0");
   return Finish(in, std::move(model), "world model");
 }

@@ -21,6 +21,14 @@ bool IsAwake(dGeomID geom) {
 
 bool IsObject(std::uint64_t key) { return key >= GeomKey::kFirstObject; }
 
+//! Enables a sleeping dynamic body; whether it slept.
+bool Wake(dGeomID geom) {
+  dBodyID body = dGeomGetBody(geom);
+  if (!IsDynamic(geom) || dBodyIsEnabled(body)) return false;
+  dBodyEnable(body);
+  return true;
+}
+
 bool IsSphere(dGeomID geom) { return dGeomGetClass(geom) == dSphereClass; }
 
 }  // namespace
@@ -30,17 +38,30 @@ ContactPass::ContactPass(dWorldID world, dSpaceID space, dJointGroupID group, co
 
 void ContactPass::Run() {
   const auto pairs = NearPairsInKeyOrder(space_, [](const GeomPair& pair) {
-    if (!IsDynamic(pair.a) && !IsDynamic(pair.b)) return false;  // static and kinematic geoms push nothing
-    return IsAwake(pair.a) || IsAwake(pair.b);                   // sleepers lie still; a contact would wake them
+    return IsDynamic(pair.a) || IsDynamic(pair.b);  // static and kinematic geoms push nothing
   });
-  for (const GeomPair& pair : pairs) Collide(pair);
+  // Sleepers lie still, and a pair of them needs no contact. But the step's solver wakes a
+  // sleeper that an awake body touches; woken here first, it keeps its contacts with what lies
+  // under it, where else it would fall for a step and be thrown back up.
+  std::vector<bool> collided(pairs.size(), false);
+  for (bool woke = true; woke;) {
+    woke = false;
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      const GeomPair& pair = pairs[i];
+      if (collided[i] || !(IsAwake(pair.a) || IsAwake(pair.b))) continue;
+      collided[i] = true;
+      if (Collide(pair) && model_.wake_touched_sleepers) woke = Wake(pair.a) | Wake(pair.b) | woke;
+    }
+  }
+  std::sort(touches_.begin(), touches_.end(),
+            [](const ObjectTouch& x, const ObjectTouch& y) { return x.pair < y.pair; });
 }
 
-void ContactPass::Collide(const GeomPair& candidate) {
+bool ContactPass::Collide(const GeomPair& candidate) {
   std::array<dContact, kMaxContactsPerPair> contacts{};
   const int count = dCollide(candidate.a, candidate.b, kMaxContactsPerPair, &contacts[0].geom,
                              sizeof(dContact));
-  if (count == 0) return;
+  if (count == 0) return false;
   dBodyID body_a = dGeomGetBody(candidate.a);
   dBodyID body_b = dGeomGetBody(candidate.b);
   // Only balls roll; rolling-friction rows elsewhere would cost solver time for nothing.
@@ -66,13 +87,14 @@ void ContactPass::Collide(const GeomPair& candidate) {
     const auto second = static_cast<ObjectId>(candidate.key_b - GeomKey::kFirstObject);
     touches_.push_back({{first, second}, std::abs(closing)});
   }
+  return true;
 }
 
 std::vector<std::pair<ObjectId, ObjectId>> ContactPass::touching_pairs() const {
   std::vector<std::pair<ObjectId, ObjectId>> pairs;
   pairs.reserve(touches_.size());
   for (const ObjectTouch& touch : touches_) pairs.push_back(touch.pair);
-  return pairs;  // already sorted: candidates were
+  return pairs;  // already sorted
 }
 
 }  // namespace simrip

@@ -40,7 +40,8 @@ class ContactPass {
   std::vector<std::pair<ObjectId, ObjectId>> touching_pairs() const;
 
  private:
-  void Collide(const GeomPair& pair);
+  //! Whether the pair touches.
+  bool Collide(const GeomPair& pair);
 
   dWorldID world_;
   dSpaceID space_;

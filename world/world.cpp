@@ -362,11 +362,12 @@ struct World::Impl {
   }
 
   void NoticeMotion(Tick tick, std::vector<Event>& events) {
+    std::vector<TrackedObject*> rested;
     for (TrackedObject& object : objects) {
       if (object.body == nullptr) continue;
       const double speed = Norm(dBodyGetLinearVel(object.body));
       ObjectState& s = object.state;
-      if (!dBodyIsKinematic(object.body)) SleepIfResting(object.body, speed, s);
+      if (!dBodyIsKinematic(object.body) && Rested(object.body, speed, s)) rested.push_back(&object);
       if (!s.moving && speed > model.moving_start_speed) {
         s.moving = true;
         events.push_back({tick, EventType::kStartedMoving, s.id, 0});
@@ -376,18 +377,40 @@ struct World::Impl {
         events.push_back({tick, EventType::kStoppedMoving, s.id, 0});
       }
     }
+    // Objects that touch sleep together: one asleep beside an awake one would be woken by it.
+    std::erase_if(rested, [this](const TrackedObject* object) {
+      return model.wake_touched_sleepers && !TouchingOnesRested(object->state.id);
+    });
+    for (TrackedObject* object : rested) Sleep(*object);
   }
 
-  void SleepIfResting(dBodyID body, double speed, ObjectState& s) {
-    if (!dBodyIsEnabled(body)) return;
+  //! Counts the ticks an awake object has been at rest; whether they are enough to sleep.
+  bool Rested(dBodyID body, double speed, ObjectState& s) const {
+    if (!dBodyIsEnabled(body)) return false;
     if (speed >= model.sleep_speed || Norm(dBodyGetAngularVel(body)) >= model.sleep_spin) {
       s.rest_ticks = 0;
-    } else if (++s.rest_ticks >= model.sleep_ticks) {
-      dBodySetLinearVel(body, 0, 0, 0);
-      dBodySetAngularVel(body, 0, 0, 0);
-      dBodyDisable(body);
-      s.rest_ticks = 0;
+      return false;
     }
+    s.rest_ticks = std::min(s.rest_ticks + 1, model.sleep_ticks);
+    return s.rest_ticks >= model.sleep_ticks;
+  }
+
+  //! Whether every object touching `id` this tick sleeps, or has rested long enough to.
+  bool TouchingOnesRested(ObjectId id) {
+    for (const auto& [first, second] : scalars.contacts) {
+      if (first != id && second != id) continue;
+      const TrackedObject* other = Find(first == id ? second : first);
+      if (other == nullptr || other->body == nullptr || !dBodyIsEnabled(other->body)) continue;
+      if (dBodyIsKinematic(other->body) || other->state.rest_ticks < model.sleep_ticks) return false;
+    }
+    return true;
+  }
+
+  void Sleep(TrackedObject& object) {
+    dBodySetLinearVel(object.body, 0, 0, 0);
+    dBodySetAngularVel(object.body, 0, 0, 0);
+    dBodyDisable(object.body);
+    object.state.rest_ticks = 0;
   }
 
   void Step(const TickInput& input, std::vector<Event>& events) {

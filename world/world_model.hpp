@@ -42,6 +42,11 @@ struct WorldModel {
   //! under QuickStep's iterations a pile rocks by millimetres a second and never comes to rest.
   //! False in episodes recorded before it (model format 2), which re-simulate as they ran.
   bool exact_step_on_contact = true;
+  //! A sleeper an awake body touches is woken before the step, with its contacts: the solver
+  //! would wake it anyway, and without the contact under it, it fell a step and bounced back,
+  //! a started and a stopped motion of an object at rest. False in episodes recorded before it
+  //! (model formats 2 and 3), which re-simulate as they ran.
+  bool wake_touched_sleepers = true;
 
   // Objects at rest sleep (are left out of the solver) until touched or observed moving;
   // ODE's own auto-disable keeps counters a snapshot cannot hold, so SimRip decides itself.

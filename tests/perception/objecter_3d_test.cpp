@@ -90,8 +90,15 @@ TEST(Objecter3DTest, AConfirmedPerceptOnTheTableBecomesAnObject) {
   EXPECT_EQ(observations[0].properties.shape, Shape::kBlock);
   EXPECT_EQ(observations[0].properties.color.name, "blue");
   EXPECT_DOUBLE_EQ(observations[0].properties.size[0], 0.06);
-  // Resting on the table: the centre is half an edge up, whatever height the percept said.
-  EXPECT_EQ(observations[0].position, (Vec3{0.05, 0.1, 0.03}));
+  // Resting on the table: the centre is half an edge up, whatever height the percept said, and
+  // seated a hair into the table, so that the model's table holds it from the first step.
+  ASSERT_TRUE(observations[0].position.has_value());
+  const Vec3 centre = *observations[0].position;
+  EXPECT_EQ(centre[0], 0.05);
+  EXPECT_EQ(centre[1], 0.1);
+  EXPECT_EQ(centre[2], SeatedHeight(observations[0].properties));
+  EXPECT_LT(centre[2], 0.03);
+  EXPECT_GT(centre[2], 0.03 - 1e-5);
   EXPECT_EQ(loop.Object(1).status, ObjectStatus::kVisible);
 }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -69,9 +70,43 @@ ObjectId IdOf(const testing::CoupledRun& run, int truth) {
   throw std::invalid_argument("no id for " + run.specs[truth].name);
 }
 
+//! How far the true object moved over the samples within `window` ticks of `tick`.
+double TrueTravel(const testing::CoupledRun& run, int truth, Tick tick, Tick window) {
+  std::optional<Eigen::Vector3d> first;
+  double travel = 0.0;
+  for (const auto& sample : run.samples) {
+    if (sample.tick < tick - window || sample.tick > tick + window) continue;
+    const Eigen::Vector3d at = sample.truth[truth].position;
+    if (!first) first = at;
+    travel = std::max(travel, (at - *first).norm());
+  }
+  return travel;
+}
+
+//! No object starts or stops moving in its first second in view unless the truth shows it
+//! moving then: a first sighting is no motion.
+void ExpectNoMotionAtFirstSightingsOfStillObjects(const testing::CoupledRun& run,
+                                                  const std::map<ObjectId, int>& truth_of) {
+  constexpr Tick kFirstSecond = 100;
+  constexpr Tick kWindow = 50;      // the truth's travel, 0.5 s either side
+  constexpr double kMoved = 0.005;  // m
+  std::map<ObjectId, Tick> appeared;
+  for (const Event& event : run.events) {
+    if (event.type == EventType::kAppeared) appeared.emplace(event.object, event.tick);
+    if (event.type != EventType::kStartedMoving && event.type != EventType::kStoppedMoving) continue;
+    ASSERT_TRUE(appeared.contains(event.object)) << "o" << event.object << " moved before it appeared";
+    if (event.tick - appeared.at(event.object) > kFirstSecond) continue;
+    ASSERT_TRUE(truth_of.contains(event.object)) << "o" << event.object << " was never in a sample";
+    const int truth = truth_of.at(event.object);
+    EXPECT_GT(TrueTravel(run, truth, event.tick, kWindow), kMoved)
+        << EventTypeName(event.type) << " of o" << event.object << " (" << run.specs[truth].name << ") at tick "
+        << event.tick << ", " << event.tick - appeared.at(event.object) << " ticks after it appeared, still";
+  }
+}
+
 class TabletopIdentityTest : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(TabletopIdentityTest, EveryTrueObjectSeenGetsOneIdThatNeverSwitches) {
+TEST_P(TabletopIdentityTest, EveryTrueObjectSeenGetsOneIdThatNeverSwitchesNorMovesWhenFirstSeen) {
   const auto run = testing::RunCoupled(GetParam(), 1, 12.0);
   const auto truth_of = TruthOfIds(run);
   ASSERT_FALSE(truth_of.empty());
@@ -88,9 +123,21 @@ TEST_P(TabletopIdentityTest, EveryTrueObjectSeenGetsOneIdThatNeverSwitches) {
   }
   // Nothing judged gone: every object in these scenarios stays on the table.
   for (const Event& event : run.events) EXPECT_NE(event.type, EventType::kDisappeared) << "o" << event.object;
+  ExpectNoMotionAtFirstSightingsOfStillObjects(run, truth_of);
 }
 
 INSTANTIATE_TEST_SUITE_P(BuiltIn, TabletopIdentityTest, ::testing::ValuesIn(kScenarios));
+
+TEST(TabletopFirstSightingTest, TwentyStillTokensOfEachSeedAppearWithoutMotion) {
+  for (std::uint64_t seed = 2; seed <= 7; ++seed) {
+    SCOPED_TRACE("crowd, seed " + std::to_string(seed));
+    const auto run = testing::RunCoupled("crowd", seed, 1.5);
+    ASSERT_GE(std::count_if(run.events.begin(), run.events.end(),
+                            [](const Event& event) { return event.type == EventType::kAppeared; }),
+              8);
+    ExpectNoMotionAtFirstSightingsOfStillObjects(run, TruthOfIds(run));
+  }
+}
 
 TEST(TabletopAccuracyTest, ObjectsInViewStandWithinACentimetreOfTheTruth) {
   std::vector<double> errors;

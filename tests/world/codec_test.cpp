@@ -68,28 +68,44 @@ TEST(CodecTest, ModelRoundTrips) {
   model.dt = std::chrono::milliseconds(5);
   model.friction = 0.9;
   for (const bool exact : {true, false}) {
-    model.exact_step_on_contact = exact;
-    const auto decoded = DecodeModel(EncodeModel(model));
-    ASSERT_TRUE(decoded.has_value()) << decoded.error();
-    EXPECT_EQ(*decoded, model);
+    for (const bool wake : {true, false}) {
+      model.exact_step_on_contact = exact;
+      model.wake_touched_sleepers = wake;
+      const auto decoded = DecodeModel(EncodeModel(model));
+      ASSERT_TRUE(decoded.has_value()) << decoded.error();
+      EXPECT_EQ(*decoded, model);
+    }
   }
 }
 
-TEST(CodecTest, AModelOfTheFormatBeforeExactStepsReadsAsQuickStepsOnly) {
-  // Episodes recorded before steps with touching objects were exact re-simulate as they ran.
+TEST(CodecTest, ModelsOfEarlierFormatsReadWithoutTheLaterBehaviours) {
+  // Episodes recorded before steps with touching objects were exact (format 2), or before
+  // touched sleepers were woken with their contacts (format 3), re-simulate as they ran.
   WorldModel model;
   model.friction = 0.9;
-  Bytes bytes = EncodeModel(model);
-  bytes[0] = 2;
-  bytes.pop_back();  // format 2 ends before the flag
-  const auto decoded = DecodeModel(bytes);
-  ASSERT_TRUE(decoded.has_value()) << decoded.error();
-  EXPECT_FALSE(decoded->exact_step_on_contact);
-  EXPECT_DOUBLE_EQ(decoded->friction, 0.9);
+  const Bytes current = EncodeModel(model);
+  Bytes format3 = current;
+  format3[0] = 3;
+  format3.pop_back();  // format 3 ends before the waking flag
+  Bytes format2 = format3;
+  format2[0] = 2;
+  format2.pop_back();  // and format 2 before the exact-step flag
+  const auto decoded3 = DecodeModel(format3);
+  ASSERT_TRUE(decoded3.has_value()) << decoded3.error();
+  EXPECT_TRUE(decoded3->exact_step_on_contact);
+  EXPECT_FALSE(decoded3->wake_touched_sleepers);
+  const auto decoded2 = DecodeModel(format2);
+  ASSERT_TRUE(decoded2.has_value()) << decoded2.error();
+  EXPECT_FALSE(decoded2->exact_step_on_contact);
+  EXPECT_FALSE(decoded2->wake_touched_sleepers);
+  EXPECT_DOUBLE_EQ(decoded2->friction, 0.9);
   model.exact_step_on_contact = false;
-  EXPECT_EQ(*decoded, model);
-  bytes[0] = 3;  // the current format needs the flag
-  EXPECT_FALSE(DecodeModel(bytes).has_value());
+  model.wake_touched_sleepers = false;
+  EXPECT_EQ(*decoded2, model);
+  format3[0] = 4;  // the current format needs both flags
+  EXPECT_FALSE(DecodeModel(format3).has_value());
+  format2[0] = 3;
+  EXPECT_FALSE(DecodeModel(format2).has_value());
 }
 
 TEST(CodecTest, TruncatedOrPaddedBytesAreRejected) {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -276,6 +278,45 @@ TEST(WorldSleepTest, ObjectsAtRestSleepAndAreWokenByWhatHitsThem) {
   EXPECT_TRUE(std::any_of(events.begin(), events.end(), [](const Event& e) {
     return e.type == EventType::kCollided && e.object == 1 && e.other == 2;
   }));
+}
+
+//! A block and a ball set down pressed a millimetre into each other's side, of seeded sizes,
+//! masses and bearing: they push apart, come to rest touching, and must then lie still.
+TickInput PressedTogether(std::mt19937_64& random) {
+  std::uniform_real_distribution<double> size(0.03, 0.06), mass(0.02, 0.5), bearing(0.0, 2.0 * std::numbers::pi);
+  Observation block;
+  block.kind = ObservationKind::kAppear;
+  const double edge = size(random);
+  block.properties = {Shape::kBlock, 0.0, {edge, edge, edge}, {"blue", {40, 60, 220}}, mass(random)};
+  block.position = Vec3{-0.1, 0.1, edge / 2.0};
+  Observation ball = block;
+  const double radius = size(random) / 2.0;
+  ball.properties = {Shape::kBall, radius, {}, {"red", {200, 0, 0}}, mass(random)};
+  // Along a face's normal, so the ball meets the face and not an edge.
+  const double angle = std::floor(bearing(random) / (std::numbers::pi / 2.0)) * (std::numbers::pi / 2.0);
+  const double apart = edge / 2.0 + radius - 0.001;
+  ball.position = Vec3{-0.1 + apart * std::cos(angle), 0.1 + apart * std::sin(angle), radius};
+  TickInput input;
+  input.observations = {block, ball};
+  return input;
+}
+
+TEST(WorldSleepTest, TokensAtRestSideBySideSleepTogetherAndStayStill) {
+  // A sleeper beside an awake token was woken by the solver without its contact with the
+  // table, fell a step, was thrown back up, and woke the other: a started and a stopped motion
+  // every quarter second for ever.
+  std::mt19937_64 random(17);
+  for (int trial = 0; trial < 12; ++trial) {
+    World world{WorldModel{}};
+    std::vector<Event> events;
+    world.Step(PressedTogether(random), events);
+    for (int tick = 0; tick < 200; ++tick) world.Step({}, events);  // pushing apart and settling: 2 s
+    events.clear();
+    for (int tick = 0; tick < 500; ++tick) world.Step({}, events);
+    EXPECT_TRUE(OfType(events, EventType::kStartedMoving).empty()) << "trial " << trial;
+    const WorldState later = world.Save();
+    EXPECT_TRUE(later.Find(1)->asleep && later.Find(2)->asleep) << "trial " << trial;
+  }
 }
 
 //! Blocks of `edges`, each set on the one before, a few millimetres off its centre.
