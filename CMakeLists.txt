@@ -33,9 +33,10 @@ find_package(SQLite3 REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 # Debian splits OpenCV by module, and only libopencv-dev (some 200 packages with Qt and VTK)
 # ships OpenCVConfig.cmake; the few modules SimRip uses are found one by one instead.
-# imgcodecs decodes ingested PNG/JPEG frames; objdetect runs opencv-data's Haar face cascade.
+# imgcodecs decodes ingested PNG/JPEG frames; objdetect runs opencv-data's Haar face cascade;
+# calib3d undistorts a calibrated real camera's frames (initUndistortRectifyMap).
 find_path(OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
-foreach(module core imgproc imgcodecs objdetect)
+foreach(module core imgproc imgcodecs objdetect calib3d)
   find_library(OPENCV_${module}_LIBRARY opencv_${module} REQUIRED)
   add_library(opencv_${module} UNKNOWN IMPORTED)
   set_target_properties(opencv_${module} PROPERTIES

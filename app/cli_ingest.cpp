@@ -31,12 +31,21 @@ struct IngestArgs {
   std::string token;
   int threads = 2;
   std::string head_detector = "skin";
+  std::string calibration;
+  double t0 = 0.0;
 };
 
-//! What every ingest starts from: the user's head found as asked.
-IngestConfig ConfigFor(const IngestArgs& args) {
+//! What every ingest starts from: the user's head found as asked, the camera as calibrated,
+//! times from t0. Why not, when the calibration file cannot be used.
+std::expected<IngestConfig, std::string> ConfigFor(const IngestArgs& args) {
   IngestConfig config;
   config.perception.vision.head_detector = args.head_detector == "face" ? HeadDetector::kFace : HeadDetector::kSkin;
+  config.t0 = args.t0;
+  if (!args.calibration.empty()) {
+    auto calibration = ReadCalibration(args.calibration);
+    if (!calibration) return std::unexpected(calibration.error());
+    config.calibration = std::move(*calibration);
+  }
   return config;
 }
 
@@ -138,7 +147,12 @@ int IngestManifest(const IngestArgs& args) {
     std::cerr << "simrip ingest: cannot read the manifest " << manifest.string() << "\n";
     return kExitFailure;
   }
-  auto source = IngestSource::Create(args.out, ConfigFor(args));
+  const auto config = ConfigFor(args);
+  if (!config) {
+    std::cerr << "simrip ingest: " << config.error() << "\n";
+    return kExitFailure;
+  }
+  auto source = IngestSource::Create(args.out, *config);
   if (!source) {
     std::cerr << "simrip ingest: " << source.error().message << "\n";
     return kExitFailure;
@@ -250,9 +264,13 @@ int IngestServe(const IngestArgs& args) {
     return kExitUsage;
   }
   InstallStopSignal();
-  IngestConfig config = ConfigFor(args);
-  config.options.commit_period = 1;  // a frame is answerable as soon as its POST is answered
-  auto source = IngestSource::Create(args.out, config);
+  auto config = ConfigFor(args);
+  if (!config) {
+    std::cerr << "simrip ingest: " << config.error() << "\n";
+    return kExitFailure;
+  }
+  config->options.commit_period = 1;  // a frame is answerable as soon as its POST is answered
+  auto source = IngestSource::Create(args.out, *config);
   if (!source) {
     std::cerr << "simrip ingest: " << source.error().message << "\n";
     return kExitFailure;
@@ -313,6 +331,15 @@ void AddIngestCommand(CLI::App& app, CommandRun& run) {
                       "how the user's head is found: face (OpenCV's Haar cascade, for real images) or skin "
                       "(the skin-colour detector the simulated camera needs)")
       ->check(CLI::IsMember({"skin", "face"}))
+      ->capture_default_str();
+  command->add_option("--calibration", args->calibration,
+                      "the camera's calibration, as OpenCV's calibration tools write it (cv::FileStorage YAML: "
+                      "image_width, image_height, camera_matrix, distortion_coefficients, optionally head_to_camera); "
+                      "default: the simulated head camera, 640x480")
+      ->check(CLI::ExistingFile);
+  command->add_option("--t0", args->t0,
+                      "seconds taken off every frame's t: the episode's start, for timestamps in seconds since the epoch")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   command->add_option("--threads", args->threads, "server threads")->check(CLI::Range(1, 64))->capture_default_str();
   command->callback([&run, args] { run = [args] { return Ingest(*args); }; });

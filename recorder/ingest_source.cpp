@@ -34,6 +34,12 @@ EpisodeMeta IngestMeta(const IngestConfig& config) {
   return meta;
 }
 
+//! The arm with the camera where the calibration mounts it, if it says.
+ArmModel ArmSeenThrough(ArmModel arm, const CameraCalibration& calibration) {
+  if (calibration.X_HC) arm.camera.X_HC = *calibration.X_HC;
+  return arm;
+}
+
 }  // namespace
 
 render::Intrinsics DefaultHeadIntrinsics() {
@@ -67,7 +73,9 @@ IngestSource::IngestSource(const IngestConfig& config, std::unique_ptr<EpisodeWr
     : config_(config),
       writer_(std::move(writer)),
       recorder_(config_.model, *writer_, config_.options),
-      perception_(config_.model, config_.arm, config_.intrinsics, config_.perception) {}
+      rectifier_(config_.calibration),
+      perception_(config_.model, ArmSeenThrough(config_.arm, config_.calibration), PinholeOf(config_.calibration),
+                  config_.perception) {}
 
 std::expected<IngestedFrame, IngestError> IngestSource::Reject(IngestRejection reason, std::string message) {
   CountRejected(IngestRejectionName(reason));
@@ -81,7 +89,7 @@ void IngestSource::CountRejected(std::string_view reason) {
   ++found->second;
 }
 
-std::optional<IngestError> IngestSource::Check(double t, const cv::Mat& bgr, std::span<const double> joints,
+std::optional<IngestError> IngestSource::Check(double t, std::span<const double> joints,
                                                std::optional<std::span<const double>> forces,
                                                std::optional<double> gripper, Tick& frame_tick) const {
   using R = IngestRejection;
@@ -102,7 +110,10 @@ std::optional<IngestError> IngestSource::Check(double t, const cv::Mat& bgr, std
   if (gripper && (*gripper < -kGripperSlack || *gripper > 1.0 + kGripperSlack)) {
     return IngestError{R::kGripperRange, "gripper=" + Num(*gripper) + " is outside 0 (open) .. 1 (closed)"};
   }
-  if (t < 0.0) return IngestError{R::kNegativeTime, "t=" + Num(t) + " is before the episode's start; give t >= 0"};
+  if (t < 0.0) {
+    return IngestError{R::kNegativeTime, "t=" + Num(t) + " is before the episode's start; give t >= 0" +
+                                             (config_.t0 != 0.0 ? " after t0=" + Num(config_.t0) : std::string())};
+  }
   if (last_t_ && t <= *last_t_) {
     return IngestError{R::kTimeNotIncreasing, "t=" + Num(t) + (t == *last_t_ ? " repeats" : " goes back before") +
                                                   " the previous frame's t=" + Num(*last_t_) +
@@ -125,24 +136,22 @@ std::optional<IngestError> IngestSource::Check(double t, const cv::Mat& bgr, std
                                          ", which the previous frame already drove; frames must be at least one " +
                                          Num(dt) + " s tick apart"};
   }
-  const render::Intrinsics& lens = perception_.vision().intrinsics();
-  if (bgr.empty() || bgr.type() != CV_8UC3 || bgr.cols != lens.width || bgr.rows != lens.height) {
-    return IngestError{R::kFrame, "the frame is " + std::to_string(bgr.cols) + "x" + std::to_string(bgr.rows) +
-                                      (bgr.type() == CV_8UC3 ? "" : " and not 8-bit 3-channel") +
-                                      "; the camera is calibrated for " + std::to_string(lens.width) + "x" +
-                                      std::to_string(lens.height) + " colour frames"};
-  }
   return std::nullopt;
 }
 
-std::expected<IngestedFrame, IngestError> IngestSource::Accept(double t, const cv::Mat& bgr,
+std::expected<IngestedFrame, IngestError> IngestSource::Accept(double frame_t, const cv::Mat& bgr,
                                                                std::span<const double> joints,
                                                                std::optional<std::span<const double>> forces,
                                                                std::optional<double> gripper) {
+  // To the microsecond: an epoch time in a double carries a quarter microsecond of rounding,
+  // which would move a frame at a tick's start into the tick before.
+  const double t = std::round((frame_t - config_.t0) * 1e6) / 1e6;
   Tick frame_tick = 0;
-  if (auto refused = Check(t, bgr, joints, forces, gripper, frame_tick)) {
+  if (auto refused = Check(t, joints, forces, gripper, frame_tick)) {
     return Reject(refused->reason, std::move(refused->message));
   }
+  auto rectified = rectifier_.Rectify(bgr);
+  if (!rectified) return Reject(IngestRejection::kFrame, std::move(rectified.error()));
   JointVector sensed;
   RobotReading reading = held_;
   for (int i = 0; i < kArmJoints; ++i) {
@@ -159,7 +168,7 @@ std::expected<IngestedFrame, IngestError> IngestSource::Accept(double t, const c
   TickInput input;
   input.robot = reading;
   try {
-    perception_.OnFrame(bgr, sensed, recorder_.world().Save(), frame_tick, input);
+    perception_.OnFrame(*rectified, sensed, recorder_.world().Save(), frame_tick, input);
   } catch (const std::invalid_argument& refused) {
     // Checked above, so only a Perception stricter than Check lands here (after the held ticks).
     return Reject(IngestRejection::kFrame, refused.what());
@@ -170,7 +179,7 @@ std::expected<IngestedFrame, IngestError> IngestSource::Accept(double t, const c
   ++counts_.accepted;
 
   IngestedFrame done;
-  done.frame_t = t;
+  done.frame_t = frame_t;
   done.tick = frame_tick;
   done.t = static_cast<double>(frame_tick) * config_.model.dt_seconds();
   done.observations = static_cast<std::int64_t>(input.observations.size());

@@ -18,6 +18,7 @@
 #include <opencv2/core.hpp>
 
 #include "perception/perception.hpp"
+#include "recorder/camera_calibration.hpp"
 #include "recorder/recorder.hpp"
 #include "robot/arm_model.hpp"
 
@@ -32,7 +33,12 @@ struct IngestConfig {
   WorldModel model;
   RecorderOptions options;
   ArmModel arm = ArmModel::Ripley();
-  render::Intrinsics intrinsics = DefaultHeadIntrinsics();
+  //! The camera's lens (and, if it gives one, its mount on the head, which then replaces the
+  //! arm's): frames are rectified to its pinhole before perception.
+  CameraCalibration calibration = PinholeCalibration(DefaultHeadIntrinsics());
+  //! Subtracted from every frame's time: 0 for times since the episode start, the start's
+  //! time for timestamps in seconds since the epoch.
+  double t0 = 0.0;
   PerceptionConfig perception;
   //! The most ticks one frame may advance the world: 60 s, so a hostile timestamp cannot make
   //! the server step for hours.
@@ -49,7 +55,7 @@ enum class IngestRejection : std::uint8_t {
   kJointCount,         //!< "joint_count": not exactly 7 joint angles
   kForceCount,         //!< "force_count": forces given, but not exactly 7
   kGripperRange,       //!< "gripper_range": gripper outside 0 (open) .. 1 (closed), ± 0.1 of sensor noise
-  kFrame,              //!< "frame": the image is not CV_8UC3 of the calibration's size
+  kFrame,              //!< "frame": the image is not CV_8UC3, or not of the calibration's aspect
   kStore,              //!< "store": the episode file failed; the frame may be partly stored
 };
 
@@ -84,7 +90,8 @@ class IngestSource {
   static std::expected<std::unique_ptr<IngestSource>, StoreError> Create(const std::filesystem::path& out,
                                                                          const IngestConfig& config = {});
 
-  //! Feeds one frame taken at `t` seconds since the episode start: BGR `bgr`, the 7 `joints`
+  //! Feeds one frame taken at `t` seconds (since the episode start, or since the epoch with
+  //! `t0` set): BGR `bgr` of the calibration's aspect, the 7 `joints`
   //! (radians) sensed then, optionally the 7 joint `forces` (N·m) and the `gripper` (0 open ..
   //! 1 closed; both held from the last frame that gave them, 0 at first). Never throws for a
   //! bad frame: the reason comes back and nothing has changed.
@@ -107,13 +114,15 @@ class IngestSource {
  private:
   IngestSource(const IngestConfig& config, std::unique_ptr<EpisodeWriter> writer);
   std::expected<IngestedFrame, IngestError> Reject(IngestRejection reason, std::string message);
-  std::optional<IngestError> Check(double t, const cv::Mat& bgr, std::span<const double> joints,
+  //! `t` is the episode's time, t0 taken off.
+  std::optional<IngestError> Check(double t, std::span<const double> joints,
                                    std::optional<std::span<const double>> forces, std::optional<double> gripper,
                                    Tick& frame_tick) const;
 
   IngestConfig config_;
   std::unique_ptr<EpisodeWriter> writer_;
   Recorder recorder_;
+  FrameRectifier rectifier_;
   Perception perception_;
   std::optional<double> last_t_;
   RobotReading held_;  //!< forces and gripper carried over to frames that omit them

@@ -1,6 +1,10 @@
 // SimRip tests — `simrip ingest` from outside: a manifest of the simulated tabletop's frames
-// (PNG and JPEG) into an episode, bad lines reported and skipped, and live ingest over HTTP
-// (POST /v1/frames) while the same server answers queries.
+// (PNG and JPEG) into an episode, bad lines reported and skipped, a calibrated camera with
+// epoch timestamps, and live ingest over HTTP (POST /v1/frames) while the same server answers
+// queries.
+#include <opencv2/imgproc.hpp>
+
+#include "recorder/ingest_source.hpp"
 #include "tests/cli/cli_support.hpp"
 #include "tests/recorder/ingest_frames.hpp"
 
@@ -132,6 +136,51 @@ TEST(CliIngestTest, BadLinesAreReportedByNumberAndSkippedAndTheEpisodeStaysIntac
   EXPECT_TRUE(reader->Finished());
   EXPECT_EQ(reader->LatestTick(), frames[3].tick);
   EXPECT_EQ(reader->Inputs(1, frames[3].tick).size(), static_cast<std::size_t>(frames[3].tick));
+}
+
+TEST(CliIngestTest, ACalibratedCameraWithEpochTimestampsBecomesAnEpisodeFromT0) {
+  IngestFolder folder;
+  // Frames twice the size, a calibration in OpenCV's file format for the 640x480 lens, and
+  // times in seconds since the epoch.
+  constexpr double kT0 = 1766660000.5;
+  const render::Intrinsics k = DefaultHeadIntrinsics();
+  const std::filesystem::path calibration = folder.folder() / "camera.yaml";
+  {
+    cv::FileStorage file(calibration.string(), cv::FileStorage::WRITE);
+    file << "image_width" << k.width << "image_height" << k.height << "camera_matrix"
+         << cv::Mat(cv::Matx33d(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1)) << "distortion_coefficients"
+         << cv::Mat::zeros(1, 5, CV_64F);
+  }
+  std::vector<std::string> lines;
+  for (std::size_t i = 0; i < Frames().frames.size(); ++i) {
+    cv::Mat large;
+    cv::resize(Frames().frames[i].bgr, large, {1280, 960});
+    const std::string name = "frames/" + std::to_string(i) + ".png";
+    WriteFile(folder.folder() / name, Bytes(large, ".png"));
+    json line = LineFor(Frames().frames[i], name);
+    line["t"] = kT0 + Frames().frames[i].t;
+    lines.push_back(line.dump());
+  }
+  const auto manifest = folder.Manifest(lines);
+  TempEpisodePath db("cli-ingest-calibrated");
+  const ChildExit done = testing::Run(Simrip({"ingest", "--manifest", manifest.string(), "--out", db.path(),
+                                              "--calibration", calibration.string(), "--t0", "1766660000.5"}),
+                                      milliseconds(60000));
+  ASSERT_FALSE(done.timed_out);
+  EXPECT_EQ(done.code, 0) << done.err;
+  EXPECT_NE(done.out.find("21 frames ingested, 0 rejected"), std::string::npos) << done.out;
+  EXPECT_EQ(OpenReader(db.path())->LatestTick(), kTicks);
+  EXPECT_GE(ObjectCount(db.path()), 10u);
+
+  // A calibration that cannot be used: one line naming the key, and no episode.
+  WriteFile(folder.folder() / "bad.yaml", "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n");
+  TempEpisodePath none("cli-ingest-uncalibrated");
+  const ChildExit bad = testing::Run(
+      Simrip({"ingest", "--manifest", manifest.string(), "--out", none.path(), "--calibration",
+              (folder.folder() / "bad.yaml").string()}));
+  EXPECT_EQ(bad.code, 1);
+  ExpectOneLineNaming(bad.err, "camera_matrix");
+  EXPECT_FALSE(std::filesystem::exists(none.path()));
 }
 
 TEST(CliIngestTest, BadUsageExitsTwoAndAnExistingEpisodeIsLeftAlone) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <limits>
 
@@ -14,6 +15,7 @@
 
 #include "sensing/frame_decode.hpp"
 #include "tests/recorded_episode.hpp"
+#include "tests/recorder/distortion.hpp"
 #include "tests/recorder/ingest_frames.hpp"
 #include "world/codec.hpp"
 
@@ -142,6 +144,75 @@ TEST(IngestSourceTest, JpegFramesBuildAModelWithinACentimetreOfTheTruth) {
   EXPECT_LT(WorstDistance(belief, plant), 0.01);
 }
 
+//! Ingests the crowd's frames, each as `transform` makes it, with `config`; the model after them.
+WorldState IngestCrowd(const IngestConfig& config, const std::function<cv::Mat(const cv::Mat&)>& transform,
+                       double t_offset = 0.0) {
+  TempEpisodePath db("ingest-camera");
+  auto source = MustCreate(db.path(), config);
+  for (const PlantFrame& frame : CrowdFrames().frames) {
+    const auto done = source->Accept(frame.t + t_offset, transform(frame.bgr), frame.joints,
+                                     std::span<const double>(frame.forces), frame.gripper);
+    if (!done) throw std::runtime_error(done.error().message);
+    if (done->tick != frame.tick) throw std::runtime_error("t=" + std::to_string(frame.t) + " drove another tick");
+  }
+  return source->world().Save();
+}
+
+TEST(IngestCameraTest, FramesOfTwiceTheCalibratedSizeBuildAModelWithinACentimetre) {
+  const WorldState belief = IngestCrowd({}, [](const cv::Mat& bgr) {
+    cv::Mat large;
+    cv::resize(bgr, large, {1280, 960}, 0, 0, cv::INTER_LINEAR);
+    return large;
+  });
+  EXPECT_GE(belief.objects.size(), InView(CrowdFrames()));
+  EXPECT_LT(WorstDistance(belief, CrowdFrames()), 0.01);
+}
+
+TEST(IngestCameraTest, ADistortingLensWithItsCalibrationBuildsAModelWithinACentimetre) {
+  const render::Intrinsics k = DefaultHeadIntrinsics();
+  const cv::Matx33d matrix(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
+  const cv::Mat barrel = (cv::Mat_<double>(1, 5) << -0.3, 0.1, 0.0005, -0.0005, 0.0);
+  const testing::Lens lens({k.width, k.height}, matrix, barrel);
+  const auto through_the_lens = [&](const cv::Mat& bgr) { return lens.Record(bgr); };
+  IngestConfig calibrated;
+  calibrated.calibration.distortion.assign(barrel.begin<double>(), barrel.end<double>());
+  const WorldState belief = IngestCrowd(calibrated, through_the_lens);
+  EXPECT_GE(belief.objects.size(), InView(CrowdFrames()));
+  const double calibrated_error = WorstDistance(belief, CrowdFrames());
+  const double pinhole_error = WorstDistance(IngestCrowd({}, through_the_lens), CrowdFrames());
+  std::printf("worst token: %.1f mm with the calibration, %.1f mm taken as a pinhole\n", 1e3 * calibrated_error,
+              1e3 * pinhole_error);
+  EXPECT_LT(calibrated_error, 0.01);
+  // The same frames taken as a pinhole's put the tokens near the edges over a centimetre off.
+  EXPECT_GT(pinhole_error, 0.01);
+  EXPECT_GT(pinhole_error, 3.0 * calibrated_error);
+}
+
+TEST(IngestCameraTest, TheCalibrationsMountPlacesTheCamera) {
+  const auto unchanged = [](const cv::Mat& bgr) { return bgr; };
+  IngestConfig mounted;
+  mounted.calibration.X_HC = ArmModel::Ripley().camera.X_HC;
+  EXPECT_EQ(EncodeState(IngestCrowd(mounted, unchanged)), EncodeState(IngestCrowd({}, unchanged)));
+  // A mount 3 cm to the side of where the camera truly is: the tokens are read 3 cm aside.
+  mounted.calibration.X_HC->translation().y() += 0.03;
+  EXPECT_GT(WorstDistance(IngestCrowd(mounted, unchanged), CrowdFrames()), 0.02);
+}
+
+TEST(IngestCameraTest, EpochTimestampsLessT0DriveTheSameTicks) {
+  const auto unchanged = [](const cv::Mat& bgr) { return bgr; };
+  IngestConfig epoch;
+  epoch.t0 = 1766660000.123456;
+  // IngestCrowd checks every frame's tick; the episode is the same, bit for bit.
+  EXPECT_EQ(EncodeState(IngestCrowd(epoch, unchanged, epoch.t0)), EncodeState(IngestCrowd({}, unchanged)));
+  TempEpisodePath db("ingest-t0");
+  auto source = MustCreate(db.path(), epoch);
+  const PlantFrame& first = CrowdFrames().frames.front();
+  const auto early = source->Accept(epoch.t0 - 1.0, first.bgr, first.joints);
+  ASSERT_FALSE(early.has_value());
+  EXPECT_EQ(early.error().reason, IngestRejection::kNegativeTime);
+  EXPECT_NE(early.error().message.find("t0="), std::string::npos) << early.error().message;
+}
+
 // The "same pipeline" claim: PNG is lossless, so ingesting the tabletop's frames must give the
 // world the very observations the TabletopSource path gives it from the same camera.
 TEST(IngestSourceTest, PngFramesGiveTheTabletopSourcesObservations) {
@@ -246,9 +317,9 @@ TEST_F(IngestRejectionTest, EveryBadFrameIsRefusedWithItsReasonAndChangesNothing
   ExpectRejected(R::kForceCount, t, bgr, Joints(), std::vector<double>(8, 0.0), 0.0);
   ExpectRejected(R::kTooFarAhead, 60.3, bgr, Joints(), Forces(), 0.0);  // 6010 ticks ahead
   ExpectRejected(R::kTooFarAhead, 1e300, bgr, Joints(), Forces(), 0.0);
-  cv::Mat small;
-  cv::resize(bgr, small, cv::Size(320, 240));
-  ExpectRejected(R::kFrame, t, small, Joints(), Forces(), 0.0);
+  cv::Mat wide;
+  cv::resize(bgr, wide, cv::Size(640, 360));  // another aspect: not this camera
+  ExpectRejected(R::kFrame, t, wide, Joints(), Forces(), 0.0);
   cv::Mat grey;
   cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
   ExpectRejected(R::kFrame, t, grey, Joints(), Forces(), 0.0);
