@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include "render/drawing.hpp"
 #include "robot/arm_model.hpp"
 
 namespace simrip {
@@ -47,6 +48,10 @@ struct UserSpec {
   double hand_max_force = 30.0;  //!< N: the arm behind the hand is strong, not infinitely so
 };
 
+//! The room's light when a scene sets none: above the table, a little toward the user's left
+//! and the robot's far side; no shadows.
+inline render::Light RoomLight() { return render::Light{Eigen::Vector3d(0.3, 0.4, 1.0), 0.35}; }
+
 struct PlantConfig {
   ArmModel arm = ArmModel::Ripley();
   JointVector initial_angles = JointVector::Zero();
@@ -59,6 +64,7 @@ struct PlantConfig {
   UserSpec user;
   double soft_erp = 0.2;
   double soft_cfm = 1e-5;
+  render::Light light = RoomLight();
 
   // Sensor noise: Gaussian, from a seeded generator, so a seed fixes the whole run.
   std::uint64_t seed = 1;

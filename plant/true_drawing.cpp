@@ -53,7 +53,7 @@ render::Drawing TrueDrawing(const Plant& plant) {
   drawing.primitives.push_back(render::MakeTable(plant.config().table_size, render::kTableColour));
   drawing.floor = render::Floor{plant.config().floor_z, render::kFloorColour};
   drawing.background = render::kBackgroundColour;
-  drawing.light = render::Light{Eigen::Vector3d(0.3, 0.4, 1.0), 0.35};
+  drawing.light = plant.config().light;
   for (PlantObjectIndex i = 0; i < truth.object_count(); ++i) {
     drawing.primitives.push_back(ObjectPrimitive(truth.object_spec(i), truth.object(i)));
   }

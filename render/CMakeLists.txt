@@ -5,6 +5,8 @@ add_library(simrip_render
   check.cpp
   screen_rect.cpp
   render.cpp
+  shadow_map.cpp
+  shadow_reach.cpp
 )
 target_include_directories(simrip_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(simrip_render PUBLIC Eigen3::Eigen opencv_core)
+target_link_libraries(simrip_render PUBLIC Eigen3::Eigen opencv_core PRIVATE opencv_imgproc)

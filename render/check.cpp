@@ -79,6 +79,8 @@ std::expected<void, std::string> CheckDrawing(const Drawing& drawing) {
   if (!l.allFinite() || !(l.norm() > 0.0)) return std::unexpected("light direction is zero or not finite");
   if (!(drawing.light.ambient >= 0.0 && drawing.light.ambient <= 1.0))
     return std::unexpected("ambient " + Text(drawing.light.ambient) + " is not in [0, 1]");
+  if (!(drawing.light.softness >= 0.0 && drawing.light.softness <= kMaxSoftness))
+    return std::unexpected("light softness " + Text(drawing.light.softness) + " is not in [0, " + Text(kMaxSoftness) + "] rad");
   return {};
 }
 

@@ -38,6 +38,9 @@ struct Cylinder {
 struct Primitive {
   std::variant<Sphere, Box, Cylinder> shape;
   Rgb color{};
+  //! Whether it casts a shadow when the light casts shadows. Not the table: it shades only the
+  //! floor far below it, and would make the shadow map cover the whole table.
+  bool casts_shadow = true;
 };
 
 //! The horizontal plane z = this height in W, infinite, seen only from above.
@@ -46,11 +49,20 @@ struct Floor {
   Rgb color{};
 };
 
-//! A directional light: pixel = colour * (ambient + (1 - ambient) * max(0, n · toward_light)).
+//! A directional light: pixel = colour * (ambient + (1 - ambient) * lit * max(0, n · toward_light)),
+//! where `lit` is the share of the light that no other primitive shadows (1 without shadows).
 struct Light {
   Eigen::Vector3d toward_light_W = Eigen::Vector3d::UnitZ();  //!< any non-zero length
   double ambient = 0.3;                                       //!< in [0, 1]
+  bool casts_shadows = false;
+  //! The light's angular radius, radians, in [0, kMaxSoftness]: 0 gives hard shadow edges (a
+  //! point-like sun), more a penumbra that widens with the distance from the shadow's caster.
+  double softness = 0.0;
+
+  bool operator==(const Light&) const = default;
 };
+
+inline constexpr double kMaxSoftness = 0.2;  //!< 11°: a lamp half a metre across at 1.3 m
 
 //! What to draw; a pixel's object index is its primitive's position in `primitives`.
 struct Drawing {

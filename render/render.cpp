@@ -6,12 +6,15 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <thread>
 #include <vector>
 
 #include "render/check.hpp"
 #include "render/intersect.hpp"
 #include "render/screen_rect.hpp"
+#include "render/shadow_map.hpp"
+#include "render/shadow_reach.hpp"
 
 namespace simrip::render {
 namespace {
@@ -41,6 +44,16 @@ class Canvas {
     for (int row = 0; row < k.height; ++row) y_[row] = (row - k.cy) / k.fy;
   }
 
+  //! Shadows from `shadows`, tested where `reach` is set (both must outlive the canvas), for a
+  //! camera at X_WC.
+  void CastShadows(const ShadowMap& shadows, const cv::Mat& reach, double softness, const Eigen::Isometry3d& X_WC) {
+    shadows_ = &shadows;
+    reach_ = &reach;
+    spread_ = std::tan(softness);
+    ray_to_light_ = shadows.R_LW() * X_WC.linear();
+    eye_L_ = shadows.R_LW() * X_WC.translation();
+  }
+
   //! This canvas drawing only rows offset, offset + step, ... of the frame: canvases of the
   //! same frame with different offsets write disjoint pixels, so threads can share a frame.
   Canvas Rows(int offset, int step) const {
@@ -67,6 +80,15 @@ class Canvas {
 
   double Intensity(double n_dot_light) const { return ambient_ + (1.0 - ambient_) * std::max(0.0, n_dot_light); }
 
+  //! The intensity at depth t along pixel (row, col)'s ray on primitive `id`, with its shadows.
+  double ShadowedIntensity(double n_dot_light, int row, int col, double t, std::int32_t id) const {
+    if (!(n_dot_light > 0.0)) return ambient_;
+    if (reach_->ptr<std::uint8_t>(row)[col] == 0) return Intensity(n_dot_light);
+    const Eigen::Vector3d p_L =
+        eye_L_ + t * (ray_to_light_.col(0) * x_[col] + ray_to_light_.col(1) * y_[row] + ray_to_light_.col(2));
+    return ambient_ + (1.0 - ambient_) * n_dot_light * shadows_->Lit(p_L, id, spread_);
+  }
+
   //! Clears the frame to the floor plane where an eye above it sees the plane, and to the
   //! background elsewhere: one plane test per pixel, and every pixel written once. False (and
   //! nothing written) for an eye not above the floor.
@@ -86,7 +108,9 @@ class Canvas {
         const double t = height / rate;
         const bool seen = rate < 0.0 && t > kNearDepth;
         depth[col] = seen ? t : kInf;
-        image[col] = seen ? color : background_;
+        image[col] = !seen ? background_
+                     : shadows_ ? Shade(floor.color, ShadowedIntensity(toward_light_W.z(), row, col, t, kFloorId))
+                                : color;
         if (ids) ids[col] = seen ? kFloorId : kNoPrimitive;
       }
     }
@@ -105,6 +129,7 @@ class Canvas {
       double side;     // +1 or -1: which end of axis k
       double num;      // side * half[k] - eye_P[k]
       cv::Vec3b color;
+      double n_dot_light;
       double facing;   // how squarely the eye sees it, to try the likeliest face first
     };
     std::array<Face, 3> faces;
@@ -114,7 +139,7 @@ class Canvas {
       if (!(std::abs(o) > half[k])) continue;  // inside this slab: no face of axis k faces the eye
       const double side = o > 0.0 ? 1.0 : -1.0;
       faces[count++] = {k, (k + 1) % 3, (k + 2) % 3, side, side * half[k] - o,
-                        Shade(rgb, Intensity(side * toward_light_P[k])), std::abs(o) / half[k]};
+                        Shade(rgb, Intensity(side * toward_light_P[k])), side * toward_light_P[k], std::abs(o) / half[k]};
     }
     if (count == 0) return;  // the eye is inside (or on) the box: it sees out through it
     std::sort(faces.begin(), faces.begin() + count, [](const Face& a, const Face& b) { return a.facing > b.facing; });
@@ -141,7 +166,10 @@ class Canvas {
                                          : on_face.template operator()<2>(face, d, t);
           if (!hit) continue;
           // This face is where the ray enters.
-          if (t > kNearDepth && t < depth[col]) Put(row, col, t, id, face.color);
+          if (t > kNearDepth && t < depth[col]) {
+            Put(row, col, t, id,
+                shadows_ ? Shade(rgb, ShadowedIntensity(face.n_dot_light, row, col, t, id)) : face.color);
+          }
           break;
         }
       }
@@ -158,7 +186,9 @@ class Canvas {
       for (int col = rect.col0; col <= rect.col1; ++col) {
         const std::optional<Hit> hit = intersect(Ray{eye_P, R_PC.col(0) * x_[col] + row_dir});
         if (!hit || hit->t >= out_.depth.ptr<double>(row)[col]) continue;
-        Put(row, col, hit->t, id, Shade(rgb, Intensity(hit->normal.dot(toward_light_P))));
+        const double n_dot_light = hit->normal.dot(toward_light_P);
+        Put(row, col, hit->t, id,
+            Shade(rgb, shadows_ ? ShadowedIntensity(n_dot_light, row, col, hit->t, id) : Intensity(n_dot_light)));
       }
     }
   }
@@ -182,6 +212,11 @@ class Canvas {
   std::vector<double> y_;  //!< y_C / z_C of each row's ray
   int offset_ = 0;         //!< the rows drawn: offset_, offset_ + step_, ...
   int step_ = 1;
+  const ShadowMap* shadows_ = nullptr;  //!< none: no shadows
+  const cv::Mat* reach_ = nullptr;      //!< the pixels a shadow can fall on
+  double spread_ = 0.0;  //!< tan of the light's softness
+  Eigen::Matrix3d ray_to_light_;  //!< R_LW R_WC: a camera ray's direction in the light frame
+  Eigen::Vector3d eye_L_;
 };
 
 //! The corners of the box [-half, half]^3 of frame P, in C.
@@ -223,7 +258,13 @@ std::expected<void, std::string> RenderAll(const Drawing& drawing, const Camera&
   const Eigen::Vector3d toward_light_W = drawing.light.toward_light_W.normalized();
   const Eigen::Vector3d toward_light_C = X_CW.linear() * toward_light_W;
 
-  const Canvas frame(k, drawing.light.ambient, drawing.background, with_ids, out);
+  Canvas frame(k, drawing.light.ambient, drawing.background, with_ids, out);
+  // One map for the frame, built before the threads share it.
+  if (drawing.light.casts_shadows) {
+    out.shadow_map.Build(drawing, toward_light_W, camera);
+    MarkShadowReach(drawing, camera, toward_light_W, drawing.light.softness, out.shadow_reach);
+    frame.CastShadows(out.shadow_map, out.shadow_reach, drawing.light.softness, camera.X_WC);
+  }
   const auto draw = [&](Canvas canvas) {
     if (!(drawing.floor && canvas.ClearToFloor(camera.X_WC, *drawing.floor, toward_light_W))) canvas.Clear();
     for (std::size_t i = 0; i < drawing.primitives.size(); ++i) {

@@ -1,5 +1,6 @@
 // SimRip — the software renderer: a drawing seen through a pinhole camera, with exact per-pixel
-// occlusion, Lambert shading plus ambient, and which primitive every pixel shows.
+// occlusion, Lambert shading plus ambient, cast shadows when the light casts them, and which
+// primitive every pixel shows.
 #pragma once
 
 #include <cstdint>
@@ -10,6 +11,7 @@
 
 #include "render/camera.hpp"
 #include "render/drawing.hpp"
+#include "render/shadow_map.hpp"
 
 namespace simrip::render {
 
@@ -21,6 +23,9 @@ struct Rendering {
   cv::Mat image;  //!< CV_8UC3 in OpenCV's BGR order
   cv::Mat ids;    //!< CV_32SC1: index into Drawing::primitives, or kFloorId, or kNoPrimitive
   cv::Mat depth;  //!< CV_64FC1: z_C in metres of what each pixel shows, +infinity where nothing
+  //! Where the last frame's shadows were worked out, kept for the next frame's.
+  ShadowMap shadow_map;
+  cv::Mat shadow_reach;
 };
 
 //! Each pixel shows the nearest surface its centre's ray enters beyond kNearDepth. Inputs

@@ -62,6 +62,22 @@ void CheckPointInBox(const Eigen::Vector3d& point, const std::string& path) {
   }
 }
 
+void CheckLight(const render::Light& light) {
+  const Eigen::Vector3d& toward = light.toward_light_W;
+  if (!toward.allFinite()) Fail("light.toward", "must be finite numbers");
+  // The table is lit from above it; a light at the horizon or below would leave it dark.
+  if (!(toward.norm() > 0.0) || !(toward.z() >= 0.1 * toward.norm())) {
+    Fail("light.toward", Cat({Point(toward), " does not point above the table; give a direction more than 5° up, e.g. [0.3, 0.4, 1]"}));
+  }
+  if (!(light.ambient >= 0.0 && light.ambient <= 1.0)) {
+    Fail("light.ambient", Cat({Num(light.ambient), " is not a share of the light; give 0 to 1"}));
+  }
+  if (!(light.softness >= 0.0 && light.softness <= render::kMaxSoftness)) {
+    Fail("light.softness", Cat({Num(light.softness), " is not the light's angular radius; give 0 (hard shadows) to ",
+                                Num(render::kMaxSoftness), " radians"}));
+  }
+}
+
 void CheckLookAt(const Eigen::Vector3d& point, const std::string& path) {
   CheckPointInBox(point, path);
   if (!SolveLookAt(ArmModel::Ripley(), point, JointVector::Zero()).ok()) {
@@ -321,6 +337,7 @@ void CheckScene(const Scene& scene) {
   CheckSceneSeconds(scene.seconds);
   CheckSeat(scene.seat, "user.seat");
   CheckLookAt(scene.look_at, "robot.look_at");
+  CheckLight(scene.light);
   CheckObjects(scene.objects);
   CheckScript(scene);
 }

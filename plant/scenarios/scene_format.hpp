@@ -48,7 +48,9 @@ inline constexpr std::size_t kListedNamesLimit = 8;  //!< object names listed wh
 
 inline constexpr std::array<std::string_view, 5> kColourNames{"red", "green", "blue", "yellow", "purple"};
 
-inline constexpr std::string_view kSceneFields[] = {"name", "description", "seconds", "user", "robot", "objects", "script"};
+inline constexpr std::string_view kSceneFields[] = {"name", "description", "seconds", "user", "robot", "light", "objects",
+                                                    "script"};
+inline constexpr std::string_view kLightFields[] = {"toward", "ambient", "shadows", "softness"};
 inline constexpr std::string_view kUserFields[] = {"seat"};
 inline constexpr std::string_view kRobotFields[] = {"look_at"};
 inline constexpr std::string_view kScriptFields[] = {"user", "robot"};

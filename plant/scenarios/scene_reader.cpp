@@ -296,6 +296,20 @@ void ReadActorScript(const Json& script, std::string_view actor, std::span<const
   }
 }
 
+render::Light ReadLight(const Json& value) {
+  RequireObject(value, "light", "an object");
+  RequireKnownFields(value, "light", kLightFields, "\"light\"");
+  render::Light light = RoomLight();
+  if (const Json* toward = Find(value, "toward")) light.toward_light_W = ReadVector<3>(*toward, "light.toward", "[x, y, z]");
+  if (const Json* ambient = Find(value, "ambient")) light.ambient = ReadNumber(*ambient, "light.ambient");
+  if (const Json* shadows = Find(value, "shadows")) {
+    if (!shadows->is_boolean()) Fail("light.shadows", Cat({"must be true or false; got ", Described(*shadows)}));
+    light.casts_shadows = shadows->get<bool>();
+  }
+  if (const Json* softness = Find(value, "softness")) light.softness = ReadNumber(*softness, "light.softness");
+  return light;
+}
+
 std::vector<SceneAction> ReadScript(const Json& script) {
   RequireObject(script, "script", "an object");
   RequireKnownFields(script, "script", kScriptFields, "the script");
@@ -340,6 +354,7 @@ Scene ReadScene(const Json& root, std::string_view default_name) {
     RequireKnownFields(*robot, "robot", kRobotFields, "\"robot\"");
     if (const Json* look = Find(*robot, "look_at")) scene.look_at = ReadVector<3>(*look, "robot.look_at", "[x, y, z]");
   }
+  if (const Json* light = Find(root, "light")) scene.light = ReadLight(*light);
   scene.objects = ReadObjects(Required(root, "", "objects", "give the objects on the table as an array, maybe []"));
   if (const Json* script = Find(root, "script")) scene.actions = ReadScript(*script);
   return scene;

@@ -94,6 +94,13 @@ Json SceneJson(const Scene& scene) {
   json["seconds"] = scene.seconds;
   json["user"] = {{"seat", scene.seat}};
   json["robot"] = {{"look_at", PointJson(scene.look_at)}};
+  if (scene.light != RoomLight()) {
+    const render::Light& light = scene.light;
+    json["light"] = {{"toward", PointJson(light.toward_light_W)},
+                     {"ambient", light.ambient},
+                     {"shadows", light.casts_shadows},
+                     {"softness", light.softness}};
+  }
   json["objects"] = Json::array();
   for (const SceneObject& object : scene.objects) json["objects"].push_back(ObjectJson(object));
   if (!scene.actions.empty()) json["script"] = ScriptJson(scene.actions);

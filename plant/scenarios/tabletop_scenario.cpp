@@ -37,6 +37,7 @@ PlantConfig TabletopScenario::ConfigFor(const Scene& scene, std::uint64_t seed) 
   config.seed = seed;
   config.initial_angles = WatchPose(config.arm, scene.look_at);
   config.user = UserSeatedAt(scene.seat);
+  config.light = scene.light;
   return config;
 }
 

@@ -427,6 +427,14 @@ const std::vector<BadFile>& BadFiles() {
        "script.user[0].speed", "0 m/s is not a usable hand speed"},
       {"drag_speed_too_fast", WithScript(R"("user": [{"action": "drag", "object": "a", "to": [0, 0], "speed": 2.5}])"),
        "script.user[0].speed", "at most 2 m/s"},
+      // The light.
+      {"light_not_object", WithRoot(R"("light": [0, 0, 1])"), "light", "must be an object"},
+      {"unknown_light_field", WithRoot(R"("light": {"colour": "white"})"), "light.colour", "takes toward, ambient, shadows, softness"},
+      {"light_from_below", WithRoot(R"("light": {"toward": [1, 0, -0.2]})"), "light.toward", "does not point above the table"},
+      {"light_at_zero", WithRoot(R"("light": {"toward": [0, 0, 0]})"), "light.toward", "does not point above the table"},
+      {"ambient_over_one", WithRoot(R"("light": {"ambient": 1.5})"), "light.ambient", "1.5 is not a share of the light"},
+      {"shadows_a_number", WithRoot(R"("light": {"shadows": 1})"), "light.shadows", "must be true or false"},
+      {"softness_too_wide", WithRoot(R"("light": {"softness": 0.5})"), "light.softness", "give 0 (hard shadows) to 0.2"},
       {"look_at_action_outside_box", WithScript(R"("robot": [{"action": "look_at", "point": [0, 0, 1.6]}])"),
        "script.robot[0].point", "is outside"},
   };

@@ -55,6 +55,23 @@ TEST(SceneFileTest, RoundTripsAScriptWithOneActorOnly) {
   ExpectRoundTrip(scene);
 }
 
+TEST(SceneFileTest, RoundTripsALightThatCastsSoftShadows) {
+  Scene scene = OneBlockScene();
+  scene.light.toward_light_W = {-0.5, 0.2, 1.0};
+  scene.light.ambient = 0.25;
+  scene.light.casts_shadows = true;
+  scene.light.softness = 0.06;
+  const auto read = ParseScene(SceneToJson(scene));
+  ASSERT_TRUE(read.has_value()) << read.error().field << ": " << read.error().reason;
+  EXPECT_EQ(read->light, scene.light);
+  // A file that gives only some of the light's fields keeps the room's light for the rest.
+  const auto partial = ParseScene(R"({"light": {"shadows": true}, "objects": []})");
+  ASSERT_TRUE(partial.has_value()) << partial.error().reason;
+  render::Light expected = RoomLight();
+  expected.casts_shadows = true;
+  EXPECT_EQ(partial->light, expected);
+}
+
 TEST(SceneFileTest, WritesColourNamesCubesAsOneNumberAndLeavesDefaultsOut) {
   Scene scene = OneBlockScene();
   scene.objects.push_back(
@@ -69,6 +86,7 @@ TEST(SceneFileTest, WritesColourNamesCubesAsOneNumberAndLeavesDefaultsOut) {
   EXPECT_EQ(json.find("\"at\""), std::string::npos) << json;
   EXPECT_EQ(json.find("speed"), std::string::npos) << json;
   EXPECT_EQ(json.find("description"), std::string::npos) << json;
+  EXPECT_EQ(json.find("light"), std::string::npos) << json;
 }
 
 }  // namespace

@@ -7,4 +7,5 @@ simrip_test(simrip_render_tests
   intersect_test.cpp
   screen_rect_test.cpp
   render_test.cpp
+  shadow_test.cpp
 )
