@@ -105,20 +105,11 @@ void VisibleReceivers(const Camera& camera, const Eigen::Matrix3d& R_LW, Eigen::
   }
 }
 
-}  // namespace
-
-void ShadowMap::Build(const Drawing& drawing, const Eigen::Vector3d& toward_light_W, const Camera& camera) {
-  cols_ = rows_ = tile_cols_ = tile_rows_ = 0;
-  const Eigen::Vector3d z = toward_light_W.normalized();
-  const Eigen::Vector3d helper = std::abs(z.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-  const Eigen::Vector3d x = helper.cross(z).normalized();
-  R_LW_.row(0) = x;
-  R_LW_.row(1) = z.cross(x);
-  R_LW_.row(2) = z;
-
-  // The map spans the casters' footprints across the light.
-  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Vector2d hi = -lo;
+//! The light-frame (x, y) bounds of the casting primitives' bounding boxes; empty (lo > hi)
+//! when nothing casts.
+void CastersFootprint(const Drawing& drawing, const Eigen::Matrix3d& R_LW, Eigen::Vector2d& lo, Eigen::Vector2d& hi) {
+  lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+  hi = -lo;
   for (const Primitive& primitive : drawing.primitives) {
     if (!primitive.casts_shadow) continue;
     std::visit(
@@ -139,14 +130,30 @@ void ShadowMap::Build(const Drawing& drawing, const Eigen::Vector3d& toward_ligh
             half = Eigen::Vector3d(shape.radius, shape.radius, shape.length / 2.0);
           }
           // The box's extent along each light axis: |R_LP| times its half edges.
-          const Eigen::Vector3d reach = (R_LW_ * R).cwiseAbs() * half;
-          const Eigen::Vector3d c = R_LW_ * centre;
+          const Eigen::Vector3d reach = (R_LW * R).cwiseAbs() * half;
+          const Eigen::Vector3d c = R_LW * centre;
           lo = lo.cwiseMin(c.head<2>() - reach.head<2>());
           hi = hi.cwiseMax(c.head<2>() + reach.head<2>());
         },
         primitive.shape);
   }
-  // Only where the camera sees receivers, and a penumbra's reach around.
+}
+
+}  // namespace
+
+void ShadowMap::Build(const Drawing& drawing, const Eigen::Vector3d& toward_light_W, const Camera& camera) {
+  cols_ = rows_ = tile_cols_ = tile_rows_ = 0;
+  const Eigen::Vector3d z = toward_light_W.normalized();
+  const Eigen::Vector3d helper = std::abs(z.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d x = helper.cross(z).normalized();
+  R_LW_.row(0) = x;
+  R_LW_.row(1) = z.cross(x);
+  R_LW_.row(2) = z;
+
+  // The map spans the casters' footprints across the light, where the camera sees receivers,
+  // and a penumbra's reach around.
+  Eigen::Vector2d lo, hi;
+  CastersFootprint(drawing, R_LW_, lo, hi);
   Eigen::Vector2d seen_lo, seen_hi;
   VisibleReceivers(camera, R_LW_, seen_lo, seen_hi);
   const Eigen::Vector2d margin = Eigen::Vector2d::Constant(kTile * kTexel);
@@ -166,6 +173,10 @@ void ShadowMap::Build(const Drawing& drawing, const Eigen::Vector3d& toward_ligh
     if (drawing.primitives[i].casts_shadow) Cast(drawing.primitives[i], static_cast<std::int32_t>(i));
   }
 
+  SummariseTops();
+}
+
+void ShadowMap::SummariseTops() {
   // Each texel's highest of itself and the three after it: the four a bilinear test reads.
   quad_top_.assign(top_.size(), kNone);
   for (int row = 0; row < rows_; ++row) {

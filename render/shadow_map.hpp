@@ -48,6 +48,8 @@ class ShadowMap {
   static constexpr int kTile = 8;
 
   void Cast(const Primitive& primitive, std::int32_t id);
+  //! Fills quad_top_ and the tiles from top_.
+  void SummariseTops();
   //! 1 where texel (col, row) holds a caster other than `own` above `height` (with the bias).
   double Blocked(int col, int row, double height, std::int32_t own) const;
   double HardLit(double u, double v, double height, std::int32_t own) const;

@@ -29,6 +29,32 @@ double ChiSquare5(double x) { return ChiSquare3(x) - std::pow(x / 2.0, 1.5) * st
 
 double Mahalanobis2(const cv::Vec3d& d, const cv::Matx33d& inverse) { return d.dot(inverse * d); }
 
+//! The BGR colour at the centre of every lookup cell, in Cell() order: made once.
+const std::vector<cv::Vec3f>& CellColours() {
+  static const std::vector<cv::Vec3f> colours = [] {
+    constexpr int n = BackgroundColours::kCells;
+    cv::Mat lab(n * n * n, 1, CV_8UC3);
+    for (int i = 0; i < n * n * n; ++i) {
+      lab.at<cv::Vec3b>(i) = cv::Vec3b(static_cast<std::uint8_t>(4 * (i >> 12) + 2),
+                                       static_cast<std::uint8_t>(4 * ((i >> 6) & (n - 1)) + 2),
+                                       static_cast<std::uint8_t>(4 * (i & (n - 1)) + 2));
+    }
+    cv::Mat bgr;
+    cv::cvtColor(lab, bgr, cv::COLOR_Lab2BGR);
+    std::vector<cv::Vec3f> out(static_cast<std::size_t>(n) * n * n);
+    for (int i = 0; i < n * n * n; ++i) out[i] = bgr.at<cv::Vec3b>(i);
+    return out;
+  }();
+  return colours;
+}
+
+cv::Vec3f BgrOf(const cv::Vec3d& lab) {
+  cv::Mat one(1, 1, CV_8UC3, cv::Scalar(std::round(lab[0]), std::round(lab[1]), std::round(lab[2])));
+  cv::Mat bgr;
+  cv::cvtColor(one, bgr, cv::COLOR_Lab2BGR);
+  return bgr.at<cv::Vec3b>(0);
+}
+
 //! Mean and covariance of the samples whose `keep` is set; false when there are fewer than 2.
 bool Moments(const std::vector<cv::Vec3d>& x, const std::vector<std::uint8_t>& keep, cv::Vec3d& mean,
              cv::Matx33d& covariance) {
@@ -119,6 +145,9 @@ BackgroundColours::BackgroundColours(const BackgroundColoursConfig& config) : co
   if (!(config.mode_radius > 0.0) || !(config.trim_squared > 0.0) || !(config.min_variance > 0.0) ||
       !(config.threshold_squared > 0.0)) {
     throw std::invalid_argument("BackgroundColours: the radius, bounds and variance floor must be positive");
+  }
+  if (!(config.shadow_min_ratio > 0.0 && config.shadow_min_ratio < 1.0) || !(config.shadow_chroma_tolerance >= 0.0)) {
+    throw std::invalid_argument("BackgroundColours: the shadow ratio must be in (0, 1), its tolerance not negative");
   }
 }
 
@@ -246,6 +275,26 @@ void BackgroundColours::BuildLookup() {
           if (Mahalanobis2(d, g.inverse) <= t) lookup_[(static_cast<std::size_t>(l) * kCells + a) * kCells + b] = 0;
         }
       }
+    }
+  }
+  if (config_.shadows_are_background) MarkShadows();
+}
+
+void BackgroundColours::MarkShadows() {
+  const std::vector<cv::Vec3f>& cells = CellColours();
+  const double tolerance2 = config_.shadow_chroma_tolerance * config_.shadow_chroma_tolerance;
+  for (const BackgroundGaussian& g : gaussians_) {
+    const cv::Vec3f lit = BgrOf(g.mean);
+    const double lit2 = lit.dot(lit);
+    if (!(lit2 > 0.0)) continue;
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      if (lookup_[i] == 0) continue;
+      const cv::Vec3f& c = cells[i];
+      // The factor that darkens the surface's colour nearest to this one, and what is left.
+      const double ratio = c.dot(lit) / lit2;
+      if (ratio < config_.shadow_min_ratio || ratio >= 1.0) continue;
+      const cv::Vec3f rest = c - static_cast<float>(ratio) * lit;
+      if (rest.dot(rest) <= tolerance2) lookup_[i] = 0;
     }
   }
 }

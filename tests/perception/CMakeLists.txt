@@ -8,4 +8,5 @@ simrip_test(simrip_perception_tests
   cover_test.cpp
   tabletop_accuracy_test.cpp
   robot_motion_test.cpp
+  shadow_accuracy_test.cpp
 )

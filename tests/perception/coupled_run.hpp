@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "plant/scenarios/tabletop_scenarios.hpp"
 #include "tabletop/scenario_registry.hpp"
 #include "tabletop/tabletop_source.hpp"
 #include "world/world.hpp"
@@ -29,11 +30,20 @@ struct CoupledRun {
   PerceptionCounts counts;
 };
 
+//! RunCoupled of a scene of the caller's own.
+inline CoupledRun RunCoupledScene(const Scene& scene, std::uint64_t seed, double seconds, Tick sample_period = 10,
+                                  const PerceptionConfig& config = {});
+
 inline CoupledRun RunCoupled(const std::string& scenario, std::uint64_t seed, double seconds,
                              Tick sample_period = 10, const PerceptionConfig& config = {}) {
+  return RunCoupledScene(BuiltInScene(scenario, seed).value(), seed, seconds, sample_period, config);
+}
+
+inline CoupledRun RunCoupledScene(const Scene& scene, std::uint64_t seed, double seconds, Tick sample_period,
+                                  const PerceptionConfig& config) {
   const WorldModel model;
   // The plant in step with the model, so its truth can be read beside each tick.
-  TabletopSource source(MakeTabletopScenario(scenario, seed), seed, model, {},
+  TabletopSource source(MakeSceneScenario(scene, seed), seed, model, {},
                         TabletopOptions{.perception = config, .plant_runs_ahead = false});
   World world(model);
   CoupledRun run;

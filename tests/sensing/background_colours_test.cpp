@@ -106,6 +106,48 @@ TEST(BackgroundColoursTest, TheLookupAgreesWithTheExactDistanceAwayFromTheBound)
   EXPECT_GT(checked, 100000);
 }
 
+cv::Vec3b LabOf(cv::Vec3d bgr) {
+  cv::Mat one(1, 1, CV_8UC3, cv::Scalar(std::clamp(bgr[0], 0.0, 255.0), std::clamp(bgr[1], 0.0, 255.0),
+                                        std::clamp(bgr[2], 0.0, 255.0)));
+  cv::Mat lab;
+  cv::cvtColor(one, lab, cv::COLOR_BGR2Lab);
+  return lab.at<cv::Vec3b>(0);
+}
+
+TEST(BackgroundColoursTest, TheTableInShadowIsBackgroundAndATokenInShadowIsNot) {
+  const cv::Vec3d table(105, 140, 170);  // BGR of the renderer's table
+  cv::RNG rng(4);
+  const cv::Vec3b table_lab = LabOf(table);
+  BackgroundColoursConfig config;
+  config.shadows_are_background = true;
+  BackgroundColours model(config);
+  model.Learn(PatchedLab(table_lab, {100, 180, 170}, 16, 24, 2.0, rng));
+  ASSERT_EQ(model.gaussians().size(), 1u);
+  // The table under any share of the light from a fifth up is still the table.
+  for (const double share : {0.22, 0.3, 0.45, 0.6, 0.8, 0.95}) {
+    EXPECT_TRUE(model.IsBackground(LabOf(share * table))) << share;
+    // With a sensor's noise on it, away from the darkest shadow the model takes.
+    for (int i = 0; i < 20 && share >= 0.3; ++i) {
+      const cv::Vec3d noise(rng.gaussian(2.0), rng.gaussian(2.0), rng.gaussian(2.0));
+      EXPECT_TRUE(model.IsBackground(LabOf(share * table + noise))) << share << " with noise";
+    }
+  }
+  EXPECT_FALSE(model.IsBackground(LabOf(0.1 * table))) << "darker than any room's ambient";
+  // A tint the shadow cannot give: 25 units more blue than the darkened table.
+  EXPECT_FALSE(model.IsBackground(LabOf(0.5 * table + cv::Vec3d(25, 0, 0))));
+  // Every token colour, lit or in shadow, is an object.
+  for (const cv::Vec3d token : {cv::Vec3d(40, 40, 200), cv::Vec3d(40, 170, 40), cv::Vec3d(200, 60, 40),
+                                cv::Vec3d(40, 200, 210), cv::Vec3d(170, 40, 140)}) {
+    for (const double share : {1.0, 0.7, 0.45, 0.3}) {
+      EXPECT_FALSE(model.IsBackground(LabOf(share * token))) << token << " at " << share;
+    }
+  }
+  // Without the setting, a shadow is foreground.
+  BackgroundColours plain;
+  plain.Learn(PatchedLab(table_lab, {100, 180, 170}, 16, 24, 2.0, rng));
+  EXPECT_FALSE(plain.IsBackground(LabOf(0.45 * table)));
+}
+
 TEST(BackgroundColoursTest, RejectsBadUse) {
   BackgroundColours model;
   cv::Mat foreground;
