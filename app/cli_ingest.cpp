@@ -33,6 +33,7 @@ struct IngestArgs {
   std::string head_detector = "skin";
   std::string calibration;
   double t0 = 0.0;
+  int face_every = 1;
 };
 
 //! What every ingest starts from: the user's head found as asked, the camera as calibrated,
@@ -40,6 +41,7 @@ struct IngestArgs {
 std::expected<IngestConfig, std::string> ConfigFor(const IngestArgs& args) {
   IngestConfig config;
   config.perception.vision.head_detector = args.head_detector == "face" ? HeadDetector::kFace : HeadDetector::kSkin;
+  config.perception.vision.face_every = args.face_every;
   config.t0 = args.t0;
   if (!args.calibration.empty()) {
     auto calibration = ReadCalibration(args.calibration);
@@ -331,6 +333,11 @@ void AddIngestCommand(CLI::App& app, CommandRun& run) {
                       "how the user's head is found: face (OpenCV's Haar cascade, for real images) or skin "
                       "(the skin-colour detector the simulated camera needs)")
       ->check(CLI::IsMember({"skin", "face"}))
+      ->capture_default_str();
+  command->add_option("--face-every", args->face_every,
+                      "with --head-detector face, run the detector on one frame in N; the frames between keep "
+                      "the head it found (docs/INGEST.md says how to choose)")
+      ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   command->add_option("--calibration", args->calibration,
                       "the camera's calibration, as OpenCV's calibration tools write it (cv::FileStorage YAML: "

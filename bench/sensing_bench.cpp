@@ -5,7 +5,7 @@
 // 2-D Objecter; the cut by colour alone, on the same regions; the
 // background's segmentation and learning alone; the Objecter's own cost on the crowd's regions;
 // and the skin mask (5x5 mean, then the skin Gaussian) against cv::blur plus the per-pixel
-// Mahalanobis test it replaced, and cv::blur alone.
+// Mahalanobis test it replaced, and cv::blur alone; OpenCV's face cascade.
 #include <benchmark/benchmark.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -14,6 +14,7 @@
 #include "tabletop/scenario_registry.hpp"
 #include "sensing/background_colours.hpp"
 #include "sensing/colour_split.hpp"
+#include "sensing/face_detector.hpp"
 #include "sensing/objecter_2d.hpp"
 #include "sensing/region_features.hpp"
 #include "sensing/user_head.hpp"
@@ -110,18 +111,31 @@ static void BM_BackgroundColoursSegment(benchmark::State& state) {
 }
 BENCHMARK(BM_BackgroundColoursSegment)->Unit(benchmark::kMicrosecond);
 
-//! Learning from one frame: sampling, the mode search, the fits and the lookup table.
+//! Learning from one frame: sampling, the mode search, the fits and the lookup table; with the
+//! argument 1, shadows of the background marked as background too.
 static void BM_BackgroundColoursLearn(benchmark::State& state) {
   const CrowdFrame& f = Frame();
   const cv::Mat lab = sensing::ToLab(f.bgr);
+  sensing::BackgroundColoursConfig config;
+  config.shadows_are_background = state.range(0) != 0;
   for (auto _ : state) {
-    sensing::BackgroundColours model;
+    sensing::BackgroundColours model(config);
     model.Learn(lab);
     benchmark::DoNotOptimize(model.lookup().data());
   }
   state.counters["gaussians"] = static_cast<double>(f.background.gaussians().size());
 }
-BENCHMARK(BM_BackgroundColoursLearn)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BackgroundColoursLearn)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+//! OpenCV's Haar face cascade over the crowd's 640x480 frame, as `--head-detector face` runs it.
+static void BM_FaceDetector(benchmark::State& state) {
+  const CrowdFrame& f = Frame();
+  sensing::FaceDetector detector;
+  const Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+  const render::Intrinsics k = render::IntrinsicsFromHorizontalFov(640, 480, 1.0);
+  for (auto _ : state) benchmark::DoNotOptimize(detector.Find(f.bgr, k, X_WC));
+}
+BENCHMARK(BM_FaceDetector)->Unit(benchmark::kMillisecond);
 
 //! The crowd frame's region features, computed once.
 const std::vector<sensing::RegionFeatures>& CrowdRegions() {

@@ -63,6 +63,7 @@ Vision::Vision(const render::Intrinsics& intrinsics, const VisionConfig& config)
       background_(config.background),
       objecter_(config.objecter),
       colours_(config.colours) {
+  if (config.face_every < 1) throw std::invalid_argument("the face detector must run on one frame in 1 or more");
   if (config.head_detector == HeadDetector::kFace) face_.emplace(config.face);
 }
 
@@ -77,7 +78,11 @@ void Vision::FindUser(const cv::Mat& bgr, const Eigen::Isometry3d& X_WC, FramePe
   for (const sensing::UserHead& candidate : candidates) Paint(skin_labels_, candidate.region, near_skin_);
   std::optional<sensing::UserHead> head;
   if (face_) {
-    head = face_->Find(bgr, intrinsics_, X_WC);
+    if ((counts_.frames - 1) % config_.face_every == 0) {
+      last_face_ = face_->Find(bgr, intrinsics_, X_WC);
+      ++counts_.face_runs;
+    }
+    head = last_face_;
   } else {
     for (const sensing::UserHead& candidate : candidates) {
       if (sensing::LooksLikeHead(candidate, config_.user_head) && (!head || candidate.region.area > head->region.area)) {

@@ -22,7 +22,7 @@
 namespace simrip {
 
 //! How the user's head is found. Real frames show a face, which OpenCV's stock Haar cascade
-//! finds (14 ms a frame or more); the simulator renders the head as a skin-coloured sphere with
+//! finds (about 150 ms a 640x480 frame); the simulator renders the head as a skin-coloured sphere with
 //! no face, which the skin detector finds (the documented fallback), so that is the default.
 enum class HeadDetector : std::uint8_t { kSkin, kFace };
 
@@ -44,6 +44,11 @@ struct VisionConfig {
   sensing::UserHeadConfig user_head;
   HeadDetector head_detector = HeadDetector::kSkin;
   sensing::FaceDetectorConfig face;  //!< for HeadDetector::kFace
+  //! The face detector runs on one frame in this many; the frames between keep the head it
+  //! found last (where it is in the world, so a turning camera keeps it too). A user sits and
+  //! moves slowly, while the cascade costs about 150 ms a 640x480 frame on one core
+  //! (bench/sensing_bench): docs/INGEST.md says how to choose.
+  int face_every = 1;
 };
 
 //! Counts of what the pipeline saw, for /v1/health and the benchmarks.
@@ -51,6 +56,7 @@ struct VisionCounts {
   std::int64_t frames = 0;
   std::int64_t regions = 0;
   std::int64_t heads = 0;  //!< frames in which the user's head was found
+  std::int64_t face_runs = 0;  //!< frames the face detector ran on
 };
 
 class Vision {
@@ -78,6 +84,7 @@ class Vision {
   sensing::Objecter objecter_;
   sensing::ColourModels colours_;  //!< the foreground's colours, learned online
   std::optional<sensing::FaceDetector> face_;  //!< HeadDetector::kFace only
+  std::optional<sensing::UserHead> last_face_;  //!< what the detector found on its last run
   VisionCounts counts_;
   std::optional<Eigen::Isometry3d> learned_from_;  //!< the camera pose of the last learning
   cv::Mat lab_, foreground_, skin_, skin_labels_, near_skin_, labels_;  //!< reused between frames

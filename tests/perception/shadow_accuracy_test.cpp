@@ -89,7 +89,9 @@ void ExpectTheTargets(const Accuracy& a) {
   // is taken to carry the block away, with or without shadows (a known fault of the hand's
   // tracking, not of shadows).
   for (const auto& [scenario, phantoms] : a.phantoms_in) {
-    if (scenario != "occlusion") EXPECT_EQ(phantoms, 0) << scenario;
+    if (scenario != "occlusion") {
+      EXPECT_EQ(phantoms, 0) << scenario;
+    }
   }
 }
 

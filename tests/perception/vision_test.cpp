@@ -44,6 +44,27 @@ TEST(VisionTest, TheFaceDetectorFindsTheUsersHeadOnARealLookingFrame) {
   EXPECT_FALSE(blank.See(cv::Mat(480, 640, CV_8UC3, cv::Scalar(105, 140, 170)), camera.X_WC).user_head_W);
 }
 
+TEST(VisionTest, TheFaceDetectorRunsOnOneFrameInNAndTheFramesBetweenKeepItsHead) {
+  VisionConfig config;
+  config.head_detector = HeadDetector::kFace;
+  config.face_every = 3;
+  Vision vision(kIntrinsics, config);
+  const Eigen::Vector3d head_W(0.75, -0.1, 0.35);
+  const render::Camera camera{kIntrinsics, *render::LookAt({-0.38, 0.0, 0.865}, {0.75, 0.0, 0.35})};
+  const cv::Mat blank(480, 640, CV_8UC3, cv::Scalar(105, 140, 170));
+  cv::Mat face = blank.clone();
+  const Eigen::Vector2d uv = *render::Project(camera, head_W);
+  testing::DrawFace(face, {uv.x(), uv.y()}, kIntrinsics.fx * 0.15 / (camera.X_WC.inverse() * head_W).z());
+  // Frames 1 to 3 show the face, 4 to 7 do not: the detector runs on 1, 4 and 7.
+  std::vector<bool> seen;
+  for (int frame = 1; frame <= 7; ++frame) seen.push_back(vision.See(frame <= 3 ? face : blank, camera.X_WC).user_head_W.has_value());
+  EXPECT_EQ(seen, (std::vector<bool>{true, true, true, false, false, false, false}));
+  EXPECT_EQ(vision.counts().face_runs, 3);
+  EXPECT_EQ(vision.counts().heads, 3);
+  config.face_every = 0;
+  EXPECT_THROW(Vision(kIntrinsics, config), std::invalid_argument);
+}
+
 TEST(VisionTest, TheHandsReachCoversItsImageOnTheHandsPlane) {
   // A skin-coloured patch, lit, seen from above: the largest skin region that is no head.
   const render::Camera camera{kIntrinsics, *render::LookAt({-0.3, 0.0, 0.55}, {-0.05, 0.05, 0.0})};

@@ -136,7 +136,7 @@ TEST(BackgroundColoursTest, TheTableInShadowIsBackgroundAndATokenInShadowIsNot) 
   // A tint the shadow cannot give: 25 units more blue than the darkened table.
   EXPECT_FALSE(model.IsBackground(LabOf(0.5 * table + cv::Vec3d(25, 0, 0))));
   // Every token colour, lit or in shadow, is an object.
-  for (const cv::Vec3d token : {cv::Vec3d(40, 40, 200), cv::Vec3d(40, 170, 40), cv::Vec3d(200, 60, 40),
+  for (const cv::Vec3d& token : {cv::Vec3d(40, 40, 200), cv::Vec3d(40, 170, 40), cv::Vec3d(200, 60, 40),
                                 cv::Vec3d(40, 200, 210), cv::Vec3d(170, 40, 140)}) {
     for (const double share : {1.0, 0.7, 0.45, 0.3}) {
       EXPECT_FALSE(model.IsBackground(LabOf(share * token))) << token << " at " << share;
