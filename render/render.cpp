@@ -80,13 +80,17 @@ class Canvas {
 
   double Intensity(double n_dot_light) const { return ambient_ + (1.0 - ambient_) * std::max(0.0, n_dot_light); }
 
-  //! The intensity at depth t along pixel (row, col)'s ray on primitive `id`, with its shadows.
-  double ShadowedIntensity(double n_dot_light, int row, int col, double t, std::int32_t id) const {
-    if (!(n_dot_light > 0.0)) return ambient_;
-    if (reach_->ptr<std::uint8_t>(row)[col] == 0) return Intensity(n_dot_light);
+  //! The share of the light reaching depth t along pixel (row, col)'s ray, on primitive `id`.
+  double LitAt(int row, int col, double t, std::int32_t id) const {
+    if (reach_->ptr<std::uint8_t>(row)[col] == 0) return 1.0;
     const Eigen::Vector3d p_L =
         eye_L_ + t * (ray_to_light_.col(0) * x_[col] + ray_to_light_.col(1) * y_[row] + ray_to_light_.col(2));
-    return ambient_ + (1.0 - ambient_) * n_dot_light * shadows_->Lit(p_L, id, spread_);
+    return shadows_->Lit(p_L, id, spread_);
+  }
+
+  //! The intensity of a surface turned `n_dot_light` to the light, lit by `lit` of it.
+  double Intensity(double n_dot_light, double lit) const {
+    return ambient_ + (1.0 - ambient_) * lit * std::max(0.0, n_dot_light);
   }
 
   //! Clears the frame to the floor plane where an eye above it sees the plane, and to the
@@ -108,9 +112,7 @@ class Canvas {
         const double t = height / rate;
         const bool seen = rate < 0.0 && t > kNearDepth;
         depth[col] = seen ? t : kInf;
-        image[col] = !seen ? background_
-                     : shadows_ ? Shade(floor.color, ShadowedIntensity(toward_light_W.z(), row, col, t, kFloorId))
-                                : color;
+        image[col] = seen ? color : background_;
         if (ids) ids[col] = seen ? kFloorId : kNoPrimitive;
       }
     }
@@ -167,8 +169,8 @@ class Canvas {
           if (!hit) continue;
           // This face is where the ray enters.
           if (t > kNearDepth && t < depth[col]) {
-            Put(row, col, t, id,
-                shadows_ ? Shade(rgb, ShadowedIntensity(face.n_dot_light, row, col, t, id)) : face.color);
+            const double lit = shadows_ && face.n_dot_light > 0.0 ? LitAt(row, col, t, id) : 1.0;
+            Put(row, col, t, id, lit == 1.0 ? face.color : Shade(rgb, Intensity(face.n_dot_light, lit)));
           }
           break;
         }
@@ -187,8 +189,8 @@ class Canvas {
         const std::optional<Hit> hit = intersect(Ray{eye_P, R_PC.col(0) * x_[col] + row_dir});
         if (!hit || hit->t >= out_.depth.ptr<double>(row)[col]) continue;
         const double n_dot_light = hit->normal.dot(toward_light_P);
-        Put(row, col, hit->t, id,
-            Shade(rgb, shadows_ ? ShadowedIntensity(n_dot_light, row, col, hit->t, id) : Intensity(n_dot_light)));
+        const double lit = shadows_ && n_dot_light > 0.0 ? LitAt(row, col, hit->t, id) : 1.0;
+        Put(row, col, hit->t, id, Shade(rgb, Intensity(n_dot_light, lit)));
       }
     }
   }
