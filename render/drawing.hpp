@@ -72,6 +72,14 @@ struct Drawing {
   Light light;
 };
 
+//! A primitive's bounding box: centred on the frame B (a sphere's axes are W's), half edge
+//! lengths `half` along B's axes.
+struct BoundingBox {
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();
+};
+BoundingBox BoundsOf(const Primitive& primitive);
+
 //! The table as a box whose top face is the plane z = 0, centred on W's origin (W: docs/ARCHITECTURE.md, section 5).
 Primitive MakeTable(const Eigen::Vector3d& size, Rgb color);
 

@@ -112,30 +112,12 @@ void CastersFootprint(const Drawing& drawing, const Eigen::Matrix3d& R_LW, Eigen
   hi = -lo;
   for (const Primitive& primitive : drawing.primitives) {
     if (!primitive.casts_shadow) continue;
-    std::visit(
-        [&](const auto& shape) {
-          using Shape = std::decay_t<decltype(shape)>;
-          Eigen::Vector3d centre, half;
-          Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-          if constexpr (std::is_same_v<Shape, Sphere>) {
-            centre = shape.p_WP;
-            half = Eigen::Vector3d::Constant(shape.radius);
-          } else if constexpr (std::is_same_v<Shape, Box>) {
-            centre = shape.X_WP.translation();
-            R = shape.X_WP.linear();
-            half = shape.size / 2.0;
-          } else {
-            centre = shape.X_WP.translation();
-            R = shape.X_WP.linear();
-            half = Eigen::Vector3d(shape.radius, shape.radius, shape.length / 2.0);
-          }
-          // The box's extent along each light axis: |R_LP| times its half edges.
-          const Eigen::Vector3d reach = (R_LW * R).cwiseAbs() * half;
-          const Eigen::Vector3d c = R_LW * centre;
-          lo = lo.cwiseMin(c.head<2>() - reach.head<2>());
-          hi = hi.cwiseMax(c.head<2>() + reach.head<2>());
-        },
-        primitive.shape);
+    const BoundingBox bounds = BoundsOf(primitive);
+    // The box's extent along each light axis: |R_LB| times its half edges.
+    const Eigen::Vector3d reach = (R_LW * bounds.X_WB.linear()).cwiseAbs() * bounds.half;
+    const Eigen::Vector3d c = R_LW * bounds.X_WB.translation();
+    lo = lo.cwiseMin(c.head<2>() - reach.head<2>());
+    hi = hi.cwiseMax(c.head<2>() + reach.head<2>());
   }
 }
 

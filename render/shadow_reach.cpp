@@ -20,23 +20,11 @@ constexpr double kFallen = 0.01;
 
 //! The corners of a primitive's bounding box in W.
 std::array<Eigen::Vector3d, 8> Corners(const Primitive& primitive) {
-  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
-  Eigen::Vector3d half;
-  if (const auto* s = std::get_if<Sphere>(&primitive.shape)) {
-    X_WP.translation() = s->p_WP;
-    half = Eigen::Vector3d::Constant(s->radius);
-  } else if (const auto* b = std::get_if<Box>(&primitive.shape)) {
-    X_WP = b->X_WP;
-    half = b->size / 2.0;
-  } else {
-    const auto& c = std::get<Cylinder>(primitive.shape);
-    X_WP = c.X_WP;
-    half = Eigen::Vector3d(c.radius, c.radius, c.length / 2.0);
-  }
+  const BoundingBox bounds = BoundsOf(primitive);
   std::array<Eigen::Vector3d, 8> corners;
   for (int i = 0; i < 8; ++i) {
     const Eigen::Vector3d sign((i & 1) ? 1.0 : -1.0, (i & 2) ? 1.0 : -1.0, (i & 4) ? 1.0 : -1.0);
-    corners[i] = X_WP * half.cwiseProduct(sign);
+    corners[i] = bounds.X_WB * bounds.half.cwiseProduct(sign);
   }
   return corners;
 }

@@ -26,5 +26,19 @@ TEST(MakeTableTest, TopFaceIsTheWorldsZeroPlane) {
   EXPECT_FALSE(IntersectBox(beyond, box.size / 2.0, 0.0));
 }
 
+TEST(BoundsOfTest, EachShapesBoxHoldsItAndTouchesItOnEverySide) {
+  const Eigen::Isometry3d X_WP = Eigen::Translation3d(0.1, -0.2, 0.3) * Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized());
+  const BoundingBox ball = BoundsOf({Sphere{Eigen::Vector3d(0.1, -0.2, 0.3), 0.04}, {}});
+  EXPECT_TRUE(ball.X_WB.linear().isIdentity());
+  EXPECT_EQ(ball.X_WB.translation(), Eigen::Vector3d(0.1, -0.2, 0.3));
+  EXPECT_EQ(ball.half, Eigen::Vector3d::Constant(0.04));
+  const BoundingBox box = BoundsOf({Box{X_WP, Eigen::Vector3d(0.02, 0.04, 0.06)}, {}});
+  EXPECT_TRUE(box.X_WB.isApprox(X_WP));
+  EXPECT_EQ(box.half, Eigen::Vector3d(0.01, 0.02, 0.03));
+  const BoundingBox link = BoundsOf({Cylinder{X_WP, 0.03, 0.5}, {}});
+  EXPECT_TRUE(link.X_WB.isApprox(X_WP));
+  EXPECT_EQ(link.half, Eigen::Vector3d(0.03, 0.03, 0.25));
+}
+
 }  // namespace
 }  // namespace simrip::render
