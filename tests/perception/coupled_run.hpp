@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "plant/scenarios/tabletop_scenarios.hpp"
@@ -29,6 +30,22 @@ struct CoupledRun {
   std::vector<TickInput> inputs;       //!< inputs[k] drove the step into tick k + 1
   PerceptionCounts counts;
 };
+
+//! The true object nearest to where the model has `object` at `sample`, and how far it is
+//! (-1 and 1e9 when the sample holds no truth).
+inline std::pair<int, double> NearestTruth(const CoupledSample& sample, const ObjectState& object) {
+  const Eigen::Vector3d believed(object.body.position[0], object.body.position[1], object.body.position[2]);
+  int best = -1;
+  double distance = 1e9;
+  for (std::size_t i = 0; i < sample.truth.size(); ++i) {
+    const double d = (sample.truth[i].position - believed).norm();
+    if (d < distance) {
+      distance = d;
+      best = static_cast<int>(i);
+    }
+  }
+  return {best, distance};
+}
 
 //! RunCoupled of a scene of the caller's own.
 inline CoupledRun RunCoupledScene(const Scene& scene, std::uint64_t seed, double seconds, Tick sample_period = 10,

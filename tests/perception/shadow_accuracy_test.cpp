@@ -15,8 +15,6 @@
 namespace simrip {
 namespace {
 
-Eigen::Vector3d ToEigen(const Vec3& v) { return {v[0], v[1], v[2]}; }
-
 double Quantile(std::vector<double> values, double q) {
   std::sort(values.begin(), values.end());
   return values[static_cast<std::size_t>(q * static_cast<double>(values.size() - 1))];
@@ -35,15 +33,7 @@ void Measure(const std::string& scenario, const testing::CoupledRun& run, Accura
   for (const auto& sample : run.samples) {
     for (const ObjectState& object : sample.belief.objects) {
       if (object.status != ObjectStatus::kVisible) continue;
-      int nearest = -1;
-      double distance = 1e9;
-      for (std::size_t i = 0; i < sample.truth.size(); ++i) {
-        const double d = (sample.truth[i].position - ToEigen(object.body.position)).norm();
-        if (d < distance) {
-          distance = d;
-          nearest = static_cast<int>(i);
-        }
-      }
+      const auto [nearest, distance] = testing::NearestTruth(sample, object);
       ++out.sightings;
       if (nearest < 0 || distance > kPhantom) {
         ++out.phantoms;

@@ -21,26 +21,12 @@ namespace {
 
 Eigen::Vector3d ToEigen(const Vec3& v) { return {v[0], v[1], v[2]}; }
 
-//! The true object nearest to where the model has `object`, and how far it is.
-std::pair<int, double> NearestTruth(const testing::CoupledSample& sample, const ObjectState& object) {
-  int best = -1;
-  double distance = 1e9;
-  for (std::size_t i = 0; i < sample.truth.size(); ++i) {
-    const double d = (sample.truth[i].position - ToEigen(object.body.position)).norm();
-    if (d < distance) {
-      distance = d;
-      best = static_cast<int>(i);
-    }
-  }
-  return {best, distance};
-}
-
 //! Each model id's true object: the nearest one when the id was first seen in a sample.
 std::map<ObjectId, int> TruthOfIds(const testing::CoupledRun& run) {
   std::map<ObjectId, int> truth_of;
   for (const auto& sample : run.samples) {
     for (const ObjectState& object : sample.belief.objects) {
-      if (!truth_of.contains(object.id)) truth_of[object.id] = NearestTruth(sample, object).first;
+      if (!truth_of.contains(object.id)) truth_of[object.id] = testing::NearestTruth(sample, object).first;
     }
   }
   return truth_of;
@@ -117,7 +103,7 @@ TEST_P(TabletopIdentityTest, EveryTrueObjectSeenGetsOneIdThatNeverSwitchesNorMov
   for (const auto& sample : run.samples) {
     for (const ObjectState& object : sample.belief.objects) {
       if (object.status != ObjectStatus::kVisible) continue;
-      EXPECT_EQ(NearestTruth(sample, object).first, truth_of.at(object.id))
+      EXPECT_EQ(testing::NearestTruth(sample, object).first, truth_of.at(object.id))
           << "o" << object.id << " switched at tick " << sample.tick;
     }
   }
