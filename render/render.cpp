@@ -44,14 +44,23 @@ class Canvas {
     for (int row = 0; row < k.height; ++row) y_[row] = (row - k.cy) / k.fy;
   }
 
-  //! Shadows from `shadows`, tested where `reach` is set (both must outlive the canvas), for a
-  //! camera at X_WC.
-  void CastShadows(const ShadowMap& shadows, const cv::Mat& reach, double softness, const Eigen::Isometry3d& X_WC) {
-    shadows_ = &shadows;
-    reach_ = &reach;
+  //! Shadows from buffers.map, tested where buffers.reach is set, for a camera at X_WC: every
+  //! pixel's primitive and facing are kept as it is drawn, for ShadePass. The buffers must
+  //! outlive the canvas.
+  void CastShadows(Rendering::ShadowBuffers& buffers, double softness, const Eigen::Isometry3d& X_WC) {
+    shadows_ = &buffers.map;
+    reach_ = &buffers.reach;
+    facing_ = &buffers.facing;
+    facing_->create(k_.height, k_.width, CV_64FC1);
+    if (with_ids_) {
+      pixel_ids_ = &out_.ids;
+    } else {
+      pixel_ids_ = &buffers.ids;
+      pixel_ids_->create(k_.height, k_.width, CV_32SC1);
+    }
     spread_ = std::tan(softness);
-    ray_to_light_ = shadows.R_LW() * X_WC.linear();
-    eye_L_ = shadows.R_LW() * X_WC.translation();
+    ray_to_light_ = shadows_->R_LW() * X_WC.linear();
+    eye_L_ = shadows_->R_LW() * X_WC.translation();
   }
 
   //! This canvas drawing only rows offset, offset + step, ... of the frame: canvases of the
@@ -71,21 +80,34 @@ class Canvas {
       std::fill(image, image + k_.width, background_);
       double* depth = out_.depth.ptr<double>(row);
       std::fill(depth, depth + k_.width, kInf);
-      if (with_ids_) {
-        std::int32_t* ids = out_.ids.ptr<std::int32_t>(row);
-        std::fill(ids, ids + k_.width, kNoPrimitive);
-      }
+      if (std::int32_t* ids = IdsRow(row)) std::fill(ids, ids + k_.width, kNoPrimitive);
     }
   }
 
   double Intensity(double n_dot_light) const { return ambient_ + (1.0 - ambient_) * std::max(0.0, n_dot_light); }
 
-  //! The share of the light reaching depth t along pixel (row, col)'s ray, on primitive `id`.
-  double LitAt(int row, int col, double t, std::int32_t id) const {
-    if (reach_->ptr<std::uint8_t>(row)[col] == 0) return 1.0;
-    const Eigen::Vector3d p_L =
-        eye_L_ + t * (ray_to_light_.col(0) * x_[col] + ray_to_light_.col(1) * y_[row] + ray_to_light_.col(2));
-    return shadows_->Lit(p_L, id, spread_);
+  //! Darkens what the drawn pixels in shadow show, once every primitive is drawn: each pixel in
+  //! the reach whose surface faces the light is tested once, whatever was drawn over it.
+  void ShadePass(const Drawing& drawing) {
+    if (!shadows_) return;
+    const Rgb floor_color = drawing.floor ? drawing.floor->color : Rgb{};
+    for (int row = offset_; row < k_.height; row += step_) {
+      const std::uint8_t* reach = reach_->ptr<std::uint8_t>(row);
+      const std::int32_t* ids = pixel_ids_->ptr<std::int32_t>(row);
+      const double* facing = facing_->ptr<double>(row);
+      const double* depth = out_.depth.ptr<double>(row);
+      cv::Vec3b* image = out_.image.ptr<cv::Vec3b>(row);
+      const Eigen::Vector3d row_dir = ray_to_light_.col(1) * y_[row] + ray_to_light_.col(2);
+      for (int col = 0; col < k_.width; ++col) {
+        const std::int32_t id = ids[col];
+        if (reach[col] == 0 || id == kNoPrimitive || !(facing[col] > 0.0)) continue;
+        const Eigen::Vector3d p_L = eye_L_ + depth[col] * (ray_to_light_.col(0) * x_[col] + row_dir);
+        const double lit = shadows_->Lit(p_L, id, spread_);
+        if (lit == 1.0) continue;
+        const Rgb& rgb = id == kFloorId ? floor_color : drawing.primitives[static_cast<std::size_t>(id)].color;
+        image[col] = Shade(rgb, Intensity(facing[col], lit));
+      }
+    }
   }
 
   //! The intensity of a surface turned `n_dot_light` to the light, lit by `lit` of it.
@@ -100,13 +122,15 @@ class Canvas {
     const double height = floor.z - X_WC.translation().z();  // negative: the eye is above
     if (!(height < 0.0)) return false;
     const Eigen::Vector3d down_rate = X_WC.linear().row(2);  // z_W of a camera ray per unit of x_C, y_C, z_C
-    const cv::Vec3b color = Shade(floor.color, Intensity(toward_light_W.z()));
+    const double n_dot_light = toward_light_W.z();
+    const cv::Vec3b color = Shade(floor.color, Intensity(n_dot_light));
     constexpr double kInf = std::numeric_limits<double>::infinity();
     for (int row = offset_; row < k_.height; row += step_) {
       const double row_rate = down_rate.y() * y_[row] + down_rate.z();
       double* depth = out_.depth.ptr<double>(row);
       cv::Vec3b* image = out_.image.ptr<cv::Vec3b>(row);
-      std::int32_t* ids = with_ids_ ? out_.ids.ptr<std::int32_t>(row) : nullptr;
+      std::int32_t* ids = IdsRow(row);
+      double* facing = shadows_ ? facing_->ptr<double>(row) : nullptr;
       for (int col = 0; col < k_.width; ++col) {
         const double rate = down_rate.x() * x_[col] + row_rate;
         const double t = height / rate;
@@ -114,6 +138,7 @@ class Canvas {
         depth[col] = seen ? t : kInf;
         image[col] = seen ? color : background_;
         if (ids) ids[col] = seen ? kFloorId : kNoPrimitive;
+        if (facing) facing[col] = n_dot_light;
       }
     }
     return true;
@@ -156,7 +181,7 @@ class Canvas {
     };
     for (int row = FirstRow(rect.row0); row <= rect.row1; row += step_) {
       const Eigen::Vector3d row_dir = R_PC.col(1) * y_[row] + R_PC.col(2);
-      double* depth = out_.depth.ptr<double>(row);
+      const Row buffers = RowAt(row);
       for (int col = rect.col0; col <= rect.col1; ++col) {
         const Eigen::Vector3d dv = R_PC.col(0) * x_[col] + row_dir;
         const double d[3] = {dv.x(), dv.y(), dv.z()};
@@ -168,10 +193,7 @@ class Canvas {
                                          : on_face.template operator()<2>(face, d, t);
           if (!hit) continue;
           // This face is where the ray enters.
-          if (t > kNearDepth && t < depth[col]) {
-            const double lit = shadows_ && face.n_dot_light > 0.0 ? LitAt(row, col, t, id) : 1.0;
-            Put(row, col, t, id, lit == 1.0 ? face.color : Shade(rgb, Intensity(face.n_dot_light, lit)));
-          }
+          if (t > kNearDepth && t < buffers.depth[col]) buffers.Put(col, t, id, face.color, face.n_dot_light);
           break;
         }
       }
@@ -185,12 +207,12 @@ class Canvas {
                      const Eigen::Vector3d& toward_light_P, Rgb rgb, std::int32_t id, Intersect intersect) {
     for (int row = FirstRow(rect.row0); row <= rect.row1; row += step_) {
       const Eigen::Vector3d row_dir = R_PC.col(1) * y_[row] + R_PC.col(2);
+      const Row buffers = RowAt(row);
       for (int col = rect.col0; col <= rect.col1; ++col) {
         const std::optional<Hit> hit = intersect(Ray{eye_P, R_PC.col(0) * x_[col] + row_dir});
-        if (!hit || hit->t >= out_.depth.ptr<double>(row)[col]) continue;
+        if (!hit || hit->t >= buffers.depth[col]) continue;
         const double n_dot_light = hit->normal.dot(toward_light_P);
-        const double lit = shadows_ && n_dot_light > 0.0 ? LitAt(row, col, hit->t, id) : 1.0;
-        Put(row, col, hit->t, id, Shade(rgb, Intensity(n_dot_light, lit)));
+        buffers.Put(col, hit->t, id, Shade(rgb, Intensity(n_dot_light)), n_dot_light);
       }
     }
   }
@@ -199,10 +221,29 @@ class Canvas {
   //! This canvas's first row at or after `row`.
   int FirstRow(int row) const { return row + ((offset_ - row) % step_ + step_) % step_; }
 
-  void Put(int row, int col, double t, std::int32_t id, const cv::Vec3b& color) {
-    out_.depth.ptr<double>(row)[col] = t;
-    if (with_ids_) out_.ids.ptr<std::int32_t>(row)[col] = id;
-    out_.image.ptr<cv::Vec3b>(row)[col] = color;
+  //! The row of the pixel ids being kept, or null when none are.
+  std::int32_t* IdsRow(int row) const {
+    if (pixel_ids_) return pixel_ids_->ptr<std::int32_t>(row);
+    return with_ids_ ? out_.ids.ptr<std::int32_t>(row) : nullptr;
+  }
+
+  //! One row of the frame's buffers; the ids and the facing are null where they are not kept.
+  struct Row {
+    double* depth;
+    cv::Vec3b* image;
+    std::int32_t* ids;
+    double* facing;
+
+    void Put(int col, double t, std::int32_t id, const cv::Vec3b& color, double n_dot_light) const {
+      depth[col] = t;
+      image[col] = color;
+      if (ids) ids[col] = id;
+      if (facing) facing[col] = n_dot_light;
+    }
+  };
+  Row RowAt(int row) const {
+    return {out_.depth.ptr<double>(row), out_.image.ptr<cv::Vec3b>(row), IdsRow(row),
+            shadows_ ? facing_->ptr<double>(row) : nullptr};
   }
 
   Intrinsics k_;
@@ -216,6 +257,8 @@ class Canvas {
   int step_ = 1;
   const ShadowMap* shadows_ = nullptr;  //!< none: no shadows
   const cv::Mat* reach_ = nullptr;      //!< the pixels a shadow can fall on
+  cv::Mat* facing_ = nullptr;           //!< with shadows, each pixel's n · toward_light
+  cv::Mat* pixel_ids_ = nullptr;        //!< with shadows, each pixel's id (out.ids or a scratch)
   double spread_ = 0.0;  //!< tan of the light's softness
   Eigen::Matrix3d ray_to_light_;  //!< R_LW R_WC: a camera ray's direction in the light frame
   Eigen::Vector3d eye_L_;
@@ -263,9 +306,10 @@ std::expected<void, std::string> RenderAll(const Drawing& drawing, const Camera&
   Canvas frame(k, drawing.light.ambient, drawing.background, with_ids, out);
   // One map for the frame, built before the threads share it.
   if (drawing.light.casts_shadows) {
-    out.shadow_map.Build(drawing, toward_light_W, camera);
-    MarkShadowReach(drawing, camera, toward_light_W, drawing.light.softness, out.shadow_reach);
-    frame.CastShadows(out.shadow_map, out.shadow_reach, drawing.light.softness, camera.X_WC);
+    Rendering::ShadowBuffers& buffers = out.shadow_buffers;
+    buffers.map.Build(drawing, toward_light_W, camera);
+    MarkShadowReach(drawing, camera, toward_light_W, drawing.light.softness, buffers.reach);
+    frame.CastShadows(buffers, drawing.light.softness, camera.X_WC);
   }
   const auto draw = [&](Canvas canvas) {
     if (!(drawing.floor && canvas.ClearToFloor(camera.X_WC, *drawing.floor, toward_light_W))) canvas.Clear();
@@ -287,6 +331,7 @@ std::expected<void, std::string> RenderAll(const Drawing& drawing, const Camera&
              [r = c->radius, half_length](const Ray& ray) { return IntersectCylinder(ray, r, half_length, kNearDepth); });
       }
     }
+    canvas.ShadePass(drawing);
   };
   // Every pixel is computed alone, by the same code whichever thread draws it: the frame is
   // the same bits for any number of threads. Rows interleave so the threads share the work

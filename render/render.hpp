@@ -23,9 +23,13 @@ struct Rendering {
   cv::Mat image;  //!< CV_8UC3 in OpenCV's BGR order
   cv::Mat ids;    //!< CV_32SC1: index into Drawing::primitives, or kFloorId, or kNoPrimitive
   cv::Mat depth;  //!< CV_64FC1: z_C in metres of what each pixel shows, +infinity where nothing
-  //! Where the last frame's shadows were worked out, kept for the next frame's.
-  ShadowMap shadow_map;
-  cv::Mat shadow_reach;
+  //! What the last frame's shadows were worked out in, kept so the next frame's reuse it.
+  struct ShadowBuffers {
+    ShadowMap map;
+    cv::Mat reach;   //!< MarkShadowReach's mask
+    cv::Mat ids;     //!< CV_32SC1: each pixel's primitive, when `ids` above is not drawn
+    cv::Mat facing;  //!< CV_64FC1: each pixel's surface normal dotted with the light's direction
+  } shadow_buffers;
 };
 
 //! Each pixel shows the nearest surface its centre's ray enters beyond kNearDepth. Inputs

@@ -269,7 +269,7 @@ void ShadowMap::Cast(const Primitive& primitive, std::int32_t id) {
   }
 }
 
-double ShadowMap::Blocked(int col, int row, double height, std::int32_t own) const {
+inline double ShadowMap::Blocked(int col, int row, double height, std::int32_t own) const {
   if (col < 0 || row < 0 || col >= cols_ || row >= rows_) return 0.0;
   const std::size_t i = static_cast<std::size_t>(row) * cols_ + col;
   return id_[i] >= 0 && id_[i] != own && top_[i] > height + kBias ? 1.0 : 0.0;
@@ -278,7 +278,7 @@ double ShadowMap::Blocked(int col, int row, double height, std::int32_t own) con
 double ShadowMap::HardLit(double u, double v, double height, std::int32_t own) const {
   // The test at the four nearest texel centres, weighted as bilinear filtering weights them:
   // an edge a texel wide instead of a staircase.
-  const double fx = (u - u0_) / kTexel - 0.5, fy = (v - v0_) / kTexel - 0.5;
+  const double fx = (u - u0_) * kTexelsPerMetre - 0.5, fy = (v - v0_) * kTexelsPerMetre - 0.5;
   const int col = static_cast<int>(std::floor(fx)), row = static_cast<int>(std::floor(fy));
   if (col >= 0 && row >= 0 && col < cols_ && row < rows_ &&
       !(quad_top_[static_cast<std::size_t>(row) * cols_ + col] > height + kBias)) {
@@ -292,7 +292,8 @@ double ShadowMap::HardLit(double u, double v, double height, std::int32_t own) c
 }
 
 double ShadowMap::NearbyTop(double u, double v) const {
-  const int col = static_cast<int>(std::floor((u - u0_) / kTexel)), row = static_cast<int>(std::floor((v - v0_) / kTexel));
+  const int col = static_cast<int>(std::floor((u - u0_) * kTexelsPerMetre));
+  const int row = static_cast<int>(std::floor((v - v0_) * kTexelsPerMetre));
   if (col < 0 || row < 0 || col >= cols_ || row >= rows_) return kNone;
   return tile_top_[static_cast<std::size_t>(row / kTile) * tile_cols_ + col / kTile];
 }
@@ -319,7 +320,7 @@ double ShadowMap::Lit(const Eigen::Vector3d& p_L, std::int32_t own, double sprea
   double sum = 0.0;
   int blockers = 0;
   const double step = 2.0 * reach / (kSamples - 1);
-  const auto texel_of = [&](double x, double origin) { return static_cast<int>(std::floor((x - origin) / kTexel)); };
+  const auto texel_of = [&](double x, double origin) { return static_cast<int>(std::floor((x - origin) * kTexelsPerMetre)); };
   for (int j = 0; j < kSamples; ++j) {
     const int row = texel_of(v - reach + j * step, v0_);
     for (int i = 0; i < kSamples; ++i) {

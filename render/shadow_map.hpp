@@ -24,7 +24,8 @@ class ShadowMap {
  public:
   //! Texel edge, metres: a tenth of the smallest token, finer than a 640x480 head camera's
   //! pixel on the table.
-  static constexpr double kTexel = 0.0025;
+  static constexpr double kTexelsPerMetre = 400.0;
+  static constexpr double kTexel = 1.0 / kTexelsPerMetre;
 
   //! Makes this the map of the drawing's casting primitives under the light toward
   //! `toward_light_W` (unit length), over what `camera` can see of the table top and up to
