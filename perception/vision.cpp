@@ -42,6 +42,10 @@ bool TouchesMask(const cv::Mat& labels, const sensing::Region& region, const cv:
   return false;
 }
 
+//! Skin in shade this many pixels from lit skin is the hand's own: the palm's sides and
+//! fingers turned from the light, about 1.5 cm at arm's length, not the shadow beyond them.
+constexpr int kShadedSkinReach = 16;
+
 //! The reach of a hand at `p_W` whose image box is `box`: to the farthest of its corners cast
 //! on the hand's plane.
 double ReachOnPlane(const Eigen::Vector3d& p_W, const cv::Rect& box, const render::Intrinsics& intrinsics,
@@ -61,6 +65,7 @@ Vision::Vision(const render::Intrinsics& intrinsics, const VisionConfig& config)
     : intrinsics_(intrinsics),
       config_(config),
       background_(config.background),
+      exposure_(config.exposure),
       objecter_(config.objecter),
       colours_(config.colours) {
   if (config.face_every < 1) throw std::invalid_argument("the face detector must run on one frame in 1 or more");
@@ -68,31 +73,46 @@ Vision::Vision(const render::Intrinsics& intrinsics, const VisionConfig& config)
 }
 
 void Vision::FindUser(const cv::Mat& bgr, const Eigen::Isometry3d& X_WC, FramePercepts& percepts) {
-  // Fewer skin pixels than the smallest region kept: no candidate, and no labelling to pay.
-  const auto candidates = cv::countNonZero(skin_) < config_.user_head.min_area
-                              ? std::vector<sensing::UserHead>{}
-                              : sensing::SkinCandidatesInMask(skin_, intrinsics_, X_WC, config_.user_head, skin_labels_);
   near_skin_.create(skin_.size(), CV_8UC1);
   near_skin_.setTo(0);
-  any_skin_ = !candidates.empty();
-  for (const sensing::UserHead& candidate : candidates) Paint(skin_labels_, candidate.region, near_skin_);
+  any_skin_ = false;
+  // Fewer skin pixels than the smallest region kept: no candidate, and no labelling to pay.
+  const auto candidates_in = [&](const cv::Mat& mask, cv::Mat& labels) {
+    return cv::countNonZero(mask) < config_.user_head.min_area
+               ? std::vector<sensing::UserHead>{}
+               : sensing::SkinCandidatesInMask(mask, intrinsics_, X_WC, config_.user_head, labels);
+  };
+  // A shadow on a wooden table has the colour of skin in shade, and the background takes both
+  // for shadow. A head is told by its shape and place, lit or not: a user lit from behind shows
+  // the robot a face in shade.
   std::optional<sensing::UserHead> head;
+  for (const sensing::UserHead& candidate : candidates_in(skin_, skin_labels_)) {
+    if (!sensing::LooksLikeHead(candidate, config_.user_head)) continue;
+    Paint(skin_labels_, candidate.region, near_skin_);
+    any_skin_ = true;
+    if (!head || candidate.region.area > head->region.area) head = candidate;
+  }
   if (face_) {
     if ((counts_.frames - 1) % config_.face_every == 0) {
       last_face_ = face_->Find(bgr, intrinsics_, X_WC);
       ++counts_.face_runs;
     }
     head = last_face_;
-  } else {
-    for (const sensing::UserHead& candidate : candidates) {
-      if (sensing::LooksLikeHead(candidate, config_.user_head) && (!head || candidate.region.area > head->region.area)) {
-        head = candidate;
-      }
-    }
   }
-  // The hand: the largest skin region that is not the face's.
+  // A hand is the lit skin, which the background does not explain, and the skin in shade at
+  // its edge: the sides of the palm, not the shadow it casts on the table.
+  cv::bitwise_and(skin_, foreground_, hand_skin_);
+  // The majority of each 5x5 block: skin in shade whose colour the camera's noise carries
+  // across the shadow's bound one frame and back the next would make the hand's outline flicker.
+  cv::medianBlur(hand_skin_, hand_skin_, 5);
+  cv::dilate(hand_skin_, hand_skin_,
+             cv::getStructuringElement(cv::MORPH_RECT, {2 * kShadedSkinReach + 1, 2 * kShadedSkinReach + 1}));
+  hand_skin_ &= skin_;
   const sensing::UserHead* hand = nullptr;
-  for (const sensing::UserHead& candidate : candidates) {
+  const std::vector<sensing::UserHead> hands = candidates_in(hand_skin_, hand_labels_);
+  for (const sensing::UserHead& candidate : hands) {
+    Paint(hand_labels_, candidate.region, near_skin_);
+    any_skin_ = true;
     if (head && candidate.region.box.contains(cv::Point(head->region.centroid))) continue;
     if (!hand || candidate.region.area > hand->region.area) hand = &candidate;
   }
@@ -121,7 +141,7 @@ FramePercepts Vision::See(const cv::Mat& bgr, const Eigen::Isometry3d& X_WC) {
                                 std::to_string(intrinsics_.height) + " 8-bit BGR; got " + std::to_string(bgr.cols) +
                                 "x" + std::to_string(bgr.rows) + " of type " + std::to_string(bgr.type()));
   }
-  lab_ = sensing::ToLab(bgr);
+  lab_ = sensing::ToLab(exposure_.Correct(bgr, background_));
   ++counts_.frames;
   FramePercepts percepts;
   percepts.background_learned = NewView(X_WC);
@@ -130,9 +150,9 @@ FramePercepts Vision::See(const cv::Mat& bgr, const Eigen::Isometry3d& X_WC) {
     learned_from_ = X_WC;
   }
   percepts.camera = {intrinsics_, X_WC};
+  background_.Segment(lab_, foreground_);
   skin_ = sensing::SkinMask(lab_, config_.user_head);
   FindUser(bgr, X_WC, percepts);
-  background_.Segment(lab_, foreground_);
   // The user's hand and face are foreground too, but not objects on the table. Only skin
   // regions big enough for a hand count: the blend of a red token's rim with the table looks
   // like skin along a pixel or two.

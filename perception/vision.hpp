@@ -14,6 +14,7 @@
 #include "sensing/background_colours.hpp"
 #include "sensing/colour_models.hpp"
 #include "sensing/colour_split.hpp"
+#include "sensing/exposure.hpp"
 #include "sensing/face_detector.hpp"
 #include "sensing/objecter_2d.hpp"
 #include "sensing/region_features.hpp"
@@ -37,6 +38,7 @@ struct VisionConfig {
   //! Regions smaller than this are noise, pixels: a 4 cm token at 1 m still covers ≈ 300.
   int min_region_area = 50;
   sensing::BackgroundColoursConfig background;
+  sensing::ExposureConfig exposure;
   sensing::ShapeConfig shape;
   sensing::ColourSplitConfig colour_split;
   sensing::ColourModelsConfig colours;
@@ -81,13 +83,14 @@ class Vision {
   render::Intrinsics intrinsics_;
   VisionConfig config_;
   sensing::BackgroundColours background_;
+  sensing::ExposureTracker exposure_;  //!< frames are corrected to the light the background was learned in
   sensing::Objecter objecter_;
   sensing::ColourModels colours_;  //!< the foreground's colours, learned online
   std::optional<sensing::FaceDetector> face_;  //!< HeadDetector::kFace only
   std::optional<sensing::UserHead> last_face_;  //!< what the detector found on its last run
   VisionCounts counts_;
   std::optional<Eigen::Isometry3d> learned_from_;  //!< the camera pose of the last learning
-  cv::Mat lab_, foreground_, skin_, skin_labels_, near_skin_, labels_;  //!< reused between frames
+  cv::Mat lab_, foreground_, skin_, skin_labels_, hand_skin_, hand_labels_, near_skin_, labels_;  //!< reused between frames
   bool any_skin_ = false;  //!< this frame has a skin region big enough for a hand or head
 };
 

@@ -1,10 +1,12 @@
 #include "plant/head_camera.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 #include <thread>
 #include <vector>
+
 
 #include "plant/true_drawing.hpp"
 #include "robot/body_io.hpp"
@@ -36,6 +38,8 @@ HeadCamera::HeadCamera(const HeadCameraConfig& config, const ArmModel& arm, std:
       noise_state_(seed ^ 0x5bd1e9955bd1e995ULL) {
   if (ticks_per_frame_ <= 0) throw std::invalid_argument("the camera's frame period must be at least 5 ms");
   if (config.width <= 0 || config.height <= 0) throw std::invalid_argument("the camera's image size must be positive");
+  std::uint64_t phase_state = seed ^ 0x2545f4914f6cdd1dULL;
+  for (double& phase : drift_phases_) phase = 2.0 * M_PI * static_cast<double>(SplitMix64(phase_state) >> 11) * 0x1.0p-53;
   if (config.noise_sigma > 0.0) {
     cv::RNG rng(seed);
     noise_table_.resize(kNoiseTable + kNoiseRun);
@@ -67,6 +71,19 @@ void HeadCamera::AddNoise(const cv::Mat& clean, cv::Mat& noisy, std::uint64_t ke
   }
 }
 
+void HeadCamera::Drift(const CameraDrift& drift, double t) {
+  if (drift.exposure == 0.0 && drift.white_balance == 0.0) return;
+  constexpr double kWhiteBalanceSlower = 1.6;
+  const double exposure = 1.0 + drift.exposure * std::sin(2.0 * M_PI * t / drift.period + drift_phases_[0]);
+  cv::Mat table(1, 256, CV_8UC3);
+  for (int k = 0; k < 3; ++k) {
+    const double gain = exposure * (1.0 + drift.white_balance * std::sin(2.0 * M_PI * t / (kWhiteBalanceSlower * drift.period) +
+                                                                          drift_phases_[1 + k]));
+    for (int level = 0; level < 256; ++level) table.at<cv::Vec3b>(0, level)[k] = cv::saturate_cast<std::uint8_t>(level * gain);
+  }
+  cv::LUT(rendering_.image, table, rendering_.image);
+}
+
 bool HeadCamera::Due(std::int64_t tick) const { return tick % ticks_per_frame_ == 0; }
 
 CameraFrame HeadCamera::Capture(const Plant& plant, std::int64_t tick) {
@@ -78,6 +95,7 @@ CameraFrame HeadCamera::Capture(const Plant& plant, std::int64_t tick) {
   CameraFrame frame;
   frame.tick = tick;
   frame.t = static_cast<double>(tick) * kControlPeriodSeconds;
+  Drift(plant.config().camera_drift, frame.t);
   if (noise_table_.empty()) {
     frame.image = rendering_.image.clone();
     return frame;

@@ -3,6 +3,7 @@
 // model's side will learn where objects are.
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <vector>
@@ -52,6 +53,8 @@ class HeadCamera {
   //! Adds the noise to rows offset, offset + step, ... of `clean` into `noisy`, row r's
   //! samples from the generator started at key + r * kRowStride.
   void AddNoise(const cv::Mat& clean, cv::Mat& noisy, std::uint64_t key, int offset, int step) const;
+  //! Scales the rendered frame's channels as the exposure and white balance stand at `t`.
+  void Drift(const CameraDrift& drift, double t);
 
   std::int64_t ticks_per_frame_;
   //! kNoiseTable rounded Gaussian samples drawn once from the seed (plus a copy of the first
@@ -60,6 +63,7 @@ class HeadCamera {
   //! cost of a copy, where cv::RNG's Box–Muller per sample cost more than the rendering.
   std::vector<std::int16_t> noise_table_;
   std::uint64_t noise_state_;  //!< splitmix64: one key per frame, from which each row's stream starts
+  std::array<double, 4> drift_phases_;  //!< radians: the exposure's, then blue's, green's and red's
   render::Rendering rendering_;
 };
 

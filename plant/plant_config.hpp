@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -49,8 +50,24 @@ struct UserSpec {
 };
 
 //! The room's light when a scene sets none: above the table, a little toward the user's left
-//! and the robot's far side; no shadows.
-inline render::Light RoomLight() { return render::Light{Eigen::Vector3d(0.3, 0.4, 1.0), 0.35}; }
+//! and the robot's far side, casting hard shadows.
+inline render::Light RoomLight() { return render::Light{Eigen::Vector3d(0.3, 0.4, 1.0), 0.35, true}; }
+
+//! The room's light from `at` seconds into the episode on: a lamp switched, a cloud passing.
+struct LightChange {
+  double at = 0.0;
+  render::Light light;
+  bool operator==(const LightChange&) const = default;
+};
+
+//! How the head camera's automatic exposure and white balance wander: each a slow sine about 1,
+//! scaling a frame's channels by up to ± these shares. Zero: a camera with both fixed.
+struct CameraDrift {
+  double exposure = 0.0;       //!< all three channels alike
+  double white_balance = 0.0;  //!< each channel on its own
+  double period = 20.0;        //!< s, of the exposure's sine; the white balance's are 1.6 times slower
+  bool operator==(const CameraDrift&) const = default;
+};
 
 struct PlantConfig {
   ArmModel arm = ArmModel::Ripley();
@@ -65,6 +82,8 @@ struct PlantConfig {
   double soft_erp = 0.2;
   double soft_cfm = 1e-5;
   render::Light light = RoomLight();
+  std::vector<LightChange> light_changes;  //!< in time order
+  CameraDrift camera_drift;
 
   // Sensor noise: Gaussian, from a seeded generator, so a seed fixes the whole run.
   std::uint64_t seed = 1;
@@ -72,5 +91,14 @@ struct PlantConfig {
   double joint_torque_noise = 0.02;  //!< N·m
   double gripper_noise = 2e-4;       //!< m
 };
+
+//! The light in effect `seconds` into the episode: the last change due by then, or the first.
+inline const render::Light& LightAt(const PlantConfig& config, double seconds) {
+  const render::Light* light = &config.light;
+  for (const LightChange& change : config.light_changes) {
+    if (change.at <= seconds) light = &change.light;
+  }
+  return *light;
+}
 
 }  // namespace simrip

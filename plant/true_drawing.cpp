@@ -7,12 +7,13 @@ namespace simrip {
 namespace {
 
 render::Primitive ObjectPrimitive(const PlantObjectSpec& spec, const ObjectTruth& truth) {
+  // The tokens are glossy plastic.
   const render::Rgb colour = spec.colour.rgb;
-  if (spec.shape == PlantShape::kBall) return {render::Sphere{truth.position, spec.size.x() / 2.0}, colour};
+  if (spec.shape == PlantShape::kBall) return {render::Sphere{truth.position, spec.size.x() / 2.0}, colour, true, true};
   render::Box box;
   box.X_WP = Eigen::Translation3d(truth.position) * truth.orientation;
   box.size = spec.size;
-  return {box, colour};
+  return {box, colour, true, true};
 }
 
 //! The person across the table: a head, and a hand whose fingers hang from the palm's back edge.
@@ -53,7 +54,7 @@ render::Drawing TrueDrawing(const Plant& plant) {
   drawing.primitives.push_back(render::MakeTable(plant.config().table_size, render::kTableColour));
   drawing.floor = render::Floor{plant.config().floor_z, render::kFloorColour};
   drawing.background = render::kBackgroundColour;
-  drawing.light = plant.config().light;
+  drawing.light = LightAt(plant.config(), static_cast<double>(plant.sensors().tick) * kControlPeriodSeconds);
   for (PlantObjectIndex i = 0; i < truth.object_count(); ++i) {
     drawing.primitives.push_back(ObjectPrimitive(truth.object_spec(i), truth.object(i)));
   }

@@ -81,6 +81,14 @@ std::expected<void, std::string> CheckDrawing(const Drawing& drawing) {
     return std::unexpected("ambient " + Text(drawing.light.ambient) + " is not in [0, 1]");
   if (!(drawing.light.softness >= 0.0 && drawing.light.softness <= kMaxSoftness))
     return std::unexpected("light softness " + Text(drawing.light.softness) + " is not in [0, " + Text(kMaxSoftness) + "] rad");
+  for (const double channel : drawing.light.tint) {
+    if (!(channel >= 0.0 && channel <= 1.0)) return std::unexpected("light tint " + Text(channel) + " is not in [0, 1]");
+  }
+  if (!(drawing.light.specular >= 0.0 && drawing.light.specular <= 1.0))
+    return std::unexpected("light specular " + Text(drawing.light.specular) + " is not in [0, 1]");
+  if (!(drawing.light.shininess >= kMinShininess && drawing.light.shininess <= kMaxShininess))
+    return std::unexpected("light shininess " + Text(drawing.light.shininess) + " is not in [" + Text(kMinShininess) +
+                           ", " + Text(kMaxShininess) + "]");
   return {};
 }
 

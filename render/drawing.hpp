@@ -41,6 +41,8 @@ struct Primitive {
   //! Whether it casts a shadow when the light casts shadows. Not the table: it shades only the
   //! floor far below it, and would make the shadow map cover the whole table.
   bool casts_shadow = true;
+  //! Whether it shows the light's specular highlight: glossy plastic, not the matte table.
+  bool glossy = false;
 };
 
 //! The horizontal plane z = this height in W, infinite, seen only from above.
@@ -49,8 +51,11 @@ struct Floor {
   Rgb color{};
 };
 
-//! A directional light: pixel = colour * (ambient + (1 - ambient) * lit * max(0, n · toward_light)),
-//! where `lit` is the share of the light that no other primitive shadows (1 without shadows).
+//! A directional light: pixel = tint * (colour * (ambient + (1 - ambient) * lit * max(0, n · toward_light))
+//! + white * lit * specular * (n · h)^shininess on glossy primitives), where `lit` is the share of
+//! the light that no other primitive shadows (1 without shadows) and h is halfway between the
+//! directions toward the light and toward the eye (Blinn-Phong). The background is lit by the
+//! tint alone.
 struct Light {
   Eigen::Vector3d toward_light_W = Eigen::Vector3d::UnitZ();  //!< any non-zero length
   double ambient = 0.3;                                       //!< in [0, 1]
@@ -58,11 +63,17 @@ struct Light {
   //! The light's angular radius, radians, in [0, kMaxSoftness]: 0 gives hard shadow edges (a
   //! point-like sun), more a penumbra that widens with the distance from the shadow's caster.
   double softness = 0.0;
+  double specular = 0.0;     //!< the highlight's peak, in [0, 1]: 0 draws none
+  double shininess = 100.0;  //!< in [kMinShininess, kMaxShininess]: higher, a smaller highlight
+  //! The light's colour: red, green and blue multipliers, each in [0, 1]; white by default.
+  std::array<double, 3> tint{1.0, 1.0, 1.0};
 
   bool operator==(const Light&) const = default;
 };
 
 inline constexpr double kMaxSoftness = 0.2;  //!< 11°: a lamp half a metre across at 1.3 m
+inline constexpr double kMinShininess = 1.0;
+inline constexpr double kMaxShininess = 10000.0;
 
 //! What to draw; a pixel's object index is its primitive's position in `primitives`.
 struct Drawing {

@@ -19,20 +19,18 @@
 namespace simrip::render {
 namespace {
 
-cv::Vec3b Shade(const Rgb& rgb, double intensity) {
-  const auto channel = [intensity](std::uint8_t c) { return static_cast<std::uint8_t>(c * intensity + 0.5); };
-  return {channel(rgb[2]), channel(rgb[1]), channel(rgb[0])};
-}
-
 //! The frame being drawn into a Rendering (its depth image is the depth buffer), with each
 //! column's and row's ray slope.
 class Canvas {
  public:
   //! Without `with_ids` the id image is released and never written: a camera needs only the
   //! colours (and the depth buffer, which decides them).
-  Canvas(const Intrinsics& k, double ambient, Rgb background, bool with_ids, Rendering& out)
-      : k_(k), ambient_(ambient), background_(background[2], background[1], background[0]), out_(out),
-        with_ids_(with_ids), x_(k.width), y_(k.height) {
+  Canvas(const Intrinsics& k, const Light& light, Rgb background, bool with_ids, Rendering& out)
+      : k_(k), ambient_(light.ambient), specular_(light.specular), shininess_(light.shininess),
+        // A highlight dimmer than half a level is not drawn: (n · h)^shininess below this.
+        least_n_dot_h_(light.specular > 0.0 ? std::pow(0.5 / (255.0 * light.specular), 1.0 / light.shininess) : 2.0),
+        tint_(light.tint), background_(Shade(background, 1.0)), out_(out), with_ids_(with_ids), x_(k.width),
+        y_(k.height) {
     out.image.create(k.height, k.width, CV_8UC3);
     if (with_ids) {
       out.ids.create(k.height, k.width, CV_32SC1);
@@ -52,6 +50,8 @@ class Canvas {
     reach_ = &buffers.reach;
     facing_ = &buffers.facing;
     facing_->create(k_.height, k_.width, CV_64FC1);
+    highlight_ = &buffers.highlight;
+    highlight_->create(k_.height, k_.width, CV_64FC1);
     if (with_ids_) {
       pixel_ids_ = &out_.ids;
     } else {
@@ -86,26 +86,36 @@ class Canvas {
 
   double Intensity(double n_dot_light) const { return ambient_ + (1.0 - ambient_) * std::max(0.0, n_dot_light); }
 
+  //! The colour `rgb` lit to `intensity`, plus a white highlight of `highlight` (0 to 1), both
+  //! in the light's colour.
+  cv::Vec3b Shade(const Rgb& rgb, double intensity, double highlight = 0.0) const {
+    const auto channel = [&](int k) {
+      return static_cast<std::uint8_t>(std::min((rgb[k] * intensity + 255.0 * highlight) * tint_[k] + 0.5, 255.0));
+    };
+    return {channel(2), channel(1), channel(0)};
+  }
+
   //! Darkens what the drawn pixels in shadow show, once every primitive is drawn: each pixel in
-  //! the reach whose surface faces the light is tested once, whatever was drawn over it.
+  //! the reach whose surface faces the light is tested once, whatever was drawn over it. The
+  //! floor is never shadowed: the map holds only what stands on the table.
   void ShadePass(const Drawing& drawing) {
     if (!shadows_) return;
-    const Rgb floor_color = drawing.floor ? drawing.floor->color : Rgb{};
     for (int row = offset_; row < k_.height; row += step_) {
       const std::uint8_t* reach = reach_->ptr<std::uint8_t>(row);
       const std::int32_t* ids = pixel_ids_->ptr<std::int32_t>(row);
       const double* facing = facing_->ptr<double>(row);
+      const double* highlight = highlight_->ptr<double>(row);
       const double* depth = out_.depth.ptr<double>(row);
       cv::Vec3b* image = out_.image.ptr<cv::Vec3b>(row);
       const Eigen::Vector3d row_dir = ray_to_light_.col(1) * y_[row] + ray_to_light_.col(2);
       for (int col = 0; col < k_.width; ++col) {
         const std::int32_t id = ids[col];
-        if (reach[col] == 0 || id == kNoPrimitive || !(facing[col] > 0.0)) continue;
+        if (reach[col] == 0 || id < 0 || !(facing[col] > 0.0)) continue;
         const Eigen::Vector3d p_L = eye_L_ + depth[col] * (ray_to_light_.col(0) * x_[col] + row_dir);
         const double lit = shadows_->Lit(p_L, id, spread_);
         if (lit == 1.0) continue;
-        const Rgb& rgb = id == kFloorId ? floor_color : drawing.primitives[static_cast<std::size_t>(id)].color;
-        image[col] = Shade(rgb, Intensity(facing[col], lit));
+        image[col] = Shade(drawing.primitives[static_cast<std::size_t>(id)].color, Intensity(facing[col], lit),
+                           lit * highlight[col]);
       }
     }
   }
@@ -115,6 +125,16 @@ class Canvas {
     return ambient_ + (1.0 - ambient_) * lit * std::max(0.0, n_dot_light);
   }
 
+  //! The highlight on a glossy surface with unit normal n seen along the ray d (any length),
+  //! given n · l, n · d and l · d for the unit direction l toward the light.
+  double Highlight(double n_dot_light, double n_dot_d, double l_dot_d, double d_norm) const {
+    if (!(n_dot_light > 0.0)) return 0.0;
+    // h = (l + v) / |l + v| with v = -d / |d| toward the eye.
+    const double n_dot_v = -n_dot_d / d_norm, l_dot_v = -l_dot_d / d_norm;
+    const double n_dot_h = (n_dot_light + n_dot_v) / std::sqrt(std::max(2.0 + 2.0 * l_dot_v, 1e-12));
+    return n_dot_h > least_n_dot_h_ ? specular_ * std::pow(n_dot_h, shininess_) : 0.0;
+  }
+
   //! Clears the frame to the floor plane where an eye above it sees the plane, and to the
   //! background elsewhere: one plane test per pixel, and every pixel written once. False (and
   //! nothing written) for an eye not above the floor.
@@ -122,15 +142,13 @@ class Canvas {
     const double height = floor.z - X_WC.translation().z();  // negative: the eye is above
     if (!(height < 0.0)) return false;
     const Eigen::Vector3d down_rate = X_WC.linear().row(2);  // z_W of a camera ray per unit of x_C, y_C, z_C
-    const double n_dot_light = toward_light_W.z();
-    const cv::Vec3b color = Shade(floor.color, Intensity(n_dot_light));
+    const cv::Vec3b color = Shade(floor.color, Intensity(toward_light_W.z()));
     constexpr double kInf = std::numeric_limits<double>::infinity();
     for (int row = offset_; row < k_.height; row += step_) {
       const double row_rate = down_rate.y() * y_[row] + down_rate.z();
       double* depth = out_.depth.ptr<double>(row);
       cv::Vec3b* image = out_.image.ptr<cv::Vec3b>(row);
       std::int32_t* ids = IdsRow(row);
-      double* facing = shadows_ ? facing_->ptr<double>(row) : nullptr;
       for (int col = 0; col < k_.width; ++col) {
         const double rate = down_rate.x() * x_[col] + row_rate;
         const double t = height / rate;
@@ -138,7 +156,6 @@ class Canvas {
         depth[col] = seen ? t : kInf;
         image[col] = seen ? color : background_;
         if (ids) ids[col] = seen ? kFloorId : kNoPrimitive;
-        if (facing) facing[col] = n_dot_light;
       }
     }
     return true;
@@ -149,7 +166,9 @@ class Canvas {
   //! its plane hit lies on: one division per face tried instead of the slab test's six, with
   //! IntersectBox's entering time (s * half - o) / d and its outward normal.
   void DrawBox(const PixelRect& rect, const Eigen::Matrix3d& R_PC, const Eigen::Vector3d& eye_P,
-               const Eigen::Vector3d& toward_light_P, Rgb rgb, std::int32_t id, const Eigen::Vector3d& half) {
+               const Eigen::Vector3d& toward_light_P, Rgb rgb, bool glossy, std::int32_t id,
+               const Eigen::Vector3d& half) {
+    const bool shiny = glossy && specular_ > 0.0;
     if (!(half.minCoeff() > 0.0)) return;
     struct Face {
       int k, j0, j1;   // the face's axis and the other two
@@ -193,7 +212,11 @@ class Canvas {
                                          : on_face.template operator()<2>(face, d, t);
           if (!hit) continue;
           // This face is where the ray enters.
-          if (t > kNearDepth && t < buffers.depth[col]) buffers.Put(col, t, id, face.color, face.n_dot_light);
+          if (!(t > kNearDepth && t < buffers.depth[col])) break;
+          const double highlight =
+              shiny ? Highlight(face.n_dot_light, face.side * d[face.k], toward_light_P.dot(dv), dv.norm()) : 0.0;
+          buffers.Put(col, t, id, highlight > 0.0 ? Shade(rgb, Intensity(face.n_dot_light), highlight) : face.color,
+                      face.n_dot_light, highlight);
           break;
         }
       }
@@ -204,15 +227,20 @@ class Canvas {
   //! primitive's frame P, where `intersect` finds their entering hit.
   template <class Intersect>
   void DrawPrimitive(const PixelRect& rect, const Eigen::Matrix3d& R_PC, const Eigen::Vector3d& eye_P,
-                     const Eigen::Vector3d& toward_light_P, Rgb rgb, std::int32_t id, Intersect intersect) {
+                     const Eigen::Vector3d& toward_light_P, Rgb rgb, bool glossy, std::int32_t id,
+                     Intersect intersect) {
+    const bool shiny = glossy && specular_ > 0.0;
     for (int row = FirstRow(rect.row0); row <= rect.row1; row += step_) {
       const Eigen::Vector3d row_dir = R_PC.col(1) * y_[row] + R_PC.col(2);
       const Row buffers = RowAt(row);
       for (int col = rect.col0; col <= rect.col1; ++col) {
-        const std::optional<Hit> hit = intersect(Ray{eye_P, R_PC.col(0) * x_[col] + row_dir});
+        const Eigen::Vector3d d = R_PC.col(0) * x_[col] + row_dir;
+        const std::optional<Hit> hit = intersect(Ray{eye_P, d});
         if (!hit || hit->t >= buffers.depth[col]) continue;
         const double n_dot_light = hit->normal.dot(toward_light_P);
-        buffers.Put(col, hit->t, id, Shade(rgb, Intensity(n_dot_light)), n_dot_light);
+        const double highlight =
+            shiny ? Highlight(n_dot_light, hit->normal.dot(d), toward_light_P.dot(d), d.norm()) : 0.0;
+        buffers.Put(col, hit->t, id, Shade(rgb, Intensity(n_dot_light), highlight), n_dot_light, highlight);
       }
     }
   }
@@ -227,27 +255,34 @@ class Canvas {
     return with_ids_ ? out_.ids.ptr<std::int32_t>(row) : nullptr;
   }
 
-  //! One row of the frame's buffers; the ids and the facing are null where they are not kept.
+  //! One row of the frame's buffers; the ids, facing and highlights are null where not kept.
   struct Row {
     double* depth;
     cv::Vec3b* image;
     std::int32_t* ids;
     double* facing;
+    double* highlight;
 
-    void Put(int col, double t, std::int32_t id, const cv::Vec3b& color, double n_dot_light) const {
+    void Put(int col, double t, std::int32_t id, const cv::Vec3b& color, double n_dot_light, double shine) const {
       depth[col] = t;
       image[col] = color;
       if (ids) ids[col] = id;
-      if (facing) facing[col] = n_dot_light;
+      if (facing) {
+        facing[col] = n_dot_light;
+        highlight[col] = shine;
+      }
     }
   };
   Row RowAt(int row) const {
     return {out_.depth.ptr<double>(row), out_.image.ptr<cv::Vec3b>(row), IdsRow(row),
-            shadows_ ? facing_->ptr<double>(row) : nullptr};
+            shadows_ ? facing_->ptr<double>(row) : nullptr, shadows_ ? highlight_->ptr<double>(row) : nullptr};
   }
 
   Intrinsics k_;
   double ambient_;
+  double specular_, shininess_;
+  double least_n_dot_h_;  //!< n · h below which no highlight shows
+  std::array<double, 3> tint_;  //!< the light's colour
   cv::Vec3b background_;
   Rendering& out_;
   bool with_ids_;
@@ -258,6 +293,7 @@ class Canvas {
   const ShadowMap* shadows_ = nullptr;  //!< none: no shadows
   const cv::Mat* reach_ = nullptr;      //!< the pixels a shadow can fall on
   cv::Mat* facing_ = nullptr;           //!< with shadows, each pixel's n · toward_light
+  cv::Mat* highlight_ = nullptr;        //!< with shadows, each pixel's highlight where lit
   cv::Mat* pixel_ids_ = nullptr;        //!< with shadows, each pixel's id (out.ids or a scratch)
   double spread_ = 0.0;  //!< tan of the light's softness
   Eigen::Matrix3d ray_to_light_;  //!< R_LW R_WC: a camera ray's direction in the light frame
@@ -277,21 +313,21 @@ BoxCorners CornersIn(const Eigen::Isometry3d& X_CP, const Eigen::Vector3d& half)
 //! Draws a primitive whose frame P is at X_CP, bounded by the box of `half` edge lengths.
 template <class Intersect>
 void Draw(Canvas& canvas, const Intrinsics& k, const Eigen::Isometry3d& X_CP, const Eigen::Vector3d& half,
-          const Eigen::Vector3d& toward_light_C, Rgb rgb, std::int32_t id, Intersect intersect) {
+          const Eigen::Vector3d& toward_light_C, const Primitive& primitive, std::int32_t id, Intersect intersect) {
   const std::optional<PixelRect> rect = ScreenRect(CornersIn(X_CP, half), k);
   if (!rect) return;
   const Eigen::Matrix3d R_PC = X_CP.linear().transpose();
   const Eigen::Vector3d eye_P = -(R_PC * X_CP.translation());
-  canvas.DrawPrimitive(*rect, R_PC, eye_P, R_PC * toward_light_C, rgb, id, intersect);
+  canvas.DrawPrimitive(*rect, R_PC, eye_P, R_PC * toward_light_C, primitive.color, primitive.glossy, id, intersect);
 }
 
 void DrawBox(Canvas& canvas, const Intrinsics& k, const Eigen::Isometry3d& X_CP, const Eigen::Vector3d& half,
-             const Eigen::Vector3d& toward_light_C, Rgb rgb, std::int32_t id) {
+             const Eigen::Vector3d& toward_light_C, const Primitive& primitive, std::int32_t id) {
   const std::optional<PixelRect> rect = ScreenRect(CornersIn(X_CP, half), k);
   if (!rect) return;
   const Eigen::Matrix3d R_PC = X_CP.linear().transpose();
   const Eigen::Vector3d eye_P = -(R_PC * X_CP.translation());
-  canvas.DrawBox(*rect, R_PC, eye_P, R_PC * toward_light_C, rgb, id, half);
+  canvas.DrawBox(*rect, R_PC, eye_P, R_PC * toward_light_C, primitive.color, primitive.glossy, id, half);
 }
 
 std::expected<void, std::string> RenderAll(const Drawing& drawing, const Camera& camera, bool with_ids, int threads,
@@ -303,7 +339,7 @@ std::expected<void, std::string> RenderAll(const Drawing& drawing, const Camera&
   const Eigen::Vector3d toward_light_W = drawing.light.toward_light_W.normalized();
   const Eigen::Vector3d toward_light_C = X_CW.linear() * toward_light_W;
 
-  Canvas frame(k, drawing.light.ambient, drawing.background, with_ids, out);
+  Canvas frame(k, drawing.light, drawing.background, with_ids, out);
   // One map for the frame, built before the threads share it.
   if (drawing.light.casts_shadows) {
     Rendering::ShadowBuffers& buffers = out.shadow_buffers;
@@ -320,14 +356,14 @@ std::expected<void, std::string> RenderAll(const Drawing& drawing, const Camera&
         // A sphere's frame is C moved to its centre: no rotation per pixel.
         Eigen::Isometry3d X_CP = Eigen::Isometry3d::Identity();
         X_CP.translation() = X_CW * s->p_WP;
-        Draw(canvas, k, X_CP, Eigen::Vector3d::Constant(s->radius), toward_light_C, primitive.color, id,
+        Draw(canvas, k, X_CP, Eigen::Vector3d::Constant(s->radius), toward_light_C, primitive, id,
              [r = s->radius](const Ray& ray) { return IntersectSphere(ray, Eigen::Vector3d::Zero(), r, kNearDepth); });
       } else if (const auto* b = std::get_if<Box>(&primitive.shape)) {
-        DrawBox(canvas, k, X_CW * b->X_WP, b->size / 2.0, toward_light_C, primitive.color, id);
+        DrawBox(canvas, k, X_CW * b->X_WP, b->size / 2.0, toward_light_C, primitive, id);
       } else if (const auto* c = std::get_if<Cylinder>(&primitive.shape)) {
         const double half_length = c->length / 2.0;
         Draw(canvas, k, X_CW * c->X_WP, Eigen::Vector3d(c->radius, c->radius, half_length), toward_light_C,
-             primitive.color, id,
+             primitive, id,
              [r = c->radius, half_length](const Ray& ray) { return IntersectCylinder(ray, r, half_length, kNearDepth); });
       }
     }

@@ -1,6 +1,6 @@
 // SimRip — the software renderer: a drawing seen through a pinhole camera, with exact per-pixel
-// occlusion, Lambert shading plus ambient, cast shadows when the light casts them, and which
-// primitive every pixel shows.
+// occlusion, Lambert shading plus ambient, specular highlights and cast shadows when the light
+// has them, and which primitive every pixel shows.
 #pragma once
 
 #include <cstdint>
@@ -28,7 +28,8 @@ struct Rendering {
     ShadowMap map;
     cv::Mat reach;   //!< MarkShadowReach's mask
     cv::Mat ids;     //!< CV_32SC1: each pixel's primitive, when `ids` above is not drawn
-    cv::Mat facing;  //!< CV_64FC1: each pixel's surface normal dotted with the light's direction
+    cv::Mat facing;     //!< CV_64FC1: each pixel's surface normal dotted with the light's direction
+    cv::Mat highlight;  //!< CV_64FC1: each pixel's specular highlight where fully lit
   } shadow_buffers;
 };
 

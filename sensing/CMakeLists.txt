@@ -4,6 +4,7 @@
 add_library(simrip_sensing
   lab.cpp
   background_colours.cpp
+  exposure.cpp
   regions.cpp
   region_features.cpp
   colour_models.cpp

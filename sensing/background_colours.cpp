@@ -11,6 +11,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "sensing/lab.hpp"
+
 namespace simrip::sensing {
 namespace {
 
@@ -46,13 +48,6 @@ const std::vector<cv::Vec3f>& CellColours() {
     return out;
   }();
   return colours;
-}
-
-cv::Vec3f BgrOf(const cv::Vec3d& lab) {
-  cv::Mat one(1, 1, CV_8UC3, cv::Scalar(std::round(lab[0]), std::round(lab[1]), std::round(lab[2])));
-  cv::Mat bgr;
-  cv::cvtColor(one, bgr, cv::COLOR_Lab2BGR);
-  return bgr.at<cv::Vec3b>(0);
 }
 
 //! Mean and covariance of the samples whose `keep` is set; false when there are fewer than 2.
@@ -284,7 +279,7 @@ void BackgroundColours::MarkShadows() {
   const std::vector<cv::Vec3f>& cells = CellColours();
   const double tolerance2 = config_.shadow_chroma_tolerance * config_.shadow_chroma_tolerance;
   for (const BackgroundGaussian& g : gaussians_) {
-    const cv::Vec3f lit = BgrOf(g.mean);
+    const cv::Vec3f lit = BgrOfLab(g.mean);
     const double lit2 = lit.dot(lit);
     if (!(lit2 > 0.0)) continue;
     for (std::size_t i = 0; i < cells.size(); ++i) {
@@ -305,22 +300,22 @@ double BackgroundColours::Distance2(const cv::Vec3d& lab) const {
   return best;
 }
 
-void BackgroundColours::Segment(const cv::Mat& lab, cv::Mat& foreground) const {
+void BackgroundColours::Segment(const cv::Mat& lab, cv::Mat& out) const {
   if (!trained()) throw std::logic_error("BackgroundColours: segment before a background was learned");
   if (lab.empty() || lab.type() != CV_8UC3) {
     throw std::invalid_argument("BackgroundColours: frames must be non-empty 8-bit Lab (CV_8UC3)");
   }
-  foreground.create(lab.size(), CV_8UC1);
+  out.create(lab.size(), CV_8UC1);
   int rows = lab.rows, cols = lab.cols;
-  if (lab.isContinuous() && foreground.isContinuous()) {
+  if (lab.isContinuous() && out.isContinuous()) {
     cols *= rows;
     rows = 1;
   }
   const std::uint8_t* lut = lookup_.data();
   for (int r = 0; r < rows; ++r) {
     const std::uint8_t* x = lab.ptr<std::uint8_t>(r);
-    std::uint8_t* out = foreground.ptr<std::uint8_t>(r);
-    for (int c = 0; c < cols; ++c, x += 3) out[c] = lut[(x[0] >> 2) << 12 | (x[1] >> 2) << 6 | (x[2] >> 2)];
+    std::uint8_t* row = out.ptr<std::uint8_t>(r);
+    for (int c = 0; c < cols; ++c, x += 3) row[c] = lut[(x[0] >> 2) << 12 | (x[1] >> 2) << 6 | (x[2] >> 2)];
   }
 }
 

@@ -52,17 +52,18 @@ struct BackgroundColoursConfig {
   //! A background surface in shadow is its colour darkened: every channel scaled by one
   //! factor, the direct light taken away and the ambient left. With this set, colours that are
   //! a background colour times a factor in [shadow_min_ratio, 1) are background too, so a
-  //! shadow is never an object, nor part of the object that casts it. Off by default while
-  //! the plant's light casts no shadows: the user's skin in shade has the shadowed table's
-  //! colour within a sensor's noise, and the hand would lose its shaded side.
-  bool shadows_are_background = false;
+  //! shadow is never an object, nor part of the object that casts it. Skin in shade can have
+  //! a shadowed wooden table's colour; perception/vision.cpp tells the two apart by where
+  //! they are, not by colour.
+  bool shadows_are_background = true;
   //! 0.2: a room's ambient is rarely less than a fifth of its direct light.
   double shadow_min_ratio = 0.2;
   //! How far, in 8-bit RGB units, a shadowed colour may lie from the darkened background
-  //! colour along the other two directions, at most: a sensor's noise (a few units), the
-  //! lookup table's cells (about 5 units of RGB) and the warmer or cooler tint of the ambient
-  //! light, while every token colour lies 30 units or more away from the darkened table.
-  double shadow_chroma_tolerance = 12.0;
+  //! colour along the other two directions, at most: a sensor's noise (σ = 3 per channel puts
+  //! 1 in 3000 shadow pixels beyond 12 units, 1 in 250000 beyond 15), the lookup table's cells
+  //! (about 5 units of RGB) and the warmer or cooler tint of the ambient light, while every
+  //! token colour lies 30 units or more away from the darkened table.
+  double shadow_chroma_tolerance = 15.0;
 };
 
 //! One background colour: a Gaussian in 8-bit Lab (L, a, b).

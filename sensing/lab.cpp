@@ -1,6 +1,7 @@
-// SimRip — BGR to 8-bit Lab.
+// SimRip — BGR to 8-bit Lab and back.
 #include "sensing/lab.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
@@ -12,6 +13,13 @@ cv::Mat ToLab(const cv::Mat& bgr) {
   cv::Mat lab;
   cv::cvtColor(bgr, lab, cv::COLOR_BGR2Lab);
   return lab;
+}
+
+cv::Vec3f BgrOfLab(const cv::Vec3d& lab) {
+  cv::Mat one(1, 1, CV_8UC3, cv::Scalar(std::round(lab[0]), std::round(lab[1]), std::round(lab[2])));
+  cv::Mat bgr;
+  cv::cvtColor(one, bgr, cv::COLOR_Lab2BGR);
+  return bgr.at<cv::Vec3b>(0);
 }
 
 }  // namespace simrip::sensing

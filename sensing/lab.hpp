@@ -10,4 +10,7 @@ namespace simrip::sensing {
 //! offset by 128. Throws std::invalid_argument on any other type.
 cv::Mat ToLab(const cv::Mat& bgr);
 
+//! One 8-bit Lab colour (any real values, rounded) in 8-bit BGR.
+cv::Vec3f BgrOfLab(const cv::Vec3d& lab);
+
 }  // namespace simrip::sensing

@@ -60,6 +60,8 @@ struct Scene {
   double seat = 0.0;        //!< y of the user's seat along the far side, in W
   Eigen::Vector3d look_at = Eigen::Vector3d::Zero();  //!< the robot watches this point at the start
   render::Light light = RoomLight();                   //!< how the head camera sees the table lit
+  std::vector<LightChange> light_changes;              //!< the light's later changes, in time order
+  CameraDrift camera_drift;                            //!< the head camera's exposure and white balance
   std::vector<SceneObject> objects;
   std::vector<SceneAction> actions;  //!< the user's and the robot's, each actor's in time order
   bool operator==(const Scene&) const = default;

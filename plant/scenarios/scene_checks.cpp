@@ -62,19 +62,60 @@ void CheckPointInBox(const Eigen::Vector3d& point, const std::string& path) {
   }
 }
 
-void CheckLight(const render::Light& light) {
+void CheckLight(const render::Light& light, const std::string& path) {
   const Eigen::Vector3d& toward = light.toward_light_W;
-  if (!toward.allFinite()) Fail("light.toward", "must be finite numbers");
+  if (!toward.allFinite()) Fail(Field(path, "toward"), "must be finite numbers");
   // The table is lit from above it; a light at the horizon or below would leave it dark.
   if (!(toward.norm() > 0.0) || !(toward.z() >= 0.1 * toward.norm())) {
-    Fail("light.toward", Cat({Point(toward), " does not point above the table; give a direction more than 5° up, e.g. [0.3, 0.4, 1]"}));
+    Fail(Field(path, "toward"),
+         Cat({Point(toward), " does not point above the table; give a direction more than 5° up, e.g. [0.3, 0.4, 1]"}));
   }
   if (!(light.ambient >= 0.0 && light.ambient <= 1.0)) {
-    Fail("light.ambient", Cat({Num(light.ambient), " is not a share of the light; give 0 to 1"}));
+    Fail(Field(path, "ambient"), Cat({Num(light.ambient), " is not a share of the light; give 0 to 1"}));
   }
   if (!(light.softness >= 0.0 && light.softness <= render::kMaxSoftness)) {
-    Fail("light.softness", Cat({Num(light.softness), " is not the light's angular radius; give 0 (hard shadows) to ",
-                                Num(render::kMaxSoftness), " radians"}));
+    Fail(Field(path, "softness"), Cat({Num(light.softness), " is not the light's angular radius; give 0 (hard shadows) to ",
+                                       Num(render::kMaxSoftness), " radians"}));
+  }
+  if (!(light.specular >= 0.0 && light.specular <= 1.0)) {
+    Fail(Field(path, "specular"), Cat({Num(light.specular), " is not a highlight's strength; give 0 (none) to 1"}));
+  }
+  if (!(light.shininess >= render::kMinShininess && light.shininess <= render::kMaxShininess)) {
+    Fail(Field(path, "shininess"), Cat({Num(light.shininess), " is not an exponent the highlight can take; give ",
+                                        Num(render::kMinShininess), " (broad) to ", Num(render::kMaxShininess),
+                                        " (a pinpoint)"}));
+  }
+  for (const double channel : light.tint) {
+    if (!(channel >= 0.0 && channel <= 1.0)) {
+      Fail(Field(path, "colour"), Cat({Num(channel), " is not a share of white light; give each of red, green and blue 0 to 1"}));
+    }
+  }
+}
+
+void CheckLightChanges(const Scene& scene) {
+  double previous_at = 0.0;
+  for (std::size_t i = 0; i < scene.light_changes.size(); ++i) {
+    const std::string path = Index("light_changes", i);
+    const double at = scene.light_changes[i].at;
+    if (!(at > previous_at && at <= scene.seconds)) {
+      Fail(Field(path, "at"), Cat({Num(at), " is not after the change before it (", Num(previous_at),
+                                   " s) and within the episode (", Num(scene.seconds), " s); list the changes in time order"}));
+    }
+    previous_at = at;
+    CheckLight(scene.light_changes[i].light, path);
+  }
+}
+
+void CheckCameraDrift(const CameraDrift& drift) {
+  if (!(drift.exposure >= 0.0 && drift.exposure <= kMaxDrift)) {
+    Fail("camera.exposure_drift", Cat({Num(drift.exposure), " is not a share the exposure can wander by; give 0 to ", Num(kMaxDrift)}));
+  }
+  if (!(drift.white_balance >= 0.0 && drift.white_balance <= kMaxDrift)) {
+    Fail("camera.white_balance_drift",
+         Cat({Num(drift.white_balance), " is not a share the white balance can wander by; give 0 to ", Num(kMaxDrift)}));
+  }
+  if (!(drift.period >= 1.0 && drift.period <= 3600.0)) {
+    Fail("camera.drift_period", Cat({Num(drift.period), " s is not a drift's period; give 1 to 3600 s"}));
   }
 }
 
@@ -337,7 +378,9 @@ void CheckScene(const Scene& scene) {
   CheckSceneSeconds(scene.seconds);
   CheckSeat(scene.seat, "user.seat");
   CheckLookAt(scene.look_at, "robot.look_at");
-  CheckLight(scene.light);
+  CheckLight(scene.light, "light");
+  CheckLightChanges(scene);
+  CheckCameraDrift(scene.camera_drift);
   CheckObjects(scene.objects);
   CheckScript(scene);
 }

@@ -48,9 +48,15 @@ inline constexpr std::size_t kListedNamesLimit = 8;  //!< object names listed wh
 
 inline constexpr std::array<std::string_view, 5> kColourNames{"red", "green", "blue", "yellow", "purple"};
 
-inline constexpr std::string_view kSceneFields[] = {"name", "description", "seconds", "user", "robot", "light", "objects",
-                                                    "script"};
-inline constexpr std::string_view kLightFields[] = {"toward", "ambient", "shadows", "softness"};
+inline constexpr std::string_view kSceneFields[] = {"name",          "description", "seconds", "user",   "robot", "light",
+                                                    "light_changes", "camera",      "objects", "script"};
+inline constexpr std::string_view kLightFields[] = {"toward",   "ambient",   "shadows", "softness",
+                                                    "specular", "shininess", "colour"};
+inline constexpr std::string_view kLightChangeFields[] = {"at",       "toward",    "ambient", "shadows",
+                                                          "softness", "specular", "shininess", "colour"};
+inline constexpr std::string_view kCameraFields[] = {"exposure_drift", "white_balance_drift", "drift_period"};
+inline constexpr std::size_t kMaxLightChanges = 64;
+inline constexpr double kMaxDrift = 0.5;  //!< a camera's exposure or white balance wanders at most ±50%
 inline constexpr std::string_view kUserFields[] = {"seat"};
 inline constexpr std::string_view kRobotFields[] = {"look_at"};
 inline constexpr std::string_view kScriptFields[] = {"user", "robot"};

@@ -296,18 +296,55 @@ void ReadActorScript(const Json& script, std::string_view actor, std::span<const
   }
 }
 
-render::Light ReadLight(const Json& value) {
-  RequireObject(value, "light", "an object");
-  RequireKnownFields(value, "light", kLightFields, "\"light\"");
-  render::Light light = RoomLight();
-  if (const Json* toward = Find(value, "toward")) light.toward_light_W = ReadVector<3>(*toward, "light.toward", "[x, y, z]");
-  if (const Json* ambient = Find(value, "ambient")) light.ambient = ReadNumber(*ambient, "light.ambient");
+//! A light's fields read over `base`: what the file leaves out stays as it was.
+render::Light ReadLight(const Json& value, const std::string& path, std::span<const std::string_view> fields,
+                        render::Light light) {
+  RequireObject(value, path, "an object");
+  RequireKnownFields(value, path, fields, Cat({"\"", path, "\""}));
+  if (const Json* toward = Find(value, "toward")) light.toward_light_W = ReadVector<3>(*toward, Field(path, "toward"), "[x, y, z]");
+  if (const Json* ambient = Find(value, "ambient")) light.ambient = ReadNumber(*ambient, Field(path, "ambient"));
   if (const Json* shadows = Find(value, "shadows")) {
-    if (!shadows->is_boolean()) Fail("light.shadows", Cat({"must be true or false; got ", Described(*shadows)}));
+    if (!shadows->is_boolean()) Fail(Field(path, "shadows"), Cat({"must be true or false; got ", Described(*shadows)}));
     light.casts_shadows = shadows->get<bool>();
   }
-  if (const Json* softness = Find(value, "softness")) light.softness = ReadNumber(*softness, "light.softness");
+  if (const Json* softness = Find(value, "softness")) light.softness = ReadNumber(*softness, Field(path, "softness"));
+  if (const Json* specular = Find(value, "specular")) light.specular = ReadNumber(*specular, Field(path, "specular"));
+  if (const Json* shininess = Find(value, "shininess")) light.shininess = ReadNumber(*shininess, Field(path, "shininess"));
+  if (const Json* colour = Find(value, "colour")) {
+    const Eigen::Vector3d tint = ReadVector<3>(*colour, Field(path, "colour"), "[red, green, blue]");
+    light.tint = {tint.x(), tint.y(), tint.z()};
+  }
   return light;
+}
+
+//! Each change starts from the light before it.
+std::vector<LightChange> ReadLightChanges(const Json& value, const render::Light& first) {
+  if (!value.is_array()) Fail("light_changes", Cat({"must be an array of changes [{\"at\": …}, …]; got ", Described(value)}));
+  if (value.size() > kMaxLightChanges) {
+    Fail("light_changes", Cat({"has ", Num(value.size()), " changes; a scene holds at most ", Num(kMaxLightChanges)}));
+  }
+  std::vector<LightChange> changes;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const std::string path = Index("light_changes", i);
+    LightChange change;
+    change.light = ReadLight(value[i], path, kLightChangeFields, changes.empty() ? first : changes.back().light);
+    change.at = ReadNumber(Required(value[i], path, "at", "give the seconds from the start the change comes at"),
+                           Field(path, "at"));
+    changes.push_back(change);
+  }
+  return changes;
+}
+
+CameraDrift ReadCamera(const Json& value) {
+  RequireObject(value, "camera", "an object");
+  RequireKnownFields(value, "camera", kCameraFields, "\"camera\"");
+  CameraDrift drift;
+  if (const Json* exposure = Find(value, "exposure_drift")) drift.exposure = ReadNumber(*exposure, "camera.exposure_drift");
+  if (const Json* balance = Find(value, "white_balance_drift")) {
+    drift.white_balance = ReadNumber(*balance, "camera.white_balance_drift");
+  }
+  if (const Json* period = Find(value, "drift_period")) drift.period = ReadNumber(*period, "camera.drift_period");
+  return drift;
 }
 
 std::vector<SceneAction> ReadScript(const Json& script) {
@@ -354,7 +391,9 @@ Scene ReadScene(const Json& root, std::string_view default_name) {
     RequireKnownFields(*robot, "robot", kRobotFields, "\"robot\"");
     if (const Json* look = Find(*robot, "look_at")) scene.look_at = ReadVector<3>(*look, "robot.look_at", "[x, y, z]");
   }
-  if (const Json* light = Find(root, "light")) scene.light = ReadLight(*light);
+  if (const Json* light = Find(root, "light")) scene.light = ReadLight(*light, "light", kLightFields, RoomLight());
+  if (const Json* changes = Find(root, "light_changes")) scene.light_changes = ReadLightChanges(*changes, scene.light);
+  if (const Json* camera = Find(root, "camera")) scene.camera_drift = ReadCamera(*camera);
   scene.objects = ReadObjects(Required(root, "", "objects", "give the objects on the table as an array, maybe []"));
   if (const Json* script = Find(root, "script")) scene.actions = ReadScript(*script);
   return scene;

@@ -86,6 +86,17 @@ Json ScriptJson(const std::vector<SceneAction>& actions) {
   return script;
 }
 
+//! Every field of the light: a change is read over the light before it, so it must say all.
+Json LightJson(const render::Light& light) {
+  return {{"toward", PointJson(light.toward_light_W)},
+          {"ambient", light.ambient},
+          {"shadows", light.casts_shadows},
+          {"softness", light.softness},
+          {"specular", light.specular},
+          {"shininess", light.shininess},
+          {"colour", {light.tint[0], light.tint[1], light.tint[2]}}};
+}
+
 }  // namespace
 
 Json SceneJson(const Scene& scene) {
@@ -94,12 +105,16 @@ Json SceneJson(const Scene& scene) {
   json["seconds"] = scene.seconds;
   json["user"] = {{"seat", scene.seat}};
   json["robot"] = {{"look_at", PointJson(scene.look_at)}};
-  if (scene.light != RoomLight()) {
-    const render::Light& light = scene.light;
-    json["light"] = {{"toward", PointJson(light.toward_light_W)},
-                     {"ambient", light.ambient},
-                     {"shadows", light.casts_shadows},
-                     {"softness", light.softness}};
+  if (scene.light != RoomLight()) json["light"] = LightJson(scene.light);
+  for (const LightChange& change : scene.light_changes) {
+    Json light = LightJson(change.light);
+    light["at"] = change.at;
+    json["light_changes"].push_back(std::move(light));
+  }
+  if (scene.camera_drift != CameraDrift{}) {
+    json["camera"] = {{"exposure_drift", scene.camera_drift.exposure},
+                      {"white_balance_drift", scene.camera_drift.white_balance},
+                      {"drift_period", scene.camera_drift.period}};
   }
   json["objects"] = Json::array();
   for (const SceneObject& object : scene.objects) json["objects"].push_back(ObjectJson(object));

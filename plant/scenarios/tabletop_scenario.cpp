@@ -38,6 +38,8 @@ PlantConfig TabletopScenario::ConfigFor(const Scene& scene, std::uint64_t seed) 
   config.initial_angles = WatchPose(config.arm, scene.look_at);
   config.user = UserSeatedAt(scene.seat);
   config.light = scene.light;
+  config.light_changes = scene.light_changes;
+  config.camera_drift = scene.camera_drift;
   return config;
 }
 

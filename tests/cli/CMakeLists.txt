@@ -13,7 +13,9 @@ simrip_test(simrip_cli_tests
   cli_serve_test.cpp
   cli_demo_test.cpp
   cli_ingest_test.cpp
+  cli_foreign_frames_test.cpp
 )
 # The tests spawn the binary they are about: build it first and tell them where it is.
 add_dependencies(simrip_cli_tests simrip)
-target_compile_definitions(simrip_cli_tests PRIVATE SIMRIP_EXECUTABLE="$<TARGET_FILE:simrip>")
+target_compile_definitions(simrip_cli_tests PRIVATE SIMRIP_EXECUTABLE="$<TARGET_FILE:simrip>"
+                                                   SIMRIP_FOREIGN_FRAMES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/foreign_frames")

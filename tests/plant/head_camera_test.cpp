@@ -22,7 +22,7 @@ struct BallInView {
   PlantConfig config;
   std::unique_ptr<Plant> plant;
   Eigen::Vector3d ball_W;
-  BallInView() {
+  explicit BallInView(const PlantConfig& base = {}) : config(base) {
     config.initial_angles = LookingDown();
     plant = std::make_unique<Plant>(config);
     const ArmFrames frames = ForwardKinematics(config.arm, LookingDown());
@@ -165,6 +165,49 @@ TEST(HeadCameraTest, WithoutNoiseTheFrameIsTheRendering) {
   const cv::Mat a = clean.Capture(*scene.plant, 0).image;
   const cv::Mat b = clean.Capture(*scene.plant, 20).image;
   EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
+}
+
+cv::Scalar ChannelMeans(const cv::Mat& bgr) { return cv::mean(bgr); }
+
+TEST(HeadCameraTest, ExposureAndWhiteBalanceDriftSlowlyAndAsTheSeedSays) {
+  PlantConfig drifting;
+  drifting.camera_drift = CameraDrift{.exposure = 0.2, .white_balance = 0.1, .period = 4.0};
+  BallInView still, drifted(drifting);
+  HeadCamera fixed(Small(0.0), still.config.arm, 5), camera(Small(0.0), drifted.config.arm, 5),
+      twin(Small(0.0), drifted.config.arm, 5), other(Small(0.0), drifted.config.arm, 6);
+  const cv::Scalar plain = ChannelMeans(fixed.Capture(*still.plant, 0).image);
+  double lowest = 2.0, highest = 0.0;
+  for (std::int64_t tick = 0; tick <= 800; tick += 20) {  // 4 s: one exposure period
+    const cv::Mat frame = camera.Capture(*drifted.plant, tick).image;
+    EXPECT_EQ(cv::norm(frame, twin.Capture(*drifted.plant, tick).image, cv::NORM_INF), 0.0) << "the same seed";
+    const cv::Scalar means = ChannelMeans(frame);
+    for (int k = 0; k < 3; ++k) {
+      const double gain = means[k] / plain[k];
+      EXPECT_GE(gain, 0.8 * 0.9 - 0.01);
+      EXPECT_LE(gain, 1.2 * 1.1 + 0.01);
+      lowest = std::min(lowest, gain);
+      highest = std::max(highest, gain);
+    }
+  }
+  EXPECT_GT(highest - lowest, 0.3) << "over a period the exposure swings by most of ±20%";
+  EXPECT_GT(cv::norm(camera.Capture(*drifted.plant, 100).image, other.Capture(*drifted.plant, 100).image, cv::NORM_INF), 0.0)
+      << "another seed, another phase";
+}
+
+TEST(HeadCameraTest, ALightChangeShowsFromItsTimeOn) {
+  PlantConfig changing;
+  render::Light dim = changing.light;
+  dim.ambient = 0.1;
+  dim.tint = {0.5, 0.5, 0.5};
+  changing.light_changes = {{0.05, dim}};
+  BallInView scene(changing);
+  EXPECT_EQ(LightAt(scene.config, 0.0), scene.config.light);
+  EXPECT_EQ(LightAt(scene.config, 0.05), dim);
+  HeadCamera camera(Small(0.0), scene.config.arm, 1);
+  const double before = cv::mean(camera.Capture(*scene.plant, 0).image)[2];
+  for (int i = 0; i < 10; ++i) scene.plant->Step(ActuatorCommand{});  // 50 ms
+  const double after = cv::mean(camera.Capture(*scene.plant, 10).image)[2];
+  EXPECT_LT(after, 0.6 * before);
 }
 
 }  // namespace

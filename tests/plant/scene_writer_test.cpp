@@ -55,21 +55,48 @@ TEST(SceneFileTest, RoundTripsAScriptWithOneActorOnly) {
   ExpectRoundTrip(scene);
 }
 
-TEST(SceneFileTest, RoundTripsALightThatCastsSoftShadows) {
+TEST(SceneFileTest, RoundTripsALightThatCastsSoftShadowsAndHighlights) {
   Scene scene = OneBlockScene();
   scene.light.toward_light_W = {-0.5, 0.2, 1.0};
   scene.light.ambient = 0.25;
   scene.light.casts_shadows = true;
   scene.light.softness = 0.06;
+  scene.light.specular = 0.4;
+  scene.light.shininess = 250.0;
   const auto read = ParseScene(SceneToJson(scene));
   ASSERT_TRUE(read.has_value()) << read.error().field << ": " << read.error().reason;
   EXPECT_EQ(read->light, scene.light);
   // A file that gives only some of the light's fields keeps the room's light for the rest.
-  const auto partial = ParseScene(R"({"light": {"shadows": true}, "objects": []})");
+  const auto partial = ParseScene(R"({"light": {"shadows": false}, "objects": []})");
   ASSERT_TRUE(partial.has_value()) << partial.error().reason;
   render::Light expected = RoomLight();
-  expected.casts_shadows = true;
+  expected.casts_shadows = false;
   EXPECT_EQ(partial->light, expected);
+}
+
+TEST(SceneFileTest, RoundTripsLightChangesAndACameraThatDrifts) {
+  Scene scene = OneBlockScene();
+  render::Light lamp = scene.light;
+  lamp.tint = {1.0, 0.9, 0.8};
+  lamp.toward_light_W = {-0.3, -0.2, 1.0};
+  scene.light_changes = {{2.0, lamp}};
+  scene.camera_drift = CameraDrift{.exposure = 0.15, .white_balance = 0.05, .period = 12.0};
+  const auto read = ParseScene(SceneToJson(scene));
+  ASSERT_TRUE(read.has_value()) << read.error().field << ": " << read.error().reason;
+  EXPECT_EQ(read->light_changes, scene.light_changes);
+  EXPECT_EQ(read->camera_drift, scene.camera_drift);
+  // A change gives only what changes: the rest is the light before it.
+  const auto partial = ParseScene(R"({"light": {"ambient": 0.2}, "light_changes": [{"at": 1, "colour": [1, 0.9, 0.8]},
+                                     {"at": 2, "shadows": false}], "objects": []})");
+  ASSERT_TRUE(partial.has_value()) << partial.error().field << ": " << partial.error().reason;
+  ASSERT_EQ(partial->light_changes.size(), 2u);
+  render::Light expected = RoomLight();
+  expected.ambient = 0.2;
+  expected.tint = {1.0, 0.9, 0.8};
+  EXPECT_EQ(partial->light_changes[0].light, expected);
+  expected.casts_shadows = false;
+  EXPECT_EQ(partial->light_changes[1].light, expected);
+  EXPECT_EQ(partial->light_changes[1].at, 2.0);
 }
 
 TEST(SceneFileTest, WritesColourNamesCubesAsOneNumberAndLeavesDefaultsOut) {

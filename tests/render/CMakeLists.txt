@@ -8,4 +8,5 @@ simrip_test(simrip_render_tests
   screen_rect_test.cpp
   render_test.cpp
   shadow_test.cpp
+  highlight_test.cpp
 )

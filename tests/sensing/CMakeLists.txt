@@ -3,6 +3,7 @@
 set(SIMRIP_TEST_LIBS simrip_sensing simrip_tabletop)
 simrip_test(simrip_sensing_tests
   background_colours_test.cpp
+  exposure_test.cpp
   regions_test.cpp
   region_features_test.cpp
   colour_models_test.cpp

@@ -83,7 +83,10 @@ TEST(BackgroundColoursTest, APatchAsLargeAsASurfaceIsBackground) {
 
 TEST(BackgroundColoursTest, TheLookupAgreesWithTheExactDistanceAwayFromTheBound) {
   cv::RNG rng(3);
-  BackgroundColours model;
+  // The Gaussians alone: shadows of the background are background too, by design, far from it.
+  BackgroundColoursConfig lit_only;
+  lit_only.shadows_are_background = false;
+  BackgroundColours model(lit_only);
   model.Learn(PatchedLab({150, 135, 150}, {100, 180, 170}, 16, 24, 3.0, rng));
   const double t = model.config().threshold_squared;
   int checked = 0;
@@ -143,7 +146,9 @@ TEST(BackgroundColoursTest, TheTableInShadowIsBackgroundAndATokenInShadowIsNot) 
     }
   }
   // Without the setting, a shadow is foreground.
-  BackgroundColours plain;
+  BackgroundColoursConfig blind;
+  blind.shadows_are_background = false;
+  BackgroundColours plain(blind);
   plain.Learn(PatchedLab(table_lab, {100, 180, 170}, 16, 24, 2.0, rng));
   EXPECT_FALSE(plain.IsBackground(LabOf(0.45 * table)));
 }
