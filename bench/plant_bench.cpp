@@ -1,6 +1,9 @@
 // SimRip bench — the plant's sensors: one head-camera frame of the `crowd` tabletop (20 tokens,
-// the arm, the user) rendered from the true scene with pixel noise, at two image sizes, on one
-// thread and (the third argument) on two; and at 640x480 under a light that casts shadows.
+// the arm, the user) rendered from the true scene with pixel noise under the room's light (hard
+// shadows), at two image sizes, on one thread and (the third argument) on two; and at 640x480
+// without shadows, with hard ones and with soft ones.
+#include <algorithm>
+
 #include <benchmark/benchmark.h>
 
 #include "plant/head_camera.hpp"
@@ -24,12 +27,12 @@ static void BM_HeadCameraFrameCrowd(benchmark::State& state) {
     benchmark::DoNotOptimize(frame.image.data);
   }
 }
-//! The same frame under a light that casts shadows: hard (softness 0) or soft (the second
-//! argument, milliradians of the light's angular radius), on one thread.
+//! The same frame under the room's light without shadows (-1), with hard ones (0) or soft ones
+//! (milliradians of the light's angular radius), on one thread.
 static void BM_HeadCameraFrameCrowdShadows(benchmark::State& state) {
   Scene scene = CrowdScene(1);
-  scene.light.casts_shadows = true;
-  scene.light.softness = static_cast<double>(state.range(0)) / 1000.0;
+  scene.light.casts_shadows = state.range(0) >= 0;
+  scene.light.softness = static_cast<double>(std::max<std::int64_t>(0, state.range(0))) / 1000.0;
   TabletopScenario crowd(scene, 1);
   for (int i = 0; i < 200; ++i) crowd.Step();
   HeadCamera camera({}, crowd.plant().config().arm, 1);
@@ -38,7 +41,7 @@ static void BM_HeadCameraFrameCrowdShadows(benchmark::State& state) {
     benchmark::DoNotOptimize(frame.image.data);
   }
 }
-BENCHMARK(BM_HeadCameraFrameCrowdShadows)->Arg(0)->Arg(50)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HeadCameraFrameCrowdShadows)->Arg(-1)->Arg(0)->Arg(50)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 // Real time: with two threads the helper's CPU time is not the calling thread's.
 BENCHMARK(BM_HeadCameraFrameCrowd)

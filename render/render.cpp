@@ -51,7 +51,7 @@ class Canvas {
     facing_ = &buffers.facing;
     facing_->create(k_.height, k_.width, CV_64FC1);
     highlight_ = &buffers.highlight;
-    highlight_->create(k_.height, k_.width, CV_64FC1);
+    if (specular_ > 0.0) highlight_->create(k_.height, k_.width, CV_64FC1);
     if (with_ids_) {
       pixel_ids_ = &out_.ids;
     } else {
@@ -104,7 +104,7 @@ class Canvas {
       const std::uint8_t* reach = reach_->ptr<std::uint8_t>(row);
       const std::int32_t* ids = pixel_ids_->ptr<std::int32_t>(row);
       const double* facing = facing_->ptr<double>(row);
-      const double* highlight = highlight_->ptr<double>(row);
+      const double* highlight = specular_ > 0.0 ? highlight_->ptr<double>(row) : nullptr;
       const double* depth = out_.depth.ptr<double>(row);
       cv::Vec3b* image = out_.image.ptr<cv::Vec3b>(row);
       const Eigen::Vector3d row_dir = ray_to_light_.col(1) * y_[row] + ray_to_light_.col(2);
@@ -115,7 +115,7 @@ class Canvas {
         const double lit = shadows_->Lit(p_L, id, spread_);
         if (lit == 1.0) continue;
         image[col] = Shade(drawing.primitives[static_cast<std::size_t>(id)].color, Intensity(facing[col], lit),
-                           lit * highlight[col]);
+                           highlight ? lit * highlight[col] : 0.0);
       }
     }
   }
@@ -255,7 +255,8 @@ class Canvas {
     return with_ids_ ? out_.ids.ptr<std::int32_t>(row) : nullptr;
   }
 
-  //! One row of the frame's buffers; the ids, facing and highlights are null where not kept.
+  //! One row of the frame's buffers; the ids, facing and highlights are null where not kept
+  //! (the highlights are kept only for a light with them).
   struct Row {
     double* depth;
     cv::Vec3b* image;
@@ -267,15 +268,14 @@ class Canvas {
       depth[col] = t;
       image[col] = color;
       if (ids) ids[col] = id;
-      if (facing) {
-        facing[col] = n_dot_light;
-        highlight[col] = shine;
-      }
+      if (facing) facing[col] = n_dot_light;
+      if (highlight) highlight[col] = shine;
     }
   };
   Row RowAt(int row) const {
     return {out_.depth.ptr<double>(row), out_.image.ptr<cv::Vec3b>(row), IdsRow(row),
-            shadows_ ? facing_->ptr<double>(row) : nullptr, shadows_ ? highlight_->ptr<double>(row) : nullptr};
+            shadows_ ? facing_->ptr<double>(row) : nullptr,
+            shadows_ && specular_ > 0.0 ? highlight_->ptr<double>(row) : nullptr};
   }
 
   Intrinsics k_;
