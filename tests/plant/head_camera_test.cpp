@@ -167,20 +167,18 @@ TEST(HeadCameraTest, WithoutNoiseTheFrameIsTheRendering) {
   EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
 }
 
-cv::Scalar ChannelMeans(const cv::Mat& bgr) { return cv::mean(bgr); }
-
 TEST(HeadCameraTest, ExposureAndWhiteBalanceDriftSlowlyAndAsTheSeedSays) {
   PlantConfig drifting;
   drifting.camera_drift = CameraDrift{.exposure = 0.2, .white_balance = 0.1, .period = 4.0};
   BallInView still, drifted(drifting);
   HeadCamera fixed(Small(0.0), still.config.arm, 5), camera(Small(0.0), drifted.config.arm, 5),
       twin(Small(0.0), drifted.config.arm, 5), other(Small(0.0), drifted.config.arm, 6);
-  const cv::Scalar plain = ChannelMeans(fixed.Capture(*still.plant, 0).image);
+  const cv::Scalar plain = cv::mean(fixed.Capture(*still.plant, 0).image);
   double lowest = 2.0, highest = 0.0;
   for (std::int64_t tick = 0; tick <= 800; tick += 20) {  // 4 s: one exposure period
     const cv::Mat frame = camera.Capture(*drifted.plant, tick).image;
     EXPECT_EQ(cv::norm(frame, twin.Capture(*drifted.plant, tick).image, cv::NORM_INF), 0.0) << "the same seed";
-    const cv::Scalar means = ChannelMeans(frame);
+    const cv::Scalar means = cv::mean(frame);
     for (int k = 0; k < 3; ++k) {
       const double gain = means[k] / plain[k];
       EXPECT_GE(gain, 0.8 * 0.9 - 0.01);
